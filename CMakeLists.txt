@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(biped9 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BIPED9_WERROR "Treat warnings as errors" OFF)
+option(BIPED9_BUILD_TESTS "Build the tests and biped9_bench" ON)
+
+add_library(biped9_warnings INTERFACE)
+target_compile_options(biped9_warnings INTERFACE -Wall -Wextra $<$<BOOL:${BIPED9_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE BIPED9_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BIPED9_GIT_COMMIT)
+  set(BIPED9_GIT_COMMIT unknown)
+endif()
+set(BIPED9_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+
+add_subdirectory(src/model)
+add_subdirectory(src/sim)
+add_subdirectory(src/cli)
+
+if(BIPED9_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

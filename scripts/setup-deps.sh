@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs biped9's build and test dependencies from Debian 12 packages.
+# Idempotent; run as root (or with sudo) on a fresh machine.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
+  libgtest-dev googletest libbenchmark-dev
+  libbox2d-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+)
+if [[ "${1:-}" == "--test" ]]; then
+  packages+=(chromium clang libclang-rt-14-dev clang-format)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  [[ $(id -u) -eq 0 ]] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

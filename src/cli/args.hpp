@@ -1,0 +1,37 @@
+// Command-line plumbing shared by the subcommands: option parsing on Boost.Program_options
+// (values may start with '-', as in `--q -0.1,1.1,…`), vectors as comma-separated numbers,
+// and one error line with exit status 2 for bad input.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <boost/program_options.hpp>
+
+#include "sim/input_error.hpp"
+
+namespace biped9::cli {
+
+namespace po = boost::program_options;
+
+// A subcommand: its name, one line for the command list, and its entry point.
+struct Command {
+  const char* name;
+  const char* summary;
+  std::function<int(const std::vector<std::string>& args)> run;
+};
+
+// Parses `args` against `options`; returns false after printing --help. Unknown options,
+// stray positionals and missing values throw InputError.
+bool parse_options(const std::string& command, const std::string& usage,
+                   const po::options_description& options, const std::vector<std::string>& args,
+                   po::variables_map& vm);
+
+// "a,b,c" with exactly `size` finite numbers; `option` names the option in the error.
+Eigen::VectorXd parse_vector(const std::string& option, const std::string& text, int size);
+// One finite number; `option` names the option in the error.
+double parse_number(const std::string& option, const std::string& text);
+
+}  // namespace biped9::cli

@@ -1,0 +1,68 @@
+// biped9 model: the terms of (49) at one state, as one JSON object on stdout.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/robot_option.hpp"
+#include "model/energy.hpp"
+#include "model/terms.hpp"
+
+namespace biped9::cli {
+namespace {
+
+template <class M>
+nlohmann::json rows(const M& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+    out.push_back(row);
+  }
+  return out;
+}
+
+template <class V>
+nlohmann::json list(const V& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+}  // namespace
+
+int run_model(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("q", po::value<std::string>()->required()->value_name("x,y,psi,q1,..,q6"),
+                        "generalized coordinates (m, rad), 9 comma-separated values")(
+      "qd", po::value<std::string>()->default_value("0,0,0,0,0,0,0,0,0")->value_name("9 values"),
+      "generalized velocities (m/s, rad/s)");
+  add_robot_option(options);
+  po::variables_map vm;
+  if (!parse_options("model", "--q Q [--qd QD] [--robot FILE]", options, args, vm)) return 0;
+
+  const model::VectorQ q = parse_vector("q", vm["q"].as<std::string>(), model::kNq);
+  const model::VectorQ qd = parse_vector("qd", vm["qd"].as<std::string>(), model::kNq);
+  const model::Robot robot = robot_from(vm);
+
+  model::Data data;
+  model::compute_terms(robot, q, qd, data);
+  const model::Energetics e = model::compute_energetics(robot, data);
+
+  nlohmann::ordered_json out;
+  out["q"] = list(q);
+  out["qd"] = list(qd);
+  out["H"] = rows(data.H);
+  out["C_qd"] = list(data.C_qd);
+  out["g"] = list(data.g);
+  out["Jc"] = rows(data.Jc);
+  out["Jcdot_qd"] = list(data.Jcdot_qd);
+  out["toes"] = {list(data.leg[0].toe.p), list(data.leg[1].toe.p)};
+  out["com"] = list(e.com);
+  out["kinetic_energy"] = e.kinetic;
+  out["potential_energy"] = e.potential;
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace biped9::cli

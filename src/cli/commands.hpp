@@ -1,0 +1,18 @@
+// The subcommands, one file each (cmd_<name>.cpp).
+#pragma once
+
+#include <vector>
+
+#include "cli/args.hpp"
+
+namespace biped9::cli {
+
+int run_model(const std::vector<std::string>& args);
+
+inline std::vector<Command> all_commands() {
+  return {
+      {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
+  };
+}
+
+}  // namespace biped9::cli

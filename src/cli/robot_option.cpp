@@ -1,0 +1,17 @@
+#include "cli/robot_option.hpp"
+
+#include "sim/robot_file.hpp"
+
+namespace biped9::cli {
+
+void add_robot_option(po::options_description& options) {
+  options.add_options()("robot", po::value<std::string>()->value_name("FILE"),
+                        "robot parameter file (JSON, see README); default: Table II");
+}
+
+model::Robot robot_from(const po::variables_map& vm) {
+  return vm.count("robot") ? sim::load_robot(vm["robot"].as<std::string>())
+                           : model::Robot::table2();
+}
+
+}  // namespace biped9::cli

@@ -1,0 +1,40 @@
+// Solvers on the equation of motion (49): H_T q̈ + C_T q̇ + g_T = τ + J_cᵀ F_c.
+// All take a Data whose terms are computed (terms.hpp) and allocate nothing.
+// F_c = (f_x1, f_y1, n1, f_x2, f_y2, n2): toe wrenches in Σ0 (N, N·m), zero for a free foot.
+#pragma once
+
+#include "model/data.hpp"
+
+namespace biped9::model {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// Which feet are held (46): none is flight, one is single support, both double support.
+struct Contacts {
+  bool foot1 = false, foot2 = false;
+  bool held(int leg) const { return leg == 0 ? foot1 : foot2; }
+  int count() const { return int(foot1) + int(foot2); }
+  bool operator==(const Contacts&) const = default;
+};
+
+// Flight (41) with F_c = 0.
+VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau);
+
+// Constrained forward dynamics: the KKT system of (49) with J_c q̈ + J̇_c q̇ = −γ on the held
+// feet's rows (γ: a drift correction, zero for the exact constraint).
+struct ContactDynamics {
+  VectorQ qdd;
+  VectorC F_c;
+};
+ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, Contacts contacts,
+                                         const VectorC& gamma = VectorC::Zero());
+
+// Inverse dynamics in single support on `leg`: the 6 joint torques and the toe wrench that
+// produce q̈ (the 9 equations of (49) in 9 unknowns).
+struct SingleSupportWrench {
+  Vector6 tau_m;  // τ1..τ6, N·m
+  Vector3 F_c;    // (f_x, f_y, n) at the stance toe, Σ0
+};
+SingleSupportWrench inverse_dynamics_single(const Data& data, int leg, const VectorQ& qdd);
+
+}  // namespace biped9::model

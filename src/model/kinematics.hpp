@@ -1,0 +1,23 @@
+// Kinematics of the biped: the legs as manipulators on the moving torso (paper Sec. III-A, B).
+#pragma once
+
+#include "model/data.hpp"
+
+namespace biped9::model {
+
+// Fixed-base kinematics (18) and Jacobians (23) of leg `leg` (0 or 1) in Σ_v.
+LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, const Vector3& qd_m);
+
+// Stage 1: fills data.R0v, the torso CoM and, per leg, the fixed-base kinematics, every link
+// CoM's and the toe's position, velocity, mmJ_v (33) and its derivative, from data.q, data.qd.
+void forward_kinematics(const Robot& robot, Data& data);
+
+// Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,
+// then of leg 2. (x, y) is the CoM, the angle that of the link (foot: MODEL.md's φ_foot + ψ_v).
+struct BodyPose {
+  Vector2 com;
+  double angle;
+};
+std::array<BodyPose, 1 + kNlegs * kNlinks> body_poses(const Data& data);
+
+}  // namespace biped9::model

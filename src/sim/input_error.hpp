@@ -1,0 +1,14 @@
+// The error every loader and command-line parser throws for bad input: the message names the
+// option or the file and field, and what is wrong. The CLI prints it on one line, exit status 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace biped9 {
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace biped9

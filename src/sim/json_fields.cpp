@@ -1,0 +1,108 @@
+#include "sim/json_fields.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace biped9 {
+
+JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string path)
+    : object_(object), file_(std::move(file)), path_(std::move(path)) {}
+
+nlohmann::json JsonFields::parse_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(file + ": is empty");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at …"
+    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(file + ": malformed JSON: " + what);
+  }
+  if (!j.is_object()) throw InputError(file + ": must hold one JSON object");
+  return j;
+}
+
+std::string JsonFields::where(const std::string& key) const {
+  return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
+}
+
+void JsonFields::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(where(key) + ": " + reason);
+}
+
+const nlohmann::json& JsonFields::at(const std::string& key) const {
+  auto it = object_.find(key);
+  if (it == object_.end()) fail(key, "missing");
+  read_.insert(key);
+  return *it;
+}
+
+double JsonFields::number(const std::string& key) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_number()) fail(key, "must be a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) fail(key, "must be finite");
+  return x;
+}
+
+double JsonFields::positive(const std::string& key) const {
+  const double x = number(key);
+  if (!(x > 0.0)) fail(key, "must be positive (got " + nlohmann::json(x).dump() + ")");
+  return x;
+}
+
+double JsonFields::number_or(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+int JsonFields::count(const std::string& key, int min, int max) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_number_integer()) fail(key, "must be an integer");
+  const auto n = v.get<long long>();
+  if (n < min || n > max)
+    fail(key, "must be between " + std::to_string(min) + " and " + std::to_string(max) + " (got " +
+                  std::to_string(n) + ")");
+  return int(n);
+}
+
+std::string JsonFields::text(const std::string& key) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_string()) fail(key, "must be a string");
+  return v.get<std::string>();
+}
+
+std::string JsonFields::text_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+Eigen::VectorXd JsonFields::vector(const std::string& key, int size) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_array() || int(v.size()) != size)
+    fail(key, "must be an array of " + std::to_string(size) + " numbers");
+  Eigen::VectorXd out(size);
+  for (int i = 0; i < size; ++i) {
+    if (!v[i].is_number()) fail(key, "element " + std::to_string(i) + " must be a number");
+    out(i) = v[i].get<double>();
+    if (!std::isfinite(out(i))) fail(key, "element " + std::to_string(i) + " must be finite");
+  }
+  return out;
+}
+
+JsonFields JsonFields::child(const std::string& key) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_object()) fail(key, "must be an object");
+  return JsonFields(v, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+void JsonFields::reject_unknown() const {
+  for (auto it = object_.begin(); it != object_.end(); ++it)
+    if (!read_.count(it.key())) fail(it.key(), "unknown key");
+}
+
+}  // namespace biped9

@@ -1,0 +1,49 @@
+// Validated reading of one JSON object of an input file: every field is required unless read
+// with a default, every number must be finite, and a key that nothing read is refused.
+// Errors are InputError("FILE: path.to.field: reason").
+#pragma once
+
+#include <functional>
+#include <set>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "sim/input_error.hpp"
+
+namespace biped9 {
+
+class JsonFields {
+ public:
+  JsonFields(const nlohmann::json& object, std::string file, std::string path);
+
+  // Parses FILE as one JSON object (unreadable, empty, malformed or not an object: refused).
+  static nlohmann::json parse_file(const std::string& file);
+
+  double number(const std::string& key) const;
+  double positive(const std::string& key) const;
+  double number_or(const std::string& key, double fallback) const;
+  int count(const std::string& key, int min, int max) const;
+  std::string text(const std::string& key) const;
+  std::string text_or(const std::string& key, const std::string& fallback) const;
+  bool has(const std::string& key) const { return object_.contains(key); }
+  // A fixed-size array of finite numbers.
+  Eigen::VectorXd vector(const std::string& key, int size) const;
+  JsonFields child(const std::string& key) const;
+
+  // Throws for the first key of the object that no accessor has read.
+  void reject_unknown() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+ private:
+  const nlohmann::json& at(const std::string& key) const;
+  std::string where(const std::string& key) const;
+
+  const nlohmann::json& object_;
+  std::string file_, path_;
+  mutable std::set<std::string> read_;
+};
+
+}  // namespace biped9

@@ -1,0 +1,59 @@
+#include "sim/robot_file.hpp"
+
+#include "sim/json_fields.hpp"
+
+namespace biped9::sim {
+namespace {
+
+const char* const kLinkNames[model::kNlinks] = {"thigh", "shank", "foot"};
+
+model::Link read_link(const JsonFields& f) {
+  model::Link link{f.positive("length"), f.positive("mass"), f.positive("inertia"),
+                   f.number("com_fraction")};
+  if (link.com_fraction < 0.0 || link.com_fraction > 1.0)
+    f.fail("com_fraction", "must lie in [0, 1]");
+  f.reject_unknown();
+  return link;
+}
+
+}  // namespace
+
+model::Robot load_robot(const std::string& file) {
+  const nlohmann::json j = JsonFields::parse_file(file);
+  const JsonFields f(j, file, "");
+  model::Robot robot;
+  robot.gravity = f.positive("gravity");
+  const JsonFields torso = f.child("torso");
+  robot.torso.length = torso.positive("length");
+  robot.torso.mass = torso.positive("mass");
+  robot.torso.inertia = torso.positive("inertia");
+  robot.torso.r_cv = torso.vector("com", 2);
+  torso.reject_unknown();
+  for (int leg = 0; leg < model::kNlegs; ++leg) {
+    const JsonFields l = f.child(leg == 0 ? "leg1" : "leg2");
+    for (int k = 0; k < model::kNlinks; ++k) robot.legs[leg][k] = read_link(l.child(kLinkNames[k]));
+    l.reject_unknown();
+  }
+  f.reject_unknown();
+  return robot;
+}
+
+nlohmann::json robot_to_json(const model::Robot& robot) {
+  nlohmann::json j;
+  j["gravity"] = robot.gravity;
+  j["torso"] = {{"length", robot.torso.length},
+                {"mass", robot.torso.mass},
+                {"inertia", robot.torso.inertia},
+                {"com", {robot.torso.r_cv.x(), robot.torso.r_cv.y()}}};
+  for (int leg = 0; leg < model::kNlegs; ++leg)
+    for (int k = 0; k < model::kNlinks; ++k) {
+      const model::Link& link = robot.legs[leg][k];
+      j[leg == 0 ? "leg1" : "leg2"][kLinkNames[k]] = {{"length", link.length},
+                                                      {"mass", link.mass},
+                                                      {"inertia", link.inertia},
+                                                      {"com_fraction", link.com_fraction}};
+    }
+  return j;
+}
+
+}  // namespace biped9::sim

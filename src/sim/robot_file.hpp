@@ -1,0 +1,17 @@
+// Robot parameter files (assets/robots/*.json), the format of README "Robot files".
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "model/robot.hpp"
+
+namespace biped9::sim {
+
+// Loads and validates FILE; throws InputError naming the file, the field and the reason.
+model::Robot load_robot(const std::string& file);
+// The robot's parameters as the same JSON a file holds.
+nlohmann::json robot_to_json(const model::Robot& robot);
+
+}  // namespace biped9::sim

@@ -1,0 +1,76 @@
+// The solvers on (49): static single support against statics, constrained forward dynamics
+// against inverse dynamics, and the KKT solution against the equations it solves.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "model/dynamics.hpp"
+#include "model/energy.hpp"
+#include "support/finite_diff.hpp"
+#include "support/random_state.hpp"
+#include "terms_fixture.hpp"
+
+namespace biped9::model {
+namespace {
+
+using test::rel_error;
+using test::robot;
+using test::terms_at;
+
+// Standing on leg 1 (straight, foot flat) with leg 2 lifted: the toe carries the weight and the
+// centre of pressure p_x = toe_x + n / f_y lies under the CoM.
+TEST(Dynamics, StaticSingleSupportCarriesTheWeightUnderTheCoM) {
+  VectorQ q;
+  q << 0.0, 1.16, 0.0, 0.0, 0.0, 0.0, 0.3, -0.6, 0.3;
+  const Data d = terms_at(q, VectorQ::Zero());
+  const SingleSupportWrench w = inverse_dynamics_single(d, 0, VectorQ::Zero());
+  EXPECT_NEAR(w.F_c(0), 0.0, 1e-12);
+  EXPECT_NEAR(w.F_c(1), 882.9, 1e-10);
+  const double cop = d.leg[0].toe.p.x() + w.F_c(2) / w.F_c(1);
+  EXPECT_NEAR(cop, compute_energetics(robot(), d).com.x(), 1e-13);
+  EXPECT_GT(cop, d.leg[0].r_joint[2].x());  // on the foot, between heel and toe
+  EXPECT_LT(cop, d.leg[0].toe.p.x());
+}
+
+class ContactSets : public ::testing::TestWithParam<Contacts> {};
+
+TEST_P(ContactSets, KKTSolutionSatisfiesTheEquationsOfMotionAndConstraints) {
+  const Contacts contacts = GetParam();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  for (int i = 0; i < 50; ++i) {
+    const test::State s = test::random_state(rng);
+    const Data d = terms_at(s.q, s.qd);
+    VectorQ tau = VectorQ::Zero();
+    for (int k = 3; k < kNq; ++k) tau(k) = u(rng);
+    const ContactDynamics fd = forward_dynamics_contact(d, tau, contacts);
+    const VectorQ lhs = d.H * fd.qdd + d.C_qd + d.g;
+    EXPECT_LT(rel_error(lhs, tau + d.Jc.transpose() * fd.F_c), 1e-10);
+    for (int j = 0; j < kNlegs; ++j) {
+      const auto rows = d.Jc.middleRows<3>(3 * j) * fd.qdd + d.Jcdot_qd.segment<3>(3 * j);
+      if (contacts.held(j)) {
+        EXPECT_LT(rows.cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, fd.qdd.cwiseAbs().maxCoeff()));
+      } else {
+        EXPECT_EQ((fd.F_c.segment<3>(3 * j).cwiseAbs().maxCoeff()), 0.0);
+      }
+    }
+    if (contacts.count() == 0) {
+      EXPECT_LT(rel_error(fd.qdd, forward_dynamics_flight(d, tau)), 1e-14);
+    }
+
+    // Single support: inverse dynamics of that q̈ returns the torques and the wrench.
+    if (contacts.count() == 1) {
+      const int leg = contacts.foot1 ? 0 : 1;
+      const SingleSupportWrench id = inverse_dynamics_single(d, leg, fd.qdd);
+      EXPECT_LT(rel_error(id.tau_m, tau.tail<6>()), 1e-9);
+      EXPECT_LT(rel_error(id.F_c, fd.F_c.segment<3>(3 * leg)), 1e-9);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Phases, ContactSets,
+                         ::testing::Values(Contacts{false, false}, Contacts{true, false},
+                                           Contacts{false, true}, Contacts{true, true}));
+
+}  // namespace
+}  // namespace biped9::model
