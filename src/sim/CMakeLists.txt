@@ -1,5 +1,6 @@
 # The simulation layer: input files, integrators, contacts, phases, controller, scenarios.
-add_library(biped9_sim STATIC json_fields.cpp robot_file.cpp)
+add_library(biped9_sim STATIC
+  json_fields.cpp robot_file.cpp csv.cpp)
 target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(biped9_sim PUBLIC biped9_model nlohmann_json::nlohmann_json
                       PRIVATE biped9_warnings)

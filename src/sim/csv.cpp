@@ -1,0 +1,147 @@
+#include "sim/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sim/input_error.hpp"
+
+namespace biped9::sim {
+
+void append_number(std::string& line, double x) {
+  char buf[32];
+  if (x == 0.0) x = 0.0;  // no "-0"
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  line.append(buf, end);
+}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
+    : path_(path), temp_path_(path + ".part") {
+  file_ = std::fopen(temp_path_.c_str(), "wb");
+  if (!file_) throw InputError(path + ": cannot be written");
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  write_line(header);
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) {
+    std::fclose(file_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+void CsvWriter::write_line(std::string_view line) {
+  std::fwrite(line.data(), 1, line.size(), file_);
+  std::fputc('\n', file_);
+}
+
+void CsvWriter::commit() {
+  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  if (ok) std::filesystem::rename(temp_path_, path_, ec);
+  if (!ok || ec) {
+    std::remove(temp_path_.c_str());
+    throw InputError(path_ + ": cannot be written");
+  }
+}
+
+CsvTable CsvTable::read(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse(s.str(), file);
+}
+
+namespace {
+
+std::vector<std::string> split(std::string_view line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.emplace_back(line.substr(start, comma == std::string_view::npos ? line.npos
+                                                                          : comma - start));
+    if (comma == std::string_view::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
+  CsvTable t;
+  t.name_ = name;
+  std::size_t pos = 0, line_no = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos = end + 1;
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<std::string> cells = split(line);
+    if (t.columns_.empty()) {
+      std::set<std::string> seen;
+      for (const auto& c : cells) {
+        if (c.empty()) throw InputError(name + ": line 1: empty column name");
+        if (!seen.insert(c).second) throw InputError(name + ": line 1: duplicate column '" + c + "'");
+      }
+      t.columns_ = std::move(cells);
+    } else if (cells.size() != t.columns_.size()) {
+      throw InputError(name + ": line " + std::to_string(line_no) + ": " +
+                       std::to_string(cells.size()) + " cells, the header has " +
+                       std::to_string(t.columns_.size()));
+    } else {
+      t.cells_.push_back(std::move(cells));
+      t.line_of_row_.push_back(line_no);
+    }
+  }
+  if (t.columns_.empty()) throw InputError(name + ": is empty");
+  return t;
+}
+
+bool CsvTable::has(const std::string& column) const {
+  for (const auto& c : columns_)
+    if (c == column) return true;
+  return false;
+}
+
+std::size_t CsvTable::index(const std::string& column) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == column) return i;
+  throw InputError(name_ + ": no column '" + column + "'");
+}
+
+std::vector<double> CsvTable::numbers(const std::string& column) const {
+  const std::size_t k = index(column);
+  std::vector<double> out;
+  out.reserve(cells_.size());
+  for (std::size_t r = 0; r < cells_.size(); ++r) {
+    const std::string& s = cells_[r][k];
+    double x = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(x))
+      throw InputError(name_ + ": line " + std::to_string(line_of_row_[r]) + ", column '" + column +
+                       "': '" + s + "' is not a finite number");
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::vector<std::string> CsvTable::text(const std::string& column) const {
+  const std::size_t k = index(column);
+  std::vector<std::string> out;
+  out.reserve(cells_.size());
+  for (const auto& row : cells_) out.push_back(row[k]);
+  return out;
+}
+
+}  // namespace biped9::sim
