@@ -8,10 +8,13 @@
 namespace biped9::cli {
 
 int run_model(const std::vector<std::string>& args);
+int run_simulate(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
+      {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
+       run_simulate},
   };
 }
 
