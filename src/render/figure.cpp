@@ -1,0 +1,204 @@
+// The frame's geometry comes from the model alone: model::forward_kinematics gives the
+// joints (hip, knee, ankle, toe of each leg, (18)–(20)), the torso's top is the hip plus
+// R(ψ_v) (0, L_h), and model::compute_energetics the centre of mass. The contact wrench
+// (f_x, f_y, n) of a toe acts at its centre of pressure p_x = toe_x + n / f_y on the ground
+// (MODEL.md "Contact") and is drawn there as an arrow of 0.55 m per body weight.
+#include "render/figure.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "model/energy.hpp"
+#include "model/kinematics.hpp"
+#include "render/ticks.hpp"
+
+namespace biped9::render {
+namespace {
+
+constexpr double kForceScale = 0.55;  // arrow length per body weight, m
+constexpr Color kGround = Color::rgb8(0xef, 0xec, 0xe6);
+constexpr Color kGroundLine = Color::rgb8(0x5a, 0x56, 0x4e);
+constexpr Color kMuted = Color::rgb8(0x77, 0x74, 0x6d);
+constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
+
+// The figure in Σ0, m.
+struct Pose {
+  model::Vector2 hip, torso_top, com;
+  std::array<std::array<model::Vector2, 4>, 2> legs;  // hip, knee, ankle, toe of each leg
+};
+
+Pose pose_of(const model::Robot& robot, const model::VectorQ& q) {
+  model::Data data;
+  data.q = q;
+  model::forward_kinematics(robot, data);
+  Pose pose;
+  pose.hip = data.leg[0].r_joint[0];
+  pose.torso_top = pose.hip + data.R0v * model::Vector2(0, robot.torso.length);
+  pose.com = model::compute_energetics(robot, data).com;
+  for (int leg = 0; leg < 2; ++leg) pose.legs[leg] = data.leg[leg].r_joint;
+  return pose;
+}
+
+// Line widths of the links, in units of height / 720 pixels.
+constexpr float kTorsoWidth = 24, kLegWidth = 15, kFootWidth = 11;
+
+void draw_links(Painter& p, const Camera& cam, const Pose& pose, int leg, float u, Color color) {
+  const auto& j = pose.legs[leg];
+  p.segment(cam.to_pixels(j[0]), cam.to_pixels(j[1]), kLegWidth * u, color);
+  p.segment(cam.to_pixels(j[1]), cam.to_pixels(j[2]), kLegWidth * u, color);
+  p.segment(cam.to_pixels(j[2]), cam.to_pixels(j[3]), kFootWidth * u, color);
+}
+
+void draw_joint(Painter& p, Vec2 at, float radius, float u, Color outline) {
+  p.disc(at, radius, kJointColor);
+  p.ring(at, radius, 2 * u, outline);
+}
+
+void draw_leg(Painter& p, const Camera& cam, const Pose& pose, int leg, float u) {
+  const Color color = kLegColors[leg];
+  draw_links(p, cam, pose, leg, u, color);
+  for (int k = 1; k <= 2; ++k)
+    draw_joint(p, cam.to_pixels(pose.legs[leg][k]), 4.5f * u, u, color.darker(0.35f));
+  p.disc(cam.to_pixels(pose.legs[leg][3]), 3.5f * u, color.darker(0.45f));
+}
+
+// The centre-of-mass symbol: a disc with two opposite black quarters.
+void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
+  p.disc(at, radius, kJointColor);
+  constexpr int kSteps = 8;  // triangles per quarter
+  for (const double start : {0.0, std::numbers::pi}) {
+    for (int k = 0; k < kSteps; ++k) {
+      const double a0 = start + 0.5 * std::numbers::pi * k / kSteps;
+      const double a1 = start + 0.5 * std::numbers::pi * (k + 1) / kSteps;
+      p.triangle(at, at + radius * Vec2(std::cos(a0), std::sin(a0)),
+                 at + radius * Vec2(std::cos(a1), std::sin(a1)), kInk);
+    }
+  }
+  p.ring(at, radius, 2 * u, kInk);
+}
+
+void draw_ground(Painter& p, const Camera& cam, int height, float u) {
+  const float row = static_cast<float>(cam.ground_row);
+  const float width = static_cast<float>(cam.width);
+  p.rect({0, row, width, height - row}, kGround);
+
+  // A tick every 0.5 m, labelled; longer at whole metres.
+  const double half_span = 0.5 * cam.width / cam.pixels_per_m;
+  const TextStyle label{static_cast<int>(std::lround(14 * u)), kMuted, HAlign::center, VAlign::top};
+  for (double k = std::ceil(2 * (cam.center_x - half_span)); k <= 2 * (cam.center_x + half_span);
+       ++k) {
+    const double x = 0.5 * k;
+    const Vec2 top = cam.to_pixels({x, 0});
+    const bool metre = std::fmod(k, 2.0) == 0;
+    p.rect({top.x() - 0.75f * u, row, 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
+    p.text(top + Vec2(0, 18 * u), format_tick(x, 0.5) + " m", label);
+  }
+  p.rect({0, row - 1.25f * u, width, 2.5f * u}, kGroundLine);
+}
+
+void draw_wrench(Painter& p, const Camera& cam, const Pose& pose, int leg, const Wrench& w,
+                 double weight, float u) {
+  if (!(w.fy > 0)) return;  // no centre of pressure without a normal force
+  const double cop_x = pose.legs[leg][3].x() + w.n / w.fy;
+  const double k = kForceScale / weight;  // m per N
+  const Vec2 from = cam.to_pixels({cop_x, 0});
+  const Vec2 to = cam.to_pixels({cop_x + k * w.fx, k * w.fy});
+  const Color color = kLegColors[leg].darker(0.3f);
+  p.arrow(from, to, 5 * u, 18 * u, color);
+  p.disc(from, 4.5f * u, color);
+  const std::string magnitude = format_fixed(std::hypot(w.fx, w.fy), 0) + " N";
+  p.text(to + Vec2(10 * u, 0), magnitude,
+         {static_cast<int>(std::lround(15 * u)), color, HAlign::left, VAlign::middle});
+}
+
+void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
+  p.begin_single_coverage();
+  p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kGhostColor);
+  for (int leg = 0; leg < 2; ++leg) draw_links(p, cam, pose, leg, u, kGhostColor);
+  p.end_single_coverage();
+}
+
+// Time and phase at the top left, the legend at the top right.
+void draw_labels(Painter& p, const FrameInput& in, int width, float u) {
+  const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
+  p.text({28 * u, 26 * u}, "t = " + format_fixed(in.sample.t, 3) + " s",
+         {px(30), kInk, HAlign::left, VAlign::top});
+  if (in.sample.phase)
+    p.text({28 * u, 66 * u}, phase_label(*in.sample.phase),
+           {px(20), kMuted, HAlign::left, VAlign::top});
+
+  struct Entry {
+    std::string text;
+    int kind;  // 0 link of the colour, 1 CoM, 2 force arrow
+    Color color;
+  };
+  std::vector<Entry> entries = {
+      {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInk}};
+  if (in.sample.wrench) entries.push_back({"contact force", 2, kInk});
+  if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
+  const TextStyle style{px(17), kInk, HAlign::left, VAlign::middle};
+  float text_width = 0;
+  for (const Entry& e : entries)
+    text_width = std::max(text_width, p.font().width(e.text, style.size_px));
+  const float x = width - 28 * u - text_width - 40 * u;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    const float y = 40 * u + 28 * u * static_cast<float>(i);
+    if (e.kind == 0) p.segment({x + 4 * u, y}, {x + 26 * u, y}, 8 * u, e.color);
+    if (e.kind == 1) draw_com_symbol(p, {x + 15 * u, y}, 7 * u, u);
+    if (e.kind == 2) p.arrow({x, y}, {x + 30 * u, y}, 4 * u, 12 * u, e.color);
+    p.text({x + 40 * u, y}, e.text, style);
+  }
+}
+
+}  // namespace
+
+Camera follow_camera(int width, int height, double hip_x) {
+  return Camera{hip_x, 0.82 * height, height / 2.2, width};
+}
+
+std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& trajectory) {
+  std::vector<Footprint> out;
+  for (const Stance& s : trajectory.stances()) {
+    const Pose pose = pose_of(robot, s.q_begin);
+    out.push_back({s.leg, s.t_begin, pose.legs[s.leg][2].x(), pose.legs[s.leg][3].x()});
+  }
+  return out;
+}
+
+void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
+  const float u = static_cast<float>(height) / 720.0f;
+  const Pose pose = pose_of(*in.robot, in.sample.q);
+  const Camera cam = follow_camera(width, height, pose.hip.x());
+
+  draw_ground(p, cam, height, u);
+  if (in.footprints)
+    for (const Footprint& f : *in.footprints)
+      if (f.t <= in.sample.t) {
+        const float y = static_cast<float>(cam.ground_row) + 6 * u;
+        p.segment({cam.to_pixels({f.heel_x, 0}).x(), y}, {cam.to_pixels({f.toe_x, 0}).x(), y},
+                  7 * u, kLegColors[f.leg].with_alpha(0.4f));
+      }
+
+  // The centre of mass's ground projection, a dashed plumb line, behind the figure.
+  const Vec2 com = cam.to_pixels(pose.com), foot = cam.to_pixels({pose.com.x(), 0});
+  for (float y = com.y(); y < foot.y(); y += 14 * u)
+    p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMuted);
+  p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInk);
+
+  draw_leg(p, cam, pose, 1, u);
+  p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kTorsoColor);
+  draw_leg(p, cam, pose, 0, u);
+  draw_joint(p, cam.to_pixels(pose.hip), 6 * u, u, kTorsoColor);
+
+  if (in.sample.wrench)
+    for (int leg = 0; leg < 2; ++leg)
+      if (!in.sample.phase || in_contact(*in.sample.phase, leg))
+        draw_wrench(p, cam, pose, leg, (*in.sample.wrench)[leg], in.robot->weight(), u);
+  draw_com_symbol(p, com, 9 * u, u);
+
+  if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);
+  draw_labels(p, in, width, u);
+}
+
+}  // namespace biped9::render

@@ -1,0 +1,63 @@
+// One frame of a gait: the stick figure of the model's kinematics, the ground with its scale,
+// the centre of mass, the contact wrenches and the footprints of past stances.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+#include "render/color.hpp"
+#include "render/painter.hpp"
+#include "render/trajectory.hpp"
+
+namespace biped9::render {
+
+// Σ0 (m) to pixels: x to the right, y up, at a fixed scale.
+struct Camera {
+  double center_x = 0;      // m: the world x at the image's horizontal centre
+  double ground_row = 0;    // pixels: the image row of y = 0
+  double pixels_per_m = 1;  // scale
+  int width = 0;            // pixels
+
+  Vec2 to_pixels(const model::Vector2& p) const {
+    return Vec2(static_cast<float>(0.5 * width + (p.x() - center_x) * pixels_per_m),
+                static_cast<float>(ground_row - p.y() * pixels_per_m));
+  }
+};
+
+// The frames' camera: centred on the hip's x, the ground at 82 % of the height, and
+// height / 2.2 pixels per metre (the standing robot, 1.58 m, fills 72 % of the height).
+Camera follow_camera(int width, int height, double hip_x);
+
+// The colours of a frame, for drawing and for the tests that read pixels back.
+inline constexpr Color kFrameBackground = Color::rgb8(0xfa, 0xfa, 0xf7);
+inline constexpr Color kTorsoColor = Color::rgb8(0x3d, 0x42, 0x50);
+inline constexpr std::array<Color, 2> kLegColors = {Color::rgb8(0x2f, 0x6d, 0xb5),
+                                                    Color::rgb8(0xe0, 0x7b, 0x22)};
+inline constexpr Color kJointColor = Color::rgb8(0xff, 0xff, 0xff);
+inline constexpr Color kGhostColor = Color::rgb8(0x8e, 0x44, 0xad, 0.45f);
+
+// A footprint left by a stance: where the foot lay at touchdown.
+struct Footprint {
+  int leg = 0;
+  double t = 0;          // s, touchdown
+  double heel_x, toe_x;  // m, the ankle's and the toe's x
+};
+// The footprints of every stance of the trajectory (none without a phase column).
+std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& trajectory);
+
+struct FrameInput {
+  const model::Robot* robot = nullptr;
+  Sample sample;                                       // what to draw
+  const std::vector<Footprint>* footprints = nullptr;  // drawn when t ≥ their touchdown
+  std::optional<Sample> ghost;  // a second trajectory, drawn translucent on top
+  std::string ghost_label;      // its name in the legend
+};
+
+// Records the frame into `painter` for an image of `width` × `height` pixels; sizes of lines
+// and text scale with the height (reference 720). The camera is follow_camera at the hip.
+void draw_frame(Painter& painter, int width, int height, const FrameInput& input);
+
+}  // namespace biped9::render

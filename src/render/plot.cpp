@@ -1,0 +1,303 @@
+// Plot layout and drawing. Data to pixels: u = (x − x_min) / (x_max − x_min) across the data
+// area, v likewise for y (for a log axis with log10 y and log10 of the limits), pixel row =
+// bottom − v · height. Default ranges are the data's extent, y padded by 5 % of its span on each
+// side (of the decades on a log axis); a degenerate extent is widened by ±5 % of |value| (±0.5
+// at zero). The margins are measured from the text they hold: the y tick labels' widest, the
+// line heights of tick labels, axis labels and title. The legend goes in the corner of the
+// data area that covers the fewest data points.
+#include "render/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "render/figure.hpp"
+#include "render/png.hpp"
+
+namespace biped9::render {
+namespace {
+
+constexpr Color kAxisInk = Color::rgb8(0x33, 0x33, 0x33);
+constexpr Color kGrid = Color::rgb8(0xe4, 0xe4, 0xe4);
+constexpr Color kMinorGrid = Color::rgb8(0xf3, 0xf3, 0xf3);
+
+// Sizes in pixels for an image `height` pixels high (reference 720).
+struct Metrics {
+  float u;                         // one reference pixel
+  int title, label, tick, legend;  // font sizes
+  explicit Metrics(int height)
+      : u(std::max(0.5f, height / 720.0f)),
+        title(static_cast<int>(std::lround(24 * u))),
+        label(static_cast<int>(std::lround(18 * u))),
+        tick(static_cast<int>(std::lround(15 * u))),
+        legend(static_cast<int>(std::lround(16 * u))) {}
+};
+
+bool drawable(double x, double y, bool log_y) {
+  return std::isfinite(x) && std::isfinite(y) && (!log_y || y > 0);
+}
+
+AxisRange widen_if_degenerate(AxisRange r) {
+  if (r.max > r.min) return r;
+  const double half = r.min == 0 ? 0.5 : 0.05 * std::fabs(r.min);
+  return {r.min - half, r.max + half};
+}
+
+struct AxisTicks {
+  std::vector<double> major, minor;
+  std::vector<std::string> labels;
+};
+
+AxisTicks axis_ticks(const AxisRange& range, bool log, float length_px, float spacing_px) {
+  const int target = std::max(2, static_cast<int>(length_px / spacing_px));
+  AxisTicks out;
+  if (log) {
+    LogTicks t = log_ticks(range, target);
+    out.major = std::move(t.major);
+    out.minor = std::move(t.minor);
+    for (double v : out.major)
+      out.labels.push_back(format_power_of_ten(static_cast<int>(std::lround(std::log10(v)))));
+  } else {
+    LinearTicks t = linear_ticks(range, target);
+    out.major = std::move(t.values);
+    for (double v : out.major) out.labels.push_back(format_tick(v, t.step));
+  }
+  return out;
+}
+
+float line_height(Font& font, int size) {
+  return font.ascender(size) + font.descender(size);
+}
+
+Color phase_color(Phase phase) {
+  if (phase == Phase::single1) return kLegColors[0].with_alpha(0.13f);
+  if (phase == Phase::single2) return kLegColors[1].with_alpha(0.13f);
+  return Color::rgb8(0x80, 0x80, 0x80, 0.16f);
+}
+
+// A crisp line one `w` pixels wide along a pixel boundary.
+void vertical_line(Painter& p, float x, float top, float bottom, float w, Color color) {
+  p.rect({std::floor(x), top, w, bottom - top}, color);
+}
+void horizontal_line(Painter& p, float y, float left, float right, float w, Color color) {
+  p.rect({left, std::floor(y), right - left, w}, color);
+}
+
+void draw_legend(Painter& p, const PlotSpec& spec, const PlotLayout& layout, const Metrics& m) {
+  struct Entry {
+    std::string text;
+    Color color;
+    bool line;  // a series (line swatch) or a phase (area swatch)
+  };
+  std::vector<Entry> entries;
+  for (std::size_t i = 0; i < spec.series.size(); ++i)
+    entries.push_back({spec.series[i].name, series_color(spec, i), true});
+  for (const Phase phase : {Phase::single1, Phase::single2, Phase::double_support})
+    if (std::any_of(spec.phases.begin(), spec.phases.end(),
+                    [&](const PhaseSpan& s) { return s.phase == phase; }))
+      entries.push_back({phase_label(phase), phase_color(phase), false});
+  if (entries.empty()) return;
+
+  const float pad = 10 * m.u, row = 24 * m.u, swatch = 28 * m.u, gap = 8 * m.u;
+  float text_width = 0;
+  for (const Entry& e : entries)
+    text_width = std::max(text_width, p.font().width(e.text, m.legend));
+  const float w = 2 * pad + swatch + gap + text_width;
+  const float h = 2 * pad + row * static_cast<float>(entries.size()) - (row - m.legend * 1.2f);
+  const Rect& a = layout.area;
+  const float inset = 12 * m.u;
+
+  // The corner covering the fewest data points: top right, top left, bottom right, bottom left.
+  Rect best;
+  std::size_t best_count = std::numeric_limits<std::size_t>::max();
+  for (const Vec2& corner :
+       {Vec2(a.right() - inset - w, a.y + inset), Vec2(a.x + inset, a.y + inset),
+        Vec2(a.right() - inset - w, a.bottom() - inset - h),
+        Vec2(a.x + inset, a.bottom() - inset - h)}) {
+    const Rect box{corner.x(), corner.y(), w, h};
+    std::size_t count = 0;
+    for (const Series& s : spec.series)
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!drawable(s.x[i], s.y[i], spec.log_y)) continue;
+        const Vec2 q = layout.to_pixels(s.x[i], s.y[i]);
+        count += q.x() >= box.x && q.x() <= box.right() && q.y() >= box.y && q.y() <= box.bottom();
+      }
+    if (count < best_count) {
+      best = box;
+      best_count = count;
+    }
+  }
+
+  p.rect(best, kPlotBackground.with_alpha(0.92f));
+  const float lw = std::max(1.0f, std::round(m.u));
+  horizontal_line(p, best.y, best.x, best.right(), lw, kGrid.darker(0.15f));
+  horizontal_line(p, best.bottom() - lw, best.x, best.right(), lw, kGrid.darker(0.15f));
+  vertical_line(p, best.x, best.y, best.bottom(), lw, kGrid.darker(0.15f));
+  vertical_line(p, best.right() - lw, best.y, best.bottom(), lw, kGrid.darker(0.15f));
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    const float y = best.y + pad + 0.6f * m.legend + row * static_cast<float>(i);
+    const float x = best.x + pad;
+    if (e.line)
+      p.segment({x + 2 * m.u, y}, {x + swatch - 2 * m.u, y}, 3 * m.u, e.color);
+    else
+      p.rect({x, y - 0.45f * m.legend, swatch, 0.9f * m.legend}, e.color);
+    p.text({x + swatch + gap, y}, e.text, {m.legend, kAxisInk, HAlign::left, VAlign::middle});
+  }
+}
+
+}  // namespace
+
+std::vector<PhaseSpan> phase_spans(const std::vector<double>& t, const std::vector<Phase>& phase) {
+  std::vector<PhaseSpan> out;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (!out.empty() && out.back().phase == phase[i]) continue;
+    if (!out.empty()) out.back().x_end = t[i];
+    out.push_back({t[i], t.back(), phase[i]});
+  }
+  return out;
+}
+
+Color series_color(const PlotSpec& spec, std::size_t i) {
+  return spec.series[i].color.value_or(kSeriesPalette[i % kSeriesPalette.size()]);
+}
+
+Vec2 PlotLayout::to_pixels(double px, double py) const {
+  const double u = (px - x.min) / (x.max - x.min);
+  const double v =
+      log_y ? (std::log10(py) - std::log10(y.min)) / (std::log10(y.max) - std::log10(y.min))
+            : (py - y.min) / (y.max - y.min);
+  return Vec2(static_cast<float>(area.x + u * area.width),
+              static_cast<float>(area.bottom() - v * area.height));
+}
+
+PlotLayout layout_plot(const PlotSpec& spec, int width, int height, Font& font) {
+  // The data's extent.
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const Series& s : spec.series) {
+    if (s.x.size() != s.y.size())
+      throw std::invalid_argument("plot: series '" + s.name + "' has x and y of different lengths");
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!drawable(s.x[i], s.y[i], spec.log_y)) continue;
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]);
+      y1 = std::max(y1, s.y[i]);
+    }
+  }
+  if (!(x0 <= x1)) throw std::invalid_argument("plot '" + spec.title + "': no point to draw");
+
+  PlotLayout layout;
+  layout.log_y = spec.log_y;
+  layout.x = spec.x_range.value_or(widen_if_degenerate({x0, x1}));
+  if (spec.y_range) {
+    layout.y = *spec.y_range;
+  } else if (spec.log_y) {
+    const AxisRange decades = widen_if_degenerate({std::log10(y0), std::log10(y1)});
+    const double pad = 0.05 * (decades.max - decades.min);
+    layout.y = {std::pow(10.0, decades.min - pad), std::pow(10.0, decades.max + pad)};
+  } else {
+    const AxisRange r = widen_if_degenerate({y0, y1});
+    const double pad = 0.05 * (r.max - r.min);
+    layout.y = {r.min - pad, r.max + pad};
+  }
+
+  // Margins from the text they hold.
+  const Metrics m(height);
+  const float top = 20 * m.u + (spec.title.empty() ? 0 : 1.5f * m.title);
+  const float bottom = 10 * m.u + line_height(font, m.tick) + 10 * m.u +
+                       (spec.x_label.empty() ? 0 : line_height(font, m.label)) + 14 * m.u;
+  const float area_height = static_cast<float>(height) - top - bottom;
+  float widest = 0;
+  for (const std::string& label : axis_ticks(layout.y, spec.log_y, area_height, 70 * m.u).labels)
+    widest = std::max(widest, font.width(label, m.tick));
+  const float left = 16 * m.u + (spec.y_label.empty() ? 0 : line_height(font, m.label) + 10 * m.u) +
+                     widest + 10 * m.u;
+  const float right = static_cast<float>(width) - 32 * m.u;
+  layout.area = {std::round(left), std::round(top), std::round(right) - std::round(left),
+                 std::round(top + area_height) - std::round(top)};
+  return layout;
+}
+
+void draw_plot(Painter& p, const PlotSpec& spec, const PlotLayout& layout, int height) {
+  const Metrics m(height);
+  const Rect& a = layout.area;
+  const float lw = std::max(1.0f, std::round(m.u));
+  const AxisTicks xt = axis_ticks(layout.x, false, a.width, 110 * m.u);
+  const AxisTicks yt = axis_ticks(layout.y, layout.log_y, a.height, 70 * m.u);
+
+  // Phases and grid, behind the data.
+  p.set_clip(a);
+  for (const PhaseSpan& s : spec.phases) {
+    if (s.phase == Phase::flight) continue;
+    const float xa = layout.to_pixels(s.x_begin, layout.y.max).x();
+    const float xb = layout.to_pixels(s.x_end, layout.y.max).x();
+    p.rect({xa, a.y, xb - xa, a.height}, phase_color(s.phase));
+  }
+  for (double v : yt.minor)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), lw, kMinorGrid);
+  for (double v : xt.major)
+    vertical_line(p, layout.to_pixels(v, layout.y.max).x(), a.y, a.bottom(), lw, kGrid);
+  for (double v : yt.major)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), lw, kGrid);
+
+  // The series: each a single-coverage group, so that its joints do not darken.
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const Series& s = spec.series[k];
+    const Color color = series_color(spec, k);
+    p.begin_single_coverage();
+    for (std::size_t i = 1; i < s.x.size(); ++i)
+      if (drawable(s.x[i - 1], s.y[i - 1], spec.log_y) && drawable(s.x[i], s.y[i], spec.log_y))
+        p.segment(layout.to_pixels(s.x[i - 1], s.y[i - 1]), layout.to_pixels(s.x[i], s.y[i]),
+                  2.5f * m.u, color);
+    p.end_single_coverage();
+  }
+  p.set_clip(std::nullopt);
+
+  // Frame, ticks and tick labels.
+  horizontal_line(p, a.y, a.x, a.right(), lw, kAxisInk);
+  horizontal_line(p, a.bottom() - lw, a.x, a.right(), lw, kAxisInk);
+  vertical_line(p, a.x, a.y, a.bottom(), lw, kAxisInk);
+  vertical_line(p, a.right() - lw, a.y, a.bottom(), lw, kAxisInk);
+  const TextStyle tick_style{m.tick, kAxisInk, HAlign::center, VAlign::top};
+  for (std::size_t i = 0; i < xt.major.size(); ++i) {
+    const float x = layout.to_pixels(xt.major[i], layout.y.max).x();
+    vertical_line(p, x, a.bottom(), a.bottom() + 6 * m.u, lw, kAxisInk);
+    p.text({std::floor(x) + 0.5f * lw, a.bottom() + 10 * m.u}, xt.labels[i], tick_style);
+  }
+  for (double v : yt.minor)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x - 3 * m.u, a.x, lw, kAxisInk);
+  for (std::size_t i = 0; i < yt.major.size(); ++i) {
+    const float y = layout.to_pixels(layout.x.min, yt.major[i]).y();
+    horizontal_line(p, y, a.x - 6 * m.u, a.x, lw, kAxisInk);
+    p.text({a.x - 10 * m.u, std::floor(y) + 0.5f * lw}, yt.labels[i],
+           {m.tick, kAxisInk, HAlign::right, VAlign::middle});
+  }
+
+  // Title and axis labels.
+  const float centre_x = a.x + 0.5f * a.width;
+  if (!spec.title.empty())
+    p.text({centre_x, 18 * m.u}, spec.title, {m.title, kAxisInk, HAlign::center, VAlign::top});
+  if (!spec.x_label.empty())
+    p.text({centre_x, static_cast<float>(height) - 14 * m.u}, spec.x_label,
+           {m.label, kAxisInk, HAlign::center, VAlign::bottom});
+  if (!spec.y_label.empty())
+    p.text({16 * m.u, a.y + 0.5f * a.height}, spec.y_label,
+           {m.label, kAxisInk, HAlign::center, VAlign::top, true});
+  draw_legend(p, spec, layout, m);
+}
+
+void render_plot(Renderer& renderer, const PlotSpec& spec, Image& out) {
+  const PlotLayout layout = layout_plot(spec, renderer.width(), renderer.height(), renderer.font());
+  draw_plot(renderer.painter(), spec, layout, renderer.height());
+  renderer.render(kPlotBackground, out);
+}
+
+void write_plot(Renderer& renderer, const PlotSpec& spec, const std::string& path) {
+  Image image;
+  render_plot(renderer, spec, image);
+  write_png(image, path);
+}
+
+}  // namespace biped9::render

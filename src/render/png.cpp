@@ -1,0 +1,89 @@
+// PNG encoding with libpng. The renderer's images are mostly flat colour with anti-aliased
+// edges: the "up" filter (each row minus the row above) turns flat areas into runs of zeros,
+// which zlib's run-length strategy (Z_RLE) at level 1 compresses at a few ms per 1280×720
+// frame; filter search (PNG_ALL_FILTERS) or Paeth costs 1.5–3× the time for a few kB less.
+#include "render/png.hpp"
+
+#include <png.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "sim/input_error.hpp"
+
+namespace biped9::render {
+namespace {
+
+void append_bytes(png_structp png, png_bytep data, png_size_t size) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + size);
+}
+
+void no_flush(png_structp) {}
+
+}  // namespace
+
+void encode_png(const Image& image, std::vector<std::uint8_t>& out) {
+  out.clear();
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("libpng: cannot create a PNG writer");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("libpng: encoding failed");
+  }
+  png_set_write_fn(png, &out, append_bytes, no_flush);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_write_info(png, info);
+  const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + y * stride));
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+}
+
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
+  if (!file) throw InputError("cannot write " + path + ": " + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
+  const int write_errno = errno;
+  if (!written || std::fclose(file.release()) != 0) {
+    std::filesystem::remove(path);
+    throw InputError("cannot write " + path + ": " + std::strerror(written ? errno : write_errno));
+  }
+}
+
+void write_png(const Image& image, const std::string& path) {
+  std::vector<std::uint8_t> bytes;
+  encode_png(image, bytes);
+  write_file(part_path(path), bytes);
+  try {
+    commit_file(path);
+  } catch (...) {
+    std::filesystem::remove(part_path(path));
+    throw;
+  }
+}
+
+std::string part_path(const std::string& path) {
+  return path + ".part";
+}
+
+void commit_file(const std::string& path) {
+  std::error_code error;
+  std::filesystem::rename(part_path(path), path, error);
+  if (error) throw InputError("cannot write " + path + ": " + error.message());
+}
+
+}  // namespace biped9::render

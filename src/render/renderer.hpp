@@ -1,0 +1,47 @@
+// A headless drawing surface of fixed size: an OpenGL context, a 4× MSAA framebuffer, the
+// painter's shader and the glyph atlas texture. Record with painter(), then render() draws the
+// recording, resolves the samples and reads the image back, top row first.
+#pragma once
+
+#include <memory>
+
+#include "render/color.hpp"
+#include "render/font.hpp"
+#include "render/gl_context.hpp"
+#include "render/image.hpp"
+#include "render/painter.hpp"
+
+namespace biped9::render {
+
+class Renderer {
+ public:
+  static constexpr int kSamples = 4;  // MSAA samples per pixel
+
+  // width × height pixels (1 to kMaxSize each); the font is Font::default_path(). Throws
+  // std::runtime_error if OpenGL, the shaders or the font fail.
+  Renderer(int width, int height);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  static constexpr int kMaxSize = 8192;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  Painter& painter() { return painter_; }
+  Font& font() { return font_; }
+
+  // Clears to `background` (opaque), draws the painter's recording, resolves and reads the
+  // pixels into `out` (resized to width × height); the painter is cleared afterwards.
+  void render(Color background, Image& out);
+
+ private:
+  int width_, height_;
+  GlContext context_;
+  Font font_;
+  Painter painter_;
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+};
+
+}  // namespace biped9::render

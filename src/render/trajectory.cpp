@@ -1,0 +1,129 @@
+// Sampling a trajectory between its rows: for t_i ≤ t ≤ t_{i+1}, with s = (t − t_i) /
+// (t_{i+1} − t_i), every number is (1 − s) v_i + s v_{i+1}; the phase is the row i's (a
+// phase holds from its first row until the next phase's first row).
+#include "render/trajectory.hpp"
+
+#include <algorithm>
+
+#include "sim/input_error.hpp"
+
+namespace biped9::render {
+namespace {
+
+constexpr std::array<const char*, model::kNq> kQColumns = {"x",  "y",  "psi", "q1", "q2",
+                                                           "q3", "q4", "q5",  "q6"};
+constexpr std::array<const char*, 6> kWrenchColumns = {"fx1", "fy1", "n1", "fx2", "fy2", "n2"};
+constexpr std::array<double Wrench::*, 3> kWrenchFields = {&Wrench::fx, &Wrench::fy, &Wrench::n};
+
+}  // namespace
+
+std::optional<Phase> parse_phase(const std::string& text) {
+  if (text == "flight") return Phase::flight;
+  if (text == "single1") return Phase::single1;
+  if (text == "single2") return Phase::single2;
+  if (text == "double") return Phase::double_support;
+  return std::nullopt;
+}
+
+const char* phase_label(Phase phase) {
+  switch (phase) {
+    case Phase::flight:
+      return "flight";
+    case Phase::single1:
+      return "single support, leg 1";
+    case Phase::single2:
+      return "single support, leg 2";
+    case Phase::double_support:
+      return "double support";
+  }
+  return "";
+}
+
+bool in_contact(Phase phase, int leg) {
+  return phase == Phase::double_support || (phase == Phase::single1 && leg == 0) ||
+         (phase == Phase::single2 && leg == 1);
+}
+
+Trajectory Trajectory::read(const std::string& file) {
+  return from_table(sim::CsvTable::read(file), file);
+}
+
+Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& name) {
+  if (table.rows() == 0) throw InputError(name + ": no rows");
+  Trajectory out;
+  out.t_ = table.numbers("t");
+  for (std::size_t i = 1; i < out.t_.size(); ++i)
+    if (!(out.t_[i] > out.t_[i - 1]))
+      throw InputError(name + ": column 't' does not increase at row " + std::to_string(i + 1));
+
+  out.q_.resize(table.rows());
+  for (int k = 0; k < model::kNq; ++k) {
+    const std::vector<double> column = table.numbers(kQColumns[k]);
+    for (std::size_t i = 0; i < column.size(); ++i) out.q_[i](k) = column[i];
+  }
+
+  if (table.has("phase")) {
+    const std::vector<std::string> text = table.text("phase");
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const std::optional<Phase> phase = parse_phase(text[i]);
+      if (!phase)
+        throw InputError(name + ": column 'phase', row " + std::to_string(i + 1) + ": '" + text[i] +
+                         "' is not flight, single1, single2 or double");
+      out.phase_.push_back(*phase);
+    }
+  }
+
+  if (std::all_of(kWrenchColumns.begin(), kWrenchColumns.end(),
+                  [&](const char* c) { return table.has(c); })) {
+    out.wrench_.resize(table.rows());
+    for (int k = 0; k < 6; ++k) {
+      const std::vector<double> column = table.numbers(kWrenchColumns[k]);
+      for (std::size_t i = 0; i < column.size(); ++i) {
+        out.wrench_[i][k / 3].*kWrenchFields[k % 3] = column[i];
+      }
+    }
+  }
+  return out;
+}
+
+Sample Trajectory::at(double t) const {
+  // Row i with t_i ≤ t < t_{i+1} (the last row at or after the end).
+  const double clamped = std::clamp(t, t_begin(), t_end());
+  const auto after = std::upper_bound(t_.begin(), t_.end(), clamped);
+  const std::size_t i = static_cast<std::size_t>(after - t_.begin()) - 1;
+  const std::size_t j = std::min(i + 1, t_.size() - 1);
+  const double s = j == i ? 0.0 : (clamped - t_[i]) / (t_[j] - t_[i]);
+
+  Sample out;
+  out.t = clamped;
+  out.q = (1 - s) * q_[i] + s * q_[j];
+  if (!phase_.empty()) out.phase = phase_[i];
+  if (!wrench_.empty()) {
+    std::array<Wrench, 2> w;
+    for (int leg = 0; leg < 2; ++leg) {
+      const Wrench &a = wrench_[i][leg], &b = wrench_[j][leg];
+      w[leg] = {(1 - s) * a.fx + s * b.fx, (1 - s) * a.fy + s * b.fy, (1 - s) * a.n + s * b.n};
+    }
+    out.wrench = w;
+  }
+  return out;
+}
+
+std::vector<Stance> Trajectory::stances() const {
+  std::vector<Stance> out;
+  std::array<std::size_t, 2> open = {0, 0};  // 1 + index in `out` of each leg's stance, 0: none
+  for (std::size_t i = 0; i < phase_.size(); ++i)
+    for (int leg = 0; leg < 2; ++leg) {
+      if (!in_contact(phase_[i], leg)) {
+        open[leg] = 0;
+      } else if (open[leg] > 0) {
+        out[open[leg] - 1].t_end = t_[i];
+      } else {
+        out.push_back(Stance{leg, t_[i], t_[i], q_[i]});
+        open[leg] = out.size();
+      }
+    }
+  return out;
+}
+
+}  // namespace biped9::render

@@ -1,0 +1,71 @@
+// A simulated trajectory as the renderer reads it from a CSV in the simulator's format: time
+// t (s), q = (x, y, psi, q1..q6) (m, rad; MODEL.md's order) and, when present, the contact
+// phase and the toe wrenches fx1, fy1, n1, fx2, fy2, n2 (N, N·m, Σ0).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+#include "sim/csv.hpp"
+
+namespace biped9::render {
+
+enum class Phase { flight, single1, single2, double_support };
+
+// "flight", "single1", "single2", "double"; nullopt for anything else.
+std::optional<Phase> parse_phase(const std::string& text);
+// For labels: "flight", "single support, leg 1", "single support, leg 2", "double support".
+const char* phase_label(Phase phase);
+// Whether leg (0 or 1) touches the ground in `phase`.
+bool in_contact(Phase phase, int leg);
+
+// The contact wrench at a toe (MODEL.md "Contact"), Σ0.
+struct Wrench {
+  double fx = 0, fy = 0;  // N
+  double n = 0;           // N·m about the toe
+};
+
+// The state at one instant.
+struct Sample {
+  double t = 0;  // s
+  model::VectorQ q = model::VectorQ::Zero();
+  std::optional<Phase> phase;                   // absent when the CSV has no phase column
+  std::optional<std::array<Wrench, 2>> wrench;  // absent without the force columns
+};
+
+// A run of consecutive rows in which a leg touches the ground.
+struct Stance {
+  int leg = 0;
+  double t_begin = 0, t_end = 0;  // s: first and last row of the run
+  model::VectorQ q_begin;         // the pose at touchdown
+};
+
+class Trajectory {
+ public:
+  // From a table with at least the columns t and q (fx1, fy1, n1, fx2, fy2, n2 and phase
+  // optional); `name` names the file in errors. Throws InputError for a missing column, a
+  // table without rows, a t that does not increase, or an unknown phase.
+  static Trajectory from_table(const sim::CsvTable& table, const std::string& name);
+  static Trajectory read(const std::string& file);
+
+  double t_begin() const { return t_.front(); }
+  double t_end() const { return t_.back(); }
+  std::size_t rows() const { return t_.size(); }
+
+  // The state at time t (clamped to [t_begin, t_end]): q and the wrenches interpolated
+  // linearly between the neighbouring rows, the phase that of the row at or before t.
+  Sample at(double t) const;
+  // The stances of both legs (empty without a phase column), in order of touchdown.
+  std::vector<Stance> stances() const;
+
+ private:
+  std::vector<double> t_;
+  std::vector<model::VectorQ> q_;
+  std::vector<Phase> phase_;                   // empty without a phase column
+  std::vector<std::array<Wrench, 2>> wrench_;  // empty without the force columns
+};
+
+}  // namespace biped9::render
