@@ -28,6 +28,8 @@ set(BIPED9_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
 
 add_subdirectory(src/model)
 add_subdirectory(src/sim)
+add_subdirectory(src/ragdoll)
+add_subdirectory(src/render)
 add_subdirectory(src/cli)
 
 if(BIPED9_BUILD_TESTS)
