@@ -9,12 +9,15 @@ namespace biped9::cli {
 
 int run_model(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
+int run_compare(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
       {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
        run_simulate},
+      {"compare", "run the model and the Box2D ragdoll side by side and compare them",
+       run_compare},
   };
 }
 

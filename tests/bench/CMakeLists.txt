@@ -1,3 +1,4 @@
 find_package(benchmark REQUIRED)
-add_executable(biped9_bench bench_model.cpp)
-target_link_libraries(biped9_bench PRIVATE biped9_model benchmark::benchmark_main biped9_warnings)
+add_executable(biped9_bench bench_model.cpp bench_ragdoll.cpp)
+target_link_libraries(biped9_bench PRIVATE biped9_model biped9_ragdoll benchmark::benchmark_main
+                      biped9_warnings)

@@ -1,0 +1,241 @@
+// biped9 compare: the model and the Box2D ragdoll side by side (src/ragdoll/compare.hpp), one
+// CSV row per sample, the metrics against their thresholds as JSON. Exit 0 when every metric
+// passes, 1 when one fails, 2 for bad input.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/robot_option.hpp"
+#include "ragdoll/scenarios.hpp"
+#include "sim/csv.hpp"
+
+namespace biped9::cli {
+namespace {
+
+using ragdoll::VectorQ;
+
+constexpr double kMaxDuration = 100.0;  // s: the rows are held in memory
+
+template <class V>
+nlohmann::ordered_json list(const V& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+int bounded_count(const po::variables_map& vm, const std::string& option, int max) {
+  const int n = vm[option].as<int>();
+  if (n < 1 || n > max)
+    throw InputError("--" + option + ": must be between 1 and " + std::to_string(max) + ", got " +
+                     std::to_string(n));
+  return n;
+}
+
+std::vector<std::string> csv_columns() {
+  std::vector<std::string> columns = {"t"};
+  const std::vector<std::string> q = {"x", "y", "psi", "q1", "q2", "q3", "q4", "q5", "q6"};
+  const std::vector<std::string> f = {"fx1", "fy1", "n1", "fx2", "fy2", "n2"};
+  for (const auto& c : q) columns.push_back(c);
+  for (const auto& c : q) columns.push_back(c + "_b2d");
+  for (const auto& c : {"com_x", "com_y", "com_x_b2d", "com_y_b2d"}) columns.push_back(c);
+  for (const auto& c : f) columns.push_back(c);
+  for (const auto& c : f) columns.push_back(c + "_b2d");
+  columns.push_back("phase");
+  columns.push_back("drift_b2d");
+  return columns;
+}
+
+void append_cells(std::string& line, const Eigen::Ref<const Eigen::VectorXd>& values) {
+  for (int i = 0; i < values.size(); ++i) {
+    sim::append_number(line, values(i));
+    line += ',';
+  }
+}
+
+void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
+  std::string line;
+  for (const ragdoll::Row& r : c.rows) {
+    line.clear();
+    sim::append_number(line, r.t);
+    line += ',';
+    append_cells(line, r.model.q);
+    append_cells(line, r.ragdoll.q);
+    append_cells(line, r.com_model);
+    append_cells(line, r.com_ragdoll);
+    append_cells(line, r.model.F_c);
+    append_cells(line, r.ragdoll.F_c);
+    line += ragdoll::phase_name(r.model.contacts) + ",";
+    sim::append_number(line, r.drift);
+    csv.write_line(line);
+  }
+}
+
+// Why a metric fails, from what the investigation of Box2D 2.4 found (README "Box2D comparison").
+std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c) {
+  char text[320];
+  if (m.name == "com_position_max")
+    std::snprintf(text, sizeof text,
+                  "Box2D's symplectic Euler alone puts the CoM 1/2 g T h = %.3g m below the "
+                  "parabola at the end (h = %g s); float32 rounding adds to it",
+                  c.gravity_offset, c.time_step);
+  else if (m.name == "angle_max")
+    std::snprintf(text, sizeof text,
+                  "float32 positions and velocities: every step rounds x + h v, so the error "
+                  "grows with the number of steps and solver iterations, not only with h");
+  else if (m.name == "joint_drift_max")
+    std::snprintf(text, sizeof text,
+                  "Box2D's position solver stops once every joint error is below b2_linearSlop = "
+                  "%g m, so joints get one Gauss-Seidel sweep per step",
+                  ragdoll::box2d_limits().linear_slop);
+  else
+    std::snprintf(text, sizeof text,
+                  "the sequential-impulse solver converges over many steps after a weld is "
+                  "created (warm starting); more velocity iterations shorten the transient");
+  return text;
+}
+
+nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
+                              const ragdoll::RagdollSettings& settings,
+                              const ragdoll::Comparison& c, const std::string& integrator) {
+  nlohmann::ordered_json out;
+  out["scenario"] = setup.scenario;
+  out["duration"] = c.rows.back().t;
+  out["sample_dt"] = setup.sample_dt;
+  out["samples"] = c.rows.size();
+  out["q0"] = list(setup.q0);
+  out["qd0"] = list(setup.qd0);
+  out["model"] = {{"integrator", integrator}};
+  const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
+  out["ragdoll"] = {{"engine", "Box2D " + limits.version + " (float32)"},
+                    {"time_step", c.time_step},
+                    {"substeps", settings.substeps},
+                    {"velocity_iterations", settings.iterations.velocity},
+                    {"position_iterations", settings.iterations.position},
+                    {"warm_starting", true},
+                    {"steps", c.ragdoll_steps},
+                    {"clamped_steps", c.clamped_steps},
+                    {"gravity_offset", c.gravity_offset},
+                    {"max_translation_per_step", limits.max_translation},
+                    {"max_rotation_per_step", limits.max_rotation},
+                    {"linear_slop", limits.linear_slop}};
+  nlohmann::ordered_json metrics;
+  for (const ragdoll::Metric& m : c.metrics) {
+    nlohmann::ordered_json j = {{"value", m.value},
+                                {"threshold", m.threshold},
+                                {"unit", m.unit},
+                                {"samples", m.samples},
+                                {"verdict", !m.applicable() ? "not applicable"
+                                            : m.pass()      ? "pass"
+                                                            : "fail"}};
+    if (!m.pass()) j["note"] = failure_note(m, c);
+    metrics[m.name] = j;
+  }
+  out["metrics"] = metrics;
+  out["pass"] = c.pass();
+  return out;
+}
+
+// TEXT into PATH.part; rename_into_place() moves it to PATH.
+void write_part(const std::string& path, const std::string& text) {
+  std::ofstream file(path + ".part", std::ios::binary);
+  file << text;
+  if (!file.flush()) {
+    file.close();
+    std::filesystem::remove(path + ".part");
+    throw InputError(path + ": cannot be written");
+  }
+}
+
+void rename_into_place(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(path + ".part", path, ec);
+  if (ec) {
+    std::filesystem::remove(path + ".part");
+    throw InputError(path + ": cannot be written");
+  }
+}
+
+}  // namespace
+
+int run_compare(const std::vector<std::string>& args) {
+  const ragdoll::RagdollSettings defaults;
+  po::options_description options("options");
+  options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME"),
+                        "flight or standing")(
+      "duration", po::value<std::string>()->default_value("1")->value_name("S"),
+      "simulated time, s (whole 1 ms samples)")("q0",
+                                                po::value<std::string>()->value_name("9 values"),
+                                                "initial q (m, rad); default: the scenario's")(
+      "qd0", po::value<std::string>()->value_name("9 values"),
+      "initial q̇ (m/s, rad/s); default: the scenario's")(
+      "substeps", po::value<int>()->default_value(defaults.substeps),
+      "Box2D steps per 1 ms sample")("velocity-iterations",
+                                     po::value<int>()->default_value(defaults.iterations.velocity),
+                                     "Box2D velocity iterations")(
+      "position-iterations", po::value<int>()->default_value(defaults.iterations.position),
+      "Box2D position iterations")("csv", po::value<std::string>()->value_name("FILE"),
+                                   "one row per sample")(
+      "json", po::value<std::string>()->value_name("FILE"),
+      "settings and metrics (default: stdout)");
+  add_robot_option(options);
+  po::variables_map vm;
+  if (!parse_options("compare", "--scenario NAME [--robot FILE] [--csv FILE] [--json FILE]",
+                     options, args, vm))
+    return 0;
+
+  const std::string name = vm["scenario"].as<std::string>();
+  if (name != "flight" && name != "standing")
+    throw InputError("--scenario: unknown scenario '" + name + "' (known: flight, standing)");
+  const double duration = parse_number("duration", vm["duration"].as<std::string>());
+  if (!(duration >= 1e-3 && duration <= kMaxDuration))
+    throw InputError("--duration: must be between 0.001 and 100 s, got " +
+                     vm["duration"].as<std::string>());
+  const bool flight = name == "flight";
+  const VectorQ q0 = vm.count("q0") ? VectorQ(parse_vector("q0", vm["q0"].as<std::string>(), 9))
+                     : flight       ? ragdoll::flight_default_q0()
+                                    : ragdoll::standing_default_q0();
+  const VectorQ qd0 = vm.count("qd0") ? VectorQ(parse_vector("qd0", vm["qd0"].as<std::string>(), 9))
+                      : flight        ? ragdoll::flight_default_qd0()
+                                      : VectorQ::Zero().eval();
+  ragdoll::RagdollSettings settings;
+  settings.substeps = bounded_count(vm, "substeps", 1000);
+  settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);
+  settings.iterations.position = bounded_count(vm, "position-iterations", 10000);
+  const model::Robot robot = robot_from(vm);
+
+  const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
+                                            : ragdoll::standing_scenario(robot, q0, qd0, duration);
+  ragdoll::ScheduledModel model(robot, q0, qd0, scenario.setup.torques, scenario.contacts,
+                                scenario.setup.sample_dt);
+  const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
+  const std::string json = report(scenario.setup, settings, c, model.integrator()).dump(2) + "\n";
+
+  // Both files under temporary names first, renamed at the end.
+  std::unique_ptr<sim::CsvWriter> csv;
+  if (vm.count("csv")) {
+    csv = std::make_unique<sim::CsvWriter>(vm["csv"].as<std::string>(), csv_columns());
+    write_csv(c, *csv);
+  }
+  if (!vm.count("json")) {
+    if (csv) csv->commit();
+    std::cout << json;
+    return c.pass() ? 0 : 1;
+  }
+  const std::string json_path = vm["json"].as<std::string>();
+  write_part(json_path, json);
+  try {
+    if (csv) csv->commit();
+  } catch (const InputError&) {
+    std::filesystem::remove(json_path + ".part");
+    throw;
+  }
+  rename_into_place(json_path);
+  return c.pass() ? 0 : 1;
+}
+
+}  // namespace biped9::cli

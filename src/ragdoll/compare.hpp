@@ -1,0 +1,83 @@
+// The comparison engine: the model (a ModelSide) and the Box2D ragdoll run side by side from the
+// same state, each under the same torque source evaluated on its own state, the ragdoll welding
+// the feet the model holds (its contact set, sample by sample). Output: one Row per sample and
+// the metrics against their thresholds. SI units, Σ0.
+//
+// Timing: samples every sample_dt; per sample interval the model advances once and the ragdoll
+// takes `substeps` Box2D steps of h = sample_dt / substeps, the torques evaluated before each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ragdoll/model_side.hpp"
+#include "ragdoll/ragdoll.hpp"
+
+namespace biped9::ragdoll {
+
+struct Thresholds {
+  double com_position;       // max |CoM difference|, m
+  double angle;              // max |difference| of ψ_v, q1..q6, rad
+  double wrench_force_rms;   // RMS |(f_x, f_y) difference| of the stance toe, single support, N
+  double wrench_moment_rms;  // RMS |n difference| of the stance toe, single support, N·m
+  double joint_drift;        // max distance between the two anchors of a ragdoll joint, m
+};
+
+// Goals of issue 4: 1 mm, 0.01 rad, 5 % of the weight; the moment at 5 % of weight × the
+// shorter foot (n = (p_x − toe_x) f_y spans the foot, MODEL.md); drift 0.1 mm (a tenth of the
+// CoM goal, since drift moves the CoM).
+Thresholds default_thresholds(const model::Robot& robot);
+
+struct ComparisonSetup {
+  std::string scenario;
+  VectorQ q0, qd0;
+  double duration;          // s, rounded to whole samples (at least one)
+  double sample_dt = 1e-3;  // s
+  TorqueSource torques;     // the ragdoll's torque source
+  Thresholds thresholds;
+};
+
+// Defaults chosen for agreement (README "Box2D comparison"): h = 50 µs at 1 ms samples.
+struct RagdollSettings {
+  int substeps = 20;  // Box2D steps per sample
+  SolverIterations iterations;
+};
+
+struct Row {
+  double t;
+  SideSample model, ragdoll;
+  Vector2 com_model, com_ragdoll;
+  double drift;  // max joint drift over the Box2D steps of the interval ending at t (t = 0: now)
+};
+
+struct Metric {
+  std::string name, unit;
+  double value, threshold;
+  long samples;  // rows it covers; 0: not applicable (e.g. no single support), counted as a pass
+  bool applicable() const { return samples > 0; }
+  bool pass() const { return !applicable() || value <= threshold; }
+};
+
+struct Comparison {
+  std::vector<Row> rows;
+  std::vector<Metric> metrics;
+  double time_step;  // Box2D h, s
+  long ragdoll_steps = 0, clamped_steps = 0;
+  // Box2D's symplectic Euler under gravity: x_n = x_0 + v_0 t + ½ g t² + ½ g t h, an offset of
+  // ½ g T h at the end time T, m.
+  double gravity_offset;
+  bool pass() const;
+};
+
+Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
+                          const RagdollSettings& settings);
+
+// The metrics of the rows, in this order: com_position_max, angle_max, wrench_force_rms,
+// wrench_moment_rms, joint_drift_max. The wrench metrics cover the rows t > 0 whose model
+// contacts are single support (the ragdoll has no reaction before its first step).
+std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds);
+
+// "flight", "single1", "single2", "double" (the simulator's phase names).
+std::string phase_name(Contacts contacts);
+
+}  // namespace biped9::ragdoll

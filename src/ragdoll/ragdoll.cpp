@@ -1,0 +1,163 @@
+// Box2D mass data (b2MassData): `center` is the CoM in the body frame and `I` the inertia
+// about the body ORIGIN, I = I_cm + m |center|² (b2Body::SetMassData subtracts m |center|²).
+// Box2D moves bodies by symplectic Euler, v ← v + h (g + F/m), then joint impulses, then
+// x ← x + h v; a body's b2Vec2 velocity is that of its CoM. A weld's impulse P (linear, applied
+// to body B at the anchor) and Z (angular) give the wrench P/h, Z/h on body B (b2WeldJoint).
+#include "ragdoll/ragdoll.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <box2d/box2d.h>
+
+namespace biped9::ragdoll {
+namespace {
+
+b2Vec2 to_b2(const Vector2& v) {
+  return b2Vec2(float(v.x()), float(v.y()));
+}
+
+Vector2 from_b2(const b2Vec2& v) {
+  return Vector2(v.x, v.y);
+}
+
+}  // namespace
+
+Box2dLimits box2d_limits() {
+  return {std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
+              std::to_string(b2_version.revision),
+          b2_maxTranslation, b2_maxRotation, b2_linearSlop};
+}
+
+Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations)
+    : robot_(robot),
+      layout_(body_layout(robot)),
+      iterations_(iterations),
+      world_(std::make_unique<b2World>(b2Vec2(0.0f, float(-robot.gravity)))) {
+  world_->SetAllowSleeping(false);
+  world_->SetContinuousPhysics(false);
+
+  b2BodyDef ground_def;
+  ground_ = world_->CreateBody(&ground_def);
+
+  // Bodies: dynamic, no fixtures, explicit mass data.
+  for (int b = 0; b < kNbodies; ++b) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.allowSleep = false;
+    bodies_[b] = world_->CreateBody(&def);
+    const BodyFrame& frame = layout_.bodies[b];
+    b2MassData mass;
+    mass.mass = float(frame.mass);
+    mass.center = to_b2(frame.local_center);
+    mass.I = float(frame.inertia_cm + frame.mass * frame.local_center.squaredNorm());
+    bodies_[b]->SetMassData(&mass);
+  }
+
+  // Revolute joints: the distal body's origin on the proximal body's distal point.
+  for (int i = 0; i < kNjoints; ++i) {
+    const JointFrame& joint = layout_.joints[i];
+    b2RevoluteJointDef def;
+    def.bodyA = bodies_[joint.proximal];
+    def.bodyB = bodies_[joint.distal];
+    def.localAnchorA = to_b2(joint.anchor_proximal);
+    def.localAnchorB = b2Vec2(0.0f, 0.0f);
+    def.collideConnected = false;
+    joints_[i] = world_->CreateJoint(&def);
+  }
+}
+
+Ragdoll::~Ragdoll() = default;
+
+void Ragdoll::set_state(const VectorQ& q, const VectorQ& qd) {
+  set_bodies(bodies_from_state(robot_, q, qd));
+}
+
+void Ragdoll::set_bodies(const BodyStates& states) {
+  for (int b = 0; b < kNbodies; ++b) {
+    bodies_[b]->SetTransform(to_b2(states[b].origin), float(states[b].angle));
+    bodies_[b]->SetLinearVelocity(to_b2(states[b].com_velocity));
+    bodies_[b]->SetAngularVelocity(float(states[b].omega));
+  }
+}
+
+BodyStates Ragdoll::bodies() const {
+  BodyStates states;
+  for (int b = 0; b < kNbodies; ++b)
+    states[b] = {from_b2(bodies_[b]->GetPosition()), bodies_[b]->GetAngle(),
+                 from_b2(bodies_[b]->GetLinearVelocity()), bodies_[b]->GetAngularVelocity()};
+  return states;
+}
+
+void Ragdoll::state(VectorQ& q, VectorQ& qd) const {
+  state_from_bodies(robot_, bodies(), q, qd);
+}
+
+void Ragdoll::set_contacts(Contacts contacts) {
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const bool held = contacts.held(j);
+    if (held && welds_[j] == nullptr) {
+      b2Body* foot = bodies_[link_body(j, 2)];
+      b2WeldJointDef def;
+      def.Initialize(ground_, foot,
+                     foot->GetWorldPoint(to_b2(layout_.bodies[link_body(j, 2)].local_distal)));
+      welds_[j] = world_->CreateJoint(&def);
+    } else if (!held && welds_[j] != nullptr) {
+      world_->DestroyJoint(welds_[j]);
+      welds_[j] = nullptr;
+    }
+  }
+  contacts_ = contacts;
+}
+
+void Ragdoll::apply_torques(const Vector6& tau_m) {
+  for (int i = 0; i < kNjoints; ++i) {
+    const JointFrame& joint = layout_.joints[i];
+    bodies_[joint.distal]->ApplyTorque(float(tau_m(i)), true);
+    bodies_[joint.proximal]->ApplyTorque(float(-tau_m(i)), true);
+  }
+}
+
+void Ragdoll::step(double dt) {
+  world_->Step(float(dt), iterations_.velocity, iterations_.position);
+  last_dt_ = dt;
+  // Box2D scales v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.
+  const float h = float(dt);
+  const bool clamped = std::any_of(bodies_.begin(), bodies_.end(), [h](const b2Body* body) {
+    return h * body->GetLinearVelocity().Length() >= 0.999f * b2_maxTranslation ||
+           h * std::abs(body->GetAngularVelocity()) >= 0.999f * b2_maxRotation;
+  });
+  clamped_steps_ += clamped ? 1 : 0;
+}
+
+VectorC Ragdoll::toe_wrenches() const {
+  VectorC F = VectorC::Zero();
+  if (last_dt_ <= 0.0) return F;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    if (welds_[j] == nullptr) continue;
+    // inv_dt = 1 returns the step's impulses themselves.
+    F.segment<2>(3 * j) = from_b2(welds_[j]->GetReactionForce(1.0f)) / last_dt_;
+    F(3 * j + 2) = welds_[j]->GetReactionTorque(1.0f) / last_dt_;
+  }
+  return F;
+}
+
+Vector2 Ragdoll::com() const {
+  Vector2 sum = Vector2::Zero();
+  double mass = 0.0;
+  for (int b = 0; b < kNbodies; ++b) {
+    sum += layout_.bodies[b].mass * from_b2(bodies_[b]->GetWorldCenter());
+    mass += layout_.bodies[b].mass;
+  }
+  return sum / mass;
+}
+
+double Ragdoll::joint_drift() const {
+  double drift = 0.0;
+  for (const b2Joint* joint : joints_)
+    drift = std::max(drift, (from_b2(joint->GetAnchorA()) - from_b2(joint->GetAnchorB())).norm());
+  return drift;
+}
+
+}  // namespace biped9::ragdoll

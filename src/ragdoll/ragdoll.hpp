@@ -1,0 +1,96 @@
+// The Box2D 2.4 ragdoll of the biped: seven bodies with the robot's masses, inertias and CoMs,
+// revolute joints at the hips (both thighs on the torso's hip point), knees and ankles, no
+// fixtures (so no collision at all, between links or with the ground), gravity −y. A foot in
+// contact is welded to a static ground body at its pose, the weld's anchor at the toe.
+//
+// Box2D works in float32 (b2Vec2, float): every value crossing this interface is rounded to
+// float on the way in. Units SI, Σ0; body order and frames those of body_map.hpp.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "model/dynamics.hpp"
+#include "ragdoll/body_map.hpp"
+
+class b2World;
+class b2Body;
+class b2Joint;
+
+namespace biped9::ragdoll {
+
+using model::Contacts;
+using model::Vector6;
+using model::VectorC;
+
+// b2World::Step's iteration counts (its sequential-impulse velocity solver and its
+// nonlinear Gauss–Seidel position solver).
+struct SolverIterations {
+  int velocity = 50;
+  int position = 10;
+};
+
+// The Box2D build and the constants of b2_common.h that bound its accuracy.
+struct Box2dLimits {
+  std::string version;     // "2.4.1"
+  double max_translation;  // b2_maxTranslation, m per step
+  double max_rotation;     // b2_maxRotation, rad per step
+  double linear_slop;      // b2_linearSlop: the position solver stops below it, m
+};
+Box2dLimits box2d_limits();
+
+class Ragdoll {
+ public:
+  Ragdoll(const model::Robot& robot, SolverIterations iterations);
+  ~Ragdoll();
+  Ragdoll(const Ragdoll&) = delete;
+  Ragdoll& operator=(const Ragdoll&) = delete;
+
+  // Every body's pose and velocity from (q, q̇) (body_map.hpp); existing welds are kept.
+  void set_state(const VectorQ& q, const VectorQ& qd);
+  void set_bodies(const BodyStates& bodies);
+  // The bodies as they are, and (q, q̇) read from them.
+  BodyStates bodies() const;
+  void state(VectorQ& q, VectorQ& qd) const;
+
+  // Welds the feet of `contacts` not yet welded, at their current pose (touchdown), and
+  // destroys the welds of the others (lift-off).
+  void set_contacts(Contacts contacts);
+  Contacts contacts() const { return contacts_; }
+
+  // τ_m = (τ1..τ6), N·m: τk on joint k's distal body, −τk on its proximal body. Held for the
+  // next step only (Box2D clears forces after each step).
+  void apply_torques(const Vector6& tau_m);
+  // One b2World::Step of dt seconds.
+  void step(double dt);
+
+  // Toe wrenches F_c = (f_x1, f_y1, n1, f_x2, f_y2, n2) in Σ0 of the last step: the weld's
+  // impulse on the foot at the toe over dt (zero for a foot without a weld).
+  VectorC toe_wrenches() const;
+  // The robot's centre of mass, Σ m_b c_b / M over Box2D's body centres, m.
+  Vector2 com() const;
+  // max over the revolute joints of |anchor on the proximal body − anchor on the distal|, m.
+  double joint_drift() const;
+  // Steps so far in which a body moved at Box2D's per-step limit (b2_maxTranslation = 2 m,
+  // b2_maxRotation = π/2 rad): Box2D clamps such velocities.
+  long clamped_steps() const { return clamped_steps_; }
+
+  // Box2D's body b (body_map.hpp order), for inspection.
+  const b2Body& body(int b) const { return *bodies_[b]; }
+
+ private:
+  model::Robot robot_;
+  BodyLayout layout_;
+  SolverIterations iterations_;
+  std::unique_ptr<b2World> world_;
+  b2Body* ground_ = nullptr;
+  std::array<b2Body*, kNbodies> bodies_{};
+  std::array<b2Joint*, kNjoints> joints_{};
+  std::array<b2Joint*, model::kNlegs> welds_{};
+  Contacts contacts_;
+  double last_dt_ = 0.0;
+  long clamped_steps_ = 0;
+};
+
+}  // namespace biped9::ragdoll

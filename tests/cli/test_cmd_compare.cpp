@@ -1,0 +1,159 @@
+// `biped9 compare`: the metrics in the JSON are the ones recomputed from the CSV, bit for bit;
+// flight and standing pass (exit 0), a run that misses a threshold exits 1 and says why, the
+// same run writes the same bytes, and bad input exits 2 and writes nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/csv.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+using test::run_command;
+
+const std::string kExe = BIPED9_EXE;
+
+struct Recomputed {
+  double com = 0, angle = 0, force_rms = 0, moment_rms = 0, drift = 0;
+  long support = 0;
+};
+
+// The metrics of compare.hpp from the CSV's columns alone.
+Recomputed recompute(const sim::CsvTable& csv) {
+  Recomputed r;
+  const auto col = [&](const std::string& c) { return csv.numbers(c); };
+  const auto cx = col("com_x"), cy = col("com_y"), bx = col("com_x_b2d"), by = col("com_y_b2d");
+  const auto drift = col("drift_b2d");
+  const auto phase = csv.text("phase");
+  std::vector<std::vector<double>> a, b;
+  for (const char* c : {"psi", "q1", "q2", "q3", "q4", "q5", "q6"}) {
+    a.push_back(col(c));
+    b.push_back(col(std::string(c) + "_b2d"));
+  }
+  double force_sq = 0, moment_sq = 0;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    r.com = std::max(r.com, std::hypot(cx[i] - bx[i], cy[i] - by[i]));
+    for (std::size_t k = 0; k < a.size(); ++k)
+      r.angle = std::max(r.angle, std::abs(a[k][i] - b[k][i]));
+    r.drift = std::max(r.drift, drift[i]);
+    if (i == 0 || (phase[i] != "single1" && phase[i] != "single2")) continue;
+    const std::string j = phase[i] == "single1" ? "1" : "2";
+    const double dfx = col("fx" + j)[i] - col("fx" + j + "_b2d")[i];
+    const double dfy = col("fy" + j)[i] - col("fy" + j + "_b2d")[i];
+    const double dn = col("n" + j)[i] - col("n" + j + "_b2d")[i];
+    force_sq += dfx * dfx + dfy * dfy;
+    moment_sq += dn * dn;
+    ++r.support;
+  }
+  if (r.support > 0) {
+    r.force_rms = std::sqrt(force_sq / double(r.support));
+    r.moment_rms = std::sqrt(moment_sq / double(r.support));
+  }
+  return r;
+}
+
+void expect_json_matches_csv(const nlohmann::json& j, const sim::CsvTable& csv) {
+  const Recomputed r = recompute(csv);
+  const auto& m = j["metrics"];
+  EXPECT_EQ(m["com_position_max"]["value"].get<double>(), r.com);
+  EXPECT_EQ(m["angle_max"]["value"].get<double>(), r.angle);
+  EXPECT_EQ(m["joint_drift_max"]["value"].get<double>(), r.drift);
+  EXPECT_EQ(m["wrench_force_rms"]["value"].get<double>(), r.force_rms);
+  EXPECT_EQ(m["wrench_moment_rms"]["value"].get<double>(), r.moment_rms);
+  EXPECT_EQ(m["wrench_force_rms"]["samples"].get<long>(), r.support);
+  EXPECT_EQ(j["samples"].get<std::size_t>(), csv.rows());
+  bool pass = true;
+  for (const auto& [name, metric] : m.items()) {
+    const bool ok = metric["value"].get<double>() <= metric["threshold"].get<double>() ||
+                    metric["samples"].get<long>() == 0;
+    EXPECT_EQ(metric["verdict"] == "fail", !ok) << name;
+    pass = pass && ok;
+  }
+  EXPECT_EQ(j["pass"].get<bool>(), pass);
+}
+
+TEST(CmdCompare, FlightJsonMetricsAreTheCsvs) {
+  test::TempDir dir;
+  const auto csv = (dir.path() / "f.csv").string(), json = (dir.path() / "f.json").string();
+  const auto r = run_command(kExe + " compare --scenario flight --csv " + csv + " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
+  const sim::CsvTable table = sim::CsvTable::read(csv);
+  EXPECT_EQ(table.rows(), 1001u);
+  EXPECT_EQ(table.columns().front(), "t");
+  EXPECT_EQ(table.columns()[10], "x_b2d");
+  EXPECT_EQ(j["scenario"], "flight");
+  EXPECT_EQ(j["ragdoll"]["substeps"], 20);
+  EXPECT_EQ(j["ragdoll"]["time_step"].get<double>(), 1e-3 / 20);
+  EXPECT_EQ(j["metrics"]["wrench_force_rms"]["verdict"], "not applicable");
+  EXPECT_TRUE(j["pass"].get<bool>());
+  expect_json_matches_csv(j, table);
+}
+
+TEST(CmdCompare, StandingJsonMetricsAreTheCsvs) {
+  test::TempDir dir;
+  const auto csv = (dir.path() / "s.csv").string();
+  const auto r = run_command(kExe + " compare --scenario standing --duration 0.3 --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const sim::CsvTable table = sim::CsvTable::read(csv);
+  EXPECT_EQ(j["metrics"]["wrench_force_rms"]["samples"], 300);
+  EXPECT_EQ(table.text("phase").back(), "single1");
+  expect_json_matches_csv(j, table);
+}
+
+TEST(CmdCompare, MissedThresholdExitsOneAndSaysWhy) {
+  const auto r = run_command(kExe + " compare --scenario flight --substeps 1");
+  EXPECT_EQ(r.status, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["pass"].get<bool>());
+  EXPECT_EQ(j["metrics"]["com_position_max"]["verdict"], "fail");
+  EXPECT_NE(j["metrics"]["com_position_max"]["note"].get<std::string>().find("symplectic Euler"),
+            std::string::npos);
+  EXPECT_EQ(j["ragdoll"]["gravity_offset"].get<double>(), 0.5 * 9.81 * 1.0 * 1e-3);
+}
+
+TEST(CmdCompare, SameRunSameBytes) {
+  test::TempDir dir;
+  const auto a = (dir.path() / "a.csv").string(), b = (dir.path() / "b.csv").string();
+  const std::string args =
+      " compare --scenario flight --duration 0.2 --q0 0.1,1.2,0,0.2,-0.3,0,"
+      "0.1,-0.2,0.1 --qd0 0,1,0,1,0,0,0,-1,0 --csv ";
+  ASSERT_EQ(run_command(kExe + args + a).status, 0);
+  ASSERT_EQ(run_command(kExe + args + b).status, 0);
+  EXPECT_EQ(test::slurp(a), test::slurp(b));
+  EXPECT_EQ(sim::CsvTable::read(a).numbers("x").front(), 0.1);
+}
+
+// Each bad invocation: exit 2, one line on stderr naming the option, no file, no stdout.
+TEST(CmdCompare, BadInputExitsTwoAndWritesNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--scenario hop", "--scenario: unknown scenario 'hop' (known: flight, standing)"},
+      {"--scenario flight --duration 0", "--duration: must be between 0.001 and 100 s, got 0"},
+      {"--scenario flight --q0 1,2", "--q0: expected 9 comma-separated values, got 2"},
+      {"--scenario flight --substeps 0", "--substeps: must be between 1 and 1000, got 0"},
+      {"--duration 1", "compare: the option '--scenario' is required but missing"},
+  };
+  for (const auto& [args, message] : cases) {
+    test::TempDir dir;
+    const auto csv = (dir.path() / "x.csv").string();
+    const auto r = run_command(kExe + " compare " + args + " --csv " + csv);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(r.err, "biped9: " + message + "\n");
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << args;
+  }
+}
+
+}  // namespace
+}  // namespace biped9

@@ -1,0 +1,172 @@
+// The Box2D ragdoll: its mass data are the robot's, the state survives Box2D's float32 to float
+// precision, torques act with MODEL.md's sign and give the model's accelerations, a welded foot
+// carries the weight standing still, welds hold the toe and release it, and Box2D's per-step
+// translation limit is detected.
+#include <gtest/gtest.h>
+
+#include <box2d/box2d.h>
+
+#include <cfloat>
+#include <random>
+
+#include "model/energy.hpp"
+#include "model/kinematics.hpp"
+#include "model/terms.hpp"
+#include "ragdoll/ragdoll.hpp"
+#include "ragdoll/scenarios.hpp"
+#include "support/random_state.hpp"
+
+namespace biped9::ragdoll {
+namespace {
+
+const model::Robot kRobot = model::Robot::table2();
+
+double float_tolerance(const VectorQ& q, const VectorQ& qd) {
+  return 8.0 * FLT_EPSILON * (1.0 + q.cwiseAbs().maxCoeff() + qd.cwiseAbs().maxCoeff());
+}
+
+Vector2 toe(const Ragdoll& ragdoll, int leg) {
+  model::Data data;
+  ragdoll.state(data.q, data.qd);
+  model::forward_kinematics(kRobot, data);
+  return data.leg[leg].toe.p;
+}
+
+TEST(Ragdoll, MassDataAreTheRobots) {
+  const Ragdoll ragdoll(kRobot, {});
+  const BodyLayout layout = body_layout(kRobot);
+  for (int b = 0; b < kNbodies; ++b) {
+    const BodyFrame& f = layout.bodies[b];
+    const b2Body& body = ragdoll.body(b);
+    EXPECT_EQ(body.GetMass(), float(f.mass)) << b;
+    EXPECT_EQ(body.GetLocalCenter().x, float(f.local_center.x())) << b;
+    EXPECT_EQ(body.GetLocalCenter().y, float(f.local_center.y())) << b;
+    // GetInertia is about the body origin: I_cm + m |c|².
+    const double I_origin = f.inertia_cm + f.mass * f.local_center.squaredNorm();
+    EXPECT_NEAR(body.GetInertia(), I_origin, 4 * FLT_EPSILON * I_origin) << b;
+  }
+}
+
+TEST(Ragdoll, StateSurvivesBox2dToFloatPrecision) {
+  std::mt19937 rng(7);
+  Ragdoll ragdoll(kRobot, {});
+  for (int n = 0; n < 100; ++n) {
+    const test::State s = test::random_state(rng);
+    ragdoll.set_state(s.q, s.qd);
+    VectorQ q, qd;
+    ragdoll.state(q, qd);
+    const double tol = float_tolerance(s.q, s.qd);
+    for (int i = 0; i < model::kNq; ++i) {
+      EXPECT_NEAR(q(i), s.q(i), tol) << i;
+      EXPECT_NEAR(qd(i), s.qd(i), tol) << i;
+    }
+    model::Data data;
+    data.q = s.q;
+    data.qd = s.qd;
+    model::forward_kinematics(kRobot, data);
+    EXPECT_LT((ragdoll.com() - model::compute_energetics(kRobot, data).com).norm(), tol);
+    EXPECT_LT(ragdoll.joint_drift(), tol);
+  }
+}
+
+// Without gravity and from rest, one step gives q̇ = h q̈ with q̈ = H⁻¹ τ (the velocity
+// solver, converged, solves the constrained dynamics at the current configuration).
+TEST(Ragdoll, TorquesGiveTheModelsAccelerations) {
+  model::Robot robot = kRobot;
+  robot.gravity = 0.0;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  for (int n = 0; n < 5; ++n) {
+    const VectorQ q = test::random_state(rng).q;
+    model::Vector6 tau;
+    for (int i = 0; i < 6; ++i) tau(i) = u(rng);
+    model::Data data;
+    model::compute_terms(robot, q, VectorQ::Zero(), data);
+    const VectorQ qdd = model::forward_dynamics_flight(data, model::actuation(tau));
+
+    Ragdoll ragdoll(robot, {4000, 10});
+    ragdoll.set_state(q, VectorQ::Zero());
+    ragdoll.apply_torques(tau);
+    const double h = 1e-4;
+    ragdoll.step(h);
+    VectorQ q1, qd1;
+    ragdoll.state(q1, qd1);
+    const double scale = h * qdd.cwiseAbs().maxCoeff();
+    for (int i = 0; i < model::kNq; ++i) EXPECT_NEAR(qd1(i), h * qdd(i), 1e-3 * scale) << i;
+  }
+}
+
+TEST(Ragdoll, OneWeldedFootCarriesTheWeightStandingStill) {
+  const VectorQ q0 = standing_default_q0();
+  model::Data data;
+  model::compute_terms(kRobot, q0, VectorQ::Zero(), data);
+  const model::SingleSupportWrench hold = model::inverse_dynamics_single(data, 0, VectorQ::Zero());
+  Ragdoll ragdoll(kRobot, {});
+  ragdoll.set_state(q0, VectorQ::Zero());
+  ragdoll.set_contacts({true, false});
+  for (int i = 0; i < 20000; ++i) {
+    ragdoll.apply_torques(hold.tau_m);
+    ragdoll.step(5e-5);
+  }
+  const VectorC F = ragdoll.toe_wrenches();
+  const double W = kRobot.weight();
+  EXPECT_NEAR(F(1), W, 0.005 * W);
+  EXPECT_NEAR(F(0), hold.F_c(0), 0.005 * W);
+  EXPECT_NEAR(F(2), hold.F_c(2), 0.005 * std::abs(hold.F_c(2)));
+  EXPECT_EQ(F.tail<3>(), model::Vector3::Zero());
+  VectorQ q, qd;
+  ragdoll.state(q, qd);
+  EXPECT_LT((q - q0).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Ragdoll, TwoWeldedFeetShareTheWeight) {
+  const VectorQ q0 = standing_default_q0();
+  const model::Vector6 tau = holding_torques(kRobot, q0, 0);
+  Ragdoll ragdoll(kRobot, {});
+  ragdoll.set_state(q0, VectorQ::Zero());
+  ragdoll.set_contacts({true, true});
+  for (int i = 0; i < 20000; ++i) {
+    ragdoll.apply_torques(tau);
+    ragdoll.step(5e-5);
+  }
+  const VectorC F = ragdoll.toe_wrenches();
+  const double W = kRobot.weight();
+  EXPECT_NEAR(F(1) + F(4), W, 0.005 * W);
+  EXPECT_NEAR(F(0) + F(3), 0.0, 0.005 * W);
+}
+
+TEST(Ragdoll, WeldHoldsTheToeUntilLiftOff) {
+  Ragdoll ragdoll(kRobot, {});
+  ragdoll.set_state(flight_default_q0(), flight_default_qd0());
+  ragdoll.set_contacts({false, true});  // touchdown in mid-air: held where it is
+  const Vector2 toe0 = toe(ragdoll, 1);
+  const double foot0 = ragdoll.bodies()[link_body(1, 2)].angle;
+  for (int i = 0; i < 2000; ++i) ragdoll.step(5e-5);
+  EXPECT_LT((toe(ragdoll, 1) - toe0).norm(), 1e-5);
+  EXPECT_NEAR(ragdoll.bodies()[link_body(1, 2)].angle, foot0, 1e-5);
+  EXPECT_GT(ragdoll.toe_wrenches().segment<2>(3).norm(), 100.0);
+
+  ragdoll.set_contacts({});  // lift-off
+  EXPECT_EQ(ragdoll.toe_wrenches(), VectorC::Zero());
+  for (int i = 0; i < 2000; ++i) ragdoll.step(5e-5);
+  EXPECT_GT((toe(ragdoll, 1) - toe0).norm(), 0.01);
+}
+
+TEST(Ragdoll, CountsStepsAtBox2dsTranslationLimit) {
+  Ragdoll ragdoll(kRobot, {});
+  VectorQ qd = VectorQ::Zero();
+  qd(0) = 1e5;  // 10 m in a step of 0.1 ms, five times b2_maxTranslation
+  const VectorQ q0 = standing_default_q0();
+  ragdoll.set_state(q0, qd);
+  ragdoll.step(1e-4);
+  VectorQ q, qd1;
+  ragdoll.state(q, qd1);
+  EXPECT_EQ(ragdoll.clamped_steps(), 1);
+  EXPECT_NEAR(q(0) - q0(0), double(b2_maxTranslation), 1e-5);
+  ragdoll.set_state(q0, VectorQ::Zero());
+  ragdoll.step(1e-4);
+  EXPECT_EQ(ragdoll.clamped_steps(), 1);
+}
+
+}  // namespace
+}  // namespace biped9::ragdoll
