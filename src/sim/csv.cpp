@@ -66,8 +66,8 @@ std::vector<std::string> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    cells.emplace_back(line.substr(start, comma == std::string_view::npos ? line.npos
-                                                                          : comma - start));
+    cells.emplace_back(
+        line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
     if (comma == std::string_view::npos) return cells;
     start = comma + 1;
   }
@@ -92,7 +92,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
       std::set<std::string> seen;
       for (const auto& c : cells) {
         if (c.empty()) throw InputError(name + ": line 1: empty column name");
-        if (!seen.insert(c).second) throw InputError(name + ": line 1: duplicate column '" + c + "'");
+        if (!seen.insert(c).second)
+          throw InputError(name + ": line 1: duplicate column '" + c + "'");
       }
       t.columns_ = std::move(cells);
     } else if (cells.size() != t.columns_.size()) {

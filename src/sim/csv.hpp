@@ -24,7 +24,7 @@ class CsvWriter {
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   void write_line(std::string_view line);  // one row, without the newline
-  void commit();                            // flush, close, rename into place
+  void commit();                           // flush, close, rename into place
 
  private:
   std::string path_, temp_path_;

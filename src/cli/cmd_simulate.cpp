@@ -1,0 +1,62 @@
+// biped9 simulate: runs a scenario and writes its samples as CSV (to --csv FILE or stdout).
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/robot_option.hpp"
+#include "sim/run.hpp"
+
+namespace biped9::cli {
+
+int run_simulate(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()(
+      "scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
+      "torso, torso-offset, flight, step, walk, jump, or a scenario file (JSON, see README)")(
+      "duration", po::value<std::string>()->value_name("S"), "simulated time, s")(
+      "q0", po::value<std::string>()->value_name("9 values"), "flight: initial q (m, rad)")(
+      "qd0", po::value<std::string>()->value_name("9 values"), "flight: initial q̇ (m/s, rad/s)")(
+      "output-dt", po::value<std::string>()->value_name("S"), "time between CSV rows (0.001)")(
+      "csv", po::value<std::string>()->value_name("FILE"), "CSV output (default: stdout)");
+  add_robot_option(options);
+  po::variables_map vm;
+  if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;
+
+  sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
+  const model::Robot robot = robot_from(vm);
+  if (vm.count("duration")) {
+    s.duration = parse_number("duration", vm["duration"].as<std::string>());
+    if (!(s.duration > 0)) throw InputError("--duration: must be positive");
+  }
+  if (vm.count("output-dt")) {
+    s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
+    if (!(s.settings.output_dt > 0)) throw InputError("--output-dt: must be positive");
+  }
+  for (const char* opt : {"q0", "qd0"}) {
+    if (!vm.count(opt)) continue;
+    if (s.kind != sim::ScenarioKind::flight)
+      throw InputError(std::string("--") + opt + ": applies to the flight scenario only");
+    (opt[1] == '0' ? s.q0 : s.qd0) = parse_vector(opt, vm[opt].as<std::string>(), model::kNq);
+  }
+  if (isatty(STDERR_FILENO))
+    s.settings.progress = [](double t, double t_end) {
+      std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
+    };
+
+  const sim::ScenarioRun run = sim::run_scenario(s, robot);
+  if (s.settings.progress) std::fprintf(stderr, "\r%40s\r", "");
+  if (vm.count("csv"))
+    sim::write_csv(run, vm["csv"].as<std::string>());
+  else
+    std::cout << sim::csv_text(run);
+  std::cerr << sim::transition_log(run.sim);
+  if (!run.sim.failure.empty()) {
+    std::cerr << "biped9: simulate: " << s.name << ": " << run.sim.failure << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace biped9::cli

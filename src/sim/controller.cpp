@@ -1,0 +1,208 @@
+// Computed torque on the plan's outputs. The 9 accelerations q̈ solve, row block by row block,
+//   torso (support):   q̈_t = ÿ_t*                    y_t = (x_v, y_v, ψ_v)
+//   torso (flight):    H_t q̈ = −b_t                  (nothing acts on the torso rows of (41))
+//   held foot j:       J_cj q̈ = −J̇_cj q̇ − γ_j        (the contact, with its drift correction)
+//   free foot j:       J_cj q̈ = ÿ_j* − J̇_cj q̇        y_j = (toe x, toe y, foot angle) in Σ0
+// with ÿ* = ÿ_ref + K_d (ẏ_ref − ẏ) + K_p (y_ref − y). A swing foot follows the plan's path; in
+// flight a toe follows the CoM's parabola c(τ) (exact in flight) plus a quintic offset from
+// where it is at lift-off (accelerating upwards from rest) to the plan's tuck. Then the torques
+// from (49):
+//   single support: inverse dynamics, 9 equations in (τ, F_c);
+//   double support: w = H q̈ + b needs Σ_j J_tjᵀ F_j = w_t (total force f, moment m about the
+//   hip) and τ_j = w_j − J_mjᵀ F_j. The forces split by the planned load share s:
+//   f_1 = s f, f_2 = (1 − s) f; each foot's moment n_j = (p_j − toe_jx) f_yj puts its centre of
+//   pressure p_j on the foot, and the one free choice left (Σ p_j f_yj fixed by m) takes the
+//   least-norm torques, the centres of pressure clamped to the feet;
+//   flight: τ = (H q̈ + b)_legs.
+#include "sim/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/LU>
+
+#include "model/energy.hpp"
+
+namespace biped9::sim {
+
+using model::Vector2;
+using model::Vector3;
+
+GaitController::GaitController(const model::Robot& robot, const GaitPlan& plan, double omega_n)
+    : robot_(robot), plan_(plan), kp_(omega_n * omega_n), kd_(2.0 * omega_n) {}
+
+void GaitController::enter(std::size_t index, double t, const model::Data& d) {
+  index_ = index;
+  t_entry_ = t;
+  const GaitPhase& ph = phase();
+  if (ph.hip_from_state) {
+    const double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() +
+                                  d.leg[1].r_joint[2].x() + d.leg[1].toe.p.x());
+    const double T = ph.hip_rest_time;
+    hip_from_state_ = {Quintic(T, {d.q(0), d.qd(0), 0}, {x_rest, 0, 0}),
+                       Quintic(T, {d.q(1), d.qd(1), 0}, {ph.hip_rest_y, 0, 0}),
+                       Quintic(T, {d.q(2), d.qd(2), 0}, {0, 0, 0})};
+  }
+  if (ph.phase == Phase::flight) {
+    // CoM at entry, and the hip's offset from it, to place the tuck relative to the CoM.
+    const model::Energetics e = model::compute_energetics(robot_, d);
+    com0_ = e.com;
+    com_v0_ = e.com_velocity;
+    const double up = robot_.gravity + kLiftAcceleration;
+    for (int j = 0; j < model::kNlegs; ++j) {
+      const model::PointMotion& toe = d.leg[j].toe;
+      const Vector2 rel = toe.p - com0_, rel_v = toe.v - com_v0_;
+      const double L3 = robot_.legs[j][2].length, b = ph.tuck[j].pitch;
+      const Vector2 target =
+          ph.tuck[j].ankle + L3 * Vector2(std::cos(b), std::sin(b)) + (d.q.head<2>() - com0_);
+      const double T = ph.tuck_time;
+      toe_flight_[j] = {
+          Quintic(T, {rel.x(), rel_v.x(), 0}, {target.x(), 0, 0}),
+          Quintic(T, {rel.y(), rel_v.y(), up}, {target.y(), 0, 0}),
+          Quintic(T, {d.leg[j].theta[2], d.leg[j].omega[2], 0}, {std::numbers::pi / 2 + b, 0, 0})};
+    }
+  }
+}
+
+std::array<Ref, 3> GaitController::hip_ref(double tau) const {
+  const GaitPhase& ph = phase();
+  if (ph.hip_from_state)
+    return {hip_from_state_[0](tau), hip_from_state_[1](tau), hip_from_state_[2](tau)};
+  return {ph.hip_x(tau), ph.hip_y(tau), ph.psi(tau)};
+}
+
+ControlOutput GaitController::control(double t, const model::Data& d,
+                                      const model::VectorC& gamma) const {
+  const GaitPhase& ph = phase();
+  const double tau = t - t_entry_;
+  const model::Contacts held = contacts_of(ph.phase);
+  const model::VectorQ b = d.C_qd + d.g;
+  const auto pd = [&](const Ref& r, double y, double yd) {
+    return r.a + kd_ * (r.v - yd) + kp_ * (r.p - y);
+  };
+
+  ControlOutput out;
+  out.e_track = 0.0;
+  model::MatrixQ A = model::MatrixQ::Zero();
+  model::VectorQ rhs;
+  const std::array<Ref, 3> hip = hip_ref(tau);
+  out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
+  if (ph.phase == Phase::flight) {
+    A.topRows<3>() = d.H.topRows<3>();
+    rhs.head<3>() = -b.head<3>();
+  } else {
+    A.topLeftCorner<3, 3>().setIdentity();
+    for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
+    out.e_track = (out.hip_ref.head<2>() - d.q.head<2>()).norm();
+  }
+
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const int r = 3 + 3 * j;
+    A.middleRows<3>(r) = d.Jc.middleRows<3>(3 * j);
+    const Vector3 Jdqd = d.Jcdot_qd.segment<3>(3 * j);
+    if (held.held(j)) {
+      rhs.segment<3>(r) = -Jdqd - gamma.segment<3>(3 * j);
+      continue;
+    }
+    const model::LegData& L = d.leg[j];
+    const Vector3 y(L.toe.p.x(), L.toe.p.y(), L.theta[2]);
+    const Vector3 yd(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
+    std::array<Ref, 3> ref;
+    if (ph.phase == Phase::flight) {
+      // c(τ) = c0 + ċ0 τ − ½ g τ² ĵ plus the offset.
+      for (int i = 0; i < 3; ++i) ref[i] = toe_flight_[j][i](tau);
+      for (int i = 0; i < 2; ++i) {
+        ref[i].p += com0_(i) + com_v0_(i) * tau - (i == 1 ? 0.5 * robot_.gravity * tau * tau : 0);
+        ref[i].v += com_v0_(i) - (i == 1 ? robot_.gravity * tau : 0);
+        ref[i].a -= i == 1 ? robot_.gravity : 0;
+      }
+    } else {
+      // The swing toe from the ankle reference: toe = ankle + L3 (cos β, sin β), angle π/2 + β.
+      const FootRef f = swing_reference(ph, tau);
+      const double L3 = robot_.legs[j][2].length, c = std::cos(f.pitch), s = std::sin(f.pitch);
+      const Vector2 p = f.ankle + L3 * Vector2(c, s);
+      const Vector2 v = f.ankle_v + L3 * f.pitch_v * Vector2(-s, c);
+      const Vector2 a =
+          f.ankle_a + L3 * f.pitch_a * Vector2(-s, c) - L3 * f.pitch_v * f.pitch_v * Vector2(c, s);
+      ref = {Ref{p.x(), v.x(), a.x()}, Ref{p.y(), v.y(), a.y()},
+             Ref{std::numbers::pi / 2 + f.pitch, f.pitch_v, f.pitch_a}};
+    }
+    for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
+    out.e_track = std::max(out.e_track, std::hypot(ref[0].p - y(0), ref[1].p - y(1)));
+  }
+  out.qdd = A.partialPivLu().solve(rhs);
+
+  out.F_c.setZero();
+  switch (ph.phase) {
+    case Phase::single1:
+    case Phase::single2: {
+      const int stance = ph.phase == Phase::single1 ? 0 : 1;
+      const model::SingleSupportWrench id = model::inverse_dynamics_single(d, stance, out.qdd);
+      out.tau = id.tau_m;
+      out.F_c.segment<3>(3 * stance) = id.F_c;
+      break;
+    }
+    case Phase::double_support:
+      distribute_double_support(d, tau, out.qdd, out);
+      break;
+    case Phase::flight:
+      out.tau = (d.H.bottomRows<6>() * out.qdd + b.tail<6>());
+      break;
+  }
+  return out;
+}
+
+void GaitController::distribute_double_support(const model::Data& d, double tau,
+                                               const model::VectorQ& qdd,
+                                               ControlOutput& out) const {
+  const GaitPhase& ph = phase();
+  const model::VectorQ w = d.H * qdd + d.C_qd + d.g;
+  const double s = ph.share1_from + (ph.share1_to - ph.share1_from) * smooth_step(tau, ph.duration);
+  const Vector2 f = w.head<2>();
+  const double share[2] = {s, 1.0 - s};
+
+  // Per foot: force, toe, bounds of the centre of pressure, and τ_j = c_j − p_j d_j.
+  Vector2 f_j[2];
+  double lo[2], hi[2], fy[2];
+  Vector3 c[2], dd[2];
+  double R = w(2);
+  for (int j = 0; j < 2; ++j) {
+    const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
+    f_j[j] = share[j] * f;
+    fy[j] = f_j[j].y();
+    lo[j] = std::min(d.leg[j].r_joint[2].x(), toe.x());
+    hi[j] = std::max(d.leg[j].r_joint[2].x(), toe.x());
+    R -= r.x() * f_j[j].y() - r.y() * f_j[j].x() - toe.x() * fy[j];
+    const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
+    c[j] = w.segment<3>(model::leg_offset(j)) -
+           J_m.transpose() * Vector3(f_j[j].x(), fy[j], -toe.x() * fy[j]);
+    dd[j] = J_m.transpose().col(2) * fy[j];
+  }
+  // Σ p_j f_yj = R; one foot unloaded leaves no choice, else minimize over p_1.
+  double p[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+  const double eps = 1e-9 * std::max(1.0, std::abs(f.y()));
+  if (std::abs(fy[0]) <= eps && std::abs(fy[1]) > eps) {
+    p[1] = R / fy[1];
+  } else if (std::abs(fy[1]) <= eps && std::abs(fy[0]) > eps) {
+    p[0] = R / fy[0];
+  } else if (std::abs(fy[0]) > eps) {
+    const double k = fy[0] / fy[1];
+    const Vector3 c2 = c[1] - (R / fy[1]) * dd[1];
+    double p1 =
+        (dd[0].dot(c[0]) - k * dd[1].dot(c2)) / (dd[0].squaredNorm() + k * k * dd[1].squaredNorm());
+    // p_2 = (R − p_1 f_y1) / f_y2 on foot 2 bounds p_1 too.
+    double a = (R - hi[1] * fy[1]) / fy[0], bnd = (R - lo[1] * fy[1]) / fy[0];
+    if (a > bnd) std::swap(a, bnd);
+    const double p1_lo = std::max(lo[0], a), p1_hi = std::min(hi[0], bnd);
+    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, lo[0], hi[0]);
+    p[0] = p1;
+    p[1] = (R - p1 * fy[0]) / fy[1];
+  }
+  for (int j = 0; j < 2; ++j) {
+    out.tau.segment<3>(3 * j) = c[j] - p[j] * dd[j];
+    out.F_c.segment<3>(3 * j) << f_j[j], (p[j] - d.leg[j].toe.p.x()) * fy[j];
+  }
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,55 @@
+// The gait controller (Sec. IV-B): inverse dynamics on the reduced, fully actuated model with PD
+// feedback on the tracking error of the plan's Cartesian references.
+#pragma once
+
+#include <array>
+
+#include "model/data.hpp"
+#include "model/dynamics.hpp"
+#include "sim/gait.hpp"
+
+namespace biped9::sim {
+
+struct ControlOutput {
+  model::Vector6 tau = model::Vector6::Zero();      // joint torques τ1..τ6, N·m
+  model::VectorQ qdd = model::VectorQ::Zero();      // the accelerations they produce
+  model::VectorC F_c = model::VectorC::Zero();      // implied toe wrenches (Σ0), 0 when free
+  model::Vector3 hip_ref = model::Vector3::Zero();  // hip x, y and torso angle references
+  double e_track = 0.0;  // largest position tracking error (hip, controlled toes), m
+};
+
+class GaitController {
+ public:
+  // Upward acceleration of a toe leaving the ground at lift-off, m/s².
+  static constexpr double kLiftAcceleration = 2.0;
+
+  // ω_n: bandwidth of the tracking error dynamics ë + 2ω_n ė + ω_n² e = 0, rad/s.
+  GaitController(const model::Robot& robot, const GaitPlan& plan, double omega_n = 20.0);
+
+  // Starts phase `index` of the plan at time t with the actual state in `d` (terms computed).
+  void enter(std::size_t index, double t, const model::Data& d);
+  std::size_t index() const { return index_; }
+  const GaitPhase& phase() const { return plan_.phases[index_]; }
+  double entered_at() const { return t_entry_; }
+  const GaitPlan& plan() const { return plan_; }
+
+  // Torques at time t and state d (terms computed); γ: the drift correction of the held feet.
+  ControlOutput control(double t, const model::Data& d, const model::VectorC& gamma) const;
+
+ private:
+  std::array<Ref, 3> hip_ref(double tau) const;
+  void distribute_double_support(const model::Data& d, double tau, const model::VectorQ& qdd,
+                                 ControlOutput& out) const;
+
+  const model::Robot& robot_;
+  GaitPlan plan_;
+  double kp_, kd_;
+  std::size_t index_ = 0;
+  double t_entry_ = 0.0;
+  std::array<Quintic, 3> hip_from_state_;  // hip_from_state phases
+  // Flight: the CoM's state at lift-off and each toe's offset from it (x, y) and angle.
+  model::Vector2 com0_ = model::Vector2::Zero(), com_v0_ = model::Vector2::Zero();
+  std::array<std::array<Quintic, 3>, model::kNlegs> toe_flight_;
+};
+
+}  // namespace biped9::sim

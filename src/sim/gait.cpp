@@ -1,0 +1,311 @@
+// Gait planning. With z_c the CoM height of the plan's pose and ω = √(g / z_c):
+// - single support over a stance foot with mid-foot p: the hip follows the pendulum
+//   x = p + (v_m / ω) sinh ω(τ − T/2), crossing the distance d in T, so the centre of
+//   pressure x − ẍ/ω² stays at p; at the ends v0 = k d with k = (ω/2) coth(ωT/2);
+// - double support: a quintic joins (p + d/2, v0, ω² d/2) to (p' − d/2, v0, −ω² d/2), carrying
+//   the centre of pressure from p to p'; a step length L is then d + v0 T_ds, d = L/(1 + k T_ds);
+// - starting from rest and stopping are quintics from and to zero velocity.
+#include "sim/gait.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include "model/energy.hpp"
+#include "model/terms.hpp"
+#include "sim/input_error.hpp"
+
+namespace biped9::sim {
+namespace {
+
+using model::Vector2;
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void require(bool ok, const std::string& name, const std::string& field, double value,
+             const std::string& reason) {
+  if (!ok) throw InputError(name + ": " + field + " = " + fmt(value) + ": " + reason);
+}
+
+double foot_length(const model::Robot& r, int leg) {
+  return r.legs[leg][2].length;
+}
+
+FootPose flat_foot_with_toe(const model::Robot& r, int leg, double toe_x) {
+  return foot_with_toe(r.legs[leg][2], Vector2(toe_x, 0.0), 0.0);
+}
+
+// CoM height with the hip at `hip_height` over both ankles at the origin.
+double com_height(const model::Robot& robot, double hip_height, const std::string& name) {
+  model::VectorQ q = model::VectorQ::Zero();
+  q(1) = hip_height;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const auto q_m = leg_ik(robot, j, Vector2(0, hip_height), 0.0, {Vector2::Zero(), 0.0});
+    require(q_m.has_value(), name, "hip_height", hip_height,
+            "the legs cannot reach the ground from this height (too high)");
+    q.segment<3>(model::leg_offset(j)) = *q_m;
+  }
+  model::Data d;
+  model::compute_terms(robot, q, model::VectorQ::Zero(), d);
+  return model::compute_energetics(robot, d).com.y();
+}
+
+// The joint angles of both legs at local time τ of a phase (held feet at their planned poses,
+// the swing foot on its reference); empty with a reason when a leg cannot reach.
+std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double tau,
+                       model::VectorQ& q) {
+  const Vector2 hip(ph.hip_x(tau).p, ph.hip_y(tau).p);
+  const double psi = ph.psi(tau).p;
+  q.head<3>() << hip, psi;
+  const model::Contacts held = contacts_of(ph.phase);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    FootPose pose = ph.feet[j];
+    if (!held.held(j)) {
+      const FootRef f = swing_reference(ph, tau);
+      pose = {f.ankle, f.pitch};
+    }
+    const auto q_m = leg_ik(robot, j, hip, psi, pose);
+    if (!q_m) {
+      const double reach =
+          std::sqrt(std::pow(robot.legs[j][0].length, 2) + std::pow(robot.legs[j][1].length, 2) +
+                    2 * robot.legs[j][0].length * robot.legs[j][1].length * std::cos(0.05));
+      return "at t = " + fmt(tau) + " s of phase " + phase_name(ph.phase) + ", leg " +
+             std::to_string(j + 1) + "'s ankle is " + fmt((pose.ankle - hip).norm()) +
+             " m from the hip, beyond the leg's reach of " + fmt(reach) +
+             " m (knee 0.05 rad from straight)";
+    }
+    q.segment<3>(model::leg_offset(j)) = *q_m;
+  }
+  return "";
+}
+
+// Refuses a plan with any leg out of reach, sampled every 5 ms; `field` names the parameters.
+void check_reach(const model::Robot& robot, const GaitPlan& plan, const std::string& name,
+                 const std::string& field) {
+  double t0 = 0.0;
+  for (const GaitPhase& ph : plan.phases) {
+    if (ph.phase != Phase::flight && !ph.hip_from_state) {
+      const int n = std::max(1, int(std::ceil(ph.duration / 0.005)));
+      for (int i = 0; i <= n; ++i) {
+        model::VectorQ q;
+        const std::string why = leg_angles(robot, ph, ph.duration * i / n, q);
+        if (!why.empty())
+          throw InputError(name + ": " + field + ": unreachable: " + why + " (" + fmt(t0) +
+                           " s into the plan)");
+      }
+    }
+    t0 += ph.duration;
+  }
+}
+
+// q0 from the first phase's references by IK, q̇0 from their velocities through J_c.
+void initial_state(const model::Robot& robot, GaitPlan& plan) {
+  const GaitPhase& ph = plan.phases.front();
+  model::VectorQ q;
+  leg_angles(robot, ph, 0.0, q);
+  model::VectorQ qd = model::VectorQ::Zero();
+  qd.head<3>() << ph.hip_x(0).v, ph.hip_y(0).v, ph.psi(0).v;
+  model::Data d;
+  model::compute_terms(robot, q, qd, d);
+  const model::Contacts held = contacts_of(ph.phase);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    model::Vector3 foot_v = model::Vector3::Zero();
+    if (!held.held(j)) {
+      const FootRef f = swing_reference(ph, 0.0);
+      const double L3 = robot.legs[j][2].length;
+      foot_v << f.ankle_v + L3 * f.pitch_v * Vector2(-std::sin(f.pitch), std::cos(f.pitch)),
+          f.pitch_v;
+    }
+    const auto J = d.Jc.middleRows<3>(3 * j);
+    const model::Vector3 rhs = foot_v - J.leftCols<3>() * qd.head<3>();
+    qd.segment<3>(model::leg_offset(j)) =
+        J.middleCols<3>(model::leg_offset(j)).partialPivLu().solve(rhs);
+  }
+  plan.q0 = q;
+  plan.qd0 = qd;
+}
+
+GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double hip_height) {
+  GaitPhase ph;
+  ph.phase = phase;
+  ph.end = end;
+  ph.duration = duration;
+  ph.hip_x = x;
+  ph.hip_y = Quintic::hold(hip_height);
+  ph.psi = Quintic::hold(0.0);
+  return ph;
+}
+
+GaitPhase single_support(const model::Robot& robot, int stance, double stance_toe,
+                         double swing_from, double swing_to, double T, HipX x, double hip_height,
+                         double clearance, double touchdown_speed) {
+  GaitPhase ph = torso_held(single_on(stance), PhaseEnd::touchdown, T, x, hip_height);
+  const int swing = 1 - stance;
+  ph.feet[stance] = flat_foot_with_toe(robot, stance, stance_toe);
+  ph.feet[swing] = ph.swing_from = flat_foot_with_toe(robot, swing, swing_from);
+  ph.swing_to = flat_foot_with_toe(robot, swing, swing_to);
+  ph.clearance = clearance;
+  ph.touchdown_speed = touchdown_speed;
+  return ph;
+}
+
+GaitPhase double_support(const model::Robot& robot, PhaseEnd end, double T, HipX x,
+                         double hip_height, double toe1, double toe2, double share1_from,
+                         double share1_to) {
+  GaitPhase ph = torso_held(Phase::double_support, end, T, x, hip_height);
+  ph.feet = {flat_foot_with_toe(robot, 0, toe1), flat_foot_with_toe(robot, 1, toe2)};
+  ph.share1_from = share1_from;
+  ph.share1_to = share1_to;
+  return ph;
+}
+
+void require_positive(const std::string& name, const std::string& field, double v) {
+  require(std::isfinite(v) && v > 0.0, name, field, v, "must be positive");
+}
+
+}  // namespace
+
+FootRef swing_reference(const GaitPhase& ph, double tau) {
+  const double T = ph.duration;
+  const Ref x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0})(tau);
+  Ref y = swing_height(tau, T, ph.clearance, ph.touchdown_speed);
+  y.p += ph.swing_from.ankle.y() +
+         (ph.swing_to.ankle.y() - ph.swing_from.ankle.y()) * smooth_step(tau, T);
+  const Ref b = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0})(tau);
+  return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a), b.p, b.v, b.a};
+}
+
+GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name) {
+  require_positive(name, "step_length", p.step_length);
+  require_positive(name, "duration", p.duration);
+  require_positive(name, "hip_height", p.hip_height);
+  require(p.clearance >= 0, name, "clearance", p.clearance, "must not be negative");
+  require(p.touchdown_speed >= 0, name, "touchdown_speed", p.touchdown_speed,
+          "must not be negative");
+  const double L = p.step_length, T = p.duration;
+  const double w = std::sqrt(robot.gravity / com_height(robot, p.hip_height, name));
+  const double mid = -0.5 * foot_length(robot, 0);  // stance toe at x = 0
+  const double v_mid = 0.5 * L * w / std::sinh(0.5 * w * T);
+  const Lipm hip(w, mid, mid - 0.5 * L, v_mid * std::cosh(0.5 * w * T));
+
+  GaitPlan plan;
+  plan.mu = p.mu;
+  plan.hip_advance = L;
+  plan.phases.push_back(
+      single_support(robot, 0, 0.0, -L, L, T, hip, p.hip_height, p.clearance, p.touchdown_speed));
+  check_reach(robot, plan, name, "step_length = " + fmt(L) + ", hip_height = " + fmt(p.hip_height));
+  initial_state(robot, plan);
+  return plan;
+}
+
+GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name) {
+  require(p.steps >= 1 && p.steps <= 1000, name, "steps", p.steps, "must be 1 to 1000");
+  require_positive(name, "step_length", p.step_length);
+  require_positive(name, "single_support", p.single_support);
+  require_positive(name, "double_support", p.double_support);
+  require_positive(name, "start", p.start);
+  require_positive(name, "stop", p.stop);
+  require(p.settle >= 0, name, "settle", p.settle, "must not be negative");
+  const double L = p.step_length, h = p.hip_height;
+  const double w = std::sqrt(robot.gravity / com_height(robot, h, name));
+  const double k = 0.5 * w / std::tanh(0.5 * w * p.single_support);
+  const double d = L / (1.0 + k * p.double_support), v0 = k * d, a0 = 0.5 * w * w * d;
+  const double half_foot = 0.5 * foot_length(robot, 0);
+  const auto mid = [&](int step) { return step * L - half_foot; };  // stance toe at step·L
+  const auto lipm = [&](int step) {
+    const double v_mid = 0.5 * d * w / std::sinh(0.5 * w * p.single_support);
+    return Lipm(w, mid(step), mid(step) - 0.5 * d, v_mid * std::cosh(0.5 * w * p.single_support));
+  };
+
+  GaitPlan plan;
+  plan.mu = p.mu;
+  plan.hip_advance = p.steps * L;
+  // Start: at rest between the feet (leg 1's toe at 0, leg 2's one step behind), onto leg 1.
+  const double x_rest = mid(0) - 0.5 * L;
+  GaitPhase start = double_support(robot, PhaseEnd::release, p.start,
+                                   Quintic(p.start, {x_rest, 0, 0}, {mid(0) - 0.5 * d, v0, -a0}), h,
+                                   0.0, -L, 0.5, 1.0);
+  start.release = {false, true};
+  plan.phases.push_back(start);
+  for (int s = 0; s < p.steps; ++s) {
+    const int stance = s % 2;
+    plan.phases.push_back(single_support(robot, stance, s * L, (s - 1) * L, (s + 1) * L,
+                                         p.single_support, lipm(s), h, p.clearance,
+                                         p.touchdown_speed));
+    const double toe_stance = s * L, toe_new = (s + 1) * L;
+    const double toe1 = stance == 0 ? toe_stance : toe_new,
+                 toe2 = stance == 0 ? toe_new : toe_stance;
+    const double from1 = stance == 0 ? 1.0 : 0.0;  // all load on the old stance foot
+    if (s + 1 < p.steps) {
+      GaitPhase ds = double_support(
+          robot, PhaseEnd::release, p.double_support,
+          Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}), h,
+          toe1, toe2, from1, 1.0 - from1);
+      ds.release = {stance == 0, stance == 1};
+      plan.phases.push_back(ds);
+    } else {
+      const double x_end = 0.5 * (mid(s) + mid(s + 1));
+      plan.phases.push_back(double_support(
+          robot, PhaseEnd::time, p.stop + p.settle,
+          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), h, toe1, toe2, from1, 0.5));
+    }
+  }
+  check_reach(robot, plan, name, "step_length = " + fmt(L) + ", hip_height = " + fmt(h));
+  initial_state(robot, plan);
+  return plan;
+}
+
+GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name) {
+  require_positive(name, "stand_height", p.stand_height);
+  require_positive(name, "crouch_height", p.crouch_height);
+  require(p.crouch_height < p.stand_height, name, "crouch_height", p.crouch_height,
+          "must be below stand_height");
+  require(p.takeoff_height > p.crouch_height, name, "takeoff_height", p.takeoff_height,
+          "must be above crouch_height");
+  require_positive(name, "takeoff_speed", p.takeoff_speed);
+  require_positive(name, "crouch_time", p.crouch_time);
+  require_positive(name, "push_time", p.push_time);
+  require_positive(name, "tuck_time", p.tuck_time);
+  require_positive(name, "land_time", p.land_time);
+  require(p.tuck >= 0, name, "tuck", p.tuck, "must not be negative");
+  const double toe = 0.5 * foot_length(robot, 0);  // mid-feet under the hip at x = 0
+  const double g = robot.gravity;
+
+  GaitPlan plan;
+  plan.mu = p.mu;
+  GaitPhase crouch = double_support(robot, PhaseEnd::time, p.crouch_time, Quintic::hold(0.0),
+                                    p.stand_height, toe, toe, 0.5, 0.5);
+  crouch.hip_y = Quintic(p.crouch_time, {p.stand_height, 0, 0}, {p.crouch_height, 0, 0});
+  GaitPhase push = crouch;
+  push.end = PhaseEnd::liftoff;
+  push.duration = p.push_time;
+  // Ending with the hip decelerating faster than gravity, so the feet unload before the end.
+  push.hip_y =
+      Quintic(p.push_time, {p.crouch_height, 0, 0}, {p.takeoff_height, p.takeoff_speed, -1.5 * g});
+  GaitPhase flight = torso_held(Phase::flight, PhaseEnd::touchdown, 2 * p.takeoff_speed / g,
+                                Quintic::hold(0.0), p.takeoff_height);
+  flight.tuck_time = p.tuck_time;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const Vector2 ankle_rel = crouch.feet[j].ankle - Vector2(0.0, p.takeoff_height);
+    flight.tuck[j] = {ankle_rel + Vector2(0.0, p.tuck), 0.0};
+  }
+  GaitPhase land = torso_held(Phase::double_support, PhaseEnd::time, p.land_time + p.settle,
+                              Quintic::hold(0.0), p.stand_height);
+  land.hip_from_state = true;
+  land.hip_rest_y = p.stand_height;
+  land.hip_rest_time = p.land_time;
+  land.feet = crouch.feet;
+  plan.phases = {crouch, push, flight, land};
+  check_reach(robot, plan, name,
+              "stand_height = " + fmt(p.stand_height) + ", crouch_height = " +
+                  fmt(p.crouch_height) + ", takeoff_height = " + fmt(p.takeoff_height));
+  initial_state(robot, plan);
+  return plan;
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,95 @@
+// Integrators of the simulator, behind one small interface: advance, and the state at any time
+// inside the last step (for output samples and event location).
+// - RK4: classical fixed step; inside a step, the state at t is one RK4 step of t − t0 from
+//   the step's start (4th order, like the step itself).
+// - Dormand–Prince 5(4): Boost.Odeint's adaptive runge_kutta_dopri5 with its dense output.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+
+#include <boost/numeric/odeint.hpp>
+
+namespace biped9::sim {
+
+enum class Method { rk4, dopri5 };
+
+struct IntegratorSettings {
+  Method method = Method::dopri5;
+  double dt = 1e-3;        // RK4 step; Dormand–Prince first and largest step, s
+  double abs_tol = 1e-10;  // Dormand–Prince error tolerances
+  double rel_tol = 1e-10;
+};
+
+template <std::size_t N>
+class Stepper {
+ public:
+  using State = std::array<double, N>;
+  using System = std::function<void(const State&, State&, double)>;
+
+  Stepper(System system, const IntegratorSettings& s) : system_(std::move(system)), s_(s) {}
+
+  // (Re)starts at (t, x), after a discontinuity.
+  void reset(double t, const State& x) {
+    t0_ = t1_ = t;
+    x0_ = x1_ = x;
+    if (s_.method == Method::dopri5) {
+      dense_ = boost::numeric::odeint::make_dense_output(
+          s_.abs_tol, s_.rel_tol, s_.dt, boost::numeric::odeint::runge_kutta_dopri5<State>());
+      dense_.initialize(x, t, std::min(s_.dt, 1e-4));
+    }
+  }
+
+  // One step, not past t_max; returns the new time.
+  double step(double t_max) {
+    t0_ = t1_;
+    x0_ = x1_;
+    if (s_.method == Method::rk4) {
+      const double h = std::min(s_.dt, t_max - t0_);
+      rk4_.do_step(std::ref(system_), x0_, t0_, x1_, h);
+      t1_ = (h == t_max - t0_) ? t_max : t0_ + h;
+      return t1_;
+    }
+    const auto [a, b] = dense_.do_step(std::ref(system_));
+    (void)a;
+    if (b >= t_max) {
+      dense_.calc_state(t_max, x1_);
+      t1_ = t_max;
+      dense_.initialize(x1_, t1_, dense_.current_time_step());
+    } else {
+      t1_ = b;
+      x1_ = dense_.current_state();
+    }
+    return t1_;
+  }
+
+  // The state at t ∈ [t0, t1] of the last step.
+  State state_at(double t) const {
+    if (t >= t1_) return x1_;
+    if (t <= t0_) return x0_;
+    State x;
+    if (s_.method == Method::rk4)
+      rk4_.do_step(std::ref(const_cast<System&>(system_)), x0_, t0_, x, t - t0_);
+    else
+      dense_.calc_state(t, x);
+    return x;
+  }
+
+  double t0() const { return t0_; }
+  double t1() const { return t1_; }
+  const State& state() const { return x1_; }
+
+ private:
+  using Dense = decltype(boost::numeric::odeint::make_dense_output(
+      1.0, 1.0, 1.0, boost::numeric::odeint::runge_kutta_dopri5<State>()));
+
+  System system_;
+  IntegratorSettings s_;
+  mutable boost::numeric::odeint::runge_kutta4<State> rk4_;
+  mutable Dense dense_;
+  double t0_ = 0, t1_ = 0;
+  State x0_{}, x1_{};
+};
+
+}  // namespace biped9::sim

@@ -1,0 +1,62 @@
+#include "sim/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace biped9::sim {
+
+Quintic::Quintic(double T, Ref start, Ref end) : T_(T), end_(end) {
+  // p(t) = c0 + c1 t + c2 t² + c3 t³ + c4 t⁴ + c5 t⁵ with the six boundary conditions.
+  c_[0] = start.p;
+  c_[1] = start.v;
+  c_[2] = 0.5 * start.a;
+  Eigen::Matrix3d A;
+  A << std::pow(T, 3), std::pow(T, 4), std::pow(T, 5),    //
+      3 * T * T, 4 * std::pow(T, 3), 5 * std::pow(T, 4),  //
+      6 * T, 12 * T * T, 20 * std::pow(T, 3);
+  const Eigen::Vector3d b(end.p - (c_[0] + c_[1] * T + c_[2] * T * T),
+                          end.v - (c_[1] + 2 * c_[2] * T), end.a - 2 * c_[2]);
+  const Eigen::Vector3d x = A.partialPivLu().solve(b);
+  c_[3] = x(0);
+  c_[4] = x(1);
+  c_[5] = x(2);
+}
+
+Ref Quintic::operator()(double t) const {
+  if (t < 0.0) t = 0.0;
+  if (t > T_) {
+    const double dt = t - T_;
+    return {end_.p + end_.v * dt + 0.5 * end_.a * dt * dt, end_.v + end_.a * dt, end_.a};
+  }
+  Ref r;
+  for (int k = 5; k >= 0; --k) r.p = r.p * t + c_[k];
+  for (int k = 5; k >= 1; --k) r.v = r.v * t + k * c_[k];
+  for (int k = 5; k >= 2; --k) r.a = r.a * t + k * (k - 1) * c_[k];
+  return r;
+}
+
+Ref Lipm::operator()(double t) const {
+  const double c = std::cosh(w_ * t), s = std::sinh(w_ * t);
+  const double A = x0_ - p_, B = v0_ / w_;
+  const double x = p_ + A * c + B * s;
+  return {x, w_ * (A * s + B * c), w_ * w_ * (x - p_)};
+}
+
+Ref swing_height(double t, double T, double clearance, double touchdown_speed) {
+  if (t >= T) return {-touchdown_speed * (t - T), -touchdown_speed, 0.0};
+  const double s = std::max(t, 0.0) / T, c = clearance, v = touchdown_speed * T;
+  // y(s) = 16 c (s² − 2s³ + s⁴) + v (s² − s³)
+  const double y = 16 * c * (s * s - 2 * s * s * s + s * s * s * s) + v * (s * s - s * s * s);
+  const double dy = 16 * c * (2 * s - 6 * s * s + 4 * s * s * s) + v * (2 * s - 3 * s * s);
+  const double ddy = 16 * c * (2 - 12 * s + 12 * s * s) + v * (2 - 6 * s);
+  return {y, dy / T, ddy / (T * T)};
+}
+
+double smooth_step(double t, double T) {
+  const double s = std::clamp(t / T, 0.0, 1.0);
+  return s * s * s * (10 - 15 * s + 6 * s * s);
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,116 @@
+#include "sim/run.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "sim/csv.hpp"
+
+namespace biped9::sim {
+
+ScenarioRun run_scenario(const Scenario& s, const model::Robot& robot) {
+  ScenarioRun run;
+  run.scenario = s;
+  switch (s.kind) {
+    case ScenarioKind::torso:
+      run.torso = simulate_torso(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, s.duration,
+                                 s.settings.integrator, s.settings.output_dt);
+      break;
+    case ScenarioKind::flight:
+      run.sim = Simulator(robot, s.settings).run_flight(s.q0, s.qd0, s.duration);
+      break;
+    default:
+      run.plan = plan_of(s, robot);
+      run.sim = Simulator(robot, s.settings).run_plan(*run.plan, s.duration);
+  }
+  return run;
+}
+
+std::vector<std::string> csv_columns(const ScenarioRun& run) {
+  if (run.scenario.kind == ScenarioKind::torso)
+    return {"t", "x_k", "y_k", "psi_k", "x_l", "y_l", "psi_l", "e_p"};
+  return {"t",      "phase",   "x",       "y",      "psi",      "q1",        "q2",       "q3",
+          "q4",     "q5",      "q6",      "xd",     "yd",       "psid",      "qd1",      "qd2",
+          "qd3",    "qd4",     "qd5",     "qd6",    "tau1",     "tau2",      "tau3",     "tau4",
+          "tau5",   "tau6",    "fx1",     "fy1",    "n1",       "fx2",       "fy2",      "n2",
+          "com_x",  "com_y",   "com_xd",  "com_yd", "kinetic",  "potential", "L_com",    "x_ref",
+          "y_ref",  "psi_ref", "e_track", "drift",  "ankle1_x", "ankle1_y",  "ankle2_x", "ankle2_y",
+          "toe1_x", "toe1_y",  "toe2_x",  "toe2_y"};
+}
+
+namespace {
+
+// Calls row(line) for each data row of the run's CSV (no newline).
+template <class F>
+void for_each_row(const ScenarioRun& run, F&& row) {
+  std::string line;
+  const auto num = [&](double x) {
+    line += ',';
+    append_number(line, x);
+  };
+  if (run.scenario.kind == ScenarioKind::torso) {
+    for (const TorsoSample& s : run.torso) {
+      line.clear();
+      append_number(line, s.t);
+      for (int i = 0; i < 3; ++i) num(s.q_k(i));
+      for (int i = 0; i < 3; ++i) num(s.q_l(i));
+      num(s.e_p);
+      row(line);
+    }
+    return;
+  }
+  for (const Sample& s : run.sim.samples) {
+    line.clear();
+    append_number(line, s.t);
+    line += ',';
+    line += phase_name(s.phase);
+    for (int i = 0; i < model::kNq; ++i) num(s.q(i));
+    for (int i = 0; i < model::kNq; ++i) num(s.qd(i));
+    for (int i = 0; i < 6; ++i) num(s.tau(i));
+    for (int i = 0; i < model::kNc; ++i) num(s.F_c(i));
+    for (double x : {s.e.com.x(), s.e.com.y(), s.e.com_velocity.x(), s.e.com_velocity.y(),
+                     s.e.kinetic, s.e.potential, s.e.angular_momentum, s.hip_ref(0), s.hip_ref(1),
+                     s.hip_ref(2), s.e_track, s.drift})
+      num(x);
+    for (int j = 0; j < 2; ++j) num(s.ankle[j].x()), num(s.ankle[j].y());
+    for (int j = 0; j < 2; ++j) num(s.toe[j].x()), num(s.toe[j].y());
+    row(line);
+  }
+}
+
+}  // namespace
+
+std::string csv_text(const ScenarioRun& run) {
+  std::string out;
+  const auto cols = csv_columns(run);
+  for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i];
+  out += '\n';
+  for_each_row(run, [&](const std::string& line) { out += line + '\n'; });
+  return out;
+}
+
+void write_csv(const ScenarioRun& run, const std::string& path) {
+  CsvWriter w(path, csv_columns(run));
+  for_each_row(run, [&](const std::string& line) { w.write_line(line); });
+  w.commit();
+}
+
+std::string transition_log(const SimResult& result) {
+  std::string out;
+  char buf[256];
+  for (const Transition& t : result.transitions) {
+    std::snprintf(buf, sizeof buf, "t = %.6f s: %s -> %s, %s", t.t, phase_name(t.from),
+                  phase_name(t.to), t.cause.c_str());
+    out += buf;
+    if (t.impact) {
+      std::snprintf(buf, sizeof buf,
+                    " (impact: K %.4f -> %.4f J, |J_c qd+| = %.1e m/s, normal impulses %.4g, "
+                    "%.4g N s)",
+                    t.kinetic_before, t.kinetic_after, t.residual, t.impulse(1), t.impulse(4));
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,41 @@
+// Scenarios: built in by name (torso, torso-offset, flight, step, walk, jump) or loaded from a
+// JSON file (assets/scenarios/*.json, README "Scenario files").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+#include "sim/gait.hpp"
+#include "sim/simulator.hpp"
+
+namespace biped9::sim {
+
+enum class ScenarioKind { torso, flight, step, walk, jump };
+
+struct Scenario {
+  std::string name;
+  ScenarioKind kind = ScenarioKind::flight;
+  double duration = 0.0;  // s; 0: the plan's own length (gaits)
+  SimSettings settings;
+
+  // torso: Sec. IV-A with Table I.
+  model::Torso torso = model::Torso::table1(model::Vector2::Zero());
+  model::Vector3 torso_q0, torso_nu0;
+  // flight: zero torques from (q0, q̇0).
+  model::VectorQ q0, qd0;
+  // gaits
+  StepParams step;
+  WalkParams walk;
+  JumpParams jump;
+};
+
+const std::vector<std::string>& builtin_scenarios();
+// A built-in name, else a file path; throws InputError for neither.
+Scenario find_scenario(const std::string& name_or_file);
+Scenario load_scenario(const std::string& file);
+
+// The gait plan of a step, walk or jump scenario (validated, reachable).
+GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
+
+}  // namespace biped9::sim

@@ -1,0 +1,81 @@
+// The hybrid simulator: the biped's equation of motion (49) in the contact phases of (46), with
+// the gait controller in the loop, events located in time, and impacts at touchdown.
+//
+// Between events the state x = (q, q̇) follows q̈ from the KKT system of the held feet, whose
+// toes and foot angles are kept by Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor).
+// Events: a free foot reaching the ground (touchdown: plastic impact, the foot held from then
+// on), a held foot's normal force reaching zero (lift-off), the controller's planned releases,
+// and the end of each planned phase. A run stops at the first sign of failure with its time and
+// cause.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/energy.hpp"
+#include "sim/controller.hpp"
+#include "sim/integrator.hpp"
+
+namespace biped9::sim {
+
+struct SimSettings {
+  IntegratorSettings integrator;
+  double output_dt = 1e-3;       // s between output samples
+  double baumgarte = 20.0;       // ω_b, rad/s
+  double drift_limit = 1e-3;     // m: a held toe further than this from its anchor fails
+  double torque_limit = 5000.0;  // N·m: a controller asking for more has saturated
+  std::function<void(double t, double t_end)> progress;  // called about every 0.1 s of sim time
+};
+
+// One output sample.
+struct Sample {
+  double t;
+  Phase phase;
+  model::VectorQ q, qd;
+  model::Vector6 tau;
+  model::VectorC F_c;  // toe wrenches from the KKT system, zero for free feet
+  model::Energetics e;
+  model::Vector3 hip_ref;
+  double e_track;  // controller's tracking error, m
+  double drift;    // largest distance of a held toe from its anchor, m
+  std::array<model::Vector2, 2> ankle, toe;
+};
+
+// A phase change, with what the impact did when there was one.
+struct Transition {
+  double t;
+  Phase from, to;
+  std::string cause;
+  bool impact = false;
+  double kinetic_before = 0, kinetic_after = 0;  // J
+  double residual = 0;  // max |J_c q̇⁺| over the feet held after it, m/s
+  model::VectorC impulse = model::VectorC::Zero();  // Λ, N·s
+};
+
+struct SimResult {
+  std::vector<Sample> samples;
+  std::vector<Transition> transitions;
+  std::string failure;  // empty when the run completed
+  double end_time = 0;
+  int steps = 0;  // integrator steps taken
+};
+
+class Simulator {
+ public:
+  // With a controller the plan gives the phases, initial state and duration; without one the
+  // robot flies with zero torques and the ground is ignored.
+  Simulator(const model::Robot& robot, const SimSettings& settings);
+
+  SimResult run_plan(const GaitPlan& plan, double duration = 0.0);
+  SimResult run_flight(const model::VectorQ& q0, const model::VectorQ& qd0, double duration);
+
+ private:
+  SimResult run(GaitController* controller, const model::VectorQ& q0, const model::VectorQ& qd0,
+                Phase phase0, double t_end);
+
+  const model::Robot& robot_;
+  SimSettings settings_;
+};
+
+}  // namespace biped9::sim

@@ -1,0 +1,29 @@
+// Sec. IV-A: the torso alone as a free body, by Kirchhoff (13)–(14) in (q_t, ν) and by Lagrange
+// (16) in (q_t, q̇_t), side by side with the same integrator, and the closed form they must
+// both follow: the CoM on a parabola, ψ̇ constant. Σ0, SI units.
+#pragma once
+
+#include <vector>
+
+#include "model/torso.hpp"
+#include "sim/integrator.hpp"
+
+namespace biped9::sim {
+
+struct TorsoSample {
+  double t;
+  model::Vector3 q_k, q_l;  // (x_v, y_v, ψ_v) by Kirchhoff and by Lagrange
+  double e_p;               // |P_1 − P_2|, the position difference (Fig. 5), m
+};
+
+// ν0 in Σ_v as the paper gives it; F = 0.
+std::vector<TorsoSample> simulate_torso(const model::Torso& torso, double gravity,
+                                        const model::Vector3& q0, const model::Vector3& nu0,
+                                        double duration, const IntegratorSettings& integrator,
+                                        double output_dt);
+
+// The exact (x_v, y_v, ψ_v) at t.
+model::Vector3 torso_closed_form(const model::Torso& torso, double gravity,
+                                 const model::Vector3& q0, const model::Vector3& nu0, double t);
+
+}  // namespace biped9::sim
