@@ -105,13 +105,13 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   nlohmann::ordered_json out;
   out["scenario"] = setup.scenario;
   out["duration"] = c.rows.back().t;
-  out["sample_dt"] = setup.sample_dt;
+  out["sample_dt"] = setup.sample_dt();
   out["samples"] = c.rows.size();
   out["q0"] = list(setup.q0);
   out["qd0"] = list(setup.qd0);
   out["model"] = {{"integrator", integrator}};
   const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
-  out["ragdoll"] = {{"engine", "Box2D " + limits.version + " (float32)"},
+  out["ragdoll"] = {{"engine", "Box2D (b2_version " + limits.version + "), float32"},
                     {"time_step", c.time_step},
                     {"substeps", settings.substeps},
                     {"velocity_iterations", settings.iterations.velocity},
@@ -211,7 +211,7 @@ int run_compare(const std::vector<std::string>& args) {
   const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
                                             : ragdoll::standing_scenario(robot, q0, qd0, duration);
   ragdoll::ScheduledModel model(robot, q0, qd0, scenario.setup.torques, scenario.contacts,
-                                scenario.setup.sample_dt);
+                                scenario.setup.sample_dt());
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
   const std::string json = report(scenario.setup, settings, c, model.integrator()).dump(2) + "\n";
 

@@ -50,11 +50,11 @@ std::string phase_name(Contacts contacts) {
 
 Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
                           const RagdollSettings& settings) {
-  const long samples = std::max(1L, std::lround(setup.duration / setup.sample_dt));
-  const double h = setup.sample_dt / settings.substeps;
+  const long samples = std::max(1L, std::lround(setup.duration * setup.sample_rate));
+  const double h = 1.0 / (setup.sample_rate * settings.substeps);
   Comparison out;
   out.time_step = h;
-  out.gravity_offset = 0.5 * robot.gravity * double(samples) * setup.sample_dt * h;
+  out.gravity_offset = 0.5 * robot.gravity * (double(samples) / setup.sample_rate) * h;
   out.rows.reserve(std::size_t(samples) + 1);
 
   Ragdoll ragdoll(robot, settings.iterations);
@@ -69,8 +69,9 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
 
   VectorQ q, qd;
   for (long i = 1; i <= samples; ++i) {
-    const double t0 = double(i - 1) * setup.sample_dt;
-    m = model.advance(double(i) * setup.sample_dt);
+    const double t0 = double(i - 1) / setup.sample_rate;
+    const double t1 = double(i) / setup.sample_rate;
+    m = model.advance(t1);
     ragdoll.set_contacts(m.contacts);
     double drift = 0.0;
     for (int s = 0; s < settings.substeps; ++s) {
@@ -79,7 +80,7 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
       ragdoll.step(h);
       drift = std::max(drift, ragdoll.joint_drift());
     }
-    push_row(double(i) * setup.sample_dt, drift);
+    push_row(t1, drift);
   }
   out.ragdoll_steps = samples * settings.substeps;
   out.clamped_steps = ragdoll.clamped_steps();

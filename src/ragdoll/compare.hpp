@@ -3,8 +3,9 @@
 // the feet the model holds (its contact set, sample by sample). Output: one Row per sample and
 // the metrics against their thresholds. SI units, Σ0.
 //
-// Timing: samples every sample_dt; per sample interval the model advances once and the ragdoll
-// takes `substeps` Box2D steps of h = sample_dt / substeps, the torques evaluated before each.
+// Timing: sample i at t_i = i / sample_rate; per sample interval the model advances once and the
+// ragdoll takes `substeps` Box2D steps of h = 1 / (sample_rate · substeps), the torques
+// evaluated before each.
 #pragma once
 
 #include <string>
@@ -31,9 +32,10 @@ Thresholds default_thresholds(const model::Robot& robot);
 struct ComparisonSetup {
   std::string scenario;
   VectorQ q0, qd0;
-  double duration;          // s, rounded to whole samples (at least one)
-  double sample_dt = 1e-3;  // s
-  TorqueSource torques;     // the ragdoll's torque source
+  double duration;              // s, rounded to whole samples (at least one)
+  double sample_rate = 1000.0;  // samples per second, 1/s
+  double sample_dt() const { return 1.0 / sample_rate; }
+  TorqueSource torques;  // the ragdoll's torque source
   Thresholds thresholds;
 };
 

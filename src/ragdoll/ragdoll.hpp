@@ -33,7 +33,7 @@ struct SolverIterations {
 
 // The Box2D build and the constants of b2_common.h that bound its accuracy.
 struct Box2dLimits {
-  std::string version;     // "2.4.1"
+  std::string version;     // b2_version, "2.4.0" in Debian's 2.4.1
   double max_translation;  // b2_maxTranslation, m per step
   double max_rotation;     // b2_maxRotation, rad per step
   double linear_slop;      // b2_linearSlop: the position solver stops below it, m

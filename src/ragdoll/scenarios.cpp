@@ -23,7 +23,7 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
   const TorqueSource zero = [](double, const VectorQ&, const VectorQ&) -> model::Vector6 {
     return model::Vector6::Zero();
   };
-  return {{"flight", q0, qd0, duration, 1e-3, zero, default_thresholds(robot)},
+  return {{"flight", q0, qd0, duration, 1000.0, zero, default_thresholds(robot)},
           [](double) { return Contacts{}; }};
 }
 
@@ -43,7 +43,7 @@ Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const V
                            double duration) {
   const model::Vector6 tau = holding_torques(robot, q0, 0);
   const TorqueSource hold = [tau](double, const VectorQ&, const VectorQ&) { return tau; };
-  return {{"standing", q0, qd0, duration, 1e-3, hold, default_thresholds(robot)}, [](double) {
+  return {{"standing", q0, qd0, duration, 1000.0, hold, default_thresholds(robot)}, [](double) {
             return Contacts{true, false};
           }};
 }

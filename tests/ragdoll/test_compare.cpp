@@ -15,7 +15,7 @@ const model::Robot kRobot = model::Robot::table2();
 
 Comparison run(const Scenario& s, const RagdollSettings& settings = {}) {
   ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, s.setup.torques, s.contacts,
-                       s.setup.sample_dt);
+                       s.setup.sample_dt());
   return run_comparison(kRobot, s.setup, model, settings);
 }
 
@@ -87,7 +87,7 @@ TEST(Compare, ClosedLoopTorquesRunOnEachSidesState) {
     ++calls;
     return pd(t, q, qd);
   };
-  ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, pd, s.contacts, s.setup.sample_dt);
+  ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, pd, s.contacts, s.setup.sample_dt());
   const Comparison c = run_comparison(kRobot, s.setup, model, {});
   EXPECT_EQ(calls, c.ragdoll_steps);
   // The PD law pulls the joints well away from their free-flight paths.
