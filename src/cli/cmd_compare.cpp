@@ -13,6 +13,7 @@
 #include "cli/robot_option.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "sim/csv.hpp"
+#include "sim/phase.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -34,6 +35,12 @@ int bounded_count(const po::variables_map& vm, const std::string& option, int ma
     throw InputError("--" + option + ": must be between 1 and " + std::to_string(max) + ", got " +
                      std::to_string(n));
   return n;
+}
+
+VectorQ state_option(const po::variables_map& vm, const std::string& option,
+                     const VectorQ& fallback) {
+  if (!vm.count(option)) return fallback;
+  return parse_vector(option, vm[option].as<std::string>(), model::kNq);
 }
 
 std::vector<std::string> csv_columns() {
@@ -69,7 +76,7 @@ void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
     append_cells(line, r.com_ragdoll);
     append_cells(line, r.model.F_c);
     append_cells(line, r.ragdoll.F_c);
-    line += ragdoll::phase_name(r.model.contacts) + ",";
+    line += std::string(sim::phase_name(sim::phase_of(r.model.contacts))) + ",";
     sim::append_number(line, r.drift);
     csv.write_line(line);
   }
@@ -196,12 +203,10 @@ int run_compare(const std::vector<std::string>& args) {
     throw InputError("--duration: must be between 0.001 and 100 s, got " +
                      vm["duration"].as<std::string>());
   const bool flight = name == "flight";
-  const VectorQ q0 = vm.count("q0") ? VectorQ(parse_vector("q0", vm["q0"].as<std::string>(), 9))
-                     : flight       ? ragdoll::flight_default_q0()
-                                    : ragdoll::standing_default_q0();
-  const VectorQ qd0 = vm.count("qd0") ? VectorQ(parse_vector("qd0", vm["qd0"].as<std::string>(), 9))
-                      : flight        ? ragdoll::flight_default_qd0()
-                                      : VectorQ::Zero().eval();
+  const VectorQ q0 = state_option(
+      vm, "q0", flight ? ragdoll::flight_default_q0() : ragdoll::standing_default_q0());
+  const VectorQ qd0 =
+      state_option(vm, "qd0", flight ? ragdoll::flight_default_qd0() : VectorQ::Zero().eval());
   ragdoll::RagdollSettings settings;
   settings.substeps = bounded_count(vm, "substeps", 1000);
   settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);

@@ -41,13 +41,6 @@ bool Comparison::pass() const {
   return std::all_of(metrics.begin(), metrics.end(), [](const Metric& m) { return m.pass(); });
 }
 
-std::string phase_name(Contacts contacts) {
-  if (contacts.count() == 2) return "double";
-  if (contacts.foot1) return "single1";
-  if (contacts.foot2) return "single2";
-  return "flight";
-}
-
 Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
                           const RagdollSettings& settings) {
   const long samples = std::max(1L, std::lround(setup.duration * setup.sample_rate));

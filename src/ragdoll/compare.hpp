@@ -79,7 +79,4 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
 // contacts are single support (the ragdoll has no reaction before its first step).
 std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds);
 
-// "flight", "single1", "single2", "double" (the simulator's phase names).
-std::string phase_name(Contacts contacts);
-
 }  // namespace biped9::ragdoll

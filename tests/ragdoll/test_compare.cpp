@@ -108,12 +108,5 @@ TEST(Compare, SameRunSameNumbers) {
   }
 }
 
-TEST(Compare, PhaseNames) {
-  EXPECT_EQ(phase_name({}), "flight");
-  EXPECT_EQ(phase_name({true, false}), "single1");
-  EXPECT_EQ(phase_name({false, true}), "single2");
-  EXPECT_EQ(phase_name({true, true}), "double");
-}
-
 }  // namespace
 }  // namespace biped9::ragdoll
