@@ -36,7 +36,9 @@ class OutputDirectory {
   ~OutputDirectory() {
     if (committed_) return;
     std::error_code ignored;  // best effort: nothing more can be done about a failure here
-    for (std::size_t k = 0; k < written_; ++k) std::filesystem::remove(part(k), ignored);
+    for (std::size_t k = 0; k < written_; ++k)
+      if (std::filesystem::is_regular_file(part(k), ignored))
+        std::filesystem::remove(part(k), ignored);
     if (created_) std::filesystem::remove(dir_, ignored);
   }
 

@@ -39,6 +39,19 @@ const char* phase_label(Phase phase) {
   return "";
 }
 
+std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name) {
+  std::vector<Phase> out;
+  const std::vector<std::string> text = table.text("phase");
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const std::optional<Phase> phase = parse_phase(text[i]);
+    if (!phase)
+      throw InputError(name + ": column 'phase', row " + std::to_string(i + 1) + ": '" + text[i] +
+                       "' is not flight, single1, single2 or double");
+    out.push_back(*phase);
+  }
+  return out;
+}
+
 bool in_contact(Phase phase, int leg) {
   return phase == Phase::double_support || (phase == Phase::single1 && leg == 0) ||
          (phase == Phase::single2 && leg == 1);
@@ -62,16 +75,7 @@ Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string&
     for (std::size_t i = 0; i < column.size(); ++i) out.q_[i](k) = column[i];
   }
 
-  if (table.has("phase")) {
-    const std::vector<std::string> text = table.text("phase");
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      const std::optional<Phase> phase = parse_phase(text[i]);
-      if (!phase)
-        throw InputError(name + ": column 'phase', row " + std::to_string(i + 1) + ": '" + text[i] +
-                         "' is not flight, single1, single2 or double");
-      out.phase_.push_back(*phase);
-    }
-  }
+  if (table.has("phase")) out.phase_ = read_phases(table, name);
 
   if (std::all_of(kWrenchColumns.begin(), kWrenchColumns.end(),
                   [&](const char* c) { return table.has(c); })) {

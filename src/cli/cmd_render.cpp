@@ -1,0 +1,50 @@
+// biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … at a fixed frame rate,
+// optionally with a second trajectory (the Box2D ragdoll's, say) drawn translucent over it.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/image_options.hpp"
+#include "cli/robot_option.hpp"
+#include "render/animation.hpp"
+
+namespace biped9::cli {
+
+int run_render(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("csv", po::value<std::string>()->required()->value_name("FILE"),
+                        "trajectory (the simulator's CSV)")(
+      "out", po::value<std::string>()->required()->value_name("DIR"),
+      "output directory (created if needed)")(
+      "fps", po::value<std::string>()->default_value("30")->value_name("F"),
+      "frames per second of trajectory time")("ghost", po::value<std::string>()->value_name("CSV"),
+                                              "second trajectory drawn translucent over the first");
+  add_image_size_options(options);
+  add_robot_option(options);
+  po::variables_map vm;
+  if (!parse_options("render", "--csv FILE --out DIR [options]", options, args, vm)) return 0;
+
+  render::AnimationOptions animation;
+  const ImageSize size = image_size_from(vm);
+  animation.width = size.width;
+  animation.height = size.height;
+  animation.fps = parse_number("fps", vm["fps"].as<std::string>());
+  if (!(animation.fps > 0)) throw InputError("--fps: must be positive");
+  const model::Robot robot = robot_from(vm);
+  const render::Trajectory main = render::Trajectory::read(vm["csv"].as<std::string>());
+  std::optional<render::Trajectory> ghost;
+  if (vm.count("ghost")) {
+    const std::string file = vm["ghost"].as<std::string>();
+    ghost = render::Trajectory::read(file);
+    animation.ghost_label = std::filesystem::path(file).stem().string();
+  }
+
+  const std::string out = vm["out"].as<std::string>();
+  const std::size_t frames =
+      render::render_animation(robot, main, ghost ? &*ghost : nullptr, animation, out);
+  std::cout << "wrote " << frames << " frames (" << size.width << "x" << size.height << ") to "
+            << out << "\n";
+  return 0;
+}
+
+}  // namespace biped9::cli

@@ -1,0 +1,109 @@
+// Frames: the figure lands where the model's kinematics puts it. Each link's colour is at the
+// midpoint of its joints (projected with the frame's camera), each joint marker at its joint,
+// the background elsewhere; a translucent ghost blends each pixel once, even where its links
+// overlap; the same input renders the same pixels.
+#include <gtest/gtest.h>
+
+#include "model/kinematics.hpp"
+#include "render/figure.hpp"
+#include "render/pixels.hpp"
+#include "render/renderer.hpp"
+
+namespace biped9 {
+namespace {
+
+using test::pixel_at;
+using test::rgb_of;
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+// Legs apart (leg 1 forward, leg 2 back), torso leaning a little: no link covers another's
+// midpoint.
+model::VectorQ pose() {
+  model::VectorQ q;
+  q << 0.3, 1.05, 0.1, 0.5, -0.4, 0.1, -0.45, -0.5, 0.3;
+  return q;
+}
+
+render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {}) {
+  const model::Robot robot = model::Robot::table2();
+  render::Renderer renderer(kWidth, kHeight);
+  render::FrameInput in;
+  in.robot = &robot;
+  in.sample.q = q;
+  if (ghost) {
+    in.ghost = render::Sample{};
+    in.ghost->q = *ghost;
+  }
+  render::draw_frame(renderer.painter(), kWidth, kHeight, in);
+  render::Image image;
+  renderer.render(render::kFrameBackground, image);
+  return image;
+}
+
+model::Data kinematics(const model::VectorQ& q) {
+  model::Data d;
+  d.q = q;
+  model::forward_kinematics(model::Robot::table2(), d);
+  return d;
+}
+
+TEST(Frame, CameraFollowsTheHipAtAFixedScale) {
+  const render::Camera cam = render::follow_camera(kWidth, kHeight, 2.5);
+  EXPECT_EQ(cam.to_pixels({2.5, 0}), render::Vec2(640, static_cast<float>(0.82 * 720)));
+  const render::Vec2 d = cam.to_pixels({3.5, 1.0}) - cam.to_pixels({2.5, 0});
+  EXPECT_FLOAT_EQ(d.x(), 720 / 2.2);
+  EXPECT_FLOAT_EQ(d.y(), -720 / 2.2);  // up in the world is up in the image (row 0 on top)
+}
+
+TEST(Frame, LinksAndJointsAreWhereTheModelPutsThem) {
+  const model::VectorQ q = pose();
+  const render::Image image = render_pose(q);
+  const model::Data d = kinematics(q);
+  const render::Camera cam = render::follow_camera(kWidth, kHeight, q(0));
+
+  for (int leg = 0; leg < 2; ++leg) {
+    const auto& j = d.leg[leg].r_joint;  // hip, knee, ankle, toe
+    for (int k = 0; k < 3; ++k) {
+      const model::Vector2 mid = 0.5 * (j[k] + j[k + 1]);
+      EXPECT_EQ(pixel_at(image, cam.to_pixels(mid)), rgb_of(render::kLegColors[leg]))
+          << "leg " << leg + 1 << " link " << k;
+    }
+    for (int k = 0; k < 3; ++k)  // hip, knee, ankle markers
+      EXPECT_EQ(pixel_at(image, cam.to_pixels(j[k])), rgb_of(render::kJointColor))
+          << "leg " << leg + 1 << " joint " << k;
+  }
+  const model::Robot robot = model::Robot::table2();
+  const model::Vector2 torso_mid =
+      d.leg[0].r_joint[0] + d.R0v * model::Vector2(0, 0.5 * robot.torso.length);
+  EXPECT_EQ(pixel_at(image, cam.to_pixels(torso_mid)), rgb_of(render::kTorsoColor));
+
+  // Clear of the figure: 1.5 m either side of the hip, 0.8 m up (below the legend).
+  for (const double dx : {-1.5, 1.5})
+    EXPECT_EQ(pixel_at(image, cam.to_pixels({q(0) + dx, 0.8})), rgb_of(render::kFrameBackground));
+}
+
+TEST(Frame, GhostIsTranslucentAndCoversEachPixelOnce) {
+  // The ghost alone over the background: its pose 1 m ahead of the main figure.
+  const model::VectorQ q = pose();
+  model::VectorQ ghost = q;
+  ghost(0) += 1.0;
+  const render::Image image = render_pose(q, ghost);
+  const model::Data d = kinematics(ghost);
+  const render::Camera cam = render::follow_camera(kWidth, kHeight, q(0));
+
+  const std::array<double, 3> once = test::blend(render::kGhostColor, render::kFrameBackground);
+  const auto& j = d.leg[0].r_joint;
+  const test::Rgb thigh = pixel_at(image, cam.to_pixels(0.5 * (j[0] + j[1])));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(thigh[c], once[c], 1.0) << "channel " << c;
+  // The knee, where thigh and shank overlap, and the hip, where five links meet: the same.
+  EXPECT_EQ(pixel_at(image, cam.to_pixels(j[1])), thigh);
+  EXPECT_EQ(pixel_at(image, cam.to_pixels(j[0])), thigh);
+}
+
+TEST(Frame, SameInputSamePixels) {
+  EXPECT_EQ(render_pose(pose()).rgb, render_pose(pose()).rgb);
+}
+
+}  // namespace
+}  // namespace biped9
