@@ -9,6 +9,8 @@ namespace biped9::cli {
 
 int run_model(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
+int run_render(const std::vector<std::string>& args);
+int run_plot(const std::vector<std::string>& args);
 int run_compare(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
@@ -18,6 +20,9 @@ inline std::vector<Command> all_commands() {
        run_simulate},
       {"compare", "run the model and the Box2D ragdoll side by side and compare them",
        run_compare},
+      {"render", "draw a trajectory CSV as PNG frames (stick figure, forces, phases)",
+       run_render},
+      {"plot", "plot CSV columns into a PNG (ticks, legend, phases, log scale)", run_plot},
   };
 }
 
