@@ -1,5 +1,7 @@
 // Computed torque on the plan's outputs. The 9 accelerations q̈ solve, row block by row block,
 //   torso (support):   q̈_t = ÿ_t*                    y_t = (x_v, y_v, ψ_v)
+//                      or, with com_x, J_cx q̈ = ÿ_cx* − J̇_cx q̇ for the CoM's x first,
+//                      and with regulate_L, A_L q̈ = −K_d L − bias for the torso angle
 //   torso (flight):    H_t q̈ = −b_t                  (nothing acts on the torso rows of (41))
 //   held foot j:       J_cj q̈ = −J̇_cj q̇ − γ_j        (the contact, with its drift correction)
 //   free foot j:       J_cj q̈ = ÿ_j* − J̇_cj q̇        y_j = (toe x, toe y, foot angle) in Σ0
@@ -9,10 +11,13 @@
 // from (49):
 //   single support: inverse dynamics, 9 equations in (τ, F_c);
 //   double support: w = H q̈ + b needs Σ_j J_tjᵀ F_j = w_t (total force f, moment m about the
-//   hip) and τ_j = w_j − J_mjᵀ F_j. The forces split by the planned load share s:
-//   f_1 = s f, f_2 = (1 − s) f; each foot's moment n_j = (p_j − toe_jx) f_yj puts its centre of
-//   pressure p_j on the foot, and the one free choice left (Σ p_j f_yj fixed by m) takes the
-//   least-norm torques, the centres of pressure clamped to the feet;
+//   hip) and τ_j = w_j − J_mjᵀ F_j. The total wrench acts at the ZMP p = Σ p_j f_yj / f_y; the
+//   forces split as f_j = s_j f with s_front = (p − mid_rear)/(mid_front − mid_rear) clamped to
+//   [0, 1] (a foot being released capped, over the second half of the phase, by a smooth step
+//   down to zero so that it is unloaded by then); each
+//   foot's moment n_j = (p_j − toe_jx) f_yj puts its centre of pressure p_j on the foot, and the
+//   one free choice left (Σ p_j f_yj = p f_y) takes the least-norm torques, the centres of
+//   pressure clamped to the feet;
 //   flight: τ = (H q̈ + b)_legs.
 #include "sim/controller.hpp"
 
@@ -40,7 +45,13 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
     const double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() +
                                   d.leg[1].r_joint[2].x() + d.leg[1].toe.p.x());
     const double T = ph.hip_rest_time;
-    hip_from_state_ = {Quintic(T, {d.q(0), d.qd(0), 0}, {x_rest, 0, 0}),
+    double x = d.q(0), xd = d.qd(0);
+    if (ph.com_x) {
+      const CoMJacobian c = com_jacobian(robot_, d);
+      x = c.p.x();
+      xd = c.v.x();
+    }
+    hip_from_state_ = {Quintic(T, {x, xd, 0}, {x_rest, 0, 0}),
                        Quintic(T, {d.q(1), d.qd(1), 0}, {ph.hip_rest_y, 0, 0}),
                        Quintic(T, {d.q(2), d.qd(2), 0}, {0, 0, 0})};
   }
@@ -63,6 +74,70 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
           Quintic(T, {d.leg[j].theta[2], d.leg[j].omega[2], 0}, {std::numbers::pi / 2 + b, 0, 0})};
     }
   }
+}
+
+CoMJacobian com_jacobian(const model::Robot& robot, const model::Data& d) {
+  CoMJacobian c;
+  const double M = robot.total_mass();
+  const Vector2 Rr = d.R0v * robot.torso.r_cv;
+  c.J.setZero();
+  c.J.leftCols<2>().setIdentity();
+  c.J.col(2) = Vector2(-Rr.y(), Rr.x());
+  c.J *= robot.torso.mass;
+  c.p = robot.torso.mass * d.torso_cm;
+  c.Jdot_qd = -robot.torso.mass * d.qd(2) * d.qd(2) * Rr;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const int o = model::leg_offset(j);
+    Eigen::Matrix<double, 6, 1> qd_p;
+    qd_p << d.qd.head<3>(), d.qd.segment<3>(o);
+    for (int k = 0; k < model::kNlinks; ++k) {
+      const double m = robot.legs[j][k].mass;
+      const model::PointMotion& cm = d.leg[j].cm[k];
+      c.J.leftCols<3>() += m * cm.mmJ_v.leftCols<3>();
+      c.J.middleCols<3>(o) += m * cm.mmJ_v.rightCols<3>();
+      c.p += m * cm.p;
+      c.Jdot_qd += m * cm.mmJdot_v * qd_p;
+    }
+  }
+  c.J /= M;
+  c.p /= M;
+  c.Jdot_qd /= M;
+  c.v = c.J * d.qd;
+  return c;
+}
+
+// L = Σ m_b (p_b − c) × v_b + I_b ω_b; since Σ m_b (v_b − ċ) × v_b = 0,
+// L̇ = Σ m_b (p_b − c) × (J_b q̈ + J̇_b q̇) + I_b J_ωb q̈.
+CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::Data& d) {
+  const Vector2 c = com_jacobian(robot, d).p;
+  const auto cross = [](const Vector2& a, const Vector2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
+  CentroidalMomentum m{0.0, 0.0, Eigen::Matrix<double, 1, model::kNq>::Zero()};
+  // Torso: J = [I, ẑ × R r], J̇ q̇ = −ψ̇² R r, J_ω = e_ψ.
+  const Vector2 Rr = d.R0v * robot.torso.r_cv, r_t = d.torso_cm - c;
+  const double m_t = robot.torso.mass;
+  m.A_L(0) += m_t * cross(r_t, Vector2::UnitX());
+  m.A_L(1) += m_t * cross(r_t, Vector2::UnitY());
+  m.A_L(2) += m_t * cross(r_t, Vector2(-Rr.y(), Rr.x())) + robot.torso.inertia;
+  m.bias += m_t * cross(r_t, -d.qd(2) * d.qd(2) * Rr);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const int o = model::leg_offset(j);
+    Eigen::Matrix<double, 6, 1> qd_p;
+    qd_p << d.qd.head<3>(), d.qd.segment<3>(o);
+    for (int k = 0; k < model::kNlinks; ++k) {
+      const model::Link& link = robot.legs[j][k];
+      const model::PointMotion& cm = d.leg[j].cm[k];
+      const Vector2 r = cm.p - c;
+      for (int i = 0; i < 6; ++i)
+        m.A_L(i < 3 ? i : o + i - 3) += link.mass * cross(r, cm.mmJ_v.col(i));
+      m.A_L(2) += link.inertia;
+      m.A_L.segment(o, k + 1).array() += link.inertia;
+      m.bias += link.mass * cross(r, cm.mmJdot_v * qd_p);
+    }
+  }
+  m.L = m.A_L.dot(d.qd);
+  return m;
 }
 
 std::array<Ref, 3> GaitController::hip_ref(double tau) const {
@@ -94,7 +169,19 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   } else {
     A.topLeftCorner<3, 3>().setIdentity();
     for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
-    out.e_track = (out.hip_ref.head<2>() - d.q.head<2>()).norm();
+    double x = d.q(0);
+    if (ph.com_x) {
+      const CoMJacobian c = com_jacobian(robot_, d);
+      A.row(0) = c.J.row(0);
+      x = c.p.x();
+      rhs(0) = pd(hip[0], x, c.v.x()) - c.Jdot_qd.x();
+    }
+    if (ph.regulate_L) {
+      const CentroidalMomentum m = centroidal_momentum(robot_, d);
+      A.row(2) = m.A_L;
+      rhs(2) = -kd_ * m.L - m.bias;
+    }
+    out.e_track = std::hypot(out.hip_ref(0) - x, out.hip_ref(1) - d.q(1));
   }
 
   for (int j = 0; j < model::kNlegs; ++j) {
@@ -158,21 +245,36 @@ void GaitController::distribute_double_support(const model::Data& d, double tau,
                                                ControlOutput& out) const {
   const GaitPhase& ph = phase();
   const model::VectorQ w = d.H * qdd + d.C_qd + d.g;
-  const double s = ph.share1_from + (ph.share1_to - ph.share1_from) * smooth_step(tau, ph.duration);
   const Vector2 f = w.head<2>();
-  const double share[2] = {s, 1.0 - s};
+  double lo[2], hi[2];
+  for (int j = 0; j < 2; ++j) {
+    lo[j] = std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
+    hi[j] = std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
+  }
+  // ZMP: the moment about the hip of f at (p, 0) is (p − x_v) f_y + y_v f_x = m.
+  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) - d.q(1) * f.x()) / f.y() : 0.0;
+  const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+  double share[2] = {0.5, 0.5};
+  if (std::abs(mid[0] - mid[1]) > 1e-9) {
+    share[0] = std::clamp((zmp - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
+    share[1] = 1.0 - share[0];
+  }
+  const double cap = 1.0 - smooth_step(tau - 0.5 * ph.duration, 0.5 * ph.duration);
+  for (int j = 0; j < 2; ++j)
+    if (ph.release.held(j) && share[j] > cap) {
+      share[1 - j] += share[j] - cap;
+      share[j] = cap;
+    }
 
-  // Per foot: force, toe, bounds of the centre of pressure, and τ_j = c_j − p_j d_j.
+  // Per foot: force, and τ_j = c_j − p_j d_j in its centre of pressure p_j.
   Vector2 f_j[2];
-  double lo[2], hi[2], fy[2];
+  double fy[2];
   Vector3 c[2], dd[2];
   double R = w(2);
   for (int j = 0; j < 2; ++j) {
     const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
     f_j[j] = share[j] * f;
     fy[j] = f_j[j].y();
-    lo[j] = std::min(d.leg[j].r_joint[2].x(), toe.x());
-    hi[j] = std::max(d.leg[j].r_joint[2].x(), toe.x());
     R -= r.x() * f_j[j].y() - r.y() * f_j[j].x() - toe.x() * fy[j];
     const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
     c[j] = w.segment<3>(model::leg_offset(j)) -

@@ -4,7 +4,8 @@
 //   pressure x − ẍ/ω² stays at p; at the ends v0 = k d with k = (ω/2) coth(ωT/2);
 // - double support: a quintic joins (p + d/2, v0, ω² d/2) to (p' − d/2, v0, −ω² d/2), carrying
 //   the centre of pressure from p to p'; a step length L is then d + v0 T_ds, d = L/(1 + k T_ds);
-// - starting from rest and stopping are quintics from and to zero velocity.
+// - a walk starts in single support at the pendulum's speed (as the paper's step does) and stops
+//   with a quintic to rest.
 #include "sim/gait.hpp"
 
 #include <cmath>
@@ -103,11 +104,26 @@ void check_reach(const model::Robot& robot, const GaitPlan& plan, const std::str
   }
 }
 
-// q0 from the first phase's references by IK, q̇0 from their velocities through J_c.
+// q0 from the first phase's references by IK (with com_x, the hip shifted until the CoM is on
+// its reference), q̇0 from their velocities through J_c.
 void initial_state(const model::Robot& robot, GaitPlan& plan) {
-  const GaitPhase& ph = plan.phases.front();
+  GaitPhase& ph = plan.phases.front();
   model::VectorQ q;
   leg_angles(robot, ph, 0.0, q);
+  if (ph.com_x) {
+    const double target = ph.hip_x(0).p;
+    double hip_x = target;
+    for (int it = 0; it < 50; ++it) {
+      model::Data d;
+      model::compute_terms(robot, q, model::VectorQ::Zero(), d);
+      const double err = model::compute_energetics(robot, d).com.x() - target;
+      if (std::abs(err) < 1e-15) break;
+      hip_x -= err;
+      GaitPhase shifted = ph;
+      shifted.hip_x = Quintic::hold(hip_x);
+      leg_angles(robot, shifted, 0.0, q);
+    }
+  }
   model::VectorQ qd = model::VectorQ::Zero();
   qd.head<3>() << ph.hip_x(0).v, ph.hip_y(0).v, ph.psi(0).v;
   model::Data d;
@@ -155,12 +171,11 @@ GaitPhase single_support(const model::Robot& robot, int stance, double stance_to
 }
 
 GaitPhase double_support(const model::Robot& robot, PhaseEnd end, double T, HipX x,
-                         double hip_height, double toe1, double toe2, double share1_from,
-                         double share1_to) {
+                         double hip_height, double toe1, double toe2,
+                         model::Contacts release = {}) {
   GaitPhase ph = torso_held(Phase::double_support, end, T, x, hip_height);
   ph.feet = {flat_foot_with_toe(robot, 0, toe1), flat_foot_with_toe(robot, 1, toe2)};
-  ph.share1_from = share1_from;
-  ph.share1_to = share1_to;
+  ph.release = release;
   return ph;
 }
 
@@ -208,7 +223,6 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "single_support", p.single_support);
   require_positive(name, "double_support", p.double_support);
-  require_positive(name, "start", p.start);
   require_positive(name, "stop", p.stop);
   require(p.settle >= 0, name, "settle", p.settle, "must not be negative");
   const double L = p.step_length, h = p.hip_height;
@@ -225,13 +239,6 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   GaitPlan plan;
   plan.mu = p.mu;
   plan.hip_advance = p.steps * L;
-  // Start: at rest between the feet (leg 1's toe at 0, leg 2's one step behind), onto leg 1.
-  const double x_rest = mid(0) - 0.5 * L;
-  GaitPhase start = double_support(robot, PhaseEnd::release, p.start,
-                                   Quintic(p.start, {x_rest, 0, 0}, {mid(0) - 0.5 * d, v0, -a0}), h,
-                                   0.0, -L, 0.5, 1.0);
-  start.release = {false, true};
-  plan.phases.push_back(start);
   for (int s = 0; s < p.steps; ++s) {
     const int stance = s % 2;
     plan.phases.push_back(single_support(robot, stance, s * L, (s - 1) * L, (s + 1) * L,
@@ -240,19 +247,17 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
     const double toe_stance = s * L, toe_new = (s + 1) * L;
     const double toe1 = stance == 0 ? toe_stance : toe_new,
                  toe2 = stance == 0 ? toe_new : toe_stance;
-    const double from1 = stance == 0 ? 1.0 : 0.0;  // all load on the old stance foot
     if (s + 1 < p.steps) {
-      GaitPhase ds = double_support(
+      plan.phases.push_back(double_support(
           robot, PhaseEnd::release, p.double_support,
           Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}), h,
-          toe1, toe2, from1, 1.0 - from1);
-      ds.release = {stance == 0, stance == 1};
-      plan.phases.push_back(ds);
+          toe1, toe2, {stance == 0, stance == 1}));
     } else {
-      const double x_end = 0.5 * (mid(s) + mid(s + 1));
+      // To rest 3 m (steps · L) ahead of the start, between the feet.
+      const double x_end = mid(0) - 0.5 * d + p.steps * L;
       plan.phases.push_back(double_support(
           robot, PhaseEnd::time, p.stop + p.settle,
-          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), h, toe1, toe2, from1, 0.5));
+          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), h, toe1, toe2));
     }
   }
   check_reach(robot, plan, name, "step_length = " + fmt(L) + ", hip_height = " + fmt(h));
@@ -279,10 +284,12 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   GaitPlan plan;
   plan.mu = p.mu;
   GaitPhase crouch = double_support(robot, PhaseEnd::time, p.crouch_time, Quintic::hold(0.0),
-                                    p.stand_height, toe, toe, 0.5, 0.5);
+                                    p.stand_height, toe, toe);
   crouch.hip_y = Quintic(p.crouch_time, {p.stand_height, 0, 0}, {p.crouch_height, 0, 0});
+  crouch.com_x = true;  // the CoM over the feet: no horizontal force as the feet unload
   GaitPhase push = crouch;
   push.end = PhaseEnd::liftoff;
+  push.regulate_L = true;
   push.duration = p.push_time;
   // Ending with the hip decelerating faster than gravity, so the feet unload before the end.
   push.hip_y =
@@ -296,6 +303,7 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   }
   GaitPhase land = torso_held(Phase::double_support, PhaseEnd::time, p.land_time + p.settle,
                               Quintic::hold(0.0), p.stand_height);
+  land.com_x = true;
   land.hip_from_state = true;
   land.hip_rest_y = p.stand_height;
   land.hip_rest_time = p.land_time;

@@ -31,8 +31,12 @@ struct GaitPhase {
   PhaseEnd end = PhaseEnd::time;
   double duration = 0.0;  // s, planned
 
-  // Torso references in local time τ = t − t_entry.
+  // Torso references in local time τ = t − t_entry; with com_x, hip_x is the CoM's x instead.
   HipX hip_x;
+  bool com_x = false;
+  // Instead of the torso angle, drive the angular momentum about the CoM to zero (so that a
+  // flight that follows does not spin).
+  bool regulate_L = false;
   Quintic hip_y, psi;
   // Hip references restart from the actual state at entry: quintics from (x, ẋ), (y, ẏ), (ψ, ψ̇)
   // to rest at the middle of the feet, hip_rest_y and upright, in hip_rest_time.
@@ -46,9 +50,9 @@ struct GaitPhase {
   FootPose swing_from, swing_to;
   double clearance = 0.0, touchdown_speed = 0.0;
 
-  // Double support: foot 1's share of the load, from → to (smooth step).
-  double share1_from = 0.5, share1_to = 0.5;
-  model::Contacts release;  // feet let go at the end (PhaseEnd::release)
+  // Double support: the feet let go at the end (PhaseEnd::release); their share of the load is
+  // capped by 1 − smooth_step(τ, duration) so that they are unloaded by then.
+  model::Contacts release;
 
   // Flight: each foot moves from where it is at lift-off to `tuck` (ankle relative to the hip,
   // Σ0 axes, and pitch) in `tuck_time`.
@@ -70,7 +74,7 @@ struct StepParams {
 struct WalkParams {
   int steps = 6;
   double step_length = 0.5, hip_height = 1.0, single_support = 0.6, double_support = 0.2,
-         start = 0.8, stop = 1.0, settle = 0.3, clearance = 0.05, touchdown_speed = 0.05, mu = 0.8;
+         stop = 0.4, settle = 0.3, clearance = 0.05, touchdown_speed = 0.05, mu = 0.8;
 };
 struct JumpParams {
   double stand_height = 1.05, crouch_height = 0.85, takeoff_height = 1.03, takeoff_speed = 1.2,

@@ -135,7 +135,6 @@ Scenario load_scenario(const std::string& file) {
                             {"hip_height", &s.walk.hip_height},
                             {"single_support", &s.walk.single_support},
                             {"double_support", &s.walk.double_support},
-                            {"start", &s.walk.start},
                             {"stop", &s.walk.stop},
                             {"settle", &s.walk.settle},
                             {"clearance", &s.walk.clearance},

@@ -294,11 +294,12 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
       result.end_time = t;
       return result;
     }
+    tr.plan_index = int(ctl->index()) + 1;
     const Phase next = ctl->plan().phases[ctl->index() + 1].phase;
     if (tr.to != next)
       return fail(t, tr.cause + " left the robot in " + phase_name(tr.to) + ", the plan expects " +
                          phase_name(next));
-    if (tr.impact || tr.to != tr.from) result.transitions.push_back(tr);
+    result.transitions.push_back(tr);
     run.contacts = after;
     run.eval(t, xe, ee);
     ctl->enter(ctl->index() + 1, t, ee.d);

@@ -42,11 +42,12 @@ struct Sample {
   std::array<model::Vector2, 2> ankle, toe;
 };
 
-// A phase change, with what the impact did when there was one.
+// A change of contact phase or of planned phase, with what the impact did when there was one.
 struct Transition {
   double t;
   Phase from, to;
   std::string cause;
+  int plan_index = -1;  // the plan's phase from here on (-1: the run ended)
   bool impact = false;
   double kinetic_before = 0, kinetic_after = 0;  // J
   double residual = 0;  // max |J_c q̇⁺| over the feet held after it, m/s
