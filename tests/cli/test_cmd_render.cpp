@@ -1,0 +1,151 @@
+// `biped9 render` and `biped9 plot`: a good run writes the frames (or the plot) and one line;
+// bad input exits 2 with one line on stderr, nothing on stdout and no output file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "support/gait_csv.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_command;
+
+const std::string kExe = BIPED9_EXE;
+
+// A temporary directory holding walk.csv (0.3 s of a synthetic walk) and torso.csv (columns
+// of the torso scenarios, no phase).
+class CmdRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::write_gait_csv(csv_, test::synthetic_walk(0.3, 0.01));
+    dir_.file("torso.csv", "t,x_k,e_p\n0,1,0\n0.5,2,-1e-12\n1,3,1e-9\n");
+  }
+  std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
+  std::vector<std::string> listing() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_.path()))
+      out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  test::TempDir dir_;
+  std::string csv_ = path("walk.csv");
+};
+
+TEST_F(CmdRender, WritesOneFramePerSampleTime) {
+  const auto r = run_command(kExe + " render --csv " + csv_ + " --out " + path("frames") +
+                             " --width 160 --height 90 --fps 10 --ghost " + csv_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, "wrote 4 frames (160x90) to " + path("frames") + "\n");
+  for (int k = 0; k < 4; ++k) {
+    const std::string png =
+        test::slurp(fs::path(path("frames")) / ("frame_0000" + std::to_string(k) + ".png"));
+    EXPECT_EQ(png.substr(0, 4), "\x89PNG") << k;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(path("frames")), fs::directory_iterator()), 4);
+}
+
+TEST_F(CmdRender, PlotsColumnsOnLinearAndLogAxes) {
+  for (const std::string& args : {" --csv " + csv_ + " --columns q1,q2,q3 --title Joints",
+                                  " --csv " + csv_ + " --columns fy1,t --log --x x",
+                                  " --csv " + path("torso.csv") + " --columns x_k,e_p"}) {
+    const auto r = run_command(kExe + " plot" + args + " --out " + path("plot.png") +
+                               " --width 400 --height 300");
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "wrote " + path("plot.png") + "\n");
+    EXPECT_EQ(test::slurp(path("plot.png")).substr(0, 4), "\x89PNG");
+    fs::remove(path("plot.png"));
+  }
+}
+
+struct BadArgs {
+  const char* name;
+  const char* args;     // after the command; CSV and OUT stand for walk.csv and the output
+  const char* message;  // a part of the one error line
+};
+
+class CmdRenderBadInput : public CmdRender, public ::testing::WithParamInterface<BadArgs> {
+ protected:
+  std::string expand(std::string s) const {
+    for (const auto& [key, value] : {std::pair<std::string, std::string>{"CSV", csv_},
+                                     {"OUT", path("out")},
+                                     {"BLOCKED", path("walk.csv") + "/sub"},
+                                     {"TORSO", path("torso.csv")}})
+      for (std::size_t at; (at = s.find(key)) != std::string::npos;)
+        s.replace(at, key.size(), value);
+    return s;
+  }
+};
+
+TEST_P(CmdRenderBadInput, ExitsTwoWithOneLineAndWritesNothing) {
+  const auto before = listing();
+  const auto r = run_command(kExe + " " + expand(GetParam().args));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("biped9: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  EXPECT_NE(r.err.find(expand(GetParam().message)), std::string::npos) << r.err;
+  EXPECT_EQ(listing(), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CmdRenderBadInput,
+    ::testing::Values(
+        BadArgs{"RenderMissingCsv", "render --csv /nonexistent.csv --out OUT",
+                "/nonexistent.csv: cannot be read"},
+        BadArgs{"RenderZeroWidth", "render --csv CSV --out OUT --width 0",
+                "--width: '0' is not a whole number from 1 to 8192"},
+        BadArgs{"RenderNegativeHeight", "render --csv CSV --out OUT --height -5",
+                "--height: '-5' is not a whole number"},
+        BadArgs{"RenderFractionalWidth", "render --csv CSV --out OUT --width 12.5",
+                "--width: '12.5' is not a whole number"},
+        BadArgs{"RenderHugeWidth", "render --csv CSV --out OUT --width 100000",
+                "--width: '100000' is not a whole number"},
+        BadArgs{"RenderZeroFps", "render --csv CSV --out OUT --fps 0", "--fps: must be positive"},
+        BadArgs{"RenderFpsNotANumber", "render --csv CSV --out OUT --fps fast",
+                "--fps: 'fast' is not a number"},
+        BadArgs{"RenderMissingGhost", "render --csv CSV --out OUT --ghost /nonexistent.csv",
+                "/nonexistent.csv: cannot be read"},
+        BadArgs{"RenderNotATrajectory", "render --csv TORSO --out OUT", "no column 'x'"},
+        BadArgs{"RenderUnwritableOut", "render --csv CSV --out BLOCKED",
+                "cannot create the directory"},
+        BadArgs{"RenderBadRobot", "render --csv CSV --out OUT --robot /nonexistent.json",
+                "/nonexistent.json: cannot be read"},
+        BadArgs{"RenderMissingOut", "render --csv CSV", "the option '--out' is required"},
+        BadArgs{"PlotUnknownColumn", "plot --csv CSV --columns q1,nope --out OUT.png",
+                "no column 'nope'"},
+        BadArgs{"PlotUnknownX", "plot --csv CSV --columns q1 --x nope --out OUT.png",
+                "no column 'nope'"},
+        BadArgs{"PlotEmptyColumnName", "plot --csv CSV --columns q1,,q2 --out OUT.png",
+                "--columns: 'q1,,q2' has an empty name"},
+        BadArgs{"PlotLogOfNonPositive", "plot --csv CSV --columns fy1,n1 --log --out OUT.png",
+                "--log: column 'n1' of CSV has no positive value"},
+        BadArgs{"PlotMissingCsv", "plot --csv /nonexistent.csv --columns q1 --out OUT.png",
+                "/nonexistent.csv: cannot be read"},
+        BadArgs{"PlotZeroHeight", "plot --csv CSV --columns q1 --out OUT.png --height 0",
+                "--height: '0' is not a whole number"},
+        BadArgs{"PlotUnwritableOut", "plot --csv CSV --columns q1 --out BLOCKED.png",
+                "cannot write BLOCKED.png"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(CmdRenderHelp, DocumentsTheOptions) {
+  const auto render = run_command(kExe + " render --help");
+  EXPECT_EQ(render.status, 0);
+  for (const char* option : {"--csv", "--out", "--width", "--height", "--fps", "--ghost"})
+    EXPECT_NE(render.out.find(option), std::string::npos) << option;
+  const auto plot = run_command(kExe + " plot --help");
+  EXPECT_EQ(plot.status, 0);
+  for (const char* option : {"--columns", "--title", "--log", "--x"})
+    EXPECT_NE(plot.out.find(option), std::string::npos) << option;
+}
+
+}  // namespace
+}  // namespace biped9
