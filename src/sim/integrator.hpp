@@ -38,6 +38,7 @@ class Stepper {
       dense_ = boost::numeric::odeint::make_dense_output(
           s_.abs_tol, s_.rel_tol, s_.dt, boost::numeric::odeint::runge_kutta_dopri5<State>());
       dense_.initialize(x, t, std::min(s_.dt, 1e-4));
+      clipped_ = false;
     }
   }
 
@@ -51,12 +52,15 @@ class Stepper {
       t1_ = (h == t_max - t0_) ? t_max : t0_ + h;
       return t1_;
     }
+    // A step clipped at t_max leaves the dense output valid over it until the next step.
+    if (clipped_) dense_.initialize(x0_, t0_, dense_.current_time_step());
+    clipped_ = false;
     const auto [a, b] = dense_.do_step(std::ref(system_));
     (void)a;
     if (b >= t_max) {
       dense_.calc_state(t_max, x1_);
       t1_ = t_max;
-      dense_.initialize(x1_, t1_, dense_.current_time_step());
+      clipped_ = true;
     } else {
       t1_ = b;
       x1_ = dense_.current_state();
@@ -89,6 +93,7 @@ class Stepper {
   mutable boost::numeric::odeint::runge_kutta4<State> rk4_;
   mutable Dense dense_;
   double t0_ = 0, t1_ = 0;
+  bool clipped_ = false;
   State x0_{}, x1_{};
 };
 

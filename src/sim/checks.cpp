@@ -1,0 +1,206 @@
+// Contact forces of held feet (MODEL.md): f_y ≥ 0, |f_x| ≤ μ f_y, and the centre of pressure on
+// the foot, n ∈ [(x_ankle − x_toe) f_y, 0] (the linear form of p_x ∈ [x_ankle, x_toe], defined
+// as f_y → 0). Flight: E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso:
+// Kirchhoff against Lagrange and both against the closed form.
+#include "sim/checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace biped9::sim {
+namespace {
+
+std::string at(double t, const char* what = "") {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "t = %.3f s%s", t, what);
+  return buf;
+}
+
+// Tracks the worst value and where it occurred.
+struct Worst {
+  double value = 0.0;
+  std::string where = "";
+  void add(double v, const std::string& w) {
+    if (v > value || where.empty()) {
+      value = v;
+      where = w;
+    }
+  }
+};
+
+void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  const Scenario& s = run.scenario;
+  Worst gap, k, l;
+  for (const TorsoSample& x : run.torso) {
+    const model::Vector3 exact =
+        torso_closed_form(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, x.t);
+    gap.add(x.e_p, at(x.t));
+    k.add((x.q_k.head<2>() - exact.head<2>()).norm(), at(x.t));
+    l.add((x.q_l.head<2>() - exact.head<2>()).norm(), at(x.t));
+  }
+  out.push_back(
+      {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, 1e-9, false, "m", gap.where});
+  out.push_back({"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where});
+  out.push_back({"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where});
+}
+
+void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  const auto& v = run.sim.samples;
+  if (v.empty()) return;
+  const model::Energetics& e0 = v.front().e;
+  const double E0 = e0.kinetic + e0.potential, scale = e0.kinetic + std::abs(e0.potential);
+  Worst dE, dvx, dL, dy;
+  for (const Sample& x : v) {
+    const double t = x.t - v.front().t;
+    dE.add(std::abs(x.e.kinetic + x.e.potential - E0) / scale, at(x.t));
+    dvx.add(std::abs(x.e.com_velocity.x() - e0.com_velocity.x()), at(x.t));
+    dL.add(std::abs(x.e.angular_momentum - e0.angular_momentum), at(x.t));
+    const double y = e0.com.y() + e0.com_velocity.y() * t - 0.5 * robot.gravity * t * t;
+    dy.add(std::abs(x.e.com.y() - y), at(x.t));
+  }
+  out.push_back({"energy drift, relative", dE.value, 1e-8, false, "", dE.where});
+  out.push_back({"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where});
+  out.push_back(
+      {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where});
+  out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
+}
+
+void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  const auto& v = run.sim.samples;
+  const GaitPlan& plan = *run.plan;
+  const double W = robot.weight(), mu = plan.mu;
+  Worst neg, fric, cop, drift, track;
+  double fy_sum = 0;
+  int fy_n = 0;
+  for (const Sample& x : v) {
+    const model::Contacts held = contacts_of(x.phase);
+    for (int j = 0; j < model::kNlegs; ++j) {
+      if (!held.held(j)) continue;
+      const double fx = x.F_c(3 * j), fy = x.F_c(3 * j + 1), n = x.F_c(3 * j + 2);
+      const char* foot = j == 0 ? ", foot 1" : ", foot 2";
+      neg.add(-fy, at(x.t, foot));
+      fric.add(std::abs(fx) - mu * fy, at(x.t, foot));
+      cop.add(std::max(n, (x.ankle[j].x() - x.toe[j].x()) * fy - n), at(x.t, foot));
+      if (held.count() == 1) {
+        fy_sum += fy;
+        ++fy_n;
+      }
+    }
+    drift.add(x.drift, at(x.t));
+    track.add(x.e_track, at(x.t));
+  }
+  out.push_back(
+      {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
+  out.push_back(
+      {"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N", neg.where});
+  out.push_back(
+      {"friction cone |fx| - mu fy, worst", fric.value, 1e-6 * W, false, "N", fric.where});
+  out.push_back({"centre of pressure off the foot, worst moment", cop.value, 1e-6 * W, false, "N m",
+                 cop.where});
+  out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where});
+  out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where});
+  if (fy_n > 0)
+    out.push_back({"mean single-support normal force / weight - 1",
+                   std::abs(fy_sum / fy_n / W - 1.0), 0.02, false, "",
+                   "mean " + std::to_string(fy_sum / fy_n) + " N"});
+
+  Worst residual, gained;
+  int impacts = 0;
+  for (const Transition& t : run.sim.transitions) {
+    if (!t.impact) continue;
+    ++impacts;
+    residual.add(t.residual, at(t.t));
+    gained.add(t.kinetic_after - t.kinetic_before, at(t.t));
+  }
+  if (impacts) {
+    out.push_back({"impact |J_c qd+|, max", residual.value, 1e-10, false, "m/s", residual.where});
+    out.push_back(
+        {"impact kinetic energy gained, max", gained.value, 1e-9, false, "J", gained.where});
+  }
+  if (!v.empty() && plan.hip_advance > 0) {
+    const double adv = v.back().q(0) - v.front().q(0);
+    out.push_back({"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
+                   "advanced " + std::to_string(adv) + " m"});
+  }
+}
+
+// Walk: single supports alternate legs, one per step.
+void walk_checks(const ScenarioRun& run, std::vector<Check>& out) {
+  int steps = 0;
+  Phase last = Phase::flight;
+  bool alternate = true;
+  for (const Transition& t : run.sim.transitions)
+    if (t.to == Phase::single1 || t.to == Phase::single2) {
+      alternate = alternate && t.to != last;
+      last = t.to;
+      ++steps;
+    }
+  if (!run.sim.samples.empty() && run.sim.samples.front().phase != Phase::double_support) {
+    alternate = alternate && run.sim.samples.front().phase != last;
+    ++steps;
+  }
+  out.push_back({"alternating single supports", alternate ? double(steps) : 0.0,
+                 double(run.scenario.walk.steps), true, "steps", ""});
+}
+
+// Jump: flight of at least 0.1 s with p following gravity and L constant; ends standing.
+void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  const auto& v = run.sim.samples;
+  double t_up = -1, t_down = -1;
+  for (const Transition& t : run.sim.transitions) {
+    if (t.to == Phase::flight) t_up = t.t;
+    if (t.from == Phase::flight) t_down = t.t;
+  }
+  out.push_back(
+      {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""});
+  Worst dp, dL;
+  const Sample* first = nullptr;
+  const double M = robot.total_mass();
+  for (const Sample& x : v) {
+    if (x.phase != Phase::flight) continue;
+    if (!first) first = &x;
+    const double t = x.t - first->t;
+    const model::Vector2 p = first->e.linear_momentum + t * model::Vector2(0, -M * robot.gravity);
+    dp.add((x.e.linear_momentum - p).norm(), at(x.t));
+    dL.add(std::abs(x.e.angular_momentum - first->e.angular_momentum), at(x.t));
+  }
+  out.push_back(
+      {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where});
+  out.push_back({"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
+                 dL.where});
+  if (!v.empty()) {
+    const Sample& end = v.back();
+    const double off =
+        std::max(std::abs(end.q(1) - run.scenario.jump.stand_height), end.qd.cwiseAbs().maxCoeff());
+    out.push_back(
+        {"back to standing: hip height and velocity error", off, 1e-3, false, "", at(end.t)});
+  }
+}
+
+}  // namespace
+
+std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot) {
+  std::vector<Check> out;
+  switch (run.scenario.kind) {
+    case ScenarioKind::torso:
+      torso_checks(run, robot, out);
+      break;
+    case ScenarioKind::flight:
+      flight_checks(run, robot, out);
+      break;
+    case ScenarioKind::step:
+      gait_checks(run, robot, out);
+      break;
+    case ScenarioKind::walk:
+      gait_checks(run, robot, out);
+      walk_checks(run, out);
+      break;
+    case ScenarioKind::jump:
+      gait_checks(run, robot, out);
+      jump_checks(run, robot, out);
+      break;
+  }
+  return out;
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,223 @@
+// The gait scenarios, measured from their samples and transitions: contact forces physical,
+// stance toes held, impacts plastic, the planned progress made (Sec. IV-B and beyond).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "model/terms.hpp"
+#include "scenario_runs.hpp"
+#include "sim/checks.hpp"
+#include "sim/impact.hpp"
+#include "sim/input_error.hpp"
+
+namespace biped9::sim {
+namespace {
+
+using test::scenario_run;
+using test::table2;
+
+constexpr double kWeight = 882.9;
+
+// Every held foot's wrench: f_y > 0, |f_x| ≤ μ f_y, CoP p = toe + n / f_y on the foot.
+void expect_physical_forces(const ScenarioRun& run, double min_fy) {
+  for (const Sample& s : run.sim.samples) {
+    const model::Contacts held = contacts_of(s.phase);
+    for (int j = 0; j < 2; ++j) {
+      if (!held.held(j)) {
+        EXPECT_EQ(s.F_c.segment<3>(3 * j).norm(), 0.0);
+        continue;
+      }
+      const double fx = s.F_c(3 * j), fy = s.F_c(3 * j + 1), n = s.F_c(3 * j + 2);
+      if (fy < min_fy) continue;  // unloading for a release: the moment form below still holds
+      EXPECT_GT(fy, 0.0) << s.t;
+      EXPECT_LE(std::abs(fx), 0.8 * fy) << s.t;
+      const double cop = s.toe[j].x() + n / fy;
+      EXPECT_GE(cop, s.ankle[j].x() - 1e-9) << s.t;
+      EXPECT_LE(cop, s.toe[j].x() + 1e-9) << s.t;
+    }
+  }
+}
+
+// Each held toe stays where it was when its contact began.
+double max_stance_toe_motion(const ScenarioRun& run) {
+  double worst = 0;
+  model::Vector2 anchor[2] = {model::Vector2::Zero(), model::Vector2::Zero()};
+  bool held_before[2] = {false, false};
+  for (const Sample& s : run.sim.samples) {
+    const model::Contacts held = contacts_of(s.phase);
+    for (int j = 0; j < 2; ++j) {
+      if (held.held(j) && !held_before[j]) anchor[j] = s.toe[j];
+      if (held.held(j)) worst = std::max(worst, (s.toe[j] - anchor[j]).norm());
+      held_before[j] = held.held(j);
+    }
+  }
+  return worst;
+}
+
+TEST(Step, SingleSupportOfSecIVB) {
+  const ScenarioRun& run = scenario_run("step");
+  ASSERT_EQ(run.sim.failure, "");
+  const auto& v = run.sim.samples;
+  double sum = 0;
+  for (const Sample& s : v) {
+    EXPECT_EQ(s.phase, Phase::single1);
+    sum += s.F_c(1);
+  }
+  EXPECT_LT(std::abs(sum / v.size() / kWeight - 1.0), 0.02);
+  expect_physical_forces(run, 0.0);
+  EXPECT_LT(max_stance_toe_motion(run), 1e-6);
+  EXPECT_NEAR(v.back().q(0) - v.front().q(0), 0.5, 1e-9);
+  // The swing toe goes from 0.5 m behind the stance toe to 0.5 m ahead of it.
+  EXPECT_NEAR(v.front().toe[1].x() - v.front().toe[0].x(), -0.5, 1e-12);
+  EXPECT_NEAR(v.back().toe[1].x() - v.back().toe[0].x(), 0.5, 1e-6);
+  // Touchdown located at the instant the reference lands (0.7 s), not at a step boundary.
+  ASSERT_EQ(run.sim.transitions.size(), 1u);
+  EXPECT_NEAR(run.sim.transitions[0].t, 0.7, 1e-9);
+  EXPECT_EQ(run.sim.transitions[0].to, Phase::double_support);
+}
+
+TEST(Walk, SixAlternatingStepsAdvanceThreeMetres) {
+  const ScenarioRun& run = scenario_run("walk");
+  ASSERT_EQ(run.sim.failure, "");
+  std::vector<Phase> singles = {run.sim.samples.front().phase};
+  int touchdowns = 0;
+  for (const Transition& t : run.sim.transitions) {
+    if (t.to == Phase::single1 || t.to == Phase::single2) singles.push_back(t.to);
+    touchdowns += t.impact;
+  }
+  ASSERT_EQ(singles.size(), 6u);
+  for (std::size_t i = 0; i < singles.size(); ++i)
+    EXPECT_EQ(singles[i], i % 2 ? Phase::single2 : Phase::single1);
+  EXPECT_EQ(touchdowns, 6);
+  expect_physical_forces(run, 1e-3 * kWeight);
+  EXPECT_LT(max_stance_toe_motion(run), 1e-6);
+  const auto& v = run.sim.samples;
+  EXPECT_NEAR(v.back().q(0) - v.front().q(0), 3.0, 1e-6);
+  EXPECT_LT(v.back().qd.cwiseAbs().maxCoeff(), 1e-6);  // at rest at the end
+}
+
+// MODEL.md's 10 s walk: the stance toes move less than 1e-6 m.
+TEST(Walk, TenSecondWalkKeepsStanceToes) {
+  Scenario s = find_scenario("walk");
+  s.walk.steps = 12;
+  s.settings.output_dt = 1e-2;
+  const ScenarioRun run = run_scenario(s, table2());
+  ASSERT_EQ(run.sim.failure, "");
+  EXPECT_GT(run.sim.samples.back().t, 10.0);
+  EXPECT_LT(max_stance_toe_motion(run), 1e-6);
+}
+
+TEST(Jump, FlightFollowsGravityAndLandsStanding) {
+  const ScenarioRun& run = scenario_run("jump");
+  ASSERT_EQ(run.sim.failure, "");
+  double up = -1, down = -1;
+  for (const Transition& t : run.sim.transitions) {
+    if (t.to == Phase::flight) up = t.t;
+    if (t.from == Phase::flight) down = t.t;
+  }
+  ASSERT_GT(up, 0);
+  EXPECT_GE(down - up, 0.1);
+  const Sample* first = nullptr;
+  int n = 0;
+  for (const Sample& s : run.sim.samples) {
+    if (s.phase != Phase::flight) continue;
+    if (!first) first = &s;
+    ++n;
+    const double t = s.t - first->t;
+    EXPECT_NEAR(s.e.linear_momentum.x(), first->e.linear_momentum.x(), 1e-8);
+    EXPECT_NEAR(s.e.linear_momentum.y(), first->e.linear_momentum.y() - 90.0 * 9.81 * t, 1e-8);
+    EXPECT_NEAR(s.e.angular_momentum, first->e.angular_momentum, 1e-8);
+  }
+  EXPECT_GT(n, 100);
+  expect_physical_forces(run, 1e-3 * kWeight);
+  const Sample& end = run.sim.samples.back();
+  EXPECT_NEAR(end.q(1), 1.05, 1e-6);
+  EXPECT_LT(end.qd.cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// Every touchdown of every gait: J_c q̇⁺ = 0 and no kinetic energy gained.
+TEST(Impacts, ArePlasticInEveryGait) {
+  int impacts = 0;
+  for (const char* name : {"step", "walk", "jump"}) {
+    for (const Transition& t : scenario_run(name).sim.transitions) {
+      if (!t.impact) continue;
+      ++impacts;
+      EXPECT_LT(t.residual, 1e-10) << name << " " << t.t;
+      EXPECT_LE(t.kinetic_after, t.kinetic_before) << name << " " << t.t;
+    }
+  }
+  EXPECT_EQ(impacts, 1 + 6 + 1);
+}
+
+// plastic_impact at random states: H (q̇⁺ − q̇⁻) = J_aᵀ Λ, J_a q̇⁺ = 0, ΔK ≤ 0.
+TEST(Impacts, SolveTheImpactEquations) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 50; ++i) {
+    model::VectorQ q, qd;
+    for (int k = 0; k < 9; ++k) q(k) = u(rng), qd(k) = 2 * u(rng);
+    q(1) += 1.0;
+    model::Data d;
+    model::compute_terms(table2(), q, qd, d);
+    for (model::Contacts c : {model::Contacts{true, false}, model::Contacts{false, true},
+                              model::Contacts{true, true}}) {
+      const Impact imp = plastic_impact(d, c);
+      const model::VectorQ lhs = d.H * (imp.qd_plus - qd);
+      EXPECT_LT((lhs - d.Jc.transpose() * imp.impulse).cwiseAbs().maxCoeff(), 1e-10);
+      for (int j = 0; j < 2; ++j) {
+        if (!c.held(j)) continue;
+        EXPECT_LT((d.Jc.middleRows<3>(3 * j) * imp.qd_plus).cwiseAbs().maxCoeff(), 1e-12);
+      }
+      EXPECT_LE(imp.qd_plus.dot(d.H * imp.qd_plus), qd.dot(d.H * qd));
+    }
+  }
+}
+
+TEST(Determinism, SameScenarioSameBytes) {
+  for (const char* name : {"walk", "jump", "torso"}) {
+    const Scenario s = find_scenario(name);
+    EXPECT_EQ(csv_text(run_scenario(s, table2())), csv_text(scenario_run(name))) << name;
+  }
+}
+
+TEST(Integrators, Rk4AndDormandPrinceAgree) {
+  Scenario s = find_scenario("step");
+  s.settings.integrator = {Method::rk4, 2.5e-4, 0, 0};
+  const ScenarioRun rk4 = run_scenario(s, table2());
+  const ScenarioRun& dp = scenario_run("step");
+  // Both locate the touchdown at 0.7 s; the sample on it may fall either side.
+  EXPECT_NEAR(rk4.sim.transitions.at(0).t, dp.sim.transitions.at(0).t, 1e-9);
+  const std::size_t n = std::min(rk4.sim.samples.size(), dp.sim.samples.size());
+  EXPECT_GE(n, 700u);
+  for (std::size_t i = 0; i < n; i += 50) {
+    EXPECT_LT((rk4.sim.samples[i].q - dp.sim.samples[i].q).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(std::abs(rk4.sim.samples[i].F_c(1) - dp.sim.samples[i].F_c(1)), 1e-6);
+  }
+}
+
+TEST(Checks, AllPassOnTheBuiltInScenarios) {
+  for (const std::string& name : builtin_scenarios()) {
+    for (const Check& c : physics_checks(scenario_run(name), table2()))
+      EXPECT_TRUE(c.pass()) << name << ": " << c.name << " = " << c.value << " " << c.detail;
+  }
+}
+
+TEST(Plans, UnreachableTargetsAreRefusedBeforeTheRun) {
+  Scenario s = find_scenario("step");
+  s.step.step_length = 1.2;
+  try {
+    run_scenario(s, table2());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("step: step_length = 1.2, hip_height = 1.05: unreachable"),
+              std::string::npos)
+        << e.what();
+  }
+  s = find_scenario("walk");
+  s.walk.hip_height = 1.3;
+  EXPECT_THROW(run_scenario(s, table2()), InputError);
+}
+
+}  // namespace
+}  // namespace biped9::sim
