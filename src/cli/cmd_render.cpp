@@ -18,7 +18,9 @@ int run_render(const std::vector<std::string>& args) {
       "output directory (created if needed)")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
       "frames per second of trajectory time")("ghost", po::value<std::string>()->value_name("CSV"),
-                                              "second trajectory drawn translucent over the first");
+                                              "second trajectory drawn translucent over the first")(
+      "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
+      "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)");
   add_image_size_options(options);
   add_robot_option(options);
   po::variables_map vm;
@@ -35,8 +37,9 @@ int run_render(const std::vector<std::string>& args) {
   std::optional<render::Trajectory> ghost;
   if (vm.count("ghost")) {
     const std::string file = vm["ghost"].as<std::string>();
-    ghost = render::Trajectory::read(file);
-    animation.ghost_label = std::filesystem::path(file).stem().string();
+    const std::string suffix = vm["ghost-suffix"].as<std::string>();
+    ghost = render::Trajectory::read(file, suffix);
+    animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
   }
 
   const std::string out = vm["out"].as<std::string>();

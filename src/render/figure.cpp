@@ -82,7 +82,7 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
   const float width = static_cast<float>(cam.width);
   p.rect({0, row, width, height - row}, kGround);
 
-  // A tick every 0.5 m, labelled; longer at whole metres.
+  // A tick every 0.5 m, longer at whole metres, labelled where the label fits.
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;
   const TextStyle label{static_cast<int>(std::lround(14 * u)), kMuted, HAlign::center, VAlign::top};
   for (double k = std::ceil(2 * (cam.center_x - half_span)); k <= 2 * (cam.center_x + half_span);
@@ -91,7 +91,10 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
     const Vec2 top = cam.to_pixels({x, 0});
     const bool metre = std::fmod(k, 2.0) == 0;
     p.rect({top.x() - 0.75f * u, row, 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
-    p.text(top + Vec2(0, 18 * u), format_tick(x, 0.5) + " m", label);
+    const std::string text = format_tick(x, 0.5) + " m";
+    const float half_text = 0.5f * p.font().width(text, label.size_px);
+    if (top.x() - half_text >= 0 && top.x() + half_text <= width)  // whole labels only
+      p.text(top + Vec2(0, 18 * u), text, label);
   }
   p.rect({0, row - 1.25f * u, width, 2.5f * u}, kGroundLine);
 }

@@ -57,11 +57,12 @@ bool in_contact(Phase phase, int leg) {
          (phase == Phase::single2 && leg == 1);
 }
 
-Trajectory Trajectory::read(const std::string& file) {
-  return from_table(sim::CsvTable::read(file), file);
+Trajectory Trajectory::read(const std::string& file, const std::string& suffix) {
+  return from_table(sim::CsvTable::read(file), file, suffix);
 }
 
-Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& name) {
+Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& name,
+                                  const std::string& suffix) {
   if (table.rows() == 0) throw InputError(name + ": no rows");
   Trajectory out;
   out.t_ = table.numbers("t");
@@ -71,17 +72,17 @@ Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string&
 
   out.q_.resize(table.rows());
   for (int k = 0; k < model::kNq; ++k) {
-    const std::vector<double> column = table.numbers(kQColumns[k]);
+    const std::vector<double> column = table.numbers(kQColumns[k] + suffix);
     for (std::size_t i = 0; i < column.size(); ++i) out.q_[i](k) = column[i];
   }
 
   if (table.has("phase")) out.phase_ = read_phases(table, name);
 
   if (std::all_of(kWrenchColumns.begin(), kWrenchColumns.end(),
-                  [&](const char* c) { return table.has(c); })) {
+                  [&](const char* c) { return table.has(c + suffix); })) {
     out.wrench_.resize(table.rows());
     for (int k = 0; k < 6; ++k) {
-      const std::vector<double> column = table.numbers(kWrenchColumns[k]);
+      const std::vector<double> column = table.numbers(kWrenchColumns[k] + suffix);
       for (std::size_t i = 0; i < column.size(); ++i) {
         out.wrench_[i][k / 3].*kWrenchFields[k % 3] = column[i];
       }

@@ -49,10 +49,12 @@ struct Stance {
 class Trajectory {
  public:
   // From a table with at least the columns t and q (fx1, fy1, n1, fx2, fy2, n2 and phase
-  // optional); `name` names the file in errors. Throws InputError for a missing column, a
-  // table without rows, a t that does not increase, or an unknown phase.
-  static Trajectory from_table(const sim::CsvTable& table, const std::string& name);
-  static Trajectory read(const std::string& file);
+  // optional); the names of the q and wrench columns end in `suffix` (as "x_b2d", "fy1_b2d"
+  // in biped9 compare's CSV). `name` names the file in errors. Throws InputError for a missing
+  // column, a table without rows, a t that does not increase, or an unknown phase.
+  static Trajectory from_table(const sim::CsvTable& table, const std::string& name,
+                               const std::string& suffix = "");
+  static Trajectory read(const std::string& file, const std::string& suffix = "");
 
   double t_begin() const { return t_.front(); }
   double t_end() const { return t_.back(); }

@@ -43,7 +43,7 @@ void BM_RenderFrame(benchmark::State& state) {
   }
   state.counters["png_bytes"] = static_cast<double>(png.size());
 }
-BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // The rendering thread's share of `biped9 render`: record, render, resolve and read back.
 void BM_DrawFrame(benchmark::State& state) {
@@ -53,7 +53,7 @@ void BM_DrawFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.image.rgb.data());
   }
 }
-BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // The encoding thread's share: one frame to PNG in memory.
 void BM_EncodeFramePng(benchmark::State& state) {
@@ -66,6 +66,6 @@ void BM_EncodeFramePng(benchmark::State& state) {
   }
   state.counters["png_bytes"] = static_cast<double>(png.size());
 }
-BENCHMARK(BM_EncodeFramePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodeFramePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

@@ -52,6 +52,19 @@ TEST_F(CmdRender, WritesOneFramePerSampleTime) {
   EXPECT_EQ(std::distance(fs::directory_iterator(path("frames")), fs::directory_iterator()), 4);
 }
 
+TEST_F(CmdRender, GhostFromSuffixedColumns) {
+  // biped9 compare's layout: the model's q, then the ragdoll's with the suffix _b2d.
+  std::string compare = "t,x,y,psi,q1,q2,q3,q4,q5,q6";
+  for (const char* c : {"x", "y", "psi", "q1", "q2", "q3", "q4", "q5", "q6"})
+    compare += std::string(",") + c + "_b2d";
+  compare += "\n0,0,1.1,0,0,0,0,0,0,0,0.1,1.1,0,0.2,-0.2,0,-0.2,-0.1,0\n";
+  const auto r = run_command(kExe + " render --csv " + csv_ + " --out " + path("frames") +
+                             " --width 160 --height 90 --ghost " + dir_.file("cmp.csv", compare) +
+                             " --ghost-suffix _b2d");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote 10 frames (160x90) to " + path("frames") + "\n");
+}
+
 TEST_F(CmdRender, PlotsColumnsOnLinearAndLogAxes) {
   for (const std::string& args : {" --csv " + csv_ + " --columns q1,q2,q3 --title Joints",
                                   " --csv " + csv_ + " --columns fy1,t --log --x x",
@@ -114,6 +127,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "--fps: 'fast' is not a number"},
         BadArgs{"RenderMissingGhost", "render --csv CSV --out OUT --ghost /nonexistent.csv",
                 "/nonexistent.csv: cannot be read"},
+        BadArgs{"RenderGhostWithoutSuffixedColumns",
+                "render --csv CSV --out OUT --ghost CSV --ghost-suffix _b2d", "no column 'x_b2d'"},
         BadArgs{"RenderNotATrajectory", "render --csv TORSO --out OUT", "no column 'x'"},
         BadArgs{"RenderUnwritableOut", "render --csv CSV --out BLOCKED",
                 "cannot create the directory"},

@@ -86,6 +86,16 @@ TEST(Trajectory, PhaseAndForcesAreOptional) {
   EXPECT_TRUE(tr.stances().empty());
 }
 
+TEST(Trajectory, SuffixSelectsAnotherSetOfColumns) {
+  // biped9 compare's CSV: the model's q, then the ragdoll's with the suffix _b2d.
+  const std::string header =
+      "t,x,y,psi,q1,q2,q3,q4,q5,q6,x_b2d,y_b2d,psi_b2d,q1_b2d,q2_b2d,q3_b2d,q4_b2d,q5_b2d,q6_b2d\n";
+  const render::Trajectory tr = render::Trajectory::from_table(
+      sim::CsvTable::parse(header + "0,1,2,3,4,5,6,7,8,9,10,20,30,40,50,60,70,80,90\n", "c.csv"),
+      "c.csv", "_b2d");
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(tr.at(0).q(k), 10.0 * (k + 1)) << k;
+}
+
 void expect_refused(const std::string& rows, const std::string& header, const std::string& what) {
   try {
     parse(rows, header);
