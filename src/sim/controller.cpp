@@ -218,7 +218,17 @@ ControlOutput GaitController::control(double t, const model::Data& d,
     for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
     out.e_track = std::max(out.e_track, std::hypot(ref[0].p - y(0), ref[1].p - y(1)));
   }
-  out.qdd = A.partialPivLu().solve(rhs);
+  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
+    out.qdd = A.partialPivLu().solve(rhs);
+  } else {
+    // Torso rows are q̈_t itself: each leg's 3×3 block J_mj then gives its joints.
+    out.qdd.head<3>() = rhs.head<3>();
+    for (int j = 0; j < model::kNlegs; ++j) {
+      const int r = 3 + 3 * j, o = model::leg_offset(j);
+      const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * out.qdd.head<3>();
+      out.qdd.segment<3>(o) = A.block<3, 3>(r, o).partialPivLu().solve(b);
+    }
+  }
 
   out.F_c.setZero();
   switch (ph.phase) {

@@ -167,6 +167,8 @@ GaitPhase single_support(const model::Robot& robot, int stance, double stance_to
   ph.swing_to = flat_foot_with_toe(robot, swing, swing_to);
   ph.clearance = clearance;
   ph.touchdown_speed = touchdown_speed;
+  ph.swing_x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0});
+  ph.swing_pitch = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0});
   return ph;
 }
 
@@ -187,11 +189,11 @@ void require_positive(const std::string& name, const std::string& field, double 
 
 FootRef swing_reference(const GaitPhase& ph, double tau) {
   const double T = ph.duration;
-  const Ref x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0})(tau);
+  const Ref x = ph.swing_x(tau);
   Ref y = swing_height(tau, T, ph.clearance, ph.touchdown_speed);
   y.p += ph.swing_from.ankle.y() +
          (ph.swing_to.ankle.y() - ph.swing_from.ankle.y()) * smooth_step(tau, T);
-  const Ref b = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0})(tau);
+  const Ref b = ph.swing_pitch(tau);
   return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a), b.p, b.v, b.a};
 }
 

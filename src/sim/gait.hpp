@@ -46,9 +46,10 @@ struct GaitPhase {
   // Planned pose of each foot held in this phase (and of the swing foot at entry).
   std::array<FootPose, model::kNlegs> feet;
 
-  // Single support: the swing foot's ankle path.
+  // Single support: the swing foot's ankle path (x and pitch as quintics between the poses).
   FootPose swing_from, swing_to;
   double clearance = 0.0, touchdown_speed = 0.0;
+  Quintic swing_x, swing_pitch;
 
   // Double support: the feet let go at the end (PhaseEnd::release); their share of the load is
   // capped by 1 − smooth_step(τ, duration) so that they are unloaded by then.

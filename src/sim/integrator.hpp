@@ -17,7 +17,7 @@ enum class Method { rk4, dopri5 };
 
 struct IntegratorSettings {
   Method method = Method::dopri5;
-  double dt = 1e-3;        // RK4 step; Dormand–Prince first and largest step, s
+  double dt = 1e-2;        // RK4 step; Dormand–Prince largest step, s
   double abs_tol = 1e-10;  // Dormand–Prince error tolerances
   double rel_tol = 1e-10;
 };

@@ -8,13 +8,11 @@
 #include <boost/math/tools/roots.hpp>
 
 #include "model/terms.hpp"
+#include "sim/hybrid_system.hpp"
 #include "sim/impact.hpp"
 
 namespace biped9::sim {
 namespace {
-
-constexpr int kNx = 2 * model::kNq;
-using State = std::array<double, kNx>;
 
 std::string at_time(double t) {
   std::ostringstream s;
@@ -26,78 +24,6 @@ std::string at_time(double t) {
 double foot_height(const model::Data& d, int leg) {
   return std::min(d.leg[leg].r_joint[2].y(), d.leg[leg].toe.p.y());
 }
-
-model::Vector3 foot_pose(const model::Data& d, int leg) {
-  return {d.leg[leg].toe.p.x(), d.leg[leg].toe.p.y(), d.leg[leg].theta[2]};
-}
-
-// One run: the hybrid state (phase, anchors) and its evaluation at any (t, x).
-class Run {
- public:
-  Run(const model::Robot& robot, const SimSettings& s, GaitController* ctl)
-      : robot_(robot), s_(s), ctl_(ctl) {}
-
-  struct Eval {
-    model::Data d;
-    ControlOutput u;
-    model::ContactDynamics fd;
-    double drift = 0;
-  };
-
-  void eval(double t, const State& x, Eval& e) const {
-    model::compute_terms(robot_, Eigen::Map<const model::VectorQ>(x.data()),
-                         Eigen::Map<const model::VectorQ>(x.data() + model::kNq), e.d);
-    model::VectorC gamma = model::VectorC::Zero();
-    e.drift = 0;
-    const double w = s_.baumgarte;
-    for (int j = 0; j < model::kNlegs; ++j) {
-      if (!contacts.held(j)) continue;
-      const model::LegData& L = e.d.leg[j];
-      const model::Vector3 err = foot_pose(e.d, j) - anchor[j];
-      const model::Vector3 rate(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
-      gamma.segment<3>(3 * j) = 2 * w * rate + w * w * err;
-      e.drift = std::max(e.drift, err.head<2>().norm());
-    }
-    e.u = ctl_ ? ctl_->control(t, e.d, gamma) : ControlOutput{};
-    e.fd = model::forward_dynamics_contact(e.d, model::actuation(e.u.tau), contacts, gamma);
-  }
-
-  void rhs(const State& x, State& dx, double t) const {
-    eval(t, x, scratch_);
-    for (int i = 0; i < model::kNq; ++i) {
-      dx[i] = x[model::kNq + i];
-      dx[model::kNq + i] = scratch_.fd.qdd(i);
-    }
-  }
-
-  Sample sample(double t, const Eval& e) const {
-    Sample s;
-    s.t = t;
-    s.phase = phase_of(contacts);
-    s.q = e.d.q;
-    s.qd = e.d.qd;
-    s.tau = e.u.tau;
-    s.F_c = e.fd.F_c;
-    s.e = model::compute_energetics(robot_, e.d);
-    s.hip_ref = e.u.hip_ref;
-    s.e_track = e.u.e_track;
-    s.drift = e.drift;
-    for (int j = 0; j < model::kNlegs; ++j) {
-      s.ankle[j] = e.d.leg[j].r_joint[2];
-      s.toe[j] = e.d.leg[j].toe.p;
-    }
-    return s;
-  }
-
-  model::Contacts contacts;
-  std::array<model::Vector3, model::kNlegs> anchor{};
-
- private:
-  const model::Robot& robot_;
-  const SimSettings& s_;
-  GaitController* ctl_;
-  mutable Eval scratch_;
-};
 
 }  // namespace
 
@@ -119,12 +45,12 @@ SimResult Simulator::run_flight(const model::VectorQ& q0, const model::VectorQ& 
 
 SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const model::VectorQ& qd0,
                          Phase phase0, double t_end) {
-  using Eval = Run::Eval;
-  Run run(robot_, settings_, ctl);
+  using Eval = HybridSystem::Eval;
+  HybridSystem run(robot_, settings_, ctl);
   run.contacts = contacts_of(phase0);
   SimResult result;
 
-  State x;
+  HybridSystem::State x;
   for (int i = 0; i < model::kNq; ++i) {
     x[i] = q0(i);
     x[model::kNq + i] = qd0(i);
@@ -140,8 +66,9 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
   run.eval(0.0, x, e);
   Eval e0 = e;  // the evaluation at the start of the coming step
 
-  Stepper<kNx> stepper([&run](const State& s, State& ds, double t) { run.rhs(s, ds, t); },
-                       settings_.integrator);
+  Stepper<HybridSystem::kNx> stepper([&run](const HybridSystem::State& s, HybridSystem::State& ds,
+                                            double t) { run.rhs(s, ds, t); },
+                                     settings_.integrator);
   stepper.reset(0.0, x);
   long next_sample = 0;
   const auto emit_until = [&](double t_hi) {
@@ -174,7 +101,7 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
     const double t0 = t;
     t = stepper.step(t_stop);
     ++result.steps;
-    const State& x1 = stepper.state();
+    const HybridSystem::State& x1 = stepper.state();
     for (double v : x1)
       if (!std::isfinite(v)) {
         emit_until(t0);
@@ -234,9 +161,13 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
     }
 
     // A phase change at t.
-    State xe = first ? stepper.state_at(t) : x1;
+    HybridSystem::State xe = first ? stepper.state_at(t) : x1;
     Eval ee;
     run.eval(t, xe, ee);
+    // The last phase ends the run: its final row is the state at that instant.
+    const bool last = ctl->index() + 1 >= ctl->plan().phases.size();
+    if (last && (result.samples.empty() || result.samples.back().t < t - 1e-9))
+      result.samples.push_back(run.sample(t, ee));
     Transition tr;
     tr.t = t;
     tr.from = phase_of(run.contacts);
@@ -286,7 +217,6 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
     tr.to = phase_of(after);
 
     // The plan must agree; the last phase ends the run.
-    const bool last = ctl->index() + 1 >= ctl->plan().phases.size();
     if (expected != ph->end)
       return fail(t, std::string("unplanned ") + tr.cause + " in phase " + phase_name(tr.from));
     if (last) {

@@ -1,0 +1,56 @@
+#include "sim/hybrid_system.hpp"
+
+#include "model/terms.hpp"
+
+namespace biped9::sim {
+
+model::Vector3 foot_pose(const model::Data& d, int leg) {
+  return {d.leg[leg].toe.p.x(), d.leg[leg].toe.p.y(), d.leg[leg].theta[2]};
+}
+
+void HybridSystem::eval(double t, const State& x, Eval& e) const {
+  model::compute_terms(robot_, Eigen::Map<const model::VectorQ>(x.data()),
+                       Eigen::Map<const model::VectorQ>(x.data() + model::kNq), e.d);
+  model::VectorC gamma = model::VectorC::Zero();
+  e.drift = 0;
+  const double w = s_.baumgarte;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    if (!contacts.held(j)) continue;
+    const model::LegData& L = e.d.leg[j];
+    const model::Vector3 err = foot_pose(e.d, j) - anchor[j];
+    const model::Vector3 rate(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
+    gamma.segment<3>(3 * j) = 2 * w * rate + w * w * err;
+    e.drift = std::max(e.drift, err.head<2>().norm());
+  }
+  e.u = ctl_ ? ctl_->control(t, e.d, gamma) : ControlOutput{};
+  e.fd = model::forward_dynamics_contact(e.d, model::actuation(e.u.tau), contacts, gamma);
+}
+
+void HybridSystem::rhs(const State& x, State& dx, double t) const {
+  eval(t, x, scratch_);
+  for (int i = 0; i < model::kNq; ++i) {
+    dx[i] = x[model::kNq + i];
+    dx[model::kNq + i] = scratch_.fd.qdd(i);
+  }
+}
+
+Sample HybridSystem::sample(double t, const Eval& e) const {
+  Sample s;
+  s.t = t;
+  s.phase = phase_of(contacts);
+  s.q = e.d.q;
+  s.qd = e.d.qd;
+  s.tau = e.u.tau;
+  s.F_c = e.fd.F_c;
+  s.e = model::compute_energetics(robot_, e.d);
+  s.hip_ref = e.u.hip_ref;
+  s.e_track = e.u.e_track;
+  s.drift = e.drift;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    s.ankle[j] = e.d.leg[j].r_joint[2];
+    s.toe[j] = e.d.leg[j].toe.p;
+  }
+  return s;
+}
+
+}  // namespace biped9::sim

@@ -1,0 +1,45 @@
+// The simulator's right-hand side in one contact phase: the state x = (q, q̇), the held feet
+// and their anchors, the controller, and ẋ = (q̇, q̈) with q̈ from the KKT system of (49) under
+// Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor) of the held feet.
+#pragma once
+
+#include <array>
+
+#include "sim/simulator.hpp"
+
+namespace biped9::sim {
+
+// The pose (toe x, toe y, foot angle) of a foot, Σ0.
+model::Vector3 foot_pose(const model::Data& d, int leg);
+
+class HybridSystem {
+ public:
+  static constexpr int kNx = 2 * model::kNq;
+  using State = std::array<double, kNx>;
+
+  // `controller` may be null: zero torques.
+  HybridSystem(const model::Robot& robot, const SimSettings& settings, GaitController* controller)
+      : robot_(robot), s_(settings), ctl_(controller) {}
+
+  // Everything at (t, x): the model's terms, the controller's output, the contact dynamics.
+  struct Eval {
+    model::Data d;
+    ControlOutput u;
+    model::ContactDynamics fd;
+    double drift = 0;  // largest distance of a held toe from its anchor, m
+  };
+  void eval(double t, const State& x, Eval& e) const;
+  void rhs(const State& x, State& dx, double t) const;
+  Sample sample(double t, const Eval& e) const;
+
+  model::Contacts contacts;
+  std::array<model::Vector3, model::kNlegs> anchor{};
+
+ private:
+  const model::Robot& robot_;
+  const SimSettings& s_;
+  GaitController* ctl_;
+  mutable Eval scratch_;
+};
+
+}  // namespace biped9::sim

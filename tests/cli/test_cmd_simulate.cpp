@@ -1,0 +1,113 @@
+// `biped9 simulate`: the CSV header of issue 3, byte-identical runs, the flight options, and bad
+// input refused with exit status 2, one line, and no file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sim/csv.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+using test::run_command;
+using test::slurp;
+
+const std::string kExe = BIPED9_EXE;
+
+TEST(CmdSimulate, WritesTheIssueHeaderAndIsDeterministic) {
+  test::TempDir dir;
+  const auto a = (dir.path() / "a.csv").string(), b = (dir.path() / "b.csv").string();
+  ASSERT_EQ(run_command(kExe + " simulate --scenario step --csv " + a).status, 0);
+  ASSERT_EQ(run_command(kExe + " simulate --scenario step --csv " + b).status, 0);
+  const std::string text = slurp(a);
+  EXPECT_EQ(text, slurp(b));
+  EXPECT_EQ(text.rfind("t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,xd,yd,psid,qd1,qd2,qd3,qd4,qd5,qd6,"
+                       "tau1,tau2,tau3,tau4,tau5,tau6,fx1,fy1,n1,fx2,fy2,n2,",
+                       0),
+            0u);
+  const sim::CsvTable t = sim::CsvTable::parse(text, "step");
+  EXPECT_EQ(t.rows(), 701u);  // 0 … 0.699 s every 1 ms, and the touchdown at 0.7 s
+  EXPECT_EQ(t.numbers("t")[1], 0.001);
+  EXPECT_EQ(t.text("phase")[0], "single1");
+}
+
+TEST(CmdSimulate, TorsoColumnsAndStdout) {
+  const auto r = run_command(kExe + " simulate --scenario torso --output-dt 0.5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const sim::CsvTable t = sim::CsvTable::parse(r.out, "torso");
+  EXPECT_EQ(t.columns(),
+            (std::vector<std::string>{"t", "x_k", "y_k", "psi_k", "x_l", "y_l", "psi_l", "e_p"}));
+  EXPECT_EQ(t.rows(), 11u);
+  EXPECT_EQ(t.numbers("x_k")[0], 20.0);
+}
+
+TEST(CmdSimulate, FlightTakesInitialStateAndDuration) {
+  const auto r = run_command(kExe +
+                             " simulate --scenario flight --duration 0.1 --output-dt 0.05 "
+                             "--q0 -1,3,0,0,0,0,0,0,0 --qd0 0,0,0,0,0,0,0,0,0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const sim::CsvTable t = sim::CsvTable::parse(r.out, "flight");
+  ASSERT_EQ(t.rows(), 3u);
+  // At rest, straight legs: the hip falls ½ g t².
+  EXPECT_NEAR(t.numbers("y")[2], 3.0 - 0.5 * 9.81 * 0.01, 1e-12);
+  EXPECT_NEAR(t.numbers("x")[2], -1.0, 1e-12);
+}
+
+struct Bad {
+  const char* name;
+  const char* args;
+  const char* message;
+};
+
+class CmdSimulateBadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(CmdSimulateBadInput, ExitsTwoAndWritesNothing) {
+  test::TempDir dir;
+  const auto out = dir.path() / "out.csv";
+  const auto r = run_command(kExe + " simulate " + GetParam().args + " --csv " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, std::string("biped9: ") + GetParam().message + "\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CmdSimulateBadInput,
+    ::testing::Values(
+        Bad{"UnknownScenario", "--scenario sprint",
+            "--scenario: 'sprint' is neither a built-in scenario (torso, torso-offset, flight, "
+            "step, walk, jump) nor a readable file"},
+        Bad{"NegativeDuration", "--scenario flight --duration -1", "--duration: must be positive"},
+        Bad{"NanDuration", "--scenario flight --duration nan", "--duration: 'nan' is not finite"},
+        Bad{"ShortQ0", "--scenario flight --q0 1,2",
+            "--q0: expected 9 comma-separated values, got 2"},
+        Bad{"Q0NotFlight", "--scenario walk --q0 0,1,0,0,0,0,0,0,0",
+            "--q0: applies to the flight scenario only"},
+        Bad{"ZeroOutputDt", "--scenario step --output-dt 0", "--output-dt: must be positive"},
+        Bad{"MissingScenario", "--duration 1",
+            "simulate: the option '--scenario' is required but missing"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
+  test::TempDir dir;
+  const std::string f = dir.file("long.json", R"({"kind": "step", "step_length": 1.2})");
+  const auto r = run_command(kExe + " simulate --scenario " + f);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("step_length = 1.2, hip_height = 1.05: unreachable: at t = 0 s of phase "
+                       "single1, leg 2's ankle is"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(CmdSimulate, UnwritableCsvIsRefused) {
+  const auto r = run_command(kExe + " simulate --scenario step --csv /nonexistent/dir/x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.substr(r.err.rfind("biped9:")),
+            "biped9: /nonexistent/dir/x.csv: cannot be written\n");
+}
+
+}  // namespace
+}  // namespace biped9
