@@ -12,6 +12,24 @@ endif()
 option(BIPED9_WERROR "Treat warnings as errors" OFF)
 option(BIPED9_BUILD_TESTS "Build the tests and biped9_bench" ON)
 
+option(BIPED9_SANITIZE "Build everything with AddressSanitizer and UBSan (preset asan)" OFF)
+option(BIPED9_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only, preset fuzz)" OFF)
+# Sanitizers apply to every target, libraries included, so that a bad access in one is caught
+# wherever it happens; the fuzz build instruments the libraries for coverage as well.
+if(BIPED9_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BIPED9_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BIPED9_FUZZ needs clang (configure with CXX=clang++ or preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(biped9_warnings INTERFACE)
 target_compile_options(biped9_warnings INTERFACE -Wall -Wextra $<$<BOOL:${BIPED9_WERROR}>:-Werror>)
 
@@ -35,4 +53,7 @@ add_subdirectory(src/cli)
 if(BIPED9_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BIPED9_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
