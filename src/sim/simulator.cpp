@@ -149,6 +149,11 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
       if (e1.u.tau.cwiseAbs().maxCoeff() > settings_.torque_limit)
         return fail(t, "the controller saturated (|tau| > " +
                            std::to_string(settings_.torque_limit) + " N m)");
+      // A straight knee makes J_c's leg block singular: the contact system has no solution.
+      for (int j = 0; j < model::kNlegs && ctl; ++j)
+        if (std::abs(std::sin(e1.d.q(model::leg_offset(j) + 1))) < settings_.min_knee_sine)
+          return fail(t, "leg " + std::to_string(j + 1) +
+                             "'s knee is straight: the contact system is singular");
       if (settings_.progress && t >= next_progress) {
         settings_.progress(t, t_end);
         next_progress = t + 0.1;

@@ -221,3 +221,22 @@ TEST(Plans, UnreachableTargetsAreRefusedBeforeTheRun) {
 
 }  // namespace
 }  // namespace biped9::sim
+
+namespace biped9::sim {
+namespace {
+
+// A run that goes wrong stops at the first sign, with the time and the cause.
+TEST(Failures, SaturationStopsTheRunWithTimeAndCause) {
+  Scenario s = find_scenario("step");
+  s.settings.torque_limit = 100.0;  // the step needs about 200 N·m
+  const ScenarioRun run = run_scenario(s, test::table2());
+  EXPECT_EQ(run.sim.failure.rfind("the controller saturated (|tau| > 100.000000 N m) at t = ", 0),
+            0u)
+      << run.sim.failure;
+  EXPECT_GT(run.sim.end_time, 0.0);
+  EXPECT_LT(run.sim.end_time, 0.7);
+  EXPECT_LE(run.sim.samples.back().t, run.sim.end_time);
+}
+
+}  // namespace
+}  // namespace biped9::sim
