@@ -80,7 +80,7 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
 void draw_ground(Painter& p, const Camera& cam, int height, float u) {
   const float row = static_cast<float>(cam.ground_row);
   const float width = static_cast<float>(cam.width);
-  p.rect({0, row, width, height - row}, kGround);
+  p.fill_background({0, row, width, height - row}, kGround);
 
   // A tick every 0.5 m, longer at whole metres, labelled where the label fits.
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;

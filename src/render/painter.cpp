@@ -5,8 +5,12 @@
 // (hinted, integer) advances plus kerning; each glyph is a quad of its bitmap, mapped along
 // the baseline direction d and the downward direction n (d = (1, 0), n = (0, 1) upright;
 // d = (0, −1), n = (1, 0) vertical).
+// Touched regions: every triangle marks the tiles under its bounding box grown by one pixel
+// (and cut to its batch's clip); runs of marked tiles in a tile row become rectangles, and a
+// rectangle grows down while the next row has a run with the same columns.
 #include "render/painter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace biped9::render {
@@ -28,7 +32,15 @@ Vertex vertex_of(Color color, VertexKind kind) {
 
 void Painter::clear() {
   vertices_.clear();
+  fills_.clear();
   batches_.assign(1, Batch{});
+}
+
+void Painter::fill_background(const Rect& r, Color color) {
+  const int x0 = static_cast<int>(std::lround(r.x)), y0 = static_cast<int>(std::lround(r.y));
+  const int x1 = static_cast<int>(std::lround(r.right()));
+  const int y1 = static_cast<int>(std::lround(r.bottom()));
+  if (x1 > x0 && y1 > y0) fills_.push_back({x0, y0, x1 - x0, y1 - y0, color.with_alpha(1)});
 }
 
 void Painter::set_state(std::optional<Rect> clip, bool single_coverage) {
@@ -170,6 +182,61 @@ float Painter::text(Vec2 anchor, std::string_view utf8, const TextStyle& style) 
     if (i + 1 < codes.size()) pen += font_.kerning(codes[i], codes[i + 1], size) * d;
   }
   return width;
+}
+
+std::vector<PixelRect> touched_regions(const Painter& painter, int width, int height) {
+  const int columns = (width + kTileSize - 1) / kTileSize;
+  const int rows = (height + kTileSize - 1) / kTileSize;
+  std::vector<std::uint8_t> marked(static_cast<std::size_t>(columns) * rows, 0);
+  const std::vector<Vertex>& v = painter.vertices();
+  for (const Batch& batch : painter.batches())
+    for (std::size_t i = batch.first; i + 3 <= batch.first + batch.count; i += 3) {
+      float lo_x = std::min({v[i].x, v[i + 1].x, v[i + 2].x}) - 1;
+      float hi_x = std::max({v[i].x, v[i + 1].x, v[i + 2].x}) + 1;
+      float lo_y = std::min({v[i].y, v[i + 1].y, v[i + 2].y}) - 1;
+      float hi_y = std::max({v[i].y, v[i + 1].y, v[i + 2].y}) + 1;
+      if (batch.clip) {
+        lo_x = std::max(lo_x, batch.clip->x);
+        hi_x = std::min(hi_x, batch.clip->right());
+        lo_y = std::max(lo_y, batch.clip->y);
+        hi_y = std::min(hi_y, batch.clip->bottom());
+      }
+      const int x0 = std::max(0, static_cast<int>(std::floor(lo_x)));
+      const int x1 = std::min(width, static_cast<int>(std::ceil(hi_x)));
+      const int y0 = std::max(0, static_cast<int>(std::floor(lo_y)));
+      const int y1 = std::min(height, static_cast<int>(std::ceil(hi_y)));
+      if (x1 <= x0 || y1 <= y0) continue;
+      for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty)
+        for (int tx = x0 / kTileSize; tx <= (x1 - 1) / kTileSize; ++tx)
+          marked[static_cast<std::size_t>(ty) * columns + tx] = 1;
+    }
+
+  std::vector<PixelRect> out;     // in tiles until the end
+  std::vector<std::size_t> open;  // rectangles that reach the previous row
+  for (int ty = 0; ty < rows; ++ty) {
+    std::vector<std::size_t> next;
+    for (int tx = 0; tx < columns; ++tx) {
+      if (!marked[static_cast<std::size_t>(ty) * columns + tx]) continue;
+      int end = tx;
+      while (end < columns && marked[static_cast<std::size_t>(ty) * columns + end]) ++end;
+      const auto same = std::find_if(open.begin(), open.end(), [&](std::size_t k) {
+        return out[k].x0 == tx && out[k].x1 == end;
+      });
+      if (same != open.end()) {
+        out[*same].y1 = ty + 1;
+        next.push_back(*same);
+      } else {
+        out.push_back({tx, ty, end, ty + 1});
+        next.push_back(out.size() - 1);
+      }
+      tx = end;
+    }
+    open = std::move(next);
+  }
+  for (PixelRect& r : out)
+    r = {r.x0 * kTileSize, r.y0 * kTileSize, std::min(width, r.x1 * kTileSize),
+         std::min(height, r.y1 * kTileSize)};
+  return out;
 }
 
 }  // namespace biped9::render

@@ -30,6 +30,12 @@ struct Batch {
   bool single_coverage = false;      // each sample blended at most once (group opacity)
 };
 
+// A rectangle of the background in another opaque colour, on whole pixels.
+struct BackgroundFill {
+  int x = 0, y = 0, width = 0, height = 0;  // pixels
+  Color color;
+};
+
 enum class HAlign { left, center, right };
 enum class VAlign {
   baseline,
@@ -51,6 +57,10 @@ class Painter {
   explicit Painter(Font& font) : font_(font) { clear(); }
 
   void clear();  // drops every command and resets the state
+
+  // Paints `r` (rounded to whole pixels) in the opaque `color` before every other command,
+  // wherever it is recorded: the renderer clears it rather than draws it, which is cheap.
+  void fill_background(const Rect& r, Color color);
 
   // A segment of the given width with round caps (a disc when a == b).
   void segment(Vec2 a, Vec2 b, float width, Color color);
@@ -75,6 +85,7 @@ class Painter {
   Font& font() { return font_; }
   const std::vector<Vertex>& vertices() const { return vertices_; }
   const std::vector<Batch>& batches() const { return batches_; }
+  const std::vector<BackgroundFill>& background_fills() const { return fills_; }
 
  private:
   void set_state(std::optional<Rect> clip, bool single_coverage);
@@ -85,6 +96,18 @@ class Painter {
   Font& font_;
   std::vector<Vertex> vertices_;
   std::vector<Batch> batches_;
+  std::vector<BackgroundFill> fills_;
 };
+
+// A rectangle of whole pixels, [x0, x1) × [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool operator==(const PixelRect&) const = default;
+};
+
+// Rectangles of whole kTileSize² tiles (cut to the image) that cover every pixel the
+// painter's triangles can touch in a width × height image; the renderer resolves only these.
+inline constexpr int kTileSize = 64;
+std::vector<PixelRect> touched_regions(const Painter& painter, int width, int height);
 
 }  // namespace biped9::render

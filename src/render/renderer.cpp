@@ -5,6 +5,10 @@
 // the group is blended once. glBlitFramebuffer resolves the samples into a single-sample
 // framebuffer, which glReadPixels copies out as RGB, row 0 first: the painter's y-down pixels
 // map to framebuffer rows without a flip, so row 0 is the image's top row.
+// The resolve is llvmpipe's costliest step (about 10 ms of CPU for a whole 1280×720 frame), so
+// only the tiles the triangles touched are resolved: elsewhere every sample still holds the
+// clear (background and background fills, done as scissored clears), and the single-sample
+// framebuffer gets the same clears, so the result is that of a full resolve.
 #include "render/renderer.hpp"
 
 #include <cmath>
@@ -151,9 +155,7 @@ void Renderer::render(Color background, Image& out) {
   Gl& gl = *gl_;
   glBindFramebuffer(GL_FRAMEBUFFER, gl.msaa_fbo);
   glViewport(0, 0, width_, height_);
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(background.r, background.g, background.b, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_background(background);
 
   // Upload the recording and any new glyphs.
   const std::vector<Vertex>& vertices = painter_.vertices();
@@ -202,17 +204,35 @@ void Renderer::render(Color background, Image& out) {
   }
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_SAMPLE_SHADING);
-  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
 
-  // Resolve and read back.
+  // Resolve what the triangles touched; the rest is background in both framebuffers.
+  glBindFramebuffer(GL_FRAMEBUFFER, gl.resolve_fbo);
+  clear_background(background);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl.resolve_fbo);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  for (const PixelRect& r : touched_regions(painter_, width_, height_))
+    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+
+  // Read back.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.resolve_fbo);
   out.resize(width_, height_);
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
   painter_.clear();
   if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL: rendering failed");
+}
+
+void Renderer::clear_background(Color background) {
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(background.r, background.g, background.b, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  for (const BackgroundFill& f : painter_.background_fills()) {
+    glScissor(f.x, f.y, f.width, f.height);
+    glClearColor(f.color.r, f.color.g, f.color.b, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace biped9::render

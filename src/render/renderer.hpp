@@ -36,6 +36,9 @@ class Renderer {
   void render(Color background, Image& out);
 
  private:
+  // Clears the bound framebuffer to `background` and the painter's background fills.
+  void clear_background(Color background);
+
   int width_, height_;
   GlContext context_;
   Font font_;
