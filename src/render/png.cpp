@@ -1,7 +1,9 @@
 // PNG encoding with libpng. The renderer's images are mostly flat colour with anti-aliased
-// edges: the "up" filter (each row minus the row above) turns flat areas into runs of zeros,
-// which zlib's run-length strategy (Z_RLE) at level 1 compresses at a few ms per 1280×720
-// frame; filter search (PNG_ALL_FILTERS) or Paeth costs 1.5–3× the time for a few kB less.
+// edges. Measured on a 1280×720 walking frame (CPU time, best of 7): zlib level 1 without row
+// filters and with its default strategy takes 4.0 ms for 48 kB: on flat rows deflate's fast
+// LZ77 finds long matches against the row itself and the row above. The "up" or "sub" filter
+// with Z_RLE: 4.8–5.0 ms, 57 kB; Paeth: 7.4 ms; adaptive filters (PNG_ALL_FILTERS): 15.6 ms
+// for 42 kB; level 6: 8.5 ms for 34 kB; Huffman only: 14 ms.
 #include "render/png.hpp"
 
 #include <png.h>
@@ -43,8 +45,8 @@ void encode_png(const Image& image, std::vector<std::uint8_t>& out) {
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
   for (int y = 0; y < image.height; ++y)
