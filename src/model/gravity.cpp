@@ -7,16 +7,15 @@
 namespace biped9::model {
 
 void compute_gravity(const Robot& robot, Data& data) {
-  VectorQ& g = data.g;
-  g.setZero();
-  g.head<3>() = g_q(robot.torso, robot.gravity, data.q(2));
+  Vector3 g_t = g_q(robot.torso, robot.gravity, data.R0v);
   for (int j = 0; j < kNlegs; ++j) {
-    Eigen::Matrix<double, 6, 1> g_p = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Matrix<double, 1, 6> g_p = Eigen::Matrix<double, 1, 6>::Zero();
     for (int k = 0; k < kNlinks; ++k)
-      g_p += robot.legs[j][k].mass * robot.gravity * data.leg[j].cm[k].mmJ_v.row(1).transpose();
-    g.head<3>() += g_p.head<3>();
-    g.segment<3>(leg_offset(j)) = g_p.tail<3>();
+      g_p += (robot.legs[j][k].mass * robot.gravity) * data.leg[j].cm[k].mmJ_v.row(1);
+    g_t += g_p.head<3>().transpose();
+    data.g.segment<3>(leg_offset(j)) = g_p.tail<3>();
   }
+  data.g.head<3>() = g_t;
 }
 
 }  // namespace biped9::model

@@ -28,6 +28,10 @@ Vector3 kirchhoff_nudot(const Torso& torso, double gravity, double psi, const Ve
 Matrix3 M_q(const Torso& torso, double psi);                       // J_vᵀ M_v J_v
 Matrix3 C_q(const Torso& torso, double psi, const Vector3& qd_t);  // ½Ṁ_q − C_q skew (17)
 Vector3 g_q(const Torso& torso, double gravity, double psi);       // J_vᵀ g_v
+// The same three given R(ψ_v) (computed once per state: model::Data::R0v).
+Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v);
+Matrix3 C_q(const Torso& torso, const Eigen::Matrix2d& R0v, const Vector3& qd_t);
+Vector3 g_q(const Torso& torso, double gravity, const Eigen::Matrix2d& R0v);
 Vector3 lagrange_qdd(const Torso& torso, double gravity, const Vector3& q_t, const Vector3& qd_t,
                      const Vector3& F);
 

@@ -8,15 +8,27 @@ namespace {
 
 using namespace biped9::model;
 
+// One mid-stride state of the Table II robot.
+struct BenchState {
+  Robot robot = Robot::table2();
+  VectorQ q, qd;
+  BenchState() {
+    q << 0.1, 1.1, 0.05, 0.3, -0.6, 0.2, -0.2, -0.3, 0.4;
+    qd << 0.8, -0.1, 0.2, 1.0, -2.0, 0.5, -1.0, 1.5, -0.3;
+  }
+  Data terms() const {
+    Data data;
+    compute_terms(robot, q, qd, data);
+    return data;
+  }
+};
+
 // H, C q̇, g, J_c and J̇_c q̇ at one state (the whole of compute_terms).
 void BM_ModelTerms(benchmark::State& state) {
-  const Robot robot = Robot::table2();
-  VectorQ q, qd;
-  q << 0.1, 1.1, 0.05, 0.3, -0.6, 0.2, -0.2, -0.3, 0.4;
-  qd << 0.8, -0.1, 0.2, 1.0, -2.0, 0.5, -1.0, 1.5, -0.3;
+  const BenchState s;
   Data data;
   for (auto _ : state) {
-    compute_terms(robot, q, qd, data);
+    compute_terms(s.robot, s.q, s.qd, data);
     benchmark::DoNotOptimize(data.H.data());
     benchmark::DoNotOptimize(data.Jcdot_qd.data());
     benchmark::ClobberMemory();
@@ -24,19 +36,36 @@ void BM_ModelTerms(benchmark::State& state) {
 }
 BENCHMARK(BM_ModelTerms);
 
-// Constrained forward dynamics in single support on top of the terms.
-void BM_ContactDynamics(benchmark::State& state) {
-  const Robot robot = Robot::table2();
-  VectorQ q, qd, tau = VectorQ::Zero();
-  q << 0.1, 1.1, 0.05, 0.3, -0.6, 0.2, -0.2, -0.3, 0.4;
-  qd << 0.8, -0.1, 0.2, 1.0, -2.0, 0.5, -1.0, 1.5, -0.3;
-  Data data;
-  compute_terms(robot, q, qd, data);
+// Constrained forward dynamics on top of the terms.
+void contact_dynamics_loop(benchmark::State& state, Contacts contacts) {
+  const Data data = BenchState().terms();
+  const VectorQ tau = VectorQ::Zero();
   for (auto _ : state) {
-    const ContactDynamics out = forward_dynamics_contact(data, tau, Contacts{true, false});
+    const ContactDynamics out = forward_dynamics_contact(data, tau, contacts);
     benchmark::DoNotOptimize(out.qdd.data());
   }
 }
+
+// Single support (the simulator's inner loop) and double support.
+void BM_ContactDynamics(benchmark::State& state) {
+  contact_dynamics_loop(state, Contacts{true, false});
+}
 BENCHMARK(BM_ContactDynamics);
+
+void BM_ContactDynamicsDouble(benchmark::State& state) {
+  contact_dynamics_loop(state, Contacts{true, true});
+}
+BENCHMARK(BM_ContactDynamicsDouble);
+
+// Inverse dynamics in single support on leg 1.
+void BM_InverseDynamics(benchmark::State& state) {
+  const Data data = BenchState().terms();
+  const VectorQ qdd = VectorQ::Constant(0.5);
+  for (auto _ : state) {
+    const SingleSupportWrench out = inverse_dynamics_single(data, 0, qdd);
+    benchmark::DoNotOptimize(out.tau_m.data());
+  }
+}
+BENCHMARK(BM_InverseDynamics);
 
 }  // namespace

@@ -5,3 +5,9 @@ target_include_directories(biped9_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_link_libraries(biped9_model_tests PRIVATE biped9_model Boost::headers GTest::gtest_main
                       biped9_warnings)
 gtest_discover_tests(biped9_model_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# Its own binary: it replaces operator new and interposes malloc to count heap allocations.
+add_executable(biped9_model_alloc_tests test_no_allocation.cpp)
+target_link_libraries(biped9_model_alloc_tests PRIVATE biped9_model GTest::gtest_main
+                      biped9_warnings)
+gtest_discover_tests(biped9_model_alloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
