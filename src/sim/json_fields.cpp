@@ -14,17 +14,20 @@ nlohmann::json JsonFields::parse_file(const std::string& file) {
   if (!in) throw InputError(file + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError(file + ": is empty");
+  return parse_text(text.str(), file);
+}
+
+nlohmann::json JsonFields::parse_text(const std::string& text, const std::string& name) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(name + ": is empty");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();  // "[json.exception.parse_error.101] parse error at …"
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError(file + ": malformed JSON: " + what);
+    throw InputError(name + ": malformed JSON: " + what);
   }
-  if (!j.is_object()) throw InputError(file + ": must hold one JSON object");
+  if (!j.is_object()) throw InputError(name + ": must hold one JSON object");
   return j;
 }
 

@@ -20,6 +20,8 @@ class JsonFields {
 
   // Parses FILE as one JSON object (unreadable, empty, malformed or not an object: refused).
   static nlohmann::json parse_file(const std::string& file);
+  // Parses TEXT the same way; NAME stands for the file in messages.
+  static nlohmann::json parse_text(const std::string& text, const std::string& name);
 
   double number(const std::string& key) const;
   double positive(const std::string& key) const;

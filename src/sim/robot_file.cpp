@@ -16,10 +16,7 @@ model::Link read_link(const JsonFields& f) {
   return link;
 }
 
-}  // namespace
-
-model::Robot load_robot(const std::string& file) {
-  const nlohmann::json j = JsonFields::parse_file(file);
+model::Robot robot_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
   model::Robot robot;
   robot.gravity = f.positive("gravity");
@@ -36,6 +33,16 @@ model::Robot load_robot(const std::string& file) {
   }
   f.reject_unknown();
   return robot;
+}
+
+}  // namespace
+
+model::Robot load_robot(const std::string& file) {
+  return robot_of(JsonFields::parse_file(file), file);
+}
+
+model::Robot load_robot_text(const std::string& text, const std::string& name) {
+  return robot_of(JsonFields::parse_text(text, name), name);
 }
 
 nlohmann::json robot_to_json(const model::Robot& robot) {

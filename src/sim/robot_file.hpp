@@ -11,6 +11,8 @@ namespace biped9::sim {
 
 // Loads and validates FILE; throws InputError naming the file, the field and the reason.
 model::Robot load_robot(const std::string& file);
+// The same for the text of a robot file; NAME stands for the file in messages.
+model::Robot load_robot_text(const std::string& text, const std::string& name);
 // The robot's parameters as the same JSON a file holds.
 nlohmann::json robot_to_json(const model::Robot& robot);
 

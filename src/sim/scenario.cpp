@@ -97,8 +97,9 @@ Scenario find_scenario(const std::string& name_or_file) {
   return builtin(name_or_file);  // throws with the list of names
 }
 
-Scenario load_scenario(const std::string& file) {
-  const nlohmann::json j = JsonFields::parse_file(file);
+namespace {
+
+Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
   const ScenarioKind kind = kind_of(f);
   Scenario s = builtin(kind == ScenarioKind::torso ? "torso" : kind_name(kind));
@@ -159,6 +160,16 @@ Scenario load_scenario(const std::string& file) {
   }
   f.reject_unknown();
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) {
+  return scenario_of(JsonFields::parse_file(file), file);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name) {
+  return scenario_of(JsonFields::parse_text(text, name), name);
 }
 
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {

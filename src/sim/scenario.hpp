@@ -34,6 +34,9 @@ const std::vector<std::string>& builtin_scenarios();
 // A built-in name, else a file path; throws InputError for neither.
 Scenario find_scenario(const std::string& name_or_file);
 Scenario load_scenario(const std::string& file);
+// The same for the text of a scenario file; NAME stands for the file in messages and gives
+// the default scenario name (its stem).
+Scenario load_scenario_text(const std::string& text, const std::string& name);
 
 // The gait plan of a step, walk or jump scenario (validated, reachable).
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
