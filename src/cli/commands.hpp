@@ -18,10 +18,8 @@ inline std::vector<Command> all_commands() {
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
       {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
        run_simulate},
-      {"compare", "run the model and the Box2D ragdoll side by side and compare them",
-       run_compare},
-      {"render", "draw a trajectory CSV as PNG frames (stick figure, forces, phases)",
-       run_render},
+      {"compare", "run the model and the Box2D ragdoll side by side and compare them", run_compare},
+      {"render", "draw a trajectory CSV as PNG frames (stick figure, forces, phases)", run_render},
       {"plot", "plot CSV columns into a PNG (ticks, legend, phases, log scale)", run_plot},
   };
 }
