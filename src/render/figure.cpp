@@ -5,6 +5,7 @@
 // (MODEL.md "Contact") and is drawn there as an arrow of 0.55 m per body weight.
 #include "render/figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -37,6 +38,12 @@ Pose pose_of(const model::Robot& robot, const model::VectorQ& q) {
   pose.com = model::compute_energetics(robot, data).com;
   for (int leg = 0; leg < 2; ++leg) pose.legs[leg] = data.leg[leg].r_joint;
   return pose;
+}
+
+// The unit of text sizes and of the labels' layout: height / 720 pixels (u), but not below 3/4,
+// so that small images keep legible text.
+float text_scale(float u) {
+  return std::max(u, 0.75f);
 }
 
 // Line widths of the links, in units of height / 720 pixels.
@@ -84,7 +91,9 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
 
   // A tick every 0.5 m, longer at whole metres, labelled where the label fits.
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;
-  const TextStyle label{static_cast<int>(std::lround(14 * u)), kMuted, HAlign::center, VAlign::top};
+  const float ut = text_scale(u);
+  const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMuted, HAlign::center,
+                        VAlign::top};
   for (double k = std::ceil(2 * (cam.center_x - half_span)); k <= 2 * (cam.center_x + half_span);
        ++k) {
     const double x = 0.5 * k;
@@ -94,7 +103,7 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
     const std::string text = format_tick(x, 0.5) + " m";
     const float half_text = 0.5f * p.font().width(text, label.size_px);
     if (top.x() - half_text >= 0 && top.x() + half_text <= width)  // whole labels only
-      p.text(top + Vec2(0, 18 * u), text, label);
+      p.text(top + Vec2(0, 8 * u + 10 * ut), text, label);
   }
   p.rect({0, row - 1.25f * u, width, 2.5f * u}, kGroundLine);
 }
@@ -111,7 +120,7 @@ void draw_wrench(Painter& p, const Camera& cam, const Pose& pose, int leg, const
   p.disc(from, 4.5f * u, color);
   const std::string magnitude = format_fixed(std::hypot(w.fx, w.fy), 0) + " N";
   p.text(to + Vec2(10 * u, 0), magnitude,
-         {static_cast<int>(std::lround(15 * u)), color, HAlign::left, VAlign::middle});
+         {static_cast<int>(std::lround(15 * text_scale(u))), color, HAlign::left, VAlign::middle});
 }
 
 void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
@@ -121,8 +130,9 @@ void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
   p.end_single_coverage();
 }
 
-// Time and phase at the top left, the legend at the top right.
-void draw_labels(Painter& p, const FrameInput& in, int width, float u) {
+// Time and phase at the top left, the legend at the top right; sized by text_scale.
+void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
+  const float u = text_scale(u_image);
   const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
   p.text({28 * u, 26 * u}, "t = " + format_fixed(in.sample.t, 3) + " s",
          {px(30), kInk, HAlign::left, VAlign::top});

@@ -46,3 +46,13 @@ void GlContext::make_current() {
 }
 
 }  // namespace biped9::render
+
+// OSMesa keeps the buffer of every OSMesaMakeCurrent in a global list that it never frees.
+// LeakSanitizer (the asan preset) reads these hooks: that leak is suppressed, silently, so that
+// commands keep their stderr to themselves. Unused without LeakSanitizer.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}
