@@ -1,6 +1,7 @@
 // biped9 compare: the model and the Box2D ragdoll side by side (src/ragdoll/compare.hpp), one
 // CSV row per sample, the metrics against their thresholds as JSON. Exit 0 when every metric
 // passes, 1 when one fails, 2 for bad input.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,8 +13,10 @@
 #include "cli/commands.hpp"
 #include "cli/robot_option.hpp"
 #include "ragdoll/scenarios.hpp"
+#include "ragdoll/sim_replay.hpp"
 #include "sim/csv.hpp"
 #include "sim/phase.hpp"
+#include "sim/scenario.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -54,6 +57,7 @@ std::vector<std::string> csv_columns() {
   for (const auto& c : f) columns.push_back(c + "_b2d");
   columns.push_back("phase");
   columns.push_back("drift_b2d");
+  columns.push_back("wrench_before_switch");
   return columns;
 }
 
@@ -78,22 +82,40 @@ void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
     append_cells(line, r.ragdoll.F_c);
     line += std::string(sim::phase_name(sim::phase_of(r.model.contacts))) + ",";
     sim::append_number(line, r.drift);
+    line += r.wrench_before_switch ? ",1" : ",0";
     csv.write_line(line);
   }
 }
 
+// Why a metric's threshold is what it is (README "Box2D comparison").
+const char* threshold_basis(const std::string& metric) {
+  if (metric == "com_position_max")
+    return "issue 4's flight goal; kept in closed loop, where both sides track the same "
+           "references with feedback that rejects Box2D's errors instead of letting them grow";
+  if (metric == "angle_max") return "issue 4's flight goal; kept in closed loop (as the CoM's)";
+  if (metric == "wrench_force_rms") return "issue 4: 5 % of the weight";
+  if (metric == "wrench_moment_rms")
+    return "5 % of the weight times the shorter foot (n = (p_x - toe_x) f_y spans the foot)";
+  return "a tenth of the CoM goal (a joint coming apart moves the CoM)";
+}
+
 // Why a metric fails, from what the investigation of Box2D 2.4 found (README "Box2D comparison").
-std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c) {
+std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c, bool closed_loop) {
   char text[320];
-  if (m.name == "com_position_max")
+  if (m.name == "com_position_max" && !closed_loop)
     std::snprintf(text, sizeof text,
                   "Box2D's symplectic Euler alone puts the CoM 1/2 g T h = %.3g m below the "
                   "parabola at the end (h = %g s); float32 rounding adds to it",
                   c.gravity_offset, c.time_step);
-  else if (m.name == "angle_max")
+  else if (m.name == "com_position_max" || m.name == "angle_max")
     std::snprintf(text, sizeof text,
-                  "float32 positions and velocities: every step rounds x + h v, so the error "
-                  "grows with the number of steps and solver iterations, not only with h");
+                  closed_loop
+                      ? "in closed loop the feedback bounds Box2D's float32 and integration "
+                        "errors; a larger gap comes from the welds: each foot is welded where "
+                        "the ragdoll's foot is when the model's touches down (see welds)"
+                      : "float32 positions and velocities: every step rounds x + h v, so the "
+                        "error grows with the number of steps and solver iterations, not only "
+                        "with h");
   else if (m.name == "joint_drift_max")
     std::snprintf(text, sizeof text,
                   "Box2D's position solver stops once every joint error is below b2_linearSlop = "
@@ -101,14 +123,16 @@ std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c)
                   ragdoll::box2d_limits().linear_slop);
   else
     std::snprintf(text, sizeof text,
-                  "the sequential-impulse solver converges over many steps after a weld is "
-                  "created (warm starting); more velocity iterations shorten the transient");
+                  "a new weld starts without warm starting: the sequential-impulse solver "
+                  "needs several steps to carry the load (or the impact) through the chain; "
+                  "more velocity iterations shorten the transient (see welds)");
   return text;
 }
 
 nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                               const ragdoll::RagdollSettings& settings,
-                              const ragdoll::Comparison& c, const std::string& integrator) {
+                              const ragdoll::Comparison& c, const std::string& integrator,
+                              bool closed_loop) {
   nlohmann::ordered_json out;
   out["scenario"] = setup.scenario;
   out["duration"] = c.rows.back().t;
@@ -123,26 +147,58 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                     {"substeps", settings.substeps},
                     {"velocity_iterations", settings.iterations.velocity},
                     {"position_iterations", settings.iterations.position},
+                    {"weld_velocity_iterations", settings.weld_velocity_iterations},
+                    {"weld_window", ragdoll::kWeldWindow},
                     {"warm_starting", true},
                     {"steps", c.ragdoll_steps},
+                    {"split_steps", c.split_steps},
                     {"clamped_steps", c.clamped_steps},
                     {"gravity_offset", c.gravity_offset},
                     {"max_translation_per_step", limits.max_translation},
                     {"max_rotation_per_step", limits.max_rotation},
                     {"linear_slop", limits.linear_slop}};
+  if (closed_loop)
+    out["controller"] =
+        "sim::GaitController of the same plan on each side, evaluated on that side's own state "
+        "(the ragdoll's before every Box2D step, drift correction gamma = 0: its welds hold the "
+        "feet); the ragdoll's welds and plan phase switch at the model's transition times";
   nlohmann::ordered_json metrics;
   for (const ragdoll::Metric& m : c.metrics) {
     nlohmann::ordered_json j = {{"value", m.value},
                                 {"threshold", m.threshold},
                                 {"unit", m.unit},
+                                {"basis", threshold_basis(m.name)},
                                 {"samples", m.samples},
                                 {"verdict", !m.applicable() ? "not applicable"
                                             : m.pass()      ? "pass"
                                                             : "fail"}};
-    if (!m.pass()) j["note"] = failure_note(m, c);
+    if (m.excluded > 0) {
+      j["excluded"] = m.excluded;
+      j["excluded_why"] =
+          "rows with wrench_before_switch: the model's sample is just after a switch at which "
+          "its toe wrench jumps, the ragdoll's wrench is its last step's, before the switch";
+    }
+    if (!m.pass()) j["note"] = failure_note(m, c, closed_loop);
     metrics[m.name] = j;
   }
   out["metrics"] = metrics;
+  nlohmann::ordered_json switches = nlohmann::ordered_json::array();
+  for (const ragdoll::ContactSwitch& s : c.switches)
+    switches.push_back({{"t", s.t},
+                        {"phase", sim::phase_name(sim::phase_of(s.contacts))},
+                        {"plan_index", s.plan_index},
+                        {"impact", s.impact}});
+  out["switches"] = switches;
+  nlohmann::ordered_json welds = nlohmann::ordered_json::array();
+  for (const ragdoll::WeldTransient& w : c.welds)
+    welds.push_back({{"t", w.t},
+                     {"foot", w.foot + 1},
+                     {"first_step_fy", w.first_step_fy},
+                     {"settle_time", w.settle_time},
+                     {"impulse", w.impulse},
+                     {"model_impulse", w.model_impulse},
+                     {"steps", w.steps}});
+  out["welds"] = welds;
   out["pass"] = c.pass();
   return out;
 }
@@ -167,60 +223,10 @@ void rename_into_place(const std::string& path) {
   }
 }
 
-}  // namespace
-
-int run_compare(const std::vector<std::string>& args) {
-  const ragdoll::RagdollSettings defaults;
-  po::options_description options("options");
-  options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME"),
-                        "flight or standing")(
-      "duration", po::value<std::string>()->default_value("1")->value_name("S"),
-      "simulated time, s (whole 1 ms samples)")("q0",
-                                                po::value<std::string>()->value_name("9 values"),
-                                                "initial q (m, rad); default: the scenario's")(
-      "qd0", po::value<std::string>()->value_name("9 values"),
-      "initial q̇ (m/s, rad/s); default: the scenario's")(
-      "substeps", po::value<int>()->default_value(defaults.substeps),
-      "Box2D steps per 1 ms sample")("velocity-iterations",
-                                     po::value<int>()->default_value(defaults.iterations.velocity),
-                                     "Box2D velocity iterations")(
-      "position-iterations", po::value<int>()->default_value(defaults.iterations.position),
-      "Box2D position iterations")("csv", po::value<std::string>()->value_name("FILE"),
-                                   "one row per sample")(
-      "json", po::value<std::string>()->value_name("FILE"),
-      "settings and metrics (default: stdout)");
-  add_robot_option(options);
-  po::variables_map vm;
-  if (!parse_options("compare", "--scenario NAME [--robot FILE] [--csv FILE] [--json FILE]",
-                     options, args, vm))
-    return 0;
-
-  const std::string name = vm["scenario"].as<std::string>();
-  if (name != "flight" && name != "standing")
-    throw InputError("--scenario: unknown scenario '" + name + "' (known: flight, standing)");
-  const double duration = parse_number("duration", vm["duration"].as<std::string>());
-  if (!(duration >= 1e-3 && duration <= kMaxDuration))
-    throw InputError("--duration: must be between 0.001 and 100 s, got " +
-                     vm["duration"].as<std::string>());
-  const bool flight = name == "flight";
-  const VectorQ q0 = state_option(
-      vm, "q0", flight ? ragdoll::flight_default_q0() : ragdoll::standing_default_q0());
-  const VectorQ qd0 =
-      state_option(vm, "qd0", flight ? ragdoll::flight_default_qd0() : VectorQ::Zero().eval());
-  ragdoll::RagdollSettings settings;
-  settings.substeps = bounded_count(vm, "substeps", 1000);
-  settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);
-  settings.iterations.position = bounded_count(vm, "position-iterations", 10000);
-  const model::Robot robot = robot_from(vm);
-
-  const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
-                                            : ragdoll::standing_scenario(robot, q0, qd0, duration);
-  ragdoll::ScheduledModel model(robot, q0, qd0, scenario.setup.torques, scenario.contacts,
-                                scenario.setup.sample_dt());
-  const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
-  const std::string json = report(scenario.setup, settings, c, model.integrator()).dump(2) + "\n";
-
-  // Both files under temporary names first, renamed at the end.
+// The CSV and the JSON (stdout without --json), both under temporary names until both are
+// written. Exit status: 0 when everything passed, else 1.
+int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std::string& json,
+           bool pass) {
   std::unique_ptr<sim::CsvWriter> csv;
   if (vm.count("csv")) {
     csv = std::make_unique<sim::CsvWriter>(vm["csv"].as<std::string>(), csv_columns());
@@ -229,7 +235,7 @@ int run_compare(const std::vector<std::string>& args) {
   if (!vm.count("json")) {
     if (csv) csv->commit();
     std::cout << json;
-    return c.pass() ? 0 : 1;
+    return pass ? 0 : 1;
   }
   const std::string json_path = vm["json"].as<std::string>();
   write_part(json_path, json);
@@ -240,7 +246,106 @@ int run_compare(const std::vector<std::string>& args) {
     throw;
   }
   rename_into_place(json_path);
-  return c.pass() ? 0 : 1;
+  return pass ? 0 : 1;
+}
+
+}  // namespace
+
+int run_compare(const std::vector<std::string>& args) {
+  const ragdoll::RagdollSettings defaults;
+  po::options_description options("options");
+  options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
+                        "flight, standing, step, walk, jump or a scenario file")(
+      "duration", po::value<std::string>()->value_name("S"),
+      "simulated time, s (whole 1 ms samples; default 1, gaits: the plan's)")(
+      "q0", po::value<std::string>()->value_name("9 values"),
+      "flight, standing: initial q (m, rad); default: the scenario's")(
+      "qd0", po::value<std::string>()->value_name("9 values"),
+      "flight, standing: initial q̇ (m/s, rad/s); default: the scenario's")(
+      "substeps", po::value<int>()->default_value(defaults.substeps),
+      "Box2D steps per 1 ms sample")("velocity-iterations",
+                                     po::value<int>()->default_value(defaults.iterations.velocity),
+                                     "Box2D velocity iterations")(
+      "position-iterations", po::value<int>()->default_value(defaults.iterations.position),
+      "Box2D position iterations")(
+      "weld-velocity-iterations",
+      po::value<int>()->default_value(defaults.weld_velocity_iterations),
+      "Box2D velocity iterations while a new weld settles (2 ms)")(
+      "csv", po::value<std::string>()->value_name("FILE"), "one row per sample")(
+      "json", po::value<std::string>()->value_name("FILE"),
+      "settings and metrics (default: stdout)");
+  add_robot_option(options);
+  po::variables_map vm;
+  if (!parse_options("compare", "--scenario NAME|FILE [--robot FILE] [--csv FILE] [--json FILE]",
+                     options, args, vm))
+    return 0;
+
+  const std::string name = vm["scenario"].as<std::string>();
+  const bool local = name == "flight" || name == "standing";
+  sim::Scenario file;
+  if (!local) {
+    const auto& builtins = sim::builtin_scenarios();
+    if (std::find(builtins.begin(), builtins.end(), name) == builtins.end() &&
+        !std::filesystem::is_regular_file(name))
+      throw InputError("--scenario: '" + name +
+                       "' is neither a comparison (flight, standing, step, walk, jump) nor a "
+                       "readable scenario file");
+    file = sim::find_scenario(name);
+    if (file.kind == sim::ScenarioKind::torso)
+      throw InputError(
+          "--scenario: " + name +
+          ": a torso scenario has no legs to compare (use flight, standing or a gait)");
+  }
+  const bool gait = !local && file.kind != sim::ScenarioKind::flight;
+  double duration = local ? 1.0 : file.duration;
+  if (vm.count("duration")) {
+    duration = parse_number("duration", vm["duration"].as<std::string>());
+    if (!(duration >= 1e-3 && duration <= kMaxDuration))
+      throw InputError("--duration: must be between 0.001 and 100 s, got " +
+                       vm["duration"].as<std::string>());
+  }
+  for (const char* opt : {"q0", "qd0"})
+    if (gait && vm.count(opt))
+      throw InputError(std::string("--") + opt +
+                       ": applies to flight and standing only (a gait starts from its plan)");
+  const bool flight = name == "flight" || (!local && !gait);
+  const VectorQ q0 = state_option(vm, "q0",
+                                  !local   ? file.q0
+                                  : flight ? ragdoll::flight_default_q0()
+                                           : ragdoll::standing_default_q0());
+  const VectorQ qd0 = state_option(vm, "qd0",
+                                   !local   ? file.qd0
+                                   : flight ? ragdoll::flight_default_qd0()
+                                            : VectorQ::Zero().eval());
+  ragdoll::RagdollSettings settings;
+  settings.substeps = bounded_count(vm, "substeps", 1000);
+  settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);
+  settings.iterations.position = bounded_count(vm, "position-iterations", 10000);
+  settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", 10000);
+  const model::Robot robot = robot_from(vm);
+
+  std::string json;
+  bool pass;
+  if (gait) {
+    file.duration = duration;
+    const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, file);
+    ragdoll::SimReplay model(g.run, g.setup.sample_dt(), ragdoll::simulator_summary(g.settings));
+    const ragdoll::Comparison c = ragdoll::run_comparison(robot, g.setup, model, settings);
+    nlohmann::ordered_json out = report(g.setup, settings, c, model.integrator(), true);
+    if (!g.run.failure.empty()) out["model"]["failure"] = g.run.failure;
+    pass = c.pass() && g.run.failure.empty();
+    out["pass"] = pass;
+    json = out.dump(2) + "\n";
+    return finish(vm, c, json, pass);
+  }
+  const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
+                                            : ragdoll::standing_scenario(robot, q0, qd0, duration);
+  ragdoll::ScheduledModel model(robot, q0, qd0, scenario.torques, scenario.contacts,
+                                scenario.setup.sample_dt());
+  const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
+  json = report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
+  pass = c.pass();
+  return finish(vm, c, json, pass);
 }
 
 }  // namespace biped9::cli

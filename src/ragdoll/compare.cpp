@@ -2,7 +2,8 @@
 //   com_position_max = max_i |c_m − c_r|,   angle_max = max_i max_{k ∈ ψ_v, q1..q6} |q_m,k −
 //   q_r,k|, wrench_force_rms = sqrt(Σ_S |f_m − f_r|² / |S|),  wrench_moment_rms = sqrt(Σ_S (n_m −
 //   n_r)² / |S|)
-// over S = {i ≥ 1 in single support}, at the stance toe; joint_drift_max = max_i drift_i.
+// over S = {i ≥ 1 in single support, not wrench_before_switch}, at the stance toe;
+// joint_drift_max = max_i drift_i.
 #include "ragdoll/compare.hpp"
 
 #include <algorithm>
@@ -44,38 +45,83 @@ bool Comparison::pass() const {
 Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
                           const RagdollSettings& settings) {
   const long samples = std::max(1L, std::lround(setup.duration * setup.sample_rate));
-  const double h = 1.0 / (setup.sample_rate * settings.substeps);
+  const int n = settings.substeps;
+  const double h = 1.0 / (setup.sample_rate * n);
   Comparison out;
   out.time_step = h;
   out.gravity_offset = 0.5 * robot.gravity * (double(samples) / setup.sample_rate) * h;
   out.rows.reserve(std::size_t(samples) + 1);
 
   Ragdoll ragdoll(robot, settings.iterations);
+  const SolverIterations weld_iterations{settings.weld_velocity_iterations,
+                                         settings.iterations.position};
+  RagdollController& control = *setup.controller;
   SideSample m = model.start();
+  VectorQ q, qd;
   ragdoll.set_state(setup.q0, setup.qd0);
   ragdoll.set_contacts(m.contacts);
+  ragdoll.state(q, qd);
+  control.start(q, qd);
   const auto push_row = [&](double t, double drift) {
     out.rows.push_back(
         {t, m, ragdoll_sample(ragdoll), model_com(robot, m.q, m.qd), ragdoll.com(), drift});
   };
   push_row(0.0, ragdoll.joint_drift());
+  // New welds (those at t = 0 too) watched until their window is full or the next switch.
+  std::vector<WeldWatch> watches;
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (m.contacts.held(j)) watches.emplace_back(0.0, j, 0.0, robot.weight());
+  const auto close_watches = [&] {
+    for (const WeldWatch& w : watches) out.welds.push_back(w.result());
+    watches.clear();
+  };
 
-  VectorQ q, qd;
   for (long i = 1; i <= samples; ++i) {
     const double t0 = double(i - 1) / setup.sample_rate;
     const double t1 = double(i) / setup.sample_rate;
-    m = model.advance(t1);
-    ragdoll.set_contacts(m.contacts);
-    double drift = 0.0;
-    for (int s = 0; s < settings.substeps; ++s) {
+    const Interval interval = model.advance(t1);
+    m = interval.end;
+    // Box2D steps from t to t_to along the grid t0 + k h, the step that holds t_to cut there.
+    double t = t0, drift = 0.0;
+    int k = 0;
+    const auto step_to = [&](double t_to) {
+      while (t_to - t > kMinPiece * h) {
+        const double grid = k + 1 == n ? t1 : t0 + double(k + 1) * h;
+        const double t_next = grid - t_to <= kMinPiece * h ? grid : t_to;
+        ragdoll.state(q, qd);
+        ragdoll.apply_torques(control.torques(t, q, qd));
+        ragdoll.step(t_next - t, watches.empty() ? settings.iterations : weld_iterations);
+        drift = std::max(drift, ragdoll.joint_drift());
+        ++out.ragdoll_steps;
+        if (t_next != grid) ++out.split_steps;
+        if (t_next == grid) ++k;
+        for (WeldWatch& w : watches) w.add(t, t_next - t, ragdoll.toe_wrenches());
+        t = t_next;
+      }
+    };
+    bool switch_at_end = false;
+    for (const ContactSwitch& s : interval.switches) {
+      step_to(std::clamp(s.t, t0, t1));
+      close_watches();
+      const Contacts before = ragdoll.contacts();
+      ragdoll.set_contacts(s.contacts);
       ragdoll.state(q, qd);
-      ragdoll.apply_torques(setup.torques(t0 + double(s) * h, q, qd));
-      ragdoll.step(h);
-      drift = std::max(drift, ragdoll.joint_drift());
+      control.on_switch(s, q, qd);
+      out.switches.push_back(s);
+      for (int j = 0; j < model::kNlegs; ++j)
+        if (s.contacts.held(j) && !before.held(j))
+          watches.emplace_back(s.t, j, s.impulse(3 * j + 1), robot.weight());
+      switch_at_end = t1 - t <= kMinPiece * h;
     }
+    step_to(t1);
     push_row(t1, drift);
+    out.rows.back().wrench_before_switch = switch_at_end;
+    std::erase_if(watches, [&](const WeldWatch& w) {
+      if (w.full(t1)) out.welds.push_back(w.result());
+      return w.full(t1);
+    });
   }
-  out.ragdoll_steps = samples * settings.substeps;
+  for (const WeldWatch& w : watches) out.welds.push_back(w.result());
   out.clamped_steps = ragdoll.clamped_steps();
   out.metrics = comparison_metrics(out.rows, setup.thresholds);
   return out;
@@ -83,7 +129,7 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
 
 std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds) {
   double com = 0.0, angle = 0.0, drift = 0.0, force_sq = 0.0, moment_sq = 0.0;
-  long support = 0;
+  long support = 0, excluded = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     com = std::max(
@@ -92,6 +138,10 @@ std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thres
       angle = std::max(angle, std::abs(r.model.q(k) - r.ragdoll.q(k)));
     drift = std::max(drift, r.drift);
     if (i == 0 || r.model.contacts.count() != 1) continue;
+    if (r.wrench_before_switch) {
+      ++excluded;
+      continue;
+    }
     const int o = r.model.contacts.foot1 ? 0 : 3;
     const double dfx = r.model.F_c(o) - r.ragdoll.F_c(o);
     const double dfy = r.model.F_c(o + 1) - r.ragdoll.F_c(o + 1);
@@ -107,8 +157,8 @@ std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thres
   return {
       {"com_position_max", "m", com, thresholds.com_position, n},
       {"angle_max", "rad", angle, thresholds.angle, n},
-      {"wrench_force_rms", "N", rms(force_sq), thresholds.wrench_force_rms, support},
-      {"wrench_moment_rms", "N m", rms(moment_sq), thresholds.wrench_moment_rms, support},
+      {"wrench_force_rms", "N", rms(force_sq), thresholds.wrench_force_rms, support, excluded},
+      {"wrench_moment_rms", "N m", rms(moment_sq), thresholds.wrench_moment_rms, support, excluded},
       {"joint_drift_max", "m", drift, thresholds.joint_drift, n},
   };
 }

@@ -1,18 +1,23 @@
 // The comparison engine: the model (a ModelSide) and the Box2D ragdoll run side by side from the
 // same state, each under the same torque source evaluated on its own state, the ragdoll welding
-// the feet the model holds (its contact set, sample by sample). Output: one Row per sample and
-// the metrics against their thresholds. SI units, Σ0.
+// the feet the model holds and switching them when the model does. Output: one Row per sample
+// and the metrics against their thresholds. SI units, Σ0.
 //
 // Timing: sample i at t_i = i / sample_rate; per sample interval the model advances once and the
 // ragdoll takes `substeps` Box2D steps of h = 1 / (sample_rate · substeps), the torques
-// evaluated before each.
+// evaluated before each. A switch of the model's contacts at t_s inside a step cuts that step in
+// two at t_s: the welds change and the controller is told exactly at t_s (a piece shorter than
+// kMinPiece · h is not taken: the switch moves to the grid point by less than that).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "ragdoll/control.hpp"
 #include "ragdoll/model_side.hpp"
 #include "ragdoll/ragdoll.hpp"
+#include "ragdoll/weld_transient.hpp"
 
 namespace biped9::ragdoll {
 
@@ -35,14 +40,20 @@ struct ComparisonSetup {
   double duration;              // s, rounded to whole samples (at least one)
   double sample_rate = 1000.0;  // samples per second, 1/s
   double sample_dt() const { return 1.0 / sample_rate; }
-  TorqueSource torques;  // the ragdoll's torque source
+  std::shared_ptr<RagdollController> controller;  // the ragdoll's torques
   Thresholds thresholds;
 };
 
-// Defaults chosen for agreement (README "Box2D comparison"): h = 50 µs at 1 ms samples.
+inline constexpr double kMinPiece = 1e-6;
+
+// Defaults chosen for agreement at a cost that keeps the walk under 1 s (README "Box2D
+// comparison"): h = 50 µs at 1 ms samples, 20 velocity iterations, 200 while a new weld settles.
 struct RagdollSettings {
   int substeps = 20;  // Box2D steps per sample
   SolverIterations iterations;
+  // Velocity iterations over the kWeldWindow after a weld is made (at t = 0 too), where the
+  // solver has no warm start for it.
+  int weld_velocity_iterations = 200;
 };
 
 struct Row {
@@ -50,12 +61,16 @@ struct Row {
   SideSample model, ragdoll;
   Vector2 com_model, com_ragdoll;
   double drift;  // max joint drift over the Box2D steps of the interval ending at t (t = 0: now)
+  // A switch at t, after the interval's last Box2D step: the model's sample already shows it,
+  // the ragdoll's toe wrench (a step's mean) is from before it.
+  bool wrench_before_switch = false;
 };
 
 struct Metric {
   std::string name, unit;
   double value, threshold;
   long samples;  // rows it covers; 0: not applicable (e.g. no single support), counted as a pass
+  long excluded = 0;  // rows left out (wrench metrics: wrench_before_switch)
   bool applicable() const { return samples > 0; }
   bool pass() const { return !applicable() || value <= threshold; }
 };
@@ -65,6 +80,9 @@ struct Comparison {
   std::vector<Metric> metrics;
   double time_step;  // Box2D h, s
   long ragdoll_steps = 0, clamped_steps = 0;
+  long split_steps = 0;                 // grid steps cut in two at a switch
+  std::vector<ContactSwitch> switches;  // as the ragdoll applied them
+  std::vector<WeldTransient> welds;     // one per weld made (at t = 0 too)
   // Box2D's symplectic Euler under gravity: x_n = x_0 + v_0 t + ½ g t² + ½ g t h, an offset of
   // ½ g T h at the end time T, m.
   double gravity_offset;
@@ -76,7 +94,9 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
 
 // The metrics of the rows, in this order: com_position_max, angle_max, wrench_force_rms,
 // wrench_moment_rms, joint_drift_max. The wrench metrics cover the rows t > 0 whose model
-// contacts are single support (the ragdoll has no reaction before its first step).
+// contacts are single support (the ragdoll has no reaction before its first step), except those
+// with wrench_before_switch (the model's toe wrench jumps at a switch; the ragdoll's has not yet
+// been through a step after it).
 std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds);
 
 }  // namespace biped9::ragdoll

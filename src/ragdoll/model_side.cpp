@@ -1,7 +1,7 @@
 // ẋ = (q̇, q̈) with x = (q, q̇) ∈ R¹⁸ and q̈ from (41) in flight (F_c = 0) or from the KKT system
 // of (49) with the held feet's J_cj q̈ + J̇_cj q̇ = 0 (no drift correction: this side is for
 // short comparisons), τ = (0, 0, 0, τ_m(t, q, q̇)) (44). Classic RK4 (Boost.Odeint), fixed step,
-// contacts constant over a sample interval.
+// contacts constant over a sample interval (a change of the schedule is a switch at its start).
 #include "ragdoll/model_side.hpp"
 
 #include <algorithm>
@@ -39,11 +39,15 @@ SideSample ScheduledModel::sample(Contacts contacts) {
 }
 
 SideSample ScheduledModel::start() {
-  return sample(schedule_(t_));
+  contacts_ = schedule_(t_);
+  return sample(contacts_);
 }
 
-SideSample ScheduledModel::advance(double t) {
+Interval ScheduledModel::advance(double t) {
   const Contacts contacts = schedule_(t_);
+  Interval out;
+  if (!(contacts == contacts_)) out.switches.push_back({t_, contacts});
+  contacts_ = contacts;
   const auto rhs = [&](const State& x, State& dxdt, double time) {
     const Eigen::Map<const VectorQ> q(x.data()), qd(x.data() + model::kNq);
     model::compute_terms(robot_, q, qd, data_);
@@ -63,7 +67,8 @@ SideSample ScheduledModel::advance(double t) {
   q_ = Eigen::Map<const VectorQ>(x.data());
   qd_ = Eigen::Map<const VectorQ>(x.data() + model::kNq);
   t_ = t;
-  return sample(contacts);
+  out.end = sample(contacts);
+  return out;
 }
 
 std::string ScheduledModel::integrator() const {

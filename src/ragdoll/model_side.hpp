@@ -1,12 +1,15 @@
 // The model's side of a comparison, as the comparison engine (compare.hpp) drives it: started
-// once, then advanced from output sample to output sample. The simulator (src/sim) can supply
-// its own ModelSide; ScheduledModel is a small local one: Boost.Odeint runge_kutta4 on
-// (q, q̇) with model::forward_dynamics_flight / forward_dynamics_contact, the feet held as an
-// external contact schedule says. SI units, Σ0; F_c as in model/dynamics.hpp.
+// once, then advanced from output sample to output sample, telling the engine when inside the
+// interval its held feet (and its plan phase) changed. Two sides: ScheduledModel, a small local
+// one (Boost.Odeint runge_kutta4 on (q, q̇) with model::forward_dynamics_flight /
+// forward_dynamics_contact, the feet held as an external contact schedule says), and
+// SimReplay (sim_replay.hpp), a finished run of the simulator. SI units, Σ0; F_c as in
+// model/dynamics.hpp.
 #pragma once
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "model/dynamics.hpp"
 
@@ -30,11 +33,28 @@ struct SideSample {
   Contacts contacts;
 };
 
+// A change of the model's held feet or of its plan phase at time t, s.
+struct ContactSwitch {
+  double t;
+  Contacts contacts;    // held from t on
+  int plan_index = -1;  // the plan phase from t on; -1: none (no plan, or the run ends)
+  bool impact = false;  // a touchdown: the model applied a plastic impact at t
+  VectorC impulse = VectorC::Zero();  // its impulse Λ at the toes, N·s, Σ0
+};
+
+// The sample at the end t1 of an interval [t0, t1] and the switches with t0 <= t < t1, in time
+// order (a switch at t1 belongs to the next interval, as the sample at t1 still shows the
+// contacts before it).
+struct Interval {
+  SideSample end;
+  std::vector<ContactSwitch> switches;
+};
+
 class ModelSide {
  public:
   virtual ~ModelSide() = default;
   virtual SideSample start() = 0;              // the sample at t = 0
-  virtual SideSample advance(double t) = 0;    // integrate from the last sample to t
+  virtual Interval advance(double t) = 0;      // from the last sample to t
   virtual std::string integrator() const = 0;  // one line for the output, e.g. method and step
 };
 
@@ -45,7 +65,7 @@ class ScheduledModel : public ModelSide {
                  TorqueSource torques, ContactSchedule contacts, double step);
 
   SideSample start() override;
-  SideSample advance(double t) override;
+  Interval advance(double t) override;
   std::string integrator() const override;
 
  private:
@@ -56,6 +76,7 @@ class ScheduledModel : public ModelSide {
   ContactSchedule schedule_;
   double step_;
   double t_ = 0.0;
+  Contacts contacts_;  // held over the last interval (at t = 0: at the start)
   VectorQ q_, qd_;
   model::Data data_;
 };

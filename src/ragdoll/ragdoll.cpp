@@ -119,8 +119,8 @@ void Ragdoll::apply_torques(const Vector6& tau_m) {
   }
 }
 
-void Ragdoll::step(double dt) {
-  world_->Step(float(dt), iterations_.velocity, iterations_.position);
+void Ragdoll::step(double dt, SolverIterations iterations) {
+  world_->Step(float(dt), iterations.velocity, iterations.position);
   last_dt_ = dt;
   // Box2D scales v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.
   const float h = float(dt);

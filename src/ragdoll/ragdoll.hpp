@@ -27,7 +27,7 @@ using model::VectorC;
 // b2World::Step's iteration counts (its sequential-impulse velocity solver and its
 // nonlinear Gauss–Seidel position solver).
 struct SolverIterations {
-  int velocity = 50;
+  int velocity = 20;
   int position = 10;
 };
 
@@ -62,8 +62,9 @@ class Ragdoll {
   // τ_m = (τ1..τ6), N·m: τk on joint k's distal body, −τk on its proximal body. Held for the
   // next step only (Box2D clears forces after each step).
   void apply_torques(const Vector6& tau_m);
-  // One b2World::Step of dt seconds.
-  void step(double dt);
+  // One b2World::Step of dt seconds, with the constructor's iterations or those given.
+  void step(double dt) { step(dt, iterations_); }
+  void step(double dt, SolverIterations iterations);
 
   // Toe wrenches F_c = (f_x1, f_y1, n1, f_x2, f_y2, n2) in Σ0 of the last step: the weld's
   // impulse on the foot at the toe over dt (zero for a foot without a weld).

@@ -1,8 +1,14 @@
 // Holding torques: at q̇ = 0, q̈ = 0 the single-support equations (49) reduce to
 // g_T = τ + J_cjᵀ F_cj; model::inverse_dynamics_single solves them for τ_m and F_cj.
+// A gait's comparison lasts until the simulator's last sample on the 1 ms grid (its final row at
+// the end event may fall between two).
 #include "ragdoll/scenarios.hpp"
 
+#include <cmath>
+#include <memory>
+
 #include "model/terms.hpp"
+#include "sim/input_error.hpp"
 
 namespace biped9::ragdoll {
 
@@ -23,7 +29,9 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
   const TorqueSource zero = [](double, const VectorQ&, const VectorQ&) -> model::Vector6 {
     return model::Vector6::Zero();
   };
-  return {{"flight", q0, qd0, duration, 1000.0, zero, default_thresholds(robot)},
+  return {{"flight", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(zero),
+           default_thresholds(robot)},
+          zero,
           [](double) { return Contacts{}; }};
 }
 
@@ -43,9 +51,32 @@ Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const V
                            double duration) {
   const model::Vector6 tau = holding_torques(robot, q0, 0);
   const TorqueSource hold = [tau](double, const VectorQ&, const VectorQ&) { return tau; };
-  return {{"standing", q0, qd0, duration, 1000.0, hold, default_thresholds(robot)}, [](double) {
+  return {{"standing", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(hold),
+           default_thresholds(robot)},
+          hold,
+          [](double) {
             return Contacts{true, false};
           }};
+}
+
+GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s) {
+  GaitComparison g;
+  g.settings = s.settings;
+  g.settings.output_dt = 1e-3;
+  g.settings.progress = nullptr;
+  g.plan = sim::plan_of(s, robot);
+  g.run = sim::Simulator(robot, g.settings).run_plan(g.plan, s.duration);
+  if (g.run.samples.size() < 2)
+    throw InputError(s.name + ": the simulator's run ends at t = 0: " + g.run.failure);
+  g.setup = {
+      s.name,
+      g.plan.q0,
+      g.plan.qd0,
+      std::floor(g.run.samples.back().t / g.settings.output_dt + 1e-6) * g.settings.output_dt,
+      1.0 / g.settings.output_dt,
+      std::make_shared<GaitControl>(robot, g.plan),
+      default_thresholds(robot)};
+  return g;
 }
 
 }  // namespace biped9::ragdoll

@@ -1,15 +1,18 @@
-// The comparison scenarios built in so far: a setup for the engine (compare.hpp) and the
-// contact schedule for a ScheduledModel. `step` and `walk` (the closed-loop controller of
-// src/sim) plug in the same way: a TorqueSource and the model's phase as contacts.
+// The comparison scenarios: `flight` and `standing`, a setup for the engine (compare.hpp) and
+// the contact schedule for a ScheduledModel; and the gaits (`step`, `walk`, any gait scenario
+// of src/sim), whose model side is the simulator's run of the plan (SimReplay) and whose ragdoll
+// runs its own GaitControl of the same plan, closed loop on its own state.
 #pragma once
 
 #include "ragdoll/compare.hpp"
+#include "sim/scenario.hpp"
 
 namespace biped9::ragdoll {
 
 struct Scenario {
-  ComparisonSetup setup;
-  ContactSchedule contacts;
+  ComparisonSetup setup;     // its controller: a TorqueLaw of `torques`
+  TorqueSource torques;      // the law of both sides
+  ContactSchedule contacts;  // the ScheduledModel's
 };
 
 // `flight`: zero torques, no contact. Defaults: a mid-air pose with the legs apart and
@@ -26,5 +29,16 @@ VectorQ standing_default_q0();
 model::Vector6 holding_torques(const model::Robot& robot, const VectorQ& q0, int leg);
 Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
                            double duration);
+
+// The gait comparison of scenario `s` (kind step, walk or jump): the simulator's run at 1 ms
+// output samples (s.settings otherwise) over s.duration (0: the plan's length), the setup from
+// the plan's initial state over the run's samples. Thresholds: default_thresholds.
+struct GaitComparison {
+  sim::SimSettings settings;
+  sim::GaitPlan plan;
+  sim::SimResult run;
+  ComparisonSetup setup;
+};
+GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s);
 
 }  // namespace biped9::ragdoll

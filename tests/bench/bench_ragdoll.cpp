@@ -1,5 +1,5 @@
 // Ragdoll benchmarks: one Box2D step of the ragdoll at the comparison's default settings
-// (h = 50 µs, 50 velocity / 10 position iterations), torques applied. Arg 0: flight from the
+// (h = 50 µs, 20 velocity / 10 position iterations), torques applied. Arg 0: flight from the
 // `flight` default state; arg 1: single support on a welded foot with holding torques. The state
 // is reset every 1000 steps (50 ms), outside the timing. No timing is asserted anywhere.
 #include <benchmark/benchmark.h>

@@ -1,6 +1,6 @@
 // `biped9 compare`: the metrics in the JSON are the ones recomputed from the CSV, bit for bit;
-// flight and standing pass (exit 0), a run that misses a threshold exits 1 and says why, the
-// same run writes the same bytes, and bad input exits 2 and writes nothing.
+// flight, standing, step and walk pass (exit 0), a run that misses a threshold exits 1 and says
+// why, the same run writes the same bytes, and bad input exits 2 and writes nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +24,7 @@ const std::string kExe = BIPED9_EXE;
 
 struct Recomputed {
   double com = 0, angle = 0, force_rms = 0, moment_rms = 0, drift = 0;
-  long support = 0;
+  long support = 0, excluded = 0;
 };
 
 // The metrics of compare.hpp from the CSV's columns alone.
@@ -32,13 +32,19 @@ Recomputed recompute(const sim::CsvTable& csv) {
   Recomputed r;
   const auto col = [&](const std::string& c) { return csv.numbers(c); };
   const auto cx = col("com_x"), cy = col("com_y"), bx = col("com_x_b2d"), by = col("com_y_b2d");
-  const auto drift = col("drift_b2d");
+  const auto drift = col("drift_b2d"), before_switch = col("wrench_before_switch");
   const auto phase = csv.text("phase");
   std::vector<std::vector<double>> a, b;
   for (const char* c : {"psi", "q1", "q2", "q3", "q4", "q5", "q6"}) {
     a.push_back(col(c));
     b.push_back(col(std::string(c) + "_b2d"));
   }
+  // Per foot j: fx, fy, n of the model, then of the ragdoll.
+  std::vector<std::vector<double>> w[2];
+  for (int j = 0; j < 2; ++j)
+    for (const char* suffix : {"", "_b2d"})
+      for (const char* c : {"fx", "fy", "n"})
+        w[j].push_back(col(c + std::to_string(j + 1) + suffix));
   double force_sq = 0, moment_sq = 0;
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     r.com = std::max(r.com, std::hypot(cx[i] - bx[i], cy[i] - by[i]));
@@ -46,10 +52,12 @@ Recomputed recompute(const sim::CsvTable& csv) {
       r.angle = std::max(r.angle, std::abs(a[k][i] - b[k][i]));
     r.drift = std::max(r.drift, drift[i]);
     if (i == 0 || (phase[i] != "single1" && phase[i] != "single2")) continue;
-    const std::string j = phase[i] == "single1" ? "1" : "2";
-    const double dfx = col("fx" + j)[i] - col("fx" + j + "_b2d")[i];
-    const double dfy = col("fy" + j)[i] - col("fy" + j + "_b2d")[i];
-    const double dn = col("n" + j)[i] - col("n" + j + "_b2d")[i];
+    if (before_switch[i] == 1) {
+      ++r.excluded;
+      continue;
+    }
+    const auto& f = w[phase[i] == "single1" ? 0 : 1];
+    const double dfx = f[0][i] - f[3][i], dfy = f[1][i] - f[4][i], dn = f[2][i] - f[5][i];
     force_sq += dfx * dfx + dfy * dfy;
     moment_sq += dn * dn;
     ++r.support;
@@ -70,6 +78,7 @@ void expect_json_matches_csv(const nlohmann::json& j, const sim::CsvTable& csv) 
   EXPECT_EQ(m["wrench_force_rms"]["value"].get<double>(), r.force_rms);
   EXPECT_EQ(m["wrench_moment_rms"]["value"].get<double>(), r.moment_rms);
   EXPECT_EQ(m["wrench_force_rms"]["samples"].get<long>(), r.support);
+  EXPECT_EQ(m["wrench_force_rms"].value("excluded", 0L), r.excluded);
   EXPECT_EQ(j["samples"].get<std::size_t>(), csv.rows());
   bool pass = true;
   for (const auto& [name, metric] : m.items()) {
@@ -112,6 +121,42 @@ TEST(CmdCompare, StandingJsonMetricsAreTheCsvs) {
   expect_json_matches_csv(j, table);
 }
 
+// `biped9 compare ARGS --csv --json` (exit 0): its JSON and CSV.
+struct Outputs {
+  nlohmann::json json;
+  sim::CsvTable table;
+};
+Outputs compare_outputs(const std::string& args) {
+  test::TempDir dir;
+  const auto csv = (dir.path() / "c.csv").string(), json = (dir.path() / "c.json").string();
+  const auto r = run_command(kExe + " compare " + args + " --csv " + csv + " --json " + json);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return {nlohmann::json::parse(test::slurp(json)), sim::CsvTable::read(csv)};
+}
+
+// The closed-loop step: single support throughout, one weld (at t = 0), the simulator's settings.
+TEST(CmdCompare, StepJsonMetricsAreTheCsvs) {
+  const auto [j, table] = compare_outputs("--scenario step");
+  EXPECT_EQ(j["scenario"], "step");
+  EXPECT_NE(j["model"]["integrator"].get<std::string>().find("sim::Simulator"), std::string::npos);
+  EXPECT_EQ(j["welds"].size(), 1u);
+  EXPECT_EQ(j["metrics"]["wrench_force_rms"]["samples"].get<std::size_t>(), table.rows() - 1);
+  for (const auto& [name, metric] : j["metrics"].items()) EXPECT_EQ(metric["verdict"], "pass");
+  expect_json_matches_csv(j, table);
+}
+
+// The walk: its touchdowns and releases switch the welds; rows right after a switch (the model's
+// sample already past it) are left out of the wrench metrics, the same ones in JSON and CSV.
+TEST(CmdCompare, WalkJsonMetricsAreTheCsvs) {
+  const auto [j, table] = compare_outputs("--scenario walk");
+  std::size_t touchdowns = 0;
+  for (const auto& s : j["switches"]) touchdowns += s["impact"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(touchdowns, 6u);
+  EXPECT_EQ(j["welds"].size(), 7u);
+  EXPECT_TRUE(j["pass"].get<bool>());
+  expect_json_matches_csv(j, table);
+}
+
 TEST(CmdCompare, MissedThresholdExitsOneAndSaysWhy) {
   const auto r = run_command(kExe + " compare --scenario flight --substeps 1");
   EXPECT_EQ(r.status, 1) << r.err;
@@ -135,10 +180,29 @@ TEST(CmdCompare, SameRunSameBytes) {
   EXPECT_EQ(sim::CsvTable::read(a).numbers("x").front(), 0.1);
 }
 
+TEST(CmdCompare, StepTwiceSameBytes) {
+  test::TempDir dir;
+  const auto a = (dir.path() / "a").string(), b = (dir.path() / "b").string();
+  for (const auto& out : {a, b})
+    ASSERT_EQ(run_command(kExe + " compare --scenario step --duration 0.3 --csv " + out +
+                          ".csv --json " + out + ".json")
+                  .status,
+              0);
+  EXPECT_EQ(test::slurp(a + ".csv"), test::slurp(b + ".csv"));
+  EXPECT_EQ(test::slurp(a + ".json"), test::slurp(b + ".json"));
+}
+
 // Each bad invocation: exit 2, one line on stderr naming the option, no file, no stdout.
 TEST(CmdCompare, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--scenario hop", "--scenario: unknown scenario 'hop' (known: flight, standing)"},
+      {"--scenario hop",
+       "--scenario: 'hop' is neither a comparison (flight, standing, step, walk, jump) nor a "
+       "readable scenario file"},
+      {"--scenario torso",
+       "--scenario: torso: a torso scenario has no legs to compare (use flight, standing or a "
+       "gait)"},
+      {"--scenario step --q0 0,1,0,0,0,0,0,0,0",
+       "--q0: applies to flight and standing only (a gait starts from its plan)"},
       {"--scenario flight --duration 0", "--duration: must be between 0.001 and 100 s, got 0"},
       {"--scenario flight --q0 1,2", "--q0: expected 9 comma-separated values, got 2"},
       {"--scenario flight --substeps 0", "--substeps: must be between 1 and 1000, got 0"},

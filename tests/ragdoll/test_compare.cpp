@@ -14,8 +14,7 @@ namespace {
 const model::Robot kRobot = model::Robot::table2();
 
 Comparison run(const Scenario& s, const RagdollSettings& settings = {}) {
-  ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, s.setup.torques, s.contacts,
-                       s.setup.sample_dt());
+  ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, s.torques, s.contacts, s.setup.sample_dt());
   return run_comparison(kRobot, s.setup, model, settings);
 }
 
@@ -83,10 +82,11 @@ TEST(Compare, ClosedLoopTorquesRunOnEachSidesState) {
   };
   Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 0.5);
   long calls = 0;
-  s.setup.torques = [&calls, pd](double t, const VectorQ& q, const VectorQ& qd) {
-    ++calls;
-    return pd(t, q, qd);
-  };
+  s.setup.controller =
+      std::make_shared<TorqueLaw>([&calls, pd](double t, const VectorQ& q, const VectorQ& qd) {
+        ++calls;
+        return pd(t, q, qd);
+      });
   ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, pd, s.contacts, s.setup.sample_dt());
   const Comparison c = run_comparison(kRobot, s.setup, model, {});
   EXPECT_EQ(calls, c.ragdoll_steps);
