@@ -6,11 +6,8 @@
 // has +m ω² r, a sign slip (the CoM of a spinning body needs a force towards the axis).
 // Gravity (12), general form (MODEL.md): the wrench of m_v g⃗ at r_c/v, g_v = −(m Rᵀg⃗, r×m Rᵀg⃗).
 // Lagrange (16): substitute ν = J_v q̇_t, ν̇ = J_v q̈_t + J̇_v q̇_t, premultiply by J_vᵀ:
-//   M_q = J_vᵀ M_v J_v,   C_q = J_vᵀ (M_v J̇_v + C_v J_v),   g_q = J_vᵀ g_v.
-// With J_v = diag(Rᵀ, 1), J̇_v = diag(d/dt Rᵀ, 0), S = ẑ× (R Ṙᵀ = −ψ̇ S, Ṙ S r = −ψ̇ R r) and
-// P = R p = m_v (ṙ_v + ψ̇ ẑ × R r) the torso's momentum in Σ0, these work out to
-//   M_q = [[R M_v,11 Rᵀ, R M_v,12], [M_v,21 Rᵀ, M_v,22]]   (M_v in blocks of 2 and 1)
-//   C_q = [[−m ψ̇ S, ẑ × P], [−m ψ̇ (R r)ᵀ − (ẑ × P)ᵀ, 0]],   g_q = (0, m g, m g (R r)_x).
+//   M_q = J_vᵀ M_v J_v,   C_q = J_vᵀ (M_v J̇_v + C_v J_v),   g_q = J_vᵀ g_v,
+// worked out in closed form in torso.hpp (inline there, as the per-state stages use them).
 #include "model/torso.hpp"
 
 #include <cmath>
@@ -18,13 +15,6 @@
 #include <Eigen/Cholesky>
 
 namespace biped9::model {
-
-Eigen::Matrix2d R(double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  Eigen::Matrix2d r;
-  r << c, -s, s, c;
-  return r;
-}
 
 Matrix3 J_v(double psi) {
   Matrix3 j = Matrix3::Identity();
@@ -40,16 +30,6 @@ Matrix3 Jdot_v(double psi, double psid) {
   j(1, 0) = -c * psid;
   j(1, 1) = -s * psid;
   return j;
-}
-
-Matrix3 M_v(const Torso& torso) {
-  const double m = torso.mass;
-  const Vector2& r = torso.r_cv;
-  Matrix3 M;
-  M << m, 0, -m * r.y(),  //
-      0, m, m * r.x(),    //
-      -m * r.y(), m * r.x(), torso.inertia + m * r.squaredNorm();
-  return M;
 }
 
 Matrix3 C_v(const Torso& torso, const Vector3& nu) {
@@ -76,39 +56,12 @@ Vector3 kirchhoff_nudot(const Torso& torso, double gravity, double psi, const Ve
   return M_v(torso).llt().solve(rhs);
 }
 
-Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v) {
-  const Matrix3 Mv = M_v(torso);
-  Matrix3 M;
-  M.topLeftCorner<2, 2>() = R0v * Mv.topLeftCorner<2, 2>() * R0v.transpose();
-  M.topRightCorner<2, 1>() = R0v * Mv.topRightCorner<2, 1>();
-  M.bottomLeftCorner<1, 2>() = Mv.bottomLeftCorner<1, 2>() * R0v.transpose();
-  M(2, 2) = Mv(2, 2);
-  return M;
-}
-
 Matrix3 M_q(const Torso& torso, double psi) {
   return M_q(torso, R(psi));
 }
 
-Matrix3 C_q(const Torso& torso, const Eigen::Matrix2d& R0v, const Vector3& qd_t) {
-  const double m = torso.mass, psid = qd_t.z();
-  const Vector2 Rr = R0v * torso.r_cv;
-  const Vector2 P = m * (qd_t.head<2>() + psid * Vector2(-Rr.y(), Rr.x()));
-  const Vector2 zP(-P.y(), P.x());
-  Matrix3 C;
-  C << 0, m * psid, zP.x(),  //
-      -m * psid, 0, zP.y(),  //
-      -m * psid * Rr.x() - zP.x(), -m * psid * Rr.y() - zP.y(), 0;
-  return C;
-}
-
 Matrix3 C_q(const Torso& torso, double psi, const Vector3& qd_t) {
   return C_q(torso, R(psi), qd_t);
-}
-
-Vector3 g_q(const Torso& torso, double gravity, const Eigen::Matrix2d& R0v) {
-  const double mg = torso.mass * gravity;
-  return {0.0, mg, mg * (R0v * torso.r_cv).x()};
 }
 
 Vector3 g_q(const Torso& torso, double gravity, double psi) {

@@ -5,6 +5,8 @@
 // Wrenches (f_x, f_y, n) acting on the torso are expressed in Σ_v, moments about Σ_v's origin.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "model/robot.hpp"
@@ -13,12 +15,27 @@ namespace biped9::model {
 
 using Matrix3 = Eigen::Matrix3d;
 
-Eigen::Matrix2d R(double psi);            // (2), Σ_v → Σ0
+// (2), Σ_v → Σ0.
+inline Eigen::Matrix2d R(double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
 Matrix3 J_v(double psi);                  // (9), ν = J_v q̇_t
 Matrix3 Jdot_v(double psi, double psid);  // d/dt J_v
 
 // Kirchhoff form (13)–(14): M_v ν̇ + C_v(ν) ν + g_v(ψ) = F.
-Matrix3 M_v(const Torso& torso);                              // (7), constant
+// (7), constant.
+inline Matrix3 M_v(const Torso& torso) {
+  const double m = torso.mass;
+  const Vector2& r = torso.r_cv;
+  Matrix3 M;
+  M << m, 0, -m * r.y(),  //
+      0, m, m * r.x(),    //
+      -m * r.y(), m * r.x(), torso.inertia + m * r.squaredNorm();
+  return M;
+}
 Matrix3 C_v(const Torso& torso, const Vector3& nu);           // (10), C_v + C_vᵀ = 0 (15)
 Vector3 g_v(const Torso& torso, double gravity, double psi);  // (12), general r_c/v
 Vector3 kirchhoff_nudot(const Torso& torso, double gravity, double psi, const Vector3& nu,
@@ -28,11 +45,39 @@ Vector3 kirchhoff_nudot(const Torso& torso, double gravity, double psi, const Ve
 Matrix3 M_q(const Torso& torso, double psi);                       // J_vᵀ M_v J_v
 Matrix3 C_q(const Torso& torso, double psi, const Vector3& qd_t);  // ½Ṁ_q − C_q skew (17)
 Vector3 g_q(const Torso& torso, double gravity, double psi);       // J_vᵀ g_v
-// The same three given R(ψ_v) (computed once per state: model::Data::R0v).
-Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v);
-Matrix3 C_q(const Torso& torso, const Eigen::Matrix2d& R0v, const Vector3& qd_t);
-Vector3 g_q(const Torso& torso, double gravity, const Eigen::Matrix2d& R0v);
 Vector3 lagrange_qdd(const Torso& torso, double gravity, const Vector3& q_t, const Vector3& qd_t,
                      const Vector3& F);
+
+// The same three given R(ψ_v) = R0v, inline for the per-state stages of terms.hpp. With
+// J_v = diag(Rᵀ, 1), J̇_v = diag(d/dt Rᵀ, 0), S = ẑ× (R Ṙᵀ = −ψ̇ S, Ṙ S r = −ψ̇ R r) and
+// P = R p = m_v (ṙ_v + ψ̇ ẑ × R r) the torso's momentum in Σ0, (16) works out to
+//   M_q = [[R M_v,11 Rᵀ, R M_v,12], [M_v,21 Rᵀ, M_v,22]]   (M_v in blocks of 2 and 1)
+//   C_q = [[−m ψ̇ S, ẑ × P], [−m ψ̇ (R r)ᵀ − (ẑ × P)ᵀ, 0]],   g_q = (0, m g, m g (R r)_x).
+inline Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v) {
+  const Matrix3 Mv = M_v(torso);
+  Matrix3 M;
+  M.topLeftCorner<2, 2>() = R0v * Mv.topLeftCorner<2, 2>() * R0v.transpose();
+  M.topRightCorner<2, 1>() = R0v * Mv.topRightCorner<2, 1>();
+  M.bottomLeftCorner<1, 2>() = Mv.bottomLeftCorner<1, 2>() * R0v.transpose();
+  M(2, 2) = Mv(2, 2);
+  return M;
+}
+
+inline Matrix3 C_q(const Torso& torso, const Eigen::Matrix2d& R0v, const Vector3& qd_t) {
+  const double m = torso.mass, psid = qd_t.z();
+  const Vector2 Rr = R0v * torso.r_cv;
+  const Vector2 P = m * (qd_t.head<2>() + psid * Vector2(-Rr.y(), Rr.x()));
+  const Vector2 zP(-P.y(), P.x());
+  Matrix3 C;
+  C << 0, m * psid, zP.x(),  //
+      -m * psid, 0, zP.y(),  //
+      -m * psid * Rr.x() - zP.x(), -m * psid * Rr.y() - zP.y(), 0;
+  return C;
+}
+
+inline Vector3 g_q(const Torso& torso, double gravity, const Eigen::Matrix2d& R0v) {
+  const double mg = torso.mass * gravity;
+  return {0.0, mg, mg * (R0v * torso.r_cv).x()};
+}
 
 }  // namespace biped9::model
