@@ -19,10 +19,6 @@ struct Color {
     return {r8 / 255.0f, g8 / 255.0f, b8 / 255.0f, alpha};
   }
   constexpr Color with_alpha(float alpha) const { return {r, g, b, alpha}; }
-  // This colour mixed with white: amount 0 keeps it, 1 gives white.
-  constexpr Color lighter(float amount) const {
-    return {r + (1 - r) * amount, g + (1 - g) * amount, b + (1 - b) * amount, a};
-  }
   // This colour scaled towards black by amount (0 keeps it).
   constexpr Color darker(float amount) const {
     return {r * (1 - amount), g * (1 - amount), b * (1 - amount), a};

@@ -58,7 +58,6 @@ class Trajectory {
 
   double t_begin() const { return t_.front(); }
   double t_end() const { return t_.back(); }
-  std::size_t rows() const { return t_.size(); }
 
   // The state at time t (clamped to [t_begin, t_end]): q and the wrenches interpolated
   // linearly between the neighbouring rows, the phase that of the row at or before t.
