@@ -1,0 +1,15 @@
+# The report layer: runs scenarios, checks, the Box2D comparison and the renderer, and writes
+# the self-contained HTML report with summary.json, junit.xml, CSV, frames and plots.
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+# The version and commit for the report's header (BIPED9_GIT_COMMIT from the top CMakeLists).
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/version.hpp @ONLY)
+
+add_library(biped9_report STATIC
+  checks.cpp identities.cpp box2d.cpp figures.cpp torso_frames.cpp png_read.cpp image_diff.cpp
+  baseline.cpp outputs.cpp page.cpp page_assets.cpp report_dir.cpp report.cpp)
+target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(biped9_report PUBLIC biped9_sim biped9_ragdoll biped9_render
+                      PRIVATE PNG::PNG Threads::Threads biped9_warnings)

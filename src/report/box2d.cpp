@@ -1,0 +1,137 @@
+// The comparison's model side is ragdoll::SimReplay of the simulator's run: the flight's own run
+// (when its samples are 1 ms apart, else a second run at 1 ms), a gait's from
+// ragdoll::gait_comparison. Per sample i: com_error = |c_model − c_ragdoll|, angle_error =
+// max_k |q_k,model − q_k,ragdoll| over k = ψ_v, q1..q6.
+#include "report/box2d.hpp"
+
+#include <cstdio>
+
+#include "ragdoll/scenarios.hpp"
+#include "ragdoll/sim_replay.hpp"
+#include "ragdoll/weld_transient.hpp"
+#include "sim/csv.hpp"
+#include "sim/phase.hpp"
+
+namespace biped9::report {
+namespace {
+
+constexpr double kSampleDt = 1e-3;  // s, the comparison's samples
+
+std::vector<std::string> settings_lines(const ragdoll::Comparison& c,
+                                        const ragdoll::RagdollSettings& settings,
+                                        const std::string& model_side) {
+  const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
+  char line[256];
+  std::vector<std::string> out = {"model: " + model_side};
+  std::snprintf(line, sizeof line,
+                "ragdoll: Box2D (b2_version %s), float32, h = %g s (%d steps per %g s sample), "
+                "%d velocity (%d while a new weld settles, %g s) and %d position iterations, "
+                "warm starting",
+                limits.version.c_str(), c.time_step, settings.substeps, kSampleDt,
+                settings.iterations.velocity, settings.weld_velocity_iterations,
+                ragdoll::kWeldWindow, settings.iterations.position);
+  out.push_back(line);
+  std::snprintf(line, sizeof line,
+                "%ld Box2D steps (%ld at the per-step translation or rotation limit, %ld cut at a "
+                "contact switch); symplectic Euler's gravity offset at the end: %.3g m",
+                c.ragdoll_steps, c.clamped_steps, c.split_steps, c.gravity_offset);
+  out.push_back(line);
+  return out;
+}
+
+Box2dRun compare(const model::Robot& robot, const ragdoll::ComparisonSetup& setup,
+                 const sim::SimResult& result, const sim::SimSettings& settings) {
+  ragdoll::SimReplay model(result, kSampleDt, ragdoll::simulator_summary(settings));
+  const ragdoll::RagdollSettings ragdoll_settings;
+  Box2dRun out{ragdoll::run_comparison(robot, setup, model, ragdoll_settings), {}};
+  out.settings = settings_lines(out.comparison, ragdoll_settings, model.integrator());
+  return out;
+}
+
+// The metric's name in the report.
+std::string metric_title(const std::string& name) {
+  if (name == "com_position_max") return "CoM position difference, max";
+  if (name == "angle_max") return "angle difference (psi, q1..q6), max";
+  if (name == "wrench_force_rms") return "stance toe force difference, RMS over single support";
+  if (name == "wrench_moment_rms") return "stance toe moment difference, RMS over single support";
+  if (name == "joint_drift_max") return "ragdoll joint drift, max";
+  return name;
+}
+
+}  // namespace
+
+bool compared_with_box2d(const sim::Scenario& s) {
+  return s.kind != sim::ScenarioKind::torso;
+}
+
+ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
+  ScenarioRuns out;
+  if (s.kind == sim::ScenarioKind::torso) {
+    out.run = sim::run_scenario(s, robot);
+    return out;
+  }
+  if (s.kind == sim::ScenarioKind::flight) {
+    out.run = sim::run_scenario(s, robot);
+    sim::SimSettings settings = s.settings;
+    settings.output_dt = kSampleDt;
+    settings.progress = nullptr;
+    const bool own = s.settings.output_dt == kSampleDt;
+    const sim::SimResult resampled =
+        own ? sim::SimResult{}
+            : sim::Simulator(robot, settings).run_flight(s.q0, s.qd0, s.duration);
+    const sim::SimResult& result = own ? out.run.sim : resampled;
+    if (result.samples.size() < 2) return out;
+    const ragdoll::Scenario flight =
+        ragdoll::flight_scenario(robot, s.q0, s.qd0, double(result.samples.size() - 1) * kSampleDt);
+    out.box2d = compare(robot, flight.setup, result, settings);
+    return out;
+  }
+  // A gait: the comparison's run is the scenario's when its samples are 1 ms apart.
+  const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, s);
+  if (s.settings.output_dt == kSampleDt) {
+    out.run.scenario = s;
+    out.run.plan = g.plan;
+    out.run.sim = g.run;
+  } else {
+    out.run = sim::run_scenario(s, robot);
+  }
+  out.box2d = compare(robot, g.setup, g.run, g.settings);
+  return out;
+}
+
+std::vector<ReportCheck> box2d_checks(const Box2dRun& b) {
+  std::vector<ReportCheck> out;
+  for (const ragdoll::Metric& m : b.comparison.metrics) {
+    const std::string detail = m.applicable() ? "over " + std::to_string(m.samples) + " samples"
+                                              : "not applicable: no sample to measure";
+    out.push_back({kBox2dGroup,
+                   {metric_title(m.name), m.value, m.threshold, false, m.unit, detail},
+                   m.applicable()});
+  }
+  return out;
+}
+
+std::string ragdoll_csv_text(const ragdoll::Comparison& c) {
+  std::string out =
+      "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2,com_x,com_y,com_error,"
+      "angle_error,drift\n";
+  for (const ragdoll::Row& r : c.rows) {
+    sim::append_number(out, r.t);
+    out += ',';
+    out += sim::phase_name(sim::phase_of(r.model.contacts));
+    out += ',';
+    for (int i = 0; i < model::kNq; ++i) sim::append_number(out, r.ragdoll.q(i)), out += ',';
+    for (int i = 0; i < model::kNc; ++i) sim::append_number(out, r.ragdoll.F_c(i)), out += ',';
+    const double angle = (r.model.q.tail<7>() - r.ragdoll.q.tail<7>()).cwiseAbs().maxCoeff();
+    for (double x :
+         {r.com_ragdoll.x(), r.com_ragdoll.y(), (r.com_model - r.com_ragdoll).norm(), angle}) {
+      sim::append_number(out, x);
+      out += ',';
+    }
+    sim::append_number(out, r.drift);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace biped9::report

@@ -1,0 +1,38 @@
+// A check as the report shows it: a sim::Check (measured value against a threshold) with the
+// group it belongs to, and the words and numbers the three outputs (index.html, summary.json,
+// junit.xml) print for it, so that they always agree.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/checks.hpp"
+
+namespace biped9::report {
+
+inline constexpr const char* kPhysicsGroup = "physics";
+inline constexpr const char* kIdentityGroup = "model identities";
+inline constexpr const char* kBox2dGroup = "Box2D";
+
+struct ReportCheck {
+  std::string group;  // kPhysicsGroup, kIdentityGroup or kBox2dGroup
+  sim::Check check;
+  bool applicable = true;  // false: nothing to measure (a Box2D metric without single support)
+
+  bool pass() const { return !applicable || check.pass(); }
+  // "pass", "fail" or "n/a" (not applicable, counted as passed).
+  const char* verdict() const;
+};
+
+std::vector<ReportCheck> in_group(const std::string& group, const std::vector<sim::Check>& checks);
+
+// A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
+std::string format_number(double x);
+// The measured value with its unit: "1.234e-04 m", "0.5".
+std::string value_text(const ReportCheck& c);
+// "≤ 1e-09 m", "≥ 6 steps".
+std::string condition_text(const ReportCheck& c);
+// The failure line: "0.0123 N > 0.000883 N (t = 1.234 s, foot 1)"; empty when it passes.
+std::string failure_message(const ReportCheck& c);
+
+}  // namespace biped9::report

@@ -1,0 +1,226 @@
+#include "report/outputs.hpp"
+
+#include "sim/robot_file.hpp"
+
+namespace biped9::report {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json counts_json(const CheckCounts& c) {
+  return {{"total", c.total},
+          {"passed", c.passed},
+          {"failed", c.failed},
+          {"not_applicable", c.not_applicable}};
+}
+
+ordered_json check_json(const ReportCheck& c) {
+  return {{"group", c.group},
+          {"name", c.check.name},
+          {"value", c.check.value},
+          {"threshold", c.check.threshold},
+          {"comparison", c.check.at_least ? ">=" : "<="},
+          {"unit", c.check.unit},
+          {"verdict", c.verdict()},
+          {"detail", c.check.detail}};
+}
+
+ordered_json player_json(const Player& p) {
+  return {{"dir", p.dir}, {"frames", p.frames}, {"fps", p.fps}};
+}
+
+ordered_json figures_json(const std::vector<Figure>& figures) {
+  ordered_json out = ordered_json::array();
+  for (const Figure& f : figures) out.push_back(f.file);
+  return out;
+}
+
+ordered_json scenario_json(const ScenarioReport& s) {
+  const CheckCounts counts = count_checks(s.checks);
+  ordered_json results = ordered_json::array();
+  for (const ReportCheck& c : s.checks) results.push_back(check_json(c));
+  ordered_json files = {{"csv", s.csv}, {"plots", figures_json(s.figures)}};
+  if (s.player) files["frames"] = player_json(*s.player);
+  if (s.box2d) {
+    files["box2d_csv"] = s.box2d->csv;
+    if (s.box2d->player) files["box2d_frames"] = player_json(*s.box2d->player);
+    files["box2d_plots"] = figures_json(s.box2d->figures);
+  }
+  return {{"name", s.name},
+          {"kind", s.kind},
+          {"source", s.source},
+          {"duration", s.duration},
+          {"verdict", counts.failed ? "fail" : "pass"},
+          {"checks", counts_json(counts)},
+          {"failure", s.failure},
+          {"results", results},
+          {"files", files}};
+}
+
+ordered_json baseline_json(const BaselineComparison& b) {
+  ordered_json changed = ordered_json::array();
+  for (const ImageChange& c : b.changed)
+    changed.push_back({{"file", c.file},
+                       {"baseline", c.baseline},
+                       {"diff", c.diff},
+                       {"differing_pixels", c.differing},
+                       {"max_difference", c.max_difference},
+                       {"note", c.note}});
+  ordered_json deltas = ordered_json::array();
+  for (const CheckDelta& d : b.deltas) {
+    ordered_json j = {{"scenario", d.scenario},
+                      {"group", d.group},
+                      {"name", d.name},
+                      {"value", d.value},
+                      {"verdict", d.verdict}};
+    if (d.baseline) {
+      j["baseline"] = *d.baseline;
+      j["delta"] = d.value - *d.baseline;
+      j["baseline_verdict"] = d.baseline_verdict;
+    }
+    deltas.push_back(j);
+  }
+  return {{"dir", b.dir},
+          {"version", b.version},
+          {"commit", b.commit},
+          {"date", b.date},
+          {"pixel_tolerance", b.tolerance},
+          {"images_compared", b.images_compared},
+          {"changed_images", changed},
+          {"new_images", b.new_images},
+          {"removed_images", b.removed_images},
+          {"checks", deltas},
+          {"removed_checks", b.removed}};
+}
+
+void attribute(std::string& out, const char* name, const std::string& value) {
+  out += ' ';
+  out += name;
+  out += "=\"";
+  out += escape_markup(value);
+  out += '"';
+}
+
+// tests, failures, errors (none: a check that cannot run fails), skipped (not applicable).
+void count_attributes(std::string& out, const CheckCounts& c) {
+  attribute(out, "tests", std::to_string(c.total));
+  attribute(out, "failures", std::to_string(c.failed));
+  attribute(out, "errors", "0");
+  attribute(out, "skipped", std::to_string(c.not_applicable));
+  out += ">\n";
+}
+
+}  // namespace
+
+CheckCounts count_checks(const std::vector<ReportCheck>& checks) {
+  CheckCounts c;
+  for (const ReportCheck& x : checks) {
+    ++c.total;
+    if (!x.applicable)
+      ++c.not_applicable;
+    else if (x.pass())
+      ++c.passed;
+    else
+      ++c.failed;
+  }
+  return c;
+}
+
+CheckCounts count_checks(const std::vector<ScenarioReport>& scenarios) {
+  CheckCounts c;
+  for (const ScenarioReport& s : scenarios) {
+    const CheckCounts k = count_checks(s.checks);
+    c.total += k.total;
+    c.passed += k.passed;
+    c.failed += k.failed;
+    c.not_applicable += k.not_applicable;
+  }
+  return c;
+}
+
+ordered_json summary_json(const ReportData& r) {
+  const CheckCounts counts = count_checks(r.scenarios);
+  ordered_json scenarios = ordered_json::array();
+  for (const ScenarioReport& s : r.scenarios) scenarios.push_back(scenario_json(s));
+  ordered_json out = {{"biped9", {{"version", r.version}, {"commit", r.commit}}},
+                      {"date", r.date},
+                      {"verdict", counts.failed ? "fail" : "pass"},
+                      {"checks", counts_json(counts)},
+                      {"robot", sim::robot_to_json(r.robot)},
+                      {"robot_source", r.robot_source},
+                      {"frames", {{"width", r.width}, {"height", r.height}, {"fps", r.fps}}},
+                      {"scenarios", scenarios}};
+  if (r.baseline) out["baseline"] = baseline_json(*r.baseline);
+  return out;
+}
+
+std::string junit_xml(const ReportData& r) {
+  const CheckCounts all = count_checks(r.scenarios);
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites";
+  attribute(out, "name", "biped9 report");
+  count_attributes(out, all);
+  for (const ScenarioReport& s : r.scenarios) {
+    const CheckCounts c = count_checks(s.checks);
+    out += "  <testsuite";
+    attribute(out, "name", s.name);
+    count_attributes(out, c);
+    for (const ReportCheck& k : s.checks) {
+      out += "    <testcase";
+      attribute(out, "classname", "biped9." + s.name + "." + k.group);
+      attribute(out, "name", k.check.name);
+      const std::string measured = "value " + value_text(k) + ", threshold " + condition_text(k) +
+                                   (k.check.detail.empty() ? "" : ", " + k.check.detail);
+      if (!k.applicable) {
+        out += ">\n      <skipped";
+        attribute(out, "message", k.check.detail);
+        out += "/>\n    </testcase>\n";
+      } else if (!k.pass()) {
+        out += ">\n      <failure";
+        attribute(out, "message", failure_message(k));
+        attribute(out, "type", "threshold");
+        out += '>';
+        out += escape_markup(measured);
+        out += "</failure>\n    </testcase>\n";
+      } else {
+        out += ">\n      <system-out>";
+        out += escape_markup(measured);
+        out += "</system-out>\n    </testcase>\n";
+      }
+    }
+    out += "  </testsuite>\n";
+  }
+  out += "</testsuites>\n";
+  return out;
+}
+
+std::string escape_markup(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n')
+          out += "\xEF\xBF\xBD";
+        else
+          out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace biped9::report

@@ -1,0 +1,354 @@
+// The report's pipeline. Inputs are validated in full before anything runs (a gait's plan is
+// built once to find unreachable references). Scenarios run on two worker threads, costliest
+// first (cost ≈ simulated time, times three with frames of a Box2D ghost); each worker owns its
+// OpenGL contexts (render_animation's and its plots' renderer). The outputs are then written
+// from one ReportData, so index.html, summary.json and junit.xml cannot disagree.
+#include "report/report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "render/animation.hpp"
+#include "render/plot.hpp"
+#include "render/renderer.hpp"
+#include "report/baseline.hpp"
+#include "report/box2d.hpp"
+#include "report/figures.hpp"
+#include "report/identities.hpp"
+#include "report/outputs.hpp"
+#include "report/page.hpp"
+#include "report/report_dir.hpp"
+#include "report/torso_frames.hpp"
+#include "report/version.hpp"
+#include "sim/checks.hpp"
+#include "sim/input_error.hpp"
+#include "sim/robot_file.hpp"
+
+namespace biped9::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWorkers = 2;
+
+const char* kind_name(sim::ScenarioKind k) {
+  switch (k) {
+    case sim::ScenarioKind::torso:
+      return "torso";
+    case sim::ScenarioKind::flight:
+      return "flight";
+    case sim::ScenarioKind::step:
+      return "step";
+    case sim::ScenarioKind::walk:
+      return "walk";
+    case sim::ScenarioKind::jump:
+      return "jump";
+  }
+  return "?";
+}
+
+struct Job {
+  sim::Scenario scenario;
+  std::string source;
+  double cost;
+};
+
+// Everything validated, ready to run.
+struct Plan {
+  model::Robot robot;
+  std::string robot_source;
+  std::vector<Job> jobs;
+  std::optional<Baseline> baseline;
+  std::string date;
+};
+
+// UTC from SOURCE_DATE_EPOCH (reproducible builds) if set, else from the clock.
+std::string report_date() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (*epoch == '\0' || *end != '\0' || v < 0)
+      throw InputError(std::string("SOURCE_DATE_EPOCH: '") + epoch +
+                       "' is not a whole number of seconds");
+    t = static_cast<std::time_t>(v);
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[64];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  return text;
+}
+
+// Names become file names: letters, digits, '.', '_', '-', not starting with '.'.
+void check_name(const std::string& option, const std::string& name) {
+  const bool ok =
+      !name.empty() && name.front() != '.' && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+      });
+  if (!ok)
+    throw InputError("--scenario: " + option + ": the name '" + name +
+                     "' must be letters, digits, '.', '_' or '-' (it names the report's files)");
+}
+
+Plan validate(const ReportOptions& o) {
+  Plan plan;
+  if (o.width < kMinImageSize || o.width > kMaxImageSize)
+    throw InputError("--width: must be from " + std::to_string(kMinImageSize) + " to " +
+                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.width));
+  if (o.height < kMinImageSize || o.height > kMaxImageSize)
+    throw InputError("--height: must be from " + std::to_string(kMinImageSize) + " to " +
+                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.height));
+  if (!(o.fps > 0 && o.fps <= kMaxFps))
+    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps) + ", got " +
+                     format_number(o.fps));
+  plan.robot = o.robot.empty() ? model::Robot::table2() : sim::load_robot(o.robot);
+  plan.robot_source = o.robot.empty() ? "Table II (built-in)" : o.robot;
+
+  const std::vector<std::string>& names =
+      o.scenarios.empty() ? sim::builtin_scenarios() : o.scenarios;
+  for (const std::string& n : names) {
+    const bool builtin = std::find(sim::builtin_scenarios().begin(), sim::builtin_scenarios().end(),
+                                   n) != sim::builtin_scenarios().end();
+    Job job{sim::find_scenario(n), builtin ? "built-in" : n, 0.0};
+    check_name(n, job.scenario.name);
+    for (const Job& other : plan.jobs)
+      if (other.scenario.name == job.scenario.name)
+        throw InputError("--scenario: two scenarios are named '" + job.scenario.name + "'");
+    double duration = job.scenario.duration;
+    if (job.scenario.kind != sim::ScenarioKind::torso &&
+        job.scenario.kind != sim::ScenarioKind::flight) {
+      const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
+      if (duration == 0)
+        for (const sim::GaitPhase& p : gait.phases) duration += p.duration;
+    }
+    job.cost = duration * (compared_with_box2d(job.scenario) ? 3.0 : 1.0);
+    plan.jobs.push_back(std::move(job));
+  }
+  if (!o.baseline.empty()) plan.baseline = load_baseline(o.baseline);
+  plan.date = report_date();
+  return plan;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+// The workers' status line on stderr.
+class Progress {
+ public:
+  Progress(bool on, std::size_t jobs) : on_(on), jobs_(jobs), status_(kWorkers) {}
+  void set(int worker, const std::string& status) {
+    if (!on_) return;
+    std::lock_guard lock(mutex_);
+    status_[worker] = status;
+    print();
+  }
+  void done(int worker) {
+    if (!on_) return;
+    std::lock_guard lock(mutex_);
+    ++done_;
+    status_[worker].clear();
+    print();
+  }
+  void finish() {
+    if (on_) std::fprintf(stderr, "\r%-100s\r", "");
+  }
+
+ private:
+  void print() {
+    std::string line = "report: " + std::to_string(done_) + "/" + std::to_string(jobs_) + " done";
+    for (const std::string& s : status_)
+      if (!s.empty()) line += " · " + s;
+    if (line.size() > 100) line.resize(100);
+    std::fprintf(stderr, "\r%-100s", line.c_str());
+  }
+
+  bool on_;
+  std::size_t jobs_, done_ = 0;
+  std::vector<std::string> status_;
+  std::mutex mutex_;
+};
+
+struct Worker {
+  const Plan& plan;
+  const ReportOptions& options;
+  const fs::path& root;
+  Progress& progress;
+  int id;
+
+  void stage(const std::string& status) {
+    if (options.cancel && options.cancel->load()) throw Cancelled();
+    progress.set(id, status);
+  }
+
+  std::vector<Figure> plots(render::Renderer& renderer, const std::string& name,
+                            const std::vector<FigureSpec>& specs) {
+    std::vector<Figure> out;
+    for (const FigureSpec& f : specs) {
+      const std::string file = "plots/" + name + "_" + f.slug + ".png";
+      render::write_plot(renderer, f.plot, (root / file).string());
+      out.push_back({file, f.plot.title, f.caption});
+    }
+    return out;
+  }
+
+  ScenarioReport run(const Job& job) {
+    const sim::Scenario& s = job.scenario;
+    ScenarioReport r;
+    r.name = s.name;
+    r.kind = kind_name(s.kind);
+    r.source = job.source;
+    stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
+    const ScenarioRuns runs = run_with_box2d(s, plan.robot);
+    const sim::ScenarioRun& run = runs.run;
+    const bool torso = s.kind == sim::ScenarioKind::torso;
+    r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
+    r.failure = run.sim.failure;
+    r.transitions = sim::transition_log(run.sim);
+
+    stage(s.name + ": checks");
+    r.checks = in_group(kPhysicsGroup, sim::physics_checks(run, plan.robot));
+    if (!torso) {
+      const auto ids = in_group(kIdentityGroup, model_identity_checks(plan.robot, run.sim.samples));
+      r.checks.insert(r.checks.end(), ids.begin(), ids.end());
+    }
+
+    r.csv = "data/" + s.name + ".csv";
+    const std::string csv = sim::csv_text(run);
+    write_text(root / r.csv, csv);
+
+    stage(s.name + ": frames");
+    render::AnimationOptions animation{options.width, options.height, options.fps, ""};
+    const std::string frames = "frames/" + s.name;
+    std::optional<render::Trajectory> trajectory;
+    if (torso) {
+      r.player = Player{
+          frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
+          options.fps, options.width, options.height};
+    } else if (!run.sim.samples.empty()) {
+      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv), r.csv);
+      r.player = Player{frames,
+                        render::render_animation(plan.robot, *trajectory, nullptr, animation,
+                                                 (root / frames).string()),
+                        options.fps, options.width, options.height};
+    }
+
+    stage(s.name + ": plots");
+    render::Renderer renderer(kPlotWidth, kPlotHeight);
+    r.figures = plots(renderer, s.name, scenario_figures(run, plan.robot));
+
+    if (runs.box2d) {
+      stage(s.name + ": Box2D frames");
+      Box2dSection b;
+      b.settings = runs.box2d->settings;
+      b.checks = box2d_checks(*runs.box2d);
+      r.checks.insert(r.checks.end(), b.checks.begin(), b.checks.end());
+      b.csv = "data/" + s.name + "_box2d.csv";
+      const std::string ghost_csv = ragdoll_csv_text(runs.box2d->comparison);
+      write_text(root / b.csv, ghost_csv);
+      if (trajectory) {
+        const render::Trajectory ghost =
+            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv), b.csv);
+        animation.ghost_label = "Box2D ragdoll";
+        const std::string dir = "frames/" + s.name + "_box2d";
+        b.player = Player{dir,
+                          render::render_animation(plan.robot, *trajectory, &ghost, animation,
+                                                   (root / dir).string()),
+                          options.fps, options.width, options.height};
+      }
+      b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));
+      r.box2d = std::move(b);
+    }
+    return r;
+  }
+};
+
+// Runs the jobs on the workers, costliest first; the results in the jobs' order.
+std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& options,
+                                     const fs::path& root) {
+  std::vector<std::size_t> order(plan.jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return plan.jobs[a].cost > plan.jobs[b].cost;
+  });
+  std::vector<std::optional<ScenarioReport>> results(plan.jobs.size());
+  std::vector<std::exception_ptr> errors(plan.jobs.size());
+  std::atomic<std::size_t> next = 0;
+  std::atomic<bool> failed = false;
+  Progress progress(options.progress, plan.jobs.size());
+  const auto work = [&](int id) {
+    Worker worker{plan, options, root, progress, id};
+    for (std::size_t k; !failed && (k = next++) < order.size();) {
+      const std::size_t i = order[k];
+      try {
+        results[i] = worker.run(plan.jobs[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+      progress.done(id);
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = static_cast<int>(std::min<std::size_t>(kWorkers, plan.jobs.size()));
+  for (int id = 1; id < n; ++id) threads.emplace_back(work, id);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  progress.finish();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::vector<ScenarioReport> out;
+  for (auto& r : results) out.push_back(std::move(*r));
+  return out;
+}
+
+}  // namespace
+
+ReportOutcome write_report(const ReportOptions& options) {
+  const Plan plan = validate(options);
+  ReportDir dir(options.out);
+  const fs::path& root = dir.temp();
+  for (const char* sub : {"data", "frames", "plots"}) fs::create_directory(root / sub);
+
+  ReportData data;
+  data.version = kVersion;
+  data.commit = kGitCommit;
+  data.date = plan.date;
+  data.robot = plan.robot;
+  data.robot_source = plan.robot_source;
+  data.width = options.width;
+  data.height = options.height;
+  data.fps = options.fps;
+  data.scenarios = run_jobs(plan, options, root);
+  if (plan.baseline)
+    data.baseline = compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
+  if (options.cancel && options.cancel->load()) throw Cancelled();
+
+  write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
+  write_text(root / "junit.xml", junit_xml(data));
+  write_text(root / "index.html", index_html(data));
+  dir.commit();
+
+  const CheckCounts counts = count_checks(data.scenarios);
+  ReportOutcome out{
+      counts.failed ? 1 : 0, counts.total, counts.failed, (dir.dir() / "index.html").string(), {}};
+  for (const ScenarioReport& s : data.scenarios)
+    for (const ReportCheck& c : s.checks)
+      if (!c.pass())
+        out.failures.push_back(s.name + ": " + c.check.name + ": " + failure_message(c));
+  return out;
+}
+
+}  // namespace biped9::report

@@ -1,0 +1,47 @@
+// biped9 report: every scenario simulated, checked, compared with the Box2D ragdoll, drawn and
+// plotted, written as a self-contained folder (README "biped9 report"): index.html,
+// summary.json, junit.xml, data/*.csv, frames/<scenario>/*.png, plots/*.png.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace biped9::report {
+
+struct ReportOptions {
+  std::vector<std::string> scenarios;  // built-in names or files; empty: every built-in one
+  std::string robot;                   // robot file; empty: Table II
+  std::string out = "reports/default";
+  std::string baseline;                       // an earlier report's folder; empty: none
+  int width = 640, height = 360;              // frames, pixels
+  double fps = 30;                            // frames per second of simulated time
+  bool progress = false;                      // a status line on stderr while it runs
+  const std::atomic<bool>* cancel = nullptr;  // set (by a signal handler, say) to stop early
+};
+
+inline constexpr int kMinImageSize = 64, kMaxImageSize = 4096;  // pixels, --width and --height
+inline constexpr double kMaxFps = 240;
+inline constexpr int kPlotWidth = 960, kPlotHeight = 540;  // pixels
+inline constexpr int kPixelTolerance = 8;  // --baseline: channel differences up to this are equal
+
+// Thrown when options.cancel is set: nothing is written.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+struct ReportOutcome {
+  int exit_status;  // 0: every check passed, 1: a check failed
+  std::size_t checks, failed;
+  std::string index;                  // DIR/index.html
+  std::vector<std::string> failures;  // "scenario: check: measured > threshold (where)"
+};
+
+// Validates every input first (scenarios, robot, sizes, frame rate, baseline, DIR): a bad one
+// throws InputError and nothing is written. Then runs the scenarios (two at a time) in a
+// temporary folder beside DIR and renames it into place.
+ReportOutcome write_report(const ReportOptions& options);
+
+}  // namespace biped9::report

@@ -1,0 +1,106 @@
+// summary.json and junit.xml from one ReportData: the same checks, verdicts and counts, failures
+// with their message, markup escaped.
+#include <gtest/gtest.h>
+
+#include "report/outputs.hpp"
+#include "report/page.hpp"
+
+namespace biped9::report {
+namespace {
+
+ReportData sample_report() {
+  ReportData r;
+  r.version = "9.9.9";
+  r.commit = "abc123";
+  r.date = "2023-11-14 22:13:20 UTC";
+  r.robot = model::Robot::table2();
+  r.robot_source = "Table II (built-in)";
+  ScenarioReport a;
+  a.name = "walk";
+  a.kind = "walk";
+  a.checks = {{kPhysicsGroup, {"friction <cone> & \"mu\"", 3.5, 0.001, false, "N", "t = 1 s"}},
+              {kPhysicsGroup, {"steps", 6, 6, true, "steps", ""}},
+              {kBox2dGroup, {"force RMS", 0, 44, false, "N", "no sample"}, false}};
+  ScenarioReport b;
+  b.name = "torso";
+  b.kind = "torso";
+  b.checks = {{kPhysicsGroup, {"gap", 1e-13, 1e-9, false, "m", ""}}};
+  r.scenarios = {a, b};
+  return r;
+}
+
+TEST(Outputs, SummaryCountsAndVerdicts) {
+  const nlohmann::ordered_json j = summary_json(sample_report());
+  EXPECT_EQ(j["verdict"], "fail");
+  EXPECT_EQ(j["checks"]["total"], 4);
+  EXPECT_EQ(j["checks"]["passed"], 2);
+  EXPECT_EQ(j["checks"]["failed"], 1);
+  EXPECT_EQ(j["checks"]["not_applicable"], 1);
+  EXPECT_EQ(j["biped9"]["version"], "9.9.9");
+  EXPECT_EQ(j["robot"]["torso"]["mass"], 53.0);
+  const auto& walk = j["scenarios"][0];
+  EXPECT_EQ(walk["verdict"], "fail");
+  EXPECT_EQ(walk["results"][0]["verdict"], "fail");
+  EXPECT_EQ(walk["results"][0]["value"], 3.5);
+  EXPECT_EQ(walk["results"][0]["comparison"], "<=");
+  EXPECT_EQ(walk["results"][1]["comparison"], ">=");
+  EXPECT_EQ(walk["results"][1]["verdict"], "pass");
+  EXPECT_EQ(walk["results"][2]["verdict"], "n/a");
+  EXPECT_EQ(j["scenarios"][1]["verdict"], "pass");
+}
+
+TEST(Outputs, JUnitHasATestcasePerCheckAndEscapedFailures) {
+  const std::string x = junit_xml(sample_report());
+  EXPECT_EQ(x.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites", 0), 0u);
+  EXPECT_NE(x.find("tests=\"4\" failures=\"1\" errors=\"0\" skipped=\"1\""), std::string::npos);
+  EXPECT_NE(
+      x.find("<testsuite name=\"walk\" tests=\"3\" failures=\"1\" errors=\"0\" skipped=\"1\">"),
+      std::string::npos);
+  EXPECT_NE(x.find("name=\"friction &lt;cone&gt; &amp; &quot;mu&quot;\""), std::string::npos);
+  EXPECT_NE(x.find("<failure message=\"3.5 N &gt; 0.001 N (t = 1 s)\" type=\"threshold\">"),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("<skipped message=\"no sample\"/>"), std::string::npos);
+  EXPECT_EQ(x.find("<cone>"), std::string::npos);
+  std::size_t testcases = 0;
+  for (std::size_t p = 0; (p = x.find("<testcase ", p)) != std::string::npos; ++p) ++testcases;
+  EXPECT_EQ(testcases, 4u);
+}
+
+TEST(Outputs, EscapesMarkupAndControlCharacters) {
+  EXPECT_EQ(escape_markup("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
+  EXPECT_EQ(escape_markup("x\ty\nz"), "x\ty\nz");
+  EXPECT_EQ(escape_markup(std::string("a\x01"
+                                      "b")),
+            "a\xEF\xBF\xBD"
+            "b");
+  EXPECT_EQ(escape_markup("ψ ≤ 1"), "ψ ≤ 1");
+}
+
+TEST(Outputs, PageListsFailuresBeforeTheScenarios) {
+  const std::string html = index_html(sample_report());
+  const std::size_t failures = html.find("id=\"failures\"");
+  ASSERT_NE(failures, std::string::npos);
+  EXPECT_LT(failures, html.find("id=\"s-walk\""));
+  EXPECT_LT(html.find("FAIL · 3 of 4 checks passed, 1 failed"), failures);
+  // Failed scenarios first: walk's section before torso's.
+  EXPECT_LT(html.find("id=\"s-walk\""), html.find("id=\"s-torso\""));
+  EXPECT_NE(html.find("friction &lt;cone&gt;"), std::string::npos);
+  EXPECT_EQ(html.find("<cone>"), std::string::npos);
+  EXPECT_EQ(html.find("http"), std::string::npos);  // nothing from the network
+}
+
+TEST(Checks, FormatsAndMessages) {
+  EXPECT_EQ(format_number(882.9), "882.9");
+  EXPECT_EQ(format_number(1.234e-4), "1.234e-04");
+  EXPECT_EQ(format_number(0), "0");
+  const ReportCheck at_least{kPhysicsGroup, {"flight time", 0.05, 0.1, true, "s", ""}};
+  EXPECT_EQ(condition_text(at_least), "≥ 0.1 s");
+  EXPECT_EQ(failure_message(at_least), "0.05 s < 0.1 s");
+  const ReportCheck nan{kPhysicsGroup, {"x", std::nan(""), 1, false, "", ""}};
+  EXPECT_FALSE(nan.pass());
+  EXPECT_STREQ(nan.verdict(), "fail");
+}
+
+}  // namespace
+}  // namespace biped9::report

@@ -1,0 +1,39 @@
+// PNGs read back through libpng: the render layer's files byte for byte in pixels, and a file
+// that is not a PNG refused with its name.
+#include <gtest/gtest.h>
+
+#include "render/png.hpp"
+#include "report/png_read.hpp"
+#include "sim/input_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9::report {
+namespace {
+
+TEST(PngRead, ReadsWhatTheRendererWrites) {
+  test::TempDir dir;
+  render::Image a;
+  a.resize(37, 11);
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) a.rgb[i] = static_cast<std::uint8_t>(i * 7 % 251);
+  const std::string file = (dir.path() / "a.png").string();
+  render::write_png(a, file);
+  const render::Image b = read_png(file);
+  EXPECT_EQ(b.width, 37);
+  EXPECT_EQ(b.height, 11);
+  EXPECT_EQ(b.rgb, a.rgb);
+}
+
+TEST(PngRead, RefusesAFileThatIsNotAPng) {
+  test::TempDir dir;
+  const std::string file = dir.file("x.png", "not a png");
+  try {
+    read_png(file);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_png((dir.path() / "missing.png").string()), InputError);
+}
+
+}  // namespace
+}  // namespace biped9::report
