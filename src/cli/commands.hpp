@@ -12,9 +12,14 @@ int run_simulate(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args);
 int run_plot(const std::vector<std::string>& args);
 int run_compare(const std::vector<std::string>& args);
+int run_report(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
+      {"report",
+       "the main job: every scenario simulated, checked, compared with Box2D and drawn, "
+       "as an HTML report with summary.json and junit.xml",
+       run_report},
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
       {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
        run_simulate},

@@ -1,5 +1,5 @@
 add_executable(biped9_cli_tests test_cmd_model.cpp test_cmd_simulate.cpp test_cmd_compare.cpp test_cmd_render.cpp
-                                test_reproducible.cpp)
+                                test_reproducible.cpp test_cmd_report.cpp)
 target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:biped9>"
                            BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
@@ -7,3 +7,19 @@ target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
                       nlohmann_json::nlohmann_json GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
 gtest_discover_tests(biped9_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# The default report, written once (every built-in scenario, small frames) by the fixture
+# report_default, read by biped9_report_default_tests: summary/JUnit agreement, links, and
+# the page in headless Chromium (a screenshot lands next to the report, in Testing/).
+set(default_report ${CMAKE_BINARY_DIR}/Testing/report-default)
+add_test(NAME report_default
+         COMMAND biped9 report --out ${default_report} --width 320 --height 180 --fps 10)
+set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900)
+add_executable(biped9_report_default_tests test_report_default.cpp)
+target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(biped9_report_default_tests
+                           PRIVATE BIPED9_DEFAULT_REPORT="${default_report}")
+target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
+                      GTest::gtest_main biped9_warnings)
+gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                     PROPERTIES FIXTURES_REQUIRED report_default)

@@ -1,0 +1,194 @@
+// `biped9 report` on small inputs: a failing check gives exit 1 with the failure in index.html,
+// summary.json and junit.xml and a whole report; bad input gives exit 2 and leaves an existing
+// report byte for byte untouched; --baseline shows deltas and changed images; the same inputs
+// give the same bytes.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "report_files.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_command;
+using test::slurp;
+
+const std::string kExe = BIPED9_EXE;
+const std::string kSmall = " --width 96 --height 64 --fps 4";  // frames cost little here
+
+// Every file under dir with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return out;
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
+  test::TempDir dir;
+  // Two steps of the walk on ice: the planned forces leave the friction cone.
+  const std::string scenario =
+      dir.file("icy.json", R"({"kind": "walk", "name": "icy-walk", "steps": 2, "mu": 0.05})");
+  const fs::path out = dir.path() / "r";
+  const auto r = run_command(kExe + " report --scenario " + scenario + " torso --out " +
+                             out.string() + kSmall);
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("FAILED icy-walk: friction cone"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("report: FAIL"), std::string::npos) << r.out;
+
+  const nlohmann::json summary = test::read_summary(out);
+  EXPECT_EQ(summary["verdict"], "fail");
+  const auto& walk = summary["scenarios"][0];
+  EXPECT_EQ(walk["name"], "icy-walk");
+  EXPECT_EQ(walk["verdict"], "fail");
+  EXPECT_EQ(summary["scenarios"][1]["verdict"], "pass");
+  std::string failed;
+  for (const auto& c : walk["results"])
+    if (c["verdict"] == "fail") failed += c["name"].get<std::string>() + ";";
+  EXPECT_NE(failed.find("friction cone |fx| - mu fy, worst"), std::string::npos) << failed;
+  EXPECT_GE(summary["checks"]["failed"].get<int>(), 1);
+
+  bool in_junit = false;
+  std::size_t junit_failures = 0;
+  for (const test::JUnitCase& k : test::read_junit(out)) {
+    if (k.verdict != "fail") continue;
+    ++junit_failures;
+    EXPECT_EQ(k.suite, "icy-walk");
+    if (k.name == "friction cone |fx| - mu fy, worst") {
+      in_junit = true;
+      EXPECT_NE(k.message.find(" N > "), std::string::npos) << k.message;
+    }
+  }
+  EXPECT_TRUE(in_junit);
+  EXPECT_EQ(junit_failures, summary["checks"]["failed"].get<std::size_t>());
+
+  // The page: FAIL at the top, the failure listed before any scenario section.
+  const std::string html = slurp(out / "index.html");
+  const std::size_t verdict = html.find("FAIL · "), failures = html.find("id=\"failures\"");
+  const std::size_t listed = html.find("friction cone |fx| - mu fy, worst", failures);
+  ASSERT_NE(verdict, std::string::npos);
+  ASSERT_NE(failures, std::string::npos);
+  EXPECT_LT(verdict, failures);
+  EXPECT_LT(listed, html.find("class=\"scenario\""));
+
+  // A whole report, nothing left beside it.
+  for (const char* f :
+       {"index.html", "summary.json", "junit.xml", "data/icy-walk.csv", "data/icy-walk_box2d.csv",
+        "data/torso.csv", "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
+}
+
+class CmdReportBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(out_ / "data");
+    dir_.file("r/index.html", "<p>an earlier report</p>");
+    dir_.file("r/data/walk.csv", "t\n0\n");
+    before_ = snapshot(out_);
+  }
+  // Exit 2, one line naming `what` on stderr, nothing on stdout, the old report untouched and
+  // nothing new beside it.
+  void expect_refused(const std::string& args, const std::string& what) {
+    const auto r = run_command(kExe + " report " + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(snapshot(out_), before_) << args;
+    EXPECT_EQ(listing(dir_.path()), (std::vector<std::string>{"file", "r"})) << args;
+  }
+
+  test::TempDir dir_;
+  const fs::path out_ = dir_.path() / "r";
+  const std::string file_ = dir_.file("file", "a regular file");
+  std::map<std::string, std::string> before_;
+};
+
+TEST_F(CmdReportBadInput, OutUnderARegularFile) {
+  expect_refused("--scenario torso --out " + file_ + "/report", "--out");
+  expect_refused("--scenario torso --out " + file_, "--out");
+}
+
+TEST_F(CmdReportBadInput, BadScenarioLeavesTheReportUntouched) {
+  expect_refused("--scenario torso nosuch --out " + out_.string(), "nosuch");
+  expect_refused("--scenario " + file_ + " --out " + out_.string(), file_);
+}
+
+TEST_F(CmdReportBadInput, BadSizesRobotAndBaseline) {
+  const std::string o = " --scenario torso --out " + out_.string();
+  expect_refused(o + " --width 10", "--width");
+  expect_refused(o + " --height 100000", "--height");
+  expect_refused(o + " --fps 0", "--fps");
+  expect_refused(o + " --fps abc", "--fps");
+  expect_refused(o + " --robot " + file_, file_);
+  expect_refused(o + " --baseline " + dir_.path().string(), "--baseline");
+  expect_refused(o + " --scenario torso", "two scenarios are named 'torso'");
+}
+
+TEST(CmdReport, SameInputsGiveTheSameBytes) {
+  test::TempDir dir;
+  const std::string scenario = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
+  const std::string args = " report --scenario " + scenario + " flight" + kSmall + " --out ";
+  for (const char* out : {"a", "b"}) {
+    const auto r =
+        run_command("SOURCE_DATE_EPOCH=1700000000 " + kExe + args + (dir.path() / out).string());
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const auto a = snapshot(dir.path() / "a"), b = snapshot(dir.path() / "b");
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 20u);
+  EXPECT_NE(a.at("index.html").find("2023-11-14 22:13:20 UTC"), std::string::npos);
+}
+
+TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
+  test::TempDir dir;
+  const std::string before = dir.file("t.json", R"({"kind": "torso", "duration": 0.5})");
+  const fs::path a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c";
+  ASSERT_EQ(
+      run_command(kExe + " report --scenario " + before + kSmall + " --out " + a.string()).status,
+      0);
+
+  // The same report against itself: every image compared, none changed, no delta.
+  ASSERT_EQ(run_command(kExe + " report --scenario " + before + kSmall + " --out " + b.string() +
+                        " --baseline " + a.string())
+                .status,
+            0);
+  const nlohmann::json same = test::read_summary(b)["baseline"];
+  EXPECT_GT(same["images_compared"].get<int>(), 5);
+  EXPECT_EQ(same["changed_images"].size(), 0u);
+  for (const auto& d : same["checks"]) EXPECT_EQ(d["delta"], 0.0) << d;
+
+  // A faster launch: other values, other frames and plots.
+  dir.file("t.json", R"({"kind": "torso", "duration": 0.5, "nu0": [0.2, 3.0, 0.5]})");
+  const auto r = run_command(kExe + " report --scenario " + before + kSmall + " --out " +
+                             c.string() + " --baseline " + a.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json base = test::read_summary(c)["baseline"];
+  ASSERT_GT(base["changed_images"].size(), 3u);
+  for (const auto& ch : base["changed_images"]) {
+    const std::string file = ch["file"];
+    EXPECT_GT(ch["differing_pixels"].get<int>(), 0) << file;
+    EXPECT_EQ(slurp(c / ch["baseline"].get<std::string>()), slurp(a / file)) << file;
+    EXPECT_EQ(slurp(c / ch["diff"].get<std::string>()).substr(0, 4), "\x89PNG") << file;
+  }
+  bool moved = false;
+  for (const auto& d : base["checks"]) moved = moved || d["delta"] != 0.0;
+  EXPECT_TRUE(moved);
+  const std::string html = slurp(c / "index.html");
+  EXPECT_NE(html.find("id=\"baseline\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"diff/frames/t/frame_00001.png\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace biped9

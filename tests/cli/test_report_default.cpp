@@ -1,0 +1,138 @@
+// The default report (every built-in scenario, written once by the CTest fixture
+// report_default: `biped9 report --out BIPED9_DEFAULT_REPORT` with small frames): summary.json
+// and junit.xml agree and every check passes; every file it links exists; and in a real
+// browser (headless Chromium) the page loads without console errors, every image decodes and
+// the player advances frames. A screenshot is kept next to the report.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "report_files.hpp"
+#include "sim/scenario.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kReport = BIPED9_DEFAULT_REPORT;
+const std::string kChromium = "/usr/bin/chromium";
+
+TEST(DefaultReport, SummaryAndJUnitAgreeAndEveryCheckPasses) {
+  const nlohmann::json summary = test::read_summary(kReport);
+  const std::vector<test::JUnitCase> cases = test::read_junit(kReport);
+  EXPECT_EQ(summary["verdict"], "pass");
+  EXPECT_EQ(summary["checks"]["failed"], 0);
+
+  std::vector<std::string> names;
+  std::size_t total = 0, i = 0;
+  for (const auto& s : summary["scenarios"]) {
+    names.push_back(s["name"]);
+    EXPECT_EQ(s["verdict"], "pass") << s["name"];
+    EXPECT_EQ(s["checks"]["total"], s["results"].size());
+    for (const auto& r : s["results"]) {
+      ASSERT_LT(i, cases.size());
+      const test::JUnitCase& k = cases[i++];
+      EXPECT_EQ(k.suite, s["name"]);
+      EXPECT_EQ(k.classname,
+                "biped9." + s["name"].get<std::string>() + "." + r["group"].get<std::string>());
+      EXPECT_EQ(k.name, r["name"]);
+      EXPECT_EQ(k.verdict, r["verdict"]) << k.name;
+      EXPECT_NE(r["verdict"], "fail") << s["name"] << ": " << r["name"] << " = " << r["value"];
+      ++total;
+    }
+  }
+  EXPECT_EQ(i, cases.size());
+  EXPECT_EQ(summary["checks"]["total"], total);
+  EXPECT_EQ(names, sim::builtin_scenarios());
+  const std::string xml = test::slurp(kReport / "junit.xml");
+  EXPECT_NE(xml.find("<testsuites name=\"biped9 report\" tests=\"" + std::to_string(total) +
+                     "\" failures=\"0\""),
+            std::string::npos);
+  // Each gait and the flight carry model identities and Box2D metrics; the torsos Fig. 5.
+  std::set<std::string> groups;
+  for (const auto& s : summary["scenarios"])
+    for (const auto& r : s["results"])
+      groups.insert(s["kind"].get<std::string>() + "/" + r["group"].get<std::string>());
+  for (const char* kind : {"flight", "step", "walk", "jump"}) {
+    EXPECT_TRUE(groups.count(std::string(kind) + "/model identities")) << kind;
+    EXPECT_TRUE(groups.count(std::string(kind) + "/Box2D")) << kind;
+  }
+}
+
+TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
+  std::size_t images = 0;
+  for (const std::string& link : test::page_links(kReport)) {
+    if (link.rfind("#", 0) == 0) continue;
+    EXPECT_EQ(link.find("//"), std::string::npos) << link;  // relative only
+    EXPECT_FALSE(fs::path(link).is_absolute()) << link;
+    EXPECT_TRUE(fs::is_regular_file(kReport / link)) << link;
+    if (fs::path(link).extension() == ".png") ++images;
+  }
+  EXPECT_GT(images, 40u);
+  const nlohmann::json summary = test::read_summary(kReport);
+  for (const auto& s : summary["scenarios"]) {
+    const auto& files = s["files"];
+    const std::string csv = test::slurp(kReport / files["csv"].get<std::string>());
+    EXPECT_EQ(csv.rfind(s["kind"] == "torso" ? "t,x_k,y_k,psi_k" : "t,phase,x,y,psi,q1", 0), 0u);
+    const auto& frames = files["frames"];
+    const fs::path dir = kReport / frames["dir"].get<std::string>();
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
+              frames["frames"].get<long>());
+    EXPECT_EQ(test::slurp(dir / "frame_00000.png").substr(0, 4), "\x89PNG");
+    for (const auto& p : files["plots"])
+      EXPECT_EQ(test::slurp(kReport / p.get<std::string>()).substr(0, 4), "\x89PNG") << p;
+  }
+  const std::string html = test::slurp(kReport / "index.html");
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+// Chromium's flags for this machine: no sandbox, no GPU, no network services, a fresh profile.
+std::string chromium(const test::TempDir& profile) {
+  return kChromium +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+         "--disable-background-networking --disable-component-update --disable-sync "
+         "--user-data-dir=" +
+         profile.path().string();
+}
+
+TEST(DefaultReport, OpensInABrowserWithNoErrorsAndThePlayerAdvances) {
+  ASSERT_TRUE(fs::exists(kChromium)) << "scripts/setup-deps.sh --test installs chromium";
+  const std::string url = "file://" + fs::absolute(kReport / "index.html").string();
+  test::TempDir profile;
+  // The page's self-test (#selftest) records what it found into <pre id="selftest">.
+  const test::CommandResult r =
+      test::run_command(chromium(profile) +
+                        " --enable-logging=stderr --v=0 --virtual-time-budget=30000 --dump-dom '" +
+                        url + "#selftest'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t begin = r.out.find("<pre id=\"selftest\">");
+  ASSERT_NE(begin, std::string::npos) << "the self-test did not finish";
+  const std::size_t start = begin + std::string("<pre id=\"selftest\">").size();
+  const nlohmann::json result = nlohmann::json::parse(
+      test::unescape_markup(r.out.substr(start, r.out.find("</pre>", start) - start)));
+  EXPECT_TRUE(result["pass"].get<bool>()) << result.dump();
+  EXPECT_EQ(result["broken"].size(), 0u) << result.dump();
+  EXPECT_EQ(result["broken_frames"].size(), 0u) << result.dump();
+  EXPECT_GT(result["images"].get<int>(), 40);
+  EXPECT_GT(result["frames"].get<int>(), 100);
+  EXPECT_GT(result["frame_after_play"].get<int>(), 0);
+  EXPECT_TRUE(result["shown_decoded"].get<bool>());
+  // Any console message (errors, uncaught exceptions) is logged as ":CONSOLE"; the page logs none.
+  EXPECT_EQ(r.err.find(":CONSOLE"), std::string::npos) << r.err;
+
+  // A screenshot with the test output.
+  const fs::path shot = kReport.parent_path() / "report-default-screenshot.png";
+  fs::remove(shot);
+  test::TempDir profile2;
+  const test::CommandResult s =
+      test::run_command(chromium(profile2) + " --screenshot=" + shot.string() +
+                        " --window-size=1400,2000 '" + url + "'");
+  ASSERT_EQ(s.status, 0) << s.err;
+  EXPECT_EQ(test::slurp(shot).substr(0, 4), "\x89PNG");
+}
+
+}  // namespace
+}  // namespace biped9
