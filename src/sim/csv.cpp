@@ -52,6 +52,7 @@ void CsvWriter::commit() {
 }
 
 CsvTable CsvTable::read(const std::string& file) {
+  if (std::filesystem::is_directory(file)) throw InputError(file + ": is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot be read");
   std::stringstream s;

@@ -1,8 +1,10 @@
 #include "sim/json_fields.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace biped9 {
 
@@ -10,6 +12,7 @@ JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::stri
     : object_(object), file_(std::move(file)), path_(std::move(path)) {}
 
 nlohmann::json JsonFields::parse_file(const std::string& file) {
+  if (std::filesystem::is_directory(file)) throw InputError(file + ": is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot be read");
   std::stringstream text;
@@ -17,15 +20,77 @@ nlohmann::json JsonFields::parse_file(const std::string& file) {
   return parse_text(text.str(), file);
 }
 
+namespace {
+
+// Where the parser is: the key or element index at each level, for messages ("torso.com[1]"),
+// and the keys seen in each object, to refuse a duplicate one.
+struct ParsePath {
+  struct Level {
+    bool array;
+    std::string key;  // objects: the last key read
+    int index = -1;   // arrays: the element being read
+    std::set<std::string> keys;
+  };
+  std::vector<Level> levels;
+
+  // The path of the value being read; `pending`: inside an array element not yet counted.
+  std::string text(bool pending) const {
+    std::string out;
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      const Level& l = levels[i];
+      const bool innermost = i + 1 == levels.size();
+      if (l.array)
+        out += "[" + std::to_string(l.index + (pending && innermost ? 1 : 0)) + "]";
+      else if (!l.key.empty())
+        out += (out.empty() ? "" : ".") + l.key;
+    }
+    return out;
+  }
+  void element() {
+    if (!levels.empty() && levels.back().array) ++levels.back().index;
+  }
+};
+
+}  // namespace
+
 nlohmann::json JsonFields::parse_text(const std::string& text, const std::string& name) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(name + ": is empty");
+  using Event = nlohmann::json::parse_event_t;
+  ParsePath path;
+  const auto track = [&](int, Event event, nlohmann::json& parsed) {
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        path.element();
+        path.levels.push_back({event == Event::array_start, "", -1, {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        path.levels.pop_back();
+        break;
+      case Event::key: {
+        ParsePath::Level& l = path.levels.back();
+        l.key = parsed.get<std::string>();
+        if (!l.keys.insert(l.key).second)
+          throw InputError(name + ": " + path.text(false) + ": duplicate key");
+        break;
+      }
+      case Event::value:
+        path.element();
+        break;
+    }
+    return true;
+  };
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text, track);
   } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();  // "[json.exception.parse_error.101] parse error at …"
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError(name + ": malformed JSON: " + what);
+    // Inside a value (an overflowing number, a bad literal) the element is not yet counted.
+    const bool in_value = e.id == 406 || what.find("while parsing value") != std::string::npos;
+    const std::string where = path.text(in_value);
+    throw InputError(name + ": " + (where.empty() ? "" : where + ": ") + "malformed JSON: " + what);
   }
   if (!j.is_object()) throw InputError(name + ": must hold one JSON object");
   return j;
@@ -57,6 +122,20 @@ double JsonFields::number(const std::string& key) const {
 double JsonFields::positive(const std::string& key) const {
   const double x = number(key);
   if (!(x > 0.0)) fail(key, "must be positive (got " + nlohmann::json(x).dump() + ")");
+  return x;
+}
+
+double JsonFields::non_negative(const std::string& key) const {
+  const double x = number(key);
+  if (x < 0.0) fail(key, "must not be negative (got " + nlohmann::json(x).dump() + ")");
+  return x;
+}
+
+double JsonFields::in_range(const std::string& key, double min, double max) const {
+  const double x = number(key);
+  if (x < min || x > max)
+    fail(key, "must be from " + nlohmann::json(min).dump() + " to " + nlohmann::json(max).dump() +
+                  " (got " + nlohmann::json(x).dump() + ")");
   return x;
 }
 

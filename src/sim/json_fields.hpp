@@ -1,6 +1,7 @@
 // Validated reading of one JSON object of an input file: every field is required unless read
 // with a default, every number must be finite, and a key that nothing read is refused.
-// Errors are InputError("FILE: path.to.field: reason").
+// Errors are InputError("FILE: path.to.field: reason"); a parse error names where it happened
+// ("FILE: torso.com[1]: malformed JSON: …"), a key given twice is refused.
 #pragma once
 
 #include <functional>
@@ -25,6 +26,9 @@ class JsonFields {
 
   double number(const std::string& key) const;
   double positive(const std::string& key) const;
+  double non_negative(const std::string& key) const;
+  // A number from MIN to MAX (inclusive).
+  double in_range(const std::string& key, double min, double max) const;
   double number_or(const std::string& key, double fallback) const;
   int count(const std::string& key, int min, int max) const;
   std::string text(const std::string& key) const;

@@ -1,6 +1,7 @@
 #include "sim/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
@@ -66,8 +67,24 @@ const char* kind_name(ScenarioKind k) {
   return "?";
 }
 
-void read_double(const JsonFields& f, const char* key, double& x) {
-  x = f.number_or(key, x);
+// A gait parameter: positive, or (ZERO_OK) not negative; absent, the built-in's value.
+struct Param {
+  const char* key;
+  double* value;
+  bool zero_ok;
+};
+
+void read_params(const JsonFields& f, std::initializer_list<Param> params) {
+  for (const Param& p : params)
+    if (f.has(p.key)) *p.value = p.zero_ok ? f.non_negative(p.key) : f.positive(p.key);
+}
+
+double positive_at_most(const JsonFields& f, const char* key, double max) {
+  const double x = f.positive(key);
+  if (x > max)
+    f.fail(key, "must be at most " + nlohmann::json(max).dump() + " (got " +
+                    nlohmann::json(x).dump() + ")");
+  return x;
 }
 
 void read_integrator(const JsonFields& f, SimSettings& s) {
@@ -76,9 +93,11 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
   const std::string m = i.text_or("method", s.integrator.method == Method::rk4 ? "rk4" : "dopri5");
   if (m != "rk4" && m != "dopri5") i.fail("method", "must be rk4 or dopri5 (got '" + m + "')");
   s.integrator.method = m == "rk4" ? Method::rk4 : Method::dopri5;
-  s.integrator.dt = i.has("dt") ? i.positive("dt") : s.integrator.dt;
-  s.integrator.abs_tol = i.has("abs_tol") ? i.positive("abs_tol") : s.integrator.abs_tol;
-  s.integrator.rel_tol = i.has("rel_tol") ? i.positive("rel_tol") : s.integrator.rel_tol;
+  s.integrator.dt = i.has("dt") ? i.in_range("dt", kMinStepDt, 1.0) : s.integrator.dt;
+  s.integrator.abs_tol =
+      i.has("abs_tol") ? i.in_range("abs_tol", kMinTolerance, 1.0) : s.integrator.abs_tol;
+  s.integrator.rel_tol =
+      i.has("rel_tol") ? i.in_range("rel_tol", kMinTolerance, 1.0) : s.integrator.rel_tol;
   i.reject_unknown();
 }
 
@@ -104,9 +123,10 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const ScenarioKind kind = kind_of(f);
   Scenario s = builtin(kind == ScenarioKind::torso ? "torso" : kind_name(kind));
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
-  if (f.has("duration")) s.duration = f.positive("duration");
-  if (f.has("output_dt")) s.settings.output_dt = f.positive("output_dt");
-  if (f.has("baumgarte")) s.settings.baumgarte = f.positive("baumgarte");
+  s.source = file;
+  if (f.has("duration")) s.duration = positive_at_most(f, "duration", kMaxDuration);
+  if (f.has("output_dt")) s.settings.output_dt = f.in_range("output_dt", kMinOutputDt, 1.0);
+  if (f.has("baumgarte")) s.settings.baumgarte = positive_at_most(f, "baumgarte", kMaxBaumgarte);
   read_integrator(f, s.settings);
   switch (kind) {
     case ScenarioKind::torso: {
@@ -122,40 +142,37 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
       if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
       break;
     case ScenarioKind::step:
-      for (auto [key, x] : {std::pair{"step_length", &s.step.step_length},
-                            {"hip_height", &s.step.hip_height},
-                            {"step_time", &s.step.duration},
-                            {"clearance", &s.step.clearance},
-                            {"touchdown_speed", &s.step.touchdown_speed},
-                            {"mu", &s.step.mu}})
-        read_double(f, key, *x);
+      read_params(f, {{"step_length", &s.step.step_length, false},
+                      {"hip_height", &s.step.hip_height, false},
+                      {"step_time", &s.step.duration, false},
+                      {"clearance", &s.step.clearance, true},
+                      {"touchdown_speed", &s.step.touchdown_speed, true},
+                      {"mu", &s.step.mu, true}});
       break;
     case ScenarioKind::walk:
       if (f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
-      for (auto [key, x] : {std::pair{"step_length", &s.walk.step_length},
-                            {"hip_height", &s.walk.hip_height},
-                            {"single_support", &s.walk.single_support},
-                            {"double_support", &s.walk.double_support},
-                            {"stop", &s.walk.stop},
-                            {"settle", &s.walk.settle},
-                            {"clearance", &s.walk.clearance},
-                            {"touchdown_speed", &s.walk.touchdown_speed},
-                            {"mu", &s.walk.mu}})
-        read_double(f, key, *x);
+      read_params(f, {{"step_length", &s.walk.step_length, false},
+                      {"hip_height", &s.walk.hip_height, false},
+                      {"single_support", &s.walk.single_support, false},
+                      {"double_support", &s.walk.double_support, false},
+                      {"stop", &s.walk.stop, false},
+                      {"settle", &s.walk.settle, true},
+                      {"clearance", &s.walk.clearance, true},
+                      {"touchdown_speed", &s.walk.touchdown_speed, true},
+                      {"mu", &s.walk.mu, true}});
       break;
     case ScenarioKind::jump:
-      for (auto [key, x] : {std::pair{"stand_height", &s.jump.stand_height},
-                            {"crouch_height", &s.jump.crouch_height},
-                            {"takeoff_height", &s.jump.takeoff_height},
-                            {"takeoff_speed", &s.jump.takeoff_speed},
-                            {"crouch_time", &s.jump.crouch_time},
-                            {"push_time", &s.jump.push_time},
-                            {"tuck", &s.jump.tuck},
-                            {"tuck_time", &s.jump.tuck_time},
-                            {"land_time", &s.jump.land_time},
-                            {"settle", &s.jump.settle},
-                            {"mu", &s.jump.mu}})
-        read_double(f, key, *x);
+      read_params(f, {{"stand_height", &s.jump.stand_height, false},
+                      {"crouch_height", &s.jump.crouch_height, false},
+                      {"takeoff_height", &s.jump.takeoff_height, false},
+                      {"takeoff_speed", &s.jump.takeoff_speed, false},
+                      {"crouch_time", &s.jump.crouch_time, false},
+                      {"push_time", &s.jump.push_time, false},
+                      {"tuck", &s.jump.tuck, true},
+                      {"tuck_time", &s.jump.tuck_time, false},
+                      {"land_time", &s.jump.land_time, false},
+                      {"settle", &s.jump.settle, true},
+                      {"mu", &s.jump.mu, true}});
       break;
   }
   f.reject_unknown();
@@ -173,16 +190,31 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
 }
 
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
+  const std::string& where = s.source.empty() ? s.name : s.source;
+  GaitPlan plan;
   switch (s.kind) {
     case ScenarioKind::step:
-      return plan_step(robot, s.step, s.name);
+      plan = plan_step(robot, s.step, where);
+      break;
     case ScenarioKind::walk:
-      return plan_walk(robot, s.walk, s.name);
+      plan = plan_walk(robot, s.walk, where);
+      break;
     case ScenarioKind::jump:
-      return plan_jump(robot, s.jump, s.name);
+      plan = plan_jump(robot, s.jump, where);
+      break;
     default:
-      throw InputError(s.name + ": not a gait scenario");
+      throw InputError(where + ": not a gait scenario");
   }
+  double length = 0.0;
+  for (const GaitPhase& ph : plan.phases) length += ph.duration;
+  if (s.duration == 0.0 && length > kMaxDuration) {
+    char text[96];
+    std::snprintf(text, sizeof text,
+                  ": the plan lasts %g s, more than %g s (set a shorter duration)", length,
+                  kMaxDuration);
+    throw InputError(where + text);
+  }
+  return plan;
 }
 
 }  // namespace biped9::sim

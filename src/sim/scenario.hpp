@@ -11,10 +11,18 @@
 
 namespace biped9::sim {
 
+// Limits that keep a run's time and memory bounded (whatever sets them: a file, an option).
+constexpr double kMaxDuration = 100.0;   // s of simulated time (the rows are held in memory)
+constexpr double kMinOutputDt = 1e-4;    // s between rows: at most a million rows
+constexpr double kMaxBaumgarte = 1e3;    // rad/s: beyond it the drift correction is stiff
+constexpr double kMinStepDt = 1e-6;      // s: the integrator's (first) step
+constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
+
 enum class ScenarioKind { torso, flight, step, walk, jump };
 
 struct Scenario {
   std::string name;
+  std::string source;  // the file it was loaded from ("" for a built-in), named in messages
   ScenarioKind kind = ScenarioKind::flight;
   double duration = 0.0;  // s; 0: the plan's own length (gaits)
   SimSettings settings;
@@ -38,7 +46,8 @@ Scenario load_scenario(const std::string& file);
 // the default scenario name (its stem).
 Scenario load_scenario_text(const std::string& text, const std::string& name);
 
-// The gait plan of a step, walk or jump scenario (validated, reachable).
+// The gait plan of a step, walk or jump scenario (validated, reachable, at most kMaxDuration
+// long unless the scenario's duration cuts it).
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
 
 }  // namespace biped9::sim

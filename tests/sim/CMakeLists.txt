@@ -2,5 +2,6 @@ add_executable(biped9_sim_tests test_robot_file.cpp test_torso_sim.cpp test_gait
                                 test_scenario_file.cpp test_text_loaders.cpp)
 target_include_directories(biped9_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_sim_tests PRIVATE BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
-target_link_libraries(biped9_sim_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
+target_link_libraries(biped9_sim_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json GTest::gtest_main
+                      biped9_warnings)
 gtest_discover_tests(biped9_sim_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

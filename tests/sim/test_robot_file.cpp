@@ -1,9 +1,10 @@
-// Robot files: assets/robots/table2.json is Table II, and every kind of bad file is refused
-// with a message naming the file, the field and the reason.
+// Robot files: assets/robots/table2.json is Table II, and every kind of bad file, every field
+// with every kind of bad value, is refused with a message naming the file, the field and why.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "field_cases.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
 #include "support/temp_dir.hpp"
@@ -26,65 +27,61 @@ TEST(RobotFile, JsonRoundTrip) {
   EXPECT_EQ(robot_to_json(load_robot(f)), robot_to_json(model::Robot::table2()));
 }
 
-struct BadCase {
-  const char* name;
-  std::string (*edit)(std::string);
-  const char* message;  // how the error starts after "FILE: "
-};
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  return p == std::string::npos ? s : s.replace(p, from.size(), to);
+// The loader's fields (robot_file.cpp): every one required, unknown keys refused.
+std::vector<test::Field> robot_fields() {
+  using test::Rule;
+  std::vector<test::Field> f = {
+      {"gravity", Rule::positive, true},       {"torso", Rule::object, true},
+      {"torso.length", Rule::positive, true},  {"torso.mass", Rule::positive, true},
+      {"torso.inertia", Rule::positive, true}, {"torso.com", Rule::vector, true, 0, 0, 2}};
+  for (const std::string leg : {"leg1", "leg2"}) {
+    f.push_back({leg, Rule::object, true});
+    for (const std::string link : {"thigh", "shank", "foot"}) {
+      const std::string p = leg + "." + link;
+      f.push_back({p, Rule::object, true});
+      for (const char* key : {"length", "mass", "inertia"})
+        f.push_back({p + "." + key, Rule::positive, true});
+      f.push_back({p + ".com_fraction", Rule::fraction, true});
+    }
+  }
+  return f;
 }
 
-class BadRobotFile : public ::testing::TestWithParam<BadCase> {};
+// The whole-file cases: empty, not an object, cut short, a key given twice, one unknown.
+std::vector<test::FieldCase> robot_cases() {
+  const nlohmann::json good = robot_to_json(model::Robot::table2());
+  const std::string text = good.dump();
+  std::vector<test::FieldCase> cases = {
+      {"Empty", "", "is empty"},
+      {"Blank", " \n\t", "is empty"},
+      {"NotAnObject", "[1, 2]", "must hold one JSON object"},
+      {"Truncated", text.substr(0, text.find("\"shank\":{\"com_fraction\":") + 24),
+       "leg1.shank.com_fraction: malformed JSON: parse error"},
+      {"TruncatedAtStart", "{", "malformed JSON: parse error"},
+      {"DuplicateKey", "{\"gravity\": 1, " + text.substr(1), "gravity: duplicate key"},
+      {"UnknownKey", "{\"gravty\": 9.8, " + text.substr(1), "gravty: unknown key"}};
+  for (test::FieldCase& c : test::field_cases(good, robot_fields())) cases.push_back(c);
+  return cases;
+}
+
+class BadRobotFile : public ::testing::TestWithParam<test::FieldCase> {};
 
 TEST_P(BadRobotFile, IsRefusedNamingFileFieldAndReason) {
-  test::TempDir dir;
-  const std::string text = robot_to_json(model::Robot::table2()).dump();
-  const std::string f = dir.file("bad.json", GetParam().edit(text));
-  try {
-    load_robot(f);
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    const std::string expected = f + ": " + GetParam().message;
-    EXPECT_EQ(std::string(e.what()).substr(0, expected.size()), expected) << e.what();
-  }
+  test::expect_refused(GetParam(), [](const std::string& f) { load_robot(f); });
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, BadRobotFile,
-    ::testing::Values(
-        BadCase{"Empty", [](std::string) { return std::string(); }, "is empty"},
-        BadCase{"NotAnObject", [](std::string) { return std::string("[1, 2]"); },
-                "must hold one JSON object"},
-        BadCase{"Truncated", [](std::string s) { return s.substr(0, s.size() / 2); },
-                "malformed JSON: parse error"},
-        BadCase{"MissingGravity", [](std::string s) { return replace(s, "\"gravity\":9.81,", ""); },
-                "gravity: missing"},
-        BadCase{"NegativeMass",
-                [](std::string s) { return replace(s, "\"mass\":9.5", "\"mass\":-9.5"); },
-                "leg1.thigh.mass: must be positive (got -9.5)"},
-        BadCase{"ZeroLength",
-                [](std::string s) { return replace(s, "\"length\":0.42", "\"length\":0"); },
-                "torso.length: must be positive (got 0.0)"},
-        BadCase{"Overflow",
-                [](std::string s) { return replace(s, "\"inertia\":3.7541", "\"inertia\":1e999"); },
-                "malformed JSON: number overflow parsing '1e999'"},
-        BadCase{
-            "WrongType",
-            [](std::string s) { return replace(s, "\"gravity\":9.81", "\"gravity\":\"9.81\""); },
-            "gravity: must be a number"},
-        BadCase{"ShortCom", [](std::string s) { return replace(s, "[0.0,0.21]", "[0.21]"); },
-                "torso.com: must be an array of 2 numbers"},
-        BadCase{"ComFraction",
-                [](std::string s) {
-                  return replace(s, "\"com_fraction\":0.5", "\"com_fraction\":1.5");
-                },
-                "leg1.foot.com_fraction: must lie in [0, 1]"},
-        BadCase{"UnknownKey", [](std::string s) { return replace(s, "{", "{\"gravty\":9.8,"); },
-                "gravty: unknown key"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cases, BadRobotFile, ::testing::ValuesIn(robot_cases()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(RobotFile, FolderIsNamed) {
+  test::TempDir dir;
+  try {
+    load_robot(dir.path().string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": is a folder, not a file");
+  }
+}
 
 TEST(RobotFile, UnreadableFileIsNamed) {
   try {

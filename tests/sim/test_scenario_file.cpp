@@ -1,8 +1,11 @@
-// Scenario files: the ones in assets/ are the built-ins, bad ones are refused naming the field.
+// Scenario files: the ones in assets/ are the built-ins; every field of every kind, with every
+// kind of bad value, is refused naming the file and the field.
 #include <gtest/gtest.h>
 
+#include "field_cases.hpp"
 #include "scenario_runs.hpp"
 #include "sim/input_error.hpp"
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9::sim {
@@ -21,41 +24,109 @@ TEST(ScenarioFile, AssetsAreTheBuiltIns) {
   }
 }
 
-struct Bad {
-  const char* name;
-  const char* json;
-  const char* message;
-};
-
-class BadScenarioFile : public ::testing::TestWithParam<Bad> {};
-
-TEST_P(BadScenarioFile, IsRefused) {
-  test::TempDir dir;
-  const std::string f = dir.file("s.json", GetParam().json);
-  try {
-    run_scenario(load_scenario(f), test::table2());
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), f + ": " + GetParam().message);
+// The loader's fields (scenario.cpp) by kind, each optional but for kind.
+std::vector<test::Field> scenario_fields(const std::string& kind) {
+  using test::Rule;
+  std::vector<test::Field> f = {{"name", Rule::text},
+                                {"duration", Rule::positive_max, false, 0, kMaxDuration},
+                                {"output_dt", Rule::range, false, kMinOutputDt, 1.0},
+                                {"baumgarte", Rule::positive_max, false, 0, kMaxBaumgarte},
+                                {"integrator", Rule::object},
+                                {"integrator.method", Rule::text},
+                                {"integrator.dt", Rule::range, false, kMinStepDt, 1.0},
+                                {"integrator.abs_tol", Rule::range, false, kMinTolerance, 1.0},
+                                {"integrator.rel_tol", Rule::range, false, kMinTolerance, 1.0}};
+  const auto add = [&](Rule rule, std::initializer_list<const char*> keys, int size = 0) {
+    for (const char* k : keys) f.push_back({k, rule, false, 0, 0, size});
+  };
+  if (kind == "torso") {
+    add(Rule::positive, {"mass", "inertia"});
+    add(Rule::vector, {"com"}, 2);
+    add(Rule::vector, {"q0", "nu0"}, 3);
+  } else if (kind == "flight") {
+    add(Rule::vector, {"q0", "qd0"}, 9);
+  } else if (kind == "step") {
+    add(Rule::positive, {"step_length", "hip_height", "step_time"});
+    add(Rule::non_negative, {"clearance", "touchdown_speed", "mu"});
+  } else if (kind == "walk") {
+    f.push_back({"steps", Rule::count, false, 1, 1000});
+    add(Rule::positive, {"step_length", "hip_height", "single_support", "double_support", "stop"});
+    add(Rule::non_negative, {"settle", "clearance", "touchdown_speed", "mu"});
+  } else {
+    add(Rule::positive, {"stand_height", "crouch_height", "takeoff_height", "takeoff_speed",
+                         "crouch_time", "push_time", "tuck_time", "land_time"});
+    add(Rule::non_negative, {"tuck", "settle", "mu"});
   }
+  return f;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, BadScenarioFile,
-    ::testing::Values(
-        Bad{"NoKind", R"({"steps": 3})", "kind: missing"},
-        Bad{"BadKind", R"({"kind": "run"})",
-            "kind: must be one of torso, flight, step, walk, jump (got 'run')"},
-        Bad{"UnknownKey", R"({"kind": "walk", "stepz": 3})", "stepz: unknown key"},
-        Bad{"StepsType", R"({"kind": "walk", "steps": 2.5})", "steps: must be an integer"},
-        Bad{"StepsRange", R"({"kind": "walk", "steps": 0})",
-            "steps: must be between 1 and 1000 (got 0)"},
-        Bad{"Duration", R"({"kind": "flight", "duration": -1})",
-            "duration: must be positive (got -1.0)"},
-        Bad{"Q0", R"({"kind": "flight", "q0": [1, 2]})", "q0: must be an array of 9 numbers"},
-        Bad{"Method", R"({"kind": "flight", "integrator": {"method": "euler"}})",
-            "integrator.method: must be rk4 or dopri5 (got 'euler')"}),
-    [](const auto& info) { return std::string(info.param.name); });
+// The asset of a kind with every common field set too.
+nlohmann::json full_scenario(const std::string& kind) {
+  nlohmann::json doc = nlohmann::json::parse(test::slurp(kDir + kind + ".json"));
+  doc.update({{"duration", 1.0}, {"output_dt", 0.01}, {"baumgarte", 20.0}});
+  doc["integrator"] = {{"method", "rk4"}, {"dt", 1e-3}, {"abs_tol", 1e-9}, {"rel_tol", 1e-9}};
+  return doc;
+}
+
+// Per kind: its asset with every common field set, then each field spoilt; then the cases of
+// the kind itself, of the file as a whole and of the plan's relations.
+std::vector<test::FieldCase> scenario_cases() {
+  std::vector<test::FieldCase> cases = {
+      {"Empty", "", "is empty"},
+      {"NotAnObject", "\"walk\"", "must hold one JSON object"},
+      {"Truncated", R"({"kind": "walk", "steps": )", "steps: malformed JSON: parse error"},
+      {"TruncatedInArray", R"({"kind": "flight", "q0": [0, 1)",
+       "q0[1]: malformed JSON: parse error"},
+      {"NoKind", R"({"steps": 3})", "kind: missing"},
+      {"KindNumber", R"({"kind": 3})", "kind: must be a string"},
+      {"BadKind", R"({"kind": "run"})",
+       "kind: must be one of torso, flight, step, walk, jump (got 'run')"},
+      {"DuplicateKey", R"({"kind": "walk", "steps": 3, "steps": 4})", "steps: duplicate key"},
+      {"FieldOfAnotherKind", R"({"kind": "flight", "steps": 3})", "steps: unknown key"},
+      {"Method", R"({"kind": "flight", "integrator": {"method": "euler"}})",
+       "integrator.method: must be rk4 or dopri5 (got 'euler')"},
+      {"JumpCrouchAboveStand", R"({"kind": "jump", "crouch_height": 1.1})",
+       "crouch_height = 1.1: must be below stand_height"},
+      {"JumpTakeoffBelowCrouch", R"({"kind": "jump", "takeoff_height": 0.8})",
+       "takeoff_height = 0.8: must be above crouch_height"},
+      {"WalkLongerThanTheLimit", R"({"kind": "walk", "steps": 200})",
+       "the plan lasts 160.5 s, more than 100 s (set a shorter duration)"}};
+  for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
+    for (test::FieldCase& c :
+         test::field_cases(full_scenario(kind), scenario_fields(kind), kind + "_"))
+      cases.push_back(c);
+  }
+  return cases;
+}
+
+class BadScenarioFile : public ::testing::TestWithParam<test::FieldCase> {};
+
+// Refused when loaded or, for a gait, when planned: the plan's messages name the file too.
+TEST_P(BadScenarioFile, IsRefusedNamingFileFieldAndReason) {
+  test::expect_refused(GetParam(), [](const std::string& f) {
+    const Scenario s = load_scenario(f);
+    if (s.kind != ScenarioKind::torso && s.kind != ScenarioKind::flight) plan_of(s, test::table2());
+  });
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadScenarioFile, ::testing::ValuesIn(scenario_cases()),
+                         [](const auto& info) { return info.param.name; });
+
+// Every field of the list is one the loader reads: set to a good value, the file loads.
+TEST(ScenarioFile, EveryListedFieldIsRead) {
+  test::TempDir dir;
+  for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
+    const nlohmann::json doc = full_scenario(kind);
+    std::size_t listed = 0;
+    for (const test::Field& f : scenario_fields(kind))
+      listed += f.path.find('.') == std::string::npos;
+    EXPECT_EQ(doc.size(), listed + 1) << kind;  // + kind
+    const Scenario s = load_scenario(dir.file(kind + ".json", doc.dump()));
+    EXPECT_EQ(s.settings.integrator.method, Method::rk4) << kind;
+    EXPECT_EQ(s.settings.output_dt, 0.01) << kind;
+    EXPECT_EQ(s.source, dir.path() / (kind + ".json"));
+  }
+}
 
 }  // namespace
 }  // namespace biped9::sim

@@ -33,7 +33,7 @@ TEST(TextLoaders, RobotTextErrorsNameTheGivenName) {
   const auto robot = [](const std::string& t) { load_robot_text(t, "mem.json"); };
   EXPECT_EQ(error_of(robot, " \n"), "mem.json: is empty");
   EXPECT_EQ(error_of(robot, "[1]"), "mem.json: must hold one JSON object");
-  EXPECT_EQ(error_of(robot, "{\"gravity\": 1").rfind("mem.json: malformed JSON: ", 0), 0u);
+  EXPECT_EQ(error_of(robot, "{\"gravity\": 1").rfind("mem.json: gravity: malformed JSON: ", 0), 0u);
   EXPECT_EQ(error_of(robot, "{\"gravity\": -1}").rfind("mem.json: gravity: must be positive", 0),
             0u);
 }
