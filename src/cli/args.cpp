@@ -24,7 +24,12 @@ bool parse_options(const std::string& command, const std::string& usage,
     return false;
   }
   try {
-    po::store(po::command_line_parser(args).options(all).style(style).run(), vm);
+    const po::parsed_options parsed = po::command_line_parser(args).options(all).style(style).run();
+    // Without a positional description Boost keeps a stray word as an option with no name.
+    for (const po::option& o : parsed.options)
+      if (o.string_key.empty())
+        throw InputError(command + ": unexpected argument '" + o.original_tokens.front() + "'");
+    po::store(parsed, vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw InputError(command + ": " + e.what());
@@ -38,6 +43,8 @@ double parse_number(const std::string& option, const std::string& text) {
   const char* end = begin + text.size();
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, x);
+  if (ec == std::errc::result_out_of_range && ptr == end)
+    throw InputError("--" + option + ": '" + text + "' is out of range");
   if (begin == end || ec != std::errc() || ptr != end)
     throw InputError("--" + option + ": '" + text + "' is not a number");
   if (!std::isfinite(x)) throw InputError("--" + option + ": '" + text + "' is not finite");

@@ -209,7 +209,8 @@ void write_part(const std::string& path, const std::string& text) {
   file << text;
   if (!file.flush()) {
     file.close();
-    std::filesystem::remove(path + ".part");
+    std::error_code ignored;  // under a regular file, say: there is nothing to remove
+    std::filesystem::remove(path + ".part", ignored);
     throw InputError(path + ": cannot be written");
   }
 }
@@ -218,7 +219,7 @@ void rename_into_place(const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(path + ".part", path, ec);
   if (ec) {
-    std::filesystem::remove(path + ".part");
+    std::filesystem::remove(path + ".part", ec);
     throw InputError(path + ": cannot be written");
   }
 }
@@ -242,7 +243,8 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
   try {
     if (csv) csv->commit();
   } catch (const InputError&) {
-    std::filesystem::remove(json_path + ".part");
+    std::error_code ignored;
+    std::filesystem::remove(json_path + ".part", ignored);
     throw;
   }
   rename_into_place(json_path);

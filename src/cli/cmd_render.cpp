@@ -31,7 +31,11 @@ int run_render(const std::vector<std::string>& args) {
   animation.width = size.width;
   animation.height = size.height;
   animation.fps = parse_number("fps", vm["fps"].as<std::string>());
-  if (!(animation.fps > 0)) throw InputError("--fps: must be positive");
+  // More frames than the simulator's 1 ms rows would repeat them.
+  if (!(animation.fps > 0 && animation.fps <= 1000))
+    throw InputError("--fps: must be above 0 and at most 1000");
+  if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
+    throw InputError("--ghost-suffix: applies only with --ghost");
   const model::Robot robot = robot_from(vm);
   const render::Trajectory main = render::Trajectory::read(vm["csv"].as<std::string>());
   std::optional<render::Trajectory> ghost;

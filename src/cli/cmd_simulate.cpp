@@ -28,11 +28,13 @@ int run_simulate(const std::vector<std::string>& args) {
   const model::Robot robot = robot_from(vm);
   if (vm.count("duration")) {
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
-    if (!(s.duration > 0)) throw InputError("--duration: must be positive");
+    if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
+      throw InputError("--duration: must be above 0 and at most 100 s");
   }
   if (vm.count("output-dt")) {
     s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
-    if (!(s.settings.output_dt > 0)) throw InputError("--output-dt: must be positive");
+    if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
+      throw InputError("--output-dt: must be from 0.0001 to 1 s");
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;

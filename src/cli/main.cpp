@@ -1,4 +1,8 @@
 // biped9: the command line. One subcommand per task; each parses its own options.
+// Exit statuses: 0 success, 1 a check or a run failed, 2 bad input (InputError), 3 an
+// environment or internal failure (any other exception: no OpenGL, a font missing, …).
+#include <algorithm>
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -14,27 +18,42 @@ void print_usage(const std::vector<biped9::cli::Command>& commands) {
   for (const auto& c : commands)
     std::cout << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary
               << "\n";
+  std::cout << "\nexit status: 0 success, 1 a check or a run failed, 2 bad input (one line on "
+               "stderr, nothing written), 3 an environment or internal failure (no OpenGL, say)\n";
+}
+
+// One line on stderr, whatever the message holds.
+void print_error(std::string line) {
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::cerr << "biped9: " << line << "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<biped9::cli::Command> commands = biped9::cli::all_commands();
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    print_usage(commands);
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    print_error("no command given (biped9 --help lists them)");
+    return 2;
   }
   const std::string name = argv[1];
+  if (name == "--help" || name == "-h") {
+    print_usage(commands);
+    return 0;
+  }
   const std::vector<std::string> args(argv + 2, argv + argc);
   for (const auto& c : commands) {
     if (name != c.name) continue;
     try {
       return c.run(args);
     } catch (const biped9::InputError& e) {
-      std::cerr << "biped9: " << e.what() << "\n";
+      print_error(e.what());
       return 2;
+    } catch (const std::exception& e) {
+      print_error(std::string("error: ") + e.what());
+      return 3;
     }
   }
-  std::cerr << "biped9: unknown command '" << name << "' (biped9 --help lists them)\n";
+  print_error("unknown command '" + name + "' (biped9 --help lists them)");
   return 2;
 }

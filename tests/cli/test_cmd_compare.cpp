@@ -192,32 +192,7 @@ TEST(CmdCompare, StepTwiceSameBytes) {
   EXPECT_EQ(test::slurp(a + ".json"), test::slurp(b + ".json"));
 }
 
-// Each bad invocation: exit 2, one line on stderr naming the option, no file, no stdout.
-TEST(CmdCompare, BadInputExitsTwoAndWritesNothing) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--scenario hop",
-       "--scenario: 'hop' is neither a comparison (flight, standing, step, walk, jump) nor a "
-       "readable scenario file"},
-      {"--scenario torso",
-       "--scenario: torso: a torso scenario has no legs to compare (use flight, standing or a "
-       "gait)"},
-      {"--scenario step --q0 0,1,0,0,0,0,0,0,0",
-       "--q0: applies to flight and standing only (a gait starts from its plan)"},
-      {"--scenario flight --duration 0", "--duration: must be between 0.001 and 100 s, got 0"},
-      {"--scenario flight --q0 1,2", "--q0: expected 9 comma-separated values, got 2"},
-      {"--scenario flight --substeps 0", "--substeps: must be between 1 and 1000, got 0"},
-      {"--duration 1", "compare: the option '--scenario' is required but missing"},
-  };
-  for (const auto& [args, message] : cases) {
-    test::TempDir dir;
-    const auto csv = (dir.path() / "x.csv").string();
-    const auto r = run_command(kExe + " compare " + args + " --csv " + csv);
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_EQ(r.out, "") << args;
-    EXPECT_EQ(r.err, "biped9: " + message + "\n");
-    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << args;
-  }
-}
+// Bad input: tests/cli/test_bad_input.cpp.
 
 }  // namespace
 }  // namespace biped9

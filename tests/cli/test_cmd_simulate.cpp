@@ -79,13 +79,15 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"UnknownScenario", "--scenario sprint",
             "--scenario: 'sprint' is neither a built-in scenario (torso, torso-offset, flight, "
             "step, walk, jump) nor a readable file"},
-        Bad{"NegativeDuration", "--scenario flight --duration -1", "--duration: must be positive"},
+        Bad{"NegativeDuration", "--scenario flight --duration -1",
+            "--duration: must be above 0 and at most 100 s"},
         Bad{"NanDuration", "--scenario flight --duration nan", "--duration: 'nan' is not finite"},
         Bad{"ShortQ0", "--scenario flight --q0 1,2",
             "--q0: expected 9 comma-separated values, got 2"},
         Bad{"Q0NotFlight", "--scenario walk --q0 0,1,0,0,0,0,0,0,0",
             "--q0: applies to the flight scenario only"},
-        Bad{"ZeroOutputDt", "--scenario step --output-dt 0", "--output-dt: must be positive"},
+        Bad{"ZeroOutputDt", "--scenario step --output-dt 0",
+            "--output-dt: must be from 0.0001 to 1 s"},
         Bad{"MissingScenario", "--duration 1",
             "simulate: the option '--scenario' is required but missing"}),
     [](const auto& info) { return std::string(info.param.name); });
