@@ -94,8 +94,12 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
   const float ut = text_scale(u);
   const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMuted, HAlign::center,
                         VAlign::top};
-  for (double k = std::ceil(2 * (cam.center_x - half_span)); k <= 2 * (cam.center_x + half_span);
-       ++k) {
+  // Counted by an integer: far from the origin (a diverged run) k + 1 may round back to k.
+  const double k0 = std::ceil(2 * (cam.center_x - half_span));
+  const double ticks =
+      std::min(std::floor(2 * (cam.center_x + half_span)) - k0 + 1, std::ceil(4 * half_span) + 1);
+  for (int i = 0; i < ticks; ++i) {
+    const double k = k0 + i;
     const double x = 0.5 * k;
     const Vec2 top = cam.to_pixels({x, 0});
     const bool metre = std::fmod(k, 2.0) == 0;
@@ -195,7 +199,8 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
 
   // The centre of mass's ground projection, a dashed plumb line, behind the figure.
   const Vec2 com = cam.to_pixels(pose.com), foot = cam.to_pixels({pose.com.x(), 0});
-  for (float y = com.y(); y < foot.y(); y += 14 * u)
+  // From the image's top at most: a CoM far above it (a diverged run) would take forever.
+  for (float y = std::max(com.y(), -14 * u); y < foot.y(); y += 14 * u)
     p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMuted);
   p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInk);
 

@@ -101,6 +101,19 @@ TEST(Frame, GhostIsTranslucentAndCoversEachPixelOnce) {
   EXPECT_EQ(pixel_at(image, cam.to_pixels(j[0])), thigh);
 }
 
+// A diverged run's state, the hip 1e40 m up and far along: drawn in bounded time (the ground's
+// ticks and the CoM's plumb line are counted, not stepped to where float steps stall), with no
+// figure and no plumb line in the sky above the ground.
+TEST(Frame, FarAwayPoseOfADivergedRunDrawsOnlyTheGround) {
+  model::VectorQ q = pose();
+  q(0) = -4.6e39;
+  q(1) = 1.7e40;
+  const render::Image image = render_pose(q);
+  const float ground = static_cast<float>(render::follow_camera(kWidth, kHeight, q(0)).ground_row);
+  for (const float y : {0.25f * ground, 0.5f * ground, ground - 20})
+    EXPECT_EQ(pixel_at(image, {0.5f * kWidth, y}), rgb_of(render::kFrameBackground)) << y;
+}
+
 TEST(Frame, SameInputSamePixels) {
   EXPECT_EQ(render_pose(pose()).rgb, render_pose(pose()).rgb);
 }
