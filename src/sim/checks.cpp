@@ -16,12 +16,13 @@ std::string at(double t, const char* what = "") {
   return buf;
 }
 
-// Tracks the worst value and where it occurred.
+// Tracks the worst value and where it occurred; a NaN is the worst of all (its check fails).
 struct Worst {
   double value = 0.0;
   std::string where = "";
   void add(double v, const std::string& w) {
-    if (v > value || where.empty()) {
+    if (std::isnan(value)) return;
+    if (std::isnan(v) || v > value || where.empty()) {
       value = v;
       where = w;
     }
@@ -89,8 +90,6 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     drift.add(x.drift, at(x.t));
     track.add(x.e_track, at(x.t));
   }
-  out.push_back(
-      {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
   out.push_back(
       {"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N", neg.where});
   out.push_back(
@@ -181,6 +180,11 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot) {
   std::vector<Check> out;
+  // The simulator stops at the first sign of divergence (a state not finite, drift, saturation,
+  // a singular contact system): the run then fails, whatever its samples up to there show.
+  if (run.scenario.kind != ScenarioKind::torso)
+    out.push_back(
+        {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
   switch (run.scenario.kind) {
     case ScenarioKind::torso:
       torso_checks(run, robot, out);

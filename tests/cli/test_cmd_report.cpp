@@ -89,6 +89,84 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
 }
 
+// Runs that stop early through their scenario files alone: a step in a seventh of its time (the
+// controller saturates), a flight whose RK4 steps of 0.2 s blow up (the state stops being
+// finite). Each is marked failed with its cause and time in index.html, summary.json and
+// junit.xml; the healthy torso beside them keeps its section, frames and passing checks; the
+// report is whole.
+TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
+  test::TempDir dir;
+  const std::string rushed =
+      dir.file("rushed.json", R"({"kind": "step", "name": "rushed-step", "step_time": 0.1})");
+  const std::string wild = dir.file("wild.json", R"({"kind": "flight", "name": "wild-flight",
+      "qd0": [10, 98, 6, 20, -20, 10, -20, 10, 6], "integrator": {"method": "rk4", "dt": 0.2}})");
+  const fs::path out = dir.path() / "r";
+  const auto r = run_command(kExe + " report --scenario " + rushed + " " + wild + " torso --out " +
+                             out.string() + kSmall);
+  ASSERT_EQ(r.status, 1) << r.err;
+
+  const std::map<std::string, std::string> causes = {
+      {"rushed-step", "the controller saturated (|tau| > 5000.000000 N m) at t = "},
+      {"wild-flight", "the state is not finite (diverged) at t = 0.600000 s"}};
+  const nlohmann::json summary = test::read_summary(out);
+  EXPECT_EQ(summary["verdict"], "fail");
+  const std::string html = test::unescape_markup(slurp(out / "index.html"));
+  const std::vector<test::JUnitCase> junit = test::read_junit(out);
+  for (const auto& s : summary["scenarios"]) {
+    const std::string name = s["name"], failure = s["failure"];
+    if (name == "torso") continue;
+    SCOPED_TRACE(name);
+    EXPECT_EQ(s["verdict"], "fail");
+    EXPECT_EQ(failure.rfind(causes.at(name), 0), 0u) << failure;
+    // The time of the stop is where the run ends, before its planned end.
+    const double t_stop = std::stod(failure.substr(failure.rfind("at t = ") + 7));
+    EXPECT_NEAR(s["duration"].get<double>(), t_stop, 5e-7);
+    EXPECT_LT(t_stop, name == "wild-flight" ? 1.0 : 0.1);
+    EXPECT_NE(r.err.find("FAILED " + name + ": run completed: 0 < 1 (" + failure + ")"),
+              std::string::npos)
+        << r.err;
+    bool checked = false;
+    for (const auto& c : s["results"])
+      if (c["name"] == "run completed") {
+        checked = true;
+        EXPECT_EQ(c["verdict"], "fail");
+        EXPECT_EQ(c["detail"], failure);
+      }
+    EXPECT_TRUE(checked);
+    const auto in_junit = std::find_if(junit.begin(), junit.end(), [&](const test::JUnitCase& k) {
+      return k.suite == name && k.name == "run completed";
+    });
+    ASSERT_NE(in_junit, junit.end());
+    EXPECT_EQ(in_junit->verdict, "fail");
+    EXPECT_NE(in_junit->message.find(failure), std::string::npos) << in_junit->message;
+    const std::size_t section = html.find("<section class=\"scenario\" id=\"s-" + name + "\"");
+    ASSERT_NE(section, std::string::npos);
+    const std::size_t note =
+        html.find("<p class=\"failure-note\">The simulation stopped early: " + failure + "</p>");
+    EXPECT_GT(note, section);
+    EXPECT_LT(note, html.find("<section", section + 1));
+  }
+
+  // The torso: its section, every check passing, all its frames.
+  const auto& torso = summary["scenarios"][2];
+  ASSERT_EQ(torso["name"], "torso");
+  EXPECT_EQ(torso["verdict"], "pass");
+  EXPECT_EQ(torso["failure"], "");
+  EXPECT_EQ(torso["checks"]["failed"], 0);
+  EXPECT_GE(torso["checks"]["passed"].get<int>(), 3);
+  EXPECT_NE(html.find("<section class=\"scenario\" id=\"s-torso\""), std::string::npos);
+  EXPECT_EQ(torso["files"]["frames"]["frames"], 21);  // 0, 0.25, …, 5 s
+  for (int k = 0; k < 21; ++k) {
+    char frame[32];
+    std::snprintf(frame, sizeof frame, "frames/torso/frame_%05d.png", k);
+    EXPECT_EQ(slurp(out / frame).substr(0, 4), "\x89PNG") << frame;
+  }
+  // Whole: every link of the page resolves, nothing left beside the report.
+  for (const std::string& link : test::page_links(out))
+    EXPECT_TRUE(link.rfind("#", 0) == 0 || fs::is_regular_file(out / link)) << link;
+  EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"r", "rushed.json", "wild.json"}));
+}
+
 class CmdReportBadInput : public ::testing::Test {
  protected:
   void SetUp() override {

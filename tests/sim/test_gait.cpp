@@ -240,3 +240,26 @@ TEST(Failures, SaturationStopsTheRunWithTimeAndCause) {
 
 }  // namespace
 }  // namespace biped9::sim
+
+namespace biped9::sim {
+namespace {
+
+// A flight whose integrator blows up stops at the first state that is not finite and fails its
+// "run completed" check, though every sample written up to there is finite.
+TEST(Failures, DivergedFlightFailsRunCompleted) {
+  Scenario s = find_scenario("flight");
+  s.settings.integrator = {Method::rk4, 0.2, 1e-10, 1e-10};
+  s.qd0 *= 20.0;
+  const ScenarioRun run = run_scenario(s, test::table2());
+  EXPECT_EQ(run.sim.failure.rfind("the state is not finite (diverged) at t = ", 0), 0u)
+      << run.sim.failure;
+  EXPECT_LT(run.sim.end_time, s.duration);
+  const std::vector<Check> checks = physics_checks(run, test::table2());
+  ASSERT_FALSE(checks.empty());
+  EXPECT_EQ(checks.front().name, "run completed");
+  EXPECT_FALSE(checks.front().pass());
+  EXPECT_EQ(checks.front().detail, run.sim.failure);
+}
+
+}  // namespace
+}  // namespace biped9::sim
