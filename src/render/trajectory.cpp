@@ -17,44 +17,17 @@ constexpr std::array<double Wrench::*, 3> kWrenchFields = {&Wrench::fx, &Wrench:
 
 }  // namespace
 
-std::optional<Phase> parse_phase(const std::string& text) {
-  if (text == "flight") return Phase::flight;
-  if (text == "single1") return Phase::single1;
-  if (text == "single2") return Phase::single2;
-  if (text == "double") return Phase::double_support;
-  return std::nullopt;
-}
-
-const char* phase_label(Phase phase) {
-  switch (phase) {
-    case Phase::flight:
-      return "flight";
-    case Phase::single1:
-      return "single support, leg 1";
-    case Phase::single2:
-      return "single support, leg 2";
-    case Phase::double_support:
-      return "double support";
-  }
-  return "";
-}
-
 std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name) {
   std::vector<Phase> out;
   const std::vector<std::string> text = table.text("phase");
   for (std::size_t i = 0; i < text.size(); ++i) {
-    const std::optional<Phase> phase = parse_phase(text[i]);
+    const std::optional<Phase> phase = sim::parse_phase(text[i]);
     if (!phase)
       throw InputError(name + ": column 'phase', row " + std::to_string(i + 1) + ": '" + text[i] +
                        "' is not flight, single1, single2 or double");
     out.push_back(*phase);
   }
   return out;
-}
-
-bool in_contact(Phase phase, int leg) {
-  return phase == Phase::double_support || (phase == Phase::single1 && leg == 0) ||
-         (phase == Phase::single2 && leg == 1);
 }
 
 Trajectory Trajectory::read(const std::string& file, const std::string& suffix) {

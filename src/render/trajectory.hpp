@@ -10,20 +10,14 @@
 
 #include "model/robot.hpp"
 #include "sim/csv.hpp"
+#include "sim/phase.hpp"
 
 namespace biped9::render {
 
-enum class Phase { flight, single1, single2, double_support };
-
-// "flight", "single1", "single2", "double"; nullopt for anything else.
-std::optional<Phase> parse_phase(const std::string& text);
-// For labels: "flight", "single support, leg 1", "single support, leg 2", "double support".
-const char* phase_label(Phase phase);
+using sim::Phase;
 // The table's phase column; throws InputError naming `name` (the file), the row and the text
 // for a cell that is not a phase.
 std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name);
-// Whether leg (0 or 1) touches the ground in `phase`.
-bool in_contact(Phase phase, int leg);
 
 // The contact wrench at a toe (MODEL.md "Contact"), Σ0.
 struct Wrench {

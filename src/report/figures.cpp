@@ -28,13 +28,9 @@ std::vector<double> times(const std::vector<Sample>& v) {
   return column(v, [](const Sample& s) { return s.t; });
 }
 
-render::Phase render_phase(sim::Phase p) {
-  return *render::parse_phase(sim::phase_name(p));
-}
-
 std::vector<render::PhaseSpan> spans(const std::vector<Sample>& v) {
-  std::vector<render::Phase> phases;
-  for (const Sample& s : v) phases.push_back(render_phase(s.phase));
+  std::vector<sim::Phase> phases;
+  for (const Sample& s : v) phases.push_back(s.phase);
   return render::phase_spans(times(v), phases);
 }
 
@@ -289,12 +285,12 @@ std::vector<FigureSpec> box2d_figures(const ragdoll::Comparison& c) {
   Builder b;
   if (c.rows.empty()) return {};
   std::vector<double> t, com, angle;
-  std::vector<render::Phase> phases;
+  std::vector<sim::Phase> phases;
   for (const ragdoll::Row& r : c.rows) {
     t.push_back(r.t);
     com.push_back((r.com_model - r.com_ragdoll).norm());
     angle.push_back((r.model.q.tail<7>() - r.ragdoll.q.tail<7>()).cwiseAbs().maxCoeff());
-    phases.push_back(render_phase(sim::phase_of(r.model.contacts)));
+    phases.push_back(sim::phase_of(r.model.contacts));
   }
   PlotSpec d;
   d.title = "Box2D vs model: differences";
