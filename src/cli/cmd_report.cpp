@@ -72,8 +72,8 @@ int run_report(const std::vector<std::string>& args) {
     const report::ReportOutcome r = report::write_report(o);
     restore();
     for (const std::string& f : r.failures) std::cerr << "FAILED " << f << "\n";
-    std::cout << "report: " << (r.failed ? "FAIL" : "PASS") << ", " << (r.checks - r.failed)
-              << " of " << r.checks << " checks passed: " << r.index << "\n";
+    std::cout << "report: " << (r.checks.failed ? "FAIL" : "PASS") << ", "
+              << report::counts_text(r.checks) << ": " << r.index << "\n";
     return r.exit_status;
   } catch (const InputError&) {
     restore();

@@ -138,6 +138,14 @@ CheckCounts count_checks(const std::vector<ScenarioReport>& scenarios) {
   return c;
 }
 
+std::string counts_text(const CheckCounts& c) {
+  std::string out = std::to_string(c.passed) + " of " + std::to_string(c.total - c.not_applicable) +
+                    " checks passed";
+  if (c.failed) out += ", " + std::to_string(c.failed) + " failed";
+  if (c.not_applicable) out += " (" + std::to_string(c.not_applicable) + " not applicable)";
+  return out;
+}
+
 ordered_json summary_json(const ReportData& r) {
   const CheckCounts counts = count_checks(r.scenarios);
   ordered_json scenarios = ordered_json::array();

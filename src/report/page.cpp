@@ -84,10 +84,7 @@ std::string header_html(const ReportData& r, const CheckCounts& c) {
   const bool pass = c.failed == 0;
   std::string out = std::string("<header class=\"") + (pass ? "pass" : "fail") +
                     "\"><div class=\"inner\">\n<h1>biped9 validation report</h1>\n";
-  out += "<p class=\"verdict\">" + std::string(pass ? "PASS" : "FAIL") + " · " +
-         std::to_string(c.passed + c.not_applicable) + " of " + std::to_string(c.total) +
-         " checks passed" + (pass ? "" : ", " + std::to_string(c.failed) + " failed") +
-         (c.not_applicable ? " (" + std::to_string(c.not_applicable) + " not applicable)" : "") +
+  out += "<p class=\"verdict\">" + std::string(pass ? "PASS" : "FAIL") + " · " + counts_text(c) +
          "</p>\n";
   out += "<p class=\"meta\">biped9 " + esc(r.version) + " · commit <code>" + esc(r.commit) +
          "</code> · " + esc(r.date) + " · " + std::to_string(r.scenarios.size()) +
@@ -121,9 +118,9 @@ std::string overview_html(const ReportData& r) {
     out += std::string(c.failed ? "<tr class=\"fail\">" : "<tr>") + "<td><a href=\"#" +
            esc(anchor(s.name)) + "\">" + esc(s.name) + "</a></td><td>" + esc(s.kind) + "</td><td>" +
            esc(s.source) + "</td><td class=\"num\">" + fixed(s.duration, 3) +
-           " s</td><td class=\"num\">" + std::to_string(c.passed + c.not_applicable) + " / " +
-           std::to_string(c.total) + "</td><td>" + badge(c.failed ? "fail" : "pass") +
-           "</td></tr>\n";
+           " s</td><td class=\"num\">" + std::to_string(c.passed) + " / " +
+           std::to_string(c.total - c.not_applicable) + "</td><td>" +
+           badge(c.failed ? "fail" : "pass") + "</td></tr>\n";
   }
   return out + "</tbody></table></section>\n";
 }
@@ -223,8 +220,7 @@ std::string scenario_html(const ScenarioReport& s) {
   std::string out = "<section class=\"scenario\" id=\"" + esc(anchor(s.name)) + "\">\n<h2>" +
                     esc(s.name) + " " + badge(c.failed ? "fail" : "pass") + "</h2>\n";
   out += "<p class=\"meta\">" + esc(s.kind) + " · " + esc(s.source) + " · " + fixed(s.duration, 3) +
-         " s simulated · " + std::to_string(c.passed + c.not_applicable) + " of " +
-         std::to_string(c.total) + " checks passed · data: <a href=\"" + esc(s.csv) + "\">" +
+         " s simulated · " + counts_text(c) + " · data: <a href=\"" + esc(s.csv) + "\">" +
          esc(s.csv) + "</a></p>\n";
   if (!s.failure.empty())
     out += "<p class=\"failure-note\">The simulation stopped early: " + esc(s.failure) + "</p>\n";

@@ -342,8 +342,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   dir.commit();
 
   const CheckCounts counts = count_checks(data.scenarios);
-  ReportOutcome out{
-      counts.failed ? 1 : 0, counts.total, counts.failed, (dir.dir() / "index.html").string(), {}};
+  ReportOutcome out{counts.failed ? 1 : 0, counts, (dir.dir() / "index.html").string(), {}};
   for (const ScenarioReport& s : data.scenarios)
     for (const ReportCheck& c : s.checks)
       if (!c.pass())

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "report/results.hpp"
+
 namespace biped9::report {
 
 struct ReportOptions {
@@ -34,7 +36,7 @@ struct Cancelled : std::runtime_error {
 
 struct ReportOutcome {
   int exit_status;  // 0: every check passed, 1: a check failed
-  std::size_t checks, failed;
+  CheckCounts checks;
   std::string index;                  // DIR/index.html
   std::vector<std::string> failures;  // "scenario: check: measured > threshold (where)"
 };

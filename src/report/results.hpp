@@ -53,6 +53,9 @@ struct CheckCounts {
 };
 CheckCounts count_checks(const std::vector<ReportCheck>& checks);
 CheckCounts count_checks(const std::vector<ScenarioReport>& scenarios);
+// "P of A checks passed[, F failed][ (N not applicable)]", A the applicable ones: a check that
+// does not apply is never counted as passed.
+std::string counts_text(const CheckCounts& c);
 
 // --baseline: a check's value now and then, and an image whose pixels changed.
 struct CheckDelta {

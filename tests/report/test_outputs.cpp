@@ -82,7 +82,7 @@ TEST(Outputs, PageListsFailuresBeforeTheScenarios) {
   const std::size_t failures = html.find("id=\"failures\"");
   ASSERT_NE(failures, std::string::npos);
   EXPECT_LT(failures, html.find("id=\"s-walk\""));
-  EXPECT_LT(html.find("FAIL · 3 of 4 checks passed, 1 failed"), failures);
+  EXPECT_LT(html.find("FAIL · 2 of 3 checks passed, 1 failed (1 not applicable)"), failures);
   // Failed scenarios first: walk's section before torso's.
   EXPECT_LT(html.find("id=\"s-walk\""), html.find("id=\"s-torso\""));
   EXPECT_NE(html.find("friction &lt;cone&gt;"), std::string::npos);
