@@ -34,6 +34,14 @@ namespace biped9::sim {
 using model::Vector2;
 using model::Vector3;
 
+namespace {
+
+// Mid-feet closer than this along x count as side by side (the load split evenly): the Box2D
+// ragdoll's float32 state puts ~1e-7 m of noise between feet that stand side by side, m.
+constexpr double kSideBySide = 1e-6;
+
+}  // namespace
+
 GaitController::GaitController(const model::Robot& robot, const GaitPlan& plan, double omega_n)
     : robot_(robot), plan_(plan), kp_(omega_n * omega_n), kd_(2.0 * omega_n) {}
 
@@ -265,7 +273,7 @@ void GaitController::distribute_double_support(const model::Data& d, double tau,
   const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) - d.q(1) * f.x()) / f.y() : 0.0;
   const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
   double share[2] = {0.5, 0.5};
-  if (std::abs(mid[0] - mid[1]) > 1e-9) {
+  if (std::abs(mid[0] - mid[1]) > kSideBySide) {
     share[0] = std::clamp((zmp - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
     share[1] = 1.0 - share[0];
   }
