@@ -102,10 +102,15 @@ SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const mo
     t = stepper.step(t_stop);
     ++result.steps;
     const HybridSystem::State& x1 = stepper.state();
+    // Diverged: a coordinate not finite, or finite but far beyond anything physical.
     for (double v : x1)
-      if (!std::isfinite(v)) {
+      if (!(std::abs(v) <= settings_.state_limit)) {
         emit_until(t0);
-        return fail(t, "the state is not finite (diverged)");
+        if (!std::isfinite(v)) return fail(t, "the state is not finite (diverged)");
+        std::ostringstream why;
+        why << "the state diverged (a coordinate or velocity beyond " << settings_.state_limit
+            << ")";
+        return fail(t, why.str());
       }
 
     // The earliest event inside [t0, t]: a free foot reaching the ground, a held one unloading.

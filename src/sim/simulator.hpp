@@ -26,6 +26,7 @@ struct SimSettings {
   double drift_limit = 1e-3;     // m: a held toe further than this from its anchor fails
   double torque_limit = 5000.0;  // N·m: a controller asking for more has saturated
   double min_knee_sine = 1e-3;   // |sin q_knee| below this: the leg is singular
+  double state_limit = 1e6;      // m, rad, m/s, rad/s: a state coordinate beyond it has diverged
   std::function<void(double t, double t_end)> progress;  // called about every 0.1 s of sim time
 };
 

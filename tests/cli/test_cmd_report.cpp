@@ -90,8 +90,8 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
 }
 
 // Runs that stop early through their scenario files alone: a step in a seventh of its time (the
-// controller saturates), a flight whose RK4 steps of 0.2 s blow up (the state stops being
-// finite). Each is marked failed with its cause and time in index.html, summary.json and
+// controller saturates), a flight whose RK4 steps of 0.2 s blow up (its velocities pass 1e6 at
+// the first step). Each is marked failed with its cause and time in index.html, summary.json and
 // junit.xml; the healthy torso beside them keeps its section, frames and passing checks; the
 // report is whole.
 TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
@@ -107,7 +107,8 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
 
   const std::map<std::string, std::string> causes = {
       {"rushed-step", "the controller saturated (|tau| > 5000.000000 N m) at t = "},
-      {"wild-flight", "the state is not finite (diverged) at t = 0.600000 s"}};
+      {"wild-flight",
+       "the state diverged (a coordinate or velocity beyond 1e+06) at t = 0.200000 s"}};
   const nlohmann::json summary = test::read_summary(out);
   EXPECT_EQ(summary["verdict"], "fail");
   const std::string html = test::unescape_markup(slurp(out / "index.html"));

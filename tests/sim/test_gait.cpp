@@ -244,16 +244,21 @@ TEST(Failures, SaturationStopsTheRunWithTimeAndCause) {
 namespace biped9::sim {
 namespace {
 
-// A flight whose integrator blows up stops at the first state that is not finite and fails its
-// "run completed" check, though every sample written up to there is finite.
+// A flight whose integrator blows up stops at the first state beyond any physical range and
+// fails its "run completed" check, though every sample written up to there is finite.
 TEST(Failures, DivergedFlightFailsRunCompleted) {
   Scenario s = find_scenario("flight");
   s.settings.integrator = {Method::rk4, 0.2, 1e-10, 1e-10};
   s.qd0 *= 20.0;
   const ScenarioRun run = run_scenario(s, test::table2());
-  EXPECT_EQ(run.sim.failure.rfind("the state is not finite (diverged) at t = ", 0), 0u)
+  EXPECT_EQ(run.sim.failure.rfind("the state diverged (a coordinate or velocity beyond 1e+06) at "
+                                  "t = ",
+                                  0),
+            0u)
       << run.sim.failure;
   EXPECT_LT(run.sim.end_time, s.duration);
+  for (const Sample& x : run.sim.samples)
+    EXPECT_LE(x.qd.cwiseAbs().maxCoeff(), s.settings.state_limit) << x.t;
   const std::vector<Check> checks = physics_checks(run, test::table2());
   ASSERT_FALSE(checks.empty());
   EXPECT_EQ(checks.front().name, "run completed");
