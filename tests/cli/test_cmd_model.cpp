@@ -95,6 +95,15 @@ TEST(Cli, UnknownCommandExitsTwo) {
   EXPECT_EQ(r.err, "biped9: unknown command 'frobnicate' (biped9 --help lists them)\n");
 }
 
+TEST(Cli, HelpListsTheCommandsAndTheExitStatuses) {
+  const auto r = run_command(kExe + " --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  for (const char* text : {"report", "simulate", "compare", "exit status: 0 success, 1 ",
+                           "2 bad input", "3 an environment or internal failure"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+}
+
 TEST(Cli, HelpDocumentsTheCommand) {
   const auto r = run_command(kExe + " model --help");
   EXPECT_EQ(r.status, 0);
