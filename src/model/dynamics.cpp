@@ -57,16 +57,13 @@ class MassMatrixSolver {
 };
 
 // A x = r for the SPD Schur complement A of N constraint rows. One foot: A is 3×3 and never
-// singular (J_cj,t is invertible), so its closed-form inverse, with one step of iterative
-// refinement to bring the constraint residual down to that of a backward-stable solve. Both
-// feet: Eigen's pivoting LDLT.
+// singular (J_cj,t is invertible), so solve_3x3 (the constraint residual that of a
+// backward-stable solve). Both feet: Eigen's pivoting LDLT.
 template <int N>
 Eigen::Matrix<double, N, 1> solve_schur(const Eigen::Matrix<double, N, N>& A,
                                         const Eigen::Matrix<double, N, 1>& r) {
   if constexpr (N == 3) {
-    const Eigen::Matrix<double, N, N> A_inv = A.inverse();
-    const Eigen::Matrix<double, N, 1> x = A_inv * r;
-    return x + A_inv * (r - A * x);
+    return solve_3x3(A, r);
   } else {
     return A.ldlt().solve(r);
   }
@@ -102,6 +99,12 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
 }
 
 }  // namespace
+
+Vector3 solve_3x3(const Matrix3& A, const Vector3& r) {
+  const Matrix3 A_inv = A.inverse();
+  const Vector3 x = A_inv * r;
+  return x + A_inv * (r - A * x);
+}
 
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau) {
   return MassMatrixSolver(data.H).solve<1>(tau - data.C_qd - data.g);

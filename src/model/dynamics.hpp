@@ -17,6 +17,10 @@ struct Contacts {
   bool operator==(const Contacts&) const = default;
 };
 
+// A x = r for a 3×3 A: its closed-form inverse, with one step of iterative refinement
+// (x ← x + A⁻¹ (r − A x)) to bring the residual down to that of a backward-stable solve.
+Vector3 solve_3x3(const Eigen::Matrix3d& A, const Vector3& r);
+
 // Flight (41) with F_c = 0.
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau);
 

@@ -189,7 +189,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       A.row(2) = m.A_L;
       rhs(2) = -kd_ * m.L - m.bias;
     }
-    out.e_track = std::hypot(out.hip_ref(0) - x, out.hip_ref(1) - d.q(1));
+    out.e_track = Vector2(out.hip_ref(0) - x, out.hip_ref(1) - d.q(1)).norm();
   }
 
   for (int j = 0; j < model::kNlegs; ++j) {
@@ -224,7 +224,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
              Ref{std::numbers::pi / 2 + f.pitch, f.pitch_v, f.pitch_a}};
     }
     for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
-    out.e_track = std::max(out.e_track, std::hypot(ref[0].p - y(0), ref[1].p - y(1)));
+    out.e_track = std::max(out.e_track, Vector2(ref[0].p - y(0), ref[1].p - y(1)).norm());
   }
   if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
     out.qdd = A.partialPivLu().solve(rhs);
@@ -234,7 +234,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
     for (int j = 0; j < model::kNlegs; ++j) {
       const int r = 3 + 3 * j, o = model::leg_offset(j);
       const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * out.qdd.head<3>();
-      out.qdd.segment<3>(o) = A.block<3, 3>(r, o).partialPivLu().solve(b);
+      out.qdd.segment<3>(o) = model::solve_3x3(A.block<3, 3>(r, o), b);
     }
   }
 

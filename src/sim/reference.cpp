@@ -38,7 +38,10 @@ Ref Quintic::operator()(double t) const {
 }
 
 Ref Lipm::operator()(double t) const {
-  const double c = std::cosh(w_ * t), s = std::sinh(w_ * t);
+  // cosh ωt and sinh ωt from one exponential, m = e^{ωt} − 1 (accurate near t = 0):
+  //   sinh ωt = m (m + 2) / (2 (m + 1)),   cosh ωt = 1 + m² / (2 (m + 1))
+  const double m = std::expm1(w_ * t), h = 0.5 / (m + 1.0);
+  const double c = 1.0 + m * m * h, s = m * (m + 2.0) * h;
   const double A = x0_ - p_, B = v0_ / w_;
   const double x = p_ + A * c + B * s;
   return {x, w_ * (A * s + B * c), w_ * w_ * (x - p_)};
