@@ -5,3 +5,9 @@ target_compile_definitions(biped9_sim_tests PRIVATE BIPED9_ASSETS="${BIPED9_ASSE
 target_link_libraries(biped9_sim_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json GTest::gtest_main
                       biped9_warnings)
 gtest_discover_tests(biped9_sim_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# Its own binary: it replaces operator new and interposes malloc to count heap allocations.
+add_executable(biped9_sim_alloc_tests test_no_allocation.cpp)
+target_include_directories(biped9_sim_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(biped9_sim_alloc_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
+gtest_discover_tests(biped9_sim_alloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
