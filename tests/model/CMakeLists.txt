@@ -6,7 +6,8 @@ target_link_libraries(biped9_model_tests PRIVATE biped9_model Boost::headers GTe
                       biped9_warnings)
 gtest_discover_tests(biped9_model_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
-# Its own binary: it replaces operator new and interposes malloc to count heap allocations.
+# Its own binary: it replaces operator new and interposes malloc to count heap allocations
+# (under ASan, which owns both, it counts with the sanitizer allocator's malloc hook).
 add_executable(biped9_model_alloc_tests test_no_allocation.cpp)
 target_link_libraries(biped9_model_alloc_tests PRIVATE biped9_model GTest::gtest_main
                       biped9_warnings)
