@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -28,6 +27,15 @@ inline std::string unescape_markup(std::string s) {
   return s;
 }
 
+// The value of the attribute ` name="…"` in the markup tag (still escaped), "" if absent.
+inline std::string attribute_of(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + key.size();
+  return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
 // One <testcase> of junit.xml: its suite, name and verdict ("fail" with a <failure>, "n/a"
 // with <skipped>, else "pass").
 struct JUnitCase {
@@ -36,30 +44,30 @@ struct JUnitCase {
 inline std::vector<JUnitCase> read_junit(const std::filesystem::path& report) {
   const std::string xml = slurp(report / "junit.xml");
   std::vector<JUnitCase> out;
-  const std::regex suite_re("<testsuite name=\"([^\"]*)\"");
-  const std::regex case_re(
-      "<testcase classname=\"([^\"]*)\" name=\"([^\"]*)\">([\\s\\S]*?)</testcase>");
-  const std::regex failure_re("<failure message=\"([^\"]*)\"");
   std::string suite;
-  std::size_t pos = 0;
-  while (pos < xml.size()) {
-    std::smatch s, c;
-    const std::string rest = xml.substr(pos);
-    const bool has_suite = std::regex_search(rest, s, suite_re);
-    const bool has_case = std::regex_search(rest, c, case_re);
-    if (!has_case) break;
-    if (has_suite && s.position(0) < c.position(0)) suite = unescape_markup(s[1]);
-    JUnitCase k{suite, unescape_markup(c[1]), unescape_markup(c[2]), "pass", ""};
-    const std::string body = c[3];
-    std::smatch f;
-    if (std::regex_search(body, f, failure_re)) {
-      k.verdict = "fail";
-      k.message = unescape_markup(f[1]);
-    } else if (body.find("<skipped") != std::string::npos) {
-      k.verdict = "n/a";
+  // Tag by tag: a <testsuite> names the suite of the <testcase ...>…</testcase> after it.
+  for (std::size_t pos = xml.find('<'); pos != std::string::npos; pos = xml.find('<', pos + 1)) {
+    const std::size_t tag_end = xml.find('>', pos);
+    if (tag_end == std::string::npos) break;
+    const std::string tag = xml.substr(pos, tag_end - pos);
+    if (tag.rfind("<testsuite ", 0) == 0) {
+      suite = unescape_markup(attribute_of(tag, "name"));
+    } else if (tag.rfind("<testcase ", 0) == 0) {
+      const std::size_t close = xml.find("</testcase>", tag_end);
+      if (close == std::string::npos) break;
+      const std::string body = xml.substr(tag_end + 1, close - tag_end - 1);
+      JUnitCase k{suite, unescape_markup(attribute_of(tag, "classname")),
+                  unescape_markup(attribute_of(tag, "name")), "pass", ""};
+      const std::size_t failure = body.find("<failure ");
+      if (failure != std::string::npos) {
+        k.verdict = "fail";
+        k.message = unescape_markup(attribute_of(body.substr(failure), "message"));
+      } else if (body.find("<skipped") != std::string::npos) {
+        k.verdict = "n/a";
+      }
+      out.push_back(k);
+      pos = close;
     }
-    out.push_back(k);
-    pos += static_cast<std::size_t>(c.position(0) + c.length(0));
   }
   return out;
 }
@@ -68,10 +76,16 @@ inline std::vector<JUnitCase> read_junit(const std::filesystem::path& report) {
 inline std::vector<std::string> page_links(const std::filesystem::path& report) {
   const std::string html = slurp(report / "index.html");
   std::vector<std::string> out;
-  const std::regex link_re("(?:src|href)=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), link_re);
-       it != std::sregex_iterator(); ++it)
-    out.push_back(unescape_markup((*it)[1]));
+  for (std::size_t pos = html.find("=\""); pos != std::string::npos;
+       pos = html.find("=\"", pos + 1)) {
+    const bool link = (pos >= 3 && html.compare(pos - 3, 3, "src") == 0) ||
+                      (pos >= 4 && html.compare(pos - 4, 4, "href") == 0);
+    if (!link) continue;
+    const std::size_t begin = pos + 2, end = html.find('"', begin);
+    if (end == std::string::npos) break;
+    out.push_back(unescape_markup(html.substr(begin, end - begin)));
+    pos = end;
+  }
   return out;
 }
 
