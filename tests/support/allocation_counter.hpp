@@ -24,11 +24,13 @@ void* __libc_memalign(std::size_t alignment, std::size_t size);
 
 namespace {
 
-bool g_armed = false;
-long g_allocations = 0;
+// Volatile: the compiler assumes malloc touches no global, and would otherwise move or drop
+// the stores around a call to the sanitizer's malloc.
+volatile bool g_armed = false;
+volatile long g_allocations = 0;
 
 void note_allocation() {
-  if (g_armed) ++g_allocations;
+  if (g_armed) g_allocations = g_allocations + 1;
 }
 
 }  // namespace
