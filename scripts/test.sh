@@ -1,18 +1,26 @@
 #!/usr/bin/env bash
-# Quick start, command 2 (and CI): installs the build and test dependencies, checks the format
-# of src/ and tests/, builds with warnings as errors and runs the whole test suite.
-# With --sanitizers it then runs the suite again under ASan + UBSan (preset asan, build-asan/)
-# and each fuzz target for BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh, preset fuzz).
+# Quick start, command 2 (and CI): installs the build and test dependencies, then, in order:
+# checks the format of src/ and tests/; builds in release with warnings as errors and runs the
+# whole test suite; builds and runs it again under ASan + UBSan (preset asan, build-asan/); runs
+# each libFuzzer target for BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh, preset fuzz).
+# Each stage prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+stage_start=${SECONDS}
+stage_done() {
+  echo "test.sh: $1: $((SECONDS - stage_start)) s"
+  stage_start=${SECONDS}
+}
 bash scripts/setup-deps.sh --test
 find src tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z |
   xargs -0 clang-format --dry-run --Werror
+stage_done "dependencies and format"
 bash scripts/build.sh -DBIPED9_WERROR=ON -DBIPED9_BUILD_TESTS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
-if [[ "${1:-}" == "--sanitizers" ]]; then
-  cmake --preset asan >/dev/null
-  cmake --build --preset asan --parallel "$(nproc)"
-  ctest --preset asan --parallel "$(nproc)"
-  bash scripts/fuzz.sh "${BIPED9_FUZZ_SECONDS:-20}"
-fi
+stage_done "release build and tests"
+cmake --preset asan >/dev/null
+cmake --build --preset asan --parallel "$(nproc)"
+ctest --preset asan --parallel "$(nproc)"
+stage_done "asan build and tests"
+bash scripts/fuzz.sh "${BIPED9_FUZZ_SECONDS:-20}"
+stage_done "fuzz targets"
