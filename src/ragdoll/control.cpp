@@ -28,7 +28,7 @@ void GaitControl::on_switch(const ContactSwitch& s, const VectorQ& q, const Vect
   if (s.plan_index < 0) return;
   model::compute_terms(robot_, q, qd, data_);
   if (s.impact)
-    model::compute_terms(robot_, q, sim::plastic_impact(data_, s.contacts).qd_plus, data_);
+    model::compute_terms(robot_, q, sim::impact_holding(data_, s.contacts).qd_plus, data_);
   controller_->enter(std::size_t(s.plan_index), s.t, data_);
 }
 

@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "sim/impact.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -66,6 +69,63 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
   out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
 }
 
+// Every impact of a plan that lands: plastic (|J_c q̇⁺| = 0, no energy gained) and unilateral,
+// each held foot's impulse pushing (Λ_y ≥ 0), inside the friction cone and with its centre of
+// pressure on the foot; the impulse tolerance is the weight acting for kImpulseTime.
+void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Check>& out) {
+  bool lands = false;
+  for (const GaitPhase& ph : run.plan->phases) lands = lands || ph.end == PhaseEnd::touchdown;
+  if (!lands) return;
+  Worst residual, gained, pull, fric, cop;
+  int impacts = 0;
+  for (const Transition& t : run.sim.transitions) {
+    if (!t.impact) continue;
+    ++impacts;
+    residual.add(t.residual, at(t.t));
+    gained.add(t.kinetic_after - t.kinetic_before, at(t.t));
+    for (int j = 0; j < model::kNlegs; ++j) {
+      if (!contacts_of(t.to).held(j)) continue;
+      const double fx = t.impulse(3 * j), fy = t.impulse(3 * j + 1), n = t.impulse(3 * j + 2);
+      const char* foot = j == 0 ? ", foot 1" : ", foot 2";
+      pull.add(-fy, at(t.t, foot));
+      fric.add(std::abs(fx) - mu * fy, at(t.t, foot));
+      cop.add(std::max(n, t.heel_dx[j] * fy - n), at(t.t, foot));
+    }
+  }
+  // No impact where the plan lands: the checks fail (NaN) and say so.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const std::string missing = "no touchdown happened";
+  const auto value = [&](const Worst& w) { return impacts ? w.value : none; };
+  const auto where = [&](const Worst& w) { return impacts ? w.where : missing; };
+  const double tol = kImpulseTime * W;
+  out.push_back({"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)});
+  out.push_back(
+      {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)});
+  out.push_back({"impact normal impulse pulling a foot, worst",
+                 impacts ? std::max(0.0, pull.value) : none, tol, false, "N s", where(pull)});
+  out.push_back(
+      {"impact friction |Lx| - mu Ly, worst", value(fric), tol, false, "N s", where(fric)});
+  out.push_back({"impact centre of pressure off the foot, worst moment", value(cop), tol, false,
+                 "N m s", where(cop)});
+}
+
+// The plan's phases all ended as planned (each by its kind of end, inside its window); a run
+// cut short by the scenario's duration owes only the phases due to end before the cut.
+void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
+  const GaitPlan& plan = *run.plan;
+  int owed = 0;
+  double planned_end = 0.0;
+  for (const GaitPhase& ph : plan.phases) {
+    planned_end += ph.duration;
+    const bool event = ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff;
+    const double due = planned_end + (event ? phase_window(ph) : 0.0);
+    if (run.scenario.duration <= 0 || due <= run.sim.end_time) ++owed;
+  }
+  out.push_back({"planned phases ended as planned", double(run.sim.phases_ended), double(owed),
+                 true, "phases",
+                 std::to_string(run.sim.phases_ended) + " of " + std::to_string(owed)});
+}
+
 void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
   const GaitPlan& plan = *run.plan;
@@ -98,24 +158,13 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
                  cop.where});
   out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where});
   out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where});
+  plan_check(run, out);
   if (fy_n > 0)
     out.push_back({"mean single-support normal force / weight - 1",
                    std::abs(fy_sum / fy_n / W - 1.0), 0.02, false, "",
                    "mean " + std::to_string(fy_sum / fy_n) + " N"});
 
-  Worst residual, gained;
-  int impacts = 0;
-  for (const Transition& t : run.sim.transitions) {
-    if (!t.impact) continue;
-    ++impacts;
-    residual.add(t.residual, at(t.t));
-    gained.add(t.kinetic_after - t.kinetic_before, at(t.t));
-  }
-  if (impacts) {
-    out.push_back({"impact |J_c qd+|, max", residual.value, 1e-10, false, "m/s", residual.where});
-    out.push_back(
-        {"impact kinetic energy gained, max", gained.value, 1e-9, false, "J", gained.where});
-  }
+  impact_checks(run, W, mu, out);
   if (!v.empty() && plan.hip_advance > 0) {
     const double adv = v.back().q(0) - v.front().q(0);
     out.push_back({"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",

@@ -46,8 +46,11 @@ GaitController::GaitController(const model::Robot& robot, const GaitPlan& plan, 
     : robot_(robot), plan_(plan), kp_(omega_n * omega_n), kd_(2.0 * omega_n) {}
 
 void GaitController::enter(std::size_t index, double t, const model::Data& d) {
+  // A phase entered within kClockSnap of its planned start keeps the plan's clock, so that the
+  // small lag of each event (tracking error over the touchdown speed) does not add up.
+  const double planned = index == index_ + 1 ? t_entry_ + phase().duration : t;
   index_ = index;
-  t_entry_ = t;
+  t_entry_ = std::abs(t - planned) <= kClockSnap ? planned : t;
   const GaitPhase& ph = phase();
   if (ph.hip_from_state) {
     const double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() +

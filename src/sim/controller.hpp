@@ -36,6 +36,8 @@ class GaitController {
  public:
   // Upward acceleration of a toe leaving the ground at lift-off, m/s².
   static constexpr double kLiftAcceleration = 2.0;
+  // A phase that begins this close to its planned start runs on the plan's clock, s.
+  static constexpr double kClockSnap = 1e-6;
 
   // ω_n: bandwidth of the tracking error dynamics ë + 2ω_n ė + ω_n² e = 0, rad/s.
   GaitController(const model::Robot& robot, const GaitPlan& plan, double omega_n = 20.0);
@@ -44,6 +46,7 @@ class GaitController {
   void enter(std::size_t index, double t, const model::Data& d);
   std::size_t index() const { return index_; }
   const GaitPhase& phase() const { return plan_.phases[index_]; }
+  // The phase's clock origin: its planned start when entered within kClockSnap of it, else t.
   double entered_at() const { return t_entry_; }
   const GaitPlan& plan() const { return plan_; }
 

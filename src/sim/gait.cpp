@@ -167,6 +167,7 @@ GaitPhase single_support(const model::Robot& robot, int stance, double stance_to
   ph.swing_to = flat_foot_with_toe(robot, swing, swing_to);
   ph.clearance = clearance;
   ph.touchdown_speed = touchdown_speed;
+  ph.touchdown_pitch_rate = touchdown_speed / foot_length(robot, swing);
   ph.swing_x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0});
   ph.swing_pitch = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0});
   return ph;
@@ -187,14 +188,19 @@ void require_positive(const std::string& name, const std::string& field, double 
 
 }  // namespace
 
+double phase_window(const GaitPhase& ph) {
+  return std::max(0.5 * ph.duration, 0.05);
+}
+
 FootRef swing_reference(const GaitPhase& ph, double tau) {
   const double T = ph.duration;
   const Ref x = ph.swing_x(tau);
-  Ref y = swing_height(tau, T, ph.clearance, ph.touchdown_speed);
+  Ref y = swing_height(tau, T, ph.clearance);
   y.p += ph.swing_from.ankle.y() +
          (ph.swing_to.ankle.y() - ph.swing_from.ankle.y()) * smooth_step(tau, T);
-  const Ref b = ph.swing_pitch(tau);
-  return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a), b.p, b.v, b.a};
+  const Ref b = ph.swing_pitch(tau), slap = toe_slap(tau, T, ph.touchdown_pitch_rate);
+  return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a),
+          b.p + slap.p,      b.v + slap.v,      b.a + slap.a};
 }
 
 GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name) {
@@ -202,8 +208,7 @@ GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::st
   require_positive(name, "duration", p.duration);
   require_positive(name, "hip_height", p.hip_height);
   require(p.clearance >= 0, name, "clearance", p.clearance, "must not be negative");
-  require(p.touchdown_speed >= 0, name, "touchdown_speed", p.touchdown_speed,
-          "must not be negative");
+  require_positive(name, "touchdown_speed", p.touchdown_speed);
   const double L = p.step_length, T = p.duration;
   const double w = std::sqrt(robot.gravity / com_height(robot, p.hip_height, name));
   const double mid = -0.5 * foot_length(robot, 0);  // stance toe at x = 0

@@ -47,8 +47,12 @@ struct GaitPhase {
   std::array<FootPose, model::kNlegs> feet;
 
   // Single support: the swing foot's ankle path (x and pitch as quintics between the poses).
+  // It lands heel first: the ankle comes to rest on the ground at `duration` while the foot
+  // turns flat about it, its toe meeting the ground at `touchdown_speed` (m/s), so the impact
+  // stops only the foot's own rotation (README "Impacts").
   FootPose swing_from, swing_to;
   double clearance = 0.0, touchdown_speed = 0.0;
+  double touchdown_pitch_rate = 0.0;  // ω_td = touchdown_speed / L3, rad/s
   Quintic swing_x, swing_pitch;
 
   // Double support: the feet let go at the end (PhaseEnd::release); their share of the load is
@@ -60,6 +64,10 @@ struct GaitPhase {
   std::array<FootPose, model::kNlegs> tuck;
   double tuck_time = 0.0;
 };
+
+// A phase that ends by an event (touchdown, lift-off) must end within this of its planned
+// duration T: max(T/2, 0.05 s); earlier or later, the run has left its plan.
+double phase_window(const GaitPhase& phase);
 
 struct GaitPlan {
   std::vector<GaitPhase> phases;

@@ -1,6 +1,10 @@
-// Plastic impact at touchdown: H (q̇⁺ − q̇⁻) = J_aᵀ Λ with J_a q̇⁺ = 0 for the feet held after it
-// (J_a: their rows of J_c). Λ = −(J_a H⁻¹ J_aᵀ)⁻¹ J_a q̇⁻ is the impulse (N·s, Σ0, at the toes);
-// the kinetic energy lost is ½ (q̇⁻ − q̇⁺)ᵀ H (q̇⁻ − q̇⁺) ≥ 0.
+// Plastic impact at touchdown with unilateral contacts. For a set A of feet held after it
+// (J_A: their rows of J_c):
+//   H (q̇⁺ − q̇⁻) = J_Aᵀ Λ,   J_A q̇⁺ = 0   ⇒   Λ = −(J_A H⁻¹ J_Aᵀ)⁻¹ J_A q̇⁻
+// (N·s, Σ0, at the toes); the kinetic energy lost is ½ (q̇⁻ − q̇⁺)ᵀ H (q̇⁻ − q̇⁺) ≥ 0.
+// The ground can push a foot but not pull it: of the touching feet, A is the largest set whose
+// normal impulses are all non-negative and whose other feet leave the ground afterwards (their
+// toes' normal velocity in q̇⁺ not negative), the complementarity of a rigid unilateral impact.
 #pragma once
 
 #include "model/data.hpp"
@@ -11,9 +15,19 @@ namespace biped9::sim {
 struct Impact {
   model::VectorQ qd_plus;
   model::VectorC impulse;  // zero on the rows of free feet
+  model::Contacts held;    // the feet held after the impact
 };
 
-// `d` holds the terms at the pre-impact state.
-Impact plastic_impact(const model::Data& d, model::Contacts after);
+// Impulses smaller than the robot's weight acting for this long count as zero, s; toe
+// velocities below kSeparationSpeed (m/s) as at rest.
+constexpr double kImpulseTime = 1e-6;
+constexpr double kSeparationSpeed = 1e-9;
+
+// `d` holds the terms at the pre-impact state. The impact with exactly the feet in `held` kept
+// on the ground:
+Impact impact_holding(const model::Data& d, model::Contacts held);
+// The unilateral impact of the feet in `touching` (on the ground at the impact: held before it
+// or landing now); `weight` (N) scales the tolerance of a zero impulse.
+Impact plastic_impact(const model::Data& d, model::Contacts touching, double weight);
 
 }  // namespace biped9::sim

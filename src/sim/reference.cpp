@@ -47,14 +47,21 @@ Ref Lipm::operator()(double t) const {
   return {x, w_ * (A * s + B * c), w_ * w_ * (x - p_)};
 }
 
-Ref swing_height(double t, double T, double clearance, double touchdown_speed) {
-  if (t >= T) return {-touchdown_speed * (t - T), -touchdown_speed, 0.0};
-  const double s = std::max(t, 0.0) / T, c = clearance, v = touchdown_speed * T;
-  // y(s) = 16 c (s² − 2s³ + s⁴) + v (s² − s³)
-  const double y = 16 * c * (s * s - 2 * s * s * s + s * s * s * s) + v * (s * s - s * s * s);
-  const double dy = 16 * c * (2 * s - 6 * s * s + 4 * s * s * s) + v * (2 * s - 3 * s * s);
-  const double ddy = 16 * c * (2 - 12 * s + 12 * s * s) + v * (2 - 6 * s);
+Ref swing_height(double t, double T, double clearance) {
+  if (t >= T) return {};
+  const double s = std::max(t, 0.0) / T, c = 16 * clearance;
+  // y(s) = c (s² − 2s³ + s⁴)
+  const double y = c * (s * s - 2 * s * s * s + s * s * s * s);
+  const double dy = c * (2 * s - 6 * s * s + 4 * s * s * s);
+  const double ddy = c * (2 - 12 * s + 12 * s * s);
   return {y, dy / T, ddy / (T * T)};
+}
+
+Ref toe_slap(double t, double T, double omega_td) {
+  if (t >= T) return {-omega_td * (t - T), -omega_td, 0.0};
+  const double s = std::max(t, 0.0) / T, k = omega_td * T;
+  // β(s) = k (s² − s³)
+  return {k * (s * s - s * s * s), k * (2 * s - 3 * s * s) / T, k * (2 - 6 * s) / (T * T)};
 }
 
 double smooth_step(double t, double T) {

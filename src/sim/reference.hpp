@@ -54,10 +54,16 @@ class HipX {
   bool is_lipm_ = false;
 };
 
-// Height of a swing ankle over s = t/T ∈ [0, 1]: leaves the ground with zero velocity, peaks
-// near `clearance`, lands with vertical speed `touchdown_speed`; continues down after T.
-//   y(s) = 16 c s²(1 − s)² + v_td T s²(1 − s)
-Ref swing_height(double t, double T, double clearance, double touchdown_speed);
+// Height of a swing ankle (the heel) over s = t/T ∈ [0, 1]: leaves the ground and comes back
+// to it at rest, peaking at `clearance`; held on the ground after T.
+//   y(s) = 16 c s²(1 − s)²
+Ref swing_height(double t, double T, double clearance);
+
+// The swing foot's toe-down rotation about its heel: a pitch (toe up) added over s = t/T that
+// is zero at both ends and turns at T with rate −ω_td, so that the toe meets the ground while
+// the heel rests on it; continues down after T.
+//   β(s) = ω_td T s²(1 − s)
+Ref toe_slap(double t, double T, double omega_td);
 
 // Smooth step 0 → 1 over [0, T] (10s³ − 15s⁴ + 6s⁵), clamped outside.
 double smooth_step(double t, double T);

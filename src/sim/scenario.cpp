@@ -146,7 +146,7 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
                       {"hip_height", &s.step.hip_height, false},
                       {"step_time", &s.step.duration, false},
                       {"clearance", &s.step.clearance, true},
-                      {"touchdown_speed", &s.step.touchdown_speed, true},
+                      {"touchdown_speed", &s.step.touchdown_speed, false},
                       {"mu", &s.step.mu, true}});
       break;
     case ScenarioKind::walk:
@@ -158,7 +158,7 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
                       {"stop", &s.walk.stop, false},
                       {"settle", &s.walk.settle, true},
                       {"clearance", &s.walk.clearance, true},
-                      {"touchdown_speed", &s.walk.touchdown_speed, true},
+                      {"touchdown_speed", &s.walk.touchdown_speed, false},
                       {"mu", &s.walk.mu, true}});
       break;
     case ScenarioKind::jump:

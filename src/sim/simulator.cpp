@@ -1,3 +1,6 @@
+// The simulator's loop as named stages (simulator.hpp): advance one integrator step, check it,
+// locate the first event in it, and at an event or a planned phase end apply the change (a
+// touchdown's impact, a lift-off, a release) and enter the plan's next phase.
 #include "sim/simulator.hpp"
 
 #include <cmath>
@@ -14,6 +17,9 @@
 namespace biped9::sim {
 namespace {
 
+using Eval = HybridSystem::Eval;
+using State = HybridSystem::State;
+
 std::string at_time(double t) {
   std::ostringstream s;
   s.precision(6);
@@ -21,8 +27,320 @@ std::string at_time(double t) {
   return s.str() + " s";
 }
 
-double foot_height(const model::Data& d, int leg) {
+std::string seconds(double t) {
+  std::ostringstream s;
+  s << t << " s";
+  return s.str();
+}
+
+// The height of a foot's contact point, its toe, above the ground.
+double toe_height(const model::Data& d, int leg) {
+  return d.leg[leg].toe.p.y();
+}
+
+// The lowest point of a foot (heel or toe): never below the ground while it is free.
+double foot_bottom(const model::Data& d, int leg) {
   return std::min(d.leg[leg].r_joint[2].y(), d.leg[leg].toe.p.y());
+}
+
+model::Contacts with(model::Contacts c, int leg, bool held) {
+  (leg == 0 ? c.foot1 : c.foot2) = held;
+  return c;
+}
+
+std::string foot(int leg) {
+  return "foot " + std::to_string(leg + 1);
+}
+
+struct Event {
+  bool touchdown;  // else a held foot's normal force reaching zero
+  int leg;
+  double t;
+};
+
+// One run: the hybrid system, its integrator and the result being written.
+class HybridRun {
+ public:
+  // t_end: the end of the run (infinite: the plan's end); t_progress: the end reported to
+  // settings.progress.
+  HybridRun(const model::Robot& robot, const SimSettings& settings, GaitController* ctl,
+            Phase phase0, double t_end, double t_progress)
+      : robot_(robot),
+        s_(settings),
+        ctl_(ctl),
+        sys_(robot, settings, ctl),
+        stepper_([this](const State& x, State& dx, double t) { sys_.rhs(x, dx, t); },
+                 settings.integrator),
+        t_end_(t_end),
+        t_progress_(t_progress) {
+    sys_.contacts = contacts_of(phase0);
+  }
+
+  SimResult run(const model::VectorQ& q0, const model::VectorQ& qd0);
+
+ private:
+  // Stages.
+  void start(const model::VectorQ& q0, const model::VectorQ& qd0);
+  double phase_deadline() const;
+  std::optional<std::string> advance(double t_stop, Eval& e1);
+  std::optional<Event> locate_event(double t0, const Eval& e1) const;
+  std::optional<std::string> check_step(const Eval& e1) const;
+  void touchdown(const Event& ev, State& x, Eval& e, Transition& tr, model::Contacts& after);
+  void liftoff(const Event& ev, const Eval& e, Transition& tr, model::Contacts& after) const;
+  std::optional<std::string> change_phase(const std::optional<Event>& ev, State x, Eval e);
+
+  void emit_until(double t_hi);
+  SimResult& fail(double t, const std::string& why);
+  void set_anchors(const model::Data& d, model::Contacts feet);
+
+  const model::Robot& robot_;
+  const SimSettings& s_;
+  GaitController* ctl_;
+  HybridSystem sys_;
+  Stepper<HybridSystem::kNx> stepper_;
+  double t_end_, t_progress_;
+  double t_ = 0.0, next_progress_ = 0.1;
+  long next_sample_ = 0;
+  Eval e0_;  // the evaluation at the start of the coming step
+  SimResult result_;
+};
+
+void HybridRun::set_anchors(const model::Data& d, model::Contacts feet) {
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (feet.held(j)) sys_.anchor[j] = foot_pose(d, j);
+}
+
+void HybridRun::emit_until(double t_hi) {
+  for (double ts; (ts = next_sample_ * s_.output_dt) <= t_hi + 1e-12 && ts <= t_end_ + 1e-12;
+       ++next_sample_) {
+    Eval es;
+    sys_.eval(ts, stepper_.state_at(ts), es);
+    result_.samples.push_back(sys_.sample(ts, es));
+  }
+}
+
+SimResult& HybridRun::fail(double t, const std::string& why) {
+  result_.failure = why + " at t = " + at_time(t);
+  result_.end_time = t;
+  return result_;
+}
+
+void HybridRun::start(const model::VectorQ& q0, const model::VectorQ& qd0) {
+  State x;
+  for (int i = 0; i < model::kNq; ++i) {
+    x[i] = q0(i);
+    x[model::kNq + i] = qd0(i);
+  }
+  sys_.eval(0.0, x, e0_);
+  set_anchors(e0_.d, sys_.contacts);
+  if (ctl_) ctl_->enter(0, 0.0, e0_.d);
+  sys_.eval(0.0, x, e0_);
+  stepper_.reset(0.0, x);
+}
+
+// The time by which the current planned phase must end: its planned end for a release or a
+// timed end, the end of its window for an event.
+double HybridRun::phase_deadline() const {
+  if (!ctl_) return t_end_;
+  const GaitPhase& ph = ctl_->phase();
+  const double planned = ctl_->entered_at() + ph.duration;
+  const bool timed = ph.end == PhaseEnd::release || ph.end == PhaseEnd::time;
+  return std::min(t_end_, timed ? planned : planned + phase_window(ph));
+}
+
+// One integrator step towards t_stop; a state beyond s_.state_limit (or not finite) diverged.
+std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
+  const double t0 = t_;
+  t_ = stepper_.step(t_stop);
+  ++result_.steps;
+  for (double v : stepper_.state())
+    if (!(std::abs(v) <= s_.state_limit)) {
+      emit_until(t0);
+      if (!std::isfinite(v)) return "the state is not finite (diverged)";
+      std::ostringstream why;
+      why << "the state diverged (a coordinate or velocity beyond " << s_.state_limit << ")";
+      return why.str();
+    }
+  sys_.eval(t_, stepper_.state(), e1);
+  return std::nullopt;
+}
+
+// The earliest event inside the last step [t0, t]: a free toe reaching the ground, a held
+// foot's normal force reaching zero; located by TOMS 748 on the dense output.
+std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
+  std::optional<Event> first;
+  if (!ctl_) return first;
+  const double tol = 1e-6 * robot_.weight();
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const bool held = sys_.contacts.held(j);
+    const auto g = [&, j, held](const Eval& ev) {
+      return held ? ev.fd.F_c(3 * j + 1) + tol : toe_height(ev.d, j);
+    };
+    const double g0 = g(e0_), g1 = g(e1);
+    if (!(g0 > 0 && g1 <= 0)) continue;
+    const auto g_at = [&](double tt) {
+      Eval ev;
+      sys_.eval(tt, stepper_.state_at(tt), ev);
+      return g(ev);
+    };
+    boost::uintmax_t iters = 100;
+    const double te =
+        boost::math::tools::toms748_solve(g_at, t0, t_, g0, g1,
+                                          boost::math::tools::eps_tolerance<double>(50), iters)
+            .second;
+    if (!first || te < first->t) first = Event{!held, j, te};
+  }
+  return first;
+}
+
+// What must hold at the end of every step without an event.
+std::optional<std::string> HybridRun::check_step(const Eval& e1) const {
+  for (int j = 0; j < model::kNlegs && ctl_; ++j)
+    if (!sys_.contacts.held(j) && foot_bottom(e1.d, j) < -1e-6)
+      return foot(j) + " went below the ground unnoticed";
+  if (e1.drift > s_.drift_limit)
+    return "a held toe drifted " + std::to_string(e1.drift) + " m from its anchor";
+  if (e1.u.tau.cwiseAbs().maxCoeff() > s_.torque_limit)
+    return "the controller saturated (|tau| > " + std::to_string(s_.torque_limit) + " N m)";
+  // A straight knee makes J_c's leg block singular: the contact system has no solution.
+  for (int j = 0; j < model::kNlegs && ctl_; ++j)
+    if (std::abs(std::sin(e1.d.q(model::leg_offset(j) + 1))) < s_.min_knee_sine)
+      return "leg " + std::to_string(j + 1) + "'s knee is straight: the contact system is singular";
+  return std::nullopt;
+}
+
+// Touchdown: every free toe on the ground lands; the impact (impact.hpp) decides which of the
+// touching feet are held afterwards, and the state takes its post-impact velocity.
+void HybridRun::touchdown(const Event& ev, State& x, Eval& e, Transition& tr,
+                          model::Contacts& after) {
+  model::Contacts touching = after;
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (j == ev.leg || (!after.held(j) && toe_height(e.d, j) < 1e-6)) {
+      touching = with(touching, j, true);
+      tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("touchdown of ") + foot(j);
+    }
+  const Impact imp = plastic_impact(e.d, touching, robot_.weight());
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (after.held(j) && !imp.held.held(j))
+      tr.cause += ", lift-off of " + foot(j) + " (the impact would pull it)";
+  tr.impact = true;
+  tr.impulse = imp.impulse;
+  tr.kinetic_before = 0.5 * e.d.qd.dot(e.d.H * e.d.qd);
+  tr.kinetic_after = 0.5 * imp.qd_plus.dot(e.d.H * imp.qd_plus);
+  for (int j = 0; j < model::kNlegs; ++j)
+    tr.heel_dx[j] = e.d.leg[j].r_joint[2].x() - e.d.leg[j].toe.p.x();
+  for (int i = 0; i < model::kNq; ++i) x[model::kNq + i] = imp.qd_plus(i);
+  sys_.eval(tr.t, x, e);  // terms at the post-impact velocity
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (imp.held.held(j))
+      tr.residual =
+          std::max(tr.residual, (e.d.Jc.middleRows<3>(3 * j) * e.d.qd).cwiseAbs().maxCoeff());
+  set_anchors(e.d, model::Contacts{imp.held.foot1 && !after.foot1, imp.held.foot2 && !after.foot2});
+  after = imp.held;
+}
+
+// Lift-off: the held feet whose normal force reached zero let go.
+void HybridRun::liftoff(const Event& ev, const Eval& e, Transition& tr,
+                        model::Contacts& after) const {
+  const double tol = 1e-6 * robot_.weight();
+  for (int j = 0; j < model::kNlegs; ++j)
+    if (after.held(j) && (j == ev.leg || e.fd.F_c(3 * j + 1) < tol)) {
+      after = with(after, j, false);
+      tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("lift-off of ") + foot(j) +
+                  " (normal force reached zero)";
+    }
+}
+
+// A phase change at t_: an event, or the planned end of the current phase. The plan must
+// agree (the kind of end, the time within the phase's window, the contacts of the next
+// phase); the last phase ends the run.
+std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& ev, State x,
+                                                   Eval e) {
+  const GaitPhase& ph = ctl_->phase();
+  const bool last = ctl_->index() + 1 >= ctl_->plan().phases.size();
+  if (last && (result_.samples.empty() || result_.samples.back().t < t_ - 1e-9))
+    result_.samples.push_back(sys_.sample(t_, e));
+  Transition tr;
+  tr.t = t_;
+  tr.from = phase_of(sys_.contacts);
+  model::Contacts after = sys_.contacts;
+  PhaseEnd end = ph.end;
+  if (ev && ev->touchdown) {
+    end = PhaseEnd::touchdown;
+    touchdown(*ev, x, e, tr, after);
+  } else if (ev) {
+    end = PhaseEnd::liftoff;
+    liftoff(*ev, e, tr, after);
+  } else if (ph.end == PhaseEnd::release) {
+    after = {after.foot1 && !ph.release.foot1, after.foot2 && !ph.release.foot2};
+    tr.cause = "released by the controller";
+  } else {
+    tr.cause = "end of planned phase";
+  }
+  tr.to = phase_of(after);
+
+  if (end != ph.end) return "unplanned " + tr.cause + " in phase " + phase_name(tr.from);
+  const double tau = t_ - ctl_->entered_at();
+  if (ev && tau < ph.duration - phase_window(ph))
+    return tr.cause + " " + seconds(tau) + " into phase " + phase_name(tr.from) +
+           ", far from its plan (" + seconds(ph.duration) + ", at least " +
+           seconds(ph.duration - phase_window(ph)) + ")";
+  ++result_.phases_ended;
+  if (last) {
+    if (tr.impact || tr.to != tr.from) result_.transitions.push_back(tr);
+    return std::nullopt;
+  }
+  tr.plan_index = int(ctl_->index()) + 1;
+  const Phase next = ctl_->plan().phases[ctl_->index() + 1].phase;
+  if (tr.to != next)
+    return tr.cause + " left the robot in " + phase_name(tr.to) + ", the plan expects " +
+           phase_name(next);
+  result_.transitions.push_back(tr);
+  sys_.contacts = after;
+  sys_.eval(t_, x, e);
+  ctl_->enter(ctl_->index() + 1, t_, e.d);
+  stepper_.reset(t_, x);
+  e0_ = e;
+  next_sample_ = long(std::floor(t_ / s_.output_dt + 1e-9)) + 1;
+  return std::nullopt;
+}
+
+SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
+  start(q0, qd0);
+  while (t_ < t_end_) {
+    const double t0 = t_, t_stop = phase_deadline();
+    Eval e1;
+    if (auto why = advance(t_stop, e1)) return fail(t_, *why);
+    const std::optional<Event> ev = locate_event(t0, e1);
+    if (ev) {
+      t_ = ev->t;
+      emit_until(t_);
+      const State x = stepper_.state_at(t_);
+      Eval e;
+      sys_.eval(t_, x, e);
+      if (auto why = change_phase(ev, x, e)) return fail(t_, *why);
+    } else {
+      emit_until(t_);
+      if (auto why = check_step(e1)) return fail(t_, *why);
+      if (s_.progress && t_ >= next_progress_) {
+        s_.progress(t_, t_progress_);
+        next_progress_ = t_ + 0.1;
+      }
+      e0_ = e1;
+      if (!ctl_ || t_ < t_stop || t_ >= t_end_) continue;
+      const GaitPhase& ph = ctl_->phase();
+      if (ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff)
+        return fail(t_, std::string("the planned ") +
+                            (ph.end == PhaseEnd::touchdown ? "touchdown" : "lift-off") +
+                            " ending phase " + phase_name(ph.phase) + " did not happen within " +
+                            seconds(ph.duration + phase_window(ph)) + " (planned after " +
+                            seconds(ph.duration) + ")");
+      if (auto why = change_phase(std::nullopt, stepper_.state(), e1)) return fail(t_, *why);
+    }
+    if (ctl_ && result_.phases_ended == int(ctl_->plan().phases.size())) break;
+  }
+  result_.end_time = t_;
+  return result_;
 }
 
 }  // namespace
@@ -32,223 +350,17 @@ Simulator::Simulator(const model::Robot& robot, const SimSettings& settings)
 
 SimResult Simulator::run_plan(const GaitPlan& plan, double duration) {
   GaitController ctl(robot_, plan);
-  double t_end = duration;
-  if (t_end <= 0)
-    for (const GaitPhase& ph : plan.phases) t_end += ph.duration;
-  return run(&ctl, plan.q0, plan.qd0, plan.phases.front().phase, t_end);
+  double planned = 0.0;
+  for (const GaitPhase& ph : plan.phases) planned += ph.duration;
+  const double t_end = duration > 0 ? duration : std::numeric_limits<double>::infinity();
+  return HybridRun(robot_, settings_, &ctl, plan.phases.front().phase, t_end,
+                   duration > 0 ? duration : planned)
+      .run(plan.q0, plan.qd0);
 }
 
 SimResult Simulator::run_flight(const model::VectorQ& q0, const model::VectorQ& qd0,
                                 double duration) {
-  return run(nullptr, q0, qd0, Phase::flight, duration);
-}
-
-SimResult Simulator::run(GaitController* ctl, const model::VectorQ& q0, const model::VectorQ& qd0,
-                         Phase phase0, double t_end) {
-  using Eval = HybridSystem::Eval;
-  HybridSystem run(robot_, settings_, ctl);
-  run.contacts = contacts_of(phase0);
-  SimResult result;
-
-  HybridSystem::State x;
-  for (int i = 0; i < model::kNq; ++i) {
-    x[i] = q0(i);
-    x[model::kNq + i] = qd0(i);
-  }
-  Eval e;
-  const auto set_anchors = [&](const model::Data& d, model::Contacts feet) {
-    for (int j = 0; j < model::kNlegs; ++j)
-      if (feet.held(j)) run.anchor[j] = foot_pose(d, j);
-  };
-  run.eval(0.0, x, e);
-  set_anchors(e.d, run.contacts);
-  if (ctl) ctl->enter(0, 0.0, e.d);
-  run.eval(0.0, x, e);
-  Eval e0 = e;  // the evaluation at the start of the coming step
-
-  Stepper<HybridSystem::kNx> stepper([&run](const HybridSystem::State& s, HybridSystem::State& ds,
-                                            double t) { run.rhs(s, ds, t); },
-                                     settings_.integrator);
-  stepper.reset(0.0, x);
-  long next_sample = 0;
-  const auto emit_until = [&](double t_hi) {
-    for (double ts; (ts = next_sample * settings_.output_dt) <= t_hi + 1e-12 && ts <= t_end + 1e-12;
-         ++next_sample) {
-      Eval es;
-      run.eval(ts, stepper.state_at(ts), es);
-      result.samples.push_back(run.sample(ts, es));
-    }
-  };
-  const auto fail = [&](double t, const std::string& why) {
-    result.failure = why + " at t = " + at_time(t);
-    result.end_time = t;
-    return result;
-  };
-
-  double t = 0.0, next_progress = 0.1;
-  while (t < t_end) {
-    // The planned end of the current phase, when the controller decides it.
-    double t_stop = t_end;
-    const GaitPhase* ph = ctl ? &ctl->phase() : nullptr;
-    if (ph) {
-      const double planned = ctl->entered_at() + ph->duration;
-      if (ph->end == PhaseEnd::release || ph->end == PhaseEnd::time)
-        t_stop = std::min(t_stop, planned);
-      else if (t > planned + 0.5)
-        return fail(t,
-                    std::string("phase ") + phase_name(ph->phase) + " overran its plan by 0.5 s");
-    }
-    const double t0 = t;
-    t = stepper.step(t_stop);
-    ++result.steps;
-    const HybridSystem::State& x1 = stepper.state();
-    // Diverged: a coordinate not finite, or finite but far beyond anything physical.
-    for (double v : x1)
-      if (!(std::abs(v) <= settings_.state_limit)) {
-        emit_until(t0);
-        if (!std::isfinite(v)) return fail(t, "the state is not finite (diverged)");
-        std::ostringstream why;
-        why << "the state diverged (a coordinate or velocity beyond " << settings_.state_limit
-            << ")";
-        return fail(t, why.str());
-      }
-
-    // The earliest event inside [t0, t]: a free foot reaching the ground, a held one unloading.
-    struct Event {
-      bool touchdown;
-      int leg;
-      double t;
-    };
-    std::optional<Event> first;
-    Eval e1;
-    run.eval(t, x1, e1);
-    for (int j = 0; j < model::kNlegs && ctl; ++j) {
-      const bool held = run.contacts.held(j);
-      const double tol = 1e-6 * robot_.weight();
-      const auto g = [&, j, held](const Eval& ev) {
-        return held ? ev.fd.F_c(3 * j + 1) + tol : foot_height(ev.d, j);
-      };
-      const double g0 = g(e0), g1 = g(e1);  // lift-off once the force would turn negative
-      if (!(g0 > 0 && g1 <= 0)) continue;
-      const auto g_at = [&](double tt) {
-        Eval ev;
-        run.eval(tt, stepper.state_at(tt), ev);
-        return g(ev);
-      };
-      boost::uintmax_t iters = 100;
-      const auto [lo, hi] = boost::math::tools::toms748_solve(
-          g_at, t0, t, g0, g1, boost::math::tools::eps_tolerance<double>(50), iters);
-      const double te = hi;
-      (void)lo;
-      if (!first || te < first->t) first = Event{!held, j, te};
-    }
-
-    if (!first) {
-      emit_until(t);
-      // Checks at the end of the step.
-      for (int j = 0; j < model::kNlegs && ctl; ++j)
-        if (!run.contacts.held(j) && foot_height(e1.d, j) < -1e-6)
-          return fail(t, "foot " + std::to_string(j + 1) + " went below the ground unnoticed");
-      if (e1.drift > settings_.drift_limit)
-        return fail(t, "a held toe drifted " + std::to_string(e1.drift) + " m from its anchor");
-      if (e1.u.tau.cwiseAbs().maxCoeff() > settings_.torque_limit)
-        return fail(t, "the controller saturated (|tau| > " +
-                           std::to_string(settings_.torque_limit) + " N m)");
-      // A straight knee makes J_c's leg block singular: the contact system has no solution.
-      for (int j = 0; j < model::kNlegs && ctl; ++j)
-        if (std::abs(std::sin(e1.d.q(model::leg_offset(j) + 1))) < settings_.min_knee_sine)
-          return fail(t, "leg " + std::to_string(j + 1) +
-                             "'s knee is straight: the contact system is singular");
-      if (settings_.progress && t >= next_progress) {
-        settings_.progress(t, t_end);
-        next_progress = t + 0.1;
-      }
-      e0 = e1;
-      if (!ph || t < t_stop || t >= t_end) continue;
-    } else {
-      t = first->t;
-      emit_until(t);
-    }
-
-    // A phase change at t.
-    HybridSystem::State xe = first ? stepper.state_at(t) : x1;
-    Eval ee;
-    run.eval(t, xe, ee);
-    // The last phase ends the run: its final row is the state at that instant.
-    const bool last = ctl->index() + 1 >= ctl->plan().phases.size();
-    if (last && (result.samples.empty() || result.samples.back().t < t - 1e-9))
-      result.samples.push_back(run.sample(t, ee));
-    Transition tr;
-    tr.t = t;
-    tr.from = phase_of(run.contacts);
-    model::Contacts after = run.contacts;
-    PhaseEnd expected;
-    if (first && first->touchdown) {
-      expected = PhaseEnd::touchdown;
-      for (int j = 0; j < model::kNlegs; ++j)
-        if (j == first->leg || (!after.held(j) && foot_height(ee.d, j) < 1e-6)) {
-          after = j == 0 ? model::Contacts{true, after.foot2} : model::Contacts{after.foot1, true};
-          tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("touchdown of foot ") +
-                      std::to_string(j + 1);
-        }
-      // Plastic impact with every foot that is on the ground afterwards.
-      const Impact imp = plastic_impact(ee.d, after);
-      tr.impact = true;
-      tr.impulse = imp.impulse;
-      tr.kinetic_before = 0.5 * ee.d.qd.dot(ee.d.H * ee.d.qd);
-      tr.kinetic_after = 0.5 * imp.qd_plus.dot(ee.d.H * imp.qd_plus);
-      for (int i = 0; i < model::kNq; ++i) xe[model::kNq + i] = imp.qd_plus(i);
-      run.eval(t, xe, ee);  // terms at the post-impact velocity (contacts not yet changed)
-      for (int j = 0; j < model::kNlegs; ++j)
-        if (after.held(j))
-          tr.residual =
-              std::max(tr.residual, (ee.d.Jc.middleRows<3>(3 * j) * ee.d.qd).cwiseAbs().maxCoeff());
-      set_anchors(ee.d, model::Contacts{after.foot1 && !run.contacts.foot1,
-                                        after.foot2 && !run.contacts.foot2});
-    } else if (first) {
-      expected = PhaseEnd::liftoff;
-      const double tol = 1e-6 * robot_.weight();
-      for (int j = 0; j < model::kNlegs; ++j)
-        if (after.held(j) && (j == first->leg || ee.fd.F_c(3 * j + 1) < tol)) {
-          after =
-              j == 0 ? model::Contacts{false, after.foot2} : model::Contacts{after.foot1, false};
-          tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("lift-off of foot ") +
-                      std::to_string(j + 1) + " (normal force reached zero)";
-        }
-    } else {
-      expected = ph->end;
-      if (ph->end == PhaseEnd::release) {
-        after = {after.foot1 && !ph->release.foot1, after.foot2 && !ph->release.foot2};
-        tr.cause = "released by the controller";
-      } else {
-        tr.cause = "end of planned phase";
-      }
-    }
-    tr.to = phase_of(after);
-
-    // The plan must agree; the last phase ends the run.
-    if (expected != ph->end)
-      return fail(t, std::string("unplanned ") + tr.cause + " in phase " + phase_name(tr.from));
-    if (last) {
-      if (tr.impact || tr.to != tr.from) result.transitions.push_back(tr);
-      result.end_time = t;
-      return result;
-    }
-    tr.plan_index = int(ctl->index()) + 1;
-    const Phase next = ctl->plan().phases[ctl->index() + 1].phase;
-    if (tr.to != next)
-      return fail(t, tr.cause + " left the robot in " + phase_name(tr.to) + ", the plan expects " +
-                         phase_name(next));
-    result.transitions.push_back(tr);
-    run.contacts = after;
-    run.eval(t, xe, ee);
-    ctl->enter(ctl->index() + 1, t, ee.d);
-    stepper.reset(t, xe);
-    e0 = ee;
-    next_sample = long(std::floor(t / settings_.output_dt + 1e-9)) + 1;
-  }
-  result.end_time = t;
-  return result;
+  return HybridRun(robot_, settings_, nullptr, Phase::flight, duration, duration).run(q0, qd0);
 }
 
 }  // namespace biped9::sim

@@ -3,12 +3,14 @@
 //
 // Between events the state x = (q, q̇) follows q̈ from the KKT system of the held feet, whose
 // toes and foot angles are kept by Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor).
-// Events: a free foot reaching the ground (touchdown: plastic impact, the foot held from then
-// on), a held foot's normal force reaching zero (lift-off), the controller's planned releases,
-// and the end of each planned phase. A run stops at the first sign of failure with its time and
-// cause.
+// Events: a free toe reaching the ground (touchdown: plastic impact, impact.hpp, the foot held
+// from then on), a held foot's normal force reaching zero (lift-off), the controller's planned
+// releases, and the end of each planned phase. A phase that ends by an event must end within
+// its window, max(T/2, 0.05 s) of its planned duration T: an event that comes earlier, or none
+// by then, fails the run. A run stops at the first sign of failure with its time and cause.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,6 +56,7 @@ struct Transition {
   double kinetic_before = 0, kinetic_after = 0;  // J
   double residual = 0;  // max |J_c q̇⁺| over the feet held after it, m/s
   model::VectorC impulse = model::VectorC::Zero();  // Λ, N·s
+  std::array<double, model::kNlegs> heel_dx{};      // x_ankle − x_toe of each foot, m
 };
 
 struct SimResult {
@@ -61,22 +64,21 @@ struct SimResult {
   std::vector<Transition> transitions;
   std::string failure;  // empty when the run completed
   double end_time = 0;
-  int steps = 0;  // integrator steps taken
+  int steps = 0;         // integrator steps taken
+  int phases_ended = 0;  // planned phases that ended as planned
 };
 
 class Simulator {
  public:
-  // With a controller the plan gives the phases, initial state and duration; without one the
-  // robot flies with zero torques and the ground is ignored.
   Simulator(const model::Robot& robot, const SimSettings& settings);
 
+  // The plan gives the phases and the initial state; the run lasts until the plan's last phase
+  // ends, or `duration` s when that is positive (a cut).
   SimResult run_plan(const GaitPlan& plan, double duration = 0.0);
+  // Zero torques, the ground ignored.
   SimResult run_flight(const model::VectorQ& q0, const model::VectorQ& qd0, double duration);
 
  private:
-  SimResult run(GaitController* controller, const model::VectorQ& q0, const model::VectorQ& qd0,
-                Phase phase0, double t_end);
-
   const model::Robot& robot_;
   SimSettings settings_;
 };

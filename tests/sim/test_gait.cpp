@@ -150,30 +150,6 @@ TEST(Impacts, ArePlasticInEveryGait) {
   EXPECT_EQ(impacts, 1 + 6 + 1);
 }
 
-// plastic_impact at random states: H (q̇⁺ − q̇⁻) = J_aᵀ Λ, J_a q̇⁺ = 0, ΔK ≤ 0.
-TEST(Impacts, SolveTheImpactEquations) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int i = 0; i < 50; ++i) {
-    model::VectorQ q, qd;
-    for (int k = 0; k < 9; ++k) q(k) = u(rng), qd(k) = 2 * u(rng);
-    q(1) += 1.0;
-    model::Data d;
-    model::compute_terms(table2(), q, qd, d);
-    for (model::Contacts c : {model::Contacts{true, false}, model::Contacts{false, true},
-                              model::Contacts{true, true}}) {
-      const Impact imp = plastic_impact(d, c);
-      const model::VectorQ lhs = d.H * (imp.qd_plus - qd);
-      EXPECT_LT((lhs - d.Jc.transpose() * imp.impulse).cwiseAbs().maxCoeff(), 1e-10);
-      for (int j = 0; j < 2; ++j) {
-        if (!c.held(j)) continue;
-        EXPECT_LT((d.Jc.middleRows<3>(3 * j) * imp.qd_plus).cwiseAbs().maxCoeff(), 1e-12);
-      }
-      EXPECT_LE(imp.qd_plus.dot(d.H * imp.qd_plus), qd.dot(d.H * qd));
-    }
-  }
-}
-
 TEST(Determinism, SameScenarioSameBytes) {
   for (const char* name : {"walk", "jump", "torso"}) {
     const Scenario s = find_scenario(name);

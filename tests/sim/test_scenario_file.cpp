@@ -46,12 +46,13 @@ std::vector<test::Field> scenario_fields(const std::string& kind) {
   } else if (kind == "flight") {
     add(Rule::vector, {"q0", "qd0"}, 9);
   } else if (kind == "step") {
-    add(Rule::positive, {"step_length", "hip_height", "step_time"});
-    add(Rule::non_negative, {"clearance", "touchdown_speed", "mu"});
+    add(Rule::positive, {"step_length", "hip_height", "step_time", "touchdown_speed"});
+    add(Rule::non_negative, {"clearance", "mu"});
   } else if (kind == "walk") {
     f.push_back({"steps", Rule::count, false, 1, 1000});
-    add(Rule::positive, {"step_length", "hip_height", "single_support", "double_support", "stop"});
-    add(Rule::non_negative, {"settle", "clearance", "touchdown_speed", "mu"});
+    add(Rule::positive, {"step_length", "hip_height", "single_support", "double_support", "stop",
+                         "touchdown_speed"});
+    add(Rule::non_negative, {"settle", "clearance", "mu"});
   } else {
     add(Rule::positive, {"stand_height", "crouch_height", "takeoff_height", "takeoff_speed",
                          "crouch_time", "push_time", "tuck_time", "land_time"});
