@@ -42,13 +42,15 @@ FootPose flat_foot_with_toe(const model::Robot& r, int leg, double toe_x) {
 }
 
 // CoM height with the hip at `hip_height` over both ankles at the origin.
-double com_height(const model::Robot& robot, double hip_height, const std::string& name) {
+double com_height(const model::Robot& robot, double hip_height) {
   model::VectorQ q = model::VectorQ::Zero();
   q(1) = hip_height;
   for (int j = 0; j < model::kNlegs; ++j) {
     const auto q_m = leg_ik(robot, j, Vector2(0, hip_height), 0.0, {Vector2::Zero(), 0.0});
-    require(q_m.has_value(), name, "hip_height", hip_height,
-            "the legs cannot reach the ground from this height (too high)");
+    if (!q_m)
+      throw UnreachablePlan("leg " + std::to_string(j + 1) +
+                            " cannot reach the ground from a hip height of " + fmt(hip_height) +
+                            " m");
     q.segment<3>(model::leg_offset(j)) = *q_m;
   }
   model::Data d;
@@ -62,6 +64,9 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
                        model::VectorQ& q) {
   const Vector2 hip(ph.hip_x(tau).p, ph.hip_y(tau).p);
   const double psi = ph.psi(tau).p;
+  if (!hip.allFinite() || !std::isfinite(psi))
+    return "at t = " + fmt(tau) + " s of phase " + phase_name(ph.phase) +
+           ", the torso's references are not finite";
   q.head<3>() << hip, psi;
   const model::Contacts held = contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
@@ -85,9 +90,8 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
   return "";
 }
 
-// Refuses a plan with any leg out of reach, sampled every 5 ms; `field` names the parameters.
-void check_reach(const model::Robot& robot, const GaitPlan& plan, const std::string& name,
-                 const std::string& field) {
+// Refuses a plan with any leg out of reach, sampled every 5 ms.
+void check_reach(const model::Robot& robot, const GaitPlan& plan) {
   double t0 = 0.0;
   for (const GaitPhase& ph : plan.phases) {
     if (ph.phase != Phase::flight && !ph.hip_from_state) {
@@ -96,8 +100,7 @@ void check_reach(const model::Robot& robot, const GaitPlan& plan, const std::str
         model::VectorQ q;
         const std::string why = leg_angles(robot, ph, ph.duration * i / n, q);
         if (!why.empty())
-          throw InputError(name + ": " + field + ": unreachable: " + why + " (" + fmt(t0) +
-                           " s into the plan)");
+          throw UnreachablePlan(why + " (" + fmt(t0 + ph.duration * i / n) + " s into the plan)");
       }
     }
     t0 += ph.duration;
@@ -210,7 +213,7 @@ GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::st
   require(p.clearance >= 0, name, "clearance", p.clearance, "must not be negative");
   require_positive(name, "touchdown_speed", p.touchdown_speed);
   const double L = p.step_length, T = p.duration;
-  const double w = std::sqrt(robot.gravity / com_height(robot, p.hip_height, name));
+  const double w = std::sqrt(robot.gravity / com_height(robot, p.hip_height));
   const double mid = -0.5 * foot_length(robot, 0);  // stance toe at x = 0
   const double v_mid = 0.5 * L * w / std::sinh(0.5 * w * T);
   const Lipm hip(w, mid, mid - 0.5 * L, v_mid * std::cosh(0.5 * w * T));
@@ -220,7 +223,7 @@ GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::st
   plan.hip_advance = L;
   plan.phases.push_back(
       single_support(robot, 0, 0.0, -L, L, T, hip, p.hip_height, p.clearance, p.touchdown_speed));
-  check_reach(robot, plan, name, "step_length = " + fmt(L) + ", hip_height = " + fmt(p.hip_height));
+  check_reach(robot, plan);
   initial_state(robot, plan);
   return plan;
 }
@@ -233,7 +236,7 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   require_positive(name, "stop", p.stop);
   require(p.settle >= 0, name, "settle", p.settle, "must not be negative");
   const double L = p.step_length, h = p.hip_height;
-  const double w = std::sqrt(robot.gravity / com_height(robot, h, name));
+  const double w = std::sqrt(robot.gravity / com_height(robot, h));
   const double k = 0.5 * w / std::tanh(0.5 * w * p.single_support);
   const double d = L / (1.0 + k * p.double_support), v0 = k * d, a0 = 0.5 * w * w * d;
   const double half_foot = 0.5 * foot_length(robot, 0);
@@ -267,7 +270,7 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
           Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), h, toe1, toe2));
     }
   }
-  check_reach(robot, plan, name, "step_length = " + fmt(L) + ", hip_height = " + fmt(h));
+  check_reach(robot, plan);
   initial_state(robot, plan);
   return plan;
 }
@@ -316,9 +319,7 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   land.hip_rest_time = p.land_time;
   land.feet = crouch.feet;
   plan.phases = {crouch, push, flight, land};
-  check_reach(robot, plan, name,
-              "stand_height = " + fmt(p.stand_height) + ", crouch_height = " +
-                  fmt(p.crouch_height) + ", takeoff_height = " + fmt(p.takeoff_height));
+  check_reach(robot, plan);
   initial_state(robot, plan);
   return plan;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -91,8 +92,14 @@ struct JumpParams {
          settle = 0.5, mu = 0.8;
 };
 
-// Throw InputError("NAME: field = value: reason") for parameters out of range or a reference
-// the legs cannot reach.
+// A plan whose references the legs cannot reach, or that are not finite: what fails, and when.
+// plan_of (scenario.hpp) names the fields that make it so.
+struct UnreachablePlan : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throw InputError("NAME: field = value: reason") for parameters out of range, UnreachablePlan
+// for references the legs cannot reach.
 GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name);
 GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name);
 GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name);

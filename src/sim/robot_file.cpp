@@ -45,6 +45,25 @@ model::Robot load_robot_text(const std::string& text, const std::string& name) {
   return robot_of(JsonFields::parse_text(text, name), name);
 }
 
+std::vector<std::pair<std::string, double*>> robot_fields(model::Robot& robot) {
+  std::vector<std::pair<std::string, double*>> out = {{"gravity", &robot.gravity},
+                                                      {"torso.length", &robot.torso.length},
+                                                      {"torso.mass", &robot.torso.mass},
+                                                      {"torso.inertia", &robot.torso.inertia},
+                                                      {"torso.com[0]", &robot.torso.r_cv.x()},
+                                                      {"torso.com[1]", &robot.torso.r_cv.y()}};
+  for (int leg = 0; leg < model::kNlegs; ++leg)
+    for (int k = 0; k < model::kNlinks; ++k) {
+      model::Link& link = robot.legs[leg][k];
+      const std::string path = std::string(leg == 0 ? "leg1." : "leg2.") + kLinkNames[k] + ".";
+      out.insert(out.end(), {{path + "length", &link.length},
+                             {path + "mass", &link.mass},
+                             {path + "inertia", &link.inertia},
+                             {path + "com_fraction", &link.com_fraction}});
+    }
+  return out;
+}
+
 nlohmann::json robot_to_json(const model::Robot& robot) {
   nlohmann::json j;
   j["gravity"] = robot.gravity;

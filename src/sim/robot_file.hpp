@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,9 @@ namespace biped9::sim {
 model::Robot load_robot(const std::string& file);
 // The same for the text of a robot file; NAME stands for the file in messages.
 model::Robot load_robot_text(const std::string& text, const std::string& name);
+// Every number of a robot by its path in a robot file ("gravity", "torso.com[1]",
+// "leg2.shank.mass", …), in the file's order.
+std::vector<std::pair<std::string, double*>> robot_fields(model::Robot& robot);
 // The robot's parameters as the same JSON a file holds.
 nlohmann::json robot_to_json(const model::Robot& robot);
 

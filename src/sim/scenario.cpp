@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 
 #include "sim/input_error.hpp"
 #include "sim/json_fields.hpp"
+#include "sim/robot_file.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -74,7 +76,44 @@ struct Param {
   bool zero_ok;
 };
 
-void read_params(const JsonFields& f, std::initializer_list<Param> params) {
+// The numeric fields of a gait scenario's file, by key (none for the other kinds).
+std::vector<Param> gait_params(Scenario& s) {
+  switch (s.kind) {
+    case ScenarioKind::step:
+      return {{"step_length", &s.step.step_length, false},
+              {"hip_height", &s.step.hip_height, false},
+              {"step_time", &s.step.duration, false},
+              {"clearance", &s.step.clearance, true},
+              {"touchdown_speed", &s.step.touchdown_speed, false},
+              {"mu", &s.step.mu, true}};
+    case ScenarioKind::walk:
+      return {{"step_length", &s.walk.step_length, false},
+              {"hip_height", &s.walk.hip_height, false},
+              {"single_support", &s.walk.single_support, false},
+              {"double_support", &s.walk.double_support, false},
+              {"stop", &s.walk.stop, false},
+              {"settle", &s.walk.settle, true},
+              {"clearance", &s.walk.clearance, true},
+              {"touchdown_speed", &s.walk.touchdown_speed, false},
+              {"mu", &s.walk.mu, true}};
+    case ScenarioKind::jump:
+      return {{"stand_height", &s.jump.stand_height, false},
+              {"crouch_height", &s.jump.crouch_height, false},
+              {"takeoff_height", &s.jump.takeoff_height, false},
+              {"takeoff_speed", &s.jump.takeoff_speed, false},
+              {"crouch_time", &s.jump.crouch_time, false},
+              {"push_time", &s.jump.push_time, false},
+              {"tuck", &s.jump.tuck, true},
+              {"tuck_time", &s.jump.tuck_time, false},
+              {"land_time", &s.jump.land_time, false},
+              {"settle", &s.jump.settle, true},
+              {"mu", &s.jump.mu, true}};
+    default:
+      return {};
+  }
+}
+
+void read_params(const JsonFields& f, const std::vector<Param>& params) {
   for (const Param& p : params)
     if (f.has(p.key)) *p.value = p.zero_ok ? f.non_negative(p.key) : f.positive(p.key);
 }
@@ -142,37 +181,14 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
       if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
       break;
     case ScenarioKind::step:
-      read_params(f, {{"step_length", &s.step.step_length, false},
-                      {"hip_height", &s.step.hip_height, false},
-                      {"step_time", &s.step.duration, false},
-                      {"clearance", &s.step.clearance, true},
-                      {"touchdown_speed", &s.step.touchdown_speed, false},
-                      {"mu", &s.step.mu, true}});
+      read_params(f, gait_params(s));
       break;
     case ScenarioKind::walk:
       if (f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
-      read_params(f, {{"step_length", &s.walk.step_length, false},
-                      {"hip_height", &s.walk.hip_height, false},
-                      {"single_support", &s.walk.single_support, false},
-                      {"double_support", &s.walk.double_support, false},
-                      {"stop", &s.walk.stop, false},
-                      {"settle", &s.walk.settle, true},
-                      {"clearance", &s.walk.clearance, true},
-                      {"touchdown_speed", &s.walk.touchdown_speed, false},
-                      {"mu", &s.walk.mu, true}});
+      read_params(f, gait_params(s));
       break;
     case ScenarioKind::jump:
-      read_params(f, {{"stand_height", &s.jump.stand_height, false},
-                      {"crouch_height", &s.jump.crouch_height, false},
-                      {"takeoff_height", &s.jump.takeoff_height, false},
-                      {"takeoff_speed", &s.jump.takeoff_speed, false},
-                      {"crouch_time", &s.jump.crouch_time, false},
-                      {"push_time", &s.jump.push_time, false},
-                      {"tuck", &s.jump.tuck, true},
-                      {"tuck_time", &s.jump.tuck_time, false},
-                      {"land_time", &s.jump.land_time, false},
-                      {"settle", &s.jump.settle, true},
-                      {"mu", &s.jump.mu, true}});
+      read_params(f, gait_params(s));
       break;
   }
   f.reject_unknown();
@@ -189,21 +205,83 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
   return scenario_of(JsonFields::parse_text(text, name), name);
 }
 
+namespace {
+
+GaitPlan plan_kind(const Scenario& s, const model::Robot& robot, const std::string& where) {
+  switch (s.kind) {
+    case ScenarioKind::step:
+      return plan_step(robot, s.step, where);
+    case ScenarioKind::walk:
+      return plan_walk(robot, s.walk, where);
+    case ScenarioKind::jump:
+      return plan_jump(robot, s.jump, where);
+    default:
+      throw InputError(where + ": not a gait scenario");
+  }
+}
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// The fields of an unreachable plan that make it so: of the scenario's fields and the robot's
+// that differ from their defaults, those that alone, set back to the default, make the plan
+// reachable; if none does alone, all of them together.
+std::string unreachable_because(const Scenario& s, const model::Robot& robot,
+                                const std::string& where) {
+  struct Changed {
+    std::string name, value, base;
+    double* field;
+    double default_value;
+  };
+  Scenario trial = s, base = builtin(kind_name(s.kind));
+  model::Robot robot_trial = robot, table2 = model::Robot::table2();
+  std::vector<Changed> changed;
+  const std::vector<Param> p = gait_params(trial), p0 = gait_params(base);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (*p[i].value != *p0[i].value)
+      changed.push_back(
+          {p[i].key, number(*p[i].value), number(*p0[i].value), p[i].value, *p0[i].value});
+  const auto r = robot_fields(robot_trial), r0 = robot_fields(table2);
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (*r[i].second != *r0[i].second)
+      changed.push_back({"the robot's " + r[i].first, number(*r[i].second),
+                         "Table II's " + number(*r0[i].second), r[i].second, *r0[i].second});
+  const auto reachable = [&] {
+    try {
+      plan_kind(trial, robot_trial, where);
+      return true;
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+  };
+  std::string alone, together;
+  for (Changed& c : changed) {
+    const double value = *c.field;
+    *c.field = c.default_value;
+    if (reachable())
+      alone += (alone.empty() ? "" : "; ") + c.name + " = " + c.value + " (reachable with " +
+               c.base + ")";
+    *c.field = value;
+    together += (together.empty() ? "" : ", ") + c.name + " = " + c.value;
+  }
+  if (!alone.empty()) return alone;
+  if (!together.empty()) return together + " (together; no one of them alone)";
+  return "the default plan";
+}
+
+}  // namespace
+
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
   const std::string& where = s.source.empty() ? s.name : s.source;
   GaitPlan plan;
-  switch (s.kind) {
-    case ScenarioKind::step:
-      plan = plan_step(robot, s.step, where);
-      break;
-    case ScenarioKind::walk:
-      plan = plan_walk(robot, s.walk, where);
-      break;
-    case ScenarioKind::jump:
-      plan = plan_jump(robot, s.jump, where);
-      break;
-    default:
-      throw InputError(where + ": not a gait scenario");
+  try {
+    plan = plan_kind(s, robot, where);
+  } catch (const UnreachablePlan& e) {
+    throw InputError(where + ": " + unreachable_because(s, robot, where) +
+                     ": the plan is unreachable: " + e.what());
   }
   double length = 0.0;
   for (const GaitPhase& ph : plan.phases) length += ph.duration;

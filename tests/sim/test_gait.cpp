@@ -179,20 +179,80 @@ TEST(Checks, AllPassOnTheBuiltInScenarios) {
   }
 }
 
+// The message of a plan refused before the run, "" when it is not refused.
+std::string refusal(const Scenario& s, const model::Robot& robot = table2()) {
+  try {
+    plan_of(s, robot);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Plans, UnreachableTargetsAreRefusedBeforeTheRun) {
   Scenario s = find_scenario("step");
   s.step.step_length = 1.2;
-  try {
-    run_scenario(s, table2());
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("step: step_length = 1.2, hip_height = 1.05: unreachable"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(refusal(s).rfind("step: step_length = 1.2 (reachable with 0.5): the plan is "
+                             "unreachable: at t = 0 s of phase single1, leg 2's ankle is",
+                             0),
+            0u)
+      << refusal(s);
   s = find_scenario("walk");
   s.walk.hip_height = 1.3;
-  EXPECT_THROW(run_scenario(s, table2()), InputError);
+  EXPECT_EQ(
+      refusal(s).rfind("walk: hip_height = 1.3 (reachable with 1): the plan is "
+                       "unreachable: leg 1 cannot reach the ground from a hip height of 1.3 m",
+                       0),
+      0u)
+      << refusal(s);
+}
+
+// The refusal names the fields that make the plan unreachable, not the ones left alone.
+TEST(Plans, UnreachablePlansNameTheFieldsThatMakeThemSo) {
+  Scenario s = find_scenario("step");
+  s.step.duration = 3.0;
+  s.step.clearance = 0.06;  // changed, but not the cause
+  EXPECT_EQ(
+      refusal(s).rfind("step: step_time = 3 (reachable with 0.7): the plan is unreachable", 0), 0u)
+      << refusal(s);
+
+  model::Robot heavy = table2();
+  heavy.gravity = 100;
+  EXPECT_EQ(refusal(find_scenario("step"), heavy)
+                .rfind("step: the robot's gravity = 100 (reachable with Table II's 9.81): the "
+                       "plan is unreachable",
+                       0),
+            0u)
+      << refusal(find_scenario("step"), heavy);
+
+  heavy.gravity = 1e308;
+  const std::string why = refusal(find_scenario("walk"), heavy);
+  EXPECT_NE(why.find("the robot's gravity = 1e+308"), std::string::npos) << why;
+  EXPECT_NE(why.find("the torso's references are not finite"), std::string::npos) << why;
+  EXPECT_EQ(why.find("nan"), std::string::npos) << why;
+
+  // Either of two changes, each fine alone, set back makes it reachable: both are named.
+  s = find_scenario("step");
+  s.step.step_length = 0.55;
+  ASSERT_EQ(refusal(s), "");
+  s.step.hip_height = 1.06;
+  EXPECT_EQ(refusal(s).rfind("step: step_length = 0.55 (reachable with 0.5); hip_height = 1.06 "
+                             "(reachable with 1.05): the plan is unreachable",
+                             0),
+            0u)
+      << refusal(s);
+
+  // Four shorter leg links: no one of them set back is enough.
+  model::Robot short_legs = table2();
+  for (auto& leg : short_legs.legs) leg[0].length = leg[1].length = 0.56;
+  const std::string all = refusal(find_scenario("step"), short_legs);
+  EXPECT_EQ(all.rfind("step: the robot's leg1.thigh.length = 0.56, the robot's leg1.shank.length "
+                      "= 0.56, the robot's leg2.thigh.length = 0.56, the robot's "
+                      "leg2.shank.length = 0.56 (together; no one of them alone): the plan is "
+                      "unreachable",
+                      0),
+            0u)
+      << all;
 }
 
 }  // namespace
