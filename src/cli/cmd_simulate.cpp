@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/robot_option.hpp"
+#include "sim/checks.hpp"
 #include "sim/run.hpp"
 
 namespace biped9::cli {
@@ -58,7 +59,15 @@ int run_simulate(const std::vector<std::string>& args) {
     std::cerr << "biped9: simulate: " << s.name << ": " << run.sim.failure << "\n";
     return 1;
   }
-  return 0;
+  // A run that completed but fails a physics check is no success either.
+  int failed = 0;
+  for (const sim::Check& c : sim::physics_checks(run, robot))
+    if (!c.pass()) {
+      std::cerr << "FAILED simulate " << s.name << ": " << c.name << ": " << sim::failure_message(c)
+                << "\n";
+      ++failed;
+    }
+  return failed ? 1 : 0;
 }
 
 }  // namespace biped9::cli

@@ -26,8 +26,7 @@ struct ReportCheck {
 
 std::vector<ReportCheck> in_group(const std::string& group, const std::vector<sim::Check>& checks);
 
-// A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
-std::string format_number(double x);
+using sim::format_number;
 // The measured value with its unit: "1.234e-04 m", "0.5".
 std::string value_text(const ReportCheck& c);
 // "≤ 1e-09 m", "≥ 6 steps".

@@ -172,21 +172,19 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   }
 }
 
-// Walk: single supports alternate legs, one per step.
+// Walk: single supports alternate legs, one per step (the first from the start).
 void walk_checks(const ScenarioRun& run, std::vector<Check>& out) {
   int steps = 0;
   Phase last = Phase::flight;
   bool alternate = true;
-  for (const Transition& t : run.sim.transitions)
-    if (t.to == Phase::single1 || t.to == Phase::single2) {
-      alternate = alternate && t.to != last;
-      last = t.to;
-      ++steps;
-    }
-  if (!run.sim.samples.empty() && run.sim.samples.front().phase != Phase::double_support) {
-    alternate = alternate && run.sim.samples.front().phase != last;
+  const auto single = [&](Phase p) {
+    if (p != Phase::single1 && p != Phase::single2) return;
+    alternate = alternate && p != last;
+    last = p;
     ++steps;
-  }
+  };
+  if (!run.sim.samples.empty()) single(run.sim.samples.front().phase);
+  for (const Transition& t : run.sim.transitions) single(t.to);
   out.push_back({"alternating single supports", alternate ? double(steps) : 0.0,
                  double(run.scenario.walk.steps), true, "steps", ""});
 }
@@ -225,7 +223,37 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   }
 }
 
+std::string with_unit(double x, const std::string& unit) {
+  return unit.empty() ? format_number(x) : format_number(x) + " " + unit;
+}
+
 }  // namespace
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "NaN";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  const double a = std::abs(x);
+  std::snprintf(buf, sizeof buf, a != 0 && (a < 1e-3 || a >= 1e5) ? "%.3e" : "%.4g", x);
+  return buf;
+}
+
+std::string value_text(const Check& c) {
+  return with_unit(c.value, c.unit);
+}
+
+std::string condition_text(const Check& c) {
+  return std::string(c.at_least ? "≥ " : "≤ ") + with_unit(c.threshold, c.unit);
+}
+
+std::string failure_message(const Check& c) {
+  if (c.pass()) return "";
+  std::string out =
+      with_unit(c.value, c.unit) + (c.at_least ? " < " : " > ") + with_unit(c.threshold, c.unit);
+  if (std::isnan(c.value)) out = "value is NaN (threshold " + condition_text(c) + ")";
+  if (!c.detail.empty()) out += " (" + c.detail + ")";
+  return out;
+}
 
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot) {
   std::vector<Check> out;

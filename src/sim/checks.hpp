@@ -21,4 +21,13 @@ struct Check {
 
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot);
 
+// A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
+std::string format_number(double x);
+// The measured value with its unit: "1.234e-04 m", "0.5".
+std::string value_text(const Check& c);
+// "≤ 1e-09 m", "≥ 6 steps".
+std::string condition_text(const Check& c);
+// Why it fails: "0.0123 N > 0.000883 N (t = 1.234 s, foot 1)"; empty when it passes.
+std::string failure_message(const Check& c);
+
 }  // namespace biped9::sim

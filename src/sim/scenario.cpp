@@ -69,15 +69,9 @@ const char* kind_name(ScenarioKind k) {
   return "?";
 }
 
-// A gait parameter: positive, or (ZERO_OK) not negative; absent, the built-in's value.
-struct Param {
-  const char* key;
-  double* value;
-  bool zero_ok;
-};
+}  // namespace
 
-// The numeric fields of a gait scenario's file, by key (none for the other kinds).
-std::vector<Param> gait_params(Scenario& s) {
+std::vector<GaitField> gait_fields(Scenario& s) {
   switch (s.kind) {
     case ScenarioKind::step:
       return {{"step_length", &s.step.step_length, false},
@@ -113,8 +107,10 @@ std::vector<Param> gait_params(Scenario& s) {
   }
 }
 
-void read_params(const JsonFields& f, const std::vector<Param>& params) {
-  for (const Param& p : params)
+namespace {
+
+void read_params(const JsonFields& f, const std::vector<GaitField>& params) {
+  for (const GaitField& p : params)
     if (f.has(p.key)) *p.value = p.zero_ok ? f.non_negative(p.key) : f.positive(p.key);
 }
 
@@ -181,14 +177,14 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
       if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
       break;
     case ScenarioKind::step:
-      read_params(f, gait_params(s));
+      read_params(f, gait_fields(s));
       break;
     case ScenarioKind::walk:
       if (f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
-      read_params(f, gait_params(s));
+      read_params(f, gait_fields(s));
       break;
     case ScenarioKind::jump:
-      read_params(f, gait_params(s));
+      read_params(f, gait_fields(s));
       break;
   }
   f.reject_unknown();
@@ -239,7 +235,7 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
   Scenario trial = s, base = builtin(kind_name(s.kind));
   model::Robot robot_trial = robot, table2 = model::Robot::table2();
   std::vector<Changed> changed;
-  const std::vector<Param> p = gait_params(trial), p0 = gait_params(base);
+  const std::vector<GaitField> p = gait_fields(trial), p0 = gait_fields(base);
   for (std::size_t i = 0; i < p.size(); ++i)
     if (*p[i].value != *p0[i].value)
       changed.push_back(

@@ -38,6 +38,16 @@ struct Scenario {
   JumpParams jump;
 };
 
+// A number of a gait scenario's file: positive, or (zero_ok) not negative.
+struct GaitField {
+  const char* key;
+  double* value;
+  bool zero_ok;
+};
+// The numeric fields of a step, walk or jump scenario by key, pointing into `s` (none for the
+// other kinds; the walk's integer `steps` is not among them).
+std::vector<GaitField> gait_fields(Scenario& s);
+
 const std::vector<std::string>& builtin_scenarios();
 // A built-in name, else a file path; throws InputError for neither.
 Scenario find_scenario(const std::string& name_or_file);

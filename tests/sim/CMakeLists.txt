@@ -11,3 +11,10 @@ add_executable(biped9_sim_alloc_tests test_no_allocation.cpp)
 target_include_directories(biped9_sim_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_sim_alloc_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_sim_alloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# Generated variants (tests/sim/variants.hpp): one test per gait kind and population.
+add_executable(biped9_variant_tests test_variants.cpp)
+target_include_directories(biped9_variant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(biped9_variant_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
+gtest_discover_tests(biped9_variant_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                     PROPERTIES TIMEOUT 900)

@@ -1,0 +1,103 @@
+// Generated variants of each gait kind, with fixed seeds: Table II's masses, lengths and
+// inertias and every gait field drawn at random. Each run must end in exactly one of
+//   right:   the run completed and every physics check passes (exit 0),
+//   failed:  the run stopped with a cause, or a check fails by name (exit 1),
+//   refused: bad input, an InputError naming the scenario file and a field (exit 2);
+// anything else (an abort, another exception, a hang) fails the test. Two populations:
+// - wide: every gait field across its range (a quarter to four times the default, zero where
+//   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
+// - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
+// The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1 prints each cause).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "scenario_runs.hpp"
+#include "sim/checks.hpp"
+#include "sim/input_error.hpp"
+#include "sim/robot_file.hpp"
+#include "sim/run.hpp"
+#include "sim/scenario.hpp"
+#include "variants.hpp"
+
+namespace biped9::sim {
+namespace {
+
+enum class Outcome { right, failed, refused };
+
+struct Verdict {
+  Outcome outcome;
+  std::string why;
+};
+
+Verdict classify(const test::Variant& v) {
+  ScenarioRun run;
+  try {
+    run = run_scenario(v.scenario, v.robot);
+  } catch (const InputError& e) {
+    return {Outcome::refused, e.what()};
+  }
+  if (!run.sim.failure.empty()) return {Outcome::failed, run.sim.failure};
+  for (const Check& c : physics_checks(run, v.robot))
+    if (!c.pass()) return {Outcome::failed, c.name + ": " + failure_message(c)};
+  return {Outcome::right, ""};
+}
+
+struct Tally {
+  int right = 0, failed = 0, refused = 0;
+  int total() const { return right + failed + refused; }
+};
+
+Tally run_population(const std::string& kind, test::Spread spread, int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  Tally tally;
+  for (int i = 0; i < count; ++i) {
+    const test::Variant v = test::make_variant(kind, spread, i, rng);
+    const Verdict r = classify(v);
+    switch (r.outcome) {
+      case Outcome::right:
+        ++tally.right;
+        break;
+      case Outcome::failed:
+        ++tally.failed;
+        EXPECT_FALSE(r.why.empty()) << v.label;
+        if (std::getenv("BIPED9_VARIANTS_VERBOSE"))
+          std::printf("%s: %s\n", v.label.c_str(), r.why.c_str());
+        break;
+      case Outcome::refused:
+        ++tally.refused;
+        if (std::getenv("BIPED9_VARIANTS_VERBOSE"))
+          std::printf("%s: REFUSED %s\n", v.label.c_str(), r.why.c_str());
+        // Named: the file, then a field or the fields that make the plan unreachable.
+        EXPECT_EQ(r.why.rfind(v.scenario.source + ": ", 0), 0u) << v.label << ": " << r.why;
+        EXPECT_GT(r.why.size(), v.scenario.source.size() + 2) << v.label;
+        break;
+    }
+  }
+  std::printf("variants %s %s: %d: %d right, %d failed by name, %d refused by name\n", kind.c_str(),
+              spread == test::Spread::wide ? "wide" : "near", tally.total(), tally.right,
+              tally.failed, tally.refused);
+  return tally;
+}
+
+class Variants : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Variants, WideRangeEndsRightFailedOrRefusedByName) {
+  const Tally t = run_population(GetParam(), test::Spread::wide, 150, 11);
+  EXPECT_EQ(t.total(), 150);
+}
+
+TEST_P(Variants, NearTheDefaultsEndRightFailedOrRefusedByName) {
+  const Tally t = run_population(GetParam(), test::Spread::near, 100, 23);
+  EXPECT_EQ(t.total(), 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gaits, Variants, ::testing::Values("step", "walk", "jump"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace biped9::sim

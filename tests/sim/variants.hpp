@@ -1,0 +1,58 @@
+// Random variants of a gait scenario and of Table II, for the generated tests: every draw
+// comes from the caller's generator, so a seed fixes the whole population.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "model/robot.hpp"
+#include "sim/robot_file.hpp"
+#include "sim/scenario.hpp"
+
+namespace biped9::test {
+
+enum class Spread {
+  wide,  // gait fields from a quarter to four times the default (log-uniform), zero sometimes
+         // where allowed, steps 1 to 1000; robot masses, lengths, inertias within ±30 %
+  near,  // every gait field and the robot within ±20 %, steps 1 to 20
+};
+
+struct Variant {
+  sim::Scenario scenario;
+  model::Robot robot;
+  std::string label;  // "walk variant 12"
+};
+
+inline Variant make_variant(const std::string& kind, Spread spread, int index,
+                            std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto factor = [&](double spread_) { return 1.0 + spread_ * (2.0 * unit(rng) - 1.0); };
+  Variant v{sim::find_scenario(kind), model::Robot::table2(),
+            kind + " variant " + std::to_string(index)};
+  v.scenario.source = kind + "-variant-" + std::to_string(index) + ".json";
+  v.scenario.name = kind + "-variant-" + std::to_string(index);
+  for (const sim::GaitField& f : sim::gait_fields(v.scenario)) {
+    if (spread == Spread::near) {
+      *f.value *= factor(0.2);
+    } else if (f.zero_ok && unit(rng) < 0.1) {
+      *f.value = 0.0;
+    } else {
+      *f.value *= std::exp(std::log(4.0) * (2.0 * unit(rng) - 1.0));
+    }
+  }
+  if (v.scenario.kind == sim::ScenarioKind::walk) {
+    const double top = spread == Spread::near ? 20.0 : 1000.0;
+    v.scenario.walk.steps = int(std::floor(std::exp(std::log(top + 1.0) * unit(rng))));
+    v.scenario.walk.steps = std::clamp(v.scenario.walk.steps, 1, int(top));
+  }
+  const double robot_spread = spread == Spread::near ? 0.2 : 0.3;
+  for (auto& [path, value] : sim::robot_fields(v.robot)) {
+    const bool scaled =
+        path.ends_with(".length") || path.ends_with(".mass") || path.ends_with(".inertia");
+    if (scaled) *value *= factor(robot_spread);
+  }
+  return v;
+}
+
+}  // namespace biped9::test
