@@ -1,5 +1,5 @@
 // C_T, a factorization of the Coriolis and centrifugal terms with Ḣ_T − 2 C_T skew.
-// The printed definition under (41) is garbled (MODEL.md); we use, per body,
+// The printed definition under (41) is garbled (docs/CONVENTIONS.md); we use, per body,
 //   leg link i:  m_i mmJ_vᵢᵀ mmJ̇_vᵢ      (mmJ_ω is constant in the plane, so no rotational term)
 //   torso:       C_q of (16)             (skew property (17))
 // For K_i = ½ m_i |mmJ_vᵢ q̇|², Lagrange gives d/dt ∂K/∂q̇ − ∂K/∂q = m Jᵀ J q̈ + m Jᵀ J̇ q̇, and

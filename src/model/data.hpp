@@ -44,7 +44,7 @@ struct PointMotion {
 struct LegData {
   LegFixedBase fb;
   std::array<PointMotion, kNlinks> cm;  // link CoMs
-  PointMotion toe;                      // contact point (MODEL.md)
+  PointMotion toe;                      // contact point (docs/CONVENTIONS.md "Contact")
   std::array<Vector2, 4> r_joint;       // hip, knee, ankle, toe in Σ0
   std::array<double, kNlinks> theta;    // absolute link angles in Σ0 (ψ_v + φ)
   std::array<double, kNlinks> omega;    // absolute angular velocities, rad/s

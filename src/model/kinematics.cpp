@@ -1,5 +1,5 @@
 // Paper (18)–(34). In Σ_v, with u(φ) = (sin φ, −cos φ) and the link angles
-//   φ_thigh = q1, φ_shank = q1 + q2, φ_foot = q1 + q2 + q3 + π/2        (MODEL.md)
+//   φ_thigh = q1, φ_shank = q1 + q2, φ_foot = q1 + q2 + q3 + π/2        (docs/CONVENTIONS.md)
 // the joints are r_{k+1} = r_k + L_k u(φ_k) (hip r_0 = 0) and a link CoM is r_k + f_k L_k u(φ_k).
 // Fixed-base Jacobian (23) of a point p on link k: column i ≤ k is ẑ × (p − r_i), and J̇_v's is
 // ẑ × (ṗ − ṙ_i). The mobile-manipulator Jacobian (26), (33) of p is
@@ -26,7 +26,7 @@ Vector2 z_cross(const Vector2& a) {
   return a.reverse().cwiseProduct(Vector2(-1.0, 1.0));
 }
 
-// Link angles and rates of one leg (MODEL.md), into fb.
+// Link angles and rates of one leg (docs/CONVENTIONS.md "Leg geometry"), into fb.
 void set_angles(const Vector3& q_m, const Vector3& qd_m, LegFixedBase& fb) {
   fb.phi = {q_m(0), q_m(0) + q_m(1), q_m(0) + q_m(1) + q_m(2) + std::numbers::pi / 2};
   fb.phid = {qd_m(0), qd_m(0) + qd_m(1), qd_m(0) + qd_m(1) + qd_m(2)};

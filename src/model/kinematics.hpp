@@ -13,7 +13,8 @@ LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, con
 void forward_kinematics(const Robot& robot, Data& data);
 
 // Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,
-// then of leg 2. (x, y) is the CoM, the angle that of the link (foot: MODEL.md's φ_foot + ψ_v).
+// then of leg 2. (x, y) is the CoM, the angle that of the link (foot: φ_foot + ψ_v, φ_foot as
+// in docs/CONVENTIONS.md "Leg geometry").
 struct BodyPose {
   Vector2 com;
   double angle;

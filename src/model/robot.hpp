@@ -1,4 +1,4 @@
-// The robot's constant parameters (MODEL.md "Parameters: Table II").
+// The robot's constant parameters (docs/CONVENTIONS.md "Parameters").
 //
 // Everything here is fixed for a run; the changing state and the workspace live in
 // model::Data (data.hpp). SI units throughout: m, kg, kg·m², m/s².
@@ -20,7 +20,8 @@ using MatrixQ = Eigen::Matrix<double, kNq, kNq>;
 using Vector3 = Eigen::Vector3d;
 using Vector2 = Eigen::Vector2d;
 
-// One rigid link of a leg: the segment from its proximal joint along u(φ) (MODEL.md (18)).
+// One rigid link of a leg: the segment from its proximal joint along u(φ) (18), as in
+// docs/CONVENTIONS.md "Leg geometry".
 struct Link {
   double length;        // m, proximal joint to distal joint (foot: ankle to toe)
   double mass;          // kg

@@ -4,7 +4,8 @@
 // With C_v(ν) = [[0, 0, −p_y], [0, 0, p_x], [p_y, −p_x, 0]] this is M_v ν̇ + C_v ν = (f, n)
 // (13), and C_v is skew (15). Expanded, C_v ν = (m ω ẑ×v − m ω² r, m ω v·r): the printed (10)
 // has +m ω² r, a sign slip (the CoM of a spinning body needs a force towards the axis).
-// Gravity (12), general form (MODEL.md): the wrench of m_v g⃗ at r_c/v, g_v = −(m Rᵀg⃗, r×m Rᵀg⃗).
+// Gravity (12), general form (docs/CONVENTIONS.md "Readings of the paper"): the wrench of m_v g⃗ at
+// r_c/v, g_v = −(m Rᵀg⃗, r×m Rᵀg⃗).
 // Lagrange (16): substitute ν = J_v q̇_t, ν̇ = J_v q̈_t + J̇_v q̇_t, premultiply by J_vᵀ:
 //   M_q = J_vᵀ M_v J_v,   C_q = J_vᵀ (M_v J̇_v + C_v J_v),   g_q = J_vᵀ g_v,
 // worked out in closed form in torso.hpp (inline there, as the per-state stages use them).

@@ -4,7 +4,7 @@
 // model::body_poses). Each body's frame has its origin at the body's proximal joint (the
 // torso's at the hip, i.e. Σ_v) and its angle is the link's absolute angle θ in Σ0 (the torso's
 // ψ_v, a link's ψ_v + φ); in a link's frame the link points along −y, since R(θ)(0, −1) = u(θ)
-// (MODEL.md). SI units, Σ0.
+// (docs/CONVENTIONS.md "Leg geometry"). SI units, Σ0.
 #pragma once
 
 #include <array>

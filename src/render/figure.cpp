@@ -2,7 +2,7 @@
 // joints (hip, knee, ankle, toe of each leg, (18)–(20)), the torso's top is the hip plus
 // R(ψ_v) (0, L_h), and model::compute_energetics the centre of mass. The contact wrench
 // (f_x, f_y, n) of a toe acts at its centre of pressure p_x = toe_x + n / f_y on the ground
-// (MODEL.md "Contact") and is drawn there as an arrow of 0.55 m per body weight.
+// (docs/CONVENTIONS.md "Contact") and is drawn there as an arrow of 0.55 m per body weight.
 #include "render/figure.hpp"
 
 #include <algorithm>

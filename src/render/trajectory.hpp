@@ -1,6 +1,6 @@
 // A simulated trajectory as the renderer reads it from a CSV in the simulator's format: time
-// t (s), q = (x, y, psi, q1..q6) (m, rad; MODEL.md's order) and, when present, the contact
-// phase and the toe wrenches fx1, fy1, n1, fx2, fy2, n2 (N, N·m, Σ0).
+// t (s), q = (x, y, psi, q1..q6) (m, rad; in the order of docs/CONVENTIONS.md) and, when
+// present, the contact phase and the toe wrenches fx1, fy1, n1, fx2, fy2, n2 (N, N·m, Σ0).
 #pragma once
 
 #include <array>
@@ -19,7 +19,7 @@ using sim::Phase;
 // for a cell that is not a phase.
 std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name);
 
-// The contact wrench at a toe (MODEL.md "Contact"), Σ0.
+// The contact wrench at a toe (docs/CONVENTIONS.md "Contact"), Σ0.
 struct Wrench {
   double fx = 0, fy = 0;  // N
   double n = 0;           // N·m about the toe

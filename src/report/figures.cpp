@@ -73,7 +73,10 @@ void joints(Builder& b, const std::vector<Sample>& v, const std::string& title) 
   for (int k = 0; k < 6; ++k)
     p.series.push_back(
         line(kJointNames[k], t, column(v, [k](const Sample& s) { return s.q(3 + k); })));
-  b.add("joints", "Joint angles q1..q6 (MODEL.md), contact phases shaded.", std::move(p));
+  b.add("joints",
+        "Joint angles q1..q6: hip, knee and ankle of leg 1, then of leg 2, each relative to the "
+        "link before it; contact phases shaded.",
+        std::move(p));
 }
 
 void energy_and_momenta(Builder& b, const std::vector<Sample>& v) {

@@ -1,7 +1,7 @@
-// Contact forces of held feet (MODEL.md): f_y ≥ 0, |f_x| ≤ μ f_y, and the centre of pressure on
-// the foot, n ∈ [(x_ankle − x_toe) f_y, 0] (the linear form of p_x ∈ [x_ankle, x_toe], defined
-// as f_y → 0). Flight: E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso:
-// Kirchhoff against Lagrange and both against the closed form.
+// Contact forces of held feet (docs/CONVENTIONS.md "Contact"): f_y ≥ 0, |f_x| ≤ μ f_y, and the
+// centre of pressure on the foot, n ∈ [(x_ankle − x_toe) f_y, 0] (the linear form of
+// p_x ∈ [x_ankle, x_toe], defined as f_y → 0). Flight: E, ċ_x, L about the CoM constant and the CoM
+// on its parabola. Torso: Kirchhoff against Lagrange and both against the closed form.
 #include "sim/checks.hpp"
 
 #include <cmath>

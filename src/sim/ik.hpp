@@ -1,4 +1,4 @@
-// Closed-form inverse kinematics of one leg (MODEL.md geometry), in Σ0.
+// Closed-form inverse kinematics of one leg (docs/CONVENTIONS.md "Leg geometry"), in Σ0.
 #pragma once
 
 #include <optional>

@@ -1,5 +1,6 @@
-// Kinematics (18)–(34): the standing pose of MODEL.md, the fixed-base Jacobians (23) and the
-// mobile-manipulator Jacobians (33) of every link CoM and toe against central differences.
+// Kinematics (18)–(34): the standing pose (docs/CONVENTIONS.md "Leg geometry"), the fixed-base
+// Jacobians (23) and the mobile-manipulator Jacobians (33) of every link CoM and toe against
+// central differences.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // The state mapping: (q, q̇) → bodies → (q, q̇) and bodies → (q, q̇) → bodies are identities
-// in double precision, the body frames follow MODEL.md (a link's distal point is the next
-// joint, its CoM the model's), and CoM velocities carry the model's momenta.
+// in double precision, the body frames follow docs/CONVENTIONS.md (a link's distal point is the
+// next joint, its CoM the model's), and CoM velocities carry the model's momenta.
 #include <gtest/gtest.h>
 
 #include <cmath>

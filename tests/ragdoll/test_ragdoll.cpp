@@ -1,7 +1,7 @@
 // The Box2D ragdoll: its mass data are the robot's, the state survives Box2D's float32 to float
-// precision, torques act with MODEL.md's sign and give the model's accelerations, a welded foot
-// carries the weight standing still, welds hold the toe and release it, and Box2D's per-step
-// translation limit is detected.
+// precision, torques act with the sign of docs/CONVENTIONS.md ("Generalized forces") and give
+// the model's accelerations, a welded foot carries the weight standing still, welds hold the toe
+// and release it, and Box2D's per-step translation limit is detected.
 #include <gtest/gtest.h>
 
 #include <box2d/box2d.h>

@@ -97,7 +97,7 @@ TEST(Walk, SixAlternatingStepsAdvanceThreeMetres) {
   EXPECT_LT(v.back().qd.cwiseAbs().maxCoeff(), 1e-6);  // at rest at the end
 }
 
-// MODEL.md's 10 s walk: the stance toes move less than 1e-6 m.
+// A 10 s walk (12 steps): the stance toes move less than 1e-6 m.
 TEST(Walk, TenSecondWalkKeepsStanceToes) {
   Scenario s = find_scenario("walk");
   s.walk.steps = 12;
