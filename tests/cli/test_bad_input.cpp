@@ -1,4 +1,4 @@
-// Bad input to every subcommand and option (issue 7): exit status 2, exactly one line on stderr
+// Bad input to every subcommand and option: exit status 2, exactly one line on stderr
 // naming the option, or the file and field, and what is wrong, nothing on stdout, and nothing
 // written: the folder the call works in (its inputs, an earlier CSV, JSON, PNG, frames folder
 // and report) is byte for byte what it was, with nothing added. The per-command tables

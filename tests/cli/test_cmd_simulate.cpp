@@ -1,5 +1,6 @@
-// `biped9 simulate`: the CSV header of issue 3, byte-identical runs, the flight options, and bad
-// input refused with exit status 2, one line, and no file.
+// `biped9 simulate`: the 9-DOF CSV header (t, phase, q, q̇, τ, toe wrenches, then diagnostics),
+// byte-identical runs, the flight options, and bad input refused with exit status 2, one line,
+// and no file.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Reproducibility (issue 7): the same inputs give byte-identical CSV, JSON and PNG output in two
+// Reproducibility: the same inputs give byte-identical CSV, JSON and PNG output in two
 // separate processes. Every built-in scenario is simulated twice (10 ms rows keep it cheap;
 // the integration is the same); one short simulated step is rendered twice; one comparison
 // writes its JSON twice.

@@ -1,7 +1,8 @@
-// The comparison engine: flight and standing meet issue 4's thresholds with the default solver
-// settings, the CoM gap of flight is Box2D's symplectic-Euler offset ½ g T h, the local model
-// side follows the CoM parabola, a closed-loop torque source runs on each side's own state, and
-// the same run gives the same numbers.
+// The comparison engine: flight and standing meet the comparison's goals (CoM within 1 mm, angles
+// within 0.01 rad, toe force within 5 % of the weight) with the default solver settings, the CoM
+// gap of flight is Box2D's symplectic-Euler offset ½ g T h, the local model side follows the CoM
+// parabola, a closed-loop torque source runs on each side's own state, and the same run gives
+// the same numbers.
 #include <gtest/gtest.h>
 
 #include "model/energy.hpp"

@@ -1,7 +1,7 @@
-// Synthetic trajectories in the simulator's CSV format (issue 3's header), for the render and
-// CLI tests: no simulator involved. The joint angles follow smooth sinusoids of a walk-like
-// gait, the phases cycle single1 → double → single2 → double, and the stance toe carries a
-// wrench of about the robot's weight.
+// Synthetic trajectories in the simulator's CSV format (its 9-DOF header: t, phase, q, q̇, τ,
+// toe wrenches), for the render and CLI tests: no simulator involved. The joint angles follow
+// smooth sinusoids of a walk-like gait, the phases cycle single1 → double → single2 → double,
+// and the stance toe carries a wrench of about the robot's weight.
 #pragma once
 
 #include <array>
