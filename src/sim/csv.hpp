@@ -11,7 +11,8 @@
 
 namespace biped9::sim {
 
-// Appends "x," or "x\n" to a line buffer: shortest round-trip representation.
+// Appends x alone, no separator (the caller adds the comma), to a line buffer in the shortest
+// form that reads back to the same double; −0 is written as "0".
 void append_number(std::string& line, double x);
 
 // Streams rows to a file; the file is written under a temporary name and renamed into place

@@ -255,7 +255,8 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
           Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}), h,
           toe1, toe2, {stance == 0, stance == 1}));
     } else {
-      // To rest 3 m (steps · L) ahead of the start, between the feet.
+      // To rest steps · L ahead of where the hip started (3 m for 6 steps of 0.5 m), between
+      // the feet.
       const double x_end = mid(0) - 0.5 * d + p.steps * L;
       plan.phases.push_back(double_support(
           robot, PhaseEnd::time, p.stop + p.settle,

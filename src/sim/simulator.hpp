@@ -66,8 +66,9 @@ struct SimResult {
 
 class Simulator {
  public:
-  // With a controller the plan gives the phases, initial state and duration; without one the
-  // robot flies with zero torques and the ground is ignored.
+  // The robot is kept by reference. run_plan drives the robot with the plan's GaitController:
+  // the plan gives the phases, the initial state and, unless duration > 0, the duration.
+  // run_flight flies it from (q0, q̇0) with zero torques, the ground ignored.
   Simulator(const model::Robot& robot, const SimSettings& settings);
 
   SimResult run_plan(const GaitPlan& plan, double duration = 0.0);
