@@ -218,8 +218,8 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   add_ankle_paths(paths, v);
   paths.y_range = render::AxisRange{-0.05, top + 0.15};  // from the ground, hip and ankles to scale
   b.add("fig6-paths",
-        "The Cartesian paths the controller tracks through inverse kinematics: the hip and the "
-        "swing ankle (Sec. IV-B), simulated and planned.",
+        "The Cartesian paths of the hip and the swing ankle (Sec. IV-B), simulated and planned: "
+        "the controller tracks them by inverse dynamics with PD feedback on their errors.",
         std::move(paths));
   PlotSpec ankle;
   ankle.title = "Fig. 6b: ankle paths, enlarged";
@@ -256,7 +256,10 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   for (int k = 0; k < 6; ++k)
     tau.series.push_back(line("tau" + std::to_string(k + 1), t,
                               column(v, [k](const Sample& s) { return s.tau(k); })));
-  b.add("torques", "The computed-torque controller's joint torques.", std::move(tau));
+  b.add("torques",
+        "Joint torques from inverse dynamics of (49), with PD feedback on the Cartesian errors "
+        "(hip x, y, torso angle, swing ankle and foot pitch).",
+        std::move(tau));
   energy_and_momenta(b, v);
 
   PlotSpec err = time_plot("Tracking error and stance-toe drift", "m", v);
@@ -264,8 +267,8 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   err.series = {line("tracking error", t, column(v, [](const Sample& s) { return s.e_track; })),
                 line("held toe drift", t, column(v, [](const Sample& s) { return s.drift; }))};
   b.add("errors",
-        "The controller's tracking error and the held toes' distance from their "
-        "anchors (log scale).",
+        "The controller's largest Cartesian tracking error (hip, free toes) and the held toes' "
+        "distance from their anchors (log scale).",
         std::move(err));
 }
 

@@ -90,6 +90,19 @@ TEST(Outputs, PageListsFailuresBeforeTheScenarios) {
   EXPECT_EQ(html.find("http"), std::string::npos);  // nothing from the network
 }
 
+TEST(Outputs, PageSaysWhichSettingsAreThePapersAndWhatTheControllerDoes) {
+  const std::string html = index_html(sample_report());
+  const std::size_t walk = html.find("id=\"s-walk\""), torso = html.find("id=\"s-torso\"");
+  ASSERT_NE(walk, std::string::npos);
+  ASSERT_NE(torso, std::string::npos);
+  const std::size_t walk_about = html.find("Paper: the step length (50 cm)", walk);
+  EXPECT_LT(walk_about, torso);
+  EXPECT_LT(html.find("biped9&#39;s own: the walk itself", walk), torso);
+  EXPECT_LT(html.find("tracked by inverse dynamics", walk), torso);
+  EXPECT_NE(html.find("Sec. IV-A. Paper: the free torso of Table I", torso), std::string::npos);
+  EXPECT_EQ(html.find("inverse dynamics", torso), std::string::npos);  // no controller there
+}
+
 TEST(Checks, FormatsAndMessages) {
   EXPECT_EQ(format_number(882.9), "882.9");
   EXPECT_EQ(format_number(1.234e-4), "1.234e-04");
