@@ -70,6 +70,7 @@ struct SimResult {
 
 class Simulator {
  public:
+  // The robot is kept by reference.
   Simulator(const model::Robot& robot, const SimSettings& settings);
 
   // The plan gives the phases and the initial state; the run lasts until the plan's last phase
