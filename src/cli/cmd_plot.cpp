@@ -72,6 +72,7 @@ int run_plot(const std::vector<std::string>& args) {
   spec.log_y = vm.count("log") > 0;
   spec.x_label = axis_label({x_column}, true);
   spec.y_label = axis_label(columns, false);
+  if (table.has("t")) table.increasing("t");  // rows out of order, whatever x is
   const std::vector<double> x = table.numbers(x_column);
   for (const std::string& c : columns) {
     std::vector<double> y = table.numbers(c);
@@ -80,7 +81,7 @@ int run_plot(const std::vector<std::string>& args) {
     spec.series.push_back({c, x, std::move(y), std::nullopt});
   }
   if (x_column == "t" && table.has("phase"))
-    spec.phases = render::phase_spans(x, render::read_phases(table, file));
+    spec.phases = render::phase_spans(x, render::read_phases(table));
 
   render::Renderer renderer(size.width, size.height);
   const std::string out = vm["out"].as<std::string>();

@@ -17,31 +17,25 @@ constexpr std::array<double Wrench::*, 3> kWrenchFields = {&Wrench::fx, &Wrench:
 
 }  // namespace
 
-std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name) {
+std::vector<Phase> read_phases(const sim::CsvTable& table) {
   std::vector<Phase> out;
   const std::vector<std::string> text = table.text("phase");
   for (std::size_t i = 0; i < text.size(); ++i) {
     const std::optional<Phase> phase = sim::parse_phase(text[i]);
     if (!phase)
-      throw InputError(name + ": column 'phase', row " + std::to_string(i + 1) + ": '" + text[i] +
-                       "' is not flight, single1, single2 or double");
+      table.fail(i, "phase", "'" + text[i] + "' is not flight, single1, single2 or double");
     out.push_back(*phase);
   }
   return out;
 }
 
 Trajectory Trajectory::read(const std::string& file, const std::string& suffix) {
-  return from_table(sim::CsvTable::read(file), file, suffix);
+  return from_table(sim::CsvTable::read(file), suffix);
 }
 
-Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& name,
-                                  const std::string& suffix) {
-  if (table.rows() == 0) throw InputError(name + ": no rows");
+Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& suffix) {
   Trajectory out;
-  out.t_ = table.numbers("t");
-  for (std::size_t i = 1; i < out.t_.size(); ++i)
-    if (!(out.t_[i] > out.t_[i - 1]))
-      throw InputError(name + ": column 't' does not increase at row " + std::to_string(i + 1));
+  out.t_ = table.increasing("t");
 
   out.q_.resize(table.rows());
   for (int k = 0; k < model::kNq; ++k) {
@@ -49,7 +43,7 @@ Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string&
     for (std::size_t i = 0; i < column.size(); ++i) out.q_[i](k) = column[i];
   }
 
-  if (table.has("phase")) out.phase_ = read_phases(table, name);
+  if (table.has("phase")) out.phase_ = read_phases(table);
 
   if (std::all_of(kWrenchColumns.begin(), kWrenchColumns.end(),
                   [&](const char* c) { return table.has(c + suffix); })) {

@@ -15,9 +15,9 @@
 namespace biped9::render {
 
 using sim::Phase;
-// The table's phase column; throws InputError naming `name` (the file), the row and the text
-// for a cell that is not a phase.
-std::vector<Phase> read_phases(const sim::CsvTable& table, const std::string& name);
+// The table's phase column; throws InputError naming the file, the line and the text for a
+// cell that is not a phase.
+std::vector<Phase> read_phases(const sim::CsvTable& table);
 
 // The contact wrench at a toe (MODEL.md "Contact"), Σ0.
 struct Wrench {
@@ -44,10 +44,9 @@ class Trajectory {
  public:
   // From a table with at least the columns t and q (fx1, fy1, n1, fx2, fy2, n2 and phase
   // optional); the names of the q and wrench columns end in `suffix` (as "x_b2d", "fy1_b2d"
-  // in biped9 compare's CSV). `name` names the file in errors. Throws InputError for a missing
-  // column, a table without rows, a t that does not increase, or an unknown phase.
-  static Trajectory from_table(const sim::CsvTable& table, const std::string& name,
-                               const std::string& suffix = "");
+  // in biped9 compare's CSV). Throws InputError (the table's messages) for a missing column, a
+  // t that does not increase, or an unknown phase.
+  static Trajectory from_table(const sim::CsvTable& table, const std::string& suffix = "");
   static Trajectory read(const std::string& file, const std::string& suffix = "");
 
   double t_begin() const { return t_.front(); }

@@ -238,7 +238,7 @@ struct Worker {
           frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
           options.fps, options.width, options.height};
     } else if (!run.sim.samples.empty()) {
-      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv), r.csv);
+      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
       r.player = Player{frames,
                         render::render_animation(plan.robot, *trajectory, nullptr, animation,
                                                  (root / frames).string()),
@@ -260,7 +260,7 @@ struct Worker {
       write_text(root / b.csv, ghost_csv);
       if (trajectory) {
         const render::Trajectory ghost =
-            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv), b.csv);
+            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
         animation.ghost_label = "Box2D ragdoll";
         const std::string dir = "frames/" + s.name + "_box2d";
         b.player = Player{dir,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/utf8_bom.hpp"
 
 namespace biped9::sim {
 
@@ -79,7 +80,7 @@ std::vector<std::string> split(std::string_view line) {
 CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
   CsvTable t;
   t.name_ = name;
-  std::size_t pos = 0, line_no = 0;
+  std::size_t pos = text.size() - without_bom(text).size(), line_no = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
@@ -92,9 +93,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
     if (t.columns_.empty()) {
       std::set<std::string> seen;
       for (const auto& c : cells) {
-        if (c.empty()) throw InputError(name + ": line 1: empty column name");
-        if (!seen.insert(c).second)
-          throw InputError(name + ": line 1: duplicate column '" + c + "'");
+        const std::string where = name + ": line " + std::to_string(line_no) + ": ";
+        if (c.empty()) throw InputError(where + "empty column name");
+        if (!seen.insert(c).second) throw InputError(where + "duplicate column '" + c + "'");
       }
       t.columns_ = std::move(cells);
     } else if (cells.size() != t.columns_.size()) {
@@ -107,6 +108,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
     }
   }
   if (t.columns_.empty()) throw InputError(name + ": is empty");
+  if (t.cells_.empty()) throw InputError(name + ": has no rows, only the header");
   return t;
 }
 
@@ -119,7 +121,12 @@ bool CsvTable::has(const std::string& column) const {
 std::size_t CsvTable::index(const std::string& column) const {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i] == column) return i;
-  throw InputError(name_ + ": no column '" + column + "'");
+  throw InputError(name_ + ": column '" + column + "': not in the header");
+}
+
+void CsvTable::fail(std::size_t row, const std::string& column, const std::string& reason) const {
+  throw InputError(name_ + ": line " + std::to_string(line_of_row_[row]) + ": column '" + column +
+                   "': " + reason);
 }
 
 std::vector<double> CsvTable::numbers(const std::string& column) const {
@@ -131,10 +138,19 @@ std::vector<double> CsvTable::numbers(const std::string& column) const {
     double x = 0.0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
     if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(x))
-      throw InputError(name_ + ": line " + std::to_string(line_of_row_[r]) + ", column '" + column +
-                       "': '" + s + "' is not a finite number");
+      fail(r, column, "'" + s + "' is not a finite number");
     out.push_back(x);
   }
+  return out;
+}
+
+std::vector<double> CsvTable::increasing(const std::string& column) const {
+  std::vector<double> out = numbers(column);
+  for (std::size_t r = 1; r < out.size(); ++r)
+    if (!(out[r] > out[r - 1]))
+      fail(r, column,
+           cells_[r][index(column)] + " is not greater than " + cells_[r - 1][index(column)] +
+               " on line " + std::to_string(line_of_row_[r - 1]) + " (rows out of order)");
   return out;
 }
 

@@ -35,18 +35,28 @@ class CsvWriter {
 class CsvTable {
  public:
   // Reads FILE; throws InputError naming the file, the line and the problem (unreadable,
-  // empty, a row with the wrong number of cells, duplicate column names).
+  // empty, a header without rows, a row with the wrong number of cells, duplicate column
+  // names). A leading UTF-8 byte order mark is skipped. Every message is "FILE: reason",
+  // "FILE: line N: reason" or "FILE: column 'c': reason", N the line in the file (1-based,
+  // blank lines counted).
   static CsvTable read(const std::string& file);
   static CsvTable parse(const std::string& text, const std::string& name);
 
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return cells_.size(); }
   bool has(const std::string& column) const;
-  // A column as numbers; throws InputError for an unknown column or a cell that is not a
-  // finite number ("FILE: line N, column 'c': 'v' is not a number").
+  // A column as numbers; throws InputError for an unknown column ("FILE: column 'c': not in
+  // the header") or a cell that is not a finite number ("FILE: line N: column 'c': 'v' is not
+  // a finite number").
   std::vector<double> numbers(const std::string& column) const;
+  // The same for a column whose every row must be greater than the one before (time): rows
+  // out of order are refused, naming the line.
+  std::vector<double> increasing(const std::string& column) const;
   // A column as text.
   std::vector<std::string> text(const std::string& column) const;
+  // Throws InputError("FILE: line N: column 'c': reason") for the cell of ROW (0-based).
+  [[noreturn]] void fail(std::size_t row, const std::string& column,
+                         const std::string& reason) const;
 
  private:
   std::size_t index(const std::string& column) const;

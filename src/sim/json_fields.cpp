@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/utf8_bom.hpp"
+
 namespace biped9 {
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string path)
@@ -53,7 +55,8 @@ struct ParsePath {
 
 }  // namespace
 
-nlohmann::json JsonFields::parse_text(const std::string& text, const std::string& name) {
+nlohmann::json JsonFields::parse_text(const std::string& file_text, const std::string& name) {
+  const std::string_view text = without_bom(file_text);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(name + ": is empty");
   using Event = nlohmann::json::parse_event_t;
   ParsePath path;

@@ -19,7 +19,8 @@ class JsonFields {
  public:
   JsonFields(const nlohmann::json& object, std::string file, std::string path);
 
-  // Parses FILE as one JSON object (unreadable, empty, malformed or not an object: refused).
+  // Parses FILE as one JSON object (unreadable, empty, malformed or not an object: refused);
+  // a leading UTF-8 byte order mark is skipped.
   static nlohmann::json parse_file(const std::string& file);
   // Parses TEXT the same way; NAME stands for the file in messages.
   static nlohmann::json parse_text(const std::string& text, const std::string& name);

@@ -92,6 +92,13 @@ TEST_P(BadInput, ExitsWithOneLineNamingItAndWritesNothing) {
 constexpr const char* kBadRobot =
     R"({"gravity": 9.81, "torso": {"length": 0.42, "mass": 53, "inertia": 3.7541, "com": [0]}})";
 
+// A CSV whose rows are out of time order (the third before the second), and one with only
+// its header.
+constexpr const char* kRowsOutOfOrder =
+    "t,x,y,psi,q1,q2,q3,q4,q5,q6\n0,0,1,0,0,0,0,0,0,0\n0.2,0,1,0,0,0,0,0,0,0\n"
+    "0.1,0,1,0,0,0,0,0,0,0\n";
+constexpr const char* kHeaderOnly = "t,x,y,psi,q1,q2,q3,q4,q5,q6\n";
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
     ::testing::Values(
@@ -183,14 +190,28 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"RenderCsvTruncated", "render --csv @case --out @dir/frames",
                 "@case: line 3: 1 cells, the header has 2", "t,x\n0,1\n0.1"},
         BadCall{"RenderCsvNonFinite", "render --csv @case --out @dir/frames",
-                "@case: line 2, column 'x': 'nan' is not a finite number",
+                "@case: line 2: column 'x': 'nan' is not a finite number",
                 "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,flight,nan,1,0,0,0,0,0,0,0\n"},
-        BadCall{"RenderCsvBadPhase", "render --csv @case --out @dir/frames",
-                "@case: column 'phase', row 1: 'walking'",
-                "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,walking,0,1,0,0,0,0,0,0,0\n"},
+        BadCall{
+            "RenderCsvBadPhase", "render --csv @case --out @dir/frames",
+            "@case: line 2: column 'phase': 'walking' is not flight, single1, single2 or double",
+            "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,walking,0,1,0,0,0,0,0,0,0\n"},
         BadCall{"RenderTimeNotIncreasing", "render --csv @case --out @dir/frames",
-                "@case: column 't' does not increase at row 2",
+                "@case: line 3: column 't': 0 is not greater than 0 on line 2 (rows out of order)",
                 "t,x,y,psi,q1,q2,q3,q4,q5,q6\n0,0,1,0,0,0,0,0,0,0\n0,0,1,0,0,0,0,0,0,0\n"},
+        BadCall{"RenderRowsOutOfOrder", "render --csv @case --out @dir/frames",
+                "@case: line 4: column 't': 0.1 is not greater than 0.2 on line 3 (rows out of "
+                "order)",
+                kRowsOutOfOrder},
+        BadCall{"RenderHeaderOnly", "render --csv @case --out @dir/frames",
+                "@case: has no rows, only the header", kHeaderOnly},
+        BadCall{"RenderBadPhaseAfterBlankLine", "render --csv @case --out @dir/frames",
+                "@case: line 4: column 'phase': 'walking' is not",
+                "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,flight,0,1,0,0,0,0,0,0,0\n\n"
+                "0.1,walking,0,1,0,0,0,0,0,0,0\n"},
+        BadCall{"RenderMissingColumn", "render --csv @case --out @dir/frames",
+                "@case: column 'q6': not in the header",
+                "t,x,y,psi,q1,q2,q3,q4,q5\n0,0,1,0,0,0,0,0,0\n"},
         BadCall{"RenderOutIsAFile", "render --csv @csv --out @file",
                 "@file: cannot create the directory"},
         BadCall{"RenderIntoEarlierFramesWithBadFps", "render --csv @csv --out @dir/frames --fps 0",
@@ -213,6 +234,17 @@ INSTANTIATE_TEST_SUITE_P(
                 "@dir: is a folder, not a file"},
         BadCall{"PlotOutIsAFolder", "plot --csv @csv --columns q1 --out @dir/frames",
                 "cannot write @dir/frames"},
+        BadCall{"PlotRowsOutOfOrder", "plot --csv @case --columns q1 --out @dir/p.png",
+                "@case: line 4: column 't': 0.1 is not greater than 0.2 on line 3 (rows out of "
+                "order)",
+                kRowsOutOfOrder},
+        BadCall{"PlotRowsOutOfOrderAgainstAnotherX",
+                "plot --csv @case --columns q1 --x x --out @dir/p.png",
+                "@case: line 4: column 't': 0.1 is not greater than 0.2", kRowsOutOfOrder},
+        BadCall{"PlotHeaderOnly", "plot --csv @case --columns q1 --out @dir/p.png",
+                "@case: has no rows, only the header", kHeaderOnly},
+        BadCall{"PlotBomOnly", "plot --csv @case --columns q1 --out @dir/p.png", "@case: is empty",
+                "\xEF\xBB\xBF"},
         BadCall{"PlotOutInMissingFolder", "plot --csv @csv --columns q1 --out @nodir/p.png",
                 "cannot write @nodir/p.png"},
         BadCall{"PlotLogWithValue", "plot --csv @csv --columns q1 --out @dir/p.png --log=yes",

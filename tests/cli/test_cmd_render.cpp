@@ -78,6 +78,28 @@ TEST_F(CmdRender, PlotsColumnsOnLinearAndLogAxes) {
   }
 }
 
+TEST_F(CmdRender, ReadsACsvThatStartsWithAByteOrderMark) {
+  const std::string bom = dir_.file("bom.csv", "\xEF\xBB\xBF" + test::slurp(csv_));
+  for (const std::string& csv : {csv_, bom}) {
+    const auto r =
+        run_command(kExe + " plot --csv " + csv + " --columns q1 --title T --out " +
+                    path(csv == bom ? "bom.png" : "plain.png") + " --width 200 --height 100");
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  EXPECT_EQ(test::slurp(path("bom.png")), test::slurp(path("plain.png")));
+  const auto r = run_command(kExe + " render --csv " + bom + " --out " + path("frames") +
+                             " --width 160 --height 90 --fps 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote 4 frames (160x90) to " + path("frames") + "\n");
+}
+
+TEST_F(CmdRender, PlotAcceptsAnUpperCasePngExtension) {
+  const auto r = run_command(kExe + " plot --csv " + csv_ + " --columns q1 --out " +
+                             path("PLOT.PNG") + " --width 200 --height 100");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(test::slurp(path("PLOT.PNG")).substr(0, 4), "\x89PNG");
+}
+
 struct BadArgs {
   const char* name;
   const char* args;     // after the command; CSV and OUT stand for walk.csv and the output
@@ -129,17 +151,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"RenderMissingGhost", "render --csv CSV --out OUT --ghost /nonexistent.csv",
                 "/nonexistent.csv: cannot be read"},
         BadArgs{"RenderGhostWithoutSuffixedColumns",
-                "render --csv CSV --out OUT --ghost CSV --ghost-suffix _b2d", "no column 'x_b2d'"},
-        BadArgs{"RenderNotATrajectory", "render --csv TORSO --out OUT", "no column 'x'"},
+                "render --csv CSV --out OUT --ghost CSV --ghost-suffix _b2d",
+                "walk.csv: column 'x_b2d': not in the header"},
+        BadArgs{"RenderNotATrajectory", "render --csv TORSO --out OUT",
+                "torso.csv: column 'x': not in the header"},
         BadArgs{"RenderUnwritableOut", "render --csv CSV --out BLOCKED",
                 "cannot create the directory"},
         BadArgs{"RenderBadRobot", "render --csv CSV --out OUT --robot /nonexistent.json",
                 "/nonexistent.json: cannot be read"},
         BadArgs{"RenderMissingOut", "render --csv CSV", "the option '--out' is required"},
         BadArgs{"PlotUnknownColumn", "plot --csv CSV --columns q1,nope --out OUT.png",
-                "no column 'nope'"},
+                "walk.csv: column 'nope': not in the header"},
         BadArgs{"PlotUnknownX", "plot --csv CSV --columns q1 --x nope --out OUT.png",
-                "no column 'nope'"},
+                "walk.csv: column 'nope': not in the header"},
         BadArgs{"PlotEmptyColumnName", "plot --csv CSV --columns q1,,q2 --out OUT.png",
                 "--columns: 'q1,,q2' has an empty name"},
         BadArgs{"PlotLogOfNonPositive", "plot --csv CSV --columns fy1,n1 --log --out OUT.png",

@@ -14,8 +14,7 @@ namespace {
 const std::string kHeader = "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2\n";
 
 render::Trajectory parse(const std::string& rows, const std::string& header = kHeader) {
-  return render::Trajectory::from_table(sim::CsvTable::parse(header + rows, "test.csv"),
-                                        "test.csv");
+  return render::Trajectory::from_table(sim::CsvTable::parse(header + rows, "test.csv"));
 }
 
 TEST(Trajectory, InterpolatesLinearlyBetweenRows) {
@@ -92,7 +91,7 @@ TEST(Trajectory, SuffixSelectsAnotherSetOfColumns) {
       "t,x,y,psi,q1,q2,q3,q4,q5,q6,x_b2d,y_b2d,psi_b2d,q1_b2d,q2_b2d,q3_b2d,q4_b2d,q5_b2d,q6_b2d\n";
   const render::Trajectory tr = render::Trajectory::from_table(
       sim::CsvTable::parse(header + "0,1,2,3,4,5,6,7,8,9,10,20,30,40,50,60,70,80,90\n", "c.csv"),
-      "c.csv", "_b2d");
+      "_b2d");
   for (int k = 0; k < 9; ++k) EXPECT_EQ(tr.at(0).q(k), 10.0 * (k + 1)) << k;
 }
 
@@ -107,11 +106,14 @@ void expect_refused(const std::string& rows, const std::string& header, const st
 
 TEST(Trajectory, MalformedCsvIsRefusedWithTheReason) {
   const std::string row = "0,flight,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
-  expect_refused("0,0,1,0,0,0,0,0,0\n", "t,x,y,psi,q1,q2,q3,q4,q5\n", "no column 'q6'");
-  expect_refused("", kHeader, "test.csv: no rows");
-  expect_refused(row + row, kHeader, "column 't' does not increase at row 2");
+  expect_refused("0,0,1,0,0,0,0,0,0\n", "t,x,y,psi,q1,q2,q3,q4,q5\n",
+                 "test.csv: column 'q6': not in the header");
+  expect_refused("", kHeader, "test.csv: has no rows, only the header");
+  expect_refused(row + row, kHeader,
+                 "test.csv: line 3: column 't': 0 is not greater than 0 on line 2 (rows out of "
+                 "order)");
   expect_refused("0,walking,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n", kHeader,
-                 "column 'phase', row 1: 'walking' is not");
+                 "test.csv: line 2: column 'phase': 'walking' is not");
 }
 
 }  // namespace
