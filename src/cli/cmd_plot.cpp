@@ -1,5 +1,7 @@
 // biped9 plot: CSV columns against one column (t by default) as a PNG line plot, the contact
 // phases shaded when the CSV has them and x is t.
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -42,6 +44,13 @@ std::string axis_label(const std::vector<std::string>& columns, bool name_it) {
   return units;
 }
 
+bool ends_with_png(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  return ext.size() == 4 && std::equal(ext.begin(), ext.end(), ".png", [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == b;
+         });
+}
+
 }  // namespace
 
 int run_plot(const std::vector<std::string>& args) {
@@ -50,7 +59,7 @@ int run_plot(const std::vector<std::string>& args) {
                         "input CSV")("columns",
                                      po::value<std::string>()->required()->value_name("a,b,..."),
                                      "columns to plot against x")(
-      "out", po::value<std::string>()->required()->value_name("PNG"), "output image")(
+      "out", po::value<std::string>()->required()->value_name("FILE.png"), "output image (PNG)")(
       "x", po::value<std::string>()->default_value("t")->value_name("COLUMN"), "x axis column")(
       "title", po::value<std::string>()->value_name("T"), "title (default: the CSV's name)")(
       "log", "logarithmic y axis");
@@ -61,6 +70,9 @@ int run_plot(const std::vector<std::string>& args) {
     return 0;
 
   const ImageSize size = image_size_from(vm);
+  const std::string out = vm["out"].as<std::string>();
+  if (!ends_with_png(out))
+    throw InputError("--out: '" + out + "' does not end in .png (it is a PNG)");
   const std::string file = vm["csv"].as<std::string>();
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());
   const std::string x_column = vm["x"].as<std::string>();
@@ -84,7 +96,6 @@ int run_plot(const std::vector<std::string>& args) {
     spec.phases = render::phase_spans(x, render::read_phases(table));
 
   render::Renderer renderer(size.width, size.height);
-  const std::string out = vm["out"].as<std::string>();
   render::write_plot(renderer, spec, out);
   std::cout << "wrote " << out << "\n";
   return 0;

@@ -233,7 +233,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"PlotCsvFolder", "plot --csv @dir --columns q1 --out @dir/p.png",
                 "@dir: is a folder, not a file"},
         BadCall{"PlotOutIsAFolder", "plot --csv @csv --columns q1 --out @dir/frames",
-                "cannot write @dir/frames"},
+                "--out: '@dir/frames' does not end in .png (it is a PNG)"},
+        BadCall{"PlotOutJpeg", "plot --csv @csv --columns q1 --out @dir/x.jpg",
+                "--out: '@dir/x.jpg' does not end in .png (it is a PNG)"},
         BadCall{"PlotRowsOutOfOrder", "plot --csv @case --columns q1 --out @dir/p.png",
                 "@case: line 4: column 't': 0.1 is not greater than 0.2 on line 3 (rows out of "
                 "order)",
