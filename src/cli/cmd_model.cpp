@@ -1,4 +1,5 @@
 // biped9 model: the terms of (49) at one state, as one JSON object on stdout.
+#include <cmath>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,25 @@ nlohmann::json list(const V& v) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
   return out;
+}
+
+// Whether every number in J is finite (nlohmann would print NaN and inf as null).
+bool all_finite(const nlohmann::ordered_json& j) {
+  if (j.is_number_float()) return std::isfinite(j.get<double>());
+  for (const auto& e : j)
+    if (!all_finite(e)) return false;
+  return true;
+}
+
+// Refuses a state whose printed terms are not all finite, naming the option they come from:
+// H, g, Jc, the toes, the CoM and the potential energy depend on q alone, the rest on q̇ too.
+void require_finite(const nlohmann::ordered_json& out) {
+  for (const char* key : {"H", "g", "Jc", "toes", "com", "potential_energy"})
+    if (!all_finite(out[key]))
+      throw InputError(std::string("--q: ") + key + " is not finite (the values are too large)");
+  for (const char* key : {"kinetic_energy", "C_qd", "Jcdot_qd"})
+    if (!all_finite(out[key]))
+      throw InputError(std::string("--qd: ") + key + " is not finite (the values are too large)");
 }
 
 }  // namespace
@@ -61,6 +81,7 @@ int run_model(const std::vector<std::string>& args) {
   out["com"] = list(e.com);
   out["kinetic_energy"] = e.kinetic;
   out["potential_energy"] = e.potential;
+  require_finite(out);
   std::cout << out.dump(2) << "\n";
   return 0;
 }
