@@ -6,7 +6,6 @@
 #include "report/report.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -89,15 +88,12 @@ std::string report_date() {
   return text;
 }
 
-// Names become file names: letters, digits, '.', '_', '-', not starting with '.'.
-void check_name(const std::string& option, const std::string& name) {
-  const bool ok =
-      !name.empty() && name.front() != '.' && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-      });
-  if (!ok)
-    throw InputError("--scenario: " + option + ": the name '" + name +
-                     "' must be letters, digits, '.', '_' or '-' (it names the report's files)");
+// Names become file names (sim::name_problem). A file's `name` field is checked when it is
+// loaded; a name taken from the file's stem is checked here.
+void check_name(const std::string& source, const std::string& name) {
+  if (const std::string why = sim::name_problem(name); !why.empty())
+    throw InputError(source + ": the scenario's name '" + name +
+                     "' (the file's stem; set the field name) " + why);
 }
 
 Plan validate(const ReportOptions& o) {

@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -103,6 +104,20 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
 
 }  // namespace
 
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxNameLength)
+    return "must be at most " + std::to_string(kMaxNameLength) + " characters (got " +
+           std::to_string(name.size()) + "): it names output files";
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
+      return "must hold only letters, digits, '.', '_' and '-', characters safe in a file name "
+             "(got '" +
+             std::string(1, c) + "')";
+  if (name.front() == '.') return "must not start with '.' (it names output files: a hidden one)";
+  return "";
+}
+
 const std::vector<std::string>& builtin_scenarios() {
   static const std::vector<std::string> names = {"torso", "torso-offset", "flight",
                                                  "step",  "walk",         "jump"};
@@ -123,6 +138,8 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const ScenarioKind kind = kind_of(f);
   Scenario s = builtin(kind == ScenarioKind::torso ? "torso" : kind_name(kind));
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
+  if (f.has("name"))
+    if (const std::string why = name_problem(s.name); !why.empty()) f.fail("name", why);
   s.source = file;
   if (f.has("duration")) s.duration = positive_at_most(f, "duration", kMaxDuration);
   if (f.has("output_dt")) s.settings.output_dt = f.in_range("output_dt", kMinOutputDt, 1.0);

@@ -17,6 +17,8 @@ constexpr double kMinOutputDt = 1e-4;    // s between rows: at most a million ro
 constexpr double kMaxBaumgarte = 1e3;    // rad/s: beyond it the drift correction is stiff
 constexpr double kMinStepDt = 1e-6;      // s: the integrator's (first) step
 constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
+// A scenario's name names output files (biped9 report's data/NAME.csv, frames/NAME/).
+constexpr std::size_t kMaxNameLength = 64;
 
 enum class ScenarioKind { torso, flight, step, walk, jump };
 
@@ -37,6 +39,11 @@ struct Scenario {
   WalkParams walk;
   JumpParams jump;
 };
+
+// What is wrong with NAME as a scenario name, "" when nothing: at most kMaxNameLength
+// characters, only letters, digits, '.', '_' and '-' (safe in a file name on every system),
+// not starting with '.' (a hidden file).
+std::string name_problem(const std::string& name);
 
 const std::vector<std::string>& builtin_scenarios();
 // A built-in name, else a file path; throws InputError for neither.

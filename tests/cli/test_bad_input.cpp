@@ -92,6 +92,9 @@ TEST_P(BadInput, ExitsWithOneLineNamingItAndWritesNothing) {
 constexpr const char* kBadRobot =
     R"({"gravity": 9.81, "torso": {"length": 0.42, "mass": 53, "inertia": 3.7541, "com": [0]}})";
 
+// A flight scenario named with 300 letters: too long for a file name on most systems.
+const std::string kLongName =
+    R"({"kind": "flight", "duration": 0.01, "name": ")" + std::string(300, 'a') + "\"}";
 // A CSV whose rows are out of time order (the third before the second), and one with only
 // its header.
 constexpr const char* kRowsOutOfOrder =
@@ -151,6 +154,16 @@ INSTANTIATE_TEST_SUITE_P(
                 "--duration: must be above 0 and at most 100 s"},
         BadCall{"SimulateLongDuration", "simulate --scenario flight --duration 1000",
                 "--duration: must be above 0 and at most 100 s"},
+        BadCall{"SimulateLongName", "simulate --scenario @case --csv @dir/old.csv",
+                "@case: name: must be at most 64 characters (got 300)", kLongName.c_str()},
+        BadCall{"SimulateHiddenName", "simulate --scenario @case --csv @dir/old.csv",
+                "@case: name: must not start with '.'", R"({"kind": "flight", "name": ".hidden"})"},
+        BadCall{"SimulateNameWithSlash", "simulate --scenario @case",
+                "@case: name: must hold only letters, digits, '.', '_' and '-', characters safe in "
+                "a file name (got '/')",
+                R"({"kind": "flight", "name": "a/b"})"},
+        BadCall{"SimulateEmptyName", "simulate --scenario @case", "@case: name: must not be empty",
+                R"({"kind": "flight", "name": ""})"},
         BadCall{"SimulateInfiniteDuration", "simulate --scenario flight --duration inf",
                 "--duration: 'inf' is not finite"},
         BadCall{"SimulateOverflowingDuration", "simulate --scenario flight --duration 1e999",
@@ -322,6 +335,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"ReportScenarioField", "report --scenario @case --out @dir/r",
                 "@case: crouch_height = 1.2: must be below stand_height",
                 R"({"kind": "jump", "crouch_height": 1.2})"},
+        BadCall{"ReportLongName", "report --scenario @case --out @dir/r",
+                "@case: name: must be at most 64 characters (got 300)", kLongName.c_str()},
+        BadCall{"ReportHiddenName", "report --scenario @case --out @dir/r",
+                "@case: name: must not start with '.'", R"({"kind": "flight", "name": ".hidden"})"},
         BadCall{"ReportScenarioTruncated", "report --scenario torso @case --out @dir/r",
                 "@case: kind: malformed JSON", R"({"kind": "wal)"},
         BadCall{"ReportScenarioWithoutValue", "report --out @dir/r --scenario", "'--scenario'"},
