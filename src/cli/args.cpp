@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 namespace biped9::cli {
@@ -49,6 +50,12 @@ double parse_number(const std::string& option, const std::string& text) {
     throw InputError("--" + option + ": '" + text + "' is not a number");
   if (!std::isfinite(x)) throw InputError("--" + option + ": '" + text + "' is not finite");
   return x;
+}
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
 }
 
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text, int size) {

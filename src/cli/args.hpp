@@ -33,5 +33,7 @@ bool parse_options(const std::string& command, const std::string& usage,
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text, int size);
 // One finite number; `option` names the option in the error.
 double parse_number(const std::string& option, const std::string& text);
+// A limit or a value for --help and messages, shortest form ("0.001", "100", "1e-06").
+std::string format_number(double x);
 
 }  // namespace biped9::cli

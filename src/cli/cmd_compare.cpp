@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/robot_option.hpp"
+#include "cli/scenario_option.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "sim/csv.hpp"
@@ -23,7 +24,9 @@ namespace {
 
 using ragdoll::VectorQ;
 
+constexpr double kMinDuration = 1e-3;   // s: one sample
 constexpr double kMaxDuration = 100.0;  // s: the rows are held in memory
+constexpr int kMaxSubsteps = 1000, kMaxIterations = 10000;
 
 template <class V>
 nlohmann::ordered_json list(const V& v) {
@@ -302,9 +305,9 @@ int run_compare(const std::vector<std::string>& args) {
   double duration = local ? 1.0 : file.duration;
   if (vm.count("duration")) {
     duration = parse_number("duration", vm["duration"].as<std::string>());
-    if (!(duration >= 1e-3 && duration <= kMaxDuration))
-      throw InputError("--duration: must be between 0.001 and 100 s, got " +
-                       vm["duration"].as<std::string>());
+    if (!(duration >= kMinDuration && duration <= kMaxDuration))
+      throw InputError("--duration: must be between " + format_number(kMinDuration) + " and " +
+                       format_number(kMaxDuration) + " s, got " + vm["duration"].as<std::string>());
   }
   for (const char* opt : {"q0", "qd0"})
     if (gait && vm.count(opt))
@@ -320,11 +323,12 @@ int run_compare(const std::vector<std::string>& args) {
                                    : flight ? ragdoll::flight_default_qd0()
                                             : VectorQ::Zero().eval());
   ragdoll::RagdollSettings settings;
-  settings.substeps = bounded_count(vm, "substeps", 1000);
-  settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);
-  settings.iterations.position = bounded_count(vm, "position-iterations", 10000);
-  settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", 10000);
+  settings.substeps = bounded_count(vm, "substeps", kMaxSubsteps);
+  settings.iterations.velocity = bounded_count(vm, "velocity-iterations", kMaxIterations);
+  settings.iterations.position = bounded_count(vm, "position-iterations", kMaxIterations);
+  settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", kMaxIterations);
   const model::Robot robot = robot_from(vm);
+  if (gait && vm.count("duration")) check_plan_duration(file, robot, duration);
 
   std::string json;
   bool pass;

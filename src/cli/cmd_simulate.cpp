@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/robot_option.hpp"
+#include "cli/scenario_option.hpp"
 #include "sim/run.hpp"
 
 namespace biped9::cli {
@@ -29,12 +30,14 @@ int run_simulate(const std::vector<std::string>& args) {
   if (vm.count("duration")) {
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
-      throw InputError("--duration: must be above 0 and at most 100 s");
+      throw InputError("--duration: must be above 0 and at most " +
+                       format_number(sim::kMaxDuration) + " s");
+    check_plan_duration(s, robot, s.duration);
   }
   if (vm.count("output-dt")) {
     s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
     if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
-      throw InputError("--output-dt: must be from 0.0001 to 1 s");
+      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) + " to 1 s");
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;

@@ -206,32 +206,51 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
   return scenario_of(JsonFields::parse_text(text, name), name);
 }
 
-GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
-  const std::string& where = s.source.empty() ? s.name : s.source;
-  GaitPlan plan;
+namespace {
+
+// The plan, its duration not checked.
+GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
   switch (s.kind) {
     case ScenarioKind::step:
-      plan = plan_step(robot, s.step, where);
-      break;
+      return plan_step(robot, s.step, where);
     case ScenarioKind::walk:
-      plan = plan_walk(robot, s.walk, where);
-      break;
+      return plan_walk(robot, s.walk, where);
     case ScenarioKind::jump:
-      plan = plan_jump(robot, s.jump, where);
-      break;
+      return plan_jump(robot, s.jump, where);
     default:
       throw InputError(where + ": not a gait scenario");
   }
+}
+
+double length_of(const GaitPlan& plan) {
   double length = 0.0;
   for (const GaitPhase& ph : plan.phases) length += ph.duration;
+  return length;
+}
+
+}  // namespace
+
+GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
+  const std::string& where = s.source.empty() ? s.name : s.source;
+  GaitPlan plan = gait_plan(s, robot, where);
+  const double length = length_of(plan);
+  char text[128];
   if (s.duration == 0.0 && length > kMaxDuration) {
-    char text[96];
     std::snprintf(text, sizeof text,
                   ": the plan lasts %g s, more than %g s (set a shorter duration)", length,
                   kMaxDuration);
     throw InputError(where + text);
   }
+  if (longer_than_plan(s.duration, length)) {
+    std::snprintf(text, sizeof text, ": duration: %g s is longer than the plan (%g s)", s.duration,
+                  length);
+    throw InputError(where + text);
+  }
   return plan;
+}
+
+double plan_length(const Scenario& s, const model::Robot& robot) {
+  return length_of(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
 }
 
 }  // namespace biped9::sim

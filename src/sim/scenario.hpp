@@ -54,7 +54,14 @@ Scenario load_scenario(const std::string& file);
 Scenario load_scenario_text(const std::string& text, const std::string& name);
 
 // The gait plan of a step, walk or jump scenario (validated, reachable, at most kMaxDuration
-// long unless the scenario's duration cuts it).
+// long unless the scenario's duration cuts it). A duration longer than the plan is refused
+// ("FILE: duration: 9 s is longer than the plan (5.3 s)").
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
+// The planned length of the gait scenario S, s (its duration not applied).
+double plan_length(const Scenario& s, const model::Robot& robot);
+// Whether DURATION runs past a plan of LENGTH (s), beyond the rounding of the phases' sum.
+inline bool longer_than_plan(double duration, double length) {
+  return duration > length + 1e-9;
+}
 
 }  // namespace biped9::sim

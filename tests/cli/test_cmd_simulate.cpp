@@ -104,6 +104,34 @@ TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
       << r.err;
 }
 
+TEST(CmdSimulate, ADurationShorterThanThePlanCutsTheRun) {
+  const auto r = run_command(kExe + " simulate --scenario walk --duration 1 --output-dt 0.1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(sim::CsvTable::parse(r.out, "walk").numbers("t").back(), 1.0);
+  // The rows of the whole 5.3 s plan up to 1 s, and no more.
+  const auto all = run_command(kExe + " simulate --scenario walk --output-dt 0.1");
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_EQ(all.out.substr(0, r.out.size()), r.out);
+  EXPECT_NEAR(sim::CsvTable::parse(all.out, "walk").numbers("t").back(), 5.3, 1e-9);
+  // The plan's own length (the step's touchdown at 0.7 s) is not longer than the plan.
+  const auto whole = run_command(kExe + " simulate --scenario step --output-dt 0.1");
+  const auto same = run_command(kExe + " simulate --scenario step --output-dt 0.1 --duration 0.7");
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(same.out, whole.out);
+}
+
+TEST(CmdSimulate, ScenarioAndRobotFilesMayStartWithAByteOrderMark) {
+  test::TempDir dir;
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string scenario =
+      dir.file("bom.json", bom + R"({"kind": "flight", "duration": 0.01, "name": "bom"})");
+  const std::string robot =
+      dir.file("robot.json", bom + slurp(std::string(BIPED9_ASSETS) + "/robots/table2.json"));
+  const auto r = run_command(kExe + " simulate --scenario " + scenario + " --robot " + robot);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, run_command(kExe + " simulate --scenario flight --duration 0.01").out);
+}
+
 TEST(CmdSimulate, UnwritableCsvIsRefused) {
   const auto r = run_command(kExe + " simulate --scenario step --csv /nonexistent/dir/x.csv");
   EXPECT_EQ(r.status, 2);
