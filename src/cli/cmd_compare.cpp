@@ -259,29 +259,35 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
 int run_compare(const std::vector<std::string>& args) {
   const ragdoll::RagdollSettings defaults;
   po::options_description options("options");
+  const std::string counts = ", 1 to ";
   options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
                         "flight, standing, step, walk, jump or a scenario file")(
       "duration", po::value<std::string>()->value_name("S"),
-      "simulated time, s (whole 1 ms samples; default 1, gaits: the plan's)")(
-      "q0", po::value<std::string>()->value_name("9 values"),
-      "flight, standing: initial q (m, rad); default: the scenario's")(
+      ("simulated time, s, from " + format_number(kMinDuration) + " to " +
+       format_number(kMaxDuration) +
+       " (whole 1 ms samples; default 1; gaits: the plan's, and at most that)")
+          .c_str())("q0", po::value<std::string>()->value_name("9 values"),
+                    "flight, standing: initial q (m, rad); default: the scenario's")(
       "qd0", po::value<std::string>()->value_name("9 values"),
       "flight, standing: initial q̇ (m/s, rad/s); default: the scenario's")(
       "substeps", po::value<int>()->default_value(defaults.substeps),
-      "Box2D steps per 1 ms sample")("velocity-iterations",
-                                     po::value<int>()->default_value(defaults.iterations.velocity),
-                                     "Box2D velocity iterations")(
+      ("Box2D steps per 1 ms sample" + counts + std::to_string(kMaxSubsteps)).c_str())(
+      "velocity-iterations", po::value<int>()->default_value(defaults.iterations.velocity),
+      ("Box2D velocity iterations" + counts + std::to_string(kMaxIterations)).c_str())(
       "position-iterations", po::value<int>()->default_value(defaults.iterations.position),
-      "Box2D position iterations")(
+      ("Box2D position iterations" + counts + std::to_string(kMaxIterations)).c_str())(
       "weld-velocity-iterations",
       po::value<int>()->default_value(defaults.weld_velocity_iterations),
-      "Box2D velocity iterations while a new weld settles (2 ms)")(
-      "csv", po::value<std::string>()->value_name("FILE"), "one row per sample")(
+      ("Box2D velocity iterations while a new weld settles (2 ms)" + counts +
+       std::to_string(kMaxIterations))
+          .c_str())("csv", po::value<std::string>()->value_name("FILE"), "one row per sample")(
       "json", po::value<std::string>()->value_name("FILE"),
       "settings and metrics (default: stdout)");
   add_robot_option(options);
   po::variables_map vm;
-  if (!parse_options("compare", "--scenario NAME|FILE [--robot FILE] [--csv FILE] [--json FILE]",
+  if (!parse_options("compare",
+                     "--scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] [--robot FILE] "
+                     "[--csv FILE] [--json FILE] [Box2D options]",
                      options, args, vm))
     return 0;
 

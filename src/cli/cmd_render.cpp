@@ -9,6 +9,12 @@
 #include "render/animation.hpp"
 
 namespace biped9::cli {
+namespace {
+
+// More frames than the simulator's 1 ms rows would repeat them.
+constexpr double kMaxFps = 1000;
+
+}  // namespace
 
 int run_render(const std::vector<std::string>& args) {
   po::options_description options("options");
@@ -17,8 +23,9 @@ int run_render(const std::vector<std::string>& args) {
       "out", po::value<std::string>()->required()->value_name("DIR"),
       "output directory (created if needed)")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
-      "frames per second of trajectory time")("ghost", po::value<std::string>()->value_name("CSV"),
-                                              "second trajectory drawn translucent over the first")(
+      ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps)).c_str())(
+      "ghost", po::value<std::string>()->value_name("CSV"),
+      "second trajectory drawn translucent over the first")(
       "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
       "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)");
   add_image_size_options(options);
@@ -31,9 +38,8 @@ int run_render(const std::vector<std::string>& args) {
   animation.width = size.width;
   animation.height = size.height;
   animation.fps = parse_number("fps", vm["fps"].as<std::string>());
-  // More frames than the simulator's 1 ms rows would repeat them.
-  if (!(animation.fps > 0 && animation.fps <= 1000))
-    throw InputError("--fps: must be above 0 and at most 1000");
+  if (!(animation.fps > 0 && animation.fps <= kMaxFps))
+    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
   const model::Robot robot = robot_from(vm);

@@ -35,13 +35,11 @@ int run_report(const std::vector<std::string>& args) {
       "the report's folder (replaced whole once the new report is complete)")(
       "baseline", po::value<std::string>()->value_name("DIR"),
       "an earlier report to compare with: check deltas, changed frames and plots")(
-      "width",
-      po::value<std::string>()->default_value(std::to_string(defaults.width))->value_name("W"),
-      "frame width, pixels")(
-      "height",
-      po::value<std::string>()->default_value(std::to_string(defaults.height))->value_name("H"),
-      "frame height, pixels")("fps", po::value<std::string>()->default_value("30")->value_name("F"),
-                              "frames per second of simulated time");
+      "fps", po::value<std::string>()->default_value("30")->value_name("F"),
+      ("frames per second of simulated time, above 0, at most " + format_number(report::kMaxFps))
+          .c_str());
+  const ImageSizeLimits limits{report::kMinImageSize, report::kMaxImageSize};
+  add_image_size_options(options, {defaults.width, defaults.height}, limits, "frame");
   add_robot_option(options);
   po::variables_map vm;
   if (!parse_options("report",
@@ -55,10 +53,13 @@ int run_report(const std::vector<std::string>& args) {
   if (vm.count("robot")) o.robot = vm["robot"].as<std::string>();
   o.out = vm["out"].as<std::string>();
   if (vm.count("baseline")) o.baseline = vm["baseline"].as<std::string>();
-  const ImageSize size = image_size_from(vm);
+  const ImageSize size = image_size_from(vm, limits);
   o.width = size.width;
   o.height = size.height;
   o.fps = parse_number("fps", vm["fps"].as<std::string>());
+  if (!(o.fps > 0 && o.fps <= report::kMaxFps))
+    throw InputError("--fps: must be above 0 and at most " + format_number(report::kMaxFps) +
+                     ", got " + format_number(o.fps));
   o.progress = isatty(STDERR_FILENO);
   o.cancel = &g_cancel;
 

@@ -16,11 +16,17 @@ int run_simulate(const std::vector<std::string>& args) {
   options.add_options()(
       "scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
       "torso, torso-offset, flight, step, walk, jump, or a scenario file (JSON, see README)")(
-      "duration", po::value<std::string>()->value_name("S"), "simulated time, s")(
-      "q0", po::value<std::string>()->value_name("9 values"), "flight: initial q (m, rad)")(
+      "duration", po::value<std::string>()->value_name("S"),
+      ("simulated time, s: above 0, at most " + format_number(sim::kMaxDuration) +
+       " (gaits: at most the plan's length; shorter cuts the run)")
+          .c_str())("q0", po::value<std::string>()->value_name("9 values"),
+                    "flight: initial q (m, rad)")(
       "qd0", po::value<std::string>()->value_name("9 values"), "flight: initial q̇ (m/s, rad/s)")(
-      "output-dt", po::value<std::string>()->value_name("S"), "time between CSV rows (0.001)")(
-      "csv", po::value<std::string>()->value_name("FILE"), "CSV output (default: stdout)");
+      "output-dt", po::value<std::string>()->value_name("S"),
+      ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
+       " to 1 (default 0.001)")
+          .c_str())("csv", po::value<std::string>()->value_name("FILE"),
+                    "CSV output (default: stdout)");
   add_robot_option(options);
   po::variables_map vm;
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;

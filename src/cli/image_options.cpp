@@ -2,31 +2,35 @@
 
 #include <cmath>
 
-#include "render/renderer.hpp"
-
 namespace biped9::cli {
 namespace {
 
-int parse_size(const po::variables_map& vm, const std::string& option) {
+int parse_size(const po::variables_map& vm, const std::string& option, ImageSizeLimits limits) {
   const std::string& text = vm[option].as<std::string>();
   const double x = parse_number(option, text);
-  if (x != std::floor(x) || x < 1 || x > render::Renderer::kMaxSize)
-    throw InputError("--" + option + ": '" + text + "' is not a whole number from 1 to " +
-                     std::to_string(render::Renderer::kMaxSize));
+  if (x != std::floor(x) || x < limits.min || x > limits.max)
+    throw InputError("--" + option + ": '" + text + "' is not a whole number from " +
+                     std::to_string(limits.min) + " to " + std::to_string(limits.max));
   return static_cast<int>(x);
 }
 
 }  // namespace
 
-void add_image_size_options(po::options_description& options) {
-  options.add_options()("width", po::value<std::string>()->default_value("1280")->value_name("W"),
-                        "image width, pixels")(
-      "height", po::value<std::string>()->default_value("720")->value_name("H"),
-      "image height, pixels");
+void add_image_size_options(po::options_description& options, ImageSize defaults,
+                            ImageSizeLimits limits, const std::string& what) {
+  const std::string range =
+      ", pixels, " + std::to_string(limits.min) + " to " + std::to_string(limits.max);
+  options.add_options()(
+      "width",
+      po::value<std::string>()->default_value(std::to_string(defaults.width))->value_name("W"),
+      (what + " width" + range).c_str())(
+      "height",
+      po::value<std::string>()->default_value(std::to_string(defaults.height))->value_name("H"),
+      (what + " height" + range).c_str());
 }
 
-ImageSize image_size_from(const po::variables_map& vm) {
-  return {parse_size(vm, "width"), parse_size(vm, "height")};
+ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits) {
+  return {parse_size(vm, "width", limits), parse_size(vm, "height", limits)};
 }
 
 }  // namespace biped9::cli

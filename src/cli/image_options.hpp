@@ -1,7 +1,8 @@
-// --width W --height H, shared by the commands that write images (render, plot).
+// --width W --height H, shared by the commands that write images (render, plot, report).
 #pragma once
 
 #include "cli/args.hpp"
+#include "render/renderer.hpp"
 
 namespace biped9::cli {
 
@@ -9,8 +10,14 @@ struct ImageSize {
   int width, height;  // pixels
 };
 
-void add_image_size_options(po::options_description& options);
-// Whole numbers from 1 to render::Renderer::kMaxSize; throws InputError naming the option.
-ImageSize image_size_from(const po::variables_map& vm);
+// The sizes a command accepts, pixels; --help states them.
+struct ImageSizeLimits {
+  int min = 1, max = render::Renderer::kMaxSize;
+};
+
+void add_image_size_options(po::options_description& options, ImageSize defaults = {1280, 720},
+                            ImageSizeLimits limits = {}, const std::string& what = "image");
+// Whole numbers from limits.min to limits.max; throws InputError naming the option.
+ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits = {});
 
 }  // namespace biped9::cli

@@ -1,5 +1,6 @@
 add_executable(biped9_cli_tests test_cmd_model.cpp test_cmd_simulate.cpp test_cmd_compare.cpp test_cmd_render.cpp
-                                test_reproducible.cpp test_cmd_report.cpp test_bad_input.cpp)
+                                test_reproducible.cpp test_cmd_report.cpp test_bad_input.cpp
+                                test_help.cpp)
 target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:biped9>"
                            BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
