@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
 #include "cli/robot_option.hpp"
+#include "cli/scenario_option.hpp"
 #include "report/report.hpp"
 
 namespace biped9::cli {
@@ -50,6 +51,7 @@ int run_report(const std::vector<std::string>& args) {
 
   report::ReportOptions o;
   if (vm.count("scenario")) o.scenarios = vm["scenario"].as<std::vector<std::string>>();
+  for (const std::string& n : o.scenarios) check_scenario_option(n);
   if (vm.count("robot")) o.robot = vm["robot"].as<std::string>();
   o.out = vm["out"].as<std::string>();
   if (vm.count("baseline")) o.baseline = vm["baseline"].as<std::string>();

@@ -31,6 +31,7 @@ int run_simulate(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;
 
+  check_scenario_option(vm["scenario"].as<std::string>());
   sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
   const model::Robot robot = robot_from(vm);
   if (vm.count("duration")) {

@@ -1,10 +1,23 @@
 #include "cli/scenario_option.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "sim/input_error.hpp"
 
 namespace biped9::cli {
+
+void check_scenario_option(const std::string& value) {
+  const auto& builtins = sim::builtin_scenarios();
+  if (std::find(builtins.begin(), builtins.end(), value) != builtins.end() ||
+      std::filesystem::is_regular_file(value))
+    return;
+  std::string names;
+  for (const std::string& n : builtins) names += (names.empty() ? "" : ", ") + n;
+  throw InputError("--scenario: '" + value + "' is neither a built-in scenario (" + names +
+                   ") nor a readable file");
+}
 
 void check_plan_duration(const sim::Scenario& s, const model::Robot& robot, double duration) {
   if (s.kind != sim::ScenarioKind::step && s.kind != sim::ScenarioKind::walk &&

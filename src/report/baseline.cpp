@@ -56,9 +56,10 @@ void copy_into(const fs::path& from, const fs::path& to) {
 
 Baseline load_baseline(const std::string& dir) {
   const fs::path file = fs::path(dir) / "summary.json";
-  if (!fs::is_directory(dir)) throw InputError("--baseline: '" + dir + "' is not a folder");
+  if (!fs::is_directory(dir))
+    throw InputError(dir + ": is not a folder (a baseline is an earlier report's)");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("--baseline: " + file.string() + " cannot be read");
+  if (!in) throw InputError(file.string() + ": cannot be read");
   Baseline b{dir, json::parse(in, nullptr, false)};
   const json& s = b.summary;
   const bool ok = s.is_object() && s.contains("scenarios") && s["scenarios"].is_array() &&
@@ -67,8 +68,8 @@ Baseline load_baseline(const std::string& dir) {
                            x.contains("results") && x["results"].is_array();
                   });
   if (!ok)
-    throw InputError("--baseline: " + file.string() +
-                     " is not the summary.json of a biped9 report (no scenarios with results)");
+    throw InputError(file.string() +
+                     ": is not the summary.json of a biped9 report (no scenarios with results)");
   return b;
 }
 

@@ -16,7 +16,7 @@ struct Baseline {
   nlohmann::json summary;
 };
 
-// DIR/summary.json; throws InputError naming --baseline when DIR is not a folder or its
+// DIR/summary.json; throws InputError naming DIR or the file when DIR is not a folder or its
 // summary.json is missing, malformed or not a biped9 report's.
 Baseline load_baseline(const std::string& dir);
 

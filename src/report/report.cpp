@@ -98,15 +98,15 @@ void check_name(const std::string& source, const std::string& name) {
 
 Plan validate(const ReportOptions& o) {
   Plan plan;
+  const std::string sizes =
+      std::to_string(kMinImageSize) + " to " + std::to_string(kMaxImageSize) + " pixels, got ";
   if (o.width < kMinImageSize || o.width > kMaxImageSize)
-    throw InputError("--width: must be from " + std::to_string(kMinImageSize) + " to " +
-                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.width));
+    throw InputError("frame width: must be from " + sizes + std::to_string(o.width));
   if (o.height < kMinImageSize || o.height > kMaxImageSize)
-    throw InputError("--height: must be from " + std::to_string(kMinImageSize) + " to " +
-                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.height));
+    throw InputError("frame height: must be from " + sizes + std::to_string(o.height));
   if (!(o.fps > 0 && o.fps <= kMaxFps))
-    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps) + ", got " +
-                     format_number(o.fps));
+    throw InputError("frame rate: must be above 0 and at most " + format_number(kMaxFps) +
+                     " per second, got " + format_number(o.fps));
   plan.robot = o.robot.empty() ? model::Robot::table2() : sim::load_robot(o.robot);
   plan.robot_source = o.robot.empty() ? "Table II (built-in)" : o.robot;
 
@@ -119,7 +119,10 @@ Plan validate(const ReportOptions& o) {
     check_name(n, job.scenario.name);
     for (const Job& other : plan.jobs)
       if (other.scenario.name == job.scenario.name)
-        throw InputError("--scenario: two scenarios are named '" + job.scenario.name + "'");
+        throw InputError(
+            n + ": two scenarios are named '" + job.scenario.name + "' (" +
+            (other.scenario.source.empty() ? other.scenario.name : other.scenario.source) +
+            " and this one): the report's files need distinct names");
     double duration = job.scenario.duration;
     if (job.scenario.kind != sim::ScenarioKind::torso &&
         job.scenario.kind != sim::ScenarioKind::flight) {

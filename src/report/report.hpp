@@ -24,7 +24,7 @@ struct ReportOptions {
   const std::atomic<bool>* cancel = nullptr;  // set (by a signal handler, say) to stop early
 };
 
-inline constexpr int kMinImageSize = 64, kMaxImageSize = 4096;  // pixels, --width and --height
+inline constexpr int kMinImageSize = 64, kMaxImageSize = 4096;  // pixels, frame width, height
 inline constexpr double kMaxFps = 240;
 inline constexpr int kPlotWidth = 960, kPlotHeight = 540;  // pixels
 inline constexpr int kPixelTolerance = 8;  // --baseline: channel differences up to this are equal

@@ -11,8 +11,8 @@ namespace biped9::report {
 
 class ReportDir {
  public:
-  // Throws InputError naming --out when DIR names no folder ("", ".", ".."), exists and is not
-  // a folder, or its parent cannot be created or written.
+  // Throws InputError naming DIR or its parent when DIR names no folder ("", ".", ".."),
+  // exists and is not a folder, or its parent cannot be created or written.
   explicit ReportDir(const std::filesystem::path& dir);
   ~ReportDir();
   ReportDir(const ReportDir&) = delete;

@@ -35,9 +35,9 @@ Scenario builtin(const std::string& name) {
   } else if (name == "jump") {
     s.kind = ScenarioKind::jump;
   } else {
-    throw InputError("--scenario: '" + name +
-                     "' is neither a built-in scenario (torso, "
-                     "torso-offset, flight, step, walk, jump) nor a readable file");
+    throw InputError(name +
+                     ": is neither a built-in scenario (torso, torso-offset, flight, step, walk, "
+                     "jump) nor a readable file");
   }
   return s;
 }

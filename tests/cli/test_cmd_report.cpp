@@ -195,8 +195,9 @@ class CmdReportBadInput : public ::testing::Test {
 };
 
 TEST_F(CmdReportBadInput, OutUnderARegularFile) {
-  expect_refused("--scenario torso --out " + file_ + "/report", "--out");
-  expect_refused("--scenario torso --out " + file_, "--out");
+  expect_refused("--scenario torso --out " + file_ + "/report",
+                 file_ + ": cannot create the folder");
+  expect_refused("--scenario torso --out " + file_, file_ + ": exists and is not a folder");
 }
 
 TEST_F(CmdReportBadInput, BadScenarioLeavesTheReportUntouched) {
@@ -211,7 +212,8 @@ TEST_F(CmdReportBadInput, BadSizesRobotAndBaseline) {
   expect_refused(o + " --fps 0", "--fps");
   expect_refused(o + " --fps abc", "--fps");
   expect_refused(o + " --robot " + file_, file_);
-  expect_refused(o + " --baseline " + dir_.path().string(), "--baseline");
+  expect_refused(o + " --baseline " + dir_.path().string(),
+                 (dir_.path() / "summary.json").string() + ": cannot be read");
   expect_refused(o + " --scenario torso", "two scenarios are named 'torso'");
 }
 
