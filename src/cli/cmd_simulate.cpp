@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/robot_option.hpp"
+#include "cli/scenario_option.hpp"
 #include "sim/checks.hpp"
 #include "sim/run.hpp"
 
@@ -16,26 +17,35 @@ int run_simulate(const std::vector<std::string>& args) {
   options.add_options()(
       "scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
       "torso, torso-offset, flight, step, walk, jump, or a scenario file (JSON, see README)")(
-      "duration", po::value<std::string>()->value_name("S"), "simulated time, s")(
-      "q0", po::value<std::string>()->value_name("9 values"), "flight: initial q (m, rad)")(
+      "duration", po::value<std::string>()->value_name("S"),
+      ("simulated time, s: above 0, at most " + format_number(sim::kMaxDuration) +
+       " (gaits: at most the plan's length; shorter cuts the run)")
+          .c_str())("q0", po::value<std::string>()->value_name("9 values"),
+                    "flight: initial q (m, rad)")(
       "qd0", po::value<std::string>()->value_name("9 values"), "flight: initial q̇ (m/s, rad/s)")(
-      "output-dt", po::value<std::string>()->value_name("S"), "time between CSV rows (0.001)")(
-      "csv", po::value<std::string>()->value_name("FILE"), "CSV output (default: stdout)");
+      "output-dt", po::value<std::string>()->value_name("S"),
+      ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
+       " to 1 (default 0.001)")
+          .c_str())("csv", po::value<std::string>()->value_name("FILE"),
+                    "CSV output (default: stdout)");
   add_robot_option(options);
   po::variables_map vm;
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;
 
+  check_scenario_option(vm["scenario"].as<std::string>());
   sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
   const model::Robot robot = robot_from(vm);
   if (vm.count("duration")) {
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
-      throw InputError("--duration: must be above 0 and at most 100 s");
+      throw InputError("--duration: must be above 0 and at most " +
+                       format_number(sim::kMaxDuration) + " s");
+    check_plan_duration(s, robot, s.duration);
   }
   if (vm.count("output-dt")) {
     s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
     if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
-      throw InputError("--output-dt: must be from 0.0001 to 1 s");
+      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) + " to 1 s");
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;

@@ -6,7 +6,6 @@
 #include "report/report.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -89,28 +88,25 @@ std::string report_date() {
   return text;
 }
 
-// Names become file names: letters, digits, '.', '_', '-', not starting with '.'.
-void check_name(const std::string& option, const std::string& name) {
-  const bool ok =
-      !name.empty() && name.front() != '.' && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-      });
-  if (!ok)
-    throw InputError("--scenario: " + option + ": the name '" + name +
-                     "' must be letters, digits, '.', '_' or '-' (it names the report's files)");
+// Names become file names (sim::name_problem). A file's `name` field is checked when it is
+// loaded; a name taken from the file's stem is checked here.
+void check_name(const std::string& source, const std::string& name) {
+  if (const std::string why = sim::name_problem(name); !why.empty())
+    throw InputError(source + ": the scenario's name '" + name +
+                     "' (the file's stem; set the field name) " + why);
 }
 
 Plan validate(const ReportOptions& o) {
   Plan plan;
+  const std::string sizes =
+      std::to_string(kMinImageSize) + " to " + std::to_string(kMaxImageSize) + " pixels, got ";
   if (o.width < kMinImageSize || o.width > kMaxImageSize)
-    throw InputError("--width: must be from " + std::to_string(kMinImageSize) + " to " +
-                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.width));
+    throw InputError("frame width: must be from " + sizes + std::to_string(o.width));
   if (o.height < kMinImageSize || o.height > kMaxImageSize)
-    throw InputError("--height: must be from " + std::to_string(kMinImageSize) + " to " +
-                     std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(o.height));
+    throw InputError("frame height: must be from " + sizes + std::to_string(o.height));
   if (!(o.fps > 0 && o.fps <= kMaxFps))
-    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps) + ", got " +
-                     format_number(o.fps));
+    throw InputError("frame rate: must be above 0 and at most " + format_number(kMaxFps) +
+                     " per second, got " + format_number(o.fps));
   plan.robot = o.robot.empty() ? model::Robot::table2() : sim::load_robot(o.robot);
   plan.robot_source = o.robot.empty() ? "Table II (built-in)" : o.robot;
 
@@ -123,7 +119,10 @@ Plan validate(const ReportOptions& o) {
     check_name(n, job.scenario.name);
     for (const Job& other : plan.jobs)
       if (other.scenario.name == job.scenario.name)
-        throw InputError("--scenario: two scenarios are named '" + job.scenario.name + "'");
+        throw InputError(
+            n + ": two scenarios are named '" + job.scenario.name + "' (" +
+            (other.scenario.source.empty() ? other.scenario.name : other.scenario.source) +
+            " and this one): the report's files need distinct names");
     double duration = job.scenario.duration;
     if (job.scenario.kind != sim::ScenarioKind::torso &&
         job.scenario.kind != sim::ScenarioKind::flight) {
@@ -238,7 +237,7 @@ struct Worker {
           frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
           options.fps, options.width, options.height};
     } else if (!run.sim.samples.empty()) {
-      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv), r.csv);
+      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
       r.player = Player{frames,
                         render::render_animation(plan.robot, *trajectory, nullptr, animation,
                                                  (root / frames).string()),
@@ -260,7 +259,7 @@ struct Worker {
       write_text(root / b.csv, ghost_csv);
       if (trajectory) {
         const render::Trajectory ghost =
-            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv), b.csv);
+            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
         animation.ghost_label = "Box2D ragdoll";
         const std::string dir = "frames/" + s.name + "_box2d";
         b.player = Player{dir,

@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,9 +37,9 @@ Scenario builtin(const std::string& name) {
   } else if (name == "jump") {
     s.kind = ScenarioKind::jump;
   } else {
-    throw InputError("--scenario: '" + name +
-                     "' is neither a built-in scenario (torso, "
-                     "torso-offset, flight, step, walk, jump) nor a readable file");
+    throw InputError(name +
+                     ": is neither a built-in scenario (torso, torso-offset, flight, step, walk, "
+                     "jump) nor a readable file");
   }
   return s;
 }
@@ -138,6 +139,20 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
 
 }  // namespace
 
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxNameLength)
+    return "must be at most " + std::to_string(kMaxNameLength) + " characters (got " +
+           std::to_string(name.size()) + "): it names output files";
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
+      return "must hold only letters, digits, '.', '_' and '-', characters safe in a file name "
+             "(got '" +
+             std::string(1, c) + "')";
+  if (name.front() == '.') return "must not start with '.' (it names output files: a hidden one)";
+  return "";
+}
+
 const std::vector<std::string>& builtin_scenarios() {
   static const std::vector<std::string> names = {"torso", "torso-offset", "flight",
                                                  "step",  "walk",         "jump"};
@@ -158,6 +173,8 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const ScenarioKind kind = kind_of(f);
   Scenario s = builtin(kind == ScenarioKind::torso ? "torso" : kind_name(kind));
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
+  if (f.has("name"))
+    if (const std::string why = name_problem(s.name); !why.empty()) f.fail("name", why);
   s.source = file;
   if (f.has("duration")) s.duration = positive_at_most(f, "duration", kMaxDuration);
   if (f.has("output_dt")) s.settings.output_dt = f.in_range("output_dt", kMinOutputDt, 1.0);
@@ -268,27 +285,45 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
   return "the default plan";
 }
 
-}  // namespace
-
-GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
-  const std::string& where = s.source.empty() ? s.name : s.source;
-  GaitPlan plan;
+// The plan, its duration not checked; an unreachable one refused with the fields to blame.
+GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
   try {
-    plan = plan_kind(s, robot, where);
+    return plan_kind(s, robot, where);
   } catch (const UnreachablePlan& e) {
     throw InputError(where + ": " + unreachable_because(s, robot, where) +
                      ": the plan is unreachable: " + e.what());
   }
+}
+
+double length_of(const GaitPlan& plan) {
   double length = 0.0;
   for (const GaitPhase& ph : plan.phases) length += ph.duration;
+  return length;
+}
+
+}  // namespace
+
+GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
+  const std::string& where = s.source.empty() ? s.name : s.source;
+  GaitPlan plan = gait_plan(s, robot, where);
+  const double length = length_of(plan);
+  char text[128];
   if (s.duration == 0.0 && length > kMaxDuration) {
-    char text[96];
     std::snprintf(text, sizeof text,
                   ": the plan lasts %g s, more than %g s (set a shorter duration)", length,
                   kMaxDuration);
     throw InputError(where + text);
   }
+  if (longer_than_plan(s.duration, length)) {
+    std::snprintf(text, sizeof text, ": duration: %g s is longer than the plan (%g s)", s.duration,
+                  length);
+    throw InputError(where + text);
+  }
   return plan;
+}
+
+double plan_length(const Scenario& s, const model::Robot& robot) {
+  return length_of(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
 }
 
 }  // namespace biped9::sim

@@ -17,6 +17,8 @@ constexpr double kMinOutputDt = 1e-4;    // s between rows: at most a million ro
 constexpr double kMaxBaumgarte = 1e3;    // rad/s: beyond it the drift correction is stiff
 constexpr double kMinStepDt = 1e-6;      // s: the integrator's (first) step
 constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
+// A scenario's name names output files (biped9 report's data/NAME.csv, frames/NAME/).
+constexpr std::size_t kMaxNameLength = 64;
 
 enum class ScenarioKind { torso, flight, step, walk, jump };
 
@@ -48,6 +50,11 @@ struct GaitField {
 // other kinds; the walk's integer `steps` is not among them).
 std::vector<GaitField> gait_fields(Scenario& s);
 
+// What is wrong with NAME as a scenario name, "" when nothing: at most kMaxNameLength
+// characters, only letters, digits, '.', '_' and '-' (safe in a file name on every system),
+// not starting with '.' (a hidden file).
+std::string name_problem(const std::string& name);
+
 const std::vector<std::string>& builtin_scenarios();
 // A built-in name, else a file path; throws InputError for neither.
 Scenario find_scenario(const std::string& name_or_file);
@@ -57,7 +64,14 @@ Scenario load_scenario(const std::string& file);
 Scenario load_scenario_text(const std::string& text, const std::string& name);
 
 // The gait plan of a step, walk or jump scenario (validated, reachable, at most kMaxDuration
-// long unless the scenario's duration cuts it).
+// long unless the scenario's duration cuts it). A duration longer than the plan is refused
+// ("FILE: duration: 9 s is longer than the plan (5.3 s)").
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
+// The planned length of the gait scenario S, s (its duration not applied).
+double plan_length(const Scenario& s, const model::Robot& robot);
+// Whether DURATION runs past a plan of LENGTH (s), beyond the rounding of the phases' sum.
+inline bool longer_than_plan(double duration, double length) {
+  return duration > length + 1e-9;
+}
 
 }  // namespace biped9::sim
