@@ -151,7 +151,7 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                     {"weld_window", ragdoll::kWeldWindow},
                     {"warm_starting", true},
                     {"steps", c.ragdoll_steps},
-                    {"split_steps", c.split_steps},
+                    {"max_switch_shift", c.max_switch_shift},
                     {"clamped_steps", c.clamped_steps},
                     {"gravity_offset", c.gravity_offset},
                     {"max_translation_per_step", limits.max_translation},
@@ -183,11 +183,14 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   }
   out["metrics"] = metrics;
   nlohmann::ordered_json switches = nlohmann::ordered_json::array();
-  for (const ragdoll::ContactSwitch& s : c.switches)
+  for (std::size_t i = 0; i < c.switches.size(); ++i) {
+    const ragdoll::ContactSwitch& s = c.switches[i];
     switches.push_back({{"t", s.t},
+                        {"applied_at", c.applied_at[i]},
                         {"phase", sim::phase_name(sim::phase_of(s.contacts))},
                         {"plan_index", s.plan_index},
                         {"impact", s.impact}});
+  }
   out["switches"] = switches;
   nlohmann::ordered_json welds = nlohmann::ordered_json::array();
   for (const ragdoll::WeldTransient& w : c.welds)

@@ -23,6 +23,12 @@ Vector2 model_com(const model::Robot& robot, const VectorQ& q, const VectorQ& qd
   return model::compute_energetics(robot, data).com;
 }
 
+// A running max that keeps a NaN: a ragdoll gone non-finite fails its metrics (std::max would
+// drop the NaN).
+void raise_max(double& max, double x) {
+  if (!std::isnan(max) && !(x <= max)) max = x;
+}
+
 SideSample ragdoll_sample(const Ragdoll& ragdoll) {
   SideSample s;
   ragdoll.state(s.q, s.qd);
@@ -36,6 +42,12 @@ SideSample ragdoll_sample(const Ragdoll& ragdoll) {
 Thresholds default_thresholds(const model::Robot& robot) {
   const double foot = std::min(robot.legs[0][2].length, robot.legs[1][2].length);
   return {1e-3, 0.01, 0.05 * robot.weight(), 0.05 * robot.weight() * foot, 1e-4};
+}
+
+int switch_boundary(double t0, double h, int n, double t) {
+  const double k = std::round((t - t0) / h);
+  if (!(k > 0.0)) return 0;
+  return k >= double(n) ? n : int(k);
 }
 
 bool Comparison::pass() const {
@@ -81,39 +93,40 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
     const double t1 = double(i) / setup.sample_rate;
     const Interval interval = model.advance(t1);
     m = interval.end;
-    // Box2D steps from t to t_to along the grid t0 + k h, the step that holds t_to cut there.
-    double t = t0, drift = 0.0;
+    const auto boundary = [&](int k) { return k == n ? t1 : t0 + double(k) * h; };
+    // Box2D steps of h up to boundary k_to.
+    double drift = 0.0;
     int k = 0;
-    const auto step_to = [&](double t_to) {
-      while (t_to - t > kMinPiece * h) {
-        const double grid = k + 1 == n ? t1 : t0 + double(k + 1) * h;
-        const double t_next = grid - t_to <= kMinPiece * h ? grid : t_to;
+    const auto step_to = [&](int k_to) {
+      for (; k < k_to; ++k) {
+        const double t = boundary(k);
         ragdoll.state(q, qd);
         ragdoll.apply_torques(control.torques(t, q, qd));
-        ragdoll.step(t_next - t, watches.empty() ? settings.iterations : weld_iterations);
-        drift = std::max(drift, ragdoll.joint_drift());
+        ragdoll.step(h, watches.empty() ? settings.iterations : weld_iterations);
+        raise_max(drift, ragdoll.joint_drift());
         ++out.ragdoll_steps;
-        if (t_next != grid) ++out.split_steps;
-        if (t_next == grid) ++k;
-        for (WeldWatch& w : watches) w.add(t, t_next - t, ragdoll.toe_wrenches());
-        t = t_next;
+        for (WeldWatch& w : watches) w.add(t, h, ragdoll.toe_wrenches());
       }
     };
     bool switch_at_end = false;
     for (const ContactSwitch& s : interval.switches) {
-      step_to(std::clamp(s.t, t0, t1));
+      const int k_s = switch_boundary(t0, h, n, s.t);
+      step_to(k_s);
+      const double t_s = boundary(k_s);
       close_watches();
       const Contacts before = ragdoll.contacts();
       ragdoll.set_contacts(s.contacts);
       ragdoll.state(q, qd);
       control.on_switch(s, q, qd);
       out.switches.push_back(s);
+      out.applied_at.push_back(t_s);
+      out.max_switch_shift = std::max(out.max_switch_shift, std::abs(t_s - s.t));
       for (int j = 0; j < model::kNlegs; ++j)
         if (s.contacts.held(j) && !before.held(j))
-          watches.emplace_back(s.t, j, s.impulse(3 * j + 1), robot.weight());
-      switch_at_end = t1 - t <= kMinPiece * h;
+          watches.emplace_back(t_s, j, s.impulse(3 * j + 1), robot.weight());
+      switch_at_end = k_s == n;
     }
-    step_to(t1);
+    step_to(n);
     push_row(t1, drift);
     out.rows.back().wrench_before_switch = switch_at_end;
     std::erase_if(watches, [&](const WeldWatch& w) {
@@ -132,11 +145,10 @@ std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thres
   long support = 0, excluded = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    com = std::max(
-        com, std::hypot(r.com_model.x() - r.com_ragdoll.x(), r.com_model.y() - r.com_ragdoll.y()));
-    for (int k = 2; k < model::kNq; ++k)
-      angle = std::max(angle, std::abs(r.model.q(k) - r.ragdoll.q(k)));
-    drift = std::max(drift, r.drift);
+    raise_max(com,
+              std::hypot(r.com_model.x() - r.com_ragdoll.x(), r.com_model.y() - r.com_ragdoll.y()));
+    for (int k = 2; k < model::kNq; ++k) raise_max(angle, std::abs(r.model.q(k) - r.ragdoll.q(k)));
+    raise_max(drift, r.drift);
     if (i == 0 || r.model.contacts.count() != 1) continue;
     if (r.wrench_before_switch) {
       ++excluded;

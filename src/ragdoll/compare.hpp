@@ -4,10 +4,18 @@
 // and the metrics against their thresholds. SI units, Σ0.
 //
 // Timing: sample i at t_i = i / sample_rate; per sample interval the model advances once and the
-// ragdoll takes `substeps` Box2D steps of h = 1 / (sample_rate · substeps), the torques
-// evaluated before each. A switch of the model's contacts at t_s inside a step cuts that step in
-// two at t_s: the welds change and the controller is told exactly at t_s (a piece shorter than
-// kMinPiece · h is not taken: the switch moves to the grid point by less than that).
+// ragdoll takes `substeps` Box2D steps of exactly h = 1 / (sample_rate · substeps), the torques
+// evaluated before each. Every Box2D step is h: a switch of the model's contacts at t_s is
+// applied at the step boundary nearest t_s (switch_boundary), moved by at most h / 2, and never
+// cuts a step. Box2D warm-starts each step with the last step's impulses scaled by the ratio of
+// the two steps' lengths, and reports a weld's wrench as impulse / step: a cut leaving a sliver
+// (a transition 1e-11 s past a boundary) gave the next step a ratio of 1e6 on the touchdown's
+// impact impulse and a weld force of 1e10 N. A cut of any size would still put a ratio of up to
+// 1 / piece on the impact impulse, which the weld delivers over its first steps. Moving the
+// switch instead is negligible for the ragdoll: h / 2 (25 µs at the default h) is a fraction of
+// the 0.2–1 ms over which Box2D's sequential impulses spread a touchdown anyway, the weld is made
+// at the foot's pose at the boundary, and the controller keeps the model's phase clock (it is
+// told s.t itself, README "Box2D comparison").
 #pragma once
 
 #include <memory>
@@ -44,7 +52,9 @@ struct ComparisonSetup {
   Thresholds thresholds;
 };
 
-inline constexpr double kMinPiece = 1e-6;
+// The step boundary, 0..n, nearest t in the sample interval [t0, t0 + n h] (t outside it: the
+// nearer end): a switch at t is applied after that many of the interval's Box2D steps.
+int switch_boundary(double t0, double h, int n, double t);
 
 // Defaults chosen for agreement at a cost that keeps the walk under 1 s (README "Box2D
 // comparison"): h = 50 µs at 1 ms samples, 20 velocity iterations, 200 while a new weld settles.
@@ -61,8 +71,8 @@ struct Row {
   SideSample model, ragdoll;
   Vector2 com_model, com_ragdoll;
   double drift;  // max joint drift over the Box2D steps of the interval ending at t (t = 0: now)
-  // A switch at t, after the interval's last Box2D step: the model's sample already shows it,
-  // the ragdoll's toe wrench (a step's mean) is from before it.
+  // A switch applied at t, after the interval's last Box2D step: the model's sample already shows
+  // it, the ragdoll's toe wrench (a step's mean) is from before it.
   bool wrench_before_switch = false;
 };
 
@@ -80,8 +90,9 @@ struct Comparison {
   std::vector<Metric> metrics;
   double time_step;  // Box2D h, s
   long ragdoll_steps = 0, clamped_steps = 0;
-  long split_steps = 0;                 // grid steps cut in two at a switch
-  std::vector<ContactSwitch> switches;  // as the ragdoll applied them
+  std::vector<ContactSwitch> switches;  // the model's, in order
+  std::vector<double> applied_at;       // per switch, the step boundary the ragdoll applied it at
+  double max_switch_shift = 0.0;        // max |applied_at − t| over the switches, s (≤ h / 2)
   std::vector<WeldTransient> welds;     // one per weld made (at t = 0 too)
   // Box2D's symplectic Euler under gravity: x_n = x_0 + v_0 t + ½ g t² + ½ g t h, an offset of
   // ½ g T h at the end time T, m.

@@ -21,7 +21,7 @@ std::vector<std::string> settings_lines(const ragdoll::Comparison& c,
                                         const ragdoll::RagdollSettings& settings,
                                         const std::string& model_side) {
   const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
-  char line[256];
+  char line[320];
   std::vector<std::string> out = {"model: " + model_side};
   std::snprintf(line, sizeof line,
                 "ragdoll: Box2D (b2_version %s), float32, h = %g s (%d steps per %g s sample), "
@@ -32,9 +32,10 @@ std::vector<std::string> settings_lines(const ragdoll::Comparison& c,
                 ragdoll::kWeldWindow, settings.iterations.position);
   out.push_back(line);
   std::snprintf(line, sizeof line,
-                "%ld Box2D steps (%ld at the per-step translation or rotation limit, %ld cut at a "
-                "contact switch); symplectic Euler's gravity offset at the end: %.3g m",
-                c.ragdoll_steps, c.clamped_steps, c.split_steps, c.gravity_offset);
+                "%ld Box2D steps of h (%ld at the per-step translation or rotation limit); "
+                "contact switches applied at the nearest step boundary, moved by at most %.3g s; "
+                "symplectic Euler's gravity offset at the end: %.3g m",
+                c.ragdoll_steps, c.clamped_steps, c.max_switch_shift, c.gravity_offset);
   out.push_back(line);
   return out;
 }

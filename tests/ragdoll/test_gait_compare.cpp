@@ -1,7 +1,8 @@
 // The closed-loop comparisons: the simulator's run replayed as the model side hands over its
 // transitions the way the simulator wrote its samples; the gait controller on the model's own
-// states gives the simulator's torques back; a switch cuts the Box2D step at its time; the step
-// meets its thresholds; and every touchdown weld of the walk delivers the model's impact impulse.
+// states gives the simulator's torques back; every Box2D step is h, a switch applied at the
+// nearest step boundary; the step and walks of any length and timing meet their thresholds; and
+// every touchdown weld of the walk delivers the model's impact impulse.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,41 +136,76 @@ class Logger : public RagdollController {
 };
 
 Comparison run_one_switch(double t_switch, Logger& log) {
-  Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 2e-3);
+  Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 3e-3);
   s.setup.controller = std::shared_ptr<Logger>(&log, [](Logger*) {});
   OneSwitch model(t_switch);
   return run_comparison(kRobot, s.setup, model, {});
 }
 
-TEST(Compare, ASwitchCutsTheBox2dStepAtItsTime) {
-  Logger log;
-  const double t_s = 1.0e-3 + 7.3e-6;  // inside the step [1.0 ms, 1.05 ms]
-  const Comparison c = run_one_switch(t_s, log);
-  EXPECT_EQ(c.ragdoll_steps, 41);
-  EXPECT_EQ(c.split_steps, 1);
-  EXPECT_EQ(log.switched_at, std::vector<double>{t_s});
-  // The step from the grid point to the switch, then from the switch to the next grid point.
-  const auto at = std::find(log.calls.begin(), log.calls.end(), t_s);
-  ASSERT_NE(at, log.calls.end());
-  EXPECT_EQ(*(at - 1), 1.0e-3);
-  EXPECT_EQ(at - log.calls.begin(), 21);
-  EXPECT_EQ(c.rows.back().ragdoll.contacts, (Contacts{true, false}));
-  ASSERT_EQ(c.welds.size(), 1u);
-  EXPECT_EQ(c.welds[0].t, t_s);
-  EXPECT_FALSE(c.rows[1].wrench_before_switch);
+TEST(Compare, SwitchBoundaryIsTheNearestStepBoundary) {
+  const double t0 = 1e-3, h = 1e-3 / 20;
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h), 7);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h + 1e-15), 7);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h + 1e-11), 7);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h + 1e-9 * h), 7);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h + 0.49 * h), 7);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 7 * h + 0.51 * h), 8);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 + 8 * h - 1e-12), 8);
+  EXPECT_EQ(switch_boundary(t0, h, 20, 2e-3 - 1e-12), 20);
+  EXPECT_EQ(switch_boundary(t0, h, 20, t0 - 1e-13), 0);
+  EXPECT_EQ(switch_boundary(t0, h, 20, 5.0), 20);
+  EXPECT_EQ(switch_boundary(t0, h, 20, std::nan("")), 0);
 }
 
-// Closer to a grid point than kMinPiece · h, a switch moves there instead of cutting a sliver.
-TEST(Compare, ASwitchAtAGridPointDoesNotCutAStep) {
-  Logger log;
-  const double h = 1e-3 / 20;
-  const Comparison c = run_one_switch(1.0e-3 - 0.5 * kMinPiece * h, log);
-  EXPECT_EQ(c.ragdoll_steps, 40);
-  EXPECT_EQ(c.split_steps, 0);
-  EXPECT_EQ(log.calls[20], 1.0e-3);
-  // It fell in the first interval, after that interval's last step.
-  EXPECT_TRUE(c.rows[1].wrench_before_switch);
-  EXPECT_FALSE(c.rows[2].wrench_before_switch);
+// Every Box2D step is h, whatever the switch's time: 0, 1e-15 s, 1e-11 s and 1e-9 h past a step
+// boundary it is applied at that boundary, the run bit for bit the one with the switch on it;
+// h / 2 and h − 1e-12 s past it, at the next boundary. The controller is told the model's time,
+// and the weld's first step carries the same force (a sliver of a step gave 1e10 N).
+TEST(Compare, EveryStepIsHWhereverTheSwitchFalls) {
+  const double h = 1e-3 / 20, boundary = 1.0e-3 + 7 * h;
+  Logger on_log;
+  const Comparison on = run_one_switch(boundary, on_log);
+  ASSERT_EQ(on.welds.size(), 1u);
+  const double fy = on.welds[0].first_step_fy;
+  EXPECT_GT(std::abs(fy), 1e3);
+  for (const double offset : {0.0, 1e-15, 1e-11, 1e-9 * h, 0.5 * h, h - 1e-12}) {
+    Logger log;
+    const double t_s = boundary + offset;
+    const Comparison c = run_one_switch(t_s, log);
+    EXPECT_EQ(c.ragdoll_steps, 60) << offset;
+    ASSERT_EQ(log.calls.size(), 60u) << offset;
+    for (std::size_t k = 1; k < log.calls.size(); ++k)
+      EXPECT_NEAR(log.calls[k] - log.calls[k - 1], h, 1e-15) << offset << " step " << k;
+    EXPECT_EQ(log.switched_at, std::vector<double>{t_s}) << offset;
+    ASSERT_EQ(c.applied_at.size(), 1u);
+    const double expected = offset < 0.4 * h ? boundary : boundary + h;
+    EXPECT_NEAR(c.applied_at[0], expected, 1e-18) << offset;
+    EXPECT_LE(c.max_switch_shift, 0.5 * h * (1 + 1e-9)) << offset;
+    EXPECT_EQ(c.max_switch_shift, std::abs(c.applied_at[0] - t_s)) << offset;
+    ASSERT_EQ(c.welds.size(), 1u);
+    EXPECT_EQ(c.welds[0].t, c.applied_at[0]);
+    EXPECT_NEAR(c.welds[0].first_step_fy, fy, 0.05 * std::abs(fy)) << offset;
+    for (std::size_t i = 0; i < c.rows.size() && offset < 0.4 * h; ++i) {
+      EXPECT_EQ(c.rows[i].ragdoll.q, on.rows[i].ragdoll.q) << offset << " row " << i;
+      EXPECT_EQ(c.rows[i].ragdoll.F_c, on.rows[i].ragdoll.F_c) << offset << " row " << i;
+    }
+    for (const Row& r : c.rows) EXPECT_FALSE(r.wrench_before_switch) << offset;
+  }
+}
+
+// At a sample time: a switch 1e-12 s before it is applied after the interval's last step (its row
+// flagged wrench_before_switch), one 1e-11 s after it before the next interval's first step.
+TEST(Compare, ASwitchAtASampleTimeIsAppliedBetweenTheIntervals) {
+  for (const double offset : {-1e-12, 1e-11}) {
+    Logger log;
+    const Comparison c = run_one_switch(2e-3 + offset, log);
+    EXPECT_EQ(c.ragdoll_steps, 60);
+    ASSERT_EQ(c.applied_at.size(), 1u);
+    EXPECT_EQ(c.applied_at[0], 2e-3);
+    EXPECT_EQ(c.rows[2].wrench_before_switch, offset < 0) << offset;
+    EXPECT_FALSE(c.rows[3].wrench_before_switch);
+    EXPECT_EQ(log.calls[40], 2e-3);
+  }
 }
 
 TEST(GaitCompare, StepMeetsItsThresholds) {
@@ -205,12 +241,40 @@ TEST(GaitCompare, WalkTouchdownsDeliverTheModelsImpulse) {
     EXPECT_LT(w.settle_time, 0.5 * kWeldWindow) << w.t;
   }
   EXPECT_EQ(watched, touchdowns);
-  const double h = c.time_step;
+  // The rows left out: those at which a switch of the interval ending there was applied.
   for (const Row& r : c.rows) {
-    const bool switched = std::any_of(c.switches.begin(), c.switches.end(), [&](const auto& s) {
-      return s.t <= r.t && r.t - s.t <= kMinPiece * h;
-    });
+    bool switched = false;
+    for (std::size_t i = 0; i < c.switches.size(); ++i)
+      switched = switched || (c.applied_at[i] == r.t && c.switches[i].t < r.t - 1e-12);
     EXPECT_EQ(r.wrench_before_switch, switched) << r.t;
+  }
+  EXPECT_LE(c.max_switch_shift, 0.5 * c.time_step);
+}
+
+// Longer walks and other timings, which put the transitions anywhere relative to the Box2D steps
+// (each touchdown a little further from a sample time, or between two steps), meet the default
+// walk's thresholds, every step of h.
+TEST(GaitCompare, WalksOfOtherLengthsAndTimingsMeetTheirThresholds) {
+  for (const char* text :
+       {R"({"kind": "walk", "steps": 7})", R"({"kind": "walk", "steps": 8})",
+        R"({"kind": "walk", "steps": 20})", R"({"kind": "walk", "step_length": 0.2})",
+        R"({"kind": "walk", "single_support": 0.4})",
+        R"({"kind": "walk", "single_support": 0.40037, "double_support": 0.10013})"}) {
+    const GaitComparison g = gait_comparison(kRobot, sim::load_scenario_text(text, "walk.json"));
+    ASSERT_TRUE(g.run.failure.empty()) << text << g.run.failure;
+    const Comparison c = run_gait(g);
+    const Thresholds goal = default_thresholds(kRobot);
+    EXPECT_LE(metric(c, "com_position_max").value, goal.com_position) << text;
+    EXPECT_LE(metric(c, "angle_max").value, goal.angle) << text;
+    EXPECT_LE(metric(c, "wrench_force_rms").value, goal.wrench_force_rms) << text;
+    EXPECT_LE(metric(c, "wrench_moment_rms").value, goal.wrench_moment_rms) << text;
+    EXPECT_LE(metric(c, "joint_drift_max").value, goal.joint_drift) << text;
+    EXPECT_GT(metric(c, "wrench_force_rms").samples, 1000) << text;
+    EXPECT_TRUE(c.pass()) << text;
+    EXPECT_EQ(c.ragdoll_steps, 20 * (long(c.rows.size()) - 1)) << text;
+    EXPECT_LE(c.max_switch_shift, 0.5 * c.time_step) << text;
+    for (const WeldTransient& w : c.welds)
+      EXPECT_LT(std::abs(w.first_step_fy), 1e5) << text << " weld at " << w.t;
   }
 }
 
