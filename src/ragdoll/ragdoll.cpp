@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include <box2d/box2d.h>
@@ -22,7 +24,63 @@ Vector2 from_b2(const b2Vec2& v) {
   return Vector2(v.x, v.y);
 }
 
+std::string body_name(int b) {
+  static const char* const links[] = {"thigh", "shank", "foot"};
+  if (b == 0) return "torso";
+  return "leg" + std::to_string(1 + (b - 1) / model::kNlinks) + "." +
+         links[(b - 1) % model::kNlinks];
+}
+
+std::optional<Unrepresentable> out_of_range(const std::string& field, double value,
+                                            const char* unit) {
+  if (value >= kMinMagnitude && value <= kMaxMagnitude) return std::nullopt;
+  char text[320];
+  const bool low = value < kMinMagnitude;
+  std::snprintf(text, sizeof text,
+                "%g %s is %s what the float32 ragdoll can represent (Box2D multiplies and divides "
+                "up to three masses, inertias and lengths in float32: %s %g %s such products "
+                "leave its normal range)",
+                value, unit, low ? "below" : "above", low ? "below" : "above",
+                low ? kMinMagnitude : kMaxMagnitude, unit);
+  return Unrepresentable{field, text};
+}
+
 }  // namespace
+
+std::optional<Unrepresentable> float32_unrepresentable(const model::Robot& robot) {
+  // Gravity is only Box2D's b2Vec2 (zero, say, is fine): it must not overflow a product.
+  if (robot.gravity > kMaxMagnitude) return out_of_range("gravity", robot.gravity, "m/s^2");
+  const BodyLayout layout = body_layout(robot);
+  for (int b = 0; b < kNbodies; ++b) {
+    const std::string name = body_name(b);
+    const BodyFrame& frame = layout.bodies[b];
+    // The torso's length only draws it; a link's is its distal joint.
+    if (b > 0)
+      if (auto bad = out_of_range(name + ".length", -frame.local_distal.y(), "m")) return bad;
+    if (auto bad = out_of_range(name + ".mass", frame.mass, "kg")) return bad;
+    if (auto bad = out_of_range(name + ".inertia", frame.inertia_cm, "kg m^2")) return bad;
+    for (int i = 0; i < 2 && b == 0; ++i)
+      if (std::abs(frame.local_center(i)) > kMaxMagnitude)
+        return out_of_range("torso.com[" + std::to_string(i) + "]", std::abs(frame.local_center(i)),
+                            "m");
+    const double shift = frame.mass * frame.local_center.squaredNorm();
+    const double origin = frame.inertia_cm + shift;
+    if (frame.inertia_cm < kMinInertiaShare * origin) {
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "%g kg m^2 is below what the float32 ragdoll can represent (Box2D holds the "
+                    "inertia about the link's origin, I + m|c|^2 = %g kg m^2, in float32 and "
+                    "subtracts m|c|^2 = %g kg m^2 again: below %.3g kg m^2 less than 3 "
+                    "significant digits of I survive)",
+                    frame.inertia_cm, origin, shift,
+                    kMinInertiaShare * shift / (1.0 - kMinInertiaShare));
+      return Unrepresentable{name + ".inertia", text};
+    }
+    if (auto bad = out_of_range(name + ".inertia", origin, "kg m^2 (about the link's origin)"))
+      return bad;
+  }
+  return std::nullopt;
+}
 
 Box2dLimits box2d_limits() {
   return {std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
@@ -31,10 +89,10 @@ Box2dLimits box2d_limits() {
 }
 
 Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations)
-    : robot_(robot),
-      layout_(body_layout(robot)),
-      iterations_(iterations),
-      world_(std::make_unique<b2World>(b2Vec2(0.0f, float(-robot.gravity)))) {
+    : robot_(robot), layout_(body_layout(robot)), iterations_(iterations) {
+  if (const auto bad = float32_unrepresentable(robot))
+    throw std::invalid_argument("Ragdoll: " + bad->field + ": " + bad->reason);
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, float(-robot.gravity)));
   world_->SetAllowSleeping(false);
   world_->SetContinuousPhysics(false);
 
@@ -120,6 +178,12 @@ void Ragdoll::apply_torques(const Vector6& tau_m) {
 }
 
 void Ragdoll::step(double dt, SolverIterations iterations) {
+  if (!(dt >= kMinTimeStep && std::isfinite(dt))) {
+    char text[120];
+    std::snprintf(text, sizeof text, "Ragdoll::step: a step of %g s (at least %g s)", dt,
+                  kMinTimeStep);
+    throw std::invalid_argument(text);
+  }
   world_->Step(float(dt), iterations.velocity, iterations.position);
   last_dt_ = dt;
   // Box2D scales v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "model/dynamics.hpp"
@@ -40,8 +41,35 @@ struct Box2dLimits {
 };
 Box2dLimits box2d_limits();
 
+// What Box2D's float32 can carry. Its solver multiplies and divides masses, inertias and
+// lengths, up to three at a time (K = 1/m + r² / I, impulse · r / I, …), so each must lie in
+// [kMinMagnitude, kMaxMagnitude] for every such product to stay a normal float (FLT_MIN 1.2e-38,
+// FLT_MAX 3.4e38): outside it a mass underflows to 0 (which b2Body::SetMassData silently
+// replaces by 1 kg) or an inverse overflows; gravity at most kMaxMagnitude. And b2MassData::I is
+// the inertia about the body origin, I_cm + m|c|², in float, from which SetMassData subtracts m|c|²
+// again (asserting a positive result, an abort in Debian's build): I_cm must be at least
+// kMinInertiaShare of I_cm + m|c|² for I_cm to come back to 1e-3 (2 float epsilons of I_cm + m|c|²
+// against I_cm).
+inline constexpr double kMinMagnitude = 1e-12;
+inline constexpr double kMaxMagnitude = 1e12;
+inline constexpr double kMinInertiaShare = 2.0 * 1.1920929e-7 / 1e-3;
+
+// The first robot field the float32 ragdoll cannot represent: its path in the robot file
+// (`leg1.foot.inertia`) and why ("1e-09 kg m^2 is below what the float32 ragdoll can represent
+// (…)"); nothing when every field fits.
+struct Unrepresentable {
+  std::string field, reason;
+};
+std::optional<Unrepresentable> float32_unrepresentable(const model::Robot& robot);
+
+// The shortest Box2D step Ragdoll::step takes, s: the weld wrench is the step's impulse over its
+// length, and Box2D warm-starts a step with the last step's impulses times the ratio of their
+// lengths.
+inline constexpr double kMinTimeStep = 1e-7;
+
 class Ragdoll {
  public:
+  // Throws std::invalid_argument when float32_unrepresentable(robot) (before any Box2D call).
   Ragdoll(const model::Robot& robot, SolverIterations iterations);
   ~Ragdoll();
   Ragdoll(const Ragdoll&) = delete;
@@ -62,7 +90,8 @@ class Ragdoll {
   // τ_m = (τ1..τ6), N·m: τk on joint k's distal body, −τk on its proximal body. Held for the
   // next step only (Box2D clears forces after each step).
   void apply_torques(const Vector6& tau_m);
-  // One b2World::Step of dt seconds, with the constructor's iterations or those given.
+  // One b2World::Step of dt seconds, with the constructor's iterations or those given; dt at
+  // least kMinTimeStep and finite (else std::invalid_argument, nothing stepped).
   void step(double dt) { step(dt, iterations_); }
   void step(double dt, SolverIterations iterations);
 

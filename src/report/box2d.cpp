@@ -44,7 +44,7 @@ Box2dRun compare(const model::Robot& robot, const ragdoll::ComparisonSetup& setu
                  const sim::SimResult& result, const sim::SimSettings& settings) {
   ragdoll::SimReplay model(result, kSampleDt, ragdoll::simulator_summary(settings));
   const ragdoll::RagdollSettings ragdoll_settings;
-  Box2dRun out{ragdoll::run_comparison(robot, setup, model, ragdoll_settings), {}};
+  Box2dRun out{ragdoll::run_comparison(robot, setup, model, ragdoll_settings), {}, ""};
   out.settings = settings_lines(out.comparison, ragdoll_settings, model.integrator());
   return out;
 }
@@ -67,8 +67,17 @@ bool compared_with_box2d(const sim::Scenario& s) {
 
 ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
   ScenarioRuns out;
-  if (s.kind == sim::ScenarioKind::torso) {
+  const auto unrepresentable =
+      compared_with_box2d(s) ? ragdoll::float32_unrepresentable(robot) : std::nullopt;
+  if (!compared_with_box2d(s) || unrepresentable) {
     out.run = sim::run_scenario(s, robot);
+    if (unrepresentable) {
+      out.box2d = Box2dRun{};
+      out.box2d->not_applicable = unrepresentable->field + ": " + unrepresentable->reason;
+      out.box2d->settings = {"not compared: the robot's " + out.box2d->not_applicable};
+      out.box2d->comparison.metrics =
+          ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
+    }
     return out;
   }
   if (s.kind == sim::ScenarioKind::flight) {
@@ -104,7 +113,8 @@ std::vector<ReportCheck> box2d_checks(const Box2dRun& b) {
   std::vector<ReportCheck> out;
   for (const ragdoll::Metric& m : b.comparison.metrics) {
     const std::string detail = m.applicable() ? "over " + std::to_string(m.samples) + " samples"
-                                              : "not applicable: no sample to measure";
+                               : b.not_applicable.empty() ? "not applicable: no sample to measure"
+                                                          : "not applicable: " + b.not_applicable;
     out.push_back({kBox2dGroup,
                    {metric_title(m.name), m.value, m.threshold, false, m.unit, detail},
                    m.applicable()});

@@ -18,10 +18,16 @@ namespace biped9::report {
 struct Box2dRun {
   ragdoll::Comparison comparison;
   std::vector<std::string> settings;  // the two sides' integrators and solvers, one line each
+  // Why the comparison did not run, e.g. "leg1.foot.inertia: 1e-09 kg m^2 is below what the
+  // float32 ragdoll can represent (…)"; empty when it ran. Then comparison has no rows, its
+  // metrics cover no sample and settings is that reason.
+  std::string not_applicable;
 };
 
 // The simulator's run of the scenario and, when it has one, its Box2D comparison: for a gait
 // the run is the one the comparison replays (1 ms samples), so the scenario is simulated once.
+// A robot the ragdoll cannot represent (ragdoll::float32_unrepresentable) gets a Box2dRun with
+// not_applicable set, and no Box2D call.
 struct ScenarioRuns {
   sim::ScenarioRun run;
   std::optional<Box2dRun> box2d;
@@ -30,7 +36,8 @@ struct ScenarioRuns {
 bool compared_with_box2d(const sim::Scenario& s);
 ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot);
 
-// The metrics as checks (group kBox2dGroup); a metric covering no sample is not applicable.
+// The metrics as checks (group kBox2dGroup); a metric covering no sample is not applicable (with
+// b.not_applicable as the reason when set).
 std::vector<ReportCheck> box2d_checks(const Box2dRun& b);
 
 // The ragdoll's side of the comparison as CSV in the simulator's column names, one row per

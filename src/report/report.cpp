@@ -258,7 +258,8 @@ struct Worker {
       b.csv = "data/" + s.name + "_box2d.csv";
       const std::string ghost_csv = ragdoll_csv_text(runs.box2d->comparison);
       write_text(root / b.csv, ghost_csv);
-      if (trajectory) {
+      const bool compared = runs.box2d->not_applicable.empty();  // else no rows to draw
+      if (trajectory && compared) {
         const render::Trajectory ghost =
             render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv), b.csv);
         animation.ghost_label = "Box2D ragdoll";
@@ -268,7 +269,7 @@ struct Worker {
                                                    (root / dir).string()),
                           options.fps, options.width, options.height};
       }
-      b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));
+      if (compared) b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));
       r.box2d = std::move(b);
     }
     return r;

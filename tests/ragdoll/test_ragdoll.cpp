@@ -1,13 +1,16 @@
 // The Box2D ragdoll: its mass data are the robot's, the state survives Box2D's float32 to float
 // precision, torques act with MODEL.md's sign and give the model's accelerations, a welded foot
-// carries the weight standing still, welds hold the toe and release it, and Box2D's per-step
-// translation limit is detected.
+// carries the weight standing still, welds hold the toe and release it, Box2D's per-step
+// translation limit is detected, robots that float32 cannot carry are refused before any Box2D
+// call, and no step shorter than kMinTimeStep is taken.
 #include <gtest/gtest.h>
 
 #include <box2d/box2d.h>
 
 #include <cfloat>
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "model/energy.hpp"
 #include "model/kinematics.hpp"
@@ -166,6 +169,89 @@ TEST(Ragdoll, CountsStepsAtBox2dsTranslationLimit) {
   ragdoll.set_state(q0, VectorQ::Zero());
   ragdoll.step(1e-4);
   EXPECT_EQ(ragdoll.clamped_steps(), 1);
+}
+
+model::Robot with_foot_inertia(double inertia) {
+  model::Robot robot = kRobot;
+  robot.legs[0][2].inertia = inertia;
+  return robot;
+}
+
+// Table II's foot: m|c|² = 1.5 · 0.15² = 0.03375 kg m², so I_cm must be at least
+// kMinInertiaShare · 0.03375 / (1 − kMinInertiaShare) = 8.05e-6 kg m².
+TEST(Float32, RefusesAnInertiaLostInTheShiftToTheBodyOrigin) {
+  EXPECT_FALSE(float32_unrepresentable(kRobot));
+  const auto bad = float32_unrepresentable(with_foot_inertia(1e-9));
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->field, "leg1.foot.inertia");
+  EXPECT_EQ(bad->reason.rfind("1e-09 kg m^2 is below what the float32 ragdoll can represent (", 0),
+            0u)
+      << bad->reason;
+  EXPECT_NE(bad->reason.find("8.05e-06 kg m^2"), std::string::npos) << bad->reason;
+  EXPECT_TRUE(float32_unrepresentable(with_foot_inertia(8.0e-6)));
+  EXPECT_FALSE(float32_unrepresentable(with_foot_inertia(8.1e-6)));
+  EXPECT_THROW(Ragdoll(with_foot_inertia(1e-9), {}), std::invalid_argument);
+  // Just inside: Box2D gets I_cm back to 1e-3 and the foot carries the weight.
+  Ragdoll ragdoll(with_foot_inertia(8.1e-6), {});
+  const BodyLayout layout = body_layout(with_foot_inertia(8.1e-6));
+  const b2Body& foot = ragdoll.body(link_body(0, 2));
+  const double I_cm =
+      foot.GetInertia() - foot.GetMass() * double(foot.GetLocalCenter().LengthSquared());
+  EXPECT_NEAR(I_cm, 8.1e-6, 1e-3 * 8.1e-6);
+  EXPECT_EQ(layout.bodies[link_body(0, 2)].inertia_cm, 8.1e-6);
+}
+
+// Masses, inertias, lengths and gravity outside [1e-12, 1e12] are refused, naming the field; a
+// robot inside, even with 1e6 kg legs under a 53 kg torso, runs without any Box2D assertion.
+TEST(Float32, RefusesMagnitudesOutsideItsRangeAndRunsTheRest) {
+  const auto field_of = [](const model::Robot& r) {
+    const auto bad = float32_unrepresentable(r);
+    return bad ? bad->field + ": " + bad->reason.substr(0, bad->reason.find(" what")) : "";
+  };
+  model::Robot r = kRobot;
+  r.legs[1][0].mass = 1e-40;
+  EXPECT_EQ(field_of(r), "leg2.thigh.mass: 1e-40 kg is below");
+  r = kRobot;
+  r.torso.mass = 1e39;
+  EXPECT_EQ(field_of(r), "torso.mass: 1e+39 kg is above");
+  r = kRobot;
+  r.legs[0][1].inertia = 1e13;
+  EXPECT_EQ(field_of(r), "leg1.shank.inertia: 1e+13 kg m^2 is above");
+  r = kRobot;
+  r.legs[1][2].length = 1e-13;
+  EXPECT_EQ(field_of(r), "leg2.foot.length: 1e-13 m is below");
+  r = kRobot;
+  r.gravity = 1e20;
+  EXPECT_EQ(field_of(r), "gravity: 1e+20 m/s^2 is above");
+  r = kRobot;
+  r.torso.r_cv = Vector2(0.0, 1e13);
+  EXPECT_EQ(field_of(r), "torso.com[1]: 1e+13 m is above");
+
+  r = kRobot;
+  for (auto& leg : r.legs)
+    for (model::Link& link : leg) {
+      link.mass *= 1e6 / 9.5;
+      link.inertia *= 1e6 / 9.5;
+    }
+  EXPECT_EQ(field_of(r), "");
+  Ragdoll heavy(r, {});
+  heavy.set_state(standing_default_q0(), VectorQ::Zero());  // Table II's lengths
+  heavy.set_contacts({true, true});
+  for (int i = 0; i < 200; ++i) heavy.step(5e-5);
+  VectorQ q, qd;
+  heavy.state(q, qd);
+  EXPECT_TRUE(q.allFinite() && qd.allFinite());
+}
+
+TEST(Ragdoll, RefusesADegenerateStep) {
+  Ragdoll ragdoll(kRobot, {});
+  ragdoll.set_state(standing_default_q0(), VectorQ::Zero());
+  ragdoll.set_contacts({true, false});
+  EXPECT_THROW(ragdoll.step(5e-11), std::invalid_argument);
+  EXPECT_THROW(ragdoll.step(std::nan("")), std::invalid_argument);
+  EXPECT_THROW(ragdoll.step(0.0), std::invalid_argument);
+  ragdoll.step(kMinTimeStep);
+  EXPECT_TRUE(ragdoll.toe_wrenches().allFinite());
 }
 
 }  // namespace
