@@ -87,13 +87,17 @@ void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
   }
 }
 
-// Why a metric's threshold is what it is (README "Box2D comparison").
+// What a metric's threshold means (README "Box2D comparison").
 const char* threshold_basis(const std::string& metric) {
   if (metric == "com_position_max")
-    return "issue 4's flight goal; kept in closed loop, where both sides track the same "
-           "references with feedback that rejects Box2D's errors instead of letting them grow";
-  if (metric == "angle_max") return "issue 4's flight goal; kept in closed loop (as the CoM's)";
-  if (metric == "wrench_force_rms") return "issue 4: 5 % of the weight";
+    return "1 mm: the CoM agreement required of the 1 s flight, kept in closed loop, where both "
+           "sides track the same references with feedback that rejects Box2D's errors instead "
+           "of letting them grow";
+  if (metric == "angle_max")
+    return "0.01 rad: the angle agreement required of the 1 s flight, kept in closed loop (as "
+           "the CoM's)";
+  if (metric == "wrench_force_rms")
+    return "5 % of the weight: the stance toe's force agreement required over single support";
   if (metric == "wrench_moment_rms")
     return "5 % of the weight times the shorter foot (n = (p_x - toe_x) f_y spans the foot)";
   return "a tenth of the CoM goal (a joint coming apart moves the CoM)";

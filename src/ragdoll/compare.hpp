@@ -37,9 +37,10 @@ struct Thresholds {
   double joint_drift;        // max distance between the two anchors of a ragdoll joint, m
 };
 
-// Goals of issue 4: 1 mm, 0.01 rad, 5 % of the weight; the moment at 5 % of weight × the
-// shorter foot (n = (p_x − toe_x) f_y spans the foot, MODEL.md); drift 0.1 mm (a tenth of the
-// CoM goal, since drift moves the CoM).
+// The agreement required of the 1 s flight, kept for every scenario: CoM 1 mm, angles 0.01 rad,
+// toe force 5 % of the weight; the moment at 5 % of weight × the shorter foot (n = (p_x − toe_x)
+// f_y spans the foot, MODEL.md); drift 0.1 mm (a tenth of the CoM goal, since drift moves the
+// CoM).
 Thresholds default_thresholds(const model::Robot& robot);
 
 struct ComparisonSetup {

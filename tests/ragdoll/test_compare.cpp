@@ -1,4 +1,4 @@
-// The comparison engine: flight and standing meet issue 4's thresholds with the default solver
+// The comparison engine: flight and standing meet their thresholds with the default solver
 // settings, the CoM gap of flight is Box2D's symplectic-Euler offset ½ g T h, the local model
 // side follows the CoM parabola, a closed-loop torque source runs on each side's own state, and
 // the same run gives the same numbers.
