@@ -317,11 +317,17 @@ int run_compare(const std::vector<std::string>& args) {
     if (gait && vm.count(opt))
       throw InputError(std::string("--") + opt +
                        ": applies to flight and standing only (a gait starts from its plan)");
+  const model::Robot robot = robot_from(vm);
+  if (const auto bad = ragdoll::float32_unrepresentable(robot))
+    throw InputError(vm["robot"].as<std::string>() + ": " + bad->field + ": " + bad->reason);
   const bool flight = name == "flight" || (!local && !gait);
   const VectorQ q0 = state_option(vm, "q0",
                                   !local   ? file.q0
                                   : flight ? ragdoll::flight_default_q0()
-                                           : ragdoll::standing_default_q0());
+                                           : ragdoll::standing_default_q0(robot));
+  if (name == "standing")
+    if (const std::string problem = ragdoll::standing_q0_problem(robot, q0); !problem.empty())
+      throw InputError("--q0: " + problem);
   const VectorQ qd0 = state_option(vm, "qd0",
                                    !local   ? file.qd0
                                    : flight ? ragdoll::flight_default_qd0()
@@ -331,7 +337,6 @@ int run_compare(const std::vector<std::string>& args) {
   settings.iterations.velocity = bounded_count(vm, "velocity-iterations", 10000);
   settings.iterations.position = bounded_count(vm, "position-iterations", 10000);
   settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", 10000);
-  const model::Robot robot = robot_from(vm);
 
   std::string json;
   bool pass;

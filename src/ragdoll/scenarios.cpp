@@ -5,8 +5,11 @@
 #include "ragdoll/scenarios.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <numbers>
 
+#include "model/kinematics.hpp"
 #include "model/terms.hpp"
 #include "sim/input_error.hpp"
 
@@ -35,10 +38,34 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
           [](double) { return Contacts{}; }};
 }
 
-VectorQ standing_default_q0() {
+VectorQ standing_default_q0(const model::Robot& robot) {
   VectorQ q = VectorQ::Zero();
-  q(1) = 1.16;
+  q(1) = robot.legs[0][0].length + robot.legs[0][1].length;
   return q;
+}
+
+std::string standing_q0_problem(const model::Robot& robot, const VectorQ& q0) {
+  model::Data data;
+  data.q = q0;
+  data.qd = VectorQ::Zero();
+  model::forward_kinematics(robot, data);
+  const double toe_y = data.leg[0].toe.p.y();
+  const double tilt =
+      std::remainder(data.leg[0].theta[2] - std::numbers::pi / 2, 2.0 * std::numbers::pi);
+  char text[200];
+  if (!(std::abs(toe_y) <= kStandingTolerance))
+    std::snprintf(text, sizeof text,
+                  "the stance foot (leg 1) must be on the ground for standing: its toe is %.3g m "
+                  "%s the ground (toe y = %.9g m, tolerance %g m)",
+                  std::abs(toe_y), toe_y > 0 ? "above" : "below", toe_y, kStandingTolerance);
+  else if (!(std::abs(tilt) <= kStandingTolerance))
+    std::snprintf(text, sizeof text,
+                  "the stance foot (leg 1) must be flat on the ground for standing: it is tilted "
+                  "by %.3g rad (tolerance %g rad)",
+                  tilt, kStandingTolerance);
+  else
+    return "";
+  return text;
 }
 
 model::Vector6 holding_torques(const model::Robot& robot, const VectorQ& q0, int leg) {

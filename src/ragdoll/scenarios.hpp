@@ -4,6 +4,8 @@
 // runs its own GaitControl of the same plan, closed loop on its own state.
 #pragma once
 
+#include <string>
+
 #include "ragdoll/compare.hpp"
 #include "sim/scenario.hpp"
 
@@ -24,8 +26,13 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
 
 // `standing`: single support on leg 1 throughout, constant torques that hold (q0, q̇ = 0) at
 // rest (model::inverse_dynamics_single with q̈ = 0). Default q0: the standing pose
-// (0, 1.16, 0, …, 0), both feet flat.
-VectorQ standing_default_q0();
+// (0, L1 + L2 of leg 1, 0, …, 0), both feet flat, leg 1's toe at y = 0 (Table II: y = 1.16 m).
+VectorQ standing_default_q0(const model::Robot& robot = model::Robot::table2());
+// Single support needs the stance foot (leg 1's) on the ground: its toe at y = 0 and the foot
+// flat (absolute angle π/2), each to kStandingTolerance (m, rad). Empty when q0 is, else why not
+// ("its toe is 3.84 m above the ground (y = 3.84 m, tolerance 1e-09 m)").
+inline constexpr double kStandingTolerance = 1e-9;
+std::string standing_q0_problem(const model::Robot& robot, const VectorQ& q0);
 model::Vector6 holding_torques(const model::Robot& robot, const VectorQ& q0, int leg);
 Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
                            double duration);

@@ -1,11 +1,14 @@
 // `biped9 compare`: the metrics in the JSON are the ones recomputed from the CSV, bit for bit;
 // flight, standing, step and walk pass (exit 0), a run that misses a threshold exits 1 and says
-// why, the same run writes the same bytes, and bad input exits 2 and writes nothing.
+// why (in the JSON and on stderr), the same run writes the same bytes, and bad input (a robot the
+// float32 ragdoll cannot carry, a standing q0 off the ground) exits 2 and writes nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <utility>
 #include <vector>
 
@@ -192,7 +195,88 @@ TEST(CmdCompare, StepTwiceSameBytes) {
   EXPECT_EQ(test::slurp(a + ".json"), test::slurp(b + ".json"));
 }
 
-// Bad input: tests/cli/test_bad_input.cpp.
+// No threshold names an issue: each basis says what it requires.
+TEST(CmdCompare, ThresholdBasesSayWhatTheyRequire) {
+  const auto r = run_command(kExe + " compare --scenario flight --duration 0.01");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(r.out.find("issue"), std::string::npos);
+  EXPECT_EQ(j["metrics"]["com_position_max"]["basis"].get<std::string>().rfind(
+                "1 mm: the CoM agreement required of the 1 s flight", 0),
+            0u);
+  EXPECT_EQ(
+      j["metrics"]["wrench_force_rms"]["basis"].get<std::string>().rfind("5 % of the weight: ", 0),
+      0u);
+}
+
+// Bad input (more in tests/cli/test_bad_input.cpp): exit 2, one line naming the option or the
+// file and field, nothing on stdout, nothing written.
+void expect_refused(const std::string& args, const std::string& line_start) {
+  test::TempDir dir;
+  const auto json = (dir.path() / "out.json").string();
+  const auto r = run_command(kExe + " compare " + args + " --json " + json);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("biped9: " + line_start, 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(json));
+  EXPECT_FALSE(std::filesystem::exists(json + ".part"));
+}
+
+// A robot the float32 ragdoll cannot carry is refused before any Box2D call (a 1e-9 kg m^2 foot
+// used to abort in b2Body::SetMassData); a heavy one that it can carry runs to a verdict.
+TEST(CmdCompare, RefusesARobotTheFloat32RagdollCannotRepresent) {
+  test::TempDir dir;
+  std::string text = test::slurp(std::string(BIPED9_ASSETS) + "/robots/table2.json");
+  const auto write = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    const auto path = (dir.path() / name).string();
+    std::ofstream(path) << t;
+    return path;
+  };
+  const std::string foot = write("foot.json", "\"inertia\": 0.01186", "\"inertia\": 1e-9");
+  for (const char* scenario : {"flight", "standing", "walk"})
+    expect_refused(std::string("--scenario ") + scenario + " --robot " + foot,
+                   foot +
+                       ": leg1.foot.inertia: 1e-09 kg m^2 is below what the float32 ragdoll "
+                       "can represent (Box2D holds the inertia about the link's origin");
+  expect_refused(
+      "--scenario flight --robot " + write("light.json", "\"mass\": 53", "\"mass\": 1e-40"),
+      (dir.path() / "light.json").string() + ": torso.mass: 1e-40 kg is below");
+  expect_refused("--scenario flight --robot " +
+                     write("dense.json", "\"inertia\": 3.7541", "\"inertia\": 1e30"),
+                 (dir.path() / "dense.json").string() + ": torso.inertia: 1e+30 kg m^2 is above");
+  // A 1e6 kg thigh (its inertia scaled with it) under the 53 kg torso.
+  const std::string heavy = write("heavy.json", "\"mass\": 9.5, \"inertia\": 0.29196",
+                                  "\"mass\": 1e6, \"inertia\": 30733");
+  const auto r = run_command(kExe + " compare --scenario flight --duration 0.05 --robot " + heavy);
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.status << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out).contains("pass"));
+}
+
+// Standing is single support on leg 1: a q0 whose toe is off the ground, or whose foot is not
+// flat, is refused.
+TEST(CmdCompare, StandingRefusesAStanceFootOffTheGround) {
+  expect_refused("--scenario standing --q0 0,5,0,0,0,0,0,0,0",
+                 "--q0: the stance foot (leg 1) must be on the ground for standing: its toe is "
+                 "3.84 m above the ground (toe y = 3.84 m");
+  expect_refused("--scenario standing --q0 0,1.16,0,0,0,0.01,0,0,0",
+                 "--q0: the stance foot (leg 1) must be on the ground for standing: its toe is "
+                 "0.003 m above the ground");
+  // The ankle bent by 0.01 rad and the hip lowered by 0.3 sin(0.01) m: the toe on the ground, the
+  // foot tilted.
+  expect_refused("--scenario standing --q0 0,1.157000049999583,0,0,0,0.01,0,0,0",
+                 "--q0: the stance foot (leg 1) must be flat on the ground for standing: it is "
+                 "tilted by 0.01 rad (tolerance 1e-09 rad)");
+  expect_refused("--scenario standing --q0 0,1.16000001,0,0,0,0,0,0,0",
+                 "--q0: the stance foot (leg 1) must be on the ground for standing: its toe is "
+                 "1e-08 m above the ground");
+  const auto r = run_command(kExe +
+                             " compare --scenario standing --duration 0.01 --q0 "
+                             "0,1.16,0,0,0,0,0,0,0");
+  EXPECT_EQ(r.status, 0) << r.err;
+}
 
 }  // namespace
 }  // namespace biped9
