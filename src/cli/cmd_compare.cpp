@@ -258,6 +258,19 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
   return pass ? 0 : 1;
 }
 
+// One line on stderr per failed metric (and for a model run that stopped early), as biped9
+// report prints its failures: "FAILED compare walk: com_position_max: 0.00123 m > 0.001 m".
+void print_failures(const std::string& scenario, const ragdoll::Comparison& c,
+                    const std::string& model_failure) {
+  for (const ragdoll::Metric& m : c.metrics)
+    if (!m.pass())
+      std::fprintf(stderr, "FAILED compare %s: %s: %.4g %s > %.4g %s\n", scenario.c_str(),
+                   m.name.c_str(), m.value, m.unit.c_str(), m.threshold, m.unit.c_str());
+  if (!model_failure.empty())
+    std::fprintf(stderr, "FAILED compare %s: model: the simulation stopped early: %s\n",
+                 scenario.c_str(), model_failure.c_str());
+}
+
 }  // namespace
 
 int run_compare(const std::vector<std::string>& args) {
@@ -350,7 +363,9 @@ int run_compare(const std::vector<std::string>& args) {
     pass = c.pass() && g.run.failure.empty();
     out["pass"] = pass;
     json = out.dump(2) + "\n";
-    return finish(vm, c, json, pass);
+    const int status = finish(vm, c, json, pass);
+    print_failures(g.setup.scenario, c, g.run.failure);
+    return status;
   }
   const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
                                             : ragdoll::standing_scenario(robot, q0, qd0, duration);
@@ -359,7 +374,9 @@ int run_compare(const std::vector<std::string>& args) {
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
   json = report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
   pass = c.pass();
-  return finish(vm, c, json, pass);
+  const int status = finish(vm, c, json, pass);
+  print_failures(scenario.setup.scenario, c, "");
+  return status;
 }
 
 }  // namespace biped9::cli

@@ -160,11 +160,25 @@ TEST(CmdCompare, WalkJsonMetricsAreTheCsvs) {
   expect_json_matches_csv(j, table);
 }
 
+// Exit 1, the cause in the JSON and one line per failed metric on stderr, as biped9 report
+// prints them.
 TEST(CmdCompare, MissedThresholdExitsOneAndSaysWhy) {
   const auto r = run_command(kExe + " compare --scenario flight --substeps 1");
   EXPECT_EQ(r.status, 1) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["pass"].get<bool>());
+  std::string expected;
+  for (const auto& [name, m] : j["metrics"].items())
+    if (m["verdict"] == "fail") {
+      char line[200];
+      std::snprintf(line, sizeof line, "FAILED compare flight: %s: %.4g %s > %.4g %s\n",
+                    name.c_str(), m["value"].get<double>(), m["unit"].get<std::string>().c_str(),
+                    m["threshold"].get<double>(), m["unit"].get<std::string>().c_str());
+      expected += line;
+    }
+  EXPECT_EQ(expected.rfind("FAILED compare flight: com_position_max: 0.00", 0), 0u) << expected;
+  EXPECT_NE(expected.find(" m > 0.001 m\n"), std::string::npos) << expected;
+  EXPECT_EQ(r.err, expected);
   EXPECT_EQ(j["metrics"]["com_position_max"]["verdict"], "fail");
   EXPECT_NE(j["metrics"]["com_position_max"]["note"].get<std::string>().find("symplectic Euler"),
             std::string::npos);
