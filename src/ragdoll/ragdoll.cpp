@@ -132,9 +132,19 @@ void Ragdoll::set_state(const VectorQ& q, const VectorQ& qd) {
   set_bodies(bodies_from_state(robot_, q, qd));
 }
 
+void Ragdoll::recenter(double x) {
+  const double shift = std::round(x - origin_.x());
+  if (std::abs(shift) < kRecenterDistance) return;
+  // Box2D subtracts the shift (a whole number of metres, exact in float) from every position,
+  // exactly for those within a factor 2 of it (Sterbenz), the ground and its welds included.
+  world_->ShiftOrigin(b2Vec2(float(shift), 0.0f));
+  origin_.x() += shift;
+}
+
 void Ragdoll::set_bodies(const BodyStates& states) {
+  recenter(states[0].origin.x());
   for (int b = 0; b < kNbodies; ++b) {
-    bodies_[b]->SetTransform(to_b2(states[b].origin), float(states[b].angle));
+    bodies_[b]->SetTransform(to_b2(states[b].origin - origin_), float(states[b].angle));
     bodies_[b]->SetLinearVelocity(to_b2(states[b].com_velocity));
     bodies_[b]->SetAngularVelocity(float(states[b].omega));
   }
@@ -143,7 +153,7 @@ void Ragdoll::set_bodies(const BodyStates& states) {
 BodyStates Ragdoll::bodies() const {
   BodyStates states;
   for (int b = 0; b < kNbodies; ++b)
-    states[b] = {from_b2(bodies_[b]->GetPosition()), bodies_[b]->GetAngle(),
+    states[b] = {from_b2(bodies_[b]->GetPosition()) + origin_, bodies_[b]->GetAngle(),
                  from_b2(bodies_[b]->GetLinearVelocity()), bodies_[b]->GetAngularVelocity()};
   return states;
 }
@@ -186,6 +196,7 @@ void Ragdoll::step(double dt, SolverIterations iterations) {
   }
   world_->Step(float(dt), iterations.velocity, iterations.position);
   last_dt_ = dt;
+  recenter(origin_.x() + bodies_[0]->GetPosition().x);
   // Box2D scales v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.
   const float h = float(dt);
   const bool clamped = std::any_of(bodies_.begin(), bodies_.end(), [h](const b2Body* body) {
@@ -214,7 +225,7 @@ Vector2 Ragdoll::com() const {
     sum += layout_.bodies[b].mass * from_b2(bodies_[b]->GetWorldCenter());
     mass += layout_.bodies[b].mass;
   }
-  return sum / mass;
+  return sum / mass + origin_;
 }
 
 double Ragdoll::joint_drift() const {

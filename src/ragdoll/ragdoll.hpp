@@ -4,7 +4,11 @@
 // contact is welded to a static ground body at its pose, the weld's anchor at the toe.
 //
 // Box2D works in float32 (b2Vec2, float): every value crossing this interface is rounded to
-// float on the way in. Units SI, Σ0; body order and frames those of body_map.hpp.
+// float on the way in. Box2D's world origin follows the robot: it sits at origin() in Σ0, a
+// whole number of metres within kRecenterDistance of the torso along x (b2World::ShiftOrigin
+// after any step that leaves it further), so float32 positions keep their resolution of a few
+// 1e-8 m however far a walk goes (at x = 60 m float32 resolves only 4e-6 m, a seventh of what
+// a 50 µs step at 0.5 m/s moves). Units SI, Σ0; body order and frames those of body_map.hpp.
 #pragma once
 
 #include <array>
@@ -66,6 +70,7 @@ std::optional<Unrepresentable> float32_unrepresentable(const model::Robot& robot
 // length, and Box2D warm-starts a step with the last step's impulses times the ratio of their
 // lengths.
 inline constexpr double kMinTimeStep = 1e-7;
+inline constexpr double kRecenterDistance = 1.0;  // m
 
 class Ragdoll {
  public:
@@ -106,8 +111,10 @@ class Ragdoll {
   // b2_maxRotation = π/2 rad): Box2D clamps such velocities.
   long clamped_steps() const { return clamped_steps_; }
 
-  // Box2D's body b (body_map.hpp order), for inspection.
+  // Box2D's body b (body_map.hpp order), for inspection; its positions are from origin().
   const b2Body& body(int b) const { return *bodies_[b]; }
+  // The point of Σ0 at Box2D's world origin, m.
+  const Vector2& origin() const { return origin_; }
 
  private:
   model::Robot robot_;
@@ -121,6 +128,10 @@ class Ragdoll {
   Contacts contacts_;
   double last_dt_ = 0.0;
   long clamped_steps_ = 0;
+  Vector2 origin_ = Vector2::Zero();
+
+  // Shifts Box2D's world origin by whole metres along x to within kRecenterDistance of x (Σ0).
+  void recenter(double x);
 };
 
 }  // namespace biped9::ragdoll

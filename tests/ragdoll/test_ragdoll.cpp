@@ -1,8 +1,8 @@
 // The Box2D ragdoll: its mass data are the robot's, the state survives Box2D's float32 to float
 // precision, torques act with MODEL.md's sign and give the model's accelerations, a welded foot
 // carries the weight standing still, welds hold the toe and release it, Box2D's per-step
-// translation limit is detected, robots that float32 cannot carry are refused before any Box2D
-// call, and no step shorter than kMinTimeStep is taken.
+// translation limit is detected, Box2D's origin follows the robot, robots that float32 cannot
+// carry are refused before any Box2D call, and no step shorter than kMinTimeStep is taken.
 #include <gtest/gtest.h>
 
 #include <box2d/box2d.h>
@@ -241,6 +241,27 @@ TEST(Float32, RefusesMagnitudesOutsideItsRangeAndRunsTheRest) {
   VectorQ q, qd;
   heavy.state(q, qd);
   EXPECT_TRUE(q.allFinite() && qd.allFinite());
+}
+
+// 10 km out at 100 m/s, where float32 resolves only 1 mm (a 50 µs step moves 5 mm): Box2D's
+// origin follows the torso in whole metres, so the state maps to 1e-6 m and the CoM keeps its
+// uniform motion to 1e-5 m over 0.1 s (zero torques, no weld, gravity off along x).
+TEST(Ragdoll, WorldOriginFollowsTheRobot) {
+  Ragdoll ragdoll(kRobot, {});
+  VectorQ q0 = flight_default_q0(), qd0 = VectorQ::Zero();
+  q0(0) = 10000.3;
+  qd0(0) = 100.0;
+  ragdoll.set_state(q0, qd0);
+  EXPECT_EQ(ragdoll.origin().x(), 10000.0);
+  VectorQ q, qd;
+  ragdoll.state(q, qd);
+  EXPECT_NEAR(q(0), q0(0), 1e-6);
+  const Vector2 com0 = ragdoll.com();
+  for (int i = 0; i < 2000; ++i) ragdoll.step(5e-5);
+  ragdoll.state(q, qd);
+  EXPECT_NEAR(ragdoll.com().x(), com0.x() + 100.0 * 0.1, 1e-5);
+  EXPECT_LT(std::abs(q(0) - ragdoll.origin().x()), kRecenterDistance);
+  EXPECT_GT(ragdoll.origin().x(), 10009.0);
 }
 
 TEST(Ragdoll, RefusesADegenerateStep) {
