@@ -271,6 +271,9 @@ TEST(GaitCompare, WalksOfOtherLengthsAndTimingsMeetTheirThresholds) {
     EXPECT_LE(metric(c, "joint_drift_max").value, goal.joint_drift) << text;
     EXPECT_GT(metric(c, "wrench_force_rms").samples, 1000) << text;
     EXPECT_TRUE(c.pass()) << text;
+    // However far the walk goes (Box2D's origin follows the robot; with float32 positions in Σ0
+    // the 20-step walk's CoM gap was 2.3e-4 m): all of them measure 1e-5 to 3.1e-5 m.
+    EXPECT_LT(metric(c, "com_position_max").value, 5e-5) << text;
     EXPECT_EQ(c.ragdoll_steps, 20 * (long(c.rows.size()) - 1)) << text;
     EXPECT_LE(c.max_switch_shift, 0.5 * c.time_step) << text;
     for (const WeldTransient& w : c.welds)
