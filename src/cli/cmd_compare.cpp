@@ -90,13 +90,17 @@ void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
   }
 }
 
-// Why a metric's threshold is what it is (README "Box2D comparison").
+// What a metric's threshold means (README "Box2D comparison").
 const char* threshold_basis(const std::string& metric) {
   if (metric == "com_position_max")
-    return "issue 4's flight goal; kept in closed loop, where both sides track the same "
-           "references with feedback that rejects Box2D's errors instead of letting them grow";
-  if (metric == "angle_max") return "issue 4's flight goal; kept in closed loop (as the CoM's)";
-  if (metric == "wrench_force_rms") return "issue 4: 5 % of the weight";
+    return "1 mm: the CoM agreement required of the 1 s flight, kept in closed loop, where both "
+           "sides track the same references with feedback that rejects Box2D's errors instead "
+           "of letting them grow";
+  if (metric == "angle_max")
+    return "0.01 rad: the angle agreement required of the 1 s flight, kept in closed loop (as "
+           "the CoM's)";
+  if (metric == "wrench_force_rms")
+    return "5 % of the weight: the stance toe's force agreement required over single support";
   if (metric == "wrench_moment_rms")
     return "5 % of the weight times the shorter foot (n = (p_x - toe_x) f_y spans the foot)";
   return "a tenth of the CoM goal (a joint coming apart moves the CoM)";
@@ -154,7 +158,7 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                     {"weld_window", ragdoll::kWeldWindow},
                     {"warm_starting", true},
                     {"steps", c.ragdoll_steps},
-                    {"split_steps", c.split_steps},
+                    {"max_switch_shift", c.max_switch_shift},
                     {"clamped_steps", c.clamped_steps},
                     {"gravity_offset", c.gravity_offset},
                     {"max_translation_per_step", limits.max_translation},
@@ -186,11 +190,14 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   }
   out["metrics"] = metrics;
   nlohmann::ordered_json switches = nlohmann::ordered_json::array();
-  for (const ragdoll::ContactSwitch& s : c.switches)
+  for (std::size_t i = 0; i < c.switches.size(); ++i) {
+    const ragdoll::ContactSwitch& s = c.switches[i];
     switches.push_back({{"t", s.t},
+                        {"applied_at", c.applied_at[i]},
                         {"phase", sim::phase_name(sim::phase_of(s.contacts))},
                         {"plan_index", s.plan_index},
                         {"impact", s.impact}});
+  }
   out["switches"] = switches;
   nlohmann::ordered_json welds = nlohmann::ordered_json::array();
   for (const ragdoll::WeldTransient& w : c.welds)
@@ -252,6 +259,19 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
   }
   rename_into_place(json_path);
   return pass ? 0 : 1;
+}
+
+// One line on stderr per failed metric (and for a model run that stopped early), as biped9
+// report prints its failures: "FAILED compare walk: com_position_max: 0.00123 m > 0.001 m".
+void print_failures(const std::string& scenario, const ragdoll::Comparison& c,
+                    const std::string& model_failure) {
+  for (const ragdoll::Metric& m : c.metrics)
+    if (!m.pass())
+      std::fprintf(stderr, "FAILED compare %s: %s: %.4g %s > %.4g %s\n", scenario.c_str(),
+                   m.name.c_str(), m.value, m.unit.c_str(), m.threshold, m.unit.c_str());
+  if (!model_failure.empty())
+    std::fprintf(stderr, "FAILED compare %s: model: the simulation stopped early: %s\n",
+                 scenario.c_str(), model_failure.c_str());
 }
 
 }  // namespace
@@ -319,11 +339,17 @@ int run_compare(const std::vector<std::string>& args) {
     if (gait && vm.count(opt))
       throw InputError(std::string("--") + opt +
                        ": applies to flight and standing only (a gait starts from its plan)");
+  const model::Robot robot = robot_from(vm);
+  if (const auto bad = ragdoll::float32_unrepresentable(robot))
+    throw InputError(vm["robot"].as<std::string>() + ": " + bad->field + ": " + bad->reason);
   const bool flight = name == "flight" || (!local && !gait);
   const VectorQ q0 = state_option(vm, "q0",
                                   !local   ? file.q0
                                   : flight ? ragdoll::flight_default_q0()
-                                           : ragdoll::standing_default_q0());
+                                           : ragdoll::standing_default_q0(robot));
+  if (name == "standing")
+    if (const std::string problem = ragdoll::standing_q0_problem(robot, q0); !problem.empty())
+      throw InputError("--q0: " + problem);
   const VectorQ qd0 = state_option(vm, "qd0",
                                    !local   ? file.qd0
                                    : flight ? ragdoll::flight_default_qd0()
@@ -333,7 +359,6 @@ int run_compare(const std::vector<std::string>& args) {
   settings.iterations.velocity = bounded_count(vm, "velocity-iterations", kMaxIterations);
   settings.iterations.position = bounded_count(vm, "position-iterations", kMaxIterations);
   settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", kMaxIterations);
-  const model::Robot robot = robot_from(vm);
   if (gait && vm.count("duration")) check_plan_duration(file, robot, duration);
 
   std::string json;
@@ -348,7 +373,9 @@ int run_compare(const std::vector<std::string>& args) {
     pass = c.pass() && g.run.failure.empty();
     out["pass"] = pass;
     json = out.dump(2) + "\n";
-    return finish(vm, c, json, pass);
+    const int status = finish(vm, c, json, pass);
+    print_failures(g.setup.scenario, c, g.run.failure);
+    return status;
   }
   const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
                                             : ragdoll::standing_scenario(robot, q0, qd0, duration);
@@ -357,7 +384,9 @@ int run_compare(const std::vector<std::string>& args) {
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
   json = report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
   pass = c.pass();
-  return finish(vm, c, json, pass);
+  const int status = finish(vm, c, json, pass);
+  print_failures(scenario.setup.scenario, c, "");
+  return status;
 }
 
 }  // namespace biped9::cli

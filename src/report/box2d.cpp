@@ -21,7 +21,7 @@ std::vector<std::string> settings_lines(const ragdoll::Comparison& c,
                                         const ragdoll::RagdollSettings& settings,
                                         const std::string& model_side) {
   const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
-  char line[256];
+  char line[320];
   std::vector<std::string> out = {"model: " + model_side};
   std::snprintf(line, sizeof line,
                 "ragdoll: Box2D (b2_version %s), float32, h = %g s (%d steps per %g s sample), "
@@ -32,9 +32,10 @@ std::vector<std::string> settings_lines(const ragdoll::Comparison& c,
                 ragdoll::kWeldWindow, settings.iterations.position);
   out.push_back(line);
   std::snprintf(line, sizeof line,
-                "%ld Box2D steps (%ld at the per-step translation or rotation limit, %ld cut at a "
-                "contact switch); symplectic Euler's gravity offset at the end: %.3g m",
-                c.ragdoll_steps, c.clamped_steps, c.split_steps, c.gravity_offset);
+                "%ld Box2D steps of h (%ld at the per-step translation or rotation limit); "
+                "contact switches applied at the nearest step boundary, moved by at most %.3g s; "
+                "symplectic Euler's gravity offset at the end: %.3g m",
+                c.ragdoll_steps, c.clamped_steps, c.max_switch_shift, c.gravity_offset);
   out.push_back(line);
   return out;
 }
@@ -43,7 +44,7 @@ Box2dRun compare(const model::Robot& robot, const ragdoll::ComparisonSetup& setu
                  const sim::SimResult& result, const sim::SimSettings& settings) {
   ragdoll::SimReplay model(result, kSampleDt, ragdoll::simulator_summary(settings));
   const ragdoll::RagdollSettings ragdoll_settings;
-  Box2dRun out{ragdoll::run_comparison(robot, setup, model, ragdoll_settings), {}};
+  Box2dRun out{ragdoll::run_comparison(robot, setup, model, ragdoll_settings), {}, ""};
   out.settings = settings_lines(out.comparison, ragdoll_settings, model.integrator());
   return out;
 }
@@ -66,8 +67,17 @@ bool compared_with_box2d(const sim::Scenario& s) {
 
 ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
   ScenarioRuns out;
-  if (s.kind == sim::ScenarioKind::torso) {
+  const auto unrepresentable =
+      compared_with_box2d(s) ? ragdoll::float32_unrepresentable(robot) : std::nullopt;
+  if (!compared_with_box2d(s) || unrepresentable) {
     out.run = sim::run_scenario(s, robot);
+    if (unrepresentable) {
+      out.box2d = Box2dRun{};
+      out.box2d->not_applicable = unrepresentable->field + ": " + unrepresentable->reason;
+      out.box2d->settings = {"not compared: the robot's " + out.box2d->not_applicable};
+      out.box2d->comparison.metrics =
+          ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
+    }
     return out;
   }
   if (s.kind == sim::ScenarioKind::flight) {
@@ -103,7 +113,8 @@ std::vector<ReportCheck> box2d_checks(const Box2dRun& b) {
   std::vector<ReportCheck> out;
   for (const ragdoll::Metric& m : b.comparison.metrics) {
     const std::string detail = m.applicable() ? "over " + std::to_string(m.samples) + " samples"
-                                              : "not applicable: no sample to measure";
+                               : b.not_applicable.empty() ? "not applicable: no sample to measure"
+                                                          : "not applicable: " + b.not_applicable;
     out.push_back({kBox2dGroup,
                    {metric_title(m.name), m.value, m.threshold, false, m.unit, detail},
                    m.applicable()});
