@@ -366,6 +366,16 @@ int run_compare(const std::vector<std::string>& args) {
   if (gait) {
     file.duration = duration;
     const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, file);
+    if (!g.comparable()) {
+      // Nothing to compare: the outputs say why, every metric not applicable.
+      ragdoll::Comparison none;
+      none.metrics = ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
+      nlohmann::ordered_json out = {
+          {"scenario", file.name}, {"model", {{"failure", g.run.failure}}}, {"pass", false}};
+      const int status = finish(vm, none, out.dump(2) + "\n", false);
+      print_failures(file.name, none, g.run.failure);
+      return status;
+    }
     ragdoll::SimReplay model(g.run, g.setup.sample_dt(), ragdoll::simulator_summary(g.settings));
     const ragdoll::Comparison c = ragdoll::run_comparison(robot, g.setup, model, settings);
     nlohmann::ordered_json out = report(g.setup, settings, c, model.integrator(), true);

@@ -93,8 +93,7 @@ GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s
   g.settings.progress = nullptr;
   g.plan = sim::plan_of(s, robot);
   g.run = sim::Simulator(robot, g.settings).run_plan(g.plan, s.duration);
-  if (g.run.samples.size() < 2)
-    throw InputError(s.name + ": the simulator's run ends at t = 0: " + g.run.failure);
+  if (!g.comparable()) return g;
   g.setup = {
       s.name,
       g.plan.q0,

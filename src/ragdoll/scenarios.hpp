@@ -40,11 +40,13 @@ Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const V
 // The gait comparison of scenario `s` (kind step, walk or jump): the simulator's run at 1 ms
 // output samples (s.settings otherwise) over s.duration (0: the plan's length), the setup from
 // the plan's initial state over the run's samples. Thresholds: default_thresholds.
+// A run that stops before its second sample has nothing to compare: setup is then empty.
 struct GaitComparison {
   sim::SimSettings settings;
   sim::GaitPlan plan;
   sim::SimResult run;
   ComparisonSetup setup;
+  bool comparable() const { return run.samples.size() >= 2; }
 };
 GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s);
 

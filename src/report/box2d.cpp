@@ -65,19 +65,28 @@ bool compared_with_box2d(const sim::Scenario& s) {
   return s.kind != sim::ScenarioKind::torso;
 }
 
+namespace {
+
+// A comparison that cannot be made: every metric not applicable, for `reason`.
+Box2dRun not_compared(const model::Robot& robot, const std::string& reason) {
+  Box2dRun b;
+  b.not_applicable = reason;
+  b.settings = {"not compared: " + reason};
+  b.comparison.metrics = ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
+  return b;
+}
+
+}  // namespace
+
 ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
   ScenarioRuns out;
   const auto unrepresentable =
       compared_with_box2d(s) ? ragdoll::float32_unrepresentable(robot) : std::nullopt;
   if (!compared_with_box2d(s) || unrepresentable) {
     out.run = sim::run_scenario(s, robot);
-    if (unrepresentable) {
-      out.box2d = Box2dRun{};
-      out.box2d->not_applicable = unrepresentable->field + ": " + unrepresentable->reason;
-      out.box2d->settings = {"not compared: the robot's " + out.box2d->not_applicable};
-      out.box2d->comparison.metrics =
-          ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
-    }
+    if (unrepresentable)
+      out.box2d = not_compared(
+          robot, "the robot's " + unrepresentable->field + ": " + unrepresentable->reason);
     return out;
   }
   if (s.kind == sim::ScenarioKind::flight) {
@@ -105,7 +114,11 @@ ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
   } else {
     out.run = sim::run_scenario(s, robot);
   }
-  out.box2d = compare(robot, g.setup, g.run, g.settings);
+  out.box2d = g.comparable() ? compare(robot, g.setup, g.run, g.settings)
+                             : not_compared(robot,
+                                            "the simulation stopped before its first 1 ms "
+                                            "sample (" +
+                                                g.run.failure + ")");
   return out;
 }
 

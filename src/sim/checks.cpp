@@ -69,6 +69,14 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
   out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
 }
 
+// Whether the run covers the whole plan: the checks of the plan's outcome (hip advance, steps,
+// flight, back to standing) apply to nothing less. A scenario's duration may cut it short.
+bool whole_plan(const ScenarioRun& run) {
+  double length = 0.0;
+  for (const GaitPhase& ph : run.plan->phases) length += ph.duration;
+  return run.scenario.duration <= 0 || run.scenario.duration >= length - 1e-9;
+}
+
 // Every impact of a plan that lands: plastic (|J_c q̇⁺| = 0, no energy gained) and unilateral,
 // each held foot's impulse pushing (Λ_y ≥ 0), inside the friction cone and with its centre of
 // pressure on the foot; the impulse tolerance is the weight acting for kImpulseTime.
@@ -92,6 +100,7 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
       cop.add(std::max(n, t.heel_dx[j] * fy - n), at(t.t, foot));
     }
   }
+  if (!impacts && !whole_plan(run)) return;  // cut before its first touchdown
   // No impact where the plan lands: the checks fail (NaN) and say so.
   const double none = std::numeric_limits<double>::quiet_NaN();
   const std::string missing = "no touchdown happened";
@@ -165,7 +174,7 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
                    "mean " + std::to_string(fy_sum / fy_n) + " N"});
 
   impact_checks(run, W, mu, out);
-  if (!v.empty() && plan.hip_advance > 0) {
+  if (!v.empty() && plan.hip_advance > 0 && whole_plan(run)) {
     const double adv = v.back().q(0) - v.front().q(0);
     out.push_back({"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
                    "advanced " + std::to_string(adv) + " m"});
@@ -185,8 +194,9 @@ void walk_checks(const ScenarioRun& run, std::vector<Check>& out) {
   };
   if (!run.sim.samples.empty()) single(run.sim.samples.front().phase);
   for (const Transition& t : run.sim.transitions) single(t.to);
-  out.push_back({"alternating single supports", alternate ? double(steps) : 0.0,
-                 double(run.scenario.walk.steps), true, "steps", ""});
+  if (whole_plan(run))
+    out.push_back({"alternating single supports", alternate ? double(steps) : 0.0,
+                   double(run.scenario.walk.steps), true, "steps", ""});
 }
 
 // Jump: flight of at least 0.1 s with p following gravity and L constant; ends standing.
@@ -197,8 +207,9 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     if (t.to == Phase::flight) t_up = t.t;
     if (t.from == Phase::flight) t_down = t.t;
   }
-  out.push_back(
-      {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""});
+  if (whole_plan(run))
+    out.push_back(
+        {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""});
   Worst dp, dL;
   const Sample* first = nullptr;
   const double M = robot.total_mass();
@@ -214,7 +225,7 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
       {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where});
   out.push_back({"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
                  dL.where});
-  if (!v.empty()) {
+  if (!v.empty() && whole_plan(run)) {
     const Sample& end = v.back();
     const double off =
         std::max(std::abs(end.q(1) - run.scenario.jump.stand_height), end.qd.cwiseAbs().maxCoeff());

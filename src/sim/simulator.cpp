@@ -139,13 +139,14 @@ void HybridRun::start(const model::VectorQ& q0, const model::VectorQ& qd0) {
 }
 
 // The time by which the current planned phase must end: its planned end for a release or a
-// timed end, the end of its window for an event.
+// timed end, the end of its window for an event. A cut (t_end_) does not clip the steps of a
+// plan, so that a run cut short is the whole run up to the cut, to the last bit.
 double HybridRun::phase_deadline() const {
   if (!ctl_) return t_end_;
   const GaitPhase& ph = ctl_->phase();
   const double planned = ctl_->entered_at() + ph.duration;
   const bool timed = ph.end == PhaseEnd::release || ph.end == PhaseEnd::time;
-  return std::min(t_end_, timed ? planned : planned + phase_window(ph));
+  return timed ? planned : planned + phase_window(ph);
 }
 
 // One integrator step towards t_stop; a state beyond s_.state_limit (or not finite) diverged.
@@ -311,7 +312,8 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
     const double t0 = t_, t_stop = phase_deadline();
     Eval e1;
     if (auto why = advance(t_stop, e1)) return fail(t_, *why);
-    const std::optional<Event> ev = locate_event(t0, e1);
+    std::optional<Event> ev = locate_event(t0, e1);
+    if (ev && ev->t > t_end_) ev.reset();
     if (ev) {
       t_ = ev->t;
       emit_until(t_);
@@ -320,7 +322,8 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
       sys_.eval(t_, x, e);
       if (auto why = change_phase(ev, x, e)) return fail(t_, *why);
     } else {
-      emit_until(t_);
+      emit_until(std::min(t_, t_end_));
+      if (t_ > t_end_) break;  // cut inside this step
       if (auto why = check_step(e1)) return fail(t_, *why);
       if (s_.progress && t_ >= next_progress_) {
         s_.progress(t_, t_progress_);
@@ -339,7 +342,7 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
     }
     if (ctl_ && result_.phases_ended == int(ctl_->plan().phases.size())) break;
   }
-  result_.end_time = t_;
+  result_.end_time = std::min(t_, t_end_);
   return result_;
 }
 

@@ -225,8 +225,13 @@ TEST(GaitCompare, StepMeetsItsThresholds) {
 // Each touchdown: the weld's impulse beyond the regular force is the model's plastic-impact
 // impulse to 1 % (Box2D spreads it over a few steps, in float32), and it has settled within the
 // watch window. The rows left out of the wrench metrics are those right after a switch.
+// With a toe arriving at 0.5 m/s, so that the landing foot's impulse (m ω_td L3 / 2 =
+// 0.375 N s) stands well above the resolution of the weld's bookkeeping; the default walk's
+// 0.05 m/s gives 0.0375 N s, of the order of that resolution (~1e-3 N s).
 TEST(GaitCompare, WalkTouchdownsDeliverTheModelsImpulse) {
-  const GaitComparison g = gait_comparison(kRobot, sim::find_scenario("walk"));
+  sim::Scenario walk = sim::find_scenario("walk");
+  walk.walk.touchdown_speed = 0.5;
+  const GaitComparison g = gait_comparison(kRobot, walk);
   ASSERT_TRUE(g.run.failure.empty()) << g.run.failure;
   const Comparison c = run_gait(g);
   EXPECT_TRUE(c.pass());
