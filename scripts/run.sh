@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-deps.sh
-bash scripts/build.sh
+bash scripts/build.sh -DBIPED9_BUILD_TESTS=OFF  # only what the report needs
 status=0
 ./build/src/cli/biped9 report "$@" || status=$?
 if ((status <= 1 && $# == 0)); then

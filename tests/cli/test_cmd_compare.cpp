@@ -292,5 +292,22 @@ TEST(CmdCompare, StandingRefusesAStanceFootOffTheGround) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+// A gait whose run stops before its first 1 ms sample: exit 1 (a failed run, not bad input),
+// the JSON saying why, and one FAILED line.
+TEST(CmdCompare, ARunStoppedBeforeItsFirstSampleFailsByName) {
+  test::TempDir dir;
+  const std::string f = dir.file("stalled.json", R"({"kind": "step", "step_time": 0.05})");
+  const std::string json = dir.file("c.json", "");
+  const auto r = run_command(kExe + " compare --scenario " + f + " --json " + json);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
+  EXPECT_EQ(j["pass"], false);
+  const std::string failure = j["model"]["failure"];
+  EXPECT_EQ(failure.rfind("the controller saturated (|tau| > 5000.000000 N m) at t = 0.000", 0), 0u)
+      << failure;
+  EXPECT_EQ(r.err,
+            "FAILED compare stalled: model: the simulation stopped early: " + failure + "\n");
+}
+
 }  // namespace
 }  // namespace biped9

@@ -98,15 +98,19 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
   test::TempDir dir;
   const std::string rushed =
       dir.file("rushed.json", R"({"kind": "step", "name": "rushed-step", "step_time": 0.1})");
+  // Saturates before its first 1 ms sample: nothing for Box2D to compare, still a failed run.
+  const std::string stalled =
+      dir.file("stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})");
   const std::string wild = dir.file("wild.json", R"({"kind": "flight", "name": "wild-flight",
       "qd0": [10, 98, 6, 20, -20, 10, -20, 10, 6], "integrator": {"method": "rk4", "dt": 0.2}})");
   const fs::path out = dir.path() / "r";
-  const auto r = run_command(kExe + " report --scenario " + rushed + " " + wild + " torso --out " +
-                             out.string() + kSmall);
+  const auto r = run_command(kExe + " report --scenario " + rushed + " " + stalled + " " + wild +
+                             " torso --out " + out.string() + kSmall);
   ASSERT_EQ(r.status, 1) << r.err;
 
   const std::map<std::string, std::string> causes = {
       {"rushed-step", "the controller saturated (|tau| > 5000.000000 N m) at t = "},
+      {"stalled-step", "the controller saturated (|tau| > 5000.000000 N m) at t = 0.000"},
       {"wild-flight",
        "the state diverged (a coordinate or velocity beyond 1e+06) at t = 0.200000 s"}};
   const nlohmann::json summary = test::read_summary(out);
@@ -149,7 +153,7 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
   }
 
   // The torso: its section, every check passing, all its frames.
-  const auto& torso = summary["scenarios"][2];
+  const auto& torso = summary["scenarios"][3];
   ASSERT_EQ(torso["name"], "torso");
   EXPECT_EQ(torso["verdict"], "pass");
   EXPECT_EQ(torso["failure"], "");

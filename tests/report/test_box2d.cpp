@@ -23,12 +23,13 @@ TEST(Box2dReport, AnUnrepresentableRobotMakesTheComparisonNotApplicable) {
   EXPECT_EQ(runs.run.sim.samples.size(), 51u);
   ASSERT_TRUE(runs.box2d);
   const std::string reason = runs.box2d->not_applicable;
-  EXPECT_EQ(reason.rfind("leg1.foot.inertia: 1e-09 kg m^2 is below what the float32 ragdoll can "
-                         "represent (",
-                         0),
+  EXPECT_EQ(reason.rfind(
+                "the robot's leg1.foot.inertia: 1e-09 kg m^2 is below what the float32 ragdoll can "
+                "represent (",
+                0),
             0u)
       << reason;
-  EXPECT_EQ(runs.box2d->settings, std::vector<std::string>{"not compared: the robot's " + reason});
+  EXPECT_EQ(runs.box2d->settings, std::vector<std::string>{"not compared: " + reason});
   EXPECT_TRUE(runs.box2d->comparison.rows.empty());
   EXPECT_EQ(runs.box2d->comparison.ragdoll_steps, 0);
   const std::vector<ReportCheck> checks = box2d_checks(*runs.box2d);
@@ -53,6 +54,22 @@ TEST(Box2dReport, ARepresentableRobotIsCompared) {
   EXPECT_TRUE(checks[0].applicable);
   EXPECT_EQ(checks[0].check.detail, "over 51 samples");
   EXPECT_LE(checks[0].check.value, 1e-3);
+}
+
+// A gait whose run stops before its first 1 ms sample has nothing to compare: the scenario's
+// run is kept (and fails), every Box2D check is not applicable with the stop as the reason.
+TEST(Box2dReport, ARunStoppedBeforeItsFirstSampleMakesTheComparisonNotApplicable) {
+  sim::Scenario s = sim::find_scenario("step");
+  s.step.duration = 0.05;
+  const ScenarioRuns runs = run_with_box2d(s, model::Robot::table2());
+  EXPECT_EQ(runs.run.sim.failure.rfind("the controller saturated", 0), 0u) << runs.run.sim.failure;
+  ASSERT_TRUE(runs.box2d);
+  EXPECT_EQ(runs.box2d->not_applicable,
+            "the simulation stopped before its first 1 ms sample (" + runs.run.sim.failure + ")");
+  for (const ReportCheck& c : box2d_checks(*runs.box2d)) {
+    EXPECT_FALSE(c.applicable) << c.check.name;
+    EXPECT_EQ(c.check.detail, "not applicable: " + runs.box2d->not_applicable);
+  }
 }
 
 }  // namespace
