@@ -169,7 +169,8 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
   // Whole: every link of the page resolves, nothing left beside the report.
   for (const std::string& link : test::page_links(out))
     EXPECT_TRUE(link.rfind("#", 0) == 0 || fs::is_regular_file(out / link)) << link;
-  EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"r", "rushed.json", "wild.json"}));
+  EXPECT_EQ(listing(dir.path()),
+            (std::vector<std::string>{"r", "rushed.json", "stalled.json", "wild.json"}));
 }
 
 class CmdReportBadInput : public ::testing::Test {
