@@ -289,13 +289,14 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   require_positive(name, "tuck_time", p.tuck_time);
   require_positive(name, "land_time", p.land_time);
   require(p.tuck >= 0, name, "tuck", p.tuck, "must not be negative");
-  const double toe = 0.5 * foot_length(robot, 0);  // mid-feet under the hip at x = 0
+  // Each foot's middle under the hip at x = 0.
+  const double toe1 = 0.5 * foot_length(robot, 0), toe2 = 0.5 * foot_length(robot, 1);
   const double g = robot.gravity;
 
   GaitPlan plan;
   plan.mu = p.mu;
   GaitPhase crouch = double_support(robot, PhaseEnd::time, p.crouch_time, Quintic::hold(0.0),
-                                    p.stand_height, toe, toe);
+                                    p.stand_height, toe1, toe2);
   crouch.hip_y = Quintic(p.crouch_time, {p.stand_height, 0, 0}, {p.crouch_height, 0, 0});
   crouch.com_x = true;  // the CoM over the feet: no horizontal force as the feet unload
   GaitPhase push = crouch;

@@ -302,5 +302,17 @@ TEST(Failures, DivergedFlightFailsRunCompleted) {
   EXPECT_EQ(checks.front().detail, run.sim.failure);
 }
 
+// The jump stands each foot with its middle under the hip, whatever its length.
+TEST(Plans, JumpCentresEachFootUnderTheHip) {
+  model::Robot robot = table2();
+  robot.legs[1][2].length = 0.22;
+  const GaitPlan plan = plan_of(find_scenario("jump"), robot);
+  for (int j = 0; j < 2; ++j) {
+    const FootPose& f = plan.phases.front().feet[j];
+    const double toe_x = f.ankle.x() + robot.legs[j][2].length * std::cos(f.pitch);
+    EXPECT_NEAR(0.5 * (f.ankle.x() + toe_x), 0.0, 1e-15) << j;
+  }
+}
+
 }  // namespace
 }  // namespace biped9::sim
