@@ -231,11 +231,13 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   joints(b, v, "Fig. 7: joint trajectories");
 
   PlotSpec f = time_plot("Fig. 8a: toe forces", "force (N)", v);
+  // In each leg's colour, as the frames draw the legs: f_y solid, f_x translucent.
   const char* force_names[4] = {"fx1", "fy1", "fx2", "fy2"};
   for (int k = 0; k < 4; ++k) {
-    const int i = 3 * (k / 2) + k % 2;
-    f.series.push_back(
-        line(force_names[k], t, column(v, [i](const Sample& s) { return s.F_c(i); })));
+    const int j = k / 2, i = 3 * j + k % 2;
+    const render::Color c = render::kLegColors[j];
+    f.series.push_back(line(force_names[k], t, column(v, [i](const Sample& s) { return s.F_c(i); }),
+                            k % 2 ? c : c.with_alpha(0.5f)));
   }
   f.series.push_back(line("weight M g", {t.front(), t.back()}, {robot.weight(), robot.weight()},
                           render::Color::rgb8(0x70, 0x70, 0x70)));
@@ -246,7 +248,8 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   PlotSpec n = time_plot("Fig. 8b: toe moments", "moment (N m)", v);
   for (int j = 0; j < 2; ++j)
     n.series.push_back(line(j == 0 ? "n1" : "n2", t,
-                            column(v, [j](const Sample& s) { return s.F_c(3 * j + 2); })));
+                            column(v, [j](const Sample& s) { return s.F_c(3 * j + 2); }),
+                            render::kLegColors[j]));
   b.add("fig8-moments",
         "Toe moments n = (p_x - toe_x) f_y: the centre of pressure lies on the foot when n is "
         "between (x_ankle - x_toe) f_y and 0.",
