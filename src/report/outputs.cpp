@@ -101,12 +101,14 @@ void attribute(std::string& out, const char* name, const std::string& value) {
   out += '"';
 }
 
-// tests, failures, errors (none: a check that cannot run fails), skipped (not applicable).
-void count_attributes(std::string& out, const CheckCounts& c) {
+// tests, failures, errors (none: a check that cannot run fails) and, on a <testsuite> only
+// (the JUnit schema of Jenkins' xUnit plugin, junit-10.xsd, allows no skipped on
+// <testsuites>), skipped (not applicable).
+void count_attributes(std::string& out, const CheckCounts& c, bool with_skipped) {
   attribute(out, "tests", std::to_string(c.total));
   attribute(out, "failures", std::to_string(c.failed));
   attribute(out, "errors", "0");
-  attribute(out, "skipped", std::to_string(c.not_applicable));
+  if (with_skipped) attribute(out, "skipped", std::to_string(c.not_applicable));
   out += ">\n";
 }
 
@@ -166,12 +168,12 @@ std::string junit_xml(const ReportData& r) {
   const CheckCounts all = count_checks(r.scenarios);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites";
   attribute(out, "name", "biped9 report");
-  count_attributes(out, all);
+  count_attributes(out, all, false);
   for (const ScenarioReport& s : r.scenarios) {
     const CheckCounts c = count_checks(s.checks);
     out += "  <testsuite";
     attribute(out, "name", s.name);
-    count_attributes(out, c);
+    count_attributes(out, c, true);
     for (const ReportCheck& k : s.checks) {
       out += "    <testcase";
       attribute(out, "classname", "biped9." + s.name + "." + k.group);

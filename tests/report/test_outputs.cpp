@@ -52,7 +52,10 @@ TEST(Outputs, SummaryCountsAndVerdicts) {
 TEST(Outputs, JUnitHasATestcasePerCheckAndEscapedFailures) {
   const std::string x = junit_xml(sample_report());
   EXPECT_EQ(x.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites", 0), 0u);
-  EXPECT_NE(x.find("tests=\"4\" failures=\"1\" errors=\"0\" skipped=\"1\""), std::string::npos);
+  // junit-10.xsd (Jenkins' xUnit plugin) allows skipped on a <testsuite>, not on <testsuites>.
+  EXPECT_NE(x.find("<testsuites name=\"biped9 report\" tests=\"4\" failures=\"1\" errors=\"0\">\n"),
+            std::string::npos)
+      << x;
   EXPECT_NE(
       x.find("<testsuite name=\"walk\" tests=\"3\" failures=\"1\" errors=\"0\" skipped=\"1\">"),
       std::string::npos);
