@@ -1,5 +1,7 @@
 #include "report/outputs.hpp"
 
+#include <cstring>
+
 #include "sim/robot_file.hpp"
 
 namespace biped9::report {
@@ -200,6 +202,91 @@ std::string junit_xml(const ReportData& r) {
     out += "  </testsuite>\n";
   }
   out += "</testsuites>\n";
+  return out;
+}
+
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '\r' || ch == '\n') {
+      if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      out += "<br>";
+    } else if (ch == '\t') {
+      out += ' ';
+    } else if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) {
+      out += "\xEF\xBF\xBD";
+    } else {
+      if (std::strchr("\\`*_[]<>|~&$", ch)) out += '\\';
+      out += ch;
+    }
+  }
+  return out;
+}
+
+std::string summary_markdown(const ReportData& r) {
+  const CheckCounts all = count_checks(r.scenarios);
+  const auto link = [](const std::string& scenario) {
+    std::string out = "[";  // appended, not "[" + …: GCC 12 misreads that as -Wrestrict
+    out += markdown_cell(scenario);
+    out += "](index.html#s-" + scenario + ")";
+    return out;
+  };
+  std::string out = std::string("## biped9 report: ") + (all.failed ? "FAIL" : "PASS") + " — " +
+                    counts_text(all) + "\n\n";
+  out += "biped9 " + markdown_cell(r.version) + " · commit " + markdown_cell(r.commit) + " · " +
+         markdown_cell(r.date) + " · " + std::to_string(r.scenarios.size()) +
+         " scenarios · [index.html](index.html) · [summary.json](summary.json) · "
+         "[junit.xml](junit.xml)\n\n";
+
+  out +=
+      "### Scenarios\n\n| scenario | checks passed | not applicable | verdict |\n"
+      "|---|---:|---:|---|\n";
+  for (const ScenarioReport& s : r.scenarios) {
+    const CheckCounts c = count_checks(s.checks);
+    out += "| " + link(s.name) + " | " + std::to_string(c.passed) + " of " +
+           std::to_string(c.total - c.not_applicable) + " | " + std::to_string(c.not_applicable) +
+           " | " + (c.failed ? "**fail**" : "pass") + " |\n";
+  }
+
+  out += "\n### Failed checks\n\n";
+  std::string rows;
+  for (const ScenarioReport& s : r.scenarios)
+    for (const ReportCheck& c : s.checks)
+      if (!c.pass())
+        rows += "| " + link(s.name) + " | " + markdown_cell(c.check.name) + " | " +
+                markdown_cell(value_text(c)) + " | " + markdown_cell(condition_text(c)) + " | " +
+                markdown_cell(c.check.detail) + " |\n";
+  out += rows.empty() ? "none\n"
+                      : "| scenario | check | measured | threshold | where |\n"
+                        "|---|---|---:|---:|---|\n" +
+                            rows;
+
+  if (r.baseline) {
+    const BaselineComparison& b = *r.baseline;
+    out += "\n### Verdicts changed since the baseline\n\nbaseline: " + markdown_cell(b.dir) +
+           " · biped9 " + markdown_cell(b.version) + " · commit " + markdown_cell(b.commit) +
+           " · " + markdown_cell(b.date) + "\n\n";
+    rows.clear();
+    for (const CheckDelta& d : b.deltas) {
+      if (d.baseline && d.verdict == d.baseline_verdict) continue;
+      const std::string unit = d.unit.empty() ? "" : " " + d.unit;
+      rows += "| " + link(d.scenario) + " | " + markdown_cell(d.name) + " | " +
+              (d.baseline ? markdown_cell(d.baseline_verdict) : "new") + " → " +
+              markdown_cell(d.verdict) + " | " +
+              (d.baseline ? markdown_cell(format_number(*d.baseline) + unit) : "") + " | " +
+              markdown_cell(format_number(d.value) + unit) + " | " +
+              (d.baseline ? markdown_cell(format_number(d.value - *d.baseline) + unit) : "") +
+              " |\n";
+    }
+    out += rows.empty() ? "none\n"
+                        : "| scenario | check | verdict | baseline | now | delta |\n"
+                          "|---|---|---|---:|---:|---:|\n" +
+                              rows;
+    if (!b.removed.empty())
+      out += "\nOnly in the baseline: " + std::to_string(b.removed.size()) + " checks.\n";
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
-// The machine-readable outputs of a report: summary.json (nlohmann::json) and junit.xml (the
+// The machine-readable outputs of a report: summary.json (nlohmann::json), junit.xml (the
 // JUnit XML that GitLab and Jenkins read: a testsuite per scenario, a testcase per check, a
-// <failure message="…"> for each failed check, <skipped> for one not applicable).
+// <failure message="…"> for each failed check, <skipped> for one not applicable) and
+// summary.md (GitHub-flavoured Markdown for a CI job summary or a merge-request note).
 #pragma once
 
 #include <string>
@@ -19,6 +20,18 @@ namespace biped9::report {
 nlohmann::ordered_json summary_json(const ReportData& report);
 
 std::string junit_xml(const ReportData& report);
+
+// summary.md: "## biped9 report: PASS — <counts_text>", the build and date, links to index.html,
+// summary.json and junit.xml; a table of scenarios (linked to their sections of index.html,
+// #s-NAME); the failed checks (scenario, check, measured, threshold, where) or "none"; with a
+// baseline, the checks whose verdict changed (baseline → now, value delta) or "none". Every
+// link is relative to the report folder.
+std::string summary_markdown(const ReportData& report);
+
+// Text for a cell of a Markdown table: the characters that a table, emphasis, code, links,
+// HTML, entities or GitHub's math would read (\ ` * _ [ ] < > | ~ & $) backslash-escaped, each
+// line break as <br>, a tab as a space, other control characters as U+FFFD.
+std::string markdown_cell(const std::string& text);
 
 // Text for XML and HTML: & < > " ' as entities, control characters other than tab and newline
 // (not allowed in XML 1.0) as U+FFFD.

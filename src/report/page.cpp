@@ -318,7 +318,7 @@ std::string index_html(const ReportData& r) {
   for (const ScenarioReport* s : order) out += scenario_html(*s);
   out += "</main>\n<footer>biped9 " + esc(r.version) + " (" + esc(r.commit) +
          ") · <code>biped9 report</code> · this folder is self-contained: index.html, "
-         "summary.json, junit.xml, data/, frames/, plots/</footer>\n<script>" +
+         "summary.json, junit.xml, summary.md, data/, frames/, plots/</footer>\n<script>" +
          std::string(kPageJs) + "</script>\n</body>\n</html>\n";
   return out;
 }

@@ -2,7 +2,7 @@
 // built once to find unreachable references). Scenarios run on two worker threads, costliest
 // first (cost ≈ simulated time, times three with frames of a Box2D ghost); each worker owns its
 // OpenGL contexts (render_animation's and its plots' renderer). The outputs are then written
-// from one ReportData, so index.html, summary.json and junit.xml cannot disagree.
+// from one ReportData, so index.html, summary.json, junit.xml and summary.md cannot disagree.
 #include "report/report.hpp"
 
 #include <algorithm>
@@ -338,6 +338,7 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
   write_text(root / "junit.xml", junit_xml(data));
+  write_text(root / "summary.md", summary_markdown(data));
   write_text(root / "index.html", index_html(data));
   dir.commit();
 

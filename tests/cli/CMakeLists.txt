@@ -2,8 +2,13 @@ add_executable(biped9_cli_tests test_cmd_model.cpp test_cmd_simulate.cpp test_cm
                                 test_reproducible.cpp test_cmd_report.cpp test_bad_input.cpp
                                 test_help.cpp)
 target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# junit.xml is validated with xmllint against this schema when it is given (the tests are
+# skipped otherwise): junit-10.xsd of Jenkins' xUnit plugin, github.com/jenkinsci/xunit-plugin,
+# src/main/resources/org/jenkinsci/plugins/xunit/types/model/xsd/junit-10.xsd.
+set(BIPED9_JUNIT_XSD "" CACHE FILEPATH "junit-10.xsd of Jenkins' xUnit plugin (junit.xml tests)")
 target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:biped9>"
-                           BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
+                           BIPED9_ASSETS="${BIPED9_ASSETS_DIR}"
+                           BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
                       nlohmann_json::nlohmann_json GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
@@ -19,7 +24,8 @@ set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIM
 add_executable(biped9_report_default_tests test_report_default.cpp)
 target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_default_tests
-                           PRIVATE BIPED9_DEFAULT_REPORT="${default_report}")
+                           PRIVATE BIPED9_DEFAULT_REPORT="${default_report}"
+                                   BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
                       GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES

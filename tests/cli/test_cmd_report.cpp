@@ -6,7 +6,7 @@
 
 #include <map>
 
-#include "report_files.hpp"
+#include "report_checks.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9 {
@@ -72,6 +72,16 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   EXPECT_TRUE(in_junit);
   EXPECT_EQ(junit_failures, summary["checks"]["failed"].get<std::size_t>());
 
+  // summary.md: FAIL, the same counts and failed checks as summary.json; the check's name has
+  // pipes, escaped so that the row keeps its five cells.
+  test::expect_markdown_agrees_with_summary(out);
+  const std::string md = slurp(out / "summary.md");
+  EXPECT_EQ(md.rfind("## biped9 report: FAIL — ", 0), 0u) << md;
+  EXPECT_NE(
+      md.find("| [icy-walk](index.html#s-icy-walk) | friction cone \\|fx\\| - mu fy, worst |"),
+      std::string::npos)
+      << md;
+
   // The page: FAIL at the top, the failure listed before any scenario section.
   const std::string html = slurp(out / "index.html");
   const std::size_t verdict = html.find("FAIL · "), failures = html.find("id=\"failures\"");
@@ -82,9 +92,9 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   EXPECT_LT(listed, html.find("class=\"scenario\""));
 
   // A whole report, nothing left beside it.
-  for (const char* f :
-       {"index.html", "summary.json", "junit.xml", "data/icy-walk.csv", "data/icy-walk_box2d.csv",
-        "data/torso.csv", "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
+  for (const char* f : {"index.html", "summary.json", "junit.xml", "summary.md",
+                        "data/icy-walk.csv", "data/icy-walk_box2d.csv", "data/torso.csv",
+                        "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
 }
@@ -173,6 +183,26 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
             (std::vector<std::string>{"r", "rushed.json", "stalled.json", "wild.json"}));
 }
 
+// junit.xml of a failing report (a failed run with its Box2D checks not applicable: <failure>
+// and <skipped> in it) against the xUnit plugin's JUnit schema.
+TEST(CmdReport, JUnitOfAFailingReportValidatesAgainstTheXunitPluginSchema) {
+  const std::string xsd = test::junit_schema();
+  if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
+  test::TempDir dir;
+  const std::string stalled =
+      dir.file("stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})");
+  const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
+  const fs::path out = dir.path() / "r";
+  const auto r = run_command(kExe + " report --scenario " + stalled + " " + torso + " --out " +
+                             out.string() + kSmall);
+  ASSERT_EQ(r.status, 1) << r.err;
+  const nlohmann::json summary = test::read_summary(out);
+  ASSERT_GE(summary["checks"]["failed"].get<int>(), 1);
+  ASSERT_GE(summary["checks"]["not_applicable"].get<int>(), 1);
+  test::expect_junit_validates(out, xsd);
+  test::expect_markdown_agrees_with_summary(out);
+}
+
 class CmdReportBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -235,6 +265,7 @@ TEST(CmdReport, SameInputsGiveTheSameBytes) {
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 20u);
   EXPECT_NE(a.at("index.html").find("2023-11-14 22:13:20 UTC"), std::string::npos);
+  EXPECT_NE(a.at("summary.md").find("2023-11-14 22:13:20 UTC"), std::string::npos);
 }
 
 TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
@@ -255,7 +286,17 @@ TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
   EXPECT_EQ(same["changed_images"].size(), 0u);
   for (const auto& d : same["checks"]) EXPECT_EQ(d["delta"], 0.0) << d;
 
-  // A faster launch: other values, other frames and plots.
+  const std::string same_md = slurp(b / "summary.md");
+  EXPECT_NE(same_md.find("### Verdicts changed since the baseline\n\nbaseline: "),
+            std::string::npos)
+      << same_md;
+  EXPECT_TRUE(test::markdown_section(same_md, "### Verdicts changed since the baseline").none);
+
+  // A faster launch: other values, other frames and plots; and a baseline whose first check
+  // failed (its verdict edited), so that summary.md lists that one as fail → pass.
+  nlohmann::json edited = test::read_summary(a);
+  edited["scenarios"][0]["results"][0]["verdict"] = "fail";
+  dir.file("a/summary.json", edited.dump(2));
   dir.file("t.json", R"({"kind": "torso", "duration": 0.5, "nu0": [0.2, 3.0, 0.5]})");
   const auto r = run_command(kExe + " report --scenario " + before + kSmall + " --out " +
                              c.string() + " --baseline " + a.string());
@@ -271,6 +312,22 @@ TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
   bool moved = false;
   for (const auto& d : base["checks"]) moved = moved || d["delta"] != 0.0;
   EXPECT_TRUE(moved);
+  const std::string md = slurp(c / "summary.md");
+  const test::MarkdownSection changed =
+      test::markdown_section(md, "### Verdicts changed since the baseline");
+  ASSERT_EQ(changed.rows.size(), 1u) << md;
+  const auto& first = base["checks"][0];
+  const auto& row = changed.rows[0];
+  ASSERT_EQ(row.size(), 6u) << md;
+  EXPECT_EQ(row[0], "[t](index.html#s-t)");
+  EXPECT_EQ(row[1], first["name"]);
+  EXPECT_EQ(row[2], "fail → pass");
+  EXPECT_NEAR(std::stod(row[3]), first["baseline"].get<double>(),
+              1e-3 * std::abs(first["baseline"].get<double>()));
+  EXPECT_NEAR(std::stod(row[4]), first["value"].get<double>(),
+              1e-3 * std::abs(first["value"].get<double>()));
+  EXPECT_NEAR(std::stod(row[5]), first["delta"].get<double>(),
+              1e-3 * std::abs(first["delta"].get<double>()));
   const std::string html = slurp(c / "index.html");
   EXPECT_NE(html.find("id=\"baseline\""), std::string::npos);
   EXPECT_NE(html.find("src=\"diff/frames/t/frame_00001.png\""), std::string::npos);

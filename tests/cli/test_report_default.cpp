@@ -7,7 +7,7 @@
 
 #include <set>
 
-#include "report_files.hpp"
+#include "report_checks.hpp"
 #include "sim/scenario.hpp"
 #include "support/temp_dir.hpp"
 
@@ -48,7 +48,7 @@ TEST(DefaultReport, SummaryAndJUnitAgreeAndEveryCheckPasses) {
   EXPECT_EQ(names, sim::builtin_scenarios());
   const std::string xml = test::slurp(kReport / "junit.xml");
   EXPECT_NE(xml.find("<testsuites name=\"biped9 report\" tests=\"" + std::to_string(total) +
-                     "\" failures=\"0\""),
+                     "\" failures=\"0\" errors=\"0\">"),
             std::string::npos);
   // Each gait and the flight carry model identities and Box2D metrics; the torsos Fig. 5.
   std::set<std::string> groups;
@@ -59,6 +59,19 @@ TEST(DefaultReport, SummaryAndJUnitAgreeAndEveryCheckPasses) {
     EXPECT_TRUE(groups.count(std::string(kind) + "/model identities")) << kind;
     EXPECT_TRUE(groups.count(std::string(kind) + "/Box2D")) << kind;
   }
+}
+
+TEST(DefaultReport, SummaryMarkdownAgreesWithSummaryJson) {
+  test::expect_markdown_agrees_with_summary(kReport);
+  const std::string md = test::slurp(kReport / "summary.md");
+  EXPECT_NE(md.find("\n### Failed checks\n\nnone\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("### Verdicts changed since the baseline"), std::string::npos);  // none given
+}
+
+TEST(DefaultReport, JUnitValidatesAgainstTheXunitPluginSchema) {
+  const std::string xsd = test::junit_schema();
+  if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
+  test::expect_junit_validates(kReport, xsd);
 }
 
 TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {

@@ -70,6 +70,66 @@ TEST(Outputs, JUnitHasATestcasePerCheckAndEscapedFailures) {
   EXPECT_EQ(testcases, 4u);
 }
 
+TEST(Outputs, SummaryMarkdownHasTheVerdictTheScenariosAndTheFailedChecks) {
+  ReportData r = sample_report();
+  r.scenarios[0].checks[0].check.detail = "t = 1 s | foot 1\nthen 2";
+  const std::string md = summary_markdown(r);
+  EXPECT_EQ(md.rfind("## biped9 report: FAIL — 2 of 3 checks passed, 1 failed (1 not applicable)\n"
+                     "\nbiped9 9.9.9 · commit abc123 · 2023-11-14 22:13:20 UTC · 2 scenarios · "
+                     "[index.html](index.html) · ",
+                     0),
+            0u)
+      << md;
+  EXPECT_NE(md.find("| [walk](index.html#s-walk) | 1 of 2 | 1 | **fail** |\n"
+                    "| [torso](index.html#s-torso) | 1 of 1 | 0 | pass |\n"),
+            std::string::npos)
+      << md;
+  // The failed check: its name and where escaped, the row's five cells intact.
+  EXPECT_NE(md.find("### Failed checks\n\n| scenario | check | measured | threshold | where |\n"
+                    "|---|---|---:|---:|---|\n| [walk](index.html#s-walk) | friction \\<cone\\> "
+                    "\\& \"mu\" | 3.5 N | ≤ 0.001 N | t = 1 s \\| foot 1<br>then 2 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("Verdicts changed"), std::string::npos);
+
+  r.scenarios[0].checks = {r.scenarios[0].checks[1]};
+  EXPECT_NE(summary_markdown(r).find("### Failed checks\n\nnone\n"), std::string::npos);
+  EXPECT_EQ(summary_markdown(r).rfind("## biped9 report: PASS — 2 of 2 checks passed\n", 0), 0u);
+}
+
+TEST(Outputs, SummaryMarkdownListsTheChecksWhoseVerdictChanged) {
+  ReportData r = sample_report();
+  BaselineComparison b;
+  b.dir = "reports/main";
+  b.deltas = {{"walk", kPhysicsGroup, "steps", "steps", 6, 4.0, "pass", "fail"},
+              {"walk", kPhysicsGroup, "gap", "m", 2e-13, 1e-13, "pass", "pass"},
+              {"torso", kPhysicsGroup, "new one", "", 1, std::nullopt, "pass", ""}};
+  r.baseline = b;
+  const std::string md = summary_markdown(r);
+  EXPECT_NE(md.find("### Verdicts changed since the baseline\n\nbaseline: reports/main · "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| scenario | check | verdict | baseline | now | delta |\n"
+              "|---|---|---|---:|---:|---:|\n"
+              "| [walk](index.html#s-walk) | steps | fail → pass | 4 steps | 6 steps | 2 steps |\n"
+              "| [torso](index.html#s-torso) | new one | new → pass |  | 1 |  |\n"),
+      std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| gap |"), std::string::npos);  // its value moved, its verdict did not
+}
+
+TEST(Outputs, MarkdownCellsEscapeWhatMarkdownWouldRead) {
+  EXPECT_EQ(markdown_cell("|fx| - mu fy"), "\\|fx\\| - mu fy");
+  EXPECT_EQ(markdown_cell("a*b_c `d` [e](f) <g> & $h$ ~i~ \\"),
+            "a\\*b\\_c \\`d\\` \\[e\\](f) \\<g\\> \\& \\$h\\$ \\~i\\~ \\\\");
+  EXPECT_EQ(markdown_cell("one\ntwo\r\nthree\rfour\tfive"), "one<br>two<br>three<br>four five");
+  EXPECT_EQ(markdown_cell(std::string("a\x01") + "b"),
+            "a\xEF\xBF\xBD"
+            "b");
+  EXPECT_EQ(markdown_cell("ψ ≤ 1e-09 m, t = 0.5 s"), "ψ ≤ 1e-09 m, t = 0.5 s");
+}
+
 TEST(Outputs, EscapesMarkupAndControlCharacters) {
   EXPECT_EQ(escape_markup("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
   EXPECT_EQ(escape_markup("x\ty\nz"), "x\ty\nz");
