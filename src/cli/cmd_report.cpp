@@ -4,7 +4,9 @@
 // report could not be made (nothing written either way), 130 when interrupted.
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -20,6 +22,45 @@ std::atomic<bool> g_cancel = false;
 
 extern "C" void on_signal(int) {
   g_cancel = true;
+}
+
+// --verbose: a table of wall seconds, a row per scenario and their sum, a column per stage;
+// then the rest of the run and the whole.
+std::string stage_times_text(const report::ReportOutcome& r) {
+  std::size_t width = std::string("sum over scenarios").size();
+  for (const report::StageTimes& t : r.times) width = std::max(width, t.scenario.size());
+  const auto cell = [](const std::string& text, std::size_t w) {
+    return std::string(w > text.size() ? w - text.size() : 0, ' ') + text;
+  };
+  const auto seconds = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", x);
+    return std::string(buf);
+  };
+  const auto column = [](std::size_t k) {
+    return std::max<std::size_t>(std::string(report::kStageNames[k]).size(), 8);
+  };
+  std::string out = "stage times, wall seconds (scenarios run two at a time):\n" +
+                    std::string("scenario") + std::string(width - 8, ' ');
+  for (std::size_t k = 0; k < report::kStages; ++k)
+    out += "  " + cell(report::kStageNames[k], column(k));
+  out += "\n";
+  report::StageTimes sum{"sum over scenarios", {}};
+  for (const report::StageTimes& t : r.times)
+    for (std::size_t k = 0; k < report::kStages; ++k) sum.seconds[k] += t.seconds[k];
+  std::vector<report::StageTimes> rows = r.times;
+  rows.push_back(sum);
+  for (const report::StageTimes& t : rows) {
+    out += t.scenario + std::string(width - t.scenario.size(), ' ');
+    for (std::size_t k = 0; k < report::kStages; ++k)
+      out += "  " + cell(seconds(t.seconds[k]), column(k));
+    out += "\n";
+  }
+  out += "baseline comparison: " + seconds(r.baseline_seconds) + "\n";
+  out += "summary.json, junit.xml, summary.md, index.html and the rename: " +
+         seconds(r.outputs_seconds) + "\n";
+  out += "whole report: " + seconds(r.total_seconds) + "\n";
+  return out;
 }
 
 }  // namespace
@@ -38,14 +79,18 @@ int run_report(const std::vector<std::string>& args) {
       "an earlier report to compare with: check deltas, changed frames and plots")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
       ("frames per second of simulated time, above 0, at most " + format_number(report::kMaxFps))
-          .c_str());
+          .c_str())(
+      "quiet", po::bool_switch(),
+      "print nothing but errors (the FAILED lines and a failure to write the report)")(
+      "verbose", po::bool_switch(),
+      "after the run, print the wall seconds of each stage, per scenario and summed");
   const ImageSizeLimits limits{report::kMinImageSize, report::kMaxImageSize};
   add_image_size_options(options, {defaults.width, defaults.height}, limits, "frame");
   add_robot_option(options);
   po::variables_map vm;
   if (!parse_options("report",
                      "[--scenario NAME|FILE ...] [--robot FILE] [--out DIR] "
-                     "[--baseline DIR] [--width W --height H --fps F]",
+                     "[--baseline DIR] [--width W --height H --fps F] [--quiet | --verbose]",
                      options, args, vm))
     return 0;
 
@@ -62,7 +107,9 @@ int run_report(const std::vector<std::string>& args) {
   if (!(o.fps > 0 && o.fps <= report::kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(report::kMaxFps) +
                      ", got " + format_number(o.fps));
-  o.progress = isatty(STDERR_FILENO);
+  const bool quiet = vm["quiet"].as<bool>(), verbose = vm["verbose"].as<bool>();
+  if (quiet && verbose) throw InputError("--quiet and --verbose: one or the other, not both");
+  o.progress = !quiet && isatty(STDERR_FILENO);
   o.cancel = &g_cancel;
 
   const auto previous_int = std::signal(SIGINT, on_signal);
@@ -75,8 +122,10 @@ int run_report(const std::vector<std::string>& args) {
     const report::ReportOutcome r = report::write_report(o);
     restore();
     for (const std::string& f : r.failures) std::cerr << "FAILED " << f << "\n";
-    std::cout << "report: " << (r.checks.failed ? "FAIL" : "PASS") << ", "
-              << report::counts_text(r.checks) << ": " << r.index << "\n";
+    if (!quiet)
+      std::cout << "report: " << (r.checks.failed ? "FAIL" : "PASS") << ", "
+                << report::counts_text(r.checks) << ": " << r.index << "\n";
+    if (verbose) std::cout << stage_times_text(r);
     return r.exit_status;
   } catch (const InputError&) {
     restore();

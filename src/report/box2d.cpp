@@ -9,6 +9,7 @@
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "ragdoll/weld_transient.hpp"
+#include "report/wall_clock.hpp"
 #include "sim/csv.hpp"
 #include "sim/phase.hpp"
 
@@ -83,38 +84,42 @@ ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
   const auto unrepresentable =
       compared_with_box2d(s) ? ragdoll::float32_unrepresentable(robot) : std::nullopt;
   if (!compared_with_box2d(s) || unrepresentable) {
-    out.run = sim::run_scenario(s, robot);
+    out.run = timed(out.simulation_seconds, [&] { return sim::run_scenario(s, robot); });
     if (unrepresentable)
       out.box2d = not_compared(
           robot, "the robot's " + unrepresentable->field + ": " + unrepresentable->reason);
     return out;
   }
   if (s.kind == sim::ScenarioKind::flight) {
-    out.run = sim::run_scenario(s, robot);
+    out.run = timed(out.simulation_seconds, [&] { return sim::run_scenario(s, robot); });
     sim::SimSettings settings = s.settings;
     settings.output_dt = kSampleDt;
     settings.progress = nullptr;
     const bool own = s.settings.output_dt == kSampleDt;
-    const sim::SimResult resampled =
-        own ? sim::SimResult{}
-            : sim::Simulator(robot, settings).run_flight(s.q0, s.qd0, s.duration);
+    const sim::SimResult resampled = timed(out.simulation_seconds, [&] {
+      return own ? sim::SimResult{}
+                 : sim::Simulator(robot, settings).run_flight(s.q0, s.qd0, s.duration);
+    });
     const sim::SimResult& result = own ? out.run.sim : resampled;
     if (result.samples.size() < 2) return out;
     const ragdoll::Scenario flight =
         ragdoll::flight_scenario(robot, s.q0, s.qd0, double(result.samples.size() - 1) * kSampleDt);
-    out.box2d = compare(robot, flight.setup, result, settings);
+    out.box2d =
+        timed(out.box2d_seconds, [&] { return compare(robot, flight.setup, result, settings); });
     return out;
   }
   // A gait: the comparison's run is the scenario's when its samples are 1 ms apart.
-  const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, s);
+  const ragdoll::GaitComparison g =
+      timed(out.simulation_seconds, [&] { return ragdoll::gait_comparison(robot, s); });
   if (s.settings.output_dt == kSampleDt) {
     out.run.scenario = s;
     out.run.plan = g.plan;
     out.run.sim = g.run;
   } else {
-    out.run = sim::run_scenario(s, robot);
+    out.run = timed(out.simulation_seconds, [&] { return sim::run_scenario(s, robot); });
   }
-  out.box2d = g.comparable() ? compare(robot, g.setup, g.run, g.settings)
+  out.box2d = g.comparable() ? timed(out.box2d_seconds,
+                                     [&] { return compare(robot, g.setup, g.run, g.settings); })
                              : not_compared(robot,
                                             "the simulation stopped before its first 1 ms "
                                             "sample (" +

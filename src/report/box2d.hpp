@@ -31,6 +31,7 @@ struct Box2dRun {
 struct ScenarioRuns {
   sim::ScenarioRun run;
   std::optional<Box2dRun> box2d;
+  double simulation_seconds = 0, box2d_seconds = 0;  // wall time of the two sides
 };
 
 bool compared_with_box2d(const sim::Scenario& s);

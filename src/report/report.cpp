@@ -6,6 +6,7 @@
 #include "report/report.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -28,6 +29,7 @@
 #include "report/report_dir.hpp"
 #include "report/torso_frames.hpp"
 #include "report/version.hpp"
+#include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
@@ -203,14 +205,24 @@ struct Worker {
     return out;
   }
 
-  ScenarioReport run(const Job& job) {
+  // The scenario's section of the report; its stages' wall time into `times`.
+  ScenarioReport run(const Job& job, StageTimes& times) {
     const sim::Scenario& s = job.scenario;
+    double& simulation = times.seconds[0];
+    double& box2d = times.seconds[1];
+    double& identities = times.seconds[2];
+    double& frame_time = times.seconds[3];
+    double& plot_time = times.seconds[4];
+    double& writing = times.seconds[5];
+    times.scenario = s.name;
     ScenarioReport r;
     r.name = s.name;
     r.kind = kind_name(s.kind);
     r.source = job.source;
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
+    simulation += runs.simulation_seconds;
+    box2d += runs.box2d_seconds;
     const sim::ScenarioRun& run = runs.run;
     const bool torso = s.kind == sim::ScenarioKind::torso;
     r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
@@ -218,57 +230,76 @@ struct Worker {
     r.transitions = sim::transition_log(run.sim);
 
     stage(s.name + ": checks");
-    r.checks = in_group(kPhysicsGroup, sim::physics_checks(run, plan.robot));
+    r.checks = timed(simulation,
+                     [&] { return in_group(kPhysicsGroup, sim::physics_checks(run, plan.robot)); });
     if (!torso) {
-      const auto ids = in_group(kIdentityGroup, model_identity_checks(plan.robot, run.sim.samples));
+      const auto ids = timed(identities, [&] {
+        return in_group(kIdentityGroup, model_identity_checks(plan.robot, run.sim.samples));
+      });
       r.checks.insert(r.checks.end(), ids.begin(), ids.end());
     }
 
     r.csv = "data/" + s.name + ".csv";
-    const std::string csv = sim::csv_text(run);
-    write_text(root / r.csv, csv);
+    const std::string csv = timed(writing, [&] {
+      std::string text = sim::csv_text(run);
+      write_text(root / r.csv, text);
+      return text;
+    });
 
     stage(s.name + ": frames");
     render::AnimationOptions animation{options.width, options.height, options.fps, ""};
     const std::string frames = "frames/" + s.name;
     std::optional<render::Trajectory> trajectory;
-    if (torso) {
-      r.player = Player{
-          frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
-          options.fps, options.width, options.height};
-    } else if (!run.sim.samples.empty()) {
-      trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
-      r.player = Player{frames,
-                        render::render_animation(plan.robot, *trajectory, nullptr, animation,
-                                                 (root / frames).string()),
-                        options.fps, options.width, options.height};
-    }
+    timed(frame_time, [&] {
+      if (torso) {
+        r.player = Player{
+            frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
+            options.fps, options.width, options.height};
+      } else if (!run.sim.samples.empty()) {
+        trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
+        r.player = Player{frames,
+                          render::render_animation(plan.robot, *trajectory, nullptr, animation,
+                                                   (root / frames).string()),
+                          options.fps, options.width, options.height};
+      }
+    });
 
     stage(s.name + ": plots");
-    render::Renderer renderer(kPlotWidth, kPlotHeight);
-    r.figures = plots(renderer, s.name, scenario_figures(run, plan.robot));
+    std::optional<render::Renderer> renderer;
+    timed(plot_time, [&] {
+      renderer.emplace(kPlotWidth, kPlotHeight);
+      r.figures = plots(*renderer, s.name, scenario_figures(run, plan.robot));
+    });
 
     if (runs.box2d) {
       stage(s.name + ": Box2D frames");
       Box2dSection b;
       b.settings = runs.box2d->settings;
-      b.checks = box2d_checks(*runs.box2d);
+      b.checks = timed(box2d, [&] { return box2d_checks(*runs.box2d); });
       r.checks.insert(r.checks.end(), b.checks.begin(), b.checks.end());
       b.csv = "data/" + s.name + "_box2d.csv";
-      const std::string ghost_csv = ragdoll_csv_text(runs.box2d->comparison);
-      write_text(root / b.csv, ghost_csv);
+      const std::string ghost_csv = timed(writing, [&] {
+        std::string text = ragdoll_csv_text(runs.box2d->comparison);
+        write_text(root / b.csv, text);
+        return text;
+      });
       const bool compared = runs.box2d->not_applicable.empty();  // else no rows to draw
       if (trajectory && compared) {
-        const render::Trajectory ghost =
-            render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
-        animation.ghost_label = "Box2D ragdoll";
-        const std::string dir = "frames/" + s.name + "_box2d";
-        b.player = Player{dir,
-                          render::render_animation(plan.robot, *trajectory, &ghost, animation,
-                                                   (root / dir).string()),
-                          options.fps, options.width, options.height};
+        timed(frame_time, [&] {
+          const render::Trajectory ghost =
+              render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
+          animation.ghost_label = "Box2D ragdoll";
+          const std::string dir = "frames/" + s.name + "_box2d";
+          b.player = Player{dir,
+                            render::render_animation(plan.robot, *trajectory, &ghost, animation,
+                                                     (root / dir).string()),
+                            options.fps, options.width, options.height};
+        });
       }
-      if (compared) b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));
+      if (compared)
+        b.figures = timed(plot_time, [&] {
+          return plots(*renderer, s.name, box2d_figures(runs.box2d->comparison));
+        });
       r.box2d = std::move(b);
     }
     return r;
@@ -277,7 +308,7 @@ struct Worker {
 
 // Runs the jobs on the workers, costliest first; the results in the jobs' order.
 std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& options,
-                                     const fs::path& root) {
+                                     const fs::path& root, std::vector<StageTimes>& times) {
   std::vector<std::size_t> order(plan.jobs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -285,6 +316,7 @@ std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& opti
   });
   std::vector<std::optional<ScenarioReport>> results(plan.jobs.size());
   std::vector<std::exception_ptr> errors(plan.jobs.size());
+  times.assign(plan.jobs.size(), StageTimes{});
   std::atomic<std::size_t> next = 0;
   std::atomic<bool> failed = false;
   Progress progress(options.progress, plan.jobs.size());
@@ -293,7 +325,7 @@ std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& opti
     for (std::size_t k; !failed && (k = next++) < order.size();) {
       const std::size_t i = order[k];
       try {
-        results[i] = worker.run(plan.jobs[i]);
+        results[i] = worker.run(plan.jobs[i], times[i]);
       } catch (...) {
         errors[i] = std::current_exception();
         failed = true;
@@ -317,6 +349,7 @@ std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& opti
 }  // namespace
 
 ReportOutcome write_report(const ReportOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   const Plan plan = validate(options);
   ReportDir dir(options.out);
   const fs::path& root = dir.temp();
@@ -331,23 +364,37 @@ ReportOutcome write_report(const ReportOptions& options) {
   data.width = options.width;
   data.height = options.height;
   data.fps = options.fps;
-  data.scenarios = run_jobs(plan, options, root);
+  std::vector<StageTimes> times;
+  data.scenarios = run_jobs(plan, options, root, times);
+  double baseline_seconds = 0, outputs_seconds = 0;
   if (plan.baseline)
-    data.baseline = compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
+    data.baseline = timed(baseline_seconds, [&] {
+      return compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
+    });
   if (options.cancel && options.cancel->load()) throw Cancelled();
 
-  write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
-  write_text(root / "junit.xml", junit_xml(data));
-  write_text(root / "summary.md", summary_markdown(data));
-  write_text(root / "index.html", index_html(data));
-  dir.commit();
+  timed(outputs_seconds, [&] {
+    write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
+    write_text(root / "junit.xml", junit_xml(data));
+    write_text(root / "summary.md", summary_markdown(data));
+    write_text(root / "index.html", index_html(data));
+    dir.commit();
+  });
 
   const CheckCounts counts = count_checks(data.scenarios);
-  ReportOutcome out{counts.failed ? 1 : 0, counts, (dir.dir() / "index.html").string(), {}};
+  ReportOutcome out;
+  out.exit_status = counts.failed ? 1 : 0;
+  out.checks = counts;
+  out.index = (dir.dir() / "index.html").string();
   for (const ScenarioReport& s : data.scenarios)
     for (const ReportCheck& c : s.checks)
       if (!c.pass())
         out.failures.push_back(s.name + ": " + c.check.name + ": " + failure_message(c));
+  out.times = std::move(times);
+  out.baseline_seconds = baseline_seconds;
+  out.outputs_seconds = outputs_seconds;
+  out.total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

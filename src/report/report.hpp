@@ -3,6 +3,7 @@
 // summary.json, junit.xml, summary.md, data/*.csv, frames/<scenario>/*.png, plots/*.png.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <stdexcept>
@@ -34,11 +35,27 @@ struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
+// Where a scenario's wall time went (steady_clock seconds), stage by stage: the simulation
+// (with its physics checks), the Box2D ragdoll, the model identities, the frames (rendered and
+// encoded by the render layer's pipeline), the plots (rendered and encoded), and encoding and
+// writing its CSV files.
+inline constexpr std::size_t kStages = 6;
+inline constexpr const char* kStageNames[kStages] = {"simulation", "Box2D", "model identities",
+                                                     "frames",     "plots", "encoding/writing"};
+struct StageTimes {
+  std::string scenario;
+  std::array<double, kStages> seconds{};  // in the order of kStageNames
+};
+
 struct ReportOutcome {
-  int exit_status;  // 0: every check passed, 1: a check failed
+  int exit_status = 0;  // 0: every check passed, 1: a check failed
   CheckCounts checks;
   std::string index;                  // DIR/index.html
   std::vector<std::string> failures;  // "scenario: check: measured > threshold (where)"
+  std::vector<StageTimes> times;      // per scenario, in the order given
+  // The rest, after the scenarios: the baseline comparison (when there is one), summary.json,
+  // junit.xml, summary.md and index.html, the rename into place; and the whole call.
+  double baseline_seconds = 0, outputs_seconds = 0, total_seconds = 0;
 };
 
 // Validates every input first (scenarios, robot, sizes, frame rate, baseline, DIR): a bad one

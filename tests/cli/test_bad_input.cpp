@@ -378,7 +378,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"ReportFpsTooHigh", "report --scenario torso --fps 241 --out @dir/r",
                 "--fps: must be above 0 and at most 240, got 241"},
         BadCall{"ReportUnknownOption", "report --scenario torso --out @dir/r --frames 3",
-                "'--frames'"}),
+                "'--frames'"},
+        BadCall{"ReportQuietAndVerbose", "report --scenario torso --out @dir/r --quiet --verbose",
+                "--quiet and --verbose: one or the other, not both"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // Not the input but the environment: no OpenGL 4 context, no font. Exit status 3, one line.

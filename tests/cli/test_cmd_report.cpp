@@ -203,6 +203,72 @@ TEST(CmdReport, JUnitOfAFailingReportValidatesAgainstTheXunitPluginSchema) {
   test::expect_markdown_agrees_with_summary(out);
 }
 
+// --quiet: nothing at all on a passing report (no progress, no verdict line); the report is
+// written. --verbose: after the verdict line, a row of wall seconds per scenario and their sum,
+// a column per stage.
+TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
+  test::TempDir dir;
+  const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
+  const std::string args = kExe + " report --scenario " + torso + " flight" + kSmall + " --out ";
+  const auto quiet = run_command(args + (dir.path() / "q").string() + " --quiet");
+  EXPECT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(test::read_summary(dir.path() / "q")["verdict"], "pass");
+
+  const auto verbose = run_command(args + (dir.path() / "v").string() + " --verbose");
+  ASSERT_EQ(verbose.status, 0) << verbose.err;
+  std::vector<std::string> lines;
+  for (std::size_t pos = 0; pos < verbose.out.size();) {
+    const std::size_t end = verbose.out.find('\n', pos);
+    lines.push_back(verbose.out.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 9u) << verbose.out;
+  EXPECT_EQ(lines[0].rfind("report: PASS, ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1], "stage times, wall seconds (scenarios run two at a time):");
+  const std::vector<std::string> stages = {"simulation", "Box2D", "model identities",
+                                           "frames",     "plots", "encoding/writing"};
+  std::istringstream header(lines[2]);
+  std::string word;
+  header >> word;
+  EXPECT_EQ(word, "scenario");
+  for (const std::string& stage : stages)
+    EXPECT_NE(lines[2].find("  " + stage), std::string::npos) << lines[2];
+  // The rows: short (the torso), flight, their sum; six numbers each.
+  std::vector<std::vector<double>> rows;
+  for (const auto& [line, name] :
+       {std::pair{lines[3], "short"}, {lines[4], "flight"}, {lines[5], "sum over scenarios"}}) {
+    ASSERT_EQ(line.rfind(name, 0), 0u) << line;
+    std::istringstream in(line.substr(std::string(name).size()));
+    std::vector<double> seconds;
+    for (double x; in >> x;) seconds.push_back(x);
+    ASSERT_EQ(seconds.size(), stages.size()) << line;
+    for (double x : seconds) EXPECT_GE(x, 0.0) << line;
+    rows.push_back(seconds);
+  }
+  for (std::size_t k = 0; k < stages.size(); ++k)
+    EXPECT_NEAR(rows[2][k], rows[0][k] + rows[1][k], 0.0015) << stages[k];
+  // The flight is simulated, compared with Box2D and drawn (its model identities may take less
+  // than half a millisecond); the torso has no Box2D side and no model identities.
+  for (std::size_t k : {0, 1, 3, 4}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
+  EXPECT_EQ(rows[0][1], 0.0);
+  EXPECT_EQ(rows[0][2], 0.0);
+  EXPECT_GT(rows[0][3], 0.0);
+  EXPECT_EQ(lines[6].rfind("baseline comparison: 0.000", 0), 0u) << lines[6];
+  EXPECT_EQ(lines[7].rfind("summary.json, junit.xml, summary.md, index.html and the rename: ", 0),
+            0u)
+      << lines[7];
+  ASSERT_EQ(lines[8].rfind("whole report: ", 0), 0u) << lines[8];
+  // The whole call took at least as long as either scenario's stages.
+  const double whole = std::stod(lines[8].substr(14));
+  for (const auto& row : {rows[0], rows[1]}) {
+    double sum = 0;
+    for (double x : row) sum += x;
+    EXPECT_GE(whole + 0.004, sum);
+  }
+}
+
 class CmdReportBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -250,6 +316,7 @@ TEST_F(CmdReportBadInput, BadSizesRobotAndBaseline) {
   expect_refused(o + " --baseline " + dir_.path().string(),
                  (dir_.path() / "summary.json").string() + ": cannot be read");
   expect_refused(o + " --scenario torso", "two scenarios are named 'torso'");
+  expect_refused(o + " --quiet --verbose", "--quiet and --verbose");
 }
 
 TEST(CmdReport, SameInputsGiveTheSameBytes) {
