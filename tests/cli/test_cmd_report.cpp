@@ -6,7 +6,7 @@
 
 #include <map>
 
-#include "report_files.hpp"
+#include "report_checks.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9 {
@@ -72,6 +72,16 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   EXPECT_TRUE(in_junit);
   EXPECT_EQ(junit_failures, summary["checks"]["failed"].get<std::size_t>());
 
+  // summary.md: FAIL, the same counts and failed checks as summary.json; the check's name has
+  // pipes, escaped so that the row keeps its five cells.
+  test::expect_markdown_agrees_with_summary(out);
+  const std::string md = slurp(out / "summary.md");
+  EXPECT_EQ(md.rfind("## biped9 report: FAIL — ", 0), 0u) << md;
+  EXPECT_NE(
+      md.find("| [icy-walk](index.html#s-icy-walk) | friction cone \\|fx\\| - mu fy, worst |"),
+      std::string::npos)
+      << md;
+
   // The page: FAIL at the top, the failure listed before any scenario section.
   const std::string html = slurp(out / "index.html");
   const std::size_t verdict = html.find("FAIL · "), failures = html.find("id=\"failures\"");
@@ -82,9 +92,9 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   EXPECT_LT(listed, html.find("class=\"scenario\""));
 
   // A whole report, nothing left beside it.
-  for (const char* f :
-       {"index.html", "summary.json", "junit.xml", "data/icy-walk.csv", "data/icy-walk_box2d.csv",
-        "data/torso.csv", "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
+  for (const char* f : {"index.html", "summary.json", "junit.xml", "summary.md",
+                        "data/icy-walk.csv", "data/icy-walk_box2d.csv", "data/torso.csv",
+                        "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
 }
@@ -173,6 +183,92 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
             (std::vector<std::string>{"r", "rushed.json", "stalled.json", "wild.json"}));
 }
 
+// junit.xml of a failing report (a failed run with its Box2D checks not applicable: <failure>
+// and <skipped> in it) against the xUnit plugin's JUnit schema.
+TEST(CmdReport, JUnitOfAFailingReportValidatesAgainstTheXunitPluginSchema) {
+  const std::string xsd = test::junit_schema();
+  if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
+  test::TempDir dir;
+  const std::string stalled =
+      dir.file("stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})");
+  const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
+  const fs::path out = dir.path() / "r";
+  const auto r = run_command(kExe + " report --scenario " + stalled + " " + torso + " --out " +
+                             out.string() + kSmall);
+  ASSERT_EQ(r.status, 1) << r.err;
+  const nlohmann::json summary = test::read_summary(out);
+  ASSERT_GE(summary["checks"]["failed"].get<int>(), 1);
+  ASSERT_GE(summary["checks"]["not_applicable"].get<int>(), 1);
+  test::expect_junit_validates(out, xsd);
+  test::expect_markdown_agrees_with_summary(out);
+}
+
+// --quiet: nothing at all on a passing report (no progress, no verdict line); the report is
+// written. --verbose: after the verdict line, a row of wall seconds per scenario and their sum,
+// a column per stage.
+TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
+  test::TempDir dir;
+  const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
+  const std::string args = kExe + " report --scenario " + torso + " flight" + kSmall + " --out ";
+  const auto quiet = run_command(args + (dir.path() / "q").string() + " --quiet");
+  EXPECT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(test::read_summary(dir.path() / "q")["verdict"], "pass");
+
+  const auto verbose = run_command(args + (dir.path() / "v").string() + " --verbose");
+  ASSERT_EQ(verbose.status, 0) << verbose.err;
+  std::vector<std::string> lines;
+  for (std::size_t pos = 0; pos < verbose.out.size();) {
+    const std::size_t end = verbose.out.find('\n', pos);
+    lines.push_back(verbose.out.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 9u) << verbose.out;
+  EXPECT_EQ(lines[0].rfind("report: PASS, ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1], "stage times, wall seconds (scenarios run two at a time):");
+  const std::vector<std::string> stages = {"simulation", "Box2D", "model identities",
+                                           "frames",     "plots", "encoding/writing"};
+  std::istringstream header(lines[2]);
+  std::string word;
+  header >> word;
+  EXPECT_EQ(word, "scenario");
+  for (const std::string& stage : stages)
+    EXPECT_NE(lines[2].find("  " + stage), std::string::npos) << lines[2];
+  // The rows: short (the torso), flight, their sum; six numbers each.
+  std::vector<std::vector<double>> rows;
+  for (const auto& [line, name] :
+       {std::pair{lines[3], "short"}, {lines[4], "flight"}, {lines[5], "sum over scenarios"}}) {
+    ASSERT_EQ(line.rfind(name, 0), 0u) << line;
+    std::istringstream in(line.substr(std::string(name).size()));
+    std::vector<double> seconds;
+    for (double x; in >> x;) seconds.push_back(x);
+    ASSERT_EQ(seconds.size(), stages.size()) << line;
+    for (double x : seconds) EXPECT_GE(x, 0.0) << line;
+    rows.push_back(seconds);
+  }
+  for (std::size_t k = 0; k < stages.size(); ++k)
+    EXPECT_NEAR(rows[2][k], rows[0][k] + rows[1][k], 0.0015) << stages[k];
+  // The flight is simulated, compared with Box2D and drawn (its model identities may take less
+  // than half a millisecond); the torso has no Box2D side and no model identities.
+  for (std::size_t k : {0, 1, 3, 4}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
+  EXPECT_EQ(rows[0][1], 0.0);
+  EXPECT_EQ(rows[0][2], 0.0);
+  EXPECT_GT(rows[0][3], 0.0);
+  EXPECT_EQ(lines[6].rfind("baseline comparison: 0.000", 0), 0u) << lines[6];
+  EXPECT_EQ(lines[7].rfind("summary.json, junit.xml, summary.md, index.html and the rename: ", 0),
+            0u)
+      << lines[7];
+  ASSERT_EQ(lines[8].rfind("whole report: ", 0), 0u) << lines[8];
+  // The whole call took at least as long as either scenario's stages.
+  const double whole = std::stod(lines[8].substr(14));
+  for (const auto& row : {rows[0], rows[1]}) {
+    double sum = 0;
+    for (double x : row) sum += x;
+    EXPECT_GE(whole + 0.004, sum);
+  }
+}
+
 class CmdReportBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -220,6 +316,7 @@ TEST_F(CmdReportBadInput, BadSizesRobotAndBaseline) {
   expect_refused(o + " --baseline " + dir_.path().string(),
                  (dir_.path() / "summary.json").string() + ": cannot be read");
   expect_refused(o + " --scenario torso", "two scenarios are named 'torso'");
+  expect_refused(o + " --quiet --verbose", "--quiet and --verbose");
 }
 
 TEST(CmdReport, SameInputsGiveTheSameBytes) {
@@ -235,6 +332,7 @@ TEST(CmdReport, SameInputsGiveTheSameBytes) {
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 20u);
   EXPECT_NE(a.at("index.html").find("2023-11-14 22:13:20 UTC"), std::string::npos);
+  EXPECT_NE(a.at("summary.md").find("2023-11-14 22:13:20 UTC"), std::string::npos);
 }
 
 TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
@@ -255,7 +353,17 @@ TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
   EXPECT_EQ(same["changed_images"].size(), 0u);
   for (const auto& d : same["checks"]) EXPECT_EQ(d["delta"], 0.0) << d;
 
-  // A faster launch: other values, other frames and plots.
+  const std::string same_md = slurp(b / "summary.md");
+  EXPECT_NE(same_md.find("### Verdicts changed since the baseline\n\nbaseline: "),
+            std::string::npos)
+      << same_md;
+  EXPECT_TRUE(test::markdown_section(same_md, "### Verdicts changed since the baseline").none);
+
+  // A faster launch: other values, other frames and plots; and a baseline whose first check
+  // failed (its verdict edited), so that summary.md lists that one as fail → pass.
+  nlohmann::json edited = test::read_summary(a);
+  edited["scenarios"][0]["results"][0]["verdict"] = "fail";
+  dir.file("a/summary.json", edited.dump(2));
   dir.file("t.json", R"({"kind": "torso", "duration": 0.5, "nu0": [0.2, 3.0, 0.5]})");
   const auto r = run_command(kExe + " report --scenario " + before + kSmall + " --out " +
                              c.string() + " --baseline " + a.string());
@@ -271,6 +379,22 @@ TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
   bool moved = false;
   for (const auto& d : base["checks"]) moved = moved || d["delta"] != 0.0;
   EXPECT_TRUE(moved);
+  const std::string md = slurp(c / "summary.md");
+  const test::MarkdownSection changed =
+      test::markdown_section(md, "### Verdicts changed since the baseline");
+  ASSERT_EQ(changed.rows.size(), 1u) << md;
+  const auto& first = base["checks"][0];
+  const auto& row = changed.rows[0];
+  ASSERT_EQ(row.size(), 6u) << md;
+  EXPECT_EQ(row[0], "[t](index.html#s-t)");
+  EXPECT_EQ(row[1], first["name"]);
+  EXPECT_EQ(row[2], "fail → pass");
+  EXPECT_NEAR(std::stod(row[3]), first["baseline"].get<double>(),
+              1e-3 * std::abs(first["baseline"].get<double>()));
+  EXPECT_NEAR(std::stod(row[4]), first["value"].get<double>(),
+              1e-3 * std::abs(first["value"].get<double>()));
+  EXPECT_NEAR(std::stod(row[5]), first["delta"].get<double>(),
+              1e-3 * std::abs(first["delta"].get<double>()));
   const std::string html = slurp(c / "index.html");
   EXPECT_NE(html.find("id=\"baseline\""), std::string::npos);
   EXPECT_NE(html.find("src=\"diff/frames/t/frame_00001.png\""), std::string::npos);
