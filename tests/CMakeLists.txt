@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# The WebP decoder (WebPAnimDecoder) that the render and CLI tests read animations with.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 include(GoogleTest)
 add_subdirectory(model)
 add_subdirectory(sim)

@@ -1,7 +1,6 @@
 // biped9 plot: CSV columns against one column (t by default) as a PNG line plot, the contact
 // phases shaded when the CSV has them and x is t.
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -44,13 +43,6 @@ std::string axis_label(const std::vector<std::string>& columns, bool name_it) {
   return units;
 }
 
-bool ends_with_png(const std::string& file) {
-  const std::string ext = std::filesystem::path(file).extension().string();
-  return ext.size() == 4 && std::equal(ext.begin(), ext.end(), ".png", [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) == b;
-         });
-}
-
 }  // namespace
 
 int run_plot(const std::vector<std::string>& args) {
@@ -71,7 +63,7 @@ int run_plot(const std::vector<std::string>& args) {
 
   const ImageSize size = image_size_from(vm);
   const std::string out = vm["out"].as<std::string>();
-  if (!ends_with_png(out))
+  if (!has_extension(out, ".png"))
     throw InputError("--out: '" + out + "' does not end in .png (it is a PNG)");
   const std::string file = vm["csv"].as<std::string>();
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());

@@ -1,5 +1,6 @@
-// biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … at a fixed frame rate,
-// optionally with a second trajectory (the Box2D ragdoll's, say) drawn translucent over it.
+// biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … (--format png) or one
+// animated WebP (--format webp) at a fixed frame rate, optionally with a second trajectory (the
+// Box2D ragdoll's, say) drawn translucent over it.
 #include <filesystem>
 #include <iostream>
 
@@ -20,8 +21,12 @@ int run_render(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("csv", po::value<std::string>()->required()->value_name("FILE"),
                         "trajectory (the simulator's CSV)")(
-      "out", po::value<std::string>()->required()->value_name("DIR"),
-      "output directory (created if needed)")(
+      "out", po::value<std::string>()->required()->value_name("DIR|FILE.webp"),
+      "png: the frames' directory (created if needed); webp: the animation, a file ending in "
+      ".webp")(
+      "format", po::value<std::string>()->default_value("png")->value_name("png|webp"),
+      "png: one PNG per frame; webp: one animated lossless WebP, looping, each frame shown 1000/F "
+      "ms (the frames' start times rounded to whole ms)")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
       ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps)).c_str())(
       "ghost", po::value<std::string>()->value_name("CSV"),
@@ -31,7 +36,8 @@ int run_render(const std::vector<std::string>& args) {
   add_image_size_options(options);
   add_robot_option(options);
   po::variables_map vm;
-  if (!parse_options("render", "--csv FILE --out DIR [options]", options, args, vm)) return 0;
+  if (!parse_options("render", "--csv FILE --out DIR|FILE.webp [options]", options, args, vm))
+    return 0;
 
   render::AnimationOptions animation;
   const ImageSize size = image_size_from(vm);
@@ -40,6 +46,12 @@ int run_render(const std::vector<std::string>& args) {
   animation.fps = parse_number("fps", vm["fps"].as<std::string>());
   if (!(animation.fps > 0 && animation.fps <= kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
+  const std::string format = vm["format"].as<std::string>();
+  if (format != "png" && format != "webp")
+    throw InputError("--format: '" + format + "' is neither png nor webp");
+  const std::string out = vm["out"].as<std::string>();
+  if (format == "webp" && !has_extension(out, ".webp"))
+    throw InputError("--out: '" + out + "' does not end in .webp (--format webp writes one file)");
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
   const model::Robot robot = robot_from(vm);
@@ -52,9 +64,10 @@ int run_render(const std::vector<std::string>& args) {
     animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
   }
 
-  const std::string out = vm["out"].as<std::string>();
+  const render::AnimationOutput output =
+      format == "webp" ? render::AnimationOutput{"", out} : render::AnimationOutput{out, ""};
   const std::size_t frames =
-      render::render_animation(robot, main, ghost ? &*ghost : nullptr, animation, out);
+      render::render_animation(robot, main, ghost ? &*ghost : nullptr, animation, output);
   std::cout << "wrote " << frames << " frames (" << size.width << "x" << size.height << ") to "
             << out << "\n";
   return 0;

@@ -1,6 +1,9 @@
 #include "cli/image_options.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 namespace biped9::cli {
 namespace {
@@ -31,6 +34,14 @@ void add_image_size_options(po::options_description& options, ImageSize defaults
 
 ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits) {
   return {parse_size(vm, "width", limits), parse_size(vm, "height", limits)};
+}
+
+bool has_extension(const std::string& file, const std::string& extension) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  return ext.size() == extension.size() &&
+         std::equal(ext.begin(), ext.end(), extension.begin(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == b;
+         });
 }
 
 }  // namespace biped9::cli

@@ -20,4 +20,7 @@ void add_image_size_options(po::options_description& options, ImageSize defaults
 // Whole numbers from limits.min to limits.max; throws InputError naming the option.
 ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits = {});
 
+// Whether `file`'s extension is `extension` (".png", lower case), in any case: "A.PNG" is a PNG.
+bool has_extension(const std::string& file, const std::string& extension);
+
 }  // namespace biped9::cli

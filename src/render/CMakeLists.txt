@@ -1,6 +1,8 @@
-# The render layer: headless OpenGL through OSMesa, text through FreeType, PNG through libpng.
+# The render layer: headless OpenGL through OSMesa, text through FreeType, PNG through libpng,
+# animated WebP through libwebp's WebPAnimEncoder (libwebpmux).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
@@ -19,9 +21,9 @@ add_custom_command(
 
 add_library(biped9_render STATIC
   gl_context.cpp renderer.cpp painter.cpp font.cpp png.cpp ticks.cpp trajectory.cpp figure.cpp
-  animation.cpp plot.cpp columns.cpp ${shader_header})
+  animation.cpp webp.cpp plot.cpp columns.cpp ${shader_header})
 target_include_directories(biped9_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(biped9_render PUBLIC biped9_sim biped9_model
-                      PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype Threads::Threads
+                      PRIVATE PkgConfig::OSMESA PkgConfig::WEBPMUX PNG::PNG Freetype::Freetype Threads::Threads
                               biped9_warnings)

@@ -1,10 +1,13 @@
-// A trajectory as a numbered sequence of PNG frames, rendered and encoded in a pipeline.
+// A trajectory as a numbered sequence of PNG frames and/or one animated WebP, rendered and
+// encoded in a pipeline.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "model/robot.hpp"
+#include "render/image.hpp"
 #include "render/trajectory.hpp"
 
 namespace biped9::render {
@@ -15,19 +18,49 @@ struct AnimationOptions {
   std::string ghost_label = "ghost";
 };
 
+// Where the frames go: PNG files in a folder, one animated WebP file, or both (the same frames,
+// rendered once).
+struct AnimationOutput {
+  std::string frames_dir;  // frames_dir/frame_00000.png …, created if needed; "": no PNGs
+  std::string webp;        // an animated lossless WebP, looping (render/webp.hpp); "": none
+};
+
 // Frames at t_begin + k / fps for k = 0 … n − 1, the last at or before t_end.
 std::size_t frame_count(double duration, double fps);
 // "frame_00000.png", …
 std::string frame_name(std::size_t k);
 
-// Renders `main` (and `ghost` over it when not null, at the same times) into
-// out_dir/frame_00000.png … and returns the number of frames. out_dir is created if needed.
-// Frames are written under temporary names and renamed into place once all are written, so a
-// run that fails leaves none of its frames. Frame k is rendered while frame k − 1 is being
-// PNG-encoded on a second thread; at most three images exist at a time, however many frames.
-// Throws InputError when out_dir cannot be created or written.
+// The writing end of the frame pipeline. The caller (the thread its OpenGL context is bound to)
+// renders each frame into an image from acquire() and hands it to submit(); a second thread
+// encodes and writes the frame before it meanwhile. Images circulate through a pool of three,
+// however many frames, and the WebP encoder keeps only encoded bytes. Every file is written
+// under a temporary name (part_path) and renamed into place by finish(): a run that fails (an
+// error, or the writer destroyed without finish()) leaves none of its files.
+class AnimationWriter {
+ public:
+  // Throws InputError when the folder cannot be created or the WebP file cannot be written.
+  AnimationWriter(const AnimationOutput& output, double fps);
+  ~AnimationWriter();
+  AnimationWriter(const AnimationWriter&) = delete;
+  AnimationWriter& operator=(const AnimationWriter&) = delete;
+
+  // A free image to render into; nullptr once the encoder has failed (finish() then throws).
+  Image* acquire();
+  // Queues `image` (from acquire()) as the next frame.
+  void submit(Image* image);
+  // Waits for the last frame, writes the WebP and renames every file into place; returns the
+  // number of frames. Rethrows the encoder's error (InputError when a file cannot be written).
+  std::size_t finish();
+
+ private:
+  struct Pipeline;
+  std::unique_ptr<Pipeline> pipeline_;
+};
+
+// Renders `main` (and `ghost` over it when not null, at the same times) into `output` and
+// returns the number of frames. Throws InputError when an output cannot be created or written.
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
-                             const std::string& out_dir);
+                             const AnimationOutput& output);
 
 }  // namespace biped9::render

@@ -240,7 +240,7 @@ struct Worker {
       trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
       r.player = Player{frames,
                         render::render_animation(plan.robot, *trajectory, nullptr, animation,
-                                                 (root / frames).string()),
+                                                 {(root / frames).string(), ""}),
                         options.fps, options.width, options.height};
     }
 
@@ -265,7 +265,7 @@ struct Worker {
         const std::string dir = "frames/" + s.name + "_box2d";
         b.player = Player{dir,
                           render::render_animation(plan.robot, *trajectory, &ghost, animation,
-                                                   (root / dir).string()),
+                                                   {(root / dir).string(), ""}),
                           options.fps, options.width, options.height};
       }
       if (compared) b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));

@@ -1,11 +1,13 @@
-// `biped9 render` and `biped9 plot`: a good run writes the frames (or the plot) and one line;
-// bad input exits 2 with one line on stderr, nothing on stdout and no output file.
+// `biped9 render` and `biped9 plot`: a good run writes the frames, the animated WebP (the same
+// pixels as the frames) or the plot, and one line; bad input exits 2 with one line on stderr,
+// nothing on stdout and no output file.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
 #include "support/gait_csv.hpp"
+#include "support/image_files.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -63,6 +65,39 @@ TEST_F(CmdRender, GhostFromSuffixedColumns) {
                              " --ghost-suffix _b2d");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "wrote 10 frames (160x90) to " + path("frames") + "\n");
+}
+
+TEST_F(CmdRender, WritesOneAnimatedWebpOfThePngFrames) {
+  const std::string args = " --width 160 --height 90 --fps 30 --ghost " + csv_;
+  const auto png = run_command(kExe + " render --csv " + csv_ + " --out " + path("frames") + args);
+  ASSERT_EQ(png.status, 0) << png.err;
+  const auto r = run_command(kExe + " render --csv " + csv_ + " --format webp --out " +
+                             path("walk.webp") + args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, "wrote 10 frames (160x90) to " + path("walk.webp") + "\n");
+  EXPECT_EQ(listing(), (std::vector<std::string>{"frames", "torso.csv", "walk.csv", "walk.webp"}));
+
+  const test::WebpAnimation webp = test::read_webp(test::slurp(path("walk.webp")));
+  ASSERT_TRUE(webp.ok);
+  EXPECT_EQ(webp.width, 160);
+  EXPECT_EQ(webp.height, 90);
+  EXPECT_EQ(webp.loop_count, 0u);
+  ASSERT_EQ(webp.frame_count, 10u);
+  ASSERT_EQ(webp.frames.size(), 10u);
+  for (int k = 0; k < 10; ++k) {
+    const render::Image frame =
+        test::read_png(path("frames") + "/frame_0000" + std::to_string(k) + ".png");
+    ASSERT_EQ(frame.width, 160) << k;
+    EXPECT_TRUE(webp.frames[k] == test::opaque_rgba(frame)) << "frame " << k;
+  }
+  // 1000 / 30 ms a frame, the accumulated time rounded: 33, 34, 33, 33, 34, 33, … ms.
+  EXPECT_EQ(webp.end_ms, (std::vector<int>{33, 67, 100, 133, 167, 200, 233, 267, 300, 333}));
+
+  const auto again = run_command(kExe + " render --csv " + csv_ + " --format webp --out " +
+                                 path("again.WEBP") + args);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(test::slurp(path("again.WEBP")), test::slurp(path("walk.webp")));
 }
 
 TEST_F(CmdRender, PlotsColumnsOnLinearAndLogAxes) {
@@ -160,6 +195,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"RenderBadRobot", "render --csv CSV --out OUT --robot /nonexistent.json",
                 "/nonexistent.json: cannot be read"},
         BadArgs{"RenderMissingOut", "render --csv CSV", "the option '--out' is required"},
+        BadArgs{"RenderUnknownFormat", "render --csv CSV --out OUT --format gif",
+                "--format: 'gif' is neither png nor webp"},
+        BadArgs{"RenderUpperCaseFormat", "render --csv CSV --out OUT.webp --format WEBP",
+                "--format: 'WEBP' is neither png nor webp"},
+        BadArgs{"RenderWebpOutNotWebp", "render --csv CSV --out OUT --format webp",
+                "--out: 'OUT' does not end in .webp"},
+        BadArgs{"RenderWebpOutPng", "render --csv CSV --out OUT.png --format webp",
+                "--out: 'OUT.png' does not end in .webp"},
+        BadArgs{"RenderWebpUnwritable", "render --csv CSV --out BLOCKED.webp --format webp",
+                "cannot write BLOCKED.webp: Not a directory"},
+        BadArgs{"RenderWebpNoFolder", "render --csv CSV --out /nonexistent/a.webp --format webp",
+                "cannot write /nonexistent/a.webp: No such file or directory"},
+        BadArgs{"RenderWebpBadFps", "render --csv CSV --out OUT.webp --format webp --fps 1001",
+                "--fps: must be above 0 and at most 1000"},
         BadArgs{"PlotUnknownColumn", "plot --csv CSV --columns q1,nope --out OUT.png",
                 "walk.csv: column 'nope': not in the header"},
         BadArgs{"PlotUnknownX", "plot --csv CSV --columns q1 --x nope --out OUT.png",
@@ -179,7 +228,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CmdRenderHelp, DocumentsTheOptions) {
   const auto render = run_command(kExe + " render --help");
   EXPECT_EQ(render.status, 0);
-  for (const char* option : {"--csv", "--out", "--width", "--height", "--fps", "--ghost"})
+  for (const char* option :
+       {"--csv", "--out", "--width", "--height", "--fps", "--ghost", "--format", "png|webp"})
     EXPECT_NE(render.out.find(option), std::string::npos) << option;
   const auto plot = run_command(kExe + " plot --help");
   EXPECT_EQ(plot.status, 0);

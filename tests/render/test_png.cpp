@@ -2,29 +2,18 @@
 // frame encodes to the same bytes.
 #include <gtest/gtest.h>
 
-#include <png.h>
-
 #include "render/figure.hpp"
 #include "render/pixels.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "sim/input_error.hpp"
+#include "support/image_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9 {
 namespace {
 
-// Decodes a PNG file with libpng's simplified API into 8-bit RGB, rows top to bottom.
-render::Image read_png(const std::string& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) return {};
-  png.format = PNG_FORMAT_RGB;
-  render::Image image;
-  image.resize(static_cast<int>(png.width), static_cast<int>(png.height));
-  if (!png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr)) return {};
-  return image;
-}
+using test::read_png;
 
 // A 64×48 image: the top-left 16×8 block red, a disc of text-like detail for entropy.
 render::Image marked_image(render::Renderer& renderer) {
