@@ -26,7 +26,7 @@ ordered_json check_json(const ReportCheck& c) {
 }
 
 ordered_json player_json(const Player& p) {
-  return {{"dir", p.dir}, {"frames", p.frames}, {"fps", p.fps}};
+  return {{"dir", p.dir}, {"frames", p.frames}, {"fps", p.fps}, {"animation", p.animation}};
 }
 
 ordered_json figures_json(const std::vector<Figure>& figures) {

@@ -72,6 +72,15 @@ std::string player_html(const Player& p, const std::string& label) {
   return out;
 }
 
+// The player's frames as one animated WebP (looping), linked to its file.
+std::string animation_html(const Player& p, const std::string& label) {
+  return "<figure class=\"animation\"><a href=\"" + esc(p.animation) + "\"><img src=\"" +
+         esc(p.animation) + "\" width=\"" + std::to_string(p.width) + "\" height=\"" +
+         std::to_string(p.height) + "\" alt=\"" + esc(label) + "\"></a><figcaption>" +
+         esc(p.animation) + ": the " + std::to_string(p.frames) +
+         " frames of the player below as one animated WebP, looping</figcaption></figure>\n";
+}
+
 std::string figures_html(const std::vector<Figure>& figures) {
   std::string out = "<div class=\"figures\">\n";
   for (const Figure& f : figures)
@@ -266,6 +275,7 @@ std::string scenario_html(const ScenarioReport& s) {
   const CheckCounts c = count_checks(s.checks);
   std::string out = "<section class=\"scenario\" id=\"" + esc(anchor(s.name)) + "\">\n<h2>" +
                     esc(s.name) + " " + badge(c.failed ? "fail" : "pass") + "</h2>\n";
+  if (s.player) out += animation_html(*s.player, s.name + " animation (WebP)");
   out += "<p class=\"meta\">" + esc(s.kind) + " · " + esc(s.source) + " · " + fixed(s.duration, 3) +
          " s simulated · " + counts_text(c) + " · data: <a href=\"" + esc(s.csv) + "\">" +
          esc(s.csv) + "</a></p>\n";
@@ -286,7 +296,9 @@ std::string scenario_html(const ScenarioReport& s) {
     out +=
         "<h3>Box2D comparison</h3>\n<p class=\"meta\">The same initial state in the Box2D "
         "ragdoll (src/ragdoll): drawn translucent over the model. Data: <a href=\"" +
-        esc(b.csv) + "\">" + esc(b.csv) + "</a></p>\n<ul class=\"meta\">";
+        esc(b.csv) + "\">" + esc(b.csv) + "</a></p>\n";
+    if (b.player) out += animation_html(*b.player, s.name + " with the Box2D ragdoll (WebP)");
+    out += "<ul class=\"meta\">";
     for (const std::string& line : b.settings) out += "<li>" + esc(line) + "</li>";
     out += "</ul>\n" + checks_table(b.checks, false);
     if (b.player) out += player_html(*b.player, s.name + " with the Box2D ragdoll");
@@ -318,7 +330,7 @@ std::string index_html(const ReportData& r) {
   for (const ScenarioReport* s : order) out += scenario_html(*s);
   out += "</main>\n<footer>biped9 " + esc(r.version) + " (" + esc(r.commit) +
          ") · <code>biped9 report</code> · this folder is self-contained: index.html, "
-         "summary.json, junit.xml, data/, frames/, plots/</footer>\n<script>" +
+         "summary.json, junit.xml, data/, frames/, animations/, plots/</footer>\n<script>" +
          std::string(kPageJs) + "</script>\n</body>\n</html>\n";
   return out;
 }

@@ -203,6 +203,15 @@ struct Worker {
     return out;
   }
 
+  // The frames of `name` (frames/NAME/) and the same frames as one WebP (animations/NAME.webp).
+  Player player(const std::string& name) const {
+    return {"frames/" + name, "animations/" + name + ".webp", 0, options.fps, options.width,
+            options.height};
+  }
+  render::AnimationOutput output_of(const Player& p) const {
+    return {(root / p.dir).string(), (root / p.animation).string()};
+  }
+
   ScenarioReport run(const Job& job) {
     const sim::Scenario& s = job.scenario;
     ScenarioReport r;
@@ -230,18 +239,17 @@ struct Worker {
 
     stage(s.name + ": frames");
     render::AnimationOptions animation{options.width, options.height, options.fps, ""};
-    const std::string frames = "frames/" + s.name;
     std::optional<render::Trajectory> trajectory;
     if (torso) {
-      r.player = Player{
-          frames, render_torso_frames(s.torso, run.torso, animation, (root / frames).string()),
-          options.fps, options.width, options.height};
+      Player p = player(s.name);
+      p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p));
+      r.player = p;
     } else if (!run.sim.samples.empty()) {
       trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
-      r.player = Player{frames,
-                        render::render_animation(plan.robot, *trajectory, nullptr, animation,
-                                                 {(root / frames).string(), ""}),
-                        options.fps, options.width, options.height};
+      Player p = player(s.name);
+      p.frames =
+          render::render_animation(plan.robot, *trajectory, nullptr, animation, output_of(p));
+      r.player = p;
     }
 
     stage(s.name + ": plots");
@@ -262,11 +270,10 @@ struct Worker {
         const render::Trajectory ghost =
             render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
         animation.ghost_label = "Box2D ragdoll";
-        const std::string dir = "frames/" + s.name + "_box2d";
-        b.player = Player{dir,
-                          render::render_animation(plan.robot, *trajectory, &ghost, animation,
-                                                   {(root / dir).string(), ""}),
-                          options.fps, options.width, options.height};
+        Player p = player(s.name + "_box2d");
+        p.frames =
+            render::render_animation(plan.robot, *trajectory, &ghost, animation, output_of(p));
+        b.player = p;
       }
       if (compared) b.figures = plots(renderer, s.name, box2d_figures(runs.box2d->comparison));
       r.box2d = std::move(b);
@@ -320,7 +327,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   const Plan plan = validate(options);
   ReportDir dir(options.out);
   const fs::path& root = dir.temp();
-  for (const char* sub : {"data", "frames", "plots"}) fs::create_directory(root / sub);
+  for (const char* sub : {"data", "frames", "animations", "plots"})
+    fs::create_directory(root / sub);
 
   ReportData data;
   data.version = kVersion;

@@ -1,6 +1,7 @@
 // biped9 report: every scenario simulated, checked, compared with the Box2D ragdoll, drawn and
 // plotted, written as a self-contained folder (README "biped9 report"): index.html,
-// summary.json, junit.xml, data/*.csv, frames/<scenario>/*.png, plots/*.png.
+// summary.json, junit.xml, data/*.csv, frames/<scenario>/*.png,
+// animations/<scenario>.webp, plots/*.png.
 #pragma once
 
 #include <atomic>

@@ -20,7 +20,8 @@ struct Figure {
 };
 
 struct Player {
-  std::string dir;  // frames/<scenario>: frame_00000.png …
+  std::string dir;        // frames/<scenario>: frame_00000.png …
+  std::string animation;  // animations/<scenario>.webp: the same frames, one animated WebP
   std::size_t frames = 0;
   double fps = 0;
   int width = 0, height = 0;  // pixels

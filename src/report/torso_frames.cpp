@@ -7,15 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <Eigen/Geometry>
 
 #include "render/figure.hpp"
-#include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "render/ticks.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9::report {
 namespace {
@@ -124,10 +121,8 @@ Inset make_inset(const std::vector<Vector2>& path, int width, int height, float 
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const render::AnimationOptions& options,
-                                const std::string& out_dir) {
-  std::error_code error;
-  std::filesystem::create_directories(out_dir, error);
-  if (error) throw InputError(out_dir + ": cannot create the directory: " + error.message());
+                                const render::AnimationOutput& output) {
+  render::AnimationWriter writer(output, options.fps);
   render::Renderer renderer(options.width, options.height);
   Painter& p = renderer.painter();
   const float u = static_cast<float>(options.height) / 720.0f;
@@ -144,9 +139,10 @@ std::size_t render_torso_frames(const model::Torso& torso,
 
   const double t0 = samples.front().t;
   const std::size_t n = render::frame_count(samples.back().t - t0, options.fps);
-  render::Image image;
   std::size_t i = 0;  // the sample at or before frame k's time
   for (std::size_t k = 0; k < n; ++k) {
+    render::Image* image = writer.acquire();
+    if (!image) break;
     const double t = t0 + static_cast<double>(k) / options.fps;
     while (i + 1 < samples.size() && samples[i + 1].t <= t + 1e-12) ++i;
     const sim::TorsoSample& s = samples[i];
@@ -176,10 +172,10 @@ std::size_t render_torso_frames(const model::Torso& torso,
     p.segment({lx, 68 * u}, {lx + 26 * u, 68 * u}, 10 * u, render::kGhostColor);
     p.text({lx + 40 * u, 68 * u}, "Lagrange (16)", legend);
 
-    renderer.render(render::kFrameBackground, image);
-    render::write_png(image, (std::filesystem::path(out_dir) / render::frame_name(k)).string());
+    renderer.render(render::kFrameBackground, *image);
+    writer.submit(image);
   }
-  return n;
+  return writer.finish();
 }
 
 }  // namespace biped9::report

@@ -13,11 +13,12 @@
 
 namespace biped9::report {
 
-// Frames at t_0 + k / fps (render::frame_count of them) into out_dir/frame_00000.png …
-// (render::frame_name); returns their number. `torso` gives the drawing's length and r_c/v.
+// Frames at t_0 + k / fps (render::frame_count of them) into `output` through the render
+// layer's pipeline (render::AnimationWriter); returns their number. `torso` gives the drawing's
+// length and r_c/v.
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const render::AnimationOptions& options,
-                                const std::string& out_dir);
+                                const render::AnimationOutput& output);
 
 }  // namespace biped9::report

@@ -23,6 +23,6 @@ target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_
 target_compile_definitions(biped9_report_default_tests
                            PRIVATE BIPED9_DEFAULT_REPORT="${default_report}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
-                      GTest::gtest_main biped9_warnings)
+                      PNG::PNG PkgConfig::WEBPDEMUX GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      PROPERTIES FIXTURES_REQUIRED report_default)

@@ -2,13 +2,17 @@
 // report_default: `biped9 report --out BIPED9_DEFAULT_REPORT` with small frames): summary.json
 // and junit.xml agree and every check passes; every file it links exists; and in a real
 // browser (headless Chromium) the page loads without console errors, every image decodes and
-// the player advances frames. A screenshot is kept next to the report.
+// the player advances frames; every player's frames are also one animated WebP. A screenshot is
+// kept next to the report.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "report_files.hpp"
 #include "sim/scenario.hpp"
+#include "support/image_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9 {
@@ -87,6 +91,47 @@ TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
   const std::string html = test::slurp(kReport / "index.html");
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+// Every player's frames are also one animated WebP, animations/NAME.webp (NAME_box2d.webp with
+// the ragdoll's ghost): the same pixels, frame by frame, 1000 / fps ms each, looping; index.html
+// shows it above the player.
+TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
+  const nlohmann::json summary = test::read_summary(kReport);
+  const std::string html = test::slurp(kReport / "index.html");
+  const double fps = summary["frames"]["fps"];
+  std::size_t animations = 0;
+  for (const auto& s : summary["scenarios"]) {
+    for (const char* key : {"frames", "box2d_frames"}) {
+      if (!s["files"].contains(key)) continue;
+      const auto& player = s["files"][key];
+      const std::string dir = player["dir"], file = player["animation"];
+      EXPECT_EQ(file, "animations/" + dir.substr(dir.find('/') + 1) + ".webp");
+      const std::size_t n = player["frames"];
+      ASSERT_EQ(std::distance(fs::directory_iterator(kReport / dir), fs::directory_iterator()), n);
+      const test::WebpAnimation webp = test::read_webp(test::slurp(kReport / file));
+      ASSERT_TRUE(webp.ok) << file;
+      EXPECT_EQ(webp.loop_count, 0u) << file;
+      ASSERT_EQ(webp.frames.size(), n) << file;
+      EXPECT_EQ(webp.end_ms.back(), std::lround(1000.0 * n / fps)) << file;
+      for (std::size_t k = 0; k < n; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+        EXPECT_TRUE(webp.frames[k] == test::opaque_rgba(test::read_png(kReport / dir / name)))
+            << file << " frame " << k;
+      }
+      // Shown as an image, linked, before the player of the same frames.
+      const std::size_t img = html.find("<img src=\"" + file + "\"");
+      EXPECT_NE(img, std::string::npos) << file;
+      EXPECT_NE(html.find("<a href=\"" + file + "\">"), std::string::npos) << file;
+      EXPECT_LT(img, html.find("data-dir=\"" + dir + "\"")) << file;
+      ++animations;
+    }
+  }
+  // The 6 scenarios' players and the Box2D ghosts of flight, step, walk and jump.
+  EXPECT_EQ(animations, 10u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(kReport / "animations"), fs::directory_iterator()),
+            10);
 }
 
 // Chromium's flags for this machine: no sandbox, no GPU, no network services, a fresh profile.
