@@ -171,13 +171,13 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   if (fy_n > 0)
     out.push_back({"mean single-support normal force / weight - 1",
                    std::abs(fy_sum / fy_n / W - 1.0), 0.02, false, "",
-                   "mean " + std::to_string(fy_sum / fy_n) + " N"});
+                   "mean " + format_number(fy_sum / fy_n) + " N"});
 
   impact_checks(run, W, mu, out);
   if (!v.empty() && plan.hip_advance > 0 && whole_plan(run)) {
     const double adv = v.back().q(0) - v.front().q(0);
     out.push_back({"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
-                   "advanced " + std::to_string(adv) + " m"});
+                   "advanced " + format_number(adv) + " m"});
   }
 }
 

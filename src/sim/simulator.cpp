@@ -11,6 +11,7 @@
 #include <boost/math/tools/roots.hpp>
 
 #include "model/terms.hpp"
+#include "sim/checks.hpp"
 #include "sim/hybrid_system.hpp"
 #include "sim/impact.hpp"
 
@@ -200,9 +201,9 @@ std::optional<std::string> HybridRun::check_step(const Eval& e1) const {
     if (!sys_.contacts.held(j) && foot_bottom(e1.d, j) < -1e-6)
       return foot(j) + " went below the ground unnoticed";
   if (e1.drift > s_.drift_limit)
-    return "a held toe drifted " + std::to_string(e1.drift) + " m from its anchor";
+    return "a held toe drifted " + format_number(e1.drift) + " m from its anchor";
   if (e1.u.tau.cwiseAbs().maxCoeff() > s_.torque_limit)
-    return "the controller saturated (|tau| > " + std::to_string(s_.torque_limit) + " N m)";
+    return "the controller saturated (|tau| > " + format_number(s_.torque_limit) + " N m)";
   // A straight knee makes J_c's leg block singular: the contact system has no solution.
   for (int j = 0; j < model::kNlegs && ctl_; ++j)
     if (std::abs(std::sin(e1.d.q(model::leg_offset(j) + 1))) < s_.min_knee_sine)

@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "sim/csv.hpp"
+#include "support/number_after.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -23,7 +25,7 @@ namespace {
 
 using test::run_command;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 struct Recomputed {
   double com = 0, angle = 0, force_rms = 0, moment_rms = 0, drift = 0;
@@ -303,8 +305,9 @@ TEST(CmdCompare, ARunStoppedBeforeItsFirstSampleFailsByName) {
   const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
   EXPECT_EQ(j["pass"], false);
   const std::string failure = j["model"]["failure"];
-  EXPECT_EQ(failure.rfind("the controller saturated (|tau| > 5000.000000 N m) at t = 0.000", 0), 0u)
-      << failure;
+  EXPECT_EQ(failure.rfind("the controller saturated (|tau| > ", 0), 0u) << failure;
+  EXPECT_EQ(test::number_after(failure, "|tau| > "), 5000.0) << failure;  // N·m, the default
+  EXPECT_LT(test::number_after(failure, " at t = "), 1e-3) << failure;    // s: at once
   EXPECT_EQ(r.err,
             "FAILED compare stalled: model: the simulation stopped early: " + failure + "\n");
 }

@@ -6,7 +6,9 @@
 
 #include <map>
 
+#include "cli_support.hpp"
 #include "report_checks.hpp"
+#include "support/number_after.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9 {
@@ -16,7 +18,7 @@ namespace fs = std::filesystem;
 using test::run_command;
 using test::slurp;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 const std::string kSmall = " --width 96 --height 64 --fps 4";  // frames cost little here
 
 // Every file under dir with its bytes.
@@ -118,11 +120,11 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
                              " torso --out " + out.string() + kSmall);
   ASSERT_EQ(r.status, 1) << r.err;
 
-  const std::map<std::string, std::string> causes = {
-      {"rushed-step", "the controller saturated (|tau| > 5000.000000 N m) at t = "},
-      {"stalled-step", "the controller saturated (|tau| > 5000.000000 N m) at t = 0.000"},
-      {"wild-flight",
-       "the state diverged (a coordinate or velocity beyond 1e+06) at t = 0.200000 s"}};
+  // Each cause, and the number in it: the torque limit (N·m) or the state limit.
+  const std::map<std::string, std::pair<std::string, double>> causes = {
+      {"rushed-step", {"the controller saturated (|tau| > ", 5000.0}},
+      {"stalled-step", {"the controller saturated (|tau| > ", 5000.0}},
+      {"wild-flight", {"the state diverged (a coordinate or velocity beyond ", 1e6}}};
   const nlohmann::json summary = test::read_summary(out);
   EXPECT_EQ(summary["verdict"], "fail");
   const std::string html = test::unescape_markup(slurp(out / "index.html"));
@@ -132,11 +134,17 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
     if (name == "torso") continue;
     SCOPED_TRACE(name);
     EXPECT_EQ(s["verdict"], "fail");
-    EXPECT_EQ(failure.rfind(causes.at(name), 0), 0u) << failure;
-    // The time of the stop is where the run ends, before its planned end.
-    const double t_stop = std::stod(failure.substr(failure.rfind("at t = ") + 7));
+    const auto& [cause, limit] = causes.at(name);
+    EXPECT_EQ(failure.rfind(cause, 0), 0u) << failure;
+    EXPECT_EQ(test::number_after(failure, cause), limit) << failure;
+    // The time of the stop is where the run ends, before its planned end: the wild flight's
+    // first RK4 step (0.2 s), the stalled step's first millisecond.
+    const double t_stop = test::number_after(failure, " at t = ");
     EXPECT_NEAR(s["duration"].get<double>(), t_stop, 5e-7);
-    EXPECT_LT(t_stop, name == "wild-flight" ? 1.0 : 0.1);
+    if (name == "wild-flight") {
+      EXPECT_NEAR(t_stop, 0.2, 5e-7);
+    }
+    EXPECT_LT(t_stop, name == "wild-flight" ? 1.0 : name == "stalled-step" ? 1e-3 : 0.1);
     EXPECT_NE(r.err.find("FAILED " + name + ": run completed: 0 < 1 (" + failure + ")"),
               std::string::npos)
         << r.err;

@@ -10,14 +10,13 @@
 #include "sim/checks.hpp"
 #include "sim/impact.hpp"
 #include "sim/input_error.hpp"
+#include "support/number_after.hpp"
 
 namespace biped9::sim {
 namespace {
 
 using test::scenario_run;
 using test::table2;
-
-constexpr double kWeight = 882.9;
 
 // Every held foot's wrench: f_y > 0, |f_x| ≤ μ f_y, CoP p = toe + n / f_y on the foot.
 void expect_physical_forces(const ScenarioRun& run, double min_fy) {
@@ -64,7 +63,7 @@ TEST(Step, SingleSupportOfSecIVB) {
     EXPECT_EQ(s.phase, Phase::single1);
     sum += s.F_c(1);
   }
-  EXPECT_LT(std::abs(sum / v.size() / kWeight - 1.0), 0.02);
+  EXPECT_LT(std::abs(sum / v.size() / table2().weight() - 1.0), 0.02);
   expect_physical_forces(run, 0.0);
   EXPECT_LT(max_stance_toe_motion(run), 1e-6);
   EXPECT_NEAR(v.back().q(0) - v.front().q(0), 0.5, 1e-9);
@@ -90,7 +89,7 @@ TEST(Walk, SixAlternatingStepsAdvanceThreeMetres) {
   for (std::size_t i = 0; i < singles.size(); ++i)
     EXPECT_EQ(singles[i], i % 2 ? Phase::single2 : Phase::single1);
   EXPECT_EQ(touchdowns, 6);
-  expect_physical_forces(run, 1e-3 * kWeight);
+  expect_physical_forces(run, 1e-3 * table2().weight());
   EXPECT_LT(max_stance_toe_motion(run), 1e-6);
   const auto& v = run.sim.samples;
   EXPECT_NEAR(v.back().q(0) - v.front().q(0), 3.0, 1e-6);
@@ -130,7 +129,7 @@ TEST(Jump, FlightFollowsGravityAndLandsStanding) {
     EXPECT_NEAR(s.e.angular_momentum, first->e.angular_momentum, 1e-8);
   }
   EXPECT_GT(n, 100);
-  expect_physical_forces(run, 1e-3 * kWeight);
+  expect_physical_forces(run, 1e-3 * table2().weight());
   const Sample& end = run.sim.samples.back();
   EXPECT_NEAR(end.q(1), 1.05, 1e-6);
   EXPECT_LT(end.qd.cwiseAbs().maxCoeff(), 1e-6);
@@ -266,9 +265,9 @@ TEST(Failures, SaturationStopsTheRunWithTimeAndCause) {
   Scenario s = find_scenario("step");
   s.settings.torque_limit = 100.0;  // the step needs about 200 N·m
   const ScenarioRun run = run_scenario(s, test::table2());
-  EXPECT_EQ(run.sim.failure.rfind("the controller saturated (|tau| > 100.000000 N m) at t = ", 0),
-            0u)
-      << run.sim.failure;
+  EXPECT_EQ(run.sim.failure.rfind("the controller saturated (|tau| > ", 0), 0u) << run.sim.failure;
+  EXPECT_EQ(test::number_after(run.sim.failure, "|tau| > "), 100.0) << run.sim.failure;
+  EXPECT_NEAR(test::number_after(run.sim.failure, " at t = "), run.sim.end_time, 5e-7);  // to µs
   EXPECT_GT(run.sim.end_time, 0.0);
   EXPECT_LT(run.sim.end_time, 0.7);
   EXPECT_LE(run.sim.samples.back().t, run.sim.end_time);
