@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/json_arrays.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "ragdoll/scenarios.hpp"
@@ -27,13 +28,6 @@ using ragdoll::VectorQ;
 constexpr double kMinDuration = 1e-3;   // s: one sample
 constexpr double kMaxDuration = 100.0;  // s: the rows are held in memory
 constexpr int kMaxSubsteps = 1000, kMaxIterations = 10000;
-
-template <class V>
-nlohmann::ordered_json list(const V& v) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
 
 int bounded_count(const po::variables_map& vm, const std::string& option, int max) {
   const int n = vm[option].as<int>();
@@ -145,8 +139,8 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   out["duration"] = c.rows.back().t;
   out["sample_dt"] = setup.sample_dt();
   out["samples"] = c.rows.size();
-  out["q0"] = list(setup.q0);
-  out["qd0"] = list(setup.qd0);
+  out["q0"] = json_list<nlohmann::ordered_json>(setup.q0);
+  out["qd0"] = json_list<nlohmann::ordered_json>(setup.qd0);
   out["model"] = {{"integrator", integrator}};
   const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
   out["ragdoll"] = {{"engine", "Box2D (b2_version " + limits.version + "), float32"},

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/json_arrays.hpp"
 #include "cli/robot_option.hpp"
 #include "model/energy.hpp"
 #include "model/terms.hpp"
@@ -12,22 +13,11 @@
 namespace biped9::cli {
 namespace {
 
-template <class M>
-nlohmann::json rows(const M& m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
-    out.push_back(row);
-  }
-  return out;
+nlohmann::json list(const auto& v) {
+  return json_list<nlohmann::json>(v);
 }
-
-template <class V>
-nlohmann::json list(const V& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
+nlohmann::json rows(const auto& m) {
+  return json_rows<nlohmann::json>(m);
 }
 
 // Whether every number in J is finite (nlohmann would print NaN and inf as null).

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 
+#include "cli_support.hpp"
 #include "support/gait_csv.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 struct BadCall {
   const char* name;

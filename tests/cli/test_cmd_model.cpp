@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "model/energy.hpp"
 #include "model/terms.hpp"
 #include "support/run_command.hpp"
@@ -13,7 +14,7 @@ namespace {
 
 using test::run_command;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 TEST(CmdModel, PrintsTheLibraryTermsExactly) {
   const auto r = run_command(kExe +
@@ -57,11 +58,7 @@ TEST(CmdModel, StandingPoseHasItsToesOnTheGround) {
   EXPECT_EQ(j["kinetic_energy"].get<double>(), 0.0);
 }
 
-struct BadArgs {
-  const char* name;
-  const char* args;
-  const char* message;
-};
+using test::BadArgs;
 
 class CmdModelBadInput : public ::testing::TestWithParam<BadArgs> {};
 

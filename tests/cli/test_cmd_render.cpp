@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cli_support.hpp"
 #include "support/gait_csv.hpp"
 #include "support/image_files.hpp"
 #include "support/run_command.hpp"
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_command;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 // A temporary directory holding walk.csv (0.3 s of a synthetic walk) and torso.csv (columns
 // of the torso scenarios, no phase).
@@ -135,11 +136,7 @@ TEST_F(CmdRender, PlotAcceptsAnUpperCasePngExtension) {
   EXPECT_EQ(test::slurp(path("PLOT.PNG")).substr(0, 4), "\x89PNG");
 }
 
-struct BadArgs {
-  const char* name;
-  const char* args;     // after the command; CSV and OUT stand for walk.csv and the output
-  const char* message;  // a part of the one error line
-};
+using test::BadArgs;  // args: CSV and OUT stand for walk.csv and the output
 
 class CmdRenderBadInput : public CmdRender, public ::testing::WithParamInterface<BadArgs> {
  protected:

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "cli_support.hpp"
 #include "sim/csv.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -15,7 +16,7 @@ namespace {
 using test::run_command;
 using test::slurp;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 TEST(CmdSimulate, WritesTheIssueHeaderAndIsDeterministic) {
   test::TempDir dir;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "support/run_command.hpp"
 
 namespace biped9 {
@@ -13,7 +14,7 @@ namespace {
 
 using test::run_command;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 struct HelpCase {
   const char* name;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "cli_support.hpp"
 #include "sim/csv.hpp"
 #include "sim/scenario.hpp"
 #include "support/run_command.hpp"
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 using test::run_command;
 using test::slurp;
 
-const std::string kExe = BIPED9_EXE;
+using test::kExe;
 
 class Reproducible : public ::testing::TestWithParam<std::string> {};
 

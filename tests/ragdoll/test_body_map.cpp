@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "comparison_support.hpp"
 #include "model/energy.hpp"
 #include "model/kinematics.hpp"
 #include "ragdoll/body_map.hpp"
@@ -14,7 +15,7 @@
 namespace biped9::ragdoll {
 namespace {
 
-const model::Robot kRobot = model::Robot::table2();
+using test::kRobot;
 
 Vector2 world_point(const BodyState& b, const Vector2& local) {
   const double c = std::cos(b.angle), s = std::sin(b.angle);

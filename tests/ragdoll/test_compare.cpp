@@ -4,6 +4,7 @@
 // the same run gives the same numbers.
 #include <gtest/gtest.h>
 
+#include "comparison_support.hpp"
 #include "model/energy.hpp"
 #include "model/kinematics.hpp"
 #include "ragdoll/scenarios.hpp"
@@ -11,17 +12,12 @@
 namespace biped9::ragdoll {
 namespace {
 
-const model::Robot kRobot = model::Robot::table2();
+using test::kRobot;
+using test::metric;
 
 Comparison run(const Scenario& s, const RagdollSettings& settings = {}) {
   ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, s.torques, s.contacts, s.setup.sample_dt());
   return run_comparison(kRobot, s.setup, model, settings);
-}
-
-const Metric& metric(const Comparison& c, const std::string& name) {
-  for (const Metric& m : c.metrics)
-    if (m.name == name) return m;
-  throw std::runtime_error("no metric " + name);
 }
 
 TEST(Compare, FlightMeetsItsThresholds) {

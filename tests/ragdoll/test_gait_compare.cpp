@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "comparison_support.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "sim/phase.hpp"
@@ -16,13 +17,8 @@
 namespace biped9::ragdoll {
 namespace {
 
-const model::Robot kRobot = model::Robot::table2();
-
-const Metric& metric(const Comparison& c, const std::string& name) {
-  for (const Metric& m : c.metrics)
-    if (m.name == name) return m;
-  throw std::runtime_error("no metric " + name);
-}
+using test::kRobot;
+using test::metric;
 
 Comparison run_gait(const GaitComparison& g, const RagdollSettings& settings = {}) {
   SimReplay model(g.run, g.setup.sample_dt(), simulator_summary(g.settings));

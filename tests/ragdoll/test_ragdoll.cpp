@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "comparison_support.hpp"
 #include "model/energy.hpp"
 #include "model/kinematics.hpp"
 #include "model/terms.hpp"
@@ -23,7 +24,7 @@
 namespace biped9::ragdoll {
 namespace {
 
-const model::Robot kRobot = model::Robot::table2();
+using test::kRobot;
 
 double float_tolerance(const VectorQ& q, const VectorQ& qd) {
   return 8.0 * FLT_EPSILON * (1.0 + q.cwiseAbs().maxCoeff() + qd.cwiseAbs().maxCoeff());

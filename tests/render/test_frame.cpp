@@ -15,7 +15,7 @@ namespace {
 using test::pixel_at;
 using test::rgb_of;
 
-constexpr int kWidth = 1280, kHeight = 720;
+constexpr int kFrameWidth = 1280, kFrameHeight = 720;
 
 // Legs apart (leg 1 forward, leg 2 back), torso leaning a little: no link covers another's
 // midpoint.
@@ -27,7 +27,7 @@ model::VectorQ pose() {
 
 render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {}) {
   const model::Robot robot = model::Robot::table2();
-  render::Renderer renderer(kWidth, kHeight);
+  render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::FrameInput in;
   in.robot = &robot;
   in.sample.q = q;
@@ -35,7 +35,7 @@ render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ>
     in.ghost = render::Sample{};
     in.ghost->q = *ghost;
   }
-  render::draw_frame(renderer.painter(), kWidth, kHeight, in);
+  render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);
   render::Image image;
   renderer.render(render::kFrameBackground, image);
   return image;
@@ -49,7 +49,7 @@ model::Data kinematics(const model::VectorQ& q) {
 }
 
 TEST(Frame, CameraFollowsTheHipAtAFixedScale) {
-  const render::Camera cam = render::follow_camera(kWidth, kHeight, 2.5);
+  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, 2.5);
   EXPECT_EQ(cam.to_pixels({2.5, 0}), render::Vec2(640, static_cast<float>(0.82 * 720)));
   const render::Vec2 d = cam.to_pixels({3.5, 1.0}) - cam.to_pixels({2.5, 0});
   EXPECT_FLOAT_EQ(d.x(), 720 / 2.2);
@@ -60,7 +60,7 @@ TEST(Frame, LinksAndJointsAreWhereTheModelPutsThem) {
   const model::VectorQ q = pose();
   const render::Image image = render_pose(q);
   const model::Data d = kinematics(q);
-  const render::Camera cam = render::follow_camera(kWidth, kHeight, q(0));
+  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
 
   for (int leg = 0; leg < 2; ++leg) {
     const auto& j = d.leg[leg].r_joint;  // hip, knee, ankle, toe
@@ -90,7 +90,7 @@ TEST(Frame, GhostIsTranslucentAndCoversEachPixelOnce) {
   ghost(0) += 1.0;
   const render::Image image = render_pose(q, ghost);
   const model::Data d = kinematics(ghost);
-  const render::Camera cam = render::follow_camera(kWidth, kHeight, q(0));
+  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
 
   const std::array<double, 3> once = test::blend(render::kGhostColor, render::kFrameBackground);
   const auto& j = d.leg[0].r_joint;
@@ -109,9 +109,10 @@ TEST(Frame, FarAwayPoseOfADivergedRunDrawsOnlyTheGround) {
   q(0) = -4.6e39;
   q(1) = 1.7e40;
   const render::Image image = render_pose(q);
-  const float ground = static_cast<float>(render::follow_camera(kWidth, kHeight, q(0)).ground_row);
+  const float ground =
+      static_cast<float>(render::follow_camera(kFrameWidth, kFrameHeight, q(0)).ground_row);
   for (const float y : {0.25f * ground, 0.5f * ground, ground - 20})
-    EXPECT_EQ(pixel_at(image, {0.5f * kWidth, y}), rgb_of(render::kFrameBackground)) << y;
+    EXPECT_EQ(pixel_at(image, {0.5f * kFrameWidth, y}), rgb_of(render::kFrameBackground)) << y;
 }
 
 TEST(Frame, SameInputSamePixels) {

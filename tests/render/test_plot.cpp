@@ -16,7 +16,7 @@ using test::rgb_of;
 
 // Tall enough that the series' lines are 3.75 pixels wide: every sample of the pixel holding a
 // point of the line is covered.
-constexpr int kWidth = 1000, kHeight = 1080;
+constexpr int kPlotWidth = 1000, kPlotHeight = 1080;
 
 struct Rendered {
   render::PlotLayout layout;
@@ -24,10 +24,10 @@ struct Rendered {
 };
 
 Rendered render_spec(const render::PlotSpec& spec) {
-  render::Renderer renderer(kWidth, kHeight);
+  render::Renderer renderer(kPlotWidth, kPlotHeight);
   Rendered out;
-  out.layout = render::layout_plot(spec, kWidth, kHeight, renderer.font());
-  render::draw_plot(renderer.painter(), spec, out.layout, kHeight);
+  out.layout = render::layout_plot(spec, kPlotWidth, kPlotHeight, renderer.font());
+  render::draw_plot(renderer.painter(), spec, out.layout, kPlotHeight);
   renderer.render(render::kPlotBackground, out.image);
   return out;
 }
@@ -37,19 +37,21 @@ TEST(Plot, LayoutMapsTheRangesOntoTheDataArea) {
   spec.series.push_back({"y", {0, 10}, {0, 25}, std::nullopt});
   spec.x_range = render::AxisRange{0, 10};
   spec.y_range = render::AxisRange{0, 25};
-  render::Renderer renderer(kWidth, kHeight);
-  const render::PlotLayout layout = render::layout_plot(spec, kWidth, kHeight, renderer.font());
+  render::Renderer renderer(kPlotWidth, kPlotHeight);
+  const render::PlotLayout layout =
+      render::layout_plot(spec, kPlotWidth, kPlotHeight, renderer.font());
   const render::Rect& a = layout.area;
   EXPECT_EQ(layout.to_pixels(0, 0), render::Vec2(a.x, a.bottom()));
   EXPECT_EQ(layout.to_pixels(10, 25), render::Vec2(a.right(), a.y));
   EXPECT_EQ(layout.to_pixels(5, 12.5), render::Vec2(a.x + 0.5f * a.width, a.y + 0.5f * a.height));
-  EXPECT_GT(a.width, 0.8f * kWidth);
-  EXPECT_GT(a.height, 0.7f * kHeight);
+  EXPECT_GT(a.width, 0.8f * kPlotWidth);
+  EXPECT_GT(a.height, 0.7f * kPlotHeight);
 
   // Default ranges: x the data's extent, y padded by 5 % of its span.
   spec.x_range.reset();
   spec.y_range.reset();
-  const render::PlotLayout fit = render::layout_plot(spec, kWidth, kHeight, renderer.font());
+  const render::PlotLayout fit =
+      render::layout_plot(spec, kPlotWidth, kPlotHeight, renderer.font());
   EXPECT_EQ(fit.x.min, 0.0);
   EXPECT_EQ(fit.x.max, 10.0);
   EXPECT_DOUBLE_EQ(fit.y.min, -1.25);
@@ -138,9 +140,9 @@ TEST(Plot, NothingToDrawIsRefused) {
   spec.log_y = true;
   spec.series.push_back({"negative", {0, 1}, {-1, -2}, std::nullopt});
   render::Font font(render::Font::default_path());
-  EXPECT_THROW(render::layout_plot(spec, kWidth, kHeight, font), std::invalid_argument);
+  EXPECT_THROW(render::layout_plot(spec, kPlotWidth, kPlotHeight, font), std::invalid_argument);
   spec.series[0].y = {1};
-  EXPECT_THROW(render::layout_plot(spec, kWidth, kHeight, font), std::invalid_argument);
+  EXPECT_THROW(render::layout_plot(spec, kPlotWidth, kPlotHeight, font), std::invalid_argument);
 }
 
 }  // namespace

@@ -15,8 +15,6 @@ namespace {
 
 using test::table2;
 
-constexpr double kWeight = 882.9;
-
 model::Data random_state(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
   model::VectorQ q, qd;
@@ -57,7 +55,8 @@ TEST(Impact, HoldingSolvesTheImpactEquations) {
 // (Λ_y ≥ 0), every other foot leaving the ground (toe ẏ⁺ ≥ 0).
 bool consistent(const model::Data& d, const Impact& imp) {
   for (int j = 0; j < 2; ++j) {
-    if (imp.held.held(j) && imp.impulse(3 * j + 1) < -kImpulseTime * kWeight) return false;
+    if (imp.held.held(j) && imp.impulse(3 * j + 1) < -kImpulseTime * table2().weight())
+      return false;
     if (!imp.held.held(j) && d.Jc.row(3 * j + 1).dot(imp.qd_plus) < -kSeparationSpeed) return false;
   }
   return true;
@@ -71,7 +70,7 @@ TEST(Impact, UnilateralChoiceKeepsTheLargestConsistentSet) {
   int both = 0, one = 0, none = 0, inconsistent = 0;
   for (int i = 0; i < 400; ++i) {
     const model::Data d = random_state(rng);
-    const Impact imp = plastic_impact(d, touching, kWeight);
+    const Impact imp = plastic_impact(d, touching, table2().weight());
     expect_impact_equations(d, imp);
     model::Contacts expected = touching;
     bool found = false;
