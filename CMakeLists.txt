@@ -12,22 +12,23 @@ endif()
 option(BIPED9_WERROR "Treat warnings as errors" OFF)
 option(BIPED9_BUILD_TESTS "Build the tests and biped9_bench" ON)
 
+option(BIPED9_BUILD_BENCH "Build biped9_bench (with BIPED9_BUILD_TESTS)" ON)
 option(BIPED9_SANITIZE "Build everything with AddressSanitizer and UBSan (preset asan)" OFF)
-option(BIPED9_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only, preset fuzz)" OFF)
+option(BIPED9_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang, with BIPED9_SANITIZE)"
+       OFF)
 # Sanitizers apply to every target, libraries included, so that a bad access in one is caught
-# wherever it happens; the fuzz build instruments the libraries for coverage as well.
+# wherever it happens; with BIPED9_FUZZ every target is also instrumented for the fuzzers'
+# coverage, so one build (preset asan) serves the sanitized test suite and the fuzz targets.
 if(BIPED9_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(BIPED9_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "BIPED9_FUZZ needs clang (configure with CXX=clang++ or preset fuzz)")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE)
+    message(FATAL_ERROR "BIPED9_FUZZ needs clang and BIPED9_SANITIZE (preset asan)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_library(biped9_warnings INTERFACE)

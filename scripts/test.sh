@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Quick start, command 2 (and CI): installs the build and test dependencies, then, in order:
-# checks the format of src/ and tests/; builds in release with warnings as errors and runs the
-# whole test suite; builds and runs it again under ASan + UBSan (preset asan, build-asan/); runs
-# each libFuzzer target for BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh, preset fuzz).
-# Each stage prints its wall time.
+# checks the format of src/ and tests/; builds in release (gcc) with warnings as errors and runs
+# the whole test suite; builds with clang under ASan + UBSan (preset asan, build-asan/, the
+# libFuzzer targets included) and runs the suite again; runs each libFuzzer target for
+# BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh). Each stage prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage_start=${SECONDS}
@@ -23,4 +23,4 @@ cmake --build --preset asan --parallel "$(nproc)"
 ctest --preset asan --parallel "$(nproc)"
 stage_done "asan build and tests"
 bash scripts/fuzz.sh "${BIPED9_FUZZ_SECONDS:-20}"
-stage_done "fuzz targets"
+stage_done "fuzz runs"

@@ -22,6 +22,9 @@ add_custom_command(
 add_library(biped9_render STATIC
   gl_context.cpp renderer.cpp painter.cpp font.cpp png.cpp ticks.cpp trajectory.cpp figure.cpp
   animation.cpp webp.cpp plot.cpp columns.cpp ${shader_header})
+# Not in unity batches: gl_context.cpp's OSMesa header declares OpenGL 1.x, which hides the
+# core-profile prototypes (glcorearb.h) the other files need.
+set_target_properties(biped9_render PROPERTIES UNITY_BUILD OFF)
 target_include_directories(biped9_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(biped9_render PUBLIC biped9_sim biped9_model

@@ -22,7 +22,7 @@ gtest_discover_tests(biped9_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 set(default_report ${CMAKE_BINARY_DIR}/Testing/report-default)
 add_test(NAME report_default
          COMMAND biped9 report --out ${default_report} --width 320 --height 180 --fps 10)
-set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900)
+set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900 COST 500)
 add_executable(biped9_report_default_tests test_report_default.cpp)
 target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_default_tests

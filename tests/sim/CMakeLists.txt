@@ -17,4 +17,4 @@ add_executable(biped9_variant_tests test_variants.cpp)
 target_include_directories(biped9_variant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_variant_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_variant_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-                     PROPERTIES TIMEOUT 900)
+                     PROPERTIES TIMEOUT 900 COST 1000)  # the longest: started first

@@ -8,8 +8,11 @@
 //   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
 // - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
 // The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1 prints each cause).
+// BIPED9_VARIANTS_SAMPLE=K runs only the first K variants of each population, the same K as in
+// a full run (the sanitized stage of CI runs a sample: ASan is ~20 times slower).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,6 +55,12 @@ struct Tally {
   int total() const { return right + failed + refused; }
 };
 
+// The population's size, or the sample that BIPED9_VARIANTS_SAMPLE asks for.
+int sampled(int count) {
+  const char* sample = std::getenv("BIPED9_VARIANTS_SAMPLE");
+  return sample ? std::clamp(std::atoi(sample), 1, count) : count;
+}
+
 Tally run_population(const std::string& kind, test::Spread spread, int count, unsigned seed) {
   std::mt19937_64 rng(seed);
   Tally tally;
@@ -87,13 +96,15 @@ Tally run_population(const std::string& kind, test::Spread spread, int count, un
 class Variants : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Variants, WideRangeEndsRightFailedOrRefusedByName) {
-  const Tally t = run_population(GetParam(), test::Spread::wide, 150, 11);
-  EXPECT_EQ(t.total(), 150);
+  const int count = sampled(150);
+  const Tally t = run_population(GetParam(), test::Spread::wide, count, 11);
+  EXPECT_EQ(t.total(), count);
 }
 
 TEST_P(Variants, NearTheDefaultsEndRightFailedOrRefusedByName) {
-  const Tally t = run_population(GetParam(), test::Spread::near, 100, 23);
-  EXPECT_EQ(t.total(), 100);
+  const int count = sampled(100);
+  const Tally t = run_population(GetParam(), test::Spread::near, count, 23);
+  EXPECT_EQ(t.total(), count);
 }
 
 INSTANTIATE_TEST_SUITE_P(Gaits, Variants, ::testing::Values("step", "walk", "jump"),

@@ -9,7 +9,16 @@
 #include <cstdlib>
 #include <new>
 
+// GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define BIPED9_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BIPED9_ASAN 1
+#endif
+#endif
+
+#if defined(BIPED9_ASAN)
 extern "C" int __sanitizer_install_malloc_and_free_hooks(
     void (*malloc_hook)(const volatile void* ptr, std::size_t size),
     void (*free_hook)(const volatile void* ptr));
@@ -35,7 +44,7 @@ void note_allocation() {
 
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(BIPED9_ASAN)
 // The runtime installs the pair only with both hooks given; frees are not counted.
 [[maybe_unused]] const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(
     [](const volatile void*, std::size_t) { note_allocation(); }, [](const volatile void*) {});
