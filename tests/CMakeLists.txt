@@ -3,6 +3,22 @@ find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 include(GoogleTest)
+
+# The test cases of TARGET, once as they are (the default backend), and those that match the
+# gtest filter (default: all) once more per other built-in OpenGL backend, with BIPED9_GL set
+# and the backend's name as suffix (".egl").
+function(biped9_discover_tests_per_backend target)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+  set(filter "*")
+  if(ARGC GREATER 1)
+    set(filter ${ARGV1})
+  endif()
+  list(SUBLIST BIPED9_GL_BACKENDS 1 -1 others)
+  foreach(backend IN LISTS others)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_SUFFIX .${backend}
+                         TEST_FILTER ${filter} PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
+  endforeach()
+endfunction()
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(ragdoll)

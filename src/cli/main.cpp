@@ -9,6 +9,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "render/gl_context.hpp"
 
 namespace {
 
@@ -20,6 +21,10 @@ void print_usage(const std::vector<biped9::cli::Command>& commands) {
               << "\n";
   std::cout << "\nexit status: 0 success, 1 a check or a run failed, 2 bad input (one line on "
                "stderr, nothing written), 3 an environment or internal failure (no OpenGL, say)\n";
+  std::cout << "\nenvironment: BIPED9_GL chooses the OpenGL backend, one of";
+  for (const biped9::render::GlBackend b : biped9::render::built_gl_backends())
+    std::cout << " " << biped9::render::gl_backend_name(b);
+  std::cout << " (default: the first); anything else is refused (status 2)\n";
 }
 
 // One line on stderr, whatever the message holds.
@@ -45,6 +50,7 @@ int main(int argc, char** argv) {
   for (const auto& c : commands) {
     if (name != c.name) continue;
     try {
+      biped9::render::gl_backend_from_environment();  // BIPED9_GL refused before any output
       return c.run(args);
     } catch (const biped9::InputError& e) {
       print_error(e.what());

@@ -1,7 +1,31 @@
-# The render layer: headless OpenGL through OSMesa, text through FreeType, PNG through libpng,
-# animated WebP through libwebp's WebPAnimEncoder (libwebpmux).
+# The render layer: headless OpenGL through OSMesa and/or EGL (surfaceless), text through
+# FreeType, PNG through libpng, animated WebP through libwebp's WebPAnimEncoder (libwebpmux).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# The OpenGL backends (gl_context.cpp): each one built in when found, at least one required.
+option(BIPED9_WITH_OSMESA "Build the OSMesa backend when libosmesa6-dev is found" ON)
+option(BIPED9_WITH_EGL "Build the EGL backend when libegl-dev is found" ON)
+set(gl_backends "")
+set(gl_libraries "")
+foreach(backend osmesa egl)
+  string(TOUPPER ${backend} name)
+  set(have_${backend} 0)
+  if(BIPED9_WITH_${name})
+    pkg_check_modules(${name} IMPORTED_TARGET ${backend})
+    if(${name}_FOUND)
+      set(have_${backend} 1)
+      list(APPEND gl_backends ${backend})
+      list(APPEND gl_libraries PkgConfig::${name})
+    endif()
+  endif()
+endforeach()
+if(NOT gl_backends)
+  message(FATAL_ERROR "biped9 needs an OpenGL backend: OSMesa (libosmesa6-dev) or EGL "
+                      "(libegl-dev, libegl-mesa0, libgl1-mesa-dri); scripts/setup-deps.sh")
+endif()
+message(STATUS "biped9: OpenGL backends built in: ${gl_backends}")
+set(BIPED9_GL_BACKENDS ${gl_backends} PARENT_SCOPE)  # the tests run under each
+
 pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
@@ -25,5 +49,7 @@ add_library(biped9_render STATIC
 target_include_directories(biped9_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(biped9_render PUBLIC biped9_sim biped9_model
-                      PRIVATE PkgConfig::OSMESA PkgConfig::WEBPMUX PNG::PNG Freetype::Freetype Threads::Threads
+                      PRIVATE ${gl_libraries} PkgConfig::WEBPMUX PNG::PNG Freetype::Freetype Threads::Threads
                               biped9_warnings)
+set_source_files_properties(gl_context.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "BIPED9_HAVE_OSMESA=${have_osmesa};BIPED9_HAVE_EGL=${have_egl}")

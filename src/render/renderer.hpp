@@ -17,9 +17,10 @@ class Renderer {
  public:
   static constexpr int kSamples = 4;  // MSAA samples per pixel
 
-  // width × height pixels (1 to kMaxSize each); the font is Font::default_path(). Throws
+  // width × height pixels (1 to kMaxSize each), drawn by `backend` (BIPED9_GL's by default);
+  // the font is Font::default_path(). Throws InputError for a bad BIPED9_GL,
   // std::runtime_error if OpenGL, the shaders or the font fail.
-  Renderer(int width, int height);
+  Renderer(int width, int height, GlBackend backend = gl_backend_from_environment());
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -30,6 +31,7 @@ class Renderer {
   int height() const { return height_; }
   Painter& painter() { return painter_; }
   Font& font() { return font_; }
+  const GlContext& context() const { return context_; }
 
   // Clears to `background` (opaque), draws the painter's recording, resolves and reads the
   // pixels into `out` (resized to width × height); the painter is cleared afterwards.
@@ -43,8 +45,8 @@ class Renderer {
   GlContext context_;
   Font font_;
   Painter painter_;
-  struct Gl;
-  std::unique_ptr<Gl> gl_;
+  struct GlObjects;  // the names of the framebuffers, buffers, program and texture
+  std::unique_ptr<GlObjects> objects_;
 };
 
 }  // namespace biped9::render

@@ -1,36 +1,15 @@
 // Render benchmarks at 1280×720 with 4× MSAA (llvmpipe: LP_NUM_THREADS sets its rasterizer
-// threads). No timing is asserted anywhere.
+// threads), by the OpenGL backend that BIPED9_GL names. No timing is asserted anywhere.
 #include <benchmark/benchmark.h>
 
-#include "model/robot.hpp"
-#include "render/figure.hpp"
 #include "render/png.hpp"
-#include "render/renderer.hpp"
+#include "support/walking_frame.hpp"
 
 namespace {
 
 using namespace biped9;
 
-// A single-support pose of a walk with its toe wrench and two past footprints, and a renderer.
-struct WalkingFrame {
-  model::Robot robot = model::Robot::table2();
-  std::vector<render::Footprint> prints = {{0, 0.2, 0.1, 0.4}, {1, 0.7, 0.6, 0.9}};
-  render::Renderer renderer{1280, 720};
-  render::Image image;
-
-  // Records, renders, resolves and reads back the frame into `image`.
-  void render() {
-    render::FrameInput in;
-    in.robot = &robot;
-    in.sample.t = 1.234;
-    in.sample.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
-    in.sample.phase = render::Phase::single1;
-    in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
-    in.footprints = &prints;
-    render::draw_frame(renderer.painter(), 1280, 720, in);
-    renderer.render(render::kFrameBackground, image);
-  }
-};
+using test::WalkingFrame;
 
 // The whole frame: record, render, resolve, read back and PNG-encode.
 void BM_RenderFrame(benchmark::State& state) {

@@ -7,14 +7,22 @@ target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # skipped otherwise): junit-10.xsd of Jenkins' xUnit plugin, github.com/jenkinsci/xunit-plugin,
 # src/main/resources/org/jenkinsci/plugins/xunit/types/model/xsd/junit-10.xsd.
 set(BIPED9_JUNIT_XSD "" CACHE FILEPATH "junit-10.xsd of Jenkins' xUnit plugin (junit.xml tests)")
+# The default OpenGL backend as its error messages name it.
+list(GET BIPED9_GL_BACKENDS 0 default_gl)
+set(default_gl_label OSMesa)
+if(default_gl STREQUAL egl)
+  set(default_gl_label EGL)
+endif()
 target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:biped9>"
+                           BIPED9_GL_DEFAULT_LABEL="${default_gl_label}"
                            BIPED9_ASSETS="${BIPED9_ASSETS_DIR}"
                            BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
                       nlohmann_json::nlohmann_json PNG::PNG PkgConfig::WEBPDEMUX
                       GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
-gtest_discover_tests(biped9_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+# The commands that draw (render, plot, report) under each OpenGL backend.
+biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
 
 # The default report, written once (every built-in scenario, small frames) by the fixture
 # report_default, read by biped9_report_default_tests: summary/JUnit agreement, links, and

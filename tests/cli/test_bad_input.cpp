@@ -27,7 +27,8 @@ const std::string kExe = BIPED9_EXE;
 struct BadCall {
   const char* name;
   // After `biped9`; in it and in `message`, @dir is the call's folder, @csv a trajectory CSV in
-  // it, @file a regular file, @case the file holding `text`, @nodir a folder that does not exist.
+  // it, @file a regular file, @case the file holding `text`, @nodir a folder that does not
+  // exist, @gl the default OpenGL backend's name in messages ("OSMesa" or "EGL").
   const char* args;
   const char* message;         // a part of the one error line
   const char* text = nullptr;  // when set, @case holds it
@@ -58,7 +59,8 @@ class BadInput : public ::testing::TestWithParam<BadCall> {
                                      {"@csv", path("walk.csv")},
                                      {"@file", path("file")},
                                      {"@case", path("case.json")},
-                                     {"@nodir", path("nonexistent")}})
+                                     {"@nodir", path("nonexistent")},
+                                     {"@gl", BIPED9_GL_DEFAULT_LABEL}})
       for (std::size_t at; (at = s.find(key)) != std::string::npos;)
         s.replace(at, key.size(), value);
     return s;
@@ -383,6 +385,21 @@ INSTANTIATE_TEST_SUITE_P(
                 "--quiet and --verbose: one or the other, not both"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// BIPED9_GL other than a built-in backend's name, for a command that draws and one that does not.
+INSTANTIATE_TEST_SUITE_P(
+    GlBackendVariable, BadInput,
+    ::testing::Values(
+        BadCall{"RenderWithUnknownBackend", "render --csv @csv --out @dir/frames",
+                "biped9: BIPED9_GL = 'glx': not an OpenGL backend of this build, one of ", nullptr,
+                2, "BIPED9_GL=glx"},
+        BadCall{"ReportWithUpperCaseName",
+                "report --scenario torso --out @dir/r --width 64 --height 64",
+                "biped9: BIPED9_GL = 'EGL': not an OpenGL backend of this build", nullptr, 2,
+                "BIPED9_GL=EGL"},
+        BadCall{"SimulateWithUnknownBackend", "simulate --scenario walk --csv @dir/old.csv",
+                "BIPED9_GL = 'none'", nullptr, 2, "BIPED9_GL=none"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 // Not the input but the environment: no OpenGL 4 context, no font. Exit status 3, one line.
 INSTANTIATE_TEST_SUITE_P(
     EnvironmentFailure, BadInput,
@@ -391,11 +408,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "biped9: error: BIPED9_FONT=@nodir/font.ttf: no such font file", nullptr, 3,
                 "BIPED9_FONT=@nodir/font.ttf"},
         BadCall{"RenderWithoutOpenGl4", "render --csv @csv --out @dir/frames",
-                "biped9: error: OSMesa: cannot create an OpenGL 4.0 core-profile context", nullptr,
-                3, "MESA_GL_VERSION_OVERRIDE=2.1"},
+                "biped9: error: @gl: cannot create an OpenGL 4.0 core-profile context", nullptr, 3,
+                "MESA_GL_VERSION_OVERRIDE=2.1"},
         BadCall{"ReportWithoutOpenGl4",
                 "report --scenario torso --out @dir/r --width 64 --height 64",
-                "biped9: report: OSMesa: cannot create an OpenGL 4.0 core-profile context; "
+                "biped9: report: @gl: cannot create an OpenGL 4.0 core-profile context; "
                 "nothing written",
                 nullptr, 3, "MESA_GL_VERSION_OVERRIDE=2.1"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -2,4 +2,4 @@ add_executable(biped9_report_tests test_identities.cpp test_outputs.cpp test_ima
                                    test_png_read.cpp test_report_dir.cpp test_box2d.cpp)
 target_include_directories(biped9_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_report_tests PRIVATE biped9_report GTest::gtest_main biped9_warnings)
-gtest_discover_tests(biped9_report_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_discover_tests_per_backend(biped9_report_tests)

@@ -1,0 +1,44 @@
+// A single-support pose of a walk with its toe wrench and two past footprints, drawn at
+// 1280×720: the frame of the render benchmarks and of the backends' pixel comparison.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "model/robot.hpp"
+#include "render/figure.hpp"
+#include "render/renderer.hpp"
+
+namespace biped9::test {
+
+struct WalkingFrame {
+  static constexpr int kWidth = 1280, kHeight = 720;  // pixels
+
+  explicit WalkingFrame(render::GlBackend backend = render::gl_backend_from_environment())
+      : renderer(kWidth, kHeight, backend) {}
+
+  model::Robot robot = model::Robot::table2();
+  std::vector<render::Footprint> prints = {{0, 0.2, 0.1, 0.4}, {1, 0.7, 0.6, 0.9}};
+  render::Renderer renderer;
+  render::Image image;
+
+  // The pose at t = 1.234 s, without ghost.
+  render::FrameInput input() const {
+    render::FrameInput in;
+    in.robot = &robot;
+    in.sample.t = 1.234;
+    in.sample.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
+    in.sample.phase = render::Phase::single1;
+    in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
+    in.footprints = &prints;
+    return in;
+  }
+  // Records, renders, resolves and reads back `in` into `image`.
+  void render(const render::FrameInput& in) {
+    render::draw_frame(renderer.painter(), kWidth, kHeight, in);
+    renderer.render(render::kFrameBackground, image);
+  }
+  void render() { render(input()); }
+};
+
+}  // namespace biped9::test
