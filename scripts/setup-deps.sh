@@ -7,7 +7,10 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
-  libbox2d-dev libosmesa6-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
+  libbox2d-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
+  # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
+  # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils)
