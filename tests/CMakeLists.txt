@@ -4,6 +4,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 include(GoogleTest)
 
+# The built-in OpenGL backends but the default, that the tests run under a second time.
+set(BIPED9_GL_OTHER_BACKENDS ${BIPED9_GL_BACKENDS})
+list(REMOVE_AT BIPED9_GL_OTHER_BACKENDS 0)
+
 # The test cases of TARGET, once as they are (the default backend), and those that match the
 # gtest filter (default: all) once more per other built-in OpenGL backend, with BIPED9_GL set
 # and the backend's name as suffix (".egl").
@@ -13,9 +17,7 @@ function(biped9_discover_tests_per_backend target)
   if(ARGC GREATER 1)
     set(filter ${ARGV1})
   endif()
-  set(others ${BIPED9_GL_BACKENDS})
-  list(REMOVE_AT others 0)
-  foreach(backend IN LISTS others)
+  foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_SUFFIX .${backend}
                          TEST_FILTER ${filter} PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
   endforeach()

@@ -28,9 +28,22 @@ biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:Reprod
 # report_default, read by biped9_report_default_tests: summary/JUnit agreement, links, and
 # the page in headless Chromium (a screenshot lands next to the report, in Testing/).
 set(default_report ${CMAKE_BINARY_DIR}/Testing/report-default)
-add_test(NAME report_default
-         COMMAND biped9 report --out ${default_report} --width 320 --height 180 --fps 10)
+set(default_report_size --width 320 --height 180 --fps 10)
+add_test(NAME report_default COMMAND biped9 report --out ${default_report} ${default_report_size})
 set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900)
+# The same report under each other OpenGL backend: the same bytes (frames, animations, plots,
+# CSV, JSON), but for the pages that carry the time of writing.
+foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
+  add_test(NAME report_default.${backend}
+           COMMAND biped9 report --out ${default_report}-${backend} ${default_report_size})
+  set_tests_properties(report_default.${backend} PROPERTIES ENVIRONMENT BIPED9_GL=${backend}
+                       FIXTURES_SETUP report_default_${backend} TIMEOUT 900)
+  add_test(NAME report_default_same_bytes.${backend}
+           COMMAND diff -r -x index.html -x summary.json -x summary.md ${default_report}
+                   ${default_report}-${backend})
+  set_tests_properties(report_default_same_bytes.${backend} PROPERTIES
+                       FIXTURES_REQUIRED "report_default;report_default_${backend}")
+endforeach()
 add_executable(biped9_report_default_tests test_report_default.cpp)
 target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_default_tests
