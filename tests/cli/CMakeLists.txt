@@ -7,22 +7,43 @@ target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # skipped otherwise): junit-10.xsd of Jenkins' xUnit plugin, github.com/jenkinsci/xunit-plugin,
 # src/main/resources/org/jenkinsci/plugins/xunit/types/model/xsd/junit-10.xsd.
 set(BIPED9_JUNIT_XSD "" CACHE FILEPATH "junit-10.xsd of Jenkins' xUnit plugin (junit.xml tests)")
+# The default OpenGL backend as its error messages name it.
+list(GET BIPED9_GL_BACKENDS 0 default_gl)
+set(default_gl_label OSMesa)
+if(default_gl STREQUAL egl)
+  set(default_gl_label EGL)
+endif()
 target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:biped9>"
+                           BIPED9_GL_DEFAULT_LABEL="${default_gl_label}"
                            BIPED9_ASSETS="${BIPED9_ASSETS_DIR}"
                            BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
                       nlohmann_json::nlohmann_json PNG::PNG PkgConfig::WEBPDEMUX
                       GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
-gtest_discover_tests(biped9_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+# The commands that draw (render, plot, report) under each OpenGL backend.
+biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
 
 # The default report, written once (every built-in scenario, small frames) by the fixture
 # report_default, read by biped9_report_default_tests: summary/JUnit agreement, links, and
 # the page in headless Chromium (a screenshot lands next to the report, in Testing/).
 set(default_report ${CMAKE_BINARY_DIR}/Testing/report-default)
-add_test(NAME report_default
-         COMMAND biped9 report --out ${default_report} --width 320 --height 180 --fps 10)
+set(default_report_size --width 320 --height 180 --fps 10)
+add_test(NAME report_default COMMAND biped9 report --out ${default_report} ${default_report_size})
 set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900 COST 500)
+# The same report under each other OpenGL backend: the same bytes (frames, animations, plots,
+# CSV, JSON), but for the pages that carry the time of writing.
+foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
+  add_test(NAME report_default.${backend}
+           COMMAND biped9 report --out ${default_report}-${backend} ${default_report_size})
+  set_tests_properties(report_default.${backend} PROPERTIES ENVIRONMENT BIPED9_GL=${backend}
+                       FIXTURES_SETUP report_default_${backend} TIMEOUT 900 COST 500)
+  add_test(NAME report_default_same_bytes.${backend}
+           COMMAND diff -r -x index.html -x summary.json -x summary.md ${default_report}
+                   ${default_report}-${backend})
+  set_tests_properties(report_default_same_bytes.${backend} PROPERTIES
+                       FIXTURES_REQUIRED "report_default;report_default_${backend}")
+endforeach()
 add_executable(biped9_report_default_tests test_report_default.cpp)
 target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_default_tests
