@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
-  libbox2d-dev libosmesa6-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
+  libbox2d-dev libosmesa6-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils)

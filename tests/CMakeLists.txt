@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
-# The WebP decoder (WebPAnimDecoder) that the render and CLI tests read animations with.
+# The decoders the render and CLI tests read files with (support/image_files.hpp): libwebp's
+# (WebPDecodeRGBA, WebPAnimDecoder) and zlib's (the report's gzipped CSV files).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
+pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux libwebp)
+find_package(ZLIB REQUIRED)
 include(GoogleTest)
 add_subdirectory(model)
 add_subdirectory(sim)

@@ -24,8 +24,8 @@ extern "C" void on_signal(int) {
   g_cancel = true;
 }
 
-// --verbose: a table of wall seconds, a row per scenario and their sum, a column per stage;
-// then the rest of the run and the whole.
+// --verbose: a table of wall seconds, a row per scenario and their sum, a column per stage
+// (report::kStageNames); then the rest of the run and the whole.
 std::string stage_times_text(const report::ReportOutcome& r) {
   std::size_t width = std::string("sum over scenarios").size();
   for (const report::StageTimes& t : r.times) width = std::max(width, t.scenario.size());
@@ -40,8 +40,10 @@ std::string stage_times_text(const report::ReportOutcome& r) {
   const auto column = [](std::size_t k) {
     return std::max<std::size_t>(std::string(report::kStageNames[k]).size(), 8);
   };
-  std::string out = "stage times, wall seconds (scenarios run two at a time):\n" +
-                    std::string("scenario") + std::string(width - 8, ' ');
+  std::string out =
+      "stage times, wall seconds (scenarios run two at a time, each encoding its frames on a "
+      "second thread while it renders them):\n" +
+      std::string("scenario") + std::string(width - 8, ' ');
   for (std::size_t k = 0; k < report::kStages; ++k)
     out += "  " + cell(report::kStageNames[k], column(k));
   out += "\n";

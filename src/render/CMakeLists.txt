@@ -1,5 +1,5 @@
 # The render layer: headless OpenGL through OSMesa, text through FreeType, PNG through libpng,
-# animated WebP through libwebp's WebPAnimEncoder (libwebpmux).
+# WebP stills through libwebp and animated WebP through its WebPAnimEncoder (libwebpmux).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)

@@ -1,13 +1,15 @@
 // The frame pipeline: the calling thread renders (OpenGL is bound to it) and a second thread
 // encodes and writes. Images circulate through a fixed pool of three buffers: the renderer
 // takes a free one (waiting while all are in use), fills it and queues it; the encoder takes
-// queued images in order, writes each as a PNG and/or adds it to the WebP, and returns them to
-// the pool. An error on either side stops both; the files written so far, under their temporary
-// names, are then removed.
+// queued images in order, writes each as a still (PNG or WebP) and/or adds it to the animated
+// WebP (the WebP still itself where there is one, else through WebPAnimEncoder), and returns
+// them to the pool. An error on either side stops both; the files written so far, under their
+// temporary names, are then removed.
 #include "render/animation.hpp"
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -57,21 +59,22 @@ class OutputFiles {
     if (committed_) return;
     std::error_code ignored;  // best effort: nothing more can be done about a failure here
     for (std::size_t k = 0; k < written_; ++k)
-      if (fs::is_regular_file(png_part(k), ignored)) fs::remove(png_part(k), ignored);
+      if (fs::is_regular_file(still_part(k), ignored)) fs::remove(still_part(k), ignored);
     if (webp_started_) fs::remove(part_path(output_.webp), ignored);
     if (created_) fs::remove(output_.frames_dir, ignored);
   }
 
-  bool png() const { return !output_.frames_dir.empty(); }
+  bool stills() const { return !output_.frames_dir.empty(); }
+  StillFormat still_format() const { return output_.stills; }
   bool webp() const { return !output_.webp.empty(); }
-  std::string png_part(std::size_t k) const { return part_path(png_path(k)); }
+  std::string still_part(std::size_t k) const { return part_path(still_path(k)); }
   std::string webp_part() const { return part_path(output_.webp); }
   void count(std::size_t frames) { written_ = frames; }
   void commit() {
     if (webp()) commit_file(output_.webp);
     try {
-      if (png())
-        for (std::size_t k = 0; k < written_; ++k) commit_file(png_path(k));
+      if (stills())
+        for (std::size_t k = 0; k < written_; ++k) commit_file(still_path(k));
     } catch (...) {
       if (webp()) fs::remove(output_.webp);
       throw;
@@ -80,13 +83,13 @@ class OutputFiles {
   }
 
  private:
-  std::string png_path(std::size_t k) const {
-    return (fs::path(output_.frames_dir) / frame_name(k)).string();
+  std::string still_path(std::size_t k) const {
+    return (fs::path(output_.frames_dir) / frame_name(k, output_.stills)).string();
   }
 
   AnimationOutput output_;
   bool created_ = false, webp_started_ = false, committed_ = false;
-  std::size_t written_ = 0;  // frames that may have a temporary PNG
+  std::size_t written_ = 0;  // frames that may have a temporary still
 };
 
 }  // namespace
@@ -105,19 +108,27 @@ struct AnimationWriter::Pipeline {
     if (thread.joinable()) thread.join();
   }
 
-  void encode(const Image& image, std::size_t k, std::vector<std::uint8_t>& png) {
-    if (files.png()) {
-      encode_png(image, png);
-      write_file(files.png_part(k), png);
+  void encode(const Image& image, std::size_t k, std::vector<std::uint8_t>& still) {
+    const auto start = std::chrono::steady_clock::now();
+    if (files.stills()) {
+      if (files.still_format() == StillFormat::webp)
+        encode_webp(image, still);
+      else
+        encode_png(image, still);
+      write_file(files.still_part(k), still);
     }
-    if (files.webp()) {
+    if (files.webp() && files.stills() && files.still_format() == StillFormat::webp) {
+      if (!webp_of_stills) webp_of_stills.emplace(image.width, image.height, fps);
+      webp_of_stills->add(still);
+    } else if (files.webp()) {
       if (!webp) webp.emplace(image.width, image.height, fps);
       webp->add(image);
     }
+    times.encode_seconds += seconds_since(start);
   }
 
   void encode_loop() {
-    std::vector<std::uint8_t> png;
+    std::vector<std::uint8_t> still;
     for (;;) {
       std::pair<Image*, std::size_t> job;
       {
@@ -128,7 +139,7 @@ struct AnimationWriter::Pipeline {
         queued.pop_front();
       }
       try {
-        encode(*job.first, job.second, png);
+        encode(*job.first, job.second, still);
       } catch (...) {
         std::lock_guard lock(mutex);
         error = std::current_exception();
@@ -143,9 +154,19 @@ struct AnimationWriter::Pipeline {
     }
   }
 
+  static double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
   OutputFiles files;  // first: removes the files once the thread has stopped
   double fps;
-  std::optional<WebpAnimation> webp;  // created with the first frame, on the encoder's thread
+  AnimationTimes times;  // render_seconds on the caller's thread, encode_seconds on the encoder's
+  std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now();
+  double waited_seconds = 0;  // the caller's, in acquire() for a free image
+  // The animation, created with the first frame on the encoder's thread: of the WebP stills
+  // when they are written, else encoded frame by frame.
+  std::optional<WebpStillsAnimation> webp_of_stills;
+  std::optional<WebpAnimation> webp;
   std::size_t submitted = 0;
   std::array<Image, 3> pool;  // one rendering, one queued, one encoding
   std::mutex mutex;
@@ -164,8 +185,10 @@ AnimationWriter::~AnimationWriter() = default;
 
 Image* AnimationWriter::acquire() {
   Pipeline& p = *pipeline_;
+  const auto start = std::chrono::steady_clock::now();
   std::unique_lock lock(p.mutex);
   p.changed.wait(lock, [&p] { return !p.idle.empty() || p.error; });
+  p.waited_seconds += Pipeline::seconds_since(start);
   if (p.error) return nullptr;
   Image* image = p.idle.front();
   p.idle.pop_front();
@@ -184,29 +207,37 @@ void AnimationWriter::submit(Image* image) {
 
 std::size_t AnimationWriter::finish() {
   Pipeline& p = *pipeline_;
+  p.times.render_seconds = Pipeline::seconds_since(p.created) - p.waited_seconds;
   p.stop();
   if (p.error) std::rethrow_exception(std::exchange(p.error, nullptr));
   if (p.files.webp()) {
-    if (!p.webp) throw std::runtime_error("an animation needs a frame");
-    write_file(p.files.webp_part(), p.webp->finish());
+    if (!p.webp && !p.webp_of_stills) throw std::runtime_error("an animation needs a frame");
+    const auto start = std::chrono::steady_clock::now();
+    write_file(p.files.webp_part(), p.webp ? p.webp->finish() : p.webp_of_stills->finish());
+    p.times.encode_seconds += Pipeline::seconds_since(start);
   }
   p.files.commit();
   return p.submitted;
+}
+
+AnimationTimes AnimationWriter::times() const {
+  return pipeline_->times;
 }
 
 std::size_t frame_count(double duration, double fps) {
   return static_cast<std::size_t>(std::floor(duration * fps + 1e-9)) + 1;
 }
 
-std::string frame_name(std::size_t k) {
+std::string frame_name(std::size_t k, StillFormat format) {
   char name[32];
-  std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+  std::snprintf(name, sizeof name, "frame_%05zu.%s", k,
+                format == StillFormat::webp ? "webp" : "png");
   return name;
 }
 
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
-                             const AnimationOutput& output) {
+                             const AnimationOutput& output, AnimationTimes* times) {
   AnimationWriter writer(output, options.fps);
   Renderer renderer(options.width, options.height);
   const std::vector<Footprint> prints = footprints(robot, main);
@@ -221,7 +252,12 @@ std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
     renderer.render(kFrameBackground, *image);
     writer.submit(image);
   }
-  return writer.finish();
+  const std::size_t frames = writer.finish();
+  if (times) {
+    times->render_seconds += writer.times().render_seconds;
+    times->encode_seconds += writer.times().encode_seconds;
+  }
+  return frames;
 }
 
 }  // namespace biped9::render

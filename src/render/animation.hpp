@@ -1,5 +1,5 @@
-// A trajectory as a numbered sequence of PNG frames and/or one animated WebP, rendered and
-// encoded in a pipeline.
+// A trajectory as a numbered sequence of still frames (PNG or lossless WebP) and/or one animated
+// WebP, rendered and encoded in a pipeline.
 #pragma once
 
 #include <cstddef>
@@ -18,17 +18,31 @@ struct AnimationOptions {
   std::string ghost_label = "ghost";
 };
 
-// Where the frames go: PNG files in a folder, one animated WebP file, or both (the same frames,
-// rendered once).
+// The still frames' file format: PNG (render/png.hpp) or lossless WebP (render/webp.hpp), the
+// same pixels either way.
+enum class StillFormat { png, webp };
+
+// Where the frames go: still files in a folder, one animated WebP file, or both (the same
+// frames, rendered once).
 struct AnimationOutput {
-  std::string frames_dir;  // frames_dir/frame_00000.png …, created if needed; "": no PNGs
+  std::string frames_dir;  // frames_dir/frame_00000.png …, created if needed; "": no stills
   std::string webp;        // an animated lossless WebP, looping (render/webp.hpp); "": none
+  StillFormat stills = StillFormat::png;  // the files in frames_dir
+};
+
+// Where a run's time went, wall seconds (std::chrono::steady_clock): the rendering thread's
+// (from the writer's construction to finish(), less the waits for a free image: setting up the
+// renderer, drawing, rendering and reading back) and the encoding thread's (encoding and
+// writing the stills, adding the frames to the WebP, assembling and writing it). Waiting for
+// each other is in neither; the two threads overlap.
+struct AnimationTimes {
+  double render_seconds = 0, encode_seconds = 0;
 };
 
 // Frames at t_begin + k / fps for k = 0 … n − 1, the last at or before t_end.
 std::size_t frame_count(double duration, double fps);
-// "frame_00000.png", …
-std::string frame_name(std::size_t k);
+// "frame_00000.png" (or .webp), …
+std::string frame_name(std::size_t k, StillFormat format = StillFormat::png);
 
 // The writing end of the frame pipeline. The caller (the thread its OpenGL context is bound to)
 // renders each frame into an image from acquire() and hands it to submit(); a second thread
@@ -51,6 +65,8 @@ class AnimationWriter {
   // Waits for the last frame, writes the WebP and renames every file into place; returns the
   // number of frames. Rethrows the encoder's error (InputError when a file cannot be written).
   std::size_t finish();
+  // Where the time went; call after finish().
+  AnimationTimes times() const;
 
  private:
   struct Pipeline;
@@ -58,9 +74,10 @@ class AnimationWriter {
 };
 
 // Renders `main` (and `ghost` over it when not null, at the same times) into `output` and
-// returns the number of frames. Throws InputError when an output cannot be created or written.
+// returns the number of frames, its times added to `times` when not null. Throws InputError when
+// an output cannot be created or written.
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
-                             const AnimationOutput& output);
+                             const AnimationOutput& output, AnimationTimes* times = nullptr);
 
 }  // namespace biped9::render

@@ -6,6 +6,7 @@
 // encoder's default for lossless (no key frames inserted, frames as changed rectangles) stays.
 #include "render/webp.hpp"
 
+#include <webp/decode.h>
 #include <webp/encode.h>
 #include <webp/mux.h>
 
@@ -18,7 +19,41 @@ namespace {
 
 constexpr int kLosslessLevel = 1;  // WebPConfigLosslessPreset: 0 fastest … 9 smallest
 
+// The lossless settings of both stills and animations; false on a libwebp version mismatch.
+bool lossless_config(WebPConfig& config) {
+  if (!WebPConfigInit(&config) || !WebPConfigLosslessPreset(&config, kLosslessLevel)) return false;
+  config.exact = 1;  // keep the colour of transparent pixels too: the pixels as given
+  return true;
+}
+
+// `picture` (initialised, use_argb) holding `image`'s pixels at its size.
+bool import_image(WebPPicture& picture, const Image& image) {
+  picture.use_argb = 1;
+  picture.width = image.width;
+  picture.height = image.height;
+  return WebPPictureImportRGB(&picture, image.rgb.data(), image.width * 3) != 0;
+}
+
 }  // namespace
+
+void encode_webp(const Image& image, std::vector<std::uint8_t>& out) {
+  WebPConfig config;
+  WebPPicture picture;
+  if (!WebPPictureInit(&picture) || !lossless_config(config))
+    throw std::runtime_error("libwebp: version mismatch");
+  WebPMemoryWriter writer;
+  WebPMemoryWriterInit(&writer);
+  picture.writer = WebPMemoryWrite;
+  picture.custom_ptr = &writer;
+  const bool ok = import_image(picture, image) && WebPEncode(&config, &picture);
+  const int error = picture.error_code;
+  WebPPictureFree(&picture);
+  if (ok) out.assign(writer.mem, writer.mem + writer.size);
+  WebPMemoryWriterClear(&writer);
+  if (!ok)
+    throw std::runtime_error("libwebp: cannot encode an image (error " + std::to_string(error) +
+                             ")");
+}
 
 long long frame_timestamp_ms(std::size_t k, double fps) {
   return std::llround(1000.0 * static_cast<double>(k) / fps);
@@ -45,13 +80,7 @@ struct WebpAnimation::State {
 WebpAnimation::WebpAnimation(int width, int height, double fps) : state_(new State) {
   State& s = *state_;
   s.fps = fps;
-  if (!WebPPictureInit(&s.picture) || !WebPConfigInit(&s.config) ||
-      !WebPConfigLosslessPreset(&s.config, kLosslessLevel))
-    s.fail("version mismatch");
-  s.config.exact = 1;  // keep the colour of transparent pixels too: the pixels as given
-  s.picture.use_argb = 1;
-  s.picture.width = width;
-  s.picture.height = height;
+  if (!WebPPictureInit(&s.picture) || !lossless_config(s.config)) s.fail("version mismatch");
   WebPAnimEncoderOptions options;
   if (!WebPAnimEncoderOptionsInit(&options)) s.fail("version mismatch");
   options.anim_params.loop_count = 0;  // forever
@@ -63,8 +92,7 @@ WebpAnimation::~WebpAnimation() = default;
 
 void WebpAnimation::add(const Image& frame) {
   State& s = *state_;
-  if (!WebPPictureImportRGB(&s.picture, frame.rgb.data(), frame.width * 3))
-    s.fail("cannot import a frame");
+  if (!import_image(s.picture, frame)) s.fail("cannot import a frame");
   if (!WebPAnimEncoderAdd(s.encoder, &s.picture,
                           static_cast<int>(frame_timestamp_ms(s.frames, s.fps)), &s.config))
     s.fail("cannot encode frame " + std::to_string(s.frames));
@@ -79,6 +107,72 @@ std::vector<std::uint8_t> WebpAnimation::finish() {
                           nullptr) ||
       !WebPAnimEncoderAssemble(s.encoder, &data))
     s.fail("cannot assemble the animation");
+  std::vector<std::uint8_t> out(data.bytes, data.bytes + data.size);
+  WebPDataClear(&data);
+  return out;
+}
+
+struct WebpStillsAnimation::State {
+  WebPMux* mux = nullptr;
+  int width = 0, height = 0;
+  double fps = 0;
+  std::size_t frames = 0;
+  std::vector<std::uint8_t> pending;  // the last still, added once its duration is known
+
+  ~State() { WebPMuxDelete(mux); }
+  void check(WebPMuxError error, const std::string& what) const {
+    if (error != WEBP_MUX_OK)
+      throw std::runtime_error("libwebp: cannot " + what + " (WebPMux error " +
+                               std::to_string(static_cast<int>(error)) + ")");
+  }
+  // Pushes `pending` as frame `frames`, shown until the next one's timestamp.
+  void push_pending() {
+    WebPMuxFrameInfo frame{};
+    frame.bitstream = {pending.data(), pending.size()};
+    frame.duration =
+        static_cast<int>(frame_timestamp_ms(frames, fps) - frame_timestamp_ms(frames - 1, fps));
+    frame.id = WEBP_CHUNK_ANMF;
+    frame.dispose_method = WEBP_MUX_DISPOSE_NONE;
+    frame.blend_method = WEBP_MUX_NO_BLEND;
+    check(WebPMuxPushFrame(mux, &frame, 1), "add frame " + std::to_string(frames - 1));
+  }
+};
+
+WebpStillsAnimation::WebpStillsAnimation(int width, int height, double fps) : state_(new State) {
+  State& s = *state_;
+  s.width = width;
+  s.height = height;
+  s.fps = fps;
+  s.mux = WebPMuxNew();
+  if (!s.mux) throw std::runtime_error("libwebp: cannot create a muxer");
+  WebPMuxAnimParams params;
+  params.bgcolor = 0xffffffff;  // WebPAnimEncoder's default: opaque white
+  params.loop_count = 0;        // forever
+  s.check(WebPMuxSetAnimationParams(s.mux, &params), "set the animation's parameters");
+  s.check(WebPMuxSetCanvasSize(s.mux, width, height), "set the canvas size");
+}
+
+WebpStillsAnimation::~WebpStillsAnimation() = default;
+
+void WebpStillsAnimation::add(const std::vector<std::uint8_t>& still) {
+  State& s = *state_;
+  int width = 0, height = 0;
+  if (!WebPGetInfo(still.data(), still.size(), &width, &height) || width != s.width ||
+      height != s.height)
+    throw std::runtime_error("libwebp: frame " + std::to_string(s.frames) +
+                             " is not a WebP still of the animation's size");
+  if (s.frames > 0) s.push_pending();
+  s.pending = still;
+  ++s.frames;
+}
+
+std::vector<std::uint8_t> WebpStillsAnimation::finish() {
+  State& s = *state_;
+  if (s.frames == 0) throw std::runtime_error("libwebp: an animation needs a frame");
+  s.push_pending();
+  WebPData data;
+  WebPDataInit(&data);
+  s.check(WebPMuxAssemble(s.mux, &data), "assemble the animation");
   std::vector<std::uint8_t> out(data.bytes, data.bytes + data.size);
   WebPDataClear(&data);
   return out;

@@ -1,5 +1,7 @@
-// Animated, lossless WebP through libwebp's WebPAnimEncoder (libwebpmux): frames are encoded as
-// they are added (only the encoded bytes are kept), the file loops forever.
+// Lossless WebP through libwebp: stills (WebPEncode) and looping animations, either through
+// WebPAnimEncoder (libwebpmux), whose frames are encoded as they are added (only the encoded
+// bytes are kept), or assembled by WebPMux from stills already encoded. All at the same lossless
+// settings, the pixels exactly as given.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +19,11 @@ namespace biped9::render {
 // round(1000 n / fps) ms.
 long long frame_timestamp_ms(std::size_t k, double fps);
 
+// Encodes `image` as a lossless WebP still into `out` (replaced). Throws std::runtime_error
+// naming libwebp's error.
+void encode_webp(const Image& image, std::vector<std::uint8_t>& out);
+
+// Encodes each frame as the rectangle that changed since the one before: the smaller file.
 class WebpAnimation {
  public:
   // width × height pixels, `fps` frames per second (above 0, at most 1000: every frame then
@@ -31,6 +38,29 @@ class WebpAnimation {
   // Throws std::runtime_error naming libwebp's error.
   void add(const Image& frame);
   // The file: every frame added, then the last one's duration; call once, after the last add.
+  std::vector<std::uint8_t> finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// An animation of stills from encode_webp, each a whole frame: nothing is encoded twice where
+// the stills are written anyway, for about 1.6 times WebpAnimation's bytes (README "biped9
+// report", Speed). The same timing and looping as WebpAnimation.
+class WebpStillsAnimation {
+ public:
+  // width × height pixels, `fps` as for WebpAnimation. Throws std::runtime_error if libwebp
+  // cannot start.
+  WebpStillsAnimation(int width, int height, double fps);
+  ~WebpStillsAnimation();
+  WebpStillsAnimation(const WebpStillsAnimation&) = delete;
+  WebpStillsAnimation& operator=(const WebpStillsAnimation&) = delete;
+
+  // Appends `still` (a WebP file of the animation's size from encode_webp; copied) as the next
+  // frame. Throws std::runtime_error naming libwebp's error.
+  void add(const std::vector<std::uint8_t>& still);
+  // The file; call once, after the last add.
   std::vector<std::uint8_t> finish();
 
  private:

@@ -31,7 +31,8 @@ std::string text_of(const json& j, const char* field) {
   return j.contains(field) && j[field].is_string() ? j[field].get<std::string>() : "";
 }
 
-// The PNGs under dir/frames and dir/plots, as '/'-separated paths relative to dir, sorted.
+// The PNG and WebP stills under dir/frames and dir/plots, as '/'-separated paths relative to
+// dir, sorted.
 std::set<std::string> images_under(const fs::path& dir) {
   std::set<std::string> out;
   for (const char* sub : {"frames", "plots"}) {
@@ -39,7 +40,8 @@ std::set<std::string> images_under(const fs::path& dir) {
     if (!fs::is_directory(dir / sub, ec)) continue;
     for (auto it = fs::recursive_directory_iterator(dir / sub, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-      if (it->is_regular_file() && it->path().extension() == ".png")
+      if (it->is_regular_file() &&
+          (it->path().extension() == ".png" || it->path().extension() == ".webp"))
         out.insert(it->path().lexically_relative(dir).generic_string());
   }
   return out;
@@ -128,14 +130,14 @@ BaselineComparison compare_with_baseline(const Baseline& baseline,
     const fs::path earlier_file = fs::path(baseline.dir) / f;
     ImageChange change{f, "baseline/" + f, "", 0, 0, ""};
     try {
-      const render::Image a = read_png((report_dir / f).string());
-      const render::Image b = read_png(earlier_file.string());
+      const render::Image a = read_image((report_dir / f).string());
+      const render::Image b = read_image(earlier_file.string());
       const ImageDiff d = diff_images(a, b, tolerance);
       if (d.same_size && d.differing == 0) continue;
       if (d.same_size) {
         change.differing = d.differing;
         change.max_difference = d.max_difference;
-        change.diff = "diff/" + f;
+        change.diff = "diff/" + fs::path(f).replace_extension(".png").generic_string();
         std::error_code ec;
         fs::create_directories((report_dir / change.diff).parent_path(), ec);
         render::write_png(d.image, (report_dir / change.diff).string());

@@ -46,10 +46,11 @@ std::string checks_table(const std::vector<ReportCheck>& checks, bool with_group
 }
 
 std::string player_html(const Player& p, const std::string& label) {
+  const std::string first = render::frame_name(0, kFrameFormat);
   std::string out = "<div class=\"player\" tabindex=\"0\" data-dir=\"" + esc(p.dir) +
-                    "\" data-count=\"" + std::to_string(p.frames) + "\" data-fps=\"" +
-                    format_number(p.fps) + "\">\n";
-  out += "<img class=\"frame\" src=\"" + esc(p.dir) + "/frame_00000.png\" width=\"" +
+                    "\" data-ext=\"" + first.substr(first.rfind('.')) + "\" data-count=\"" +
+                    std::to_string(p.frames) + "\" data-fps=\"" + format_number(p.fps) + "\">\n";
+  out += "<img class=\"frame\" src=\"" + esc(p.dir) + "/" + first + "\" width=\"" +
          std::to_string(p.width) + "\" height=\"" + std::to_string(p.height) + "\" alt=\"" +
          esc(label) + "\">\n<div class=\"controls\">";
   for (const auto& [act, text, title] : {std::tuple{"first", "«", "first frame (Home)"},

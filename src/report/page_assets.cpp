@@ -77,12 +77,13 @@ const char* const kPageJs = R"js(
   const players = [];
   let active = null;
 
-  function frameName(k) { return 'frame_' + String(k).padStart(5, '0') + '.png'; }
+  function frameName(k, ext) { return 'frame_' + String(k).padStart(5, '0') + ext; }
 
   class Player {
     constructor(root) {
       this.root = root;
       this.dir = root.dataset.dir;
+      this.ext = root.dataset.ext;
       this.count = Number(root.dataset.count);
       this.fps = Number(root.dataset.fps);
       this.t0 = Number(root.dataset.t0 || 0);
@@ -104,7 +105,7 @@ const char* const kPageJs = R"js(
       this.speed.addEventListener('change', () => { if (this.timer) { this.pause(); this.play(); } });
       this.show(0);
     }
-    src(k) { return this.dir + '/' + frameName(k); }
+    src(k) { return this.dir + '/' + frameName(k, this.ext); }
     activate() {
       if (active) active.root.classList.remove('active');
       active = this;

@@ -1,6 +1,11 @@
 #include "report/png_read.hpp"
 
 #include <png.h>
+#include <webp/decode.h>
+
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "sim/input_error.hpp"
 
@@ -21,6 +26,25 @@ render::Image read_png(const std::string& path) {
     throw InputError(path + ": cannot read the PNG: " + message);
   }
   return out;
+}
+
+render::Image read_webp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be read");
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+  int width = 0, height = 0;
+  if (!WebPGetInfo(bytes.data(), bytes.size(), &width, &height))
+    throw InputError(path + ": cannot read the WebP: not a WebP still");
+  render::Image out;
+  out.resize(width, height);
+  if (!WebPDecodeRGBInto(bytes.data(), bytes.size(), out.rgb.data(), out.rgb.size(), width * 3))
+    throw InputError(path + ": cannot read the WebP: libwebp cannot decode it");
+  return out;
+}
+
+render::Image read_image(const std::string& path) {
+  const bool webp = path.size() >= 5 && path.compare(path.size() - 5, 5, ".webp") == 0;
+  return webp ? read_webp(path) : read_png(path);
 }
 
 }  // namespace biped9::report

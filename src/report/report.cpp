@@ -19,10 +19,12 @@
 
 #include "render/animation.hpp"
 #include "render/plot.hpp"
+#include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "report/baseline.hpp"
 #include "report/box2d.hpp"
 #include "report/figures.hpp"
+#include "report/gzip.hpp"
 #include "report/identities.hpp"
 #include "report/outputs.hpp"
 #include "report/page.hpp"
@@ -146,6 +148,15 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out.flush()) throw std::runtime_error(path.string() + ": cannot be written");
 }
 
+// A CSV file's text, gzipped.
+void write_gzip(const fs::path& path, const std::string& text) {
+  const std::vector<std::uint8_t> bytes = gzip(text);
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
 // The workers' status line on stderr.
 class Progress {
  public:
@@ -194,12 +205,16 @@ struct Worker {
     progress.set(id, status);
   }
 
+  // Each plot rendered (its time into `plot_time`) and written as a PNG (into `encoding`).
   std::vector<Figure> plots(render::Renderer& renderer, const std::string& name,
-                            const std::vector<FigureSpec>& specs) {
+                            const std::vector<FigureSpec>& specs, double& plot_time,
+                            double& encoding) {
     std::vector<Figure> out;
+    render::Image image;
     for (const FigureSpec& f : specs) {
       const std::string file = "plots/" + name + "_" + f.slug + ".png";
-      render::write_plot(renderer, f.plot, (root / file).string());
+      timed(plot_time, [&] { render::render_plot(renderer, f.plot, image); });
+      timed(encoding, [&] { render::write_png(image, (root / file).string()); });
       out.push_back({file, f.plot.title, f.caption});
     }
     return out;
@@ -211,7 +226,7 @@ struct Worker {
             options.height};
   }
   render::AnimationOutput output_of(const Player& p) const {
-    return {(root / p.dir).string(), (root / p.animation).string()};
+    return {(root / p.dir).string(), (root / p.animation).string(), kFrameFormat};
   }
 
   // The scenario's section of the report; its stages' wall time into `times`.
@@ -222,7 +237,7 @@ struct Worker {
     double& identities = times.seconds[2];
     double& frame_time = times.seconds[3];
     double& plot_time = times.seconds[4];
-    double& writing = times.seconds[5];
+    double& encoding = times.seconds[5];
     times.scenario = s.name;
     ScenarioReport r;
     r.name = s.name;
@@ -248,36 +263,35 @@ struct Worker {
       r.checks.insert(r.checks.end(), ids.begin(), ids.end());
     }
 
-    r.csv = "data/" + s.name + ".csv";
-    const std::string csv = timed(writing, [&] {
+    r.csv = "data/" + s.name + ".csv.gz";
+    const std::string csv = timed(encoding, [&] {
       std::string text = sim::csv_text(run);
-      write_text(root / r.csv, text);
+      write_gzip(root / r.csv, text);
       return text;
     });
 
     stage(s.name + ": frames");
     render::AnimationOptions animation{options.width, options.height, options.fps, ""};
+    render::AnimationTimes pipeline;  // into frame_time and encoding at the end
     std::optional<render::Trajectory> trajectory;
-    timed(frame_time, [&] {
-      if (torso) {
-        Player p = player(s.name);
-        p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p));
-        r.player = p;
-      } else if (!run.sim.samples.empty()) {
-        trajectory = render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
-        Player p = player(s.name);
-        p.frames =
-            render::render_animation(plan.robot, *trajectory, nullptr, animation, output_of(p));
-        r.player = p;
-      }
-    });
+    if (torso) {
+      Player p = player(s.name);
+      p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
+      r.player = p;
+    } else if (!run.sim.samples.empty()) {
+      trajectory = timed(frame_time, [&] {
+        return render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
+      });
+      Player p = player(s.name);
+      p.frames = render::render_animation(plan.robot, *trajectory, nullptr, animation, output_of(p),
+                                          &pipeline);
+      r.player = p;
+    }
 
     stage(s.name + ": plots");
     std::optional<render::Renderer> renderer;
-    timed(plot_time, [&] {
-      renderer.emplace(kPlotWidth, kPlotHeight);
-      r.figures = plots(*renderer, s.name, scenario_figures(run, plan.robot));
-    });
+    timed(plot_time, [&] { renderer.emplace(kPlotWidth, kPlotHeight); });
+    r.figures = plots(*renderer, s.name, scenario_figures(run, plan.robot), plot_time, encoding);
 
     if (runs.box2d) {
       stage(s.name + ": Box2D frames");
@@ -285,30 +299,30 @@ struct Worker {
       b.settings = runs.box2d->settings;
       b.checks = timed(box2d, [&] { return box2d_checks(*runs.box2d); });
       r.checks.insert(r.checks.end(), b.checks.begin(), b.checks.end());
-      b.csv = "data/" + s.name + "_box2d.csv";
-      const std::string ghost_csv = timed(writing, [&] {
+      b.csv = "data/" + s.name + "_box2d.csv.gz";
+      const std::string ghost_csv = timed(encoding, [&] {
         std::string text = ragdoll_csv_text(runs.box2d->comparison);
-        write_text(root / b.csv, text);
+        write_gzip(root / b.csv, text);
         return text;
       });
       const bool compared = runs.box2d->not_applicable.empty();  // else no rows to draw
       if (trajectory && compared) {
-        timed(frame_time, [&] {
-          const render::Trajectory ghost =
-              render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
-          animation.ghost_label = "Box2D ragdoll";
-          Player p = player(s.name + "_box2d");
-          p.frames =
-              render::render_animation(plan.robot, *trajectory, &ghost, animation, output_of(p));
-          b.player = p;
+        const render::Trajectory ghost = timed(frame_time, [&] {
+          return render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
         });
+        animation.ghost_label = "Box2D ragdoll";
+        Player p = player(s.name + "_box2d");
+        p.frames = render::render_animation(plan.robot, *trajectory, &ghost, animation,
+                                            output_of(p), &pipeline);
+        b.player = p;
       }
       if (compared)
-        b.figures = timed(plot_time, [&] {
-          return plots(*renderer, s.name, box2d_figures(runs.box2d->comparison));
-        });
+        b.figures =
+            plots(*renderer, s.name, box2d_figures(runs.box2d->comparison), plot_time, encoding);
       r.box2d = std::move(b);
     }
+    frame_time += pipeline.render_seconds;
+    encoding += pipeline.encode_seconds;
     return r;
   }
 };

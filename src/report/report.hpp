@@ -37,12 +37,14 @@ struct Cancelled : std::runtime_error {
 };
 
 // Where a scenario's wall time went (steady_clock seconds), stage by stage: the simulation
-// (with its physics checks), the Box2D ragdoll, the model identities, the frames (rendered and
-// encoded by the render layer's pipeline), the plots (rendered and encoded), and encoding and
-// writing its CSV files.
+// (with its physics checks), the Box2D ragdoll (with its metrics), the model identities, the
+// frames (drawn, rendered and read back on the rendering thread of the render layer's pipeline,
+// render::AnimationTimes), the plots (drawn, rendered and read back), and the encoding and
+// writing of every file: the frames' stills and animated WebPs (on the pipeline's encoding
+// thread, overlapping the frames), the plots' PNGs and the CSV files.
 inline constexpr std::size_t kStages = 6;
 inline constexpr const char* kStageNames[kStages] = {"simulation", "Box2D", "model identities",
-                                                     "frames",     "plots", "encoding/writing"};
+                                                     "frames",     "plots", "encoding"};
 struct StageTimes {
   std::string scenario;
   std::array<double, kStages> seconds{};  // in the order of kStageNames

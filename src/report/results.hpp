@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/robot.hpp"
+#include "render/animation.hpp"
 #include "report/checks.hpp"
 
 namespace biped9::report {
@@ -19,8 +20,12 @@ struct Figure {
   std::string title, caption;
 };
 
+// The players' frames: lossless WebP stills, the same pixels as PNGs at about half their size
+// and encoding time (README "biped9 report", Speed).
+inline constexpr render::StillFormat kFrameFormat = render::StillFormat::webp;
+
 struct Player {
-  std::string dir;        // frames/<scenario>: frame_00000.png …
+  std::string dir;        // frames/<scenario>: frame_00000.webp …
   std::string animation;  // animations/<scenario>.webp: the same frames, one animated WebP
   std::size_t frames = 0;
   double fps = 0;

@@ -121,7 +121,8 @@ Inset make_inset(const std::vector<Vector2>& path, int width, int height, float 
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const render::AnimationOptions& options,
-                                const render::AnimationOutput& output) {
+                                const render::AnimationOutput& output,
+                                render::AnimationTimes& times) {
   render::AnimationWriter writer(output, options.fps);
   render::Renderer renderer(options.width, options.height);
   Painter& p = renderer.painter();
@@ -175,7 +176,10 @@ std::size_t render_torso_frames(const model::Torso& torso,
     renderer.render(render::kFrameBackground, *image);
     writer.submit(image);
   }
-  return writer.finish();
+  const std::size_t frames = writer.finish();
+  times.render_seconds += writer.times().render_seconds;
+  times.encode_seconds += writer.times().encode_seconds;
+  return frames;
 }
 
 }  // namespace biped9::report

@@ -15,10 +15,11 @@ namespace biped9::report {
 
 // Frames at t_0 + k / fps (render::frame_count of them) into `output` through the render
 // layer's pipeline (render::AnimationWriter); returns their number. `torso` gives the drawing's
-// length and r_c/v.
+// length and r_c/v. The pipeline's times are added to `times`.
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const render::AnimationOptions& options,
-                                const render::AnimationOutput& output);
+                                const render::AnimationOutput& output,
+                                render::AnimationTimes& times);
 
 }  // namespace biped9::report

@@ -1,11 +1,12 @@
 // Render benchmarks at 1280×720 with 4× MSAA (llvmpipe: LP_NUM_THREADS sets its rasterizer
-// threads). No timing is asserted anywhere.
+// threads), and the frame encoders at the report's 640×360. No timing is asserted anywhere.
 #include <benchmark/benchmark.h>
 
 #include "model/robot.hpp"
 #include "render/figure.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
+#include "render/webp.hpp"
 
 namespace {
 
@@ -15,19 +16,24 @@ using namespace biped9;
 struct WalkingFrame {
   model::Robot robot = model::Robot::table2();
   std::vector<render::Footprint> prints = {{0, 0.2, 0.1, 0.4}, {1, 0.7, 0.6, 0.9}};
-  render::Renderer renderer{1280, 720};
+  int width, height;
+  render::Renderer renderer{width, height};
   render::Image image;
 
-  // Records, renders, resolves and reads back the frame into `image`.
-  void render() {
+  explicit WalkingFrame(int w = 1280, int h = 720) : width(w), height(h) {}
+
+  // Records, renders, resolves and reads back the frame into `image`; `step` moves the robot
+  // (0.01 m forward and 0.01 rad at each joint per step), as from one frame to the next.
+  void render(int step = 0) {
     render::FrameInput in;
     in.robot = &robot;
-    in.sample.t = 1.234;
+    in.sample.t = 1.234 + step / 30.0;
     in.sample.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
+    in.sample.q.array() += 0.01 * step;
     in.sample.phase = render::Phase::single1;
     in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
     in.footprints = &prints;
-    render::draw_frame(renderer.painter(), 1280, 720, in);
+    render::draw_frame(renderer.painter(), width, height, in);
     renderer.render(render::kFrameBackground, image);
   }
 };
@@ -67,5 +73,52 @@ void BM_EncodeFramePng(benchmark::State& state) {
   state.counters["png_bytes"] = static_cast<double>(png.size());
 }
 BENCHMARK(BM_EncodeFramePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// 30 consecutive frames of a moving robot at the report's 640×360.
+std::vector<render::Image> report_frames() {
+  WalkingFrame frame(640, 360);
+  std::vector<render::Image> out;
+  for (int k = 0; k < 30; ++k) {
+    frame.render(k);
+    out.push_back(frame.image);
+  }
+  return out;
+}
+
+// A report frame as a still: PNG (Arg 0) or lossless WebP (Arg 1), bytes per frame.
+void BM_EncodeReportStill(benchmark::State& state) {
+  const std::vector<render::Image> frames = report_frames();
+  std::vector<std::uint8_t> out;
+  std::size_t k = 0, bytes = 0;
+  for (auto _ : state) {
+    const render::Image& image = frames[k++ % frames.size()];
+    if (state.range(0) == 0)
+      render::encode_png(image, out);
+    else
+      render::encode_webp(image, out);
+    bytes += out.size();
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes) / static_cast<double>(k);
+}
+BENCHMARK(BM_EncodeReportStill)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// A report frame added to an animated WebP (WebPAnimEncoder), bytes per frame of the file.
+void BM_EncodeReportAnimationFrame(benchmark::State& state) {
+  const std::vector<render::Image> frames = report_frames();
+  render::WebpAnimation animation(640, 360, 30);
+  std::size_t k = 0;
+  for (auto _ : state) animation.add(frames[k++ % frames.size()]);
+  state.counters["bytes"] = static_cast<double>(animation.finish().size()) / static_cast<double>(k);
+}
+BENCHMARK(BM_EncodeReportAnimationFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace

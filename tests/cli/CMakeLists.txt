@@ -11,7 +11,7 @@ target_compile_definitions(biped9_cli_tests PRIVATE BIPED9_EXE="$<TARGET_FILE:bi
                            BIPED9_ASSETS="${BIPED9_ASSETS_DIR}"
                            BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
-                      nlohmann_json::nlohmann_json PNG::PNG PkgConfig::WEBPDEMUX
+                      nlohmann_json::nlohmann_json PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB
                       GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
 gtest_discover_tests(biped9_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
@@ -29,6 +29,6 @@ target_compile_definitions(biped9_report_default_tests
                            PRIVATE BIPED9_DEFAULT_REPORT="${default_report}"
                                    BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
-                      PNG::PNG PkgConfig::WEBPDEMUX GTest::gtest_main biped9_warnings)
+                      PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      PROPERTIES FIXTURES_REQUIRED report_default)

@@ -93,8 +93,8 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
 
   // A whole report, nothing left beside it.
   for (const char* f : {"index.html", "summary.json", "junit.xml", "summary.md",
-                        "data/icy-walk.csv", "data/icy-walk_box2d.csv", "data/torso.csv",
-                        "frames/icy-walk/frame_00000.png", "frames/torso/frame_00000.png"})
+                        "data/icy-walk.csv.gz", "data/icy-walk_box2d.csv.gz", "data/torso.csv.gz",
+                        "frames/icy-walk/frame_00000.webp", "frames/torso/frame_00000.webp"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
 }
@@ -173,8 +173,8 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
   EXPECT_EQ(torso["files"]["frames"]["frames"], 21);  // 0, 0.25, …, 5 s
   for (int k = 0; k < 21; ++k) {
     char frame[32];
-    std::snprintf(frame, sizeof frame, "frames/torso/frame_%05d.png", k);
-    EXPECT_EQ(slurp(out / frame).substr(0, 4), "\x89PNG") << frame;
+    std::snprintf(frame, sizeof frame, "frames/torso/frame_%05d.webp", k);
+    EXPECT_EQ(slurp(out / frame).substr(8, 4), "WEBP") << frame;
   }
   // Whole: every link of the page resolves, nothing left beside the report.
   for (const std::string& link : test::page_links(out))
@@ -205,7 +205,8 @@ TEST(CmdReport, JUnitOfAFailingReportValidatesAgainstTheXunitPluginSchema) {
 
 // --quiet: nothing at all on a passing report (no progress, no verdict line); the report is
 // written. --verbose: after the verdict line, a row of wall seconds per scenario and their sum,
-// a column per stage.
+// a column per stage; every stage but the encoding (which overlaps the frames) runs on the
+// scenario's own thread, one after the other.
 TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   test::TempDir dir;
   const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
@@ -226,9 +227,11 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   }
   ASSERT_EQ(lines.size(), 9u) << verbose.out;
   EXPECT_EQ(lines[0].rfind("report: PASS, ", 0), 0u) << lines[0];
-  EXPECT_EQ(lines[1], "stage times, wall seconds (scenarios run two at a time):");
+  EXPECT_EQ(lines[1],
+            "stage times, wall seconds (scenarios run two at a time, each encoding its frames on "
+            "a second thread while it renders them):");
   const std::vector<std::string> stages = {"simulation", "Box2D", "model identities",
-                                           "frames",     "plots", "encoding/writing"};
+                                           "frames",     "plots", "encoding"};
   std::istringstream header(lines[2]);
   std::string word;
   header >> word;
@@ -249,9 +252,10 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   }
   for (std::size_t k = 0; k < stages.size(); ++k)
     EXPECT_NEAR(rows[2][k], rows[0][k] + rows[1][k], 0.0015) << stages[k];
-  // The flight is simulated, compared with Box2D and drawn (its model identities may take less
-  // than half a millisecond); the torso has no Box2D side and no model identities.
-  for (std::size_t k : {0, 1, 3, 4}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
+  // The flight is simulated, compared with Box2D, drawn and encoded (its model identities may
+  // take less than half a millisecond); the torso has no Box2D side and no model identities.
+  for (std::size_t k : {0, 1, 3, 4, 5}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
+  EXPECT_GT(rows[0][5], 0.0);
   EXPECT_EQ(rows[0][1], 0.0);
   EXPECT_EQ(rows[0][2], 0.0);
   EXPECT_GT(rows[0][3], 0.0);
@@ -260,12 +264,14 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
             0u)
       << lines[7];
   ASSERT_EQ(lines[8].rfind("whole report: ", 0), 0u) << lines[8];
-  // The whole call took at least as long as either scenario's stages.
+  // The whole call took at least as long as either scenario's stages on its own thread, and
+  // as its encoding.
   const double whole = std::stod(lines[8].substr(14));
   for (const auto& row : {rows[0], rows[1]}) {
     double sum = 0;
-    for (double x : row) sum += x;
+    for (std::size_t k = 0; k + 1 < stages.size(); ++k) sum += row[k];
     EXPECT_GE(whole + 0.004, sum);
+    EXPECT_GE(whole + 0.004, row[5]);
   }
 }
 

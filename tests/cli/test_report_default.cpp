@@ -85,19 +85,21 @@ TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
     EXPECT_EQ(link.find("//"), std::string::npos) << link;  // relative only
     EXPECT_FALSE(fs::path(link).is_absolute()) << link;
     EXPECT_TRUE(fs::is_regular_file(kReport / link)) << link;
-    if (fs::path(link).extension() == ".png") ++images;
+    if (fs::path(link).extension() == ".png" || fs::path(link).extension() == ".webp") ++images;
   }
   EXPECT_GT(images, 40u);
   const nlohmann::json summary = test::read_summary(kReport);
   for (const auto& s : summary["scenarios"]) {
     const auto& files = s["files"];
-    const std::string csv = test::slurp(kReport / files["csv"].get<std::string>());
+    const std::string csv = test::gunzip(test::slurp(kReport / files["csv"].get<std::string>()));
     EXPECT_EQ(csv.rfind(s["kind"] == "torso" ? "t,x_k,y_k,psi_k" : "t,phase,x,y,psi,q1", 0), 0u);
     const auto& frames = files["frames"];
     const fs::path dir = kReport / frames["dir"].get<std::string>();
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
               frames["frames"].get<long>());
-    EXPECT_EQ(test::slurp(dir / "frame_00000.png").substr(0, 4), "\x89PNG");
+    const std::string first = test::slurp(dir / "frame_00000.webp");
+    EXPECT_EQ(first.substr(0, 4), "RIFF");
+    EXPECT_EQ(first.substr(8, 8), "WEBPVP8L");  // lossless
     for (const auto& p : files["plots"])
       EXPECT_EQ(test::slurp(kReport / p.get<std::string>()).substr(0, 4), "\x89PNG") << p;
   }
@@ -107,8 +109,8 @@ TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
 }
 
 // Every player's frames are also one animated WebP, animations/NAME.webp (NAME_box2d.webp with
-// the ragdoll's ghost): the same pixels, frame by frame, 1000 / fps ms each, looping; index.html
-// shows it above the player.
+// the ragdoll's ghost): the same pixels as its stills, frame by frame, 1000 / fps ms each,
+// looping; index.html shows it above the player.
 TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
   const nlohmann::json summary = test::read_summary(kReport);
   const std::string html = test::slurp(kReport / "index.html");
@@ -129,9 +131,12 @@ TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
       EXPECT_EQ(webp.end_ms.back(), std::lround(1000.0 * n / fps)) << file;
       for (std::size_t k = 0; k < n; ++k) {
         char name[32];
-        std::snprintf(name, sizeof name, "frame_%05zu.png", k);
-        EXPECT_TRUE(webp.frames[k] == test::opaque_rgba(test::read_png(kReport / dir / name)))
+        std::snprintf(name, sizeof name, "frame_%05zu.webp", k);
+        const std::vector<std::uint8_t> still =
+            test::read_webp_still(test::slurp(kReport / dir / name));
+        ASSERT_EQ(still.size(), std::size_t{4} * webp.width * webp.height)
             << file << " frame " << k;
+        EXPECT_TRUE(webp.frames[k] == still) << file << " frame " << k;
       }
       // Shown as an image, linked, before the player of the same frames.
       const std::size_t img = html.find("<img src=\"" + file + "\"");

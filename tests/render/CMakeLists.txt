@@ -3,6 +3,6 @@ add_executable(biped9_render_tests
   test_painter.cpp test_text.cpp test_frame.cpp test_plot.cpp test_png.cpp test_ticks.cpp
   test_trajectory.cpp test_animation.cpp)
 target_include_directories(biped9_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(biped9_render_tests PRIVATE biped9_render PNG::PNG PkgConfig::WEBPDEMUX GTest::gtest_main
+target_link_libraries(biped9_render_tests PRIVATE biped9_render PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main
                       biped9_warnings)
 gtest_discover_tests(biped9_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

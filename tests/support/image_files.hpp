@@ -1,9 +1,12 @@
-// Decoding the render layer's files in the tests, with the libraries' own decoders: PNG through
-// libpng's simplified API, animated WebP through libwebp's WebPAnimDecoder (libwebpdemux).
+// Decoding the render and report layers' files in the tests, with the libraries' own decoders:
+// PNG through libpng's simplified API, WebP stills through libwebp's WebPDecodeRGBA, animated
+// WebP through its WebPAnimDecoder (libwebpdemux), gzip through zlib.
 #pragma once
 
 #include <png.h>
+#include <webp/decode.h>
 #include <webp/demux.h>
+#include <zlib.h>
 
 #include <cstdint>
 #include <string>
@@ -32,6 +35,36 @@ inline std::vector<std::uint8_t> opaque_rgba(const render::Image& image) {
   for (std::size_t i = 0; i < image.rgb.size(); i += 3)
     out.insert(out.end(), {image.rgb[i], image.rgb[i + 1], image.rgb[i + 2], 255});
   return out;
+}
+
+// A WebP still as 8-bit RGBA, rows top to bottom; empty if libwebp cannot decode it.
+inline std::vector<std::uint8_t> read_webp_still(const std::string& bytes) {
+  int width = 0, height = 0;
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+  std::uint8_t* rgba = WebPDecodeRGBA(data, bytes.size(), &width, &height);
+  if (!rgba) return {};
+  std::vector<std::uint8_t> out(rgba, rgba + std::size_t{4} * width * height);
+  WebPFree(rgba);
+  return out;
+}
+
+// A gzip file's content; "" if zlib cannot inflate it whole.
+inline std::string gunzip(const std::string& bytes) {
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK) return "";
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  std::string out;
+  char buffer[1 << 16];
+  int status = Z_OK;
+  while (status == Z_OK) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    status = inflate(&z, Z_NO_FLUSH);
+    out.append(buffer, sizeof buffer - z.avail_out);
+  }
+  inflateEnd(&z);
+  return status == Z_STREAM_END && z.avail_in == 0 ? out : "";
 }
 
 // An animated WebP decoded frame by frame: each frame the whole canvas in RGBA, with the time
