@@ -1,6 +1,7 @@
-// Frame sequences: one frame per 1/fps of trajectory time, each the PNG of the frame drawn at
-// its time; the animated WebP holds the same pixels, frame by frame, each shown for its rounded
-// share of the time; the same input writes the same bytes; a failed run leaves none of its files.
+// Frame sequences: one frame per 1/fps of trajectory time, each the PNG (or lossless WebP still)
+// of the frame drawn at its time; the animated WebP holds the same pixels, frame by frame, each
+// shown for its rounded share of the time, whether encoded by WebPAnimEncoder or assembled from
+// the stills; the same input writes the same bytes; a failed run leaves none of its files.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -49,6 +50,7 @@ TEST(Animation, FrameCountAndNames) {
   EXPECT_EQ(render::frame_count(1.0, 30), 31u);
   EXPECT_EQ(render::frame_count(0.999, 30), 30u);
   EXPECT_EQ(render::frame_name(42), "frame_00042.png");
+  EXPECT_EQ(render::frame_name(42, render::StillFormat::webp), "frame_00042.webp");
 }
 
 TEST(Animation, EachFrameIsTheTrajectoryAtItsTime) {
@@ -196,6 +198,73 @@ TEST(Animation, WebpHoldsThePngFramesExactly) {
   const std::string again = (dir.path() / "again.webp").string();
   render::render_animation(robot, walk, &walk, options, {"", again});
   EXPECT_EQ(test::slurp(again), test::slurp(file));
+}
+
+// A WebP still is lossless: noise (the worst case for a predictor) decodes to its pixels.
+TEST(Webp, StillIsLossless) {
+  for (const render::Image& image : noise_images(2, 37, 23)) {
+    std::vector<std::uint8_t> bytes;
+    render::encode_webp(image, bytes);
+    const std::string file(bytes.begin(), bytes.end());
+    EXPECT_EQ(file.substr(0, 4), "RIFF");
+    EXPECT_EQ(file.substr(8, 8), "WEBPVP8L");
+    EXPECT_EQ(test::read_webp_still(file), test::opaque_rgba(image));
+  }
+}
+
+// WebP stills and the animation assembled from them (no second encoding): each still is the
+// rendered frame exactly, as the PNG of the same frame is; the animation holds the stills'
+// pixels frame by frame with WebpAnimation's timing, a repeated frame kept as its own frame;
+// the same input gives the same bytes.
+TEST(Animation, WebpStillsAndTheirAnimationHoldTheFramesExactly) {
+  test::TempDir dir;
+  const render::Trajectory walk = synthetic_walk(dir, 0.001);
+  const model::Robot robot = model::Robot::table2();
+  const render::AnimationOptions options = options_of(320, 180, 30);
+  const fs::path pngs = dir.path() / "pngs", stills = dir.path() / "stills";
+  const std::string file = (dir.path() / "walk.webp").string();
+  ASSERT_EQ(render::render_animation(robot, walk, &walk, options, {pngs.string(), ""}), 10u);
+  render::AnimationTimes times;
+  ASSERT_EQ(render::render_animation(robot, walk, &walk, options,
+                                     {stills.string(), file, render::StillFormat::webp}, &times),
+            10u);
+  EXPECT_GT(times.render_seconds, 0.0);
+  EXPECT_GT(times.encode_seconds, 0.0);
+  const auto webp = test::read_webp(test::slurp(file));
+  ASSERT_TRUE(webp.ok);
+  EXPECT_EQ(webp.width, 320);
+  EXPECT_EQ(webp.loop_count, 0u);
+  ASSERT_EQ(webp.frames.size(), 10u);
+  for (std::size_t k = 0; k < 10; ++k) {
+    const std::string still =
+        test::slurp(stills / render::frame_name(k, render::StillFormat::webp));
+    const std::vector<std::uint8_t> png =
+        test::opaque_rgba(test::read_png((pngs / render::frame_name(k)).string()));
+    ASSERT_EQ(png.size(), 320u * 180 * 4);
+    EXPECT_TRUE(test::read_webp_still(still) == png) << "frame " << k;
+    EXPECT_TRUE(webp.frames[k] == png) << "frame " << k;
+  }
+  EXPECT_EQ(webp.end_ms, (std::vector<int>{33, 67, 100, 133, 167, 200, 233, 267, 300, 333}));
+  const std::string again = (dir.path() / "again.webp").string();
+  render::render_animation(robot, walk, &walk, options,
+                           {(dir.path() / "again").string(), again, render::StillFormat::webp});
+  EXPECT_EQ(test::slurp(again), test::slurp(file));
+
+  // Assembled directly: a repeated still stays a frame of its own; a still of another size is
+  // refused.
+  const std::vector<render::Image> noise = noise_images(2, 37, 23);
+  std::vector<std::uint8_t> a, b;
+  render::encode_webp(noise[0], a);
+  render::encode_webp(noise[1], b);
+  render::WebpStillsAnimation animation(37, 23, 30);
+  for (const auto* still : {&a, &b, &b}) animation.add(*still);
+  const std::vector<std::uint8_t> bytes = animation.finish();
+  const auto repeated = test::read_webp(std::string(bytes.begin(), bytes.end()));
+  ASSERT_EQ(repeated.frames.size(), 3u);
+  EXPECT_EQ(repeated.frames[2], test::opaque_rgba(noise[1]));
+  EXPECT_EQ(repeated.end_ms, (std::vector<int>{33, 67, 100}));
+  render::WebpStillsAnimation other(36, 23, 30);
+  EXPECT_THROW(other.add(a), std::runtime_error);
 }
 
 TEST(Animation, FailedWebpRunLeavesNothing) {

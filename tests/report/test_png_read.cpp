@@ -1,8 +1,9 @@
-// PNGs read back through libpng: the render layer's files byte for byte in pixels, and a file
-// that is not a PNG refused with its name.
+// PNGs and WebP stills read back through libpng and libwebp: the render layer's files byte for
+// byte in pixels, and a file that is not one refused with its name.
 #include <gtest/gtest.h>
 
 #include "render/png.hpp"
+#include "render/webp.hpp"
 #include "report/png_read.hpp"
 #include "sim/input_error.hpp"
 #include "support/temp_dir.hpp"
@@ -21,6 +22,28 @@ TEST(PngRead, ReadsWhatTheRendererWrites) {
   EXPECT_EQ(b.width, 37);
   EXPECT_EQ(b.height, 11);
   EXPECT_EQ(b.rgb, a.rgb);
+}
+
+TEST(PngRead, ReadsTheWebpStillsTheRendererWrites) {
+  test::TempDir dir;
+  render::Image a;
+  a.resize(37, 11);
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) a.rgb[i] = static_cast<std::uint8_t>(i * 7 % 251);
+  std::vector<std::uint8_t> bytes;
+  render::encode_webp(a, bytes);
+  const std::string file = (dir.path() / "a.webp").string();
+  render::write_file(file, bytes);
+  const render::Image b = read_image(file);
+  EXPECT_EQ(b.width, 37);
+  EXPECT_EQ(b.height, 11);
+  EXPECT_EQ(b.rgb, a.rgb);
+  const std::string bad = dir.file("x.webp", "not a webp");
+  try {
+    read_image(bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
 }
 
 TEST(PngRead, RefusesAFileThatIsNotAPng) {
