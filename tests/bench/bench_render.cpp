@@ -74,6 +74,33 @@ void BM_EncodeFramePng(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodeFramePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
+// A renderer's set-up at the report's 640×360 (OpenGL context, framebuffers, shaders, glyph
+// atlas) and its first frame, whose shaders llvmpipe compiles then: what each renderer that the
+// report creates costs before it renders.
+void BM_NewRendererAndFirstFrame(benchmark::State& state) {
+  for (auto _ : state) {
+    WalkingFrame frame(640, 360);
+    frame.render();
+    benchmark::DoNotOptimize(frame.image.rgb.data());
+  }
+}
+BENCHMARK(BM_NewRendererAndFirstFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// A frame at the report's 640×360 with a renderer already in use.
+void BM_ReportFrame(benchmark::State& state) {
+  WalkingFrame frame(640, 360);
+  frame.render();
+  int k = 0;
+  for (auto _ : state) {
+    frame.render(++k % 30);
+    benchmark::DoNotOptimize(frame.image.rgb.data());
+  }
+}
+BENCHMARK(BM_ReportFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 // 30 consecutive frames of a moving robot at the report's 640×360.
 std::vector<render::Image> report_frames() {
   WalkingFrame frame(640, 360);
