@@ -46,7 +46,7 @@ class WebpAnimation {
 };
 
 // An animation of stills from encode_webp, each a whole frame: nothing is encoded twice where
-// the stills are written anyway, for about 1.6 times WebpAnimation's bytes (README "biped9
+// the stills are written anyway, for 1.4–1.7 times WebpAnimation's bytes (README "biped9
 // report", Speed). The same timing and looping as WebpAnimation.
 class WebpStillsAnimation {
  public:

@@ -20,8 +20,9 @@ struct Figure {
   std::string title, caption;
 };
 
-// The players' frames: lossless WebP stills, the same pixels as PNGs at about half their size
-// and encoding time (README "biped9 report", Speed).
+// The players' frames: lossless WebP stills, the same pixels as PNGs at about half their size,
+// each also a frame of the scenario's animated WebP, so encoded once (README "biped9 report",
+// Speed).
 inline constexpr render::StillFormat kFrameFormat = render::StillFormat::webp;
 
 struct Player {
