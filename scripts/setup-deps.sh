@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
-  libbox2d-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
+  libbox2d-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri

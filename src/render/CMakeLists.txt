@@ -1,5 +1,6 @@
 # The render layer: headless OpenGL through OSMesa and/or EGL (surfaceless), text through
-# FreeType, PNG through libpng, animated WebP through libwebp's WebPAnimEncoder (libwebpmux).
+# FreeType, PNG through libpng, WebP stills through libwebp and animated WebP through its
+# WebPAnimEncoder (libwebpmux).
 find_package(PkgConfig REQUIRED)
 
 # The OpenGL backends (gl_context.cpp): each one built in when found, at least one required.

@@ -79,7 +79,7 @@ TEST(GlBackend, AnyOtherValueIsRefusedNamingTheVariableAndTheChoices) {
 
 // The benchmarks' walking frame, with a ghost and its label.
 render::Image render_frame(GlBackend backend) {
-  test::WalkingFrame frame(backend);
+  test::WalkingFrame frame(1280, 720, backend);
   render::FrameInput in = frame.input();
   in.ghost = in.sample;
   in.ghost->q[2] += 0.1;
