@@ -3,9 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <set>
-#include <sstream>
+
+#include <zlib.h>
 
 #include "sim/input_error.hpp"
 #include "sim/utf8_bom.hpp"
@@ -54,11 +55,19 @@ void CsvWriter::commit() {
 
 CsvTable CsvTable::read(const std::string& file) {
   if (std::filesystem::is_directory(file)) throw InputError(file + ": is a folder, not a file");
-  std::ifstream in(file, std::ios::binary);
+  // zlib reads a gzip file decompressed and any other file as it is.
+  const std::unique_ptr<gzFile_s, int (*)(gzFile)> in(gzopen(file.c_str(), "rb"), gzclose);
   if (!in) throw InputError(file + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse(s.str(), file);
+  std::string text;
+  char buf[1 << 16];
+  int n;
+  while ((n = gzread(in.get(), buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
+  if (n < 0) {
+    int code = Z_OK;
+    const char* why = gzerror(in.get(), &code);
+    throw InputError(file + ": cannot be read (" + why + ")");
+  }
+  return parse(text, file);
 }
 
 namespace {

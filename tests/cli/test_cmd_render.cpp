@@ -129,6 +129,27 @@ TEST_F(CmdRender, ReadsACsvThatStartsWithAByteOrderMark) {
   EXPECT_EQ(r.out, "wrote 4 frames (160x90) to " + path("frames") + "\n");
 }
 
+// The report's data/NAME.csv.gz as it is: the same plot as the plain file; a gzip stream cut
+// short is refused naming the file.
+TEST_F(CmdRender, ReadsAGzippedCsvAsThePlainOne) {
+  const std::string gz = path("walk.csv.gz");
+  ASSERT_EQ(run_command("gzip -1 -c " + csv_ + " > " + gz).status, 0);
+  for (const std::string& csv : {csv_, gz}) {
+    const auto r =
+        run_command(kExe + " plot --csv " + csv + " --columns q1 --title T --out " +
+                    path(csv == gz ? "gz.png" : "plain.png") + " --width 200 --height 100");
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  EXPECT_EQ(test::slurp(path("gz.png")), test::slurp(path("plain.png")));
+  const std::string bytes = test::slurp(gz);
+  const std::string cut = dir_.file("cut.csv.gz", bytes.substr(0, bytes.size() / 2));
+  const auto r = run_command(kExe + " render --csv " + cut + " --out " + path("frames"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind(cut + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(path("frames")));
+}
+
 TEST_F(CmdRender, PlotAcceptsAnUpperCasePngExtension) {
   const auto r = run_command(kExe + " plot --csv " + csv_ + " --columns q1 --out " +
                              path("PLOT.PNG") + " --width 200 --height 100");

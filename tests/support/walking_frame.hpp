@@ -42,26 +42,5 @@ struct WalkingFrame {
   }
   void render(int step = 0) { render(input(step)); }
 };
-  render::Renderer renderer;
-  render::Image image;
-
-  // The pose at t = 1.234 s, without ghost.
-  render::FrameInput input() const {
-    render::FrameInput in;
-    in.robot = &robot;
-    in.sample.t = 1.234;
-    in.sample.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
-    in.sample.phase = render::Phase::single1;
-    in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
-    in.footprints = &prints;
-    return in;
-  }
-  // Records, renders, resolves and reads back `in` into `image`.
-  void render(const render::FrameInput& in) {
-    render::draw_frame(renderer.painter(), kWidth, kHeight, in);
-    renderer.render(render::kFrameBackground, image);
-  }
-  void render() { render(input()); }
-};
 
 }  // namespace biped9::test
