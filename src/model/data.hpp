@@ -18,7 +18,7 @@ using Matrix23 = Eigen::Matrix<double, 2, 3>;
 using MatrixC = Eigen::Matrix<double, kNc, kNq>;
 using VectorC = Eigen::Matrix<double, kNc, 1>;
 
-// Fixed-base kinematics of one leg in Σ_v, (18) and (23).
+// Fixed-base kinematics of one leg in Σ_v, (18) and (23) (kinematics.hpp: leg_fixed_base).
 struct LegFixedBase {
   std::array<double, kNlinks> phi;         // link angles in Σ_v: φ_thigh, φ_shank, φ_foot
   std::array<double, kNlinks> phid;        // their rates
@@ -42,7 +42,6 @@ struct PointMotion {
 };
 
 struct LegData {
-  LegFixedBase fb;
   std::array<PointMotion, kNlinks> cm;  // link CoMs
   PointMotion toe;                      // contact point (docs/CONVENTIONS.md "Contact")
   std::array<Vector2, 4> r_joint;       // hip, knee, ankle, toe in Σ0

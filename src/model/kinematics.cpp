@@ -26,14 +26,16 @@ Vector2 z_cross(const Vector2& a) {
   return a.reverse().cwiseProduct(Vector2(-1.0, 1.0));
 }
 
-// Link angles and rates of one leg (docs/CONVENTIONS.md "Leg geometry"), into fb.
-void set_angles(const Vector3& q_m, const Vector3& qd_m, LegFixedBase& fb) {
-  fb.phi = {q_m(0), q_m(0) + q_m(1), q_m(0) + q_m(1) + q_m(2) + std::numbers::pi / 2};
-  fb.phid = {qd_m(0), qd_m(0) + qd_m(1), qd_m(0) + qd_m(1) + qd_m(2)};
+using Angles = std::array<double, kNlinks>;
+
+// Link angles and rates of one leg (docs/CONVENTIONS.md "Leg geometry").
+void set_angles(const Vector3& q_m, const Vector3& qd_m, Angles& phi, Angles& phid) {
+  phi = {q_m(0), q_m(0) + q_m(1), q_m(0) + q_m(1) + q_m(2) + std::numbers::pi / 2};
+  phid = {qd_m(0), qd_m(0) + qd_m(1), qd_m(0) + qd_m(1) + qd_m(2)};
 }
 
 // u(φ_k) of each link: the leg's only sines and cosines.
-Directions link_directions(const std::array<double, kNlinks>& phi) {
+Directions link_directions(const Angles& phi) {
   Directions u;
   for (int k = 0; k < kNlinks; ++k) u[k] = Vector2(std::sin(phi[k]), -std::cos(phi[k]));
   return u;
@@ -44,8 +46,7 @@ Directions link_directions(const std::array<double, kNlinks>& phi) {
 // relative to Σ_v, with u̇_k = φ̇_k ẑ × u_k. (Inlined, like the helpers below, into the
 // kinematics loop.)
 [[gnu::always_inline]] inline void chain(const std::array<Link, kNlinks>& links,
-                                         const Directions& u,
-                                         const std::array<double, kNlinks>& phid,
+                                         const Directions& u, const Angles& phid,
                                          std::array<Vector2, 4>& r_joint,
                                          std::array<Vector2, 4>& rd_joint,
                                          std::array<Vector2, kNlinks>& r_cm,
@@ -121,7 +122,7 @@ template <int k>
 
 LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, const Vector3& qd_m) {
   LegFixedBase fb;
-  set_angles(q_m, qd_m, fb);
+  set_angles(q_m, qd_m, fb.phi, fb.phid);
   fill_fixed_base(robot.legs[leg], link_directions(fb.phi), fb);
   return fb;
 }
@@ -134,29 +135,30 @@ void forward_kinematics(const Robot& robot, Data& data) {
   data.torso_cm = data.q.head<2>() + Rr_c;
   data.torso_cm_v = data.qd.head<2>() + psid * z_cross(Rr_c);
 
-  // Every sine and cosine of the state first, then arithmetic only.
+  // Every sine and cosine of the state first, then arithmetic only. The Σ_v chain and its
+  // Jacobians (23) are not needed here (leg_fixed_base has them): Σ0's come from R u directly.
+  std::array<Angles, kNlegs> phi, phid;
   std::array<Directions, kNlegs> u;
   for (int j = 0; j < kNlegs; ++j) {
     const int o = leg_offset(j);
-    set_angles(data.q.segment<3>(o), data.qd.segment<3>(o), data.leg[j].fb);
-    u[j] = link_directions(data.leg[j].fb.phi);
+    set_angles(data.q.segment<3>(o), data.qd.segment<3>(o), phi[j], phid[j]);
+    u[j] = link_directions(phi[j]);
   }
   for (int j = 0; j < kNlegs; ++j) {
     LegData& L = data.leg[j];
-    fill_fixed_base(robot.legs[j], u[j], L.fb);
     // R r = the chain along R u (R ẑ × u = ẑ × R u).
     Directions Ru;
     for (int k = 0; k < kNlinks; ++k) Ru[k] = data.R0v * u[j][k];
     TurnedChain c;
-    chain(robot.legs[j], Ru, L.fb.phid, c.r_joint, c.rd_joint, c.r_cm, c.rd_cm);
+    chain(robot.legs[j], Ru, phid[j], c.r_joint, c.rd_joint, c.r_cm, c.rd_cm);
     point_motion<0>(data, c, c.r_cm[0], c.rd_cm[0], L.cm[0]);
     point_motion<1>(data, c, c.r_cm[1], c.rd_cm[1], L.cm[1]);
     point_motion<2>(data, c, c.r_cm[2], c.rd_cm[2], L.cm[2]);
     point_motion<2>(data, c, c.r_joint[3], c.rd_joint[3], L.toe);
     for (int i = 0; i < 4; ++i) L.r_joint[i] = data.q.head<2>() + c.r_joint[i];
     for (int k = 0; k < kNlinks; ++k) {
-      L.theta[k] = psi + L.fb.phi[k];
-      L.omega[k] = psid + L.fb.phid[k];
+      L.theta[k] = psi + phi[j][k];
+      L.omega[k] = psid + phid[j][k];
     }
   }
 }

@@ -8,8 +8,9 @@ namespace biped9::model {
 // Fixed-base kinematics (18) and Jacobians (23) of leg `leg` (0 or 1) in Σ_v.
 LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, const Vector3& qd_m);
 
-// Stage 1: fills data.R0v, the torso CoM and, per leg, the fixed-base kinematics, every link
-// CoM's and the toe's position, velocity, mmJ_v (33) and its derivative, from data.q, data.qd.
+// Stage 1: fills data.R0v, the torso CoM and, per leg, every link CoM's and the toe's position,
+// velocity, mmJ_v (33) and its derivative, the joints and the absolute link angles, from
+// data.q, data.qd.
 void forward_kinematics(const Robot& robot, Data& data);
 
 // Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,

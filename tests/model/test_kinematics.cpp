@@ -86,7 +86,7 @@ TEST(Kinematics, JacobiansMatchCentralDifferences) {
         EXPECT_LT(rel_error(pm.mmJdot_v, Jdot), 1e-8);
 
         // (34): J_x = −(y cos ψ + x sin ψ), J_y = x cos ψ − y sin ψ, with (x, y) in Σ_v.
-        const LegFixedBase& fb = d.leg[j].fb;
+        const LegFixedBase fb = leg_fixed_base(kRobot, j, s.q.segment<3>(o), s.qd.segment<3>(o));
         const Vector2 r_v = point < 3 ? fb.r_cm_v[point] : fb.r_joint_v[3];
         const double c = std::cos(s.q(2)), sn = std::sin(s.q(2));
         EXPECT_NEAR(pm.mmJ_v(0, 2), -(r_v.y() * c + r_v.x() * sn), 1e-14);
@@ -94,15 +94,16 @@ TEST(Kinematics, JacobiansMatchCentralDifferences) {
       }
       // (23) in Σ_v.
       const Vector3 q_m = s.q.segment<3>(o);
+      const LegFixedBase fb = leg_fixed_base(kRobot, j, q_m, s.qd.segment<3>(o));
       const auto toe_v = [&](const Vector3& x) {
         return leg_fixed_base(kRobot, j, x, Vector3::Zero()).r_joint_v[3];
       };
-      EXPECT_LT(rel_error(d.leg[j].fb.Jv_toe, jacobian(toe_v, q_m)), 1e-9);
+      EXPECT_LT(rel_error(fb.Jv_toe, jacobian(toe_v, q_m)), 1e-9);
       for (int k = 0; k < kNlinks; ++k) {
         const auto cm_v = [&](const Vector3& x) {
           return leg_fixed_base(kRobot, j, x, Vector3::Zero()).r_cm_v[k];
         };
-        EXPECT_LT(rel_error(d.leg[j].fb.Jv_cm[k], jacobian(cm_v, q_m)), 1e-9);
+        EXPECT_LT(rel_error(fb.Jv_cm[k], jacobian(cm_v, q_m)), 1e-9);
       }
     }
   }
