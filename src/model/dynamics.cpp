@@ -1,11 +1,15 @@
 // Flight (41):        H q̈ = τ − b,                      b = C_T q̇ + g_T
 // Contact (49), KKT:  [[H, −J_aᵀ], [J_a, 0]] (q̈, F_a) = (τ − b, −J̇_a q̇ − γ_a)
-//   solved by the Schur complement: A = J_a H⁻¹ J_aᵀ,  A F_a = −J̇_a q̇ − γ_a − J_a H⁻¹ (τ − b),
-//   q̈ = H⁻¹ (τ − b + J_aᵀ F_a), with J_a the rows of the held feet.
+//   with J_a the rows of the held feet, solved by the Schur complement A = J_a H⁻¹ J_aᵀ:
+//   A F_a = −J̇_a q̇ − γ_a − J_a H⁻¹ (τ − b),   q̈ = H⁻¹ (τ − b + J_aᵀ F_a).
 // H⁻¹ through the blocks of H_T (40): the legs couple only through the torso, so with
 //   G_j = H_Aj H_fbj⁻¹ and the torso's Schur complement H̃ = H_tt − Σ_j G_j H_Ajᵀ (SPD),
 //   H x = y  ⇔  x_t = H̃⁻¹ (y_t − Σ_j G_j y_j),   x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t)
-// (block elimination of the legs; the 3×3 inverses in closed form).
+// (block elimination of the legs; the 3×3 inverses in closed form). Foot j's rows of J_c are
+// [J_tj | J_mj] on (q_t, q_j) and zero on the other leg, so H⁻¹ J_aᵀ is never formed: with
+//   P_j = J_tjᵀ − G_j J_mjᵀ,   K_j = J_mj H_fbj⁻¹,   s = (τ − b)_t − Σ_j G_j (τ − b)_j,
+//   A = Pᵀ H̃⁻¹ P + diag_j(K_j J_mjᵀ),   J_a H⁻¹ (τ − b) = Pᵀ H̃⁻¹ s + (K_j (τ − b)_j)_j
+// (P = [P_j] over the held feet; H_fbj symmetric makes J_mj H_fbj⁻¹ H_Ajᵀ = (G_j J_mjᵀ)ᵀ).
 // Inverse dynamics, single support on leg j: the torso rows of (49) give J_cj,tᵀ F = (H q̈ + b)_t
 // (J_cj,t = [[1, 0, J_x], [0, 1, J_y], [0, 0, 1]], always invertible); the leg rows give
 // τ_j = (H q̈ + b)_j − J_cj,mᵀ F and τ of the swing leg (H q̈ + b) on its rows.
@@ -33,22 +37,28 @@ class MassMatrixSolver {
     H_tilde_inv_ = H_tilde.inverse();
   }
 
-  // H⁻¹ Y for N right-hand sides.
-  template <int N>
-  Eigen::Matrix<double, kNq, N> solve(const Eigen::Matrix<double, kNq, N>& Y) const {
-    Eigen::Matrix<double, 3, N> y_t = Y.template topRows<3>();
-    for (int j = 0; j < kNlegs; ++j)
-      y_t.noalias() -= G_[j] * Y.template middleRows<3>(leg_offset(j));
-    Eigen::Matrix<double, kNq, N> X;
-    X.template topRows<3>().noalias() = H_tilde_inv_ * y_t;
+  // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
+  Vector3 reduce(const VectorQ& y) const {
+    Vector3 y_t = y.head<3>();
+    for (int j = 0; j < kNlegs; ++j) y_t.noalias() -= G_[j] * y.segment<3>(leg_offset(j));
+    return y_t;
+  }
+
+  // H⁻¹ y.
+  VectorQ solve(const VectorQ& y) const {
+    VectorQ x;
+    x.head<3>().noalias() = H_tilde_inv_ * reduce(y);
     for (int j = 0; j < kNlegs; ++j) {
       const int o = leg_offset(j);
-      const Eigen::Matrix<double, 3, N> y_j =
-          Y.template middleRows<3>(o) - H_.block<3, 3>(o, 0) * X.template topRows<3>();
-      X.template middleRows<3>(o).noalias() = H_fb_inv_[j] * y_j;
+      const Vector3 y_j = y.segment<3>(o) - H_.block<3, 3>(o, 0) * x.head<3>();
+      x.segment<3>(o).noalias() = H_fb_inv_[j] * y_j;
     }
-    return X;
+    return x;
   }
+
+  const Matrix3& G(int j) const { return G_[j]; }
+  const Matrix3& H_fb_inv(int j) const { return H_fb_inv_[j]; }
+  const Matrix3& H_tilde_inv() const { return H_tilde_inv_; }
 
  private:
   const MatrixQ& H_;
@@ -73,28 +83,39 @@ Eigen::Matrix<double, N, 1> solve_schur(const Eigen::Matrix<double, N, N>& A,
 template <int N>
 ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solver,
                                  const VectorQ& rhs, Contacts contacts, const VectorC& gamma) {
-  Eigen::Matrix<double, N, kNq> J_a;
+  // Per held foot: P_j, and its diagonal block of A and row block of the right-hand side.
+  Eigen::Matrix<double, 3, N> P;
+  Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
   Eigen::Matrix<double, N, 1> c_a;
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
-    J_a.template middleRows<3>(r) = data.Jc.middleRows<3>(3 * j);
+    const int o = leg_offset(j);
+    const auto J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
+    P.template middleCols<3>(r) = J_t.transpose();
+    P.template middleCols<3>(r).noalias() -= solver.G(j) * J_m.transpose();
+    const Matrix3 K = J_m * solver.H_fb_inv(j);
+    A.template block<3, 3>(r, r).noalias() = K * J_m.transpose();
     c_a.template segment<3>(r) = -data.Jcdot_qd.segment<3>(3 * j) - gamma.segment<3>(3 * j);
+    c_a.template segment<3>(r).noalias() -= K * rhs.segment<3>(o);
     r += 3;
   }
-  Eigen::Matrix<double, kNq, N + 1> B;  // [J_aᵀ | τ − b]
-  B << J_a.transpose(), rhs;
-  const Eigen::Matrix<double, kNq, N + 1> X = solver.solve(B);
-  const Eigen::Matrix<double, N, N> A = J_a * X.template leftCols<N>();
-  const Eigen::Matrix<double, N, 1> F_a = solve_schur<N>(A, c_a - J_a * X.col(N));
+  // The torso's share through H̃⁻¹.
+  const Eigen::Matrix<double, 3, N> Ht_P = solver.H_tilde_inv() * P;
+  A.noalias() += P.transpose() * Ht_P;
+  const Vector3 Ht_s = solver.H_tilde_inv() * solver.reduce(rhs);
+  c_a.noalias() -= P.transpose() * Ht_s;
+  const Eigen::Matrix<double, N, 1> F_a = solve_schur<N>(A, c_a);
 
   ContactDynamics out;
-  out.qdd = X.col(N) + X.template leftCols<N>() * F_a;
   out.F_c.setZero();
+  VectorQ rhs_F = rhs;  // τ − b + J_aᵀ F_a
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
     out.F_c.segment<3>(3 * j) = F_a.template segment<3>(r);
+    rhs_F.noalias() += data.Jc.middleRows<3>(3 * j).transpose() * F_a.template segment<3>(r);
     r += 3;
   }
+  out.qdd = solver.solve(rhs_F);
   return out;
 }
 
@@ -107,7 +128,7 @@ Vector3 solve_3x3(const Matrix3& A, const Vector3& r) {
 }
 
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau) {
-  return MassMatrixSolver(data.H).solve<1>(tau - data.C_qd - data.g);
+  return MassMatrixSolver(data.H).solve(tau - data.C_qd - data.g);
 }
 
 ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, Contacts contacts,
@@ -120,7 +141,7 @@ ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, C
     case 2:
       return contact_dynamics<6>(data, solver, rhs, contacts, gamma);
     default:
-      return ContactDynamics{solver.solve<1>(rhs), VectorC::Zero()};
+      return ContactDynamics{solver.solve(rhs), VectorC::Zero()};
   }
 }
 
