@@ -25,6 +25,19 @@ void add_link(double mass, const PointMotion& cm, Matrix3& C_fb, Matrix23& S) {
   C_fb.topLeftCorner<i + 1, i + 1>().noalias() += mass * RJv.transpose() * RJv_dot;
 }
 
+// C_T q̇ over C_T's nonzero blocks: the legs do not couple, so
+//   (C q̇)_t = C_t· q̇,   (C q̇)_j = C_jt q̇_t + C_jj q̇_j.
+VectorQ legs_uncoupled_times(const MatrixQ& C, const VectorQ& qd) {
+  VectorQ y;
+  y.head<3>().noalias() = C.topRows<3>() * qd;
+  for (int j = 0; j < kNlegs; ++j) {
+    const int o = leg_offset(j);
+    y.segment<3>(o).noalias() = C.block<3, 3>(o, 0) * qd.head<3>();
+    y.segment<3>(o).noalias() += C.block<3, 3>(o, o) * qd.segment<3>(o);
+  }
+  return y;
+}
+
 }  // namespace
 
 void compute_coriolis(const Robot& robot, Data& data) {
@@ -52,7 +65,7 @@ void compute_coriolis(const Robot& robot, Data& data) {
     C.block<3, 1>(o, 2) = C_fb.col(0);
     C.block<3, 3>(o, o) = C_fb;
   }
-  data.C_qd.noalias() = C.lazyProduct(data.qd);
+  data.C_qd = legs_uncoupled_times(C, data.qd);
 }
 
 }  // namespace biped9::model
