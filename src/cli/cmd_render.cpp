@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
 #include "cli/robot_option.hpp"
+#include "cli/scenario_option.hpp"
 #include "render/animation.hpp"
 
 namespace biped9::cli {
@@ -32,7 +33,9 @@ int run_render(const std::vector<std::string>& args) {
       "ghost", po::value<std::string>()->value_name("CSV"),
       "second trajectory drawn translucent over the first")(
       "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
-      "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)");
+      "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)")(
+      "scenario", po::value<std::string>()->value_name("NAME|FILE"),
+      "the scenario whose ground profile the frames draw (default: the flat floor y = 0)");
   add_image_size_options(options);
   add_robot_option(options);
   po::variables_map vm;
@@ -55,6 +58,11 @@ int run_render(const std::vector<std::string>& args) {
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
   const model::Robot robot = robot_from(vm);
+  if (vm.count("scenario")) {
+    const std::string scenario = vm["scenario"].as<std::string>();
+    check_scenario_option(scenario);
+    animation.ground = sim::find_scenario(scenario).ground;
+  }
   const render::Trajectory main = render::Trajectory::read(vm["csv"].as<std::string>());
   std::optional<render::Trajectory> ghost;
   if (vm.count("ghost")) {

@@ -64,7 +64,7 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
   out.gravity_offset = 0.5 * robot.gravity * (double(samples) / setup.sample_rate) * h;
   out.rows.reserve(std::size_t(samples) + 1);
 
-  Ragdoll ragdoll(robot, settings.iterations);
+  Ragdoll ragdoll(robot, settings.iterations, setup.ground);
   const SolverIterations weld_iterations{settings.weld_velocity_iterations,
                                          settings.iterations.position};
   RagdollController& control = *setup.controller;

@@ -51,6 +51,7 @@ struct ComparisonSetup {
   double sample_dt() const { return 1.0 / sample_rate; }
   std::shared_ptr<RagdollController> controller;  // the ragdoll's torques
   Thresholds thresholds;
+  sim::Ground ground;  // the ragdoll's ground (the scenario's; flat by default)
 };
 
 // The step boundary, 0..n, nearest t in the sample interval [t0, t0 + n h] (t outside it: the

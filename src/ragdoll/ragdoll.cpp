@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <box2d/box2d.h>
 
@@ -88,7 +89,28 @@ Box2dLimits box2d_limits() {
           b2_maxTranslation, b2_maxRotation, b2_linearSlop};
 }
 
-Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations)
+namespace {
+
+// The chain's vertices: the profile's points between its horizontal extensions, in Box2D's
+// world (float, from the origin), consecutive duplicates dropped (Box2D refuses them).
+std::vector<b2Vec2> chain_vertices(const sim::Ground& ground) {
+  const double reach = 0.1 * sim::kGroundReach;
+  if (ground.points().empty()) return {b2Vec2(float(-reach), 0.0f), b2Vec2(float(reach), 0.0f)};
+  std::vector<model::Vector2> points = ground.points();
+  points.insert(points.begin(), {std::min(-reach, points.front().x() - 1.0), points.front().y()});
+  points.emplace_back(std::max(reach, points.back().x() + 1.0), points.back().y());
+  std::vector<b2Vec2> out;
+  for (const model::Vector2& p : points) {
+    const b2Vec2 v = to_b2(p);
+    if (out.empty() || b2DistanceSquared(out.back(), v) > b2_linearSlop * b2_linearSlop)
+      out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations, const sim::Ground& ground)
     : robot_(robot), layout_(body_layout(robot)), iterations_(iterations) {
   if (const auto bad = float32_unrepresentable(robot))
     throw std::invalid_argument("Ragdoll: " + bad->field + ": " + bad->reason);
@@ -98,6 +120,10 @@ Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations)
 
   b2BodyDef ground_def;
   ground_ = world_->CreateBody(&ground_def);
+  const std::vector<b2Vec2> chain = chain_vertices(ground);
+  b2ChainShape shape;
+  shape.CreateChain(chain.data(), int32(chain.size()), chain.front(), chain.back());
+  ground_->CreateFixture(&shape, 0.0f);
 
   // Bodies: dynamic, no fixtures, explicit mass data.
   for (int b = 0; b < kNbodies; ++b) {

@@ -18,6 +18,7 @@
 
 #include "model/dynamics.hpp"
 #include "ragdoll/body_map.hpp"
+#include "sim/ground.hpp"
 
 class b2World;
 class b2Body;
@@ -75,7 +76,11 @@ inline constexpr double kRecenterDistance = 1.0;  // m
 class Ragdoll {
  public:
   // Throws std::invalid_argument when float32_unrepresentable(robot) (before any Box2D call).
-  Ragdoll(const model::Robot& robot, SolverIterations iterations);
+  // The ground body carries `ground` as a b2ChainShape (its points, the horizontal extensions
+  // kGroundReach / 10 beyond its ends; the flat floor from −kGroundReach / 10 to +…): the welds
+  // hold the feet on it, and nothing collides with it (the bodies have no fixtures).
+  Ragdoll(const model::Robot& robot, SolverIterations iterations,
+          const sim::Ground& ground = sim::Ground());
   ~Ragdoll();
   Ragdoll(const Ragdoll&) = delete;
   Ragdoll& operator=(const Ragdoll&) = delete;
@@ -113,6 +118,8 @@ class Ragdoll {
 
   // Box2D's body b (body_map.hpp order), for inspection; its positions are from origin().
   const b2Body& body(int b) const { return *bodies_[b]; }
+  // The ground body (its one fixture the chain of the constructor's ground), for inspection.
+  const b2Body& ground_body() const { return *ground_; }
   // The point of Σ0 at Box2D's world origin, m.
   const Vector2& origin() const { return origin_; }
 

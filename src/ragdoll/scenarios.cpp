@@ -33,7 +33,7 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
     return model::Vector6::Zero();
   };
   return {{"flight", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(zero),
-           default_thresholds(robot)},
+           default_thresholds(robot), sim::Ground()},
           zero,
           [](double) { return Contacts{}; }};
 }
@@ -79,7 +79,7 @@ Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const V
   const model::Vector6 tau = holding_torques(robot, q0, 0);
   const TorqueSource hold = [tau](double, const VectorQ&, const VectorQ&) { return tau; };
   return {{"standing", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(hold),
-           default_thresholds(robot)},
+           default_thresholds(robot), sim::Ground()},
           hold,
           [](double) {
             return Contacts{true, false};
@@ -101,7 +101,8 @@ GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s
       std::floor(g.run.samples.back().t / g.settings.output_dt + 1e-6) * g.settings.output_dt,
       1.0 / g.settings.output_dt,
       std::make_shared<GaitControl>(robot, g.plan),
-      default_thresholds(robot)};
+      default_thresholds(robot),
+      g.plan.ground};
   return g;
 }
 

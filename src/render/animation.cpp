@@ -214,8 +214,12 @@ std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
   for (std::size_t k = 0; k < n; ++k) {
     Image* image = writer.acquire();
     if (!image) break;
-    FrameInput input{&robot, main.at(main.t_begin() + static_cast<double>(k) / options.fps),
-                     &prints, std::nullopt, options.ghost_label};
+    FrameInput input{&robot,
+                     main.at(main.t_begin() + static_cast<double>(k) / options.fps),
+                     &prints,
+                     std::nullopt,
+                     options.ghost_label,
+                     &options.ground};
     if (ghost) input.ghost = ghost->at(input.sample.t);
     draw_frame(renderer.painter(), options.width, options.height, input);
     renderer.render(kFrameBackground, *image);

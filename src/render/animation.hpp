@@ -9,6 +9,7 @@
 #include "model/robot.hpp"
 #include "render/image.hpp"
 #include "render/trajectory.hpp"
+#include "sim/ground.hpp"
 
 namespace biped9::render {
 
@@ -16,6 +17,7 @@ struct AnimationOptions {
   int width = 1280, height = 720;  // pixels
   double fps = 30;                 // frames per second of trajectory time
   std::string ghost_label = "ghost";
+  sim::Ground ground;  // what the robot walks on (the scenario's), drawn in every frame
 };
 
 // Where the frames go: PNG files in a folder, one animated WebP file, or both (the same frames,

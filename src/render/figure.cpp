@@ -17,7 +17,6 @@ namespace biped9::render {
 namespace {
 
 constexpr double kForceScale = 0.55;  // arrow length per body weight, m
-constexpr Color kGround = Color::rgb8(0xef, 0xec, 0xe6);
 constexpr Color kGroundLine = Color::rgb8(0x5a, 0x56, 0x4e);
 constexpr Color kMuted = Color::rgb8(0x77, 0x74, 0x6d);
 constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
@@ -84,12 +83,39 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
   p.ring(at, radius, 2 * u, kInk);
 }
 
-void draw_ground(Painter& p, const Camera& cam, int height, float u) {
-  const float row = static_cast<float>(cam.ground_row);
-  const float width = static_cast<float>(cam.width);
-  p.fill_background({0, row, width, height - row}, kGround);
+// The profile's corners from the image's left edge to its right, Σ0.
+std::vector<model::Vector2> visible_profile(const Camera& cam, const sim::Ground& ground) {
+  const double half_span = 0.5 * cam.width / cam.pixels_per_m;
+  const double x_l = cam.center_x - half_span, x_r = cam.center_x + half_span;
+  std::vector<model::Vector2> out = {{x_l, ground.height(x_l)}};
+  for (const model::Vector2& q : ground.points())
+    if (q.x() > x_l && q.x() < x_r) out.push_back(q);
+  out.emplace_back(x_r, ground.height(x_r));
+  return out;
+}
 
-  // A tick every 0.5 m, longer at whole metres, labelled where the label fits.
+// The ground filled below its profile: a background fill below the lowest visible corner, the
+// rest as the trapezoids between the profile and that row; the profile drawn as a line.
+void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int height, float u) {
+  const float width = static_cast<float>(cam.width);
+  std::vector<Vec2> profile;
+  float low = 0;
+  for (const model::Vector2& q : visible_profile(cam, ground)) {
+    profile.push_back(cam.to_pixels(q));
+    low = std::max(low, profile.back().y());
+  }
+  low = std::min(low, static_cast<float>(height));
+  p.fill_background({0, low, width, height - low}, kGroundFill);
+  const float below = low + 1;  // overlapping the fill's whole pixels
+  for (std::size_t i = 1; i < profile.size(); ++i) {
+    const Vec2 a = profile[i - 1], b = profile[i];
+    if (a.x() == b.x() || (a.y() >= low && b.y() >= low)) continue;  // a riser, or on the fill
+    p.triangle(a, b, {b.x(), below}, kGroundFill);
+    p.triangle(a, {b.x(), below}, {a.x(), below}, kGroundFill);
+  }
+
+  // A tick every 0.5 m down from the surface, longer at whole metres, labelled where the label
+  // fits.
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;
   const float ut = text_scale(u);
   const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMuted, HAlign::center,
@@ -101,24 +127,35 @@ void draw_ground(Painter& p, const Camera& cam, int height, float u) {
   for (int i = 0; i < ticks; ++i) {
     const double k = k0 + i;
     const double x = 0.5 * k;
-    const Vec2 top = cam.to_pixels({x, 0});
+    const Vec2 top = cam.to_pixels({x, ground.height(x)});
     const bool metre = std::fmod(k, 2.0) == 0;
-    p.rect({top.x() - 0.75f * u, row, 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
+    p.rect({top.x() - 0.75f * u, top.y(), 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
     const std::string text = format_tick(x, 0.5) + " m";
     const float half_text = 0.5f * p.font().width(text, label.size_px);
     if (top.x() - half_text >= 0 && top.x() + half_text <= width)  // whole labels only
       p.text(top + Vec2(0, 8 * u + 10 * ut), text, label);
   }
-  p.rect({0, row - 1.25f * u, width, 2.5f * u}, kGroundLine);
+  for (std::size_t i = 1; i < profile.size(); ++i) {
+    const Vec2 a = profile[i - 1], b = profile[i];
+    if (a.y() == b.y())
+      p.rect({a.x(), a.y() - 1.25f * u, b.x() - a.x(), 2.5f * u}, kGroundLine);
+    else
+      p.segment(a, b, 2.5f * u, kGroundLine);
+  }
 }
 
-void draw_wrench(Painter& p, const Camera& cam, const Pose& pose, int leg, const Wrench& w,
-                 double weight, float u) {
-  if (!(w.fy > 0)) return;  // no centre of pressure without a normal force
-  const double cop_x = pose.legs[leg][3].x() + w.n / w.fy;
+// The toe wrench at its centre of pressure toe + (n / f_n) t on the ground under the toe.
+void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const Pose& pose,
+                 int leg, const Wrench& w, double weight, float u) {
+  const model::Vector2 toe = pose.legs[leg][3], f(w.fx, w.fy);
+  const sim::GroundSegment seg = ground.segment_under(toe.x());
+  const double fn = seg.normal().dot(f);
+  if (!(fn > 0)) return;  // no centre of pressure without a normal force
+  const model::Vector2 cop(toe.x() + (w.n / fn) * seg.tangent().x(),
+                           ground.height(toe.x()) + (w.n / fn) * seg.tangent().y());
   const double k = kForceScale / weight;  // m per N
-  const Vec2 from = cam.to_pixels({cop_x, 0});
-  const Vec2 to = cam.to_pixels({cop_x + k * w.fx, k * w.fy});
+  const Vec2 from = cam.to_pixels(cop);
+  const Vec2 to = cam.to_pixels(cop + k * f);
   const Color color = kLegColors[leg].darker(0.3f);
   p.arrow(from, to, 5 * u, 18 * u, color);
   p.disc(from, 4.5f * u, color);
@@ -170,35 +207,40 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
 
 }  // namespace
 
-Camera follow_camera(int width, int height, double hip_x) {
-  return Camera{hip_x, 0.82 * height, height / 2.2, width};
+Camera follow_camera(int width, int height, double hip_x, const sim::Ground& ground) {
+  return Camera{hip_x, 0.82 * height, height / 2.2, width,
+                ground.mean_height(hip_x - 1.0, hip_x + 1.0)};
 }
 
 std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& trajectory) {
   std::vector<Footprint> out;
   for (const Stance& s : trajectory.stances()) {
     const Pose pose = pose_of(robot, s.q_begin);
-    out.push_back({s.leg, s.t_begin, pose.legs[s.leg][2].x(), pose.legs[s.leg][3].x()});
+    out.push_back({s.leg, s.t_begin, pose.legs[s.leg][2], pose.legs[s.leg][3]});
   }
   return out;
 }
 
 void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   const float u = static_cast<float>(height) / 720.0f;
+  static const sim::Ground flat;
+  const sim::Ground& ground = in.ground ? *in.ground : flat;
   const Pose pose = pose_of(*in.robot, in.sample.q);
-  const Camera cam = follow_camera(width, height, pose.hip.x());
+  const Camera cam = follow_camera(width, height, pose.hip.x(), ground);
 
-  draw_ground(p, cam, height, u);
+  draw_ground(p, cam, ground, height, u);
   if (in.footprints)
     for (const Footprint& f : *in.footprints)
       if (f.t <= in.sample.t) {
-        const float y = static_cast<float>(cam.ground_row) + 6 * u;
-        p.segment({cam.to_pixels({f.heel_x, 0}).x(), y}, {cam.to_pixels({f.toe_x, 0}).x(), y},
-                  7 * u, kLegColors[f.leg].with_alpha(0.4f));
+        const Vec2 down(0, 6 * u);  // just under the surface
+        p.segment(cam.to_pixels({f.heel.x(), ground.height(f.heel.x())}) + down,
+                  cam.to_pixels({f.toe.x(), ground.height(f.toe.x())}) + down, 7 * u,
+                  kLegColors[f.leg].with_alpha(0.4f));
       }
 
   // The centre of mass's ground projection, a dashed plumb line, behind the figure.
-  const Vec2 com = cam.to_pixels(pose.com), foot = cam.to_pixels({pose.com.x(), 0});
+  const Vec2 com = cam.to_pixels(pose.com),
+             foot = cam.to_pixels({pose.com.x(), ground.height(pose.com.x())});
   // From the image's top at most: a CoM far above it (a diverged run) would take forever.
   for (float y = std::max(com.y(), -14 * u); y < foot.y(); y += 14 * u)
     p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMuted);
@@ -212,7 +254,7 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   if (in.sample.wrench)
     for (int leg = 0; leg < 2; ++leg)
       if (!in.sample.phase || in_contact(*in.sample.phase, leg))
-        draw_wrench(p, cam, pose, leg, (*in.sample.wrench)[leg], in.robot->weight(), u);
+        draw_wrench(p, cam, ground, pose, leg, (*in.sample.wrench)[leg], in.robot->weight(), u);
   draw_com_symbol(p, com, 9 * u, u);
 
   if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);

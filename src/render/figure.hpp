@@ -11,28 +11,32 @@
 #include "render/color.hpp"
 #include "render/painter.hpp"
 #include "render/trajectory.hpp"
+#include "sim/ground.hpp"
 
 namespace biped9::render {
 
 // Σ0 (m) to pixels: x to the right, y up, at a fixed scale.
 struct Camera {
   double center_x = 0;      // m: the world x at the image's horizontal centre
-  double ground_row = 0;    // pixels: the image row of y = 0
+  double ground_row = 0;    // pixels: the image row of y = base_y
   double pixels_per_m = 1;  // scale
   int width = 0;            // pixels
+  double base_y = 0;        // m: the world y at ground_row
 
   Vec2 to_pixels(const model::Vector2& p) const {
     return Vec2(static_cast<float>(0.5 * width + (p.x() - center_x) * pixels_per_m),
-                static_cast<float>(ground_row - p.y() * pixels_per_m));
+                static_cast<float>(ground_row - (p.y() - base_y) * pixels_per_m));
   }
 };
 
-// The frames' camera: centred on the hip's x, the ground at 82 % of the height, and
-// height / 2.2 pixels per metre (the standing robot, 1.58 m, fills 72 % of the height).
-Camera follow_camera(int width, int height, double hip_x);
+// The frames' camera: centred on the hip's x, the ground's mean height over hip_x ± 1 m at
+// 82 % of the height (following the robot up and down a profile; y = 0 on the flat floor),
+// and height / 2.2 pixels per metre (the standing robot, 1.58 m, fills 72 % of the height).
+Camera follow_camera(int width, int height, double hip_x, const sim::Ground& ground = {});
 
 // The colours of a frame, for drawing and for the tests that read pixels back.
 inline constexpr Color kFrameBackground = Color::rgb8(0xfa, 0xfa, 0xf7);
+inline constexpr Color kGroundFill = Color::rgb8(0xef, 0xec, 0xe6);
 inline constexpr Color kTorsoColor = Color::rgb8(0x3d, 0x42, 0x50);
 inline constexpr std::array<Color, 2> kLegColors = {Color::rgb8(0x2f, 0x6d, 0xb5),
                                                     Color::rgb8(0xe0, 0x7b, 0x22)};
@@ -42,8 +46,8 @@ inline constexpr Color kGhostColor = Color::rgb8(0x8e, 0x44, 0xad, 0.45f);
 // A footprint left by a stance: where the foot lay at touchdown.
 struct Footprint {
   int leg = 0;
-  double t = 0;          // s, touchdown
-  double heel_x, toe_x;  // m, the ankle's and the toe's x
+  double t = 0;              // s, touchdown
+  model::Vector2 heel, toe;  // m, Σ0: the ankle and the toe
 };
 // The footprints of every stance of the trajectory (none without a phase column).
 std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& trajectory);
@@ -52,8 +56,9 @@ struct FrameInput {
   const model::Robot* robot = nullptr;
   Sample sample;                                       // what to draw
   const std::vector<Footprint>* footprints = nullptr;  // drawn when t ≥ their touchdown
-  std::optional<Sample> ghost;  // a second trajectory, drawn translucent on top
-  std::string ghost_label;      // its name in the legend
+  std::optional<Sample> ghost;          // a second trajectory, drawn translucent on top
+  std::string ghost_label;              // its name in the legend
+  const sim::Ground* ground = nullptr;  // drawn filled; nullptr: the flat floor
 };
 
 // Records the frame into `painter` for an image of `width` × `height` pixels; sizes of lines

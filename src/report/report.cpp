@@ -256,7 +256,7 @@ struct Worker {
     });
 
     stage(s.name + ": frames");
-    render::AnimationOptions animation{options.width, options.height, options.fps, ""};
+    render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
     std::optional<render::Trajectory> trajectory;
     timed(frame_time, [&] {
       if (torso) {

@@ -1,7 +1,9 @@
-// Contact forces of held feet (docs/CONVENTIONS.md "Contact"): f_y ≥ 0, |f_x| ≤ μ f_y, and the
-// centre of pressure on the foot, n ∈ [(x_ankle − x_toe) f_y, 0] (the linear form of
-// p_x ∈ [x_ankle, x_toe], defined as f_y → 0). Flight: E, ċ_x, L about the CoM constant and the CoM
-// on its parabola. Torso: Kirchhoff against Lagrange and both against the closed form.
+// Contact forces of held feet (docs/CONVENTIONS.md "Contact") in the frame (t, n) of the ground
+// segment under the toe (ground.hpp): f_n = n · f ≥ 0, |t · f| ≤ μ f_n, and the centre of
+// pressure toe + s t on the supported part [s_lo, s_hi] of the sole, n ∈ [s_lo f_n, s_hi f_n]
+// (the linear form, defined as f_n → 0; on flat ground s_lo = x_ankle − x_toe, s_hi = 0). Flight:
+// E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso: Kirchhoff against Lagrange
+// and both against the closed form.
 #include "sim/checks.hpp"
 
 #include <cmath>
@@ -69,6 +71,19 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
   out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
 }
 
+// How far a toe wrench (f_x, f_y, n) (Σ0, n about the toe) is from the ground's cone: the pull
+// −f_n, the friction excess |f_t| − μ f_n and the centre of pressure's moment off the sole.
+struct ConeViolation {
+  double pull, friction, cop;
+};
+ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
+                             const model::Vector2& heel, const model::Vector2& toe, double mu) {
+  const GroundSegment seg = ground.segment_under(toe.x());
+  const double ft = seg.tangent().dot(F.head<2>()), fn = seg.normal().dot(F.head<2>());
+  const auto [s_lo, s_hi] = ground.supported(heel, toe);
+  return {-fn, std::abs(ft) - mu * fn, std::max(F(2) - s_hi * fn, s_lo * fn - F(2))};
+}
+
 // Whether the run covers the whole plan: the checks of the plan's outcome (hip advance, steps,
 // flight, back to standing) apply to nothing less. A scenario's duration may cut it short.
 bool whole_plan(const ScenarioRun& run) {
@@ -93,11 +108,12 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
     gained.add(t.kinetic_after - t.kinetic_before, at(t.t));
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!contacts_of(t.to).held(j)) continue;
-      const double fx = t.impulse(3 * j), fy = t.impulse(3 * j + 1), n = t.impulse(3 * j + 2);
+      const ConeViolation v =
+          cone_violation(run.plan->ground, t.impulse.segment<3>(3 * j), t.heel[j], t.toe[j], mu);
       const char* foot = j == 0 ? ", foot 1" : ", foot 2";
-      pull.add(-fy, at(t.t, foot));
-      fric.add(std::abs(fx) - mu * fy, at(t.t, foot));
-      cop.add(std::max(n, t.heel_dx[j] * fy - n), at(t.t, foot));
+      pull.add(v.pull, at(t.t, foot));
+      fric.add(v.friction, at(t.t, foot));
+      cop.add(v.cop, at(t.t, foot));
     }
   }
   if (!impacts && !whole_plan(run)) return;  // cut before its first touchdown
@@ -146,13 +162,14 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     const model::Contacts held = contacts_of(x.phase);
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!held.held(j)) continue;
-      const double fx = x.F_c(3 * j), fy = x.F_c(3 * j + 1), n = x.F_c(3 * j + 2);
+      const ConeViolation c =
+          cone_violation(plan.ground, x.F_c.segment<3>(3 * j), x.ankle[j], x.toe[j], mu);
       const char* foot = j == 0 ? ", foot 1" : ", foot 2";
-      neg.add(-fy, at(x.t, foot));
-      fric.add(std::abs(fx) - mu * fy, at(x.t, foot));
-      cop.add(std::max(n, (x.ankle[j].x() - x.toe[j].x()) * fy - n), at(x.t, foot));
+      neg.add(c.pull, at(x.t, foot));
+      fric.add(c.friction, at(x.t, foot));
+      cop.add(c.cop, at(x.t, foot));
       if (held.count() == 1) {
-        fy_sum += fy;
+        fy_sum += x.F_c(3 * j + 1);
         ++fy_n;
       }
     }
@@ -227,8 +244,10 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
                  dL.where});
   if (!v.empty() && whole_plan(run)) {
     const Sample& end = v.back();
-    const double off =
-        std::max(std::abs(end.q(1) - run.scenario.jump.stand_height), end.qd.cwiseAbs().maxCoeff());
+    const double ground_y =
+        0.5 * (run.plan->ground.height(end.toe[0].x()) + run.plan->ground.height(end.toe[1].x()));
+    const double off = std::max(std::abs(end.q(1) - ground_y - run.scenario.jump.stand_height),
+                                end.qd.cwiseAbs().maxCoeff());
     out.push_back(
         {"back to standing: hip height and velocity error", off, 1e-3, false, "", at(end.t)});
   }

@@ -11,19 +11,22 @@
 // from (49):
 //   single support: inverse dynamics, 9 equations in (τ, F_c);
 //   double support: w = H q̈ + b needs Σ_j J_tjᵀ F_j = w_t (total force f, moment m about the
-//   hip) and τ_j = w_j − J_mjᵀ F_j. The total wrench acts at the ZMP p = Σ p_j f_yj / f_y; the
-//   forces split as f_j = s_j f with s_front = (p − mid_rear)/(mid_front − mid_rear) clamped to
+//   hip) and τ_j = w_j − J_mjᵀ F_j. The total wrench acts at the ZMP p (on the line through the
+//   toes' mean height); the forces split as f_j = σ_j f with
+//   σ_front = (p − mid_rear)/(mid_front − mid_rear) clamped to
 //   [0, 1] (a foot being released capped, over the second half of the phase, by a smooth step
 //   down to zero so that it is unloaded by then); each
-//   foot's moment n_j = (p_j − toe_jx) f_yj puts its centre of pressure p_j on the foot, and the
-//   one free choice left (Σ p_j f_yj = p f_y) takes the least-norm torques, the centres of
-//   pressure clamped to the feet;
+//   foot's moment n_j = s_j f_nj (f_nj its force along the normal of the ground under its toe)
+//   puts its centre of pressure at toe_j + s_j t_j on the supported sole, and the one free choice
+//   left (Σ_j s_j f_nj = m − Σ_j r_j × f_j) takes the least-norm torques, the centres of
+//   pressure clamped to the supported soles;
 //   flight: τ = (H q̈ + b)_legs.
 #include "sim/controller.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include <Eigen/LU>
 
@@ -272,8 +275,10 @@ void GaitController::distribute_double_support(const model::Data& d, double tau,
     lo[j] = std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
     hi[j] = std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
   }
-  // ZMP: the moment about the hip of f at (p, 0) is (p − x_v) f_y + y_v f_x = m.
-  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) - d.q(1) * f.x()) / f.y() : 0.0;
+  // ZMP on the line y = y_g through the toes' mean height: the moment about the hip of f at
+  // (p, y_g) is (p − x_v) f_y − (y_g − y_v) f_x = m.
+  const double y_g = 0.5 * (d.leg[0].toe.p.y() + d.leg[1].toe.p.y());
+  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) + (y_g - d.q(1)) * f.x()) / f.y() : 0.0;
   const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
   double share[2] = {0.5, 0.5};
   if (std::abs(mid[0] - mid[1]) > kSideBySide) {
@@ -287,44 +292,47 @@ void GaitController::distribute_double_support(const model::Data& d, double tau,
       share[j] = cap;
     }
 
-  // Per foot: force, and τ_j = c_j − p_j d_j in its centre of pressure p_j.
+  // Per foot, in the frame of the ground under its toe: force f_j, normal force f_nj, and the
+  // centre of pressure toe + s_j t_j (s_j on the supported sole [s_lo, s_hi]), its moment
+  // about the toe s_j f_nj; τ_j = c_j − s_j d_j.
   Vector2 f_j[2];
-  double fy[2];
+  double fn[2], s_lo[2], s_hi[2];
   Vector3 c[2], dd[2];
   double R = w(2);
   for (int j = 0; j < 2; ++j) {
     const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
     f_j[j] = share[j] * f;
-    fy[j] = f_j[j].y();
-    R -= r.x() * f_j[j].y() - r.y() * f_j[j].x() - toe.x() * fy[j];
+    fn[j] = plan_.ground.segment_under(toe.x()).normal().dot(f_j[j]);
+    std::tie(s_lo[j], s_hi[j]) = plan_.ground.supported(d.leg[j].r_joint[2], toe);
+    R -= r.x() * f_j[j].y() - r.y() * f_j[j].x();
     const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
-    c[j] = w.segment<3>(model::leg_offset(j)) -
-           J_m.transpose() * Vector3(f_j[j].x(), fy[j], -toe.x() * fy[j]);
-    dd[j] = J_m.transpose().col(2) * fy[j];
+    c[j] =
+        w.segment<3>(model::leg_offset(j)) - J_m.transpose() * Vector3(f_j[j].x(), f_j[j].y(), 0);
+    dd[j] = J_m.transpose().col(2) * fn[j];
   }
-  // Σ p_j f_yj = R; one foot unloaded leaves no choice, else minimize over p_1.
-  double p[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+  // Σ s_j f_nj = R; one foot unloaded leaves no choice, else minimize over s_1.
+  double p[2] = {0.5 * (s_lo[0] + s_hi[0]), 0.5 * (s_lo[1] + s_hi[1])};
   const double eps = 1e-9 * std::max(1.0, std::abs(f.y()));
-  if (std::abs(fy[0]) <= eps && std::abs(fy[1]) > eps) {
-    p[1] = R / fy[1];
-  } else if (std::abs(fy[1]) <= eps && std::abs(fy[0]) > eps) {
-    p[0] = R / fy[0];
-  } else if (std::abs(fy[0]) > eps) {
-    const double k = fy[0] / fy[1];
-    const Vector3 c2 = c[1] - (R / fy[1]) * dd[1];
+  if (std::abs(fn[0]) <= eps && std::abs(fn[1]) > eps) {
+    p[1] = R / fn[1];
+  } else if (std::abs(fn[1]) <= eps && std::abs(fn[0]) > eps) {
+    p[0] = R / fn[0];
+  } else if (std::abs(fn[0]) > eps) {
+    const double k = fn[0] / fn[1];
+    const Vector3 c2 = c[1] - (R / fn[1]) * dd[1];
     double p1 =
         (dd[0].dot(c[0]) - k * dd[1].dot(c2)) / (dd[0].squaredNorm() + k * k * dd[1].squaredNorm());
-    // p_2 = (R − p_1 f_y1) / f_y2 on foot 2 bounds p_1 too.
-    double a = (R - hi[1] * fy[1]) / fy[0], bnd = (R - lo[1] * fy[1]) / fy[0];
+    // s_2 = (R − s_1 f_n1) / f_n2 on foot 2's sole bounds s_1 too.
+    double a = (R - s_hi[1] * fn[1]) / fn[0], bnd = (R - s_lo[1] * fn[1]) / fn[0];
     if (a > bnd) std::swap(a, bnd);
-    const double p1_lo = std::max(lo[0], a), p1_hi = std::min(hi[0], bnd);
-    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, lo[0], hi[0]);
+    const double p1_lo = std::max(s_lo[0], a), p1_hi = std::min(s_hi[0], bnd);
+    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, s_lo[0], s_hi[0]);
     p[0] = p1;
-    p[1] = (R - p1 * fy[0]) / fy[1];
+    p[1] = (R - p1 * fn[0]) / fn[1];
   }
   for (int j = 0; j < 2; ++j) {
     out.tau.segment<3>(3 * j) = c[j] - p[j] * dd[j];
-    out.F_c.segment<3>(3 * j) << f_j[j], (p[j] - d.leg[j].toe.p.x()) * fy[j];
+    out.F_c.segment<3>(3 * j) << f_j[j], p[j] * fn[j];
   }
 }
 

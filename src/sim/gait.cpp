@@ -37,8 +37,16 @@ double foot_length(const model::Robot& r, int leg) {
   return r.legs[leg][2].length;
 }
 
-FootPose flat_foot_with_toe(const model::Robot& r, int leg, double toe_x) {
-  return foot_with_toe(r.legs[leg][2], Vector2(toe_x, 0.0), 0.0);
+// A foot lying on the ground under its toe at x = toe_x (flat on that segment).
+FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
+  const GroundSegment seg = ground.segment_under(toe_x);
+  return foot_with_toe(r.legs[leg][2], Vector2(toe_x, seg.height(toe_x)), seg.angle());
+}
+
+// The ground's height under the middle of a foot whose toe is at x = toe_x.
+double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
+  const FootPose f = foot_on_ground(r, ground, leg, toe_x);
+  return 0.5 * (f.ankle.y() + toe_of(r.legs[leg][2], f).y());
 }
 
 // CoM height with the hip at `hip_height` over both ankles at the origin.
@@ -160,14 +168,16 @@ GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double 
   return ph;
 }
 
-GaitPhase single_support(const model::Robot& robot, int stance, double stance_toe,
-                         double swing_from, double swing_to, double T, HipX x, double hip_height,
-                         double clearance, double touchdown_speed) {
-  GaitPhase ph = torso_held(single_on(stance), PhaseEnd::touchdown, T, x, hip_height);
+// Single support on `stance`, the hip held `hip_height` above the ground under the stance foot.
+GaitPhase single_support(const model::Robot& robot, const Ground& ground, int stance,
+                         double stance_toe, double swing_from, double swing_to, double T, HipX x,
+                         double hip_height, double clearance, double touchdown_speed) {
+  GaitPhase ph = torso_held(single_on(stance), PhaseEnd::touchdown, T, x,
+                            hip_height + mid_foot_ground(robot, ground, stance, stance_toe));
   const int swing = 1 - stance;
-  ph.feet[stance] = flat_foot_with_toe(robot, stance, stance_toe);
-  ph.feet[swing] = ph.swing_from = flat_foot_with_toe(robot, swing, swing_from);
-  ph.swing_to = flat_foot_with_toe(robot, swing, swing_to);
+  ph.feet[stance] = foot_on_ground(robot, ground, stance, stance_toe);
+  ph.feet[swing] = ph.swing_from = foot_on_ground(robot, ground, swing, swing_from);
+  ph.swing_to = foot_on_ground(robot, ground, swing, swing_to);
   ph.clearance = clearance;
   ph.touchdown_speed = touchdown_speed;
   ph.touchdown_pitch_rate = touchdown_speed / foot_length(robot, swing);
@@ -176,11 +186,11 @@ GaitPhase single_support(const model::Robot& robot, int stance, double stance_to
   return ph;
 }
 
-GaitPhase double_support(const model::Robot& robot, PhaseEnd end, double T, HipX x,
-                         double hip_height, double toe1, double toe2,
+GaitPhase double_support(const model::Robot& robot, const Ground& ground, PhaseEnd end, double T,
+                         HipX x, double hip_height, double toe1, double toe2,
                          model::Contacts release = {}) {
   GaitPhase ph = torso_held(Phase::double_support, end, T, x, hip_height);
-  ph.feet = {flat_foot_with_toe(robot, 0, toe1), flat_foot_with_toe(robot, 1, toe2)};
+  ph.feet = {foot_on_ground(robot, ground, 0, toe1), foot_on_ground(robot, ground, 1, toe2)};
   ph.release = release;
   return ph;
 }
@@ -198,15 +208,18 @@ double phase_window(const GaitPhase& ph) {
 FootRef swing_reference(const GaitPhase& ph, double tau) {
   const double T = ph.duration;
   const Ref x = ph.swing_x(tau);
+  // The clearance profile over the min-jerk rise (or fall) from one foothold's height to the
+  // next, with its derivatives.
   Ref y = swing_height(tau, T, ph.clearance);
-  y.p += ph.swing_from.ankle.y() +
-         (ph.swing_to.ankle.y() - ph.swing_from.ankle.y()) * smooth_step(tau, T);
+  const Ref rise = Quintic(T, {ph.swing_from.ankle.y(), 0, 0}, {ph.swing_to.ankle.y(), 0, 0})(tau);
+  y = {y.p + rise.p, y.v + rise.v, y.a + rise.a};
   const Ref b = ph.swing_pitch(tau), slap = toe_slap(tau, T, ph.touchdown_pitch_rate);
   return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a),
           b.p + slap.p,      b.v + slap.v,      b.a + slap.a};
 }
 
-GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name) {
+GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name,
+                   const Ground& ground) {
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "duration", p.duration);
   require_positive(name, "hip_height", p.hip_height);
@@ -221,14 +234,16 @@ GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::st
   GaitPlan plan;
   plan.mu = p.mu;
   plan.hip_advance = L;
-  plan.phases.push_back(
-      single_support(robot, 0, 0.0, -L, L, T, hip, p.hip_height, p.clearance, p.touchdown_speed));
+  plan.ground = ground;
+  plan.phases.push_back(single_support(robot, ground, 0, 0.0, -L, L, T, hip, p.hip_height,
+                                       p.clearance, p.touchdown_speed));
   check_reach(robot, plan);
   initial_state(robot, plan);
   return plan;
 }
 
-GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name) {
+GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name,
+                   const Ground& ground) {
   require(p.steps >= 1 && p.steps <= 1000, name, "steps", p.steps, "must be 1 to 1000");
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "single_support", p.single_support);
@@ -246,29 +261,38 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
     return Lipm(w, mid(step), mid(step) - 0.5 * d, v_mid * std::cosh(0.5 * w * p.single_support));
   };
 
+  // The hip h above the ground under the middle of the stance foot of step s (s = steps: the
+  // last foot to land); between steps, halfway. A single support carries the hip from one
+  // halfway height to the next, a double support holds it, so that the hip climbs (or
+  // descends) over the whole step.
+  const auto level = [&](int s) { return h + mid_foot_ground(robot, ground, s % 2, s * L); };
+  const auto between = [&](int s) { return s < 0 ? level(0) : 0.5 * (level(s) + level(s + 1)); };
+
   GaitPlan plan;
   plan.mu = p.mu;
   plan.hip_advance = p.steps * L;
+  plan.ground = ground;
   for (int s = 0; s < p.steps; ++s) {
     const int stance = s % 2;
-    plan.phases.push_back(single_support(robot, stance, s * L, (s - 1) * L, (s + 1) * L,
-                                         p.single_support, lipm(s), h, p.clearance,
-                                         p.touchdown_speed));
+    GaitPhase ss = single_support(robot, ground, stance, s * L, (s - 1) * L, (s + 1) * L,
+                                  p.single_support, lipm(s), h, p.clearance, p.touchdown_speed);
+    ss.hip_y = Quintic(p.single_support, {between(s - 1), 0, 0}, {between(s), 0, 0});
+    plan.phases.push_back(ss);
     const double toe_stance = s * L, toe_new = (s + 1) * L;
     const double toe1 = stance == 0 ? toe_stance : toe_new,
                  toe2 = stance == 0 ? toe_new : toe_stance;
     if (s + 1 < p.steps) {
       plan.phases.push_back(double_support(
-          robot, PhaseEnd::release, p.double_support,
-          Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}), h,
-          toe1, toe2, {stance == 0, stance == 1}));
+          robot, ground, PhaseEnd::release, p.double_support,
+          Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}),
+          between(s), toe1, toe2, {stance == 0, stance == 1}));
     } else {
       // To rest steps · L ahead of where the hip started (3 m for 6 steps of 0.5 m), between
       // the feet.
       const double x_end = mid(0) - 0.5 * d + p.steps * L;
       plan.phases.push_back(double_support(
-          robot, PhaseEnd::time, p.stop + p.settle,
-          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), h, toe1, toe2));
+          robot, ground, PhaseEnd::time, p.stop + p.settle,
+          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), between(s), toe1, toe2));
     }
   }
   check_reach(robot, plan);
@@ -276,7 +300,8 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   return plan;
 }
 
-GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name) {
+GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name,
+                   const Ground& ground) {
   require_positive(name, "stand_height", p.stand_height);
   require_positive(name, "crouch_height", p.crouch_height);
   require(p.crouch_height < p.stand_height, name, "crouch_height", p.crouch_height,
@@ -293,31 +318,37 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   const double toe1 = 0.5 * foot_length(robot, 0), toe2 = 0.5 * foot_length(robot, 1);
   const double g = robot.gravity;
 
+  // Heights above the ground under the middle of the feet.
+  const double y0 =
+      0.5 * (mid_foot_ground(robot, ground, 0, toe1) + mid_foot_ground(robot, ground, 1, toe2));
+  const double stand = y0 + p.stand_height, low = y0 + p.crouch_height,
+               takeoff = y0 + p.takeoff_height;
+
   GaitPlan plan;
   plan.mu = p.mu;
-  GaitPhase crouch = double_support(robot, PhaseEnd::time, p.crouch_time, Quintic::hold(0.0),
-                                    p.stand_height, toe1, toe2);
-  crouch.hip_y = Quintic(p.crouch_time, {p.stand_height, 0, 0}, {p.crouch_height, 0, 0});
+  plan.ground = ground;
+  GaitPhase crouch = double_support(robot, ground, PhaseEnd::time, p.crouch_time,
+                                    Quintic::hold(0.0), stand, toe1, toe2);
+  crouch.hip_y = Quintic(p.crouch_time, {stand, 0, 0}, {low, 0, 0});
   crouch.com_x = true;  // the CoM over the feet: no horizontal force as the feet unload
   GaitPhase push = crouch;
   push.end = PhaseEnd::liftoff;
   push.regulate_L = true;
   push.duration = p.push_time;
   // Ending with the hip decelerating faster than gravity, so the feet unload before the end.
-  push.hip_y =
-      Quintic(p.push_time, {p.crouch_height, 0, 0}, {p.takeoff_height, p.takeoff_speed, -1.5 * g});
+  push.hip_y = Quintic(p.push_time, {low, 0, 0}, {takeoff, p.takeoff_speed, -1.5 * g});
   GaitPhase flight = torso_held(Phase::flight, PhaseEnd::touchdown, 2 * p.takeoff_speed / g,
-                                Quintic::hold(0.0), p.takeoff_height);
+                                Quintic::hold(0.0), takeoff);
   flight.tuck_time = p.tuck_time;
   for (int j = 0; j < model::kNlegs; ++j) {
-    const Vector2 ankle_rel = crouch.feet[j].ankle - Vector2(0.0, p.takeoff_height);
-    flight.tuck[j] = {ankle_rel + Vector2(0.0, p.tuck), 0.0};
+    const Vector2 ankle_rel = crouch.feet[j].ankle - Vector2(0.0, takeoff);
+    flight.tuck[j] = {ankle_rel + Vector2(0.0, p.tuck), crouch.feet[j].pitch};
   }
   GaitPhase land = torso_held(Phase::double_support, PhaseEnd::time, p.land_time + p.settle,
-                              Quintic::hold(0.0), p.stand_height);
+                              Quintic::hold(0.0), stand);
   land.com_x = true;
   land.hip_from_state = true;
-  land.hip_rest_y = p.stand_height;
+  land.hip_rest_y = stand;
   land.hip_rest_time = p.land_time;
   land.feet = crouch.feet;
   plan.phases = {crouch, push, flight, land};

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/robot.hpp"
+#include "sim/ground.hpp"
 #include "sim/ik.hpp"
 #include "sim/phase.hpp"
 #include "sim/reference.hpp"
@@ -75,6 +76,7 @@ struct GaitPlan {
   model::VectorQ q0, qd0;
   double mu = 0.8;         // friction coefficient for the checks
   double hip_advance = 0;  // planned forward travel of the hip, m
+  Ground ground;           // what the feet stand on
 };
 
 struct StepParams {
@@ -99,10 +101,14 @@ struct UnreachablePlan : std::runtime_error {
 };
 
 // Throw InputError("NAME: field = value: reason") for parameters out of range, UnreachablePlan
-// for references the legs cannot reach.
-GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name);
-GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name);
-GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name);
+// for references the legs cannot reach. Footholds lie on `ground` (each foot flat on the
+// segment under its toe), hip heights are above the ground under the stance feet.
+GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name,
+                   const Ground& ground = Ground());
+GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name,
+                   const Ground& ground = Ground());
+GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name,
+                   const Ground& ground = Ground());
 
 // The swing foot's reference pose (ankle, pitch) with first and second derivatives at τ.
 struct FootRef {

@@ -42,7 +42,8 @@ Impact impact_holding(const model::Data& d, model::Contacts held) {
   return holding(d, held, Eigen::LLT<model::MatrixQ>(d.H));
 }
 
-Impact plastic_impact(const model::Data& d, model::Contacts touching, double weight) {
+Impact plastic_impact(const model::Data& d, model::Contacts touching, double weight,
+                      const std::array<model::Vector2, model::kNlegs>& normal) {
   const Eigen::LLT<model::MatrixQ> llt(d.H);
   const double tol = kImpulseTime * weight;
   // The candidate sets, largest first: every touching foot, then each one alone, then none.
@@ -56,10 +57,10 @@ Impact plastic_impact(const model::Data& d, model::Contacts touching, double wei
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!touching.held(j)) continue;
       if (held.held(j)) {
-        consistent = consistent && imp.impulse(3 * j + 1) >= -tol;
+        consistent = consistent && normal[j].dot(imp.impulse.segment<2>(3 * j)) >= -tol;
       } else {
-        const double toe_vy = d.Jc.row(3 * j + 1).dot(imp.qd_plus);
-        consistent = consistent && toe_vy >= -kSeparationSpeed;
+        const model::Vector2 toe_v = d.Jc.middleRows<2>(3 * j) * imp.qd_plus;
+        consistent = consistent && normal[j].dot(toe_v) >= -kSeparationSpeed;
       }
     }
     if (consistent) return imp;

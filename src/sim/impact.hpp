@@ -3,9 +3,12 @@
 //   H (q̇⁺ − q̇⁻) = J_Aᵀ Λ,   J_A q̇⁺ = 0   ⇒   Λ = −(J_A H⁻¹ J_Aᵀ)⁻¹ J_A q̇⁻
 // (N·s, Σ0, at the toes); the kinetic energy lost is ½ (q̇⁻ − q̇⁺)ᵀ H (q̇⁻ − q̇⁺) ≥ 0.
 // The ground can push a foot but not pull it: of the touching feet, A is the largest set whose
-// normal impulses are all non-negative and whose other feet leave the ground afterwards (their
-// toes' normal velocity in q̇⁺ not negative), the complementarity of a rigid unilateral impact.
+// normal impulses n_j · Λ_j are all non-negative and whose other feet leave the ground afterwards
+// (their toes' velocity along n_j in q̇⁺ not negative), the complementarity of a rigid unilateral
+// impact; n_j is the normal of the ground under toe j (ground.hpp).
 #pragma once
+
+#include <array>
 
 #include "model/data.hpp"
 #include "model/dynamics.hpp"
@@ -27,7 +30,9 @@ constexpr double kSeparationSpeed = 1e-9;
 // on the ground:
 Impact impact_holding(const model::Data& d, model::Contacts held);
 // The unilateral impact of the feet in `touching` (on the ground at the impact: held before it
-// or landing now); `weight` (N) scales the tolerance of a zero impulse.
-Impact plastic_impact(const model::Data& d, model::Contacts touching, double weight);
+// or landing now); `weight` (N) scales the tolerance of a zero impulse; `normal`: the unit
+// normal of the ground under each toe, Σ0.
+Impact plastic_impact(const model::Data& d, model::Contacts touching, double weight,
+                      const std::array<model::Vector2, model::kNlegs>& normal);
 
 }  // namespace biped9::sim

@@ -179,6 +179,21 @@ Eigen::VectorXd JsonFields::vector(const std::string& key, int size) const {
   return out;
 }
 
+std::vector<Eigen::Vector2d> JsonFields::points(const std::string& key) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_array()) fail(key, "must be an array of [x, y] points");
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const nlohmann::json& p = v[i];
+    const std::string at = "point " + std::to_string(i);
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      fail(key, at + " must be an array of 2 numbers [x, y]");
+    out.emplace_back(p[0].get<double>(), p[1].get<double>());
+    if (!out.back().allFinite()) fail(key, at + " must be finite");
+  }
+  return out;
+}
+
 JsonFields JsonFields::child(const std::string& key) const {
   const nlohmann::json& v = at(key);
   if (!v.is_object()) fail(key, "must be an object");

@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -37,6 +38,8 @@ class JsonFields {
   bool has(const std::string& key) const { return object_.contains(key); }
   // A fixed-size array of finite numbers.
   Eigen::VectorXd vector(const std::string& key, int size) const;
+  // An array of [x, y] pairs of finite numbers.
+  std::vector<Eigen::Vector2d> points(const std::string& key) const;
   JsonFields child(const std::string& key) const;
 
   // Throws for the first key of the object that no accessor has read.

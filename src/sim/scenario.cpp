@@ -137,6 +137,14 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
   i.reject_unknown();
 }
 
+// The ground of a gait scenario; the other kinds have none.
+void read_ground(const JsonFields& f, Scenario& s) {
+  if (gait_fields(s).empty()) f.fail("ground", "applies only to gait scenarios (step, walk, jump)");
+  const std::vector<model::Vector2> points = f.points("ground");
+  if (const std::string why = ground_problem(points); !why.empty()) f.fail("ground", why);
+  s.ground = Ground(points);
+}
+
 }  // namespace
 
 std::string name_problem(const std::string& name) {
@@ -180,6 +188,7 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   if (f.has("output_dt")) s.settings.output_dt = f.in_range("output_dt", kMinOutputDt, 1.0);
   if (f.has("baumgarte")) s.settings.baumgarte = positive_at_most(f, "baumgarte", kMaxBaumgarte);
   read_integrator(f, s.settings);
+  if (f.has("ground")) read_ground(f, s);
   switch (kind) {
     case ScenarioKind::torso: {
       s.torso.mass = f.has("mass") ? f.positive("mass") : s.torso.mass;
@@ -223,11 +232,11 @@ namespace {
 GaitPlan plan_kind(const Scenario& s, const model::Robot& robot, const std::string& where) {
   switch (s.kind) {
     case ScenarioKind::step:
-      return plan_step(robot, s.step, where);
+      return plan_step(robot, s.step, where, s.ground);
     case ScenarioKind::walk:
-      return plan_walk(robot, s.walk, where);
+      return plan_walk(robot, s.walk, where, s.ground);
     case ScenarioKind::jump:
-      return plan_jump(robot, s.jump, where);
+      return plan_jump(robot, s.jump, where, s.ground);
     default:
       throw InputError(where + ": not a gait scenario");
   }
@@ -271,6 +280,13 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
     }
   };
   std::string alone, together;
+  // The ground profile, against the flat floor.
+  if (!s.ground.points().empty()) {
+    trial.ground = Ground();
+    if (reachable()) alone = "ground (reachable on the flat floor)";
+    trial.ground = s.ground;
+    together = "ground";
+  }
   for (Changed& c : changed) {
     const double value = *c.field;
     *c.field = c.default_value;

@@ -7,6 +7,7 @@
 
 #include "model/robot.hpp"
 #include "sim/gait.hpp"
+#include "sim/ground.hpp"
 #include "sim/simulator.hpp"
 
 namespace biped9::sim {
@@ -28,6 +29,7 @@ struct Scenario {
   ScenarioKind kind = ScenarioKind::flight;
   double duration = 0.0;  // s; 0: the plan's own length (gaits)
   SimSettings settings;
+  Ground ground;  // gaits: the ground profile (file field "ground"), flat y = 0 by default
 
   // torso: Sec. IV-A with Table I.
   model::Torso torso = model::Torso::table1(model::Vector2::Zero());

@@ -33,14 +33,20 @@ std::string seconds(double t) {
   return s.str();
 }
 
-// The height of a foot's contact point, its toe, above the ground.
-double toe_height(const model::Data& d, int leg) {
-  return d.leg[leg].toe.p.y();
+// The height of a foot's contact point, its toe, above the ground under it.
+double toe_height(const Ground& g, const model::Data& d, int leg) {
+  return g.clearance(d.leg[leg].toe.p);
 }
 
-// The lowest point of a foot (heel or toe): never below the ground while it is free.
-double foot_bottom(const model::Data& d, int leg) {
-  return std::min(d.leg[leg].r_joint[2].y(), d.leg[leg].toe.p.y());
+// The lower of a foot's heel and toe clearances: never below the ground while it is free.
+double foot_bottom(const Ground& g, const model::Data& d, int leg) {
+  return std::min(g.clearance(d.leg[leg].r_joint[2]), g.clearance(d.leg[leg].toe.p));
+}
+
+// The ground's normal under each toe.
+std::array<model::Vector2, model::kNlegs> normals(const Ground& g, const model::Data& d) {
+  return {g.segment_under(d.leg[0].toe.p.x()).normal(),
+          g.segment_under(d.leg[1].toe.p.x()).normal()};
 }
 
 model::Contacts with(model::Contacts c, int leg, bool held) {
@@ -50,6 +56,11 @@ model::Contacts with(model::Contacts c, int leg, bool held) {
 
 std::string foot(int leg) {
   return "foot " + std::to_string(leg + 1);
+}
+
+const Ground& flat_ground() {
+  static const Ground flat;
+  return flat;
 }
 
 struct Event {
@@ -68,6 +79,7 @@ class HybridRun {
       : robot_(robot),
         s_(settings),
         ctl_(ctl),
+        ground_(ctl ? ctl->plan().ground : flat_ground()),
         sys_(robot, settings, ctl),
         stepper_([this](const State& x, State& dx, double t) { sys_.rhs(x, dx, t); },
                  settings.integrator),
@@ -96,6 +108,7 @@ class HybridRun {
   const model::Robot& robot_;
   const SimSettings& s_;
   GaitController* ctl_;
+  const Ground& ground_;  // the plan's (flat without a plan, where it is not used)
   HybridSystem sys_;
   Stepper<HybridSystem::kNx> stepper_;
   double t_end_, t_progress_;
@@ -174,8 +187,9 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
   const double tol = 1e-6 * robot_.weight();
   for (int j = 0; j < model::kNlegs; ++j) {
     const bool held = sys_.contacts.held(j);
+    const model::Vector2 n = ground_.segment_under(sys_.anchor[j].x()).normal();
     const auto g = [&, j, held](const Eval& ev) {
-      return held ? ev.fd.F_c(3 * j + 1) + tol : toe_height(ev.d, j);
+      return held ? n.dot(ev.fd.F_c.segment<2>(3 * j)) + tol : toe_height(ground_, ev.d, j);
     };
     const double g0 = g(e0_), g1 = g(e1);
     if (!(g0 > 0 && g1 <= 0)) continue;
@@ -197,7 +211,7 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
 // What must hold at the end of every step without an event.
 std::optional<std::string> HybridRun::check_step(const Eval& e1) const {
   for (int j = 0; j < model::kNlegs && ctl_; ++j)
-    if (!sys_.contacts.held(j) && foot_bottom(e1.d, j) < -1e-6)
+    if (!sys_.contacts.held(j) && foot_bottom(ground_, e1.d, j) < -1e-6)
       return foot(j) + " went below the ground unnoticed";
   if (e1.drift > s_.drift_limit)
     return "a held toe drifted " + std::to_string(e1.drift) + " m from its anchor";
@@ -216,11 +230,11 @@ void HybridRun::touchdown(const Event& ev, State& x, Eval& e, Transition& tr,
                           model::Contacts& after) {
   model::Contacts touching = after;
   for (int j = 0; j < model::kNlegs; ++j)
-    if (j == ev.leg || (!after.held(j) && toe_height(e.d, j) < 1e-6)) {
+    if (j == ev.leg || (!after.held(j) && toe_height(ground_, e.d, j) < 1e-6)) {
       touching = with(touching, j, true);
       tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("touchdown of ") + foot(j);
     }
-  const Impact imp = plastic_impact(e.d, touching, robot_.weight());
+  const Impact imp = plastic_impact(e.d, touching, robot_.weight(), normals(ground_, e.d));
   for (int j = 0; j < model::kNlegs; ++j)
     if (after.held(j) && !imp.held.held(j))
       tr.cause += ", lift-off of " + foot(j) + " (the impact would pull it)";
@@ -228,8 +242,10 @@ void HybridRun::touchdown(const Event& ev, State& x, Eval& e, Transition& tr,
   tr.impulse = imp.impulse;
   tr.kinetic_before = 0.5 * e.d.qd.dot(e.d.H * e.d.qd);
   tr.kinetic_after = 0.5 * imp.qd_plus.dot(e.d.H * imp.qd_plus);
-  for (int j = 0; j < model::kNlegs; ++j)
-    tr.heel_dx[j] = e.d.leg[j].r_joint[2].x() - e.d.leg[j].toe.p.x();
+  for (int j = 0; j < model::kNlegs; ++j) {
+    tr.heel[j] = e.d.leg[j].r_joint[2];
+    tr.toe[j] = e.d.leg[j].toe.p;
+  }
   for (int i = 0; i < model::kNq; ++i) x[model::kNq + i] = imp.qd_plus(i);
   sys_.eval(tr.t, x, e);  // terms at the post-impact velocity
   for (int j = 0; j < model::kNlegs; ++j)
@@ -244,8 +260,9 @@ void HybridRun::touchdown(const Event& ev, State& x, Eval& e, Transition& tr,
 void HybridRun::liftoff(const Event& ev, const Eval& e, Transition& tr,
                         model::Contacts& after) const {
   const double tol = 1e-6 * robot_.weight();
+  const auto n = normals(ground_, e.d);
   for (int j = 0; j < model::kNlegs; ++j)
-    if (after.held(j) && (j == ev.leg || e.fd.F_c(3 * j + 1) < tol)) {
+    if (after.held(j) && (j == ev.leg || n[j].dot(e.fd.F_c.segment<2>(3 * j)) < tol)) {
       after = with(after, j, false);
       tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("lift-off of ") + foot(j) +
                   " (normal force reached zero)";

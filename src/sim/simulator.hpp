@@ -3,11 +3,12 @@
 //
 // Between events the state x = (q, q̇) follows q̈ from the KKT system of the held feet, whose
 // toes and foot angles are kept by Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor).
-// Events: a free toe reaching the ground (touchdown: plastic impact, impact.hpp, the foot held
-// from then on), a held foot's normal force reaching zero (lift-off), the controller's planned
-// releases, and the end of each planned phase. A phase that ends by an event must end within
-// its window, max(T/2, 0.05 s) of its planned duration T: an event that comes earlier, or none
-// by then, fails the run. A run stops at the first sign of failure with its time and cause.
+// Events: a free toe reaching the plan's ground profile (ground.hpp; touchdown: plastic impact,
+// impact.hpp, the foot held from then on), a held foot's normal force reaching zero (lift-off), the
+// controller's planned releases, and the end of each planned phase. Normal forces are along the
+// normal of the ground under the toe. A phase that ends by an event must end within its window,
+// max(T/2, 0.05 s) of its planned duration T: an event that comes earlier, or none by then, fails
+// the run. A run stops at the first sign of failure with its time and cause.
 #pragma once
 
 #include <array>
@@ -55,8 +56,8 @@ struct Transition {
   bool impact = false;
   double kinetic_before = 0, kinetic_after = 0;  // J
   double residual = 0;  // max |J_c q̇⁺| over the feet held after it, m/s
-  model::VectorC impulse = model::VectorC::Zero();  // Λ, N·s
-  std::array<double, model::kNlegs> heel_dx{};      // x_ankle − x_toe of each foot, m
+  model::VectorC impulse = model::VectorC::Zero();          // Λ, N·s
+  std::array<model::Vector2, model::kNlegs> heel{}, toe{};  // each foot's ankle and toe, Σ0, m
 };
 
 struct SimResult {

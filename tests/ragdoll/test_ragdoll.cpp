@@ -278,3 +278,35 @@ TEST(Ragdoll, RefusesADegenerateStep) {
 
 }  // namespace
 }  // namespace biped9::ragdoll
+
+namespace biped9::ragdoll {
+namespace {
+
+// The ragdoll's ground is the scenario's: one chain whose vertices are the profile's points (in
+// float) between two horizontal extensions; the flat floor is a chain along y = 0.
+TEST(Ragdoll, GroundBodyCarriesTheProfileAsAChain) {
+  const std::vector<model::Vector2> points = {{0, 0}, {1, 0}, {1, 0.12}, {2, 0.12}, {3, 0.2}};
+  const Ragdoll r(model::Robot::table2(), {}, sim::Ground(points));
+  const b2Fixture* f = r.ground_body().GetFixtureList();
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->GetNext(), nullptr);
+  ASSERT_EQ(f->GetType(), b2Shape::e_chain);
+  const auto* chain = static_cast<const b2ChainShape*>(f->GetShape());
+  ASSERT_EQ(chain->m_count, int32(points.size() + 2));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(chain->m_vertices[i + 1].x, float(points[i].x())) << i;
+    EXPECT_EQ(chain->m_vertices[i + 1].y, float(points[i].y())) << i;
+  }
+  EXPECT_EQ(chain->m_vertices[0].y, 0.0f);
+  EXPECT_EQ(chain->m_vertices[0].x, -1000.0f);
+  EXPECT_EQ(chain->m_vertices[points.size() + 1].y, 0.2f);
+  const Ragdoll flat(model::Robot::table2(), {});
+  const auto* floor =
+      static_cast<const b2ChainShape*>(flat.ground_body().GetFixtureList()->GetShape());
+  ASSERT_EQ(floor->m_count, 2);
+  EXPECT_EQ(floor->m_vertices[0].y, 0.0f);
+  EXPECT_EQ(floor->m_vertices[1].y, 0.0f);
+}
+
+}  // namespace
+}  // namespace biped9::ragdoll

@@ -74,8 +74,8 @@ TEST(Trajectory, FootprintsAreTheStanceFootAtTouchdown) {
   model::forward_kinematics(robot, d);
   EXPECT_EQ(prints[0].leg, 1);
   EXPECT_EQ(prints[0].t, 0.5);
-  EXPECT_EQ(prints[0].heel_x, d.leg[1].r_joint[2].x());
-  EXPECT_EQ(prints[0].toe_x, d.leg[1].r_joint[3].x());
+  EXPECT_EQ(prints[0].heel, d.leg[1].r_joint[2]);
+  EXPECT_EQ(prints[0].toe, d.leg[1].r_joint[3]);
 }
 
 TEST(Trajectory, PhaseAndForcesAreOptional) {

@@ -316,3 +316,68 @@ TEST(Plans, JumpCentresEachFootUnderTheHip) {
 
 }  // namespace
 }  // namespace biped9::sim
+
+namespace biped9::sim {
+namespace {
+
+// Each gait on ground raised by 0.3 m everywhere (a profile whose extensions are all there is)
+// is the flat run moved up by 0.3 m: the same phases and transitions, hip heights 0.3 m higher,
+// every other coordinate and every toe wrench as on the flat floor to rounding (measured: q to
+// 8e-11, toe wrenches to 4.3e-6 N of 883 N, transition times to 8e-14 s); all checks pass.
+TEST(Ground, RaisedFloorMovesEachGaitUp) {
+  for (const std::string name : {"step", "walk", "jump"}) {
+    Scenario s = find_scenario(name);
+    s.ground = Ground({model::Vector2(-1, 0.3), model::Vector2(1, 0.3)});
+    const ScenarioRun raised = run_scenario(s, table2());
+    const ScenarioRun& flat = scenario_run(name);
+    ASSERT_EQ(raised.sim.failure, "") << name;
+    ASSERT_EQ(raised.sim.samples.size(), flat.sim.samples.size()) << name;
+    ASSERT_EQ(raised.sim.transitions.size(), flat.sim.transitions.size()) << name;
+    double dq = 0, dF = 0, dt = 0;
+    for (std::size_t i = 0; i < flat.sim.samples.size(); ++i) {
+      const Sample &a = raised.sim.samples[i], &b = flat.sim.samples[i];
+      EXPECT_EQ(a.phase, b.phase);
+      model::VectorQ q = a.q;
+      q(1) -= 0.3;
+      dq = std::max(dq, (q - b.q).cwiseAbs().maxCoeff());
+      dF = std::max(dF, (a.F_c - b.F_c).cwiseAbs().maxCoeff());
+    }
+    for (std::size_t i = 0; i < flat.sim.transitions.size(); ++i)
+      dt = std::max(dt, std::abs(raised.sim.transitions[i].t - flat.sim.transitions[i].t));
+    EXPECT_LT(dq, 1e-9) << name;
+    EXPECT_LT(dF, 1e-5) << name;
+    EXPECT_LT(dt, 1e-9) << name;
+    for (const Check& c : physics_checks(raised, table2()))
+      EXPECT_TRUE(c.pass()) << name << ": " << c.name << ": " << failure_message(c);
+  }
+}
+
+}  // namespace
+}  // namespace biped9::sim
+
+namespace biped9::sim {
+namespace {
+
+// The walks of assets/scenarios/slope.json (up a 5° ramp and down one) and stairs.json (up 4
+// steps of 0.12 m, a landing, down 4): every check passes, and each touchdown puts the landing
+// toe on the profile to 1e-9 m.
+TEST(Ground, SlopeAndStairsWalksLandOnTheProfile) {
+  for (const std::string name : {"slope", "stairs"}) {
+    const ScenarioRun run = run_scenario(
+        load_scenario(std::string(BIPED9_ASSETS) + "/scenarios/" + name + ".json"), table2());
+    EXPECT_EQ(run.sim.failure, "") << name;
+    int landings = 0;
+    for (const Transition& t : run.sim.transitions)
+      for (int j = 0; j < model::kNlegs && t.impact; ++j)
+        if (contacts_of(t.to).held(j) && !contacts_of(t.from).held(j)) {
+          EXPECT_LT(std::abs(run.plan->ground.clearance(t.toe[j])), 1e-9) << name << " " << t.t;
+          ++landings;
+        }
+    EXPECT_EQ(landings, run.scenario.walk.steps) << name;
+    for (const Check& c : physics_checks(run, table2()))
+      EXPECT_TRUE(c.pass()) << name << ": " << c.name << ": " << failure_message(c);
+  }
+}
+
+}  // namespace
+}  // namespace biped9::sim

@@ -53,31 +53,41 @@ TEST(Impact, HoldingSolvesTheImpactEquations) {
   }
 }
 
-// Whether holding exactly `held` of two touching feet is consistent: every held foot pushed
-// (Λ_y ≥ 0), every other foot leaving the ground (toe ẏ⁺ ≥ 0).
-bool consistent(const model::Data& d, const Impact& imp) {
+// Whether holding exactly `held` of two touching feet is consistent on ground with normal n_j
+// under toe j: every held foot pushed (n_j · Λ_j ≥ 0), every other foot leaving the ground
+// (n_j · toe velocity ≥ 0), written out by components.
+using Normals = std::array<model::Vector2, 2>;
+bool consistent(const model::Data& d, const Impact& imp, const Normals& n) {
   for (int j = 0; j < 2; ++j) {
-    if (imp.held.held(j) && imp.impulse(3 * j + 1) < -kImpulseTime * kWeight) return false;
-    if (!imp.held.held(j) && d.Jc.row(3 * j + 1).dot(imp.qd_plus) < -kSeparationSpeed) return false;
+    const double push = n[j].x() * imp.impulse(3 * j) + n[j].y() * imp.impulse(3 * j + 1);
+    const double away = n[j].x() * d.Jc.row(3 * j).dot(imp.qd_plus) +
+                        n[j].y() * d.Jc.row(3 * j + 1).dot(imp.qd_plus);
+    if (imp.held.held(j) && push < -kImpulseTime * kWeight) return false;
+    if (!imp.held.held(j) && away < -kSeparationSpeed) return false;
   }
   return true;
 }
 
 // The unilateral impact keeps the largest consistent set of feet (both, then foot 1 or foot 2
-// alone, then none); with none consistent it keeps both, for the checks to name the pull.
-TEST(Impact, UnilateralChoiceKeepsTheLargestConsistentSet) {
+// alone, then none); with none consistent it keeps both, for the checks to name the pull. On
+// flat ground and with each foot on a slope (±5°, ±30°) whose normal tilts the choice.
+class UnilateralChoice : public testing::TestWithParam<std::array<double, 2>> {};
+
+TEST_P(UnilateralChoice, KeepsTheLargestConsistentSet) {
   std::mt19937 rng(5);
   const model::Contacts touching{true, true};
+  const Normals n = {model::Vector2(-std::sin(GetParam()[0]), std::cos(GetParam()[0])),
+                     model::Vector2(-std::sin(GetParam()[1]), std::cos(GetParam()[1]))};
   int both = 0, one = 0, none = 0, inconsistent = 0;
   for (int i = 0; i < 400; ++i) {
     const model::Data d = random_state(rng);
-    const Impact imp = plastic_impact(d, touching, kWeight);
+    const Impact imp = plastic_impact(d, touching, kWeight, n);
     expect_impact_equations(d, imp);
     model::Contacts expected = touching;
     bool found = false;
     for (model::Contacts c :
          {touching, model::Contacts{true, false}, model::Contacts{false, true}, model::Contacts{}})
-      if (!found && consistent(d, impact_holding(d, c))) {
+      if (!found && consistent(d, impact_holding(d, c), n)) {
         expected = c;
         found = true;
       }
@@ -95,6 +105,28 @@ TEST(Impact, UnilateralChoiceKeepsTheLargestConsistentSet) {
   EXPECT_GT(both, 20);
   EXPECT_GT(one, 20);
   EXPECT_GT(none + inconsistent, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Slopes, UnilateralChoice,
+                         testing::Values(std::array<double, 2>{0.0, 0.0},
+                                         std::array<double, 2>{0.0873, -0.0873},
+                                         std::array<double, 2>{0.5236, 0.5236},
+                                         std::array<double, 2>{-0.5236, 0.0}));
+
+// A slope's normal changes the choice: some states keep a foot on the flat that a 30° slope
+// lets go (or the reverse), so the normal is not ignored.
+TEST(Impact, SlopeNormalChangesTheChoice) {
+  std::mt19937 rng(5);
+  const Normals flat = {model::Vector2::UnitY(), model::Vector2::UnitY()};
+  const Normals slope = {model::Vector2(-0.5, std::sqrt(0.75)),
+                         model::Vector2(-0.5, std::sqrt(0.75))};
+  int differ = 0;
+  for (int i = 0; i < 400; ++i) {
+    const model::Data d = random_state(rng);
+    differ += plastic_impact(d, {true, true}, kWeight, flat).held !=
+              plastic_impact(d, {true, true}, kWeight, slope).held;
+  }
+  EXPECT_GT(differ, 0);
 }
 
 // A walk's touchdown lands heel first: the foot already on the ground receives no impulse to

@@ -91,7 +91,27 @@ std::vector<test::FieldCase> scenario_cases() {
       {"JumpTakeoffBelowCrouch", R"({"kind": "jump", "takeoff_height": 0.8})",
        "takeoff_height = 0.8: must be above crouch_height"},
       {"WalkLongerThanTheLimit", R"({"kind": "walk", "steps": 200})",
-       "the plan lasts 160.5 s, more than 100 s (set a shorter duration)"}};
+       "the plan lasts 160.5 s, more than 100 s (set a shorter duration)"},
+      {"GroundNotAnArray", R"({"kind": "walk", "ground": 0})",
+       "ground: must be an array of [x, y] points"},
+      {"GroundPointNotAPair", R"({"kind": "walk", "ground": [[0, 0], [1]]})",
+       "ground: point 1 must be an array of 2 numbers [x, y]"},
+      {"GroundPointText", R"({"kind": "walk", "ground": [[0, 0], [1, "a"]]})",
+       "ground: point 1 must be an array of 2 numbers [x, y]"},
+      {"GroundOnePoint", R"({"kind": "walk", "ground": [[0, 0]]})",
+       "ground: must have at least 2 points (or none: the flat floor y = 0)"},
+      {"GroundBackwards", R"({"kind": "walk", "ground": [[0, 0], [1, 0], [0.5, 0]]})",
+       "ground: point 2: x must not decrease (x non-decreasing, a riser as two points at one x)"},
+      {"GroundThreeAtOneX", R"({"kind": "step", "ground": [[0, 0], [1, 0], [1, 1], [1, 2]]})",
+       "ground: point 3: three points at one x (a riser is two)"},
+      {"GroundFar", R"({"kind": "jump", "ground": [[0, 0], [1e4, 0]]})",
+       "ground: point 1: coordinates must be finite and within ±1000 m"},
+      {"GroundOverflow", R"({"kind": "jump", "ground": [[0, 0], [1, 1e999]]})",
+       "ground[1][1]: malformed JSON"},
+      {"GroundOneX", R"({"kind": "jump", "ground": [[0, 0], [0, 1]]})",
+       "ground: must span some x (all points at one x)"},
+      {"GroundOfAFlight", R"({"kind": "flight", "ground": [[0, 0], [1, 0]]})",
+       "ground: applies only to gait scenarios (step, walk, jump)"}};
   for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
     for (test::FieldCase& c :
          test::field_cases(full_scenario(kind), scenario_fields(kind), kind + "_"))
