@@ -14,7 +14,8 @@ using namespace biped9;
 // A single-support pose of a walk with its toe wrench and two past footprints, and a renderer.
 struct WalkingFrame {
   model::Robot robot = model::Robot::table2();
-  std::vector<render::Footprint> prints = {{0, 0.2, 0.1, 0.4}, {1, 0.7, 0.6, 0.9}};
+  std::vector<render::Footprint> prints = {{0, 0.2, {0.1, 0}, {0.4, 0}},
+                                           {1, 0.7, {0.6, 0}, {0.9, 0}}};
   render::Renderer renderer{1280, 720};
   render::Image image;
 
