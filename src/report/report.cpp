@@ -271,7 +271,7 @@ struct Worker {
     });
 
     stage(s.name + ": frames");
-    render::AnimationOptions animation{options.width, options.height, options.fps, ""};
+    render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
     render::AnimationTimes pipeline;  // into frame_time and encoding at the end
     std::optional<render::Trajectory> trajectory;
     if (torso) {

@@ -17,7 +17,8 @@ struct WalkingFrame {
       : width(width), height(height), renderer(width, height, backend) {}
 
   model::Robot robot = model::Robot::table2();
-  std::vector<render::Footprint> prints = {{0, 0.2, 0.1, 0.4}, {1, 0.7, 0.6, 0.9}};
+  std::vector<render::Footprint> prints = {{0, 0.2, {0.1, 0}, {0.4, 0}},
+                                           {1, 0.7, {0.6, 0}, {0.9, 0}}};
   int width, height;
   render::Renderer renderer;
   render::Image image;
