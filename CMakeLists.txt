@@ -49,6 +49,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/ragdoll)
 add_subdirectory(src/render)
 add_subdirectory(src/report)
+add_subdirectory(src/sweep)
 add_subdirectory(src/cli)
 
 if(BIPED9_BUILD_TESTS)

@@ -10,7 +10,8 @@ namespace biped9::cli {
 
 bool parse_options(const std::string& command, const std::string& usage,
                    const po::options_description& options, const std::vector<std::string>& args,
-                   po::variables_map& vm) {
+                   po::variables_map& vm, const po::options_description* hidden,
+                   const po::positional_options_description* positional) {
   po::options_description all;
   all.add_options()("help,h", "show this help");
   all.add(options);
@@ -25,7 +26,13 @@ bool parse_options(const std::string& command, const std::string& usage,
     return false;
   }
   try {
-    const po::parsed_options parsed = po::command_line_parser(args).options(all).style(style).run();
+    po::options_description parsed_options;
+    parsed_options.add(all);
+    if (hidden) parsed_options.add(*hidden);
+    po::command_line_parser parser(args);
+    parser.options(parsed_options).style(style);
+    if (positional) parser.positional(*positional);
+    const po::parsed_options parsed = parser.run();
     // Without a positional description Boost keeps a stray word as an option with no name.
     for (const po::option& o : parsed.options)
       if (o.string_key.empty())

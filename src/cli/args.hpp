@@ -25,9 +25,12 @@ struct Command {
 
 // Parses `args` against `options`; returns false after printing --help. Unknown options,
 // stray positionals and missing values throw InputError.
+// POSITIONAL, when given, names the words that are not options; they are read as the options
+// of HIDDEN (not shown by --help).
 bool parse_options(const std::string& command, const std::string& usage,
                    const po::options_description& options, const std::vector<std::string>& args,
-                   po::variables_map& vm);
+                   po::variables_map& vm, const po::options_description* hidden = nullptr,
+                   const po::positional_options_description* positional = nullptr);
 
 // "a,b,c" with exactly `size` finite numbers; `option` names the option in the error.
 Eigen::VectorXd parse_vector(const std::string& option, const std::string& text, int size);

@@ -5,24 +5,19 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "report/report.hpp"
 
 namespace biped9::cli {
 namespace {
-
-std::atomic<bool> g_cancel = false;
-
-extern "C" void on_signal(int) {
-  g_cancel = true;
-}
 
 // --verbose: a table of wall seconds, a row per scenario and their sum, a column per stage;
 // then the rest of the run and the whole.
@@ -110,14 +105,9 @@ int run_report(const std::vector<std::string>& args) {
   const bool quiet = vm["quiet"].as<bool>(), verbose = vm["verbose"].as<bool>();
   if (quiet && verbose) throw InputError("--quiet and --verbose: one or the other, not both");
   o.progress = !quiet && isatty(STDERR_FILENO);
-  o.cancel = &g_cancel;
-
-  const auto previous_int = std::signal(SIGINT, on_signal);
-  const auto previous_term = std::signal(SIGTERM, on_signal);
-  const auto restore = [&] {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-  };
+  auto interrupt = std::make_unique<Interrupt>();
+  o.cancel = interrupt->flag();
+  const auto restore = [&] { interrupt.reset(); };
   try {
     const report::ReportOutcome r = report::write_report(o);
     restore();

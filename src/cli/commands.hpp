@@ -13,6 +13,8 @@ int run_render(const std::vector<std::string>& args);
 int run_plot(const std::vector<std::string>& args);
 int run_compare(const std::vector<std::string>& args);
 int run_report(const std::vector<std::string>& args);
+int run_sweep(const std::vector<std::string>& args);
+int run_merge(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
@@ -20,6 +22,12 @@ inline std::vector<Command> all_commands() {
        "the main job: every scenario simulated, checked, compared with Box2D and drawn, "
        "as an HTML report with summary.json and junit.xml",
        run_report},
+      {"sweep",
+       "a gait over many variants of its scenario and robot (a sweep file), on this machine or "
+       "as one shard of a cluster's job array",
+       run_sweep},
+      {"merge", "merge the shards' folders of one sweep into the folder the whole sweep gives",
+       run_merge},
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
       {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
        run_simulate},

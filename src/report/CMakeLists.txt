@@ -9,7 +9,8 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/versi
 add_library(biped9_report STATIC
   checks.cpp identities.cpp box2d.cpp figures.cpp torso_frames.cpp png_read.cpp image_diff.cpp
   baseline.cpp outputs.cpp page.cpp page_assets.cpp report_dir.cpp report.cpp)
+# report/version.hpp is public: the sweep's outputs carry the same version and commit.
 target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src
-                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(biped9_report PUBLIC biped9_sim biped9_ragdoll biped9_render
                       PRIVATE PNG::PNG Threads::Threads biped9_warnings)

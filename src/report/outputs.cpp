@@ -95,7 +95,13 @@ ordered_json baseline_json(const BaselineComparison& b) {
           {"removed_checks", b.removed}};
 }
 
-void attribute(std::string& out, const char* name, const std::string& value) {
+void count_attributes(std::string& out, const CheckCounts& c, bool with_skipped) {
+  junit_counts(out, c.total, c.failed, with_skipped ? c.not_applicable : kNoSkipped);
+}
+
+}  // namespace
+
+void xml_attribute(std::string& out, const char* name, const std::string& value) {
   out += ' ';
   out += name;
   out += "=\"";
@@ -103,18 +109,13 @@ void attribute(std::string& out, const char* name, const std::string& value) {
   out += '"';
 }
 
-// tests, failures, errors (none: a check that cannot run fails) and, on a <testsuite> only
-// (the JUnit schema of Jenkins' xUnit plugin, junit-10.xsd, allows no skipped on
-// <testsuites>), skipped (not applicable).
-void count_attributes(std::string& out, const CheckCounts& c, bool with_skipped) {
-  attribute(out, "tests", std::to_string(c.total));
-  attribute(out, "failures", std::to_string(c.failed));
-  attribute(out, "errors", "0");
-  if (with_skipped) attribute(out, "skipped", std::to_string(c.not_applicable));
+void junit_counts(std::string& out, std::size_t tests, std::size_t failures, std::size_t skipped) {
+  xml_attribute(out, "tests", std::to_string(tests));
+  xml_attribute(out, "failures", std::to_string(failures));
+  xml_attribute(out, "errors", "0");
+  if (skipped != kNoSkipped) xml_attribute(out, "skipped", std::to_string(skipped));
   out += ">\n";
 }
-
-}  // namespace
 
 CheckCounts count_checks(const std::vector<ReportCheck>& checks) {
   CheckCounts c;
@@ -169,27 +170,27 @@ ordered_json summary_json(const ReportData& r) {
 std::string junit_xml(const ReportData& r) {
   const CheckCounts all = count_checks(r.scenarios);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites";
-  attribute(out, "name", "biped9 report");
+  xml_attribute(out, "name", "biped9 report");
   count_attributes(out, all, false);
   for (const ScenarioReport& s : r.scenarios) {
     const CheckCounts c = count_checks(s.checks);
     out += "  <testsuite";
-    attribute(out, "name", s.name);
+    xml_attribute(out, "name", s.name);
     count_attributes(out, c, true);
     for (const ReportCheck& k : s.checks) {
       out += "    <testcase";
-      attribute(out, "classname", "biped9." + s.name + "." + k.group);
-      attribute(out, "name", k.check.name);
+      xml_attribute(out, "classname", "biped9." + s.name + "." + k.group);
+      xml_attribute(out, "name", k.check.name);
       const std::string measured = "value " + value_text(k) + ", threshold " + condition_text(k) +
                                    (k.check.detail.empty() ? "" : ", " + k.check.detail);
       if (!k.applicable) {
         out += ">\n      <skipped";
-        attribute(out, "message", k.check.detail);
+        xml_attribute(out, "message", k.check.detail);
         out += "/>\n    </testcase>\n";
       } else if (!k.pass()) {
         out += ">\n      <failure";
-        attribute(out, "message", failure_message(k));
-        attribute(out, "type", "threshold");
+        xml_attribute(out, "message", failure_message(k));
+        xml_attribute(out, "type", "threshold");
         out += '>';
         out += escape_markup(measured);
         out += "</failure>\n    </testcase>\n";

@@ -4,6 +4,7 @@
 // summary.md (GitHub-flavoured Markdown for a CI job summary or a merge-request note).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,14 @@ std::string summary_markdown(const ReportData& report);
 // HTML, entities or GitHub's math would read (\ ` * _ [ ] < > | ~ & $) backslash-escaped, each
 // line break as <br>, a tab as a space, other control characters as U+FFFD.
 std::string markdown_cell(const std::string& text);
+
+// Appends ` NAME="VALUE"` (VALUE through escape_markup) to an XML start tag being written.
+void xml_attribute(std::string& out, const char* name, const std::string& value);
+// Appends a JUnit element's tests, failures and errors (0: a check that cannot run fails) and
+// skipped unless it is kNoSkipped (the JUnit schema of Jenkins' xUnit plugin, junit-10.xsd,
+// allows no skipped on <testsuites>), then closes the start tag (">\n").
+inline constexpr std::size_t kNoSkipped = std::size_t(-1);
+void junit_counts(std::string& out, std::size_t tests, std::size_t failures, std::size_t skipped);
 
 // Text for XML and HTML: & < > " ' as entities, control characters other than tab and newline
 // (not allowed in XML 1.0) as U+FFFD.

@@ -72,24 +72,6 @@ struct Plan {
   std::string date;
 };
 
-// UTC from SOURCE_DATE_EPOCH (reproducible builds) if set, else from the clock.
-std::string report_date() {
-  std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
-    char* end = nullptr;
-    const long long v = std::strtoll(epoch, &end, 10);
-    if (*epoch == '\0' || *end != '\0' || v < 0)
-      throw InputError(std::string("SOURCE_DATE_EPOCH: '") + epoch +
-                       "' is not a whole number of seconds");
-    t = static_cast<std::time_t>(v);
-  }
-  std::tm utc{};
-  gmtime_r(&t, &utc);
-  char text[64];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
-  return text;
-}
-
 // Names become file names (sim::name_problem). A file's `name` field is checked when it is
 // loaded; a name taken from the file's stem is checked here.
 void check_name(const std::string& source, const std::string& name) {
@@ -354,6 +336,23 @@ std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& opti
 }
 
 }  // namespace
+
+std::string report_date() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (*epoch == '\0' || *end != '\0' || v < 0)
+      throw InputError(std::string("SOURCE_DATE_EPOCH: '") + epoch +
+                       "' is not a whole number of seconds");
+    t = static_cast<std::time_t>(v);
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[64];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  return text;
+}
 
 ReportOutcome write_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();

@@ -48,6 +48,11 @@ struct StageTimes {
   std::array<double, kStages> seconds{};  // in the order of kStageNames
 };
 
+// The date the outputs carry, "2026-12-15 03:33:46 UTC": from SOURCE_DATE_EPOCH (reproducible
+// builds) when set, else the clock; a SOURCE_DATE_EPOCH that is not a whole number of seconds
+// throws InputError naming it.
+std::string report_date();
+
 struct ReportOutcome {
   int exit_status = 0;  // 0: every check passed, 1: a check failed
   CheckCounts checks;

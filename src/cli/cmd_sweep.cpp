@@ -1,0 +1,158 @@
+// biped9 sweep FILE and biped9 merge DIR…: a gait over the variants of a sweep file, on this
+// machine's cores or one shard of a cluster's job array (src/sweep/sweep.hpp). Exit 0 when
+// every variant passes, 1 when one fails or is refused (the folder is written), 2 for bad input,
+// 3 when the folder could not be made (nothing written either way), 130 when interrupted.
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "report/report.hpp"
+#include "sweep/sweep.hpp"
+
+namespace biped9::cli {
+namespace {
+
+constexpr unsigned kMaxJobs = 1024;
+constexpr std::size_t kMaxShards = 1'000'000;
+
+// A whole number from MIN to MAX, or InputError naming WHAT.
+std::size_t whole_number(const std::string& what, const std::string& text, std::size_t min,
+                         std::size_t max) {
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || n < min || n > max)
+    throw InputError(what + ": '" + text + "' is not a whole number from " + std::to_string(min) +
+                     " to " + std::to_string(max));
+  return n;
+}
+
+// --shard K/N, else a Slurm job array's task (SLURM_ARRAY_TASK_ID counted from
+// SLURM_ARRAY_TASK_MIN, of SLURM_ARRAY_TASK_COUNT), else 1/1.
+std::pair<std::size_t, std::size_t> shard_from(const po::variables_map& vm) {
+  if (vm.count("shard")) {
+    const std::string s = vm["shard"].as<std::string>();
+    const std::size_t slash = s.find('/');
+    if (slash == std::string::npos) throw InputError("--shard: '" + s + "' is not K/N");
+    const std::size_t n = whole_number("--shard", s.substr(slash + 1), 1, kMaxShards);
+    return {whole_number("--shard", s.substr(0, slash), 1, n), n};
+  }
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (!id) return {1, 1};
+  const auto env = [](const char* name, const char* fallback) {
+    const char* v = std::getenv(name);
+    if (!v && !fallback)
+      throw InputError(std::string(name) + ": not set, but SLURM_ARRAY_TASK_ID is");
+    return std::string(v ? v : fallback);
+  };
+  const std::size_t count =
+      whole_number("SLURM_ARRAY_TASK_COUNT", env("SLURM_ARRAY_TASK_COUNT", nullptr), 1, kMaxShards);
+  const std::size_t min =
+      whole_number("SLURM_ARRAY_TASK_MIN", env("SLURM_ARRAY_TASK_MIN", "0"), 0, kMaxShards);
+  const std::size_t task = whole_number("SLURM_ARRAY_TASK_ID", id, min, min + count - 1);
+  return {task - min + 1, count};
+}
+
+// "\rsweep: [#####               ] 250/1000, 3 failed" on stderr.
+void draw_progress(std::size_t done, std::size_t total, std::size_t failed) {
+  constexpr std::size_t kWidth = 30;
+  const std::size_t filled = total ? done * kWidth / total : kWidth;
+  std::cerr << "\rsweep: [" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] "
+            << done << "/" << total << ", " << failed << " failed" << (done == total ? "\n" : "")
+            << std::flush;
+}
+
+int print_outcome(const sweep::SweepOutcome& r, bool quiet) {
+  const sweep::Verdicts& v = r.verdicts;
+  const bool pass = v.fail == 0 && v.refused == 0;
+  if (!quiet)
+    std::cout << "sweep: " << (pass ? "PASS" : "FAIL") << ", " << v.pass << " of " << v.rows()
+              << " variants passed, " << v.fail << " failed, " << v.refused << " refused: " << r.dir
+              << "/index.html\n";
+  return pass ? 0 : 1;
+}
+
+// Runs MAKE, turning an interruption and an environment failure into exit statuses.
+template <class Make>
+int guarded(const char* command, bool quiet, Make&& make) {
+  try {
+    return print_outcome(make(), quiet);
+  } catch (const InputError&) {
+    throw;
+  } catch (const report::Cancelled&) {
+    std::cerr << "biped9: " << command << ": interrupted; nothing written\n";
+    return 130;
+  } catch (const std::exception& e) {
+    std::cerr << "biped9: " << command << ": " << e.what() << "; nothing written\n";
+    return 3;
+  }
+}
+
+}  // namespace
+
+int run_sweep(const std::vector<std::string>& args) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  po::options_description options("options");
+  options.add_options()("out", po::value<std::string>()->value_name("DIR"),
+                        "the sweep's folder (replaced whole once complete); default "
+                        "sweeps/NAME, a shard's sweeps/NAME.shard-K-of-N")(
+      "jobs", po::value<std::string>()->value_name("N"),
+      ("variants run at once, 1 to " + std::to_string(kMaxJobs) +
+       "; default the number of cores (" + std::to_string(cores) + ")")
+          .c_str())(
+      "shard", po::value<std::string>()->value_name("K/N"),
+      ("run only shard K of N (1 <= K <= N <= " + std::to_string(kMaxShards) +
+       "); default: a Slurm array task's (SLURM_ARRAY_TASK_ID from SLURM_ARRAY_TASK_MIN, of "
+       "SLURM_ARRAY_TASK_COUNT), else 1/1")
+          .c_str())("box2d", po::bool_switch(),
+                    "compare every variant with the Box2D ragdoll (its metrics in runs.csv)")(
+      "quiet", po::bool_switch(), "print nothing but errors (no progress bar, no result line)");
+  po::options_description hidden;
+  hidden.add_options()("file", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  po::variables_map vm;
+  if (!parse_options("sweep", "FILE [--out DIR] [--jobs N] [--shard K/N] [--box2d] [--quiet]",
+                     options, args, vm, &hidden, &positional))
+    return 0;
+  if (!vm.count("file")) throw InputError("sweep: no sweep file given (biped9 sweep FILE)");
+  sweep::SweepOptions o;
+  o.file = vm["file"].as<std::string>();
+  if (vm.count("out")) o.out = vm["out"].as<std::string>();
+  o.jobs = vm.count("jobs")
+               ? unsigned(whole_number("--jobs", vm["jobs"].as<std::string>(), 1, kMaxJobs))
+               : cores;
+  std::tie(o.shard_index, o.shard_count) = shard_from(vm);
+  o.box2d = vm["box2d"].as<bool>();
+  const bool quiet = vm["quiet"].as<bool>();
+  if (!quiet && isatty(STDERR_FILENO)) o.progress = draw_progress;
+  const Interrupt interrupt;
+  o.cancel = interrupt.flag();
+  return guarded("sweep", quiet, [&] { return sweep::run_sweep(o); });
+}
+
+int run_merge(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("out", po::value<std::string>()->required()->value_name("DIR"),
+                        "the merged sweep's folder (replaced whole once complete)")(
+      "quiet", po::bool_switch(), "print nothing but errors");
+  po::options_description hidden;
+  hidden.add_options()("dir", po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add("dir", -1);
+  po::variables_map vm;
+  if (!parse_options("merge", "DIR... --out DIR  (every shard's folder of one sweep)", options,
+                     args, vm, &hidden, &positional))
+    return 0;
+  if (!vm.count("dir"))
+    throw InputError("merge: no shard folder given (biped9 merge DIR... --out DIR)");
+  const auto dirs = vm["dir"].as<std::vector<std::string>>();
+  return guarded("merge", vm["quiet"].as<bool>(),
+                 [&] { return sweep::merge_sweeps(dirs, vm["out"].as<std::string>()); });
+}
+
+}  // namespace biped9::cli

@@ -1,0 +1,99 @@
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "report/report.hpp"
+#include "report/report_dir.hpp"
+#include "sim/input_error.hpp"
+#include "sweep/rows.hpp"
+#include "sweep/sweep.hpp"
+
+namespace biped9::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ShardDir {
+  fs::path dir;
+  SweepInfo info;
+  Shard shard;
+};
+
+// The folders as shards of one sweep, in shard order; refused unless they are all of them.
+std::vector<ShardDir> shards_of(const std::vector<std::string>& dirs) {
+  std::vector<ShardDir> out;
+  for (const std::string& d : dirs) {
+    SweepInfo info = read_info(d);
+    const Shard shard = info.shard.value_or(shard_of(1, 1, info.variants));
+    out.push_back({d, std::move(info), shard});
+  }
+  if (out.empty()) throw InputError("merge: no folder given");
+  const SweepInfo& first = out.front().info;
+  for (const ShardDir& s : out)
+    if (s.info.name != first.name || s.info.definition != first.definition ||
+        s.info.box2d != first.box2d || s.info.variants != first.variants ||
+        s.shard.count != out.front().shard.count)
+      throw InputError(s.dir.string() + ": a shard of another sweep than " +
+                       out.front().dir.string() +
+                       " (name, sweep file, --box2d or shard count differ)");
+  std::sort(out.begin(), out.end(),
+            [](const ShardDir& a, const ShardDir& b) { return a.shard.index < b.shard.index; });
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (k > 0 && out[k].shard.index == out[k - 1].shard.index)
+      throw InputError(out[k].dir.string() + ": shard " + std::to_string(out[k].shard.index) +
+                       " of " + std::to_string(out[k].shard.count) + " is also in " +
+                       out[k - 1].dir.string());
+  }
+  const std::size_t count = out.front().shard.count;
+  for (std::size_t k = 1, i = 0; k <= count; ++k, ++i)
+    if (i >= out.size() || out[i].shard.index != k)
+      throw InputError("merge: shard " + std::to_string(k) + " of " + std::to_string(count) +
+                       " is missing");
+  return out;
+}
+
+// Appends the shard's rows to RUNS, checking that they are its ids in order, all of them.
+void append_rows(const ShardDir& s, const std::string& header, std::ostream& runs) {
+  const std::string file = (s.dir / "runs.csv").string();
+  RowReader reader(file);
+  if (reader.header() != header)
+    throw InputError(file + ": line 1: the header differs from the first shard's");
+  Row row;
+  std::size_t expected = s.shard.first;
+  while (reader.next(row)) {
+    if (row.id != expected)
+      throw InputError(file + ": id " + std::to_string(row.id) + " where " +
+                       std::to_string(expected) + " was due");
+    runs << reader.line() << '\n';
+    ++expected;
+  }
+  if (expected != s.shard.end)
+    throw InputError(file + ": ends at id " + std::to_string(expected) +
+                     ", the shard holds up to " + std::to_string(s.shard.end - 1));
+}
+
+}  // namespace
+
+SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out) {
+  const std::vector<ShardDir> shards = shards_of(dirs);
+  SweepInfo info = shards.front().info;
+  info.shard.reset();
+  info.date = report::report_date();
+  report::ReportDir dir(out);
+  {
+    std::ofstream runs(dir.temp() / "runs.csv", std::ios::binary);
+    const std::string header = RowReader((shards.front().dir / "runs.csv").string()).header();
+    runs << header << '\n';
+    for (const ShardDir& s : shards) append_rows(s, header, runs);
+    if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
+  }
+  fs::create_directory(dir.temp() / "variants");
+  for (const ShardDir& s : shards)
+    if (fs::is_directory(s.dir / "variants"))
+      fs::copy(s.dir / "variants", dir.temp() / "variants", fs::copy_options::recursive);
+  const Verdicts verdicts = write_outputs(dir.temp(), info);
+  dir.commit();
+  return {verdicts, dir.dir().string()};
+}
+
+}  // namespace biped9::sweep

@@ -1,0 +1,53 @@
+// A sweep folder's outputs besides runs.csv and variants/, all written from runs.csv (streamed
+// twice: counts and ranges, then the rest), so that a sweep and a merge of its shards give the
+// same bytes:
+//   summary.json  {biped9: {version, commit}, date, name, sweep (the sweep file's object),
+//                  box2d, variants (of the whole sweep), shard ({index, count, first_id,
+//                  end_id}, only in a shard's folder), rows, verdict, verdicts {pass, fail,
+//                  refused}, pass_fraction, fields [{path, min, max}], metrics [{name,
+//                  measured, min, max}], causes [{cause, count}] (a failed check's name, or
+//                  "refused"; most frequent first), files};
+//   junit.xml     a testsuite of the sweep, a testcase per variant (<failure> with the cause
+//                 for a fail, <skipped> for a refused variant, the margins as system-out);
+//   index.html    the pass fraction over each pair of varied fields (heatmaps), histograms of
+//                 the margins by verdict, the failed and refused variants with their cause and
+//                 the command that reproduces each (inline SVG, no external file).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace biped9::sweep {
+
+struct Shard {
+  std::size_t index = 1, count = 1;  // shard index of count, 1-based
+  std::size_t first = 0, end = 0;    // its variant ids [first, end)
+};
+// Shard K of N of a sweep of TOTAL variants: the ids [⌊(K−1) T / N⌋, ⌊K T / N⌋).
+Shard shard_of(std::size_t k, std::size_t n, std::size_t total);
+
+struct SweepInfo {
+  std::string name;
+  nlohmann::json definition;
+  bool box2d = false;
+  std::size_t variants = 0;
+  std::optional<Shard> shard;  // a shard's folder
+  std::string date;
+};
+
+struct Verdicts {
+  std::size_t pass = 0, fail = 0, refused = 0;
+  std::size_t rows() const { return pass + fail + refused; }
+};
+
+// Writes summary.json, junit.xml and index.html into DIR from DIR/runs.csv.
+Verdicts write_outputs(const std::filesystem::path& dir, const SweepInfo& info);
+
+// A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
+SweepInfo read_info(const std::filesystem::path& dir);
+
+}  // namespace biped9::sweep

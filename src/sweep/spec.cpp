@@ -1,0 +1,267 @@
+#include "sweep/spec.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include "sim/input_error.hpp"
+#include "sim/json_fields.hpp"
+#include "sim/robot_file.hpp"
+#include "sim/scenario.hpp"
+
+namespace biped9::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxValues = 100'000;  // values of one grid field
+constexpr std::size_t kMaxFields = 64;
+
+std::string resolve(const std::string& dir, const std::string& path) {
+  return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
+}
+
+// The base scenario: a built-in gait by name, a scenario file, or the object itself; checked
+// by the scenario loader.
+nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const std::string& file,
+                             const std::string& dir, const std::string& sweep_name) {
+  nlohmann::json s;
+  std::string where = file + ": scenario";
+  if (j.contains("scenario") && j.at("scenario").is_object()) {
+    f.child("scenario");
+    s = j.at("scenario");
+  } else {
+    const std::string given = f.text("scenario");
+    if (given == "flight" || given == "step" || given == "walk" || given == "jump") {
+      s = {{"kind", given}};
+    } else if (given == "torso" || given == "torso-offset") {
+      f.fail("scenario",
+             "a torso scenario has no robot to vary: sweeps take flight, step, walk, "
+             "jump or a file of one");
+    } else {
+      where = resolve(dir, given);
+      if (!fs::is_regular_file(where))
+        f.fail("scenario", "'" + given +
+                               "' is neither a built-in gait (flight, step, walk, jump) nor a "
+                               "readable file");
+      s = JsonFields::parse_file(where);
+    }
+  }
+  if (!s.contains("name")) s["name"] = sweep_name;
+  const sim::Scenario loaded = sim::load_scenario_text(s.dump(), where);
+  if (loaded.kind == sim::ScenarioKind::torso)
+    f.fail("scenario",
+           "a torso scenario has no robot to vary: sweeps take flight, step, walk or "
+           "jump");
+  return s;
+}
+
+// The base value of a varied field; fails naming it when it is neither a scenario field of the
+// base's kind nor a robot field.
+double base_value(const JsonFields& vary, const std::string& path, const nlohmann::json& scenario,
+                  const model::Robot& robot, const std::string& where) {
+  if (path.starts_with("scenario.")) {
+    const std::string key = path.substr(9);
+    sim::Scenario s = sim::load_scenario_text(scenario.dump(), where);
+    std::string keys;
+    if (s.kind == sim::ScenarioKind::walk) {
+      if (key == "steps") return s.walk.steps;
+      keys = "steps";
+    }
+    for (const sim::GaitField& g : sim::gait_fields(s)) {
+      if (key == g.key) return *g.value;
+      keys += (keys.empty() ? "" : ", ") + std::string(g.key);
+    }
+    vary.fail(path, "not a field that a sweep varies in this scenario (" +
+                        (keys.empty() ? std::string("none") : keys) + ")");
+  }
+  if (path.starts_with("robot.")) {
+    model::Robot r = robot;
+    for (const auto& [name, value] : sim::robot_fields(r))
+      if (path.substr(6) == name) return *value;
+    vary.fail(path,
+              "not a robot field (gravity, torso.mass, torso.com[1], leg1.shank.mass, … as "
+              "in a robot file)");
+  }
+  vary.fail(path, "must start with 'scenario.' or 'robot.'");
+}
+
+std::string number_text(double x) {
+  return nlohmann::json(x).dump();
+}
+
+VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json,
+                         const std::string& path, double base) {
+  const JsonFields spec = vary.child(path);
+  if (spec_json.size() != 1)
+    vary.fail(path, "must hold exactly one of values, linspace, uniform, normal, scale");
+  VariedField v;
+  v.path = path;
+  v.base = base;
+  const std::string kind = spec_json.begin().key();
+  if (kind == "values") {
+    const nlohmann::json& a = spec_json.at("values");
+    if (!a.is_array() || a.empty() || a.size() > kMaxValues)
+      spec.fail("values", "must be an array of 1 to " + std::to_string(kMaxValues) + " numbers");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_number() || !std::isfinite(a[i].get<double>()))
+        spec.fail("values[" + std::to_string(i) + "]", "must be a finite number");
+      v.grid.push_back(a[i].get<double>());
+    }
+    v.draw = Draw::values;
+    return v;
+  }
+  const auto pair = [&](const char* key) {
+    const Eigen::VectorXd x = spec.vector(key, 2);
+    v.a = x(0);
+    v.b = x(1);
+  };
+  if (kind == "linspace") {
+    const Eigen::VectorXd x = spec.vector("linspace", 3);
+    if (!(x(2) >= 1 && x(2) <= double(kMaxValues) && x(2) == std::floor(x(2))))
+      spec.fail("linspace", "the count (third number) must be a whole number from 1 to " +
+                                std::to_string(kMaxValues) + " (got " + number_text(x(2)) + ")");
+    const auto n = std::size_t(x(2));
+    for (std::size_t k = 0; k < n; ++k)
+      v.grid.push_back(k + 1 == n && n > 1 ? x(1)
+                                           : x(0) + (x(1) - x(0)) * double(k) / double(n - 1));
+    v.draw = Draw::linspace;
+  } else if (kind == "uniform") {
+    pair("uniform");
+    if (v.a > v.b) spec.fail("uniform", "the lower bound must not exceed the upper one");
+    v.draw = Draw::uniform;
+  } else if (kind == "normal") {
+    pair("normal");
+    if (v.b < 0) spec.fail("normal", "the standard deviation must not be negative");
+    v.draw = Draw::normal;
+  } else if (kind == "scale") {
+    pair("scale");
+    if (v.a > v.b) spec.fail("scale", "the lower factor must not exceed the upper one");
+    v.draw = Draw::scale;
+  } else {
+    spec.fail(kind, "unknown key (give one of values, linspace, uniform, normal, scale)");
+  }
+  return v;
+}
+
+std::uint64_t read_seed(const JsonFields& f, const nlohmann::json& j) {
+  if (!f.has("seed")) return 0;
+  f.number("seed");
+  const nlohmann::json& s = j.at("seed");
+  if (!s.is_number_unsigned()) f.fail("seed", "must be a whole number from 0 to 2^64 - 1");
+  return s.get<std::uint64_t>();
+}
+
+Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::string& dir) {
+  const JsonFields f(j, file, "");
+  Sweep s;
+  s.file = file;
+  s.definition = j;
+  s.name = f.text("name");
+  if (const std::string why = sim::name_problem(s.name); !why.empty()) f.fail("name", why);
+  s.scenario = base_scenario(f, j, file, dir, s.name);
+  s.robot =
+      f.has("robot") ? sim::load_robot(resolve(dir, f.text("robot"))) : model::Robot::table2();
+  const JsonFields vary = f.child("vary");
+  const nlohmann::json& vary_json = j.at("vary");
+  if (vary_json.empty() || vary_json.size() > kMaxFields)
+    f.fail("vary", "must name 1 to " + std::to_string(kMaxFields) + " fields");
+  bool random = false;
+  for (auto it = vary_json.begin(); it != vary_json.end(); ++it) {
+    const double base = base_value(vary, it.key(), s.scenario, s.robot, file + ": scenario");
+    s.fields.push_back(varied_field(vary, it.value(), it.key(), base));
+    random = random || !s.fields.back().on_grid();
+  }
+  if (f.has("samples")) {
+    s.samples = std::size_t(f.count("samples", 1, int(kMaxVariants)));
+    if (!random && s.samples > 1)
+      f.fail("samples", "must be 1 when no field is drawn at random (uniform, normal, scale)");
+  }
+  s.seed = read_seed(f, j);
+  double total = double(s.samples);
+  for (const VariedField& v : s.fields)
+    if (v.on_grid()) total *= double(v.grid.size());
+  if (total > double(kMaxVariants))
+    f.fail("vary", "the grid times samples makes " + number_text(total) + " variants, more than " +
+                       std::to_string(kMaxVariants));
+  f.reject_unknown();
+  return s;
+}
+
+// u in [0, 1) from the top 53 bits of one draw.
+double unit(std::mt19937_64& e) {
+  return double(e() >> 11) * 0x1.0p-53;
+}
+
+double draw(const VariedField& v, std::mt19937_64& e) {
+  switch (v.draw) {
+    case Draw::uniform:
+      return v.a + (v.b - v.a) * unit(e);
+    case Draw::scale:
+      return v.base * (v.a + (v.b - v.a) * unit(e));
+    case Draw::normal: {
+      const double u1 = unit(e), u2 = unit(e);
+      return v.a +
+             v.b * std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+    default:
+      return 0.0;
+  }
+}
+
+void set_scenario_field(nlohmann::json& scenario, const std::string& key, double value) {
+  if (key == "steps" && value == std::floor(value) && std::abs(value) < 1e15)
+    scenario[key] = static_cast<long long>(value);
+  else
+    scenario[key] = value;
+}
+
+}  // namespace
+
+std::size_t Sweep::grid_points() const {
+  std::size_t n = 1;
+  for (const VariedField& v : fields)
+    if (v.on_grid()) n *= v.grid.size();
+  return n;
+}
+
+Sweep load_sweep(const std::string& file) {
+  return sweep_of(JsonFields::parse_file(file), file, fs::path(file).parent_path().string());
+}
+
+Sweep load_sweep_text(const std::string& text, const std::string& name, const std::string& dir) {
+  return sweep_of(JsonFields::parse_text(text, name), name, dir);
+}
+
+Variant make_variant(const Sweep& sweep, std::size_t id) {
+  Variant v;
+  v.id = id;
+  const std::uint64_t id64 = id;
+  std::seed_seq seq{std::uint32_t(sweep.seed), std::uint32_t(sweep.seed >> 32), std::uint32_t(id64),
+                    std::uint32_t(id64 >> 32)};
+  std::mt19937_64 engine(seq);
+  std::size_t g = id / sweep.samples;
+  std::vector<double> grid_values(sweep.fields.size());
+  for (std::size_t i = sweep.fields.size(); i-- > 0;) {
+    const VariedField& f = sweep.fields[i];
+    if (!f.on_grid()) continue;
+    grid_values[i] = f.grid[g % f.grid.size()];
+    g /= f.grid.size();
+  }
+  v.scenario = sweep.scenario;
+  model::Robot robot = sweep.robot;
+  const auto robot_fields = sim::robot_fields(robot);
+  for (std::size_t i = 0; i < sweep.fields.size(); ++i) {
+    const VariedField& f = sweep.fields[i];
+    const double x = f.on_grid() ? grid_values[i] : draw(f, engine);
+    v.values.push_back(x);
+    if (f.path.starts_with("scenario.")) set_scenario_field(v.scenario, f.path.substr(9), x);
+    for (const auto& [name, value] : robot_fields)
+      if (f.path == "robot." + name) *value = x;
+  }
+  v.robot = sim::robot_to_json(robot);
+  return v;
+}
+
+}  // namespace biped9::sweep

@@ -1,0 +1,163 @@
+#include "sweep/sweep.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "report/report.hpp"
+#include "report/report_dir.hpp"
+#include "sim/input_error.hpp"
+#include "sweep/rows.hpp"
+#include "sweep/spec.hpp"
+
+namespace biped9::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_json(const fs::path& file, const nlohmann::json& j) {
+  std::ofstream out(file, std::ios::binary);
+  out << j.dump(2) << "\n";
+  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
+}
+
+// Variants taken by worker threads in id order, their rows handed back to the writer.
+class RowQueue {
+ public:
+  RowQueue(std::size_t first, std::size_t end, std::size_t window)
+      : next_take_(first), next_write_(first), end_(end), window_(window) {}
+
+  // The next id to run, or false when there is none (or the sweep stopped).
+  bool take(std::size_t& id) {
+    std::unique_lock lock(mutex_);
+    taken_.wait(lock,
+                [&] { return stop_ || next_take_ >= end_ || next_take_ < next_write_ + window_; });
+    if (stop_ || next_take_ >= end_) return false;
+    id = next_take_++;
+    return true;
+  }
+  void put(std::size_t id, std::string line, bool failed) {
+    std::lock_guard lock(mutex_);
+    ready_[id] = {std::move(line), failed};
+    written_.notify_all();
+  }
+  void fail(std::exception_ptr e) {
+    std::lock_guard lock(mutex_);
+    if (!error_) error_ = e;
+    stop_ = true;
+    taken_.notify_all();
+    written_.notify_all();
+  }
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    taken_.notify_all();
+  }
+  // Writes the rows ready in id order to OUT; false once every row is written or on an error.
+  template <class Progress>
+  bool drain(std::ostream& out, Progress&& progress) {
+    std::unique_lock lock(mutex_);
+    written_.wait_for(lock, std::chrono::milliseconds(100),
+                      [&] { return error_ || ready_.count(next_write_); });
+    if (error_) return false;
+    for (auto it = ready_.find(next_write_); it != ready_.end(); it = ready_.find(next_write_)) {
+      out << it->second.first << '\n';
+      failed_ += it->second.second;
+      ready_.erase(it);
+      ++next_write_;
+      progress(failed_);
+    }
+    taken_.notify_all();
+    return next_write_ < end_;
+  }
+  std::size_t written() const { return next_write_; }
+  std::exception_ptr error() const { return error_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable taken_, written_;
+  std::map<std::size_t, std::pair<std::string, bool>> ready_;
+  std::size_t next_take_, next_write_, end_, window_, failed_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+// Variant ID run: its files in variants/ID/, its row.
+std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, bool box2d,
+                                     const fs::path& temp) {
+  const Variant v = make_variant(sweep, id);
+  const std::string where = "variants/" + std::to_string(id);
+  fs::create_directory(temp / where);
+  write_json(temp / where / "scenario.json", v.scenario);
+  write_json(temp / where / "robot.json", v.robot);
+  const Outcome o = run_variant(v, box2d, where);
+  return {row_line(v, o, box2d), o.verdict != Verdict::pass};
+}
+
+void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, const fs::path& temp,
+              std::ostream& runs) {
+  const unsigned jobs = std::max(1u, o.jobs);
+  RowQueue queue(shard.first, shard.end, 4 * std::size_t(jobs));
+  std::vector<std::thread> workers;
+  for (unsigned k = 0; k < jobs; ++k)
+    workers.emplace_back([&] {
+      try {
+        for (std::size_t id; queue.take(id);) {
+          auto [line, failed] = run_one(sweep, id, o.box2d, temp);
+          queue.put(id, std::move(line), failed);
+        }
+      } catch (...) {
+        queue.fail(std::current_exception());
+      }
+    });
+  const auto progress = [&](std::size_t failed) {
+    if (o.progress) o.progress(queue.written() - shard.first, shard.end - shard.first, failed);
+  };
+  bool cancelled = false;
+  while (shard.first < shard.end && queue.drain(runs, progress))
+    if (o.cancel && *o.cancel) {
+      cancelled = true;
+      break;
+    }
+  queue.stop();
+  for (std::thread& w : workers) w.join();
+  if (queue.error()) std::rethrow_exception(queue.error());
+  if (cancelled) throw report::Cancelled();
+}
+
+}  // namespace
+
+SweepOutcome run_sweep(const SweepOptions& o) {
+  const Sweep sweep = load_sweep(o.file);
+  if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
+    throw InputError("shard: K/N needs 1 <= K <= N");
+  const Shard shard = shard_of(o.shard_index, o.shard_count, sweep.variants());
+  const std::string out = !o.out.empty() ? o.out
+                          : o.shard_count == 1
+                              ? "sweeps/" + sweep.name
+                              : "sweeps/" + sweep.name + ".shard-" + std::to_string(o.shard_index) +
+                                    "-of-" + std::to_string(o.shard_count);
+  SweepInfo info{sweep.name,       sweep.definition, o.box2d,
+                 sweep.variants(), std::nullopt,     report::report_date()};
+  if (o.shard_count > 1) info.shard = shard;
+  report::ReportDir dir(out);
+  fs::create_directory(dir.temp() / "variants");
+  {
+    std::ofstream runs(dir.temp() / "runs.csv", std::ios::binary);
+    std::vector<std::string> paths;
+    for (const VariedField& f : sweep.fields) paths.push_back(f.path);
+    runs << header_line(paths, o.box2d) << '\n';
+    run_rows(sweep, shard, o, dir.temp(), runs);
+    if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
+  }
+  const Verdicts verdicts = write_outputs(dir.temp(), info);
+  dir.commit();
+  return {verdicts, dir.dir().string()};
+}
+
+}  // namespace biped9::sweep

@@ -1,0 +1,42 @@
+// biped9 sweep and biped9 merge (README "biped9 sweep"): a sweep file's variants (or one shard
+// of them) run on JOBS threads into a folder written whole or not at all (report::ReportDir):
+// runs.csv streamed in id order as the variants finish (at most a window of rows held), the
+// variants' files, then summary.json, junit.xml and index.html from runs.csv. The bytes do not
+// depend on the number of threads; merge of every shard's folder gives the unsharded bytes.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sweep/outputs.hpp"
+
+namespace biped9::sweep {
+
+struct SweepOptions {
+  std::string file;   // the sweep file
+  std::string out;    // the folder; empty: sweeps/NAME (a shard: sweeps/NAME.shard-K-of-N)
+  unsigned jobs = 1;  // threads, at least 1
+  std::size_t shard_index = 1, shard_count = 1;  // 1 ≤ index ≤ count
+  bool box2d = false;                            // compare every variant with the Box2D ragdoll
+  // Called on the calling thread after each row is written: rows written, rows due, failed.
+  std::function<void(std::size_t, std::size_t, std::size_t)> progress;
+  const std::atomic<bool>* cancel =
+      nullptr;  // set to stop early: report::Cancelled, nothing written
+};
+
+struct SweepOutcome {
+  Verdicts verdicts;
+  std::string dir;
+};
+
+SweepOutcome run_sweep(const SweepOptions& options);
+
+// Merges the folders of every shard of one sweep (any order) into OUT; throws InputError naming
+// the folder for one that is not a shard of the same sweep, a shard given twice, one missing,
+// or an incomplete runs.csv.
+SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out);
+
+}  // namespace biped9::sweep
