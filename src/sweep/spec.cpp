@@ -1,6 +1,7 @@
 #include "sweep/spec.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <random>
@@ -182,8 +183,10 @@ Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::stri
   double total = double(s.samples);
   for (const VariedField& v : s.fields)
     if (v.on_grid()) total *= double(v.grid.size());
+  char count[64];
+  std::snprintf(count, sizeof count, "%.0f", total);
   if (total > double(kMaxVariants))
-    f.fail("vary", "the grid times samples makes " + number_text(total) + " variants, more than " +
+    f.fail("vary", "the grid times samples makes " + std::string(count) + " variants, more than " +
                        std::to_string(kMaxVariants));
   f.reject_unknown();
   return s;

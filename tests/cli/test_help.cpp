@@ -50,6 +50,12 @@ INSTANTIATE_TEST_SUITE_P(
                   "frames per second of simulated time, above 0, at most 240"},
                  "--scenario torso --fps 240.5 --out /nonexistent/r",
                  "--fps: must be above 0 and at most 240, got 240.5"},
+        HelpCase{
+            "Sweep",
+            "sweep",
+            {"variants run at once, 1 to 1024", "run only shard K of N (1 <= K <= N <= 1000000)"},
+            "nofile.json --jobs 1025",
+            "--jobs: '1025' is not a whole number from 1 to 1024"},
         HelpCase{"Render",
                  "render",
                  {"image width, pixels, 1 to 8192", "image height, pixels, 1 to 8192",

@@ -1,0 +1,236 @@
+// biped9 sweep and merge: the same bytes for any --jobs and for the merge of every shard, rows
+// that agree with summary.json, a failed variant that `biped9 report` reproduces from its files,
+// refused variants and bad input by name, nothing written when interrupted.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace biped9 {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_command;
+using test::slurp;
+
+const std::string kExe = BIPED9_EXE;
+const std::string kEpoch = "SOURCE_DATE_EPOCH=1700000000 ";
+
+// 12 variants of the step: mu 0.1 (fails: leaves the friction cone) or 0.8, step length 0.2,
+// 0.4 or 0.7 m (refused: unreachable), the torso's mass drawn twice per grid point within ±20 %.
+constexpr const char* kSweep = R"({"name": "steps", "scenario": "step", "seed": 3, "samples": 2,
+  "vary": {"scenario.mu": {"values": [0.1, 0.8]},
+           "scenario.step_length": {"values": [0.2, 0.4, 0.7]},
+           "robot.torso.mass": {"scale": [0.8, 1.2]}}})";
+
+std::string sweep_in(const test::TempDir& d, const std::string& args) {
+  return kEpoch + kExe + " sweep " + (d.path() / "s.json").string() + " --quiet " + args;
+}
+
+void expect_same_folders(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"runs.csv", "summary.json", "junit.xml", "index.html"})
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  for (const auto& e : fs::recursive_directory_iterator(a / "variants")) {
+    if (!e.is_regular_file()) continue;
+    EXPECT_EQ(slurp(e.path()), slurp(b / fs::relative(e.path(), a))) << e.path();
+  }
+}
+
+class SweepRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir;
+    dir_->file("s.json", kSweep);
+    status_ =
+        run_command(sweep_in(*dir_, "--jobs 1 --out " + (dir_->path() / "one").string())).status;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static fs::path one() { return dir_->path() / "one"; }
+  static test::TempDir* dir_;
+  static int status_;
+};
+test::TempDir* SweepRun::dir_ = nullptr;
+int SweepRun::status_ = -1;
+
+TEST_F(SweepRun, GivesTheSameBytesForAnyJobs) {
+  ASSERT_EQ(status_, 1);  // some variants fail
+  const auto r =
+      run_command(sweep_in(*dir_, "--jobs 3 --out " + (dir_->path() / "three").string()));
+  ASSERT_EQ(r.status, 1) << r.err;
+  expect_same_folders(one(), dir_->path() / "three");
+}
+
+TEST_F(SweepRun, MergeOfEveryShardGivesTheUnshardedBytes) {
+  std::string shards;
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path out = dir_->path() / ("shard" + std::to_string(k));
+    run_command(
+        sweep_in(*dir_, "--jobs 2 --shard " + std::to_string(k) + "/3 --out " + out.string()));
+    const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+    EXPECT_EQ(s.at("shard").at("index"), k);
+    EXPECT_EQ(s.at("rows"), 4);
+    shards = out.string() + " " + shards;  // given in another order
+  }
+  const fs::path merged = dir_->path() / "merged";
+  const auto r =
+      run_command(kEpoch + kExe + " merge " + shards + "--quiet --out " + merged.string());
+  ASSERT_EQ(r.status, 1) << r.err;
+  expect_same_folders(one(), merged);
+  const auto missing = run_command(kExe + " merge " + (dir_->path() / "shard1").string() +
+                                   " --out " + (dir_->path() / "m2").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "biped9: merge: shard 2 of 3 is missing\n");
+  EXPECT_FALSE(fs::exists(dir_->path() / "m2"));
+}
+
+TEST_F(SweepRun, RowsAgreeWithTheSummaryAndTheVariantsFiles) {
+  const auto summary = nlohmann::json::parse(slurp(one() / "summary.json"));
+  const std::string csv = slurp(one() / "runs.csv");
+  std::size_t pass = 0, fail = 0, refused = 0, lines = 0;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line); ++lines) {
+    if (lines == 0) {
+      EXPECT_EQ(line.substr(0, 66),
+                "id,robot.torso.mass,scenario.mu,scenario.step_length,verdict,cause");
+      continue;
+    }
+    const bool passed = line.find(",pass,\"\",") != std::string::npos;
+    pass += passed;
+    fail += line.find(",fail,\"") != std::string::npos;
+    refused += line.find(",refused,\"variants/") != std::string::npos;
+    const std::string id = line.substr(0, line.find(','));
+    const auto scenario = nlohmann::json::parse(slurp(one() / "variants" / id / "scenario.json"));
+    const auto robot = nlohmann::json::parse(slurp(one() / "variants" / id / "robot.json"));
+    const std::string mass = nlohmann::json(robot.at("torso").at("mass")).dump();
+    EXPECT_EQ(line.substr(id.size() + 1, mass.size() + 1), mass + ",") << line;
+    EXPECT_EQ(scenario.at("kind"), "step");
+  }
+  EXPECT_EQ(lines, 13u);
+  EXPECT_EQ(summary.at("verdicts").at("pass"), pass);
+  EXPECT_EQ(summary.at("verdicts").at("fail"), fail);
+  EXPECT_EQ(summary.at("verdicts").at("refused"), refused);
+  EXPECT_EQ(pass, 4u);
+  EXPECT_EQ(fail, 4u);
+  EXPECT_EQ(refused, 4u);
+  const std::string junit = slurp(one() / "junit.xml");
+  EXPECT_NE(junit.find("<testsuite name=\"steps\" tests=\"12\" failures=\"" + std::to_string(fail) +
+                       "\" errors=\"0\" skipped=\"4\">"),
+            std::string::npos);
+}
+
+// index.html: a heatmap per pair of the 3 fields, a histogram per margin (each measured in
+// some variant), the 8 failed and refused variants listed with their reproducing command.
+TEST_F(SweepRun, IndexShowsThePairsTheMarginsAndTheFailedVariants) {
+  const std::string html = slurp(one() / "index.html");
+  std::size_t svgs = 0, commands = 0;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+    ++svgs;
+  for (std::size_t at = html.find("<code>biped9 report --scenario variants/");
+       at != std::string::npos; at = html.find("<code>biped9 report --scenario variants/", at + 1))
+    ++commands;
+  EXPECT_EQ(svgs, 3u + 6u);
+  EXPECT_EQ(commands, 8u);
+  EXPECT_NE(html.find("4 of 12 variants passed (33.3 %), 4 failed, 4 refused"), std::string::npos);
+}
+
+TEST_F(SweepRun, AFailedVariantIsReproducedByReportFromItsFiles) {
+  const std::string csv = slurp(one() / "runs.csv");
+  const std::size_t at = csv.find(",fail,\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t start = csv.rfind('\n', at) + 1;
+  const std::string id = csv.substr(start, csv.find(',', start) - start);
+  const std::string check = csv.substr(at + 7, csv.find(" — ", at) - at - 7);
+  const fs::path v = one() / "variants" / id;
+  const auto r =
+      run_command(kExe + " report --quiet --scenario " + (v / "scenario.json").string() +
+                  " --robot " + (v / "robot.json").string() + " --width 64 --height 64 " +
+                  "--fps 1 --out " + (dir_->path() / "report").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(check), std::string::npos) << check << "\n" << r.err;
+}
+
+TEST(Sweep, AnUnreachableVariantIsRefusedByName) {
+  test::TempDir d;
+  d.file(
+      "s.json",
+      R"({"name": "far", "scenario": "step", "vary": {"scenario.step_length": {"values": [0.4, 5]}}})");
+  const auto r = run_command(sweep_in(d, "--out " + (d.path() / "o").string()));
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::string csv = slurp(d.path() / "o" / "runs.csv");
+  EXPECT_NE(csv.find("\n0,0.4,pass,\"\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,5,refused,\"variants/1/scenario.json: step_length = 5"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(slurp(d.path() / "o" / "junit.xml").find("<skipped message=\"variants/1/scenario.json"),
+            std::string::npos);
+}
+
+TEST(Sweep, BadInputIsOneLineAndWritesNothing) {
+  test::TempDir d;
+  d.file("s.json",
+         R"({"name": "b", "scenario": "step", "vary": {"scenario.mu": {"linspace": [0, 1, 0]}}})");
+  d.file("ok.json",
+         R"({"name": "b", "scenario": "step", "vary": {"scenario.mu": {"values": [0.5]}}})");
+  const std::string out = " --out " + (d.path() / "o").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {(d.path() / "s.json").string(),
+       "s.json: vary.scenario.mu.linspace: the count (third number)"},
+      {(d.path() / "ok.json").string() + " --shard 4/3",
+       "--shard: '4' is not a whole number from 1 to 3"},
+      {(d.path() / "ok.json").string() + " --shard 1", "--shard: '1' is not K/N"},
+      {(d.path() / "ok.json").string() + " --jobs 0",
+       "--jobs: '0' is not a whole number from 1 to 1024"},
+      {"", "sweep: no sweep file given"}};
+  for (const auto& [args, message] : cases) {
+    const auto r = run_command(kExe + " sweep " + args + out);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(d.path() / "o"));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 2);
+}
+
+TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
+  test::TempDir d;
+  d.file(
+      "s.json",
+      R"({"name": "b", "scenario": "step", "vary": {"scenario.mu": {"values": [0.5, 0.6, 0.7]}}})");
+  const auto r =
+      run_command("SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " +
+                  sweep_in(d, "--out " + (d.path() / "o").string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp(d.path() / "o" / "summary.json"));
+  EXPECT_EQ(s.at("shard").at("index"), 2);
+  EXPECT_EQ(s.at("shard").at("count"), 3);
+  EXPECT_EQ(slurp(d.path() / "o" / "runs.csv").substr(0, 2), "id");
+  EXPECT_NE(slurp(d.path() / "o" / "runs.csv").find("\n1,0.6,pass"), std::string::npos);
+  const auto bad = run_command("SLURM_ARRAY_TASK_ID=7 SLURM_ARRAY_TASK_COUNT=3 " +
+                               sweep_in(d, "--out " + (d.path() / "p").string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("SLURM_ARRAY_TASK_ID: '7' is not a whole number from 0 to 2"),
+            std::string::npos)
+      << bad.err;
+}
+
+TEST(Sweep, InterruptedLeavesNoFolder) {
+  test::TempDir d;
+  d.file(
+      "s.json",
+      R"({"name": "long", "scenario": "walk", "vary": {"scenario.mu": {"linspace": [0.5, 0.8, 400]}}})");
+  const auto r =
+      run_command("timeout --preserve-status -s INT 1 " + kExe + " sweep " +
+                  (d.path() / "s.json").string() + " --jobs 1 --out " + (d.path() / "o").string());
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_EQ(r.err, "biped9: sweep: interrupted; nothing written\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
+}
+
+}  // namespace
+}  // namespace biped9
