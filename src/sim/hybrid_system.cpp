@@ -8,6 +8,13 @@ model::Vector3 foot_pose(const model::Data& d, int leg) {
   return {d.leg[leg].toe.p.x(), d.leg[leg].toe.p.y(), d.leg[leg].theta[2]};
 }
 
+model::Vector2 push_force(const std::vector<Push>& pushes, double t) {
+  model::Vector2 f = model::Vector2::Zero();
+  for (const Push& p : pushes)
+    if (t >= p.t && t < p.t + p.duration) f += p.force;
+  return f;
+}
+
 void HybridSystem::eval(double t, const State& x, Eval& e) const {
   model::compute_terms(robot_, Eigen::Map<const model::VectorQ>(x.data()),
                        Eigen::Map<const model::VectorQ>(x.data() + model::kNq), e.d);
@@ -23,7 +30,13 @@ void HybridSystem::eval(double t, const State& x, Eval& e) const {
     e.drift = std::max(e.drift, err.head<2>().norm());
   }
   e.u = ctl_ ? ctl_->control(t, e.d, gamma) : ControlOutput{};
-  e.fd = model::forward_dynamics_contact(e.d, model::actuation(e.u.tau), contacts, gamma);
+  model::VectorQ tau = model::actuation(e.u.tau);
+  // A push f on the torso's CoM: J_cm^T f = (f, (R(ψ_v) r_cv) × f, 0).
+  e.push = push_force(s_.pushes, t);
+  const model::Vector2 r = e.d.torso_cm - e.d.q.head<2>();
+  tau.head<2>() += e.push;
+  tau(2) += r.x() * e.push.y() - r.y() * e.push.x();
+  e.fd = model::forward_dynamics_contact(e.d, tau, contacts, gamma);
 }
 
 void HybridSystem::rhs(const State& x, State& dx, double t) const {
@@ -46,6 +59,7 @@ Sample HybridSystem::sample(double t, const Eval& e) const {
   s.hip_ref = e.u.hip_ref;
   s.e_track = e.u.e_track;
   s.drift = e.drift;
+  s.push = e.push;
   for (int j = 0; j < model::kNlegs; ++j) {
     s.ankle[j] = e.d.leg[j].r_joint[2];
     s.toe[j] = e.d.leg[j].toe.p;

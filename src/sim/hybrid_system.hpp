@@ -1,6 +1,7 @@
 // The simulator's right-hand side in one contact phase: the state x = (q, q̇), the held feet
 // and their anchors, the controller, and ẋ = (q̇, q̈) with q̈ from the KKT system of (49) under
-// Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor) of the held feet.
+// Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor) of the held feet; the pushes
+// add J_cm^T f to the actuation (sim::Push).
 #pragma once
 
 #include <array>
@@ -27,6 +28,7 @@ class HybridSystem {
     ControlOutput u;
     model::ContactDynamics fd;
     double drift = 0;  // largest distance of a held toe from its anchor, m
+    model::Vector2 push = model::Vector2::Zero();  // the pushes' force on the torso's CoM, N
   };
   void eval(double t, const State& x, Eval& e) const;
   void rhs(const State& x, State& dx, double t) const;

@@ -185,6 +185,20 @@ JsonFields JsonFields::child(const std::string& key) const {
   return JsonFields(v, file_, path_.empty() ? key : path_ + "." + key);
 }
 
+const nlohmann::json& JsonFields::array(const std::string& key, std::size_t max) const {
+  const nlohmann::json& v = at(key);
+  if (!v.is_array() || v.size() > max)
+    fail(key, "must be an array of at most " + std::to_string(max) + " elements");
+  return v;
+}
+
+JsonFields JsonFields::element(const std::string& key, std::size_t i) const {
+  const std::string name = key + "[" + std::to_string(i) + "]";
+  const nlohmann::json& v = array(key, std::size_t(-1)).at(i);
+  if (!v.is_object()) fail(name, "must be an object");
+  return JsonFields(v, file_, path_.empty() ? name : path_ + "." + name);
+}
+
 void JsonFields::reject_unknown() const {
   for (auto it = object_.begin(); it != object_.end(); ++it)
     if (!read_.count(it.key())) fail(it.key(), "unknown key");

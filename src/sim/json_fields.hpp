@@ -38,6 +38,10 @@ class JsonFields {
   // A fixed-size array of finite numbers.
   Eigen::VectorXd vector(const std::string& key, int size) const;
   JsonFields child(const std::string& key) const;
+  // An array of at most MAX elements, each read by the caller (with element(key, i)).
+  const nlohmann::json& array(const std::string& key, std::size_t max) const;
+  // Element I of the array KEY as an object, its fields named "key[i].field".
+  JsonFields element(const std::string& key, std::size_t i) const;
 
   // Throws for the first key of the object that no accessor has read.
   void reject_unknown() const;

@@ -34,7 +34,7 @@ std::vector<std::string> csv_columns(const ScenarioRun& run) {
           "tau5",   "tau6",    "fx1",     "fy1",    "n1",       "fx2",       "fy2",      "n2",
           "com_x",  "com_y",   "com_xd",  "com_yd", "kinetic",  "potential", "L_com",    "x_ref",
           "y_ref",  "psi_ref", "e_track", "drift",  "ankle1_x", "ankle1_y",  "ankle2_x", "ankle2_y",
-          "toe1_x", "toe1_y",  "toe2_x",  "toe2_y"};
+          "toe1_x", "toe1_y",  "toe2_x",  "toe2_y", "push_fx",  "push_fy"};
 }
 
 namespace {
@@ -73,6 +73,8 @@ void for_each_row(const ScenarioRun& run, F&& row) {
       num(x);
     for (int j = 0; j < 2; ++j) num(s.ankle[j].x()), num(s.ankle[j].y());
     for (int j = 0; j < 2; ++j) num(s.toe[j].x()), num(s.toe[j].y());
+    num(s.push.x());
+    num(s.push.y());
     row(line);
   }
 }

@@ -137,6 +137,23 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
   i.reject_unknown();
 }
 
+// "pushes": [{"t", "duration", "force": [fx, fy]}], each within the longest run.
+std::vector<Push> read_pushes(const JsonFields& f) {
+  std::vector<Push> out;
+  if (!f.has("pushes")) return out;
+  const std::size_t n = f.array("pushes", kMaxPushes).size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonFields p = f.element("pushes", i);
+    Push push;
+    push.t = p.in_range("t", 0.0, kMaxDuration);
+    push.duration = positive_at_most(p, "duration", kMaxDuration);
+    push.force = p.vector("force", 2);
+    p.reject_unknown();
+    out.push_back(push);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string name_problem(const std::string& name) {
@@ -194,14 +211,11 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
       if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
       break;
     case ScenarioKind::step:
-      read_params(f, gait_fields(s));
-      break;
     case ScenarioKind::walk:
-      if (f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
-      read_params(f, gait_fields(s));
-      break;
     case ScenarioKind::jump:
+      if (kind == ScenarioKind::walk && f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
       read_params(f, gait_fields(s));
+      s.settings.pushes = read_pushes(f);
       break;
   }
   f.reject_unknown();

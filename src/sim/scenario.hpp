@@ -19,6 +19,7 @@ constexpr double kMinStepDt = 1e-6;      // s: the integrator's (first) step
 constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
 // A scenario's name names output files (biped9 report's data/NAME.csv, frames/NAME/).
 constexpr std::size_t kMaxNameLength = 64;
+constexpr std::size_t kMaxPushes = 100;  // a gait scenario's pushes
 
 enum class ScenarioKind { torso, flight, step, walk, jump };
 

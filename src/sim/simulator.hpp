@@ -21,6 +21,16 @@
 
 namespace biped9::sim {
 
+// A push (README "Scenario files", `pushes`): FORCE (N, Σ0) on the torso's CoM from t to
+// t + duration (s), entering the dynamics as the generalized force J_cm^T f with
+// J_cm = [I₂, ẑ × R(ψ_v) r_cv, 0] the Jacobian of the torso's CoM (p_cm = (x, y) + R(ψ_v) r_cv).
+struct Push {
+  double t = 0, duration = 0;
+  model::Vector2 force = model::Vector2::Zero();
+};
+// The sum of the pushes acting at t (t ≤ time < t + duration), N.
+model::Vector2 push_force(const std::vector<Push>& pushes, double t);
+
 struct SimSettings {
   IntegratorSettings integrator;
   double output_dt = 1e-3;       // s between output samples
@@ -29,6 +39,7 @@ struct SimSettings {
   double torque_limit = 5000.0;  // N·m: a controller asking for more has saturated
   double min_knee_sine = 1e-3;   // |sin q_knee| below this: the leg is singular
   double state_limit = 1e6;      // m, rad, m/s, rad/s: a state coordinate beyond it has diverged
+  std::vector<Push> pushes;      // on the torso's CoM (gaits)
   std::function<void(double t, double t_end)> progress;  // called about every 0.1 s of sim time
 };
 
@@ -41,8 +52,9 @@ struct Sample {
   model::VectorC F_c;  // toe wrenches from the KKT system, zero for free feet
   model::Energetics e;
   model::Vector3 hip_ref;
-  double e_track;  // controller's tracking error, m
-  double drift;    // largest distance of a held toe from its anchor, m
+  double e_track;       // controller's tracking error, m
+  double drift;         // largest distance of a held toe from its anchor, m
+  model::Vector2 push;  // the pushes' force on the torso's CoM, N, Σ0
   std::array<model::Vector2, 2> ankle, toe;
 };
 
