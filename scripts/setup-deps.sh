@@ -10,7 +10,7 @@ packages=(
   libbox2d-dev libosmesa6-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils)
+  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel)
 fi
 
 missing=()

@@ -32,3 +32,10 @@ target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_js
                       PNG::PNG PkgConfig::WEBPDEMUX GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      PROPERTIES FIXTURES_REQUIRED report_default)
+
+# Sweeps on a real scheduler: GNU parallel running shards, then merge and a byte comparison
+# (skipped without GNU parallel).
+add_test(NAME sweep_gnu_parallel
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/schedulers/gnu_parallel.sh $<TARGET_FILE:biped9>
+                 ${PROJECT_SOURCE_DIR}/tests/schedulers/steps.json)
+set_tests_properties(sweep_gnu_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
