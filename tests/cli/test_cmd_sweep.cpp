@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -169,6 +170,30 @@ TEST(Sweep, AnUnreachableVariantIsRefusedByName) {
       << csv;
   EXPECT_NE(slurp(d.path() / "o" / "junit.xml").find("<skipped message=\"variants/1/scenario.json"),
             std::string::npos);
+}
+
+// --box2d: the comparison's five metrics as columns, measured (the step's comparison passes its
+// thresholds: CoM within 1 mm, angles within 0.01 rad).
+TEST(Sweep, Box2dAddsTheComparisonsMetrics) {
+  test::TempDir d;
+  d.file("s.json",
+         R"({"name": "b2", "scenario": "step", "vary": {"scenario.mu": {"values": [0.8]}}})");
+  const auto r = run_command(sweep_in(d, "--box2d --out " + (d.path() / "o").string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::istringstream csv(slurp(d.path() / "o" / "runs.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header.substr(header.find(",box2d_")),
+            ",box2d_com_position_max_m,box2d_angle_max_rad,box2d_wrench_force_rms_N,"
+            "box2d_wrench_moment_rms_Nm,box2d_joint_drift_max_m");
+  std::vector<double> cells;
+  std::istringstream cols(row.substr(row.find("\"\",") + 3));
+  for (std::string cell; std::getline(cols, cell, ',');) cells.push_back(std::stod(cell));
+  ASSERT_EQ(cells.size(), 6u + 5u);
+  EXPECT_GT(cells[6], 0.0);
+  EXPECT_LT(cells[6], 1e-3);
+  EXPECT_LT(cells[7], 0.01);
 }
 
 TEST(Sweep, BadInputIsOneLineAndWritesNothing) {
