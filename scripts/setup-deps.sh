@@ -13,7 +13,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils)
+  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel)
 fi
 
 missing=()

@@ -1,7 +1,7 @@
 find_package(PNG REQUIRED)
 add_executable(biped9_cli_tests test_cmd_model.cpp test_cmd_simulate.cpp test_cmd_compare.cpp test_cmd_render.cpp
                                 test_reproducible.cpp test_cmd_report.cpp test_bad_input.cpp
-                                test_help.cpp)
+                                test_help.cpp test_cmd_sweep.cpp)
 target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # junit.xml is validated with xmllint against this schema when it is given (the tests are
 # skipped otherwise): junit-10.xsd of Jenkins' xUnit plugin, github.com/jenkinsci/xunit-plugin,
@@ -53,3 +53,10 @@ target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_js
                       PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main biped9_warnings)
 gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      PROPERTIES FIXTURES_REQUIRED report_default)
+
+# Sweeps on a real scheduler: GNU parallel running shards, then merge and a byte comparison
+# (skipped without GNU parallel).
+add_test(NAME sweep_gnu_parallel
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/schedulers/gnu_parallel.sh $<TARGET_FILE:biped9>
+                 ${PROJECT_SOURCE_DIR}/tests/schedulers/steps.json)
+set_tests_properties(sweep_gnu_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
