@@ -132,15 +132,15 @@ TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
   const sim::Ground stair({model::Vector2(-2, 0), model::Vector2(0.5, 0), model::Vector2(0.5, 0.3),
                            model::Vector2(3, 0.3)});
   const model::VectorQ q = pose();  // hip at x = 0.3
-  const render::Camera cam = render::follow_camera(kWidth, kHeight, q(0), stair);
+  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0), stair);
   EXPECT_NEAR(cam.base_y, 0.3 * (1.3 - 0.5) / 2.0, 1e-15);  // 0.8 m of the 2 m at 0.3 m
   const model::Robot robot = model::Robot::table2();
-  render::Renderer renderer(kWidth, kHeight);
+  render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::FrameInput in;
   in.robot = &robot;
   in.ground = &stair;
   in.sample.q = q;
-  render::draw_frame(renderer.painter(), kWidth, kHeight, in);
+  render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);
   render::Image image;
   renderer.render(render::kFrameBackground, image);
   // 0.1 m right of the riser, 0.05 m under the upper tread: filled; 0.05 m above the lower
@@ -151,7 +151,7 @@ TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
   EXPECT_EQ(pixel_at(image, cam.to_pixels({-1.3, 0.05})), rgb_of(render::kFrameBackground));
   EXPECT_EQ(pixel_at(image, cam.to_pixels({-1.3, -0.05})), rgb_of(render::kGroundFill));
   // The flat floor's camera is the one without a ground.
-  EXPECT_EQ(render::follow_camera(kWidth, kHeight, q(0), sim::Ground()).base_y, 0.0);
+  EXPECT_EQ(render::follow_camera(kFrameWidth, kFrameHeight, q(0), sim::Ground()).base_y, 0.0);
 }
 
 }  // namespace
