@@ -62,11 +62,12 @@ CsvTable CsvTable::read(const std::string& file) {
   char buf[1 << 16];
   int n;
   while ((n = gzread(in.get(), buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
-  if (n < 0) {
-    int code = Z_OK;
-    const char* why = gzerror(in.get(), &code);
-    throw InputError(file + ": cannot be read (" + why + ")");
-  }
+  // A gzip stream cut short reads as far as it goes, then reports Z_BUF_ERROR; zlib's message
+  // starts with the path.
+  int code = Z_OK;
+  std::string why = gzerror(in.get(), &code);
+  if (why.starts_with(file + ": ")) why.erase(0, file.size() + 2);
+  if (n < 0 || code != Z_OK) throw InputError(file + ": cannot be read (" + why + ")");
   return parse(text, file);
 }
 
