@@ -135,11 +135,13 @@ void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& 
     return sim::torso_closed_form(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, x.t);
   };
   PlotSpec e;
-  e.title = "Fig. 5: Kirchhoff - Lagrange position difference e_p";
+  e.title = "Fig. 5: Kirchhoff - Lagrange position difference";
   e.x_label = "t (s)";
   e.y_label = "position error (m)";
   e.log_y = true;
-  e.series = {line("e_p = |P_K - P_L|", t, of([](const sim::TorsoSample& x) { return x.e_p; })),
+  e.series = {line("paper's e_p = | |P_K| - |P_L| |", t,
+                   of([](const sim::TorsoSample& x) { return x.e_p_norms; })),
+              line("|P_K - P_L|", t, of([](const sim::TorsoSample& x) { return x.e_p; })),
               line("|P_K - closed form|", t, of([&](const sim::TorsoSample& x) {
                      return (x.q_k.head<2>() - exact(x).head<2>()).norm();
                    })),
@@ -148,7 +150,9 @@ void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& 
                    }))};
   b.add("fig5",
         "The two formulations differ at the integrator's precision (log scale), and both follow "
-        "the closed form: the CoM on a parabola, ψ̇ constant.",
+        "the closed form: the CoM on a parabola, ψ̇ constant. The paper's e_p is the difference "
+        "of the two position norms, | ‖P_K‖ − ‖P_L‖ |, which can vanish while the positions "
+        "differ; ‖P_K − P_L‖ beside it is the distance between them.",
         std::move(e));
 }
 

@@ -39,8 +39,9 @@ std::vector<TorsoSample> simulate_torso(const model::Torso& torso, double gravit
     while (k.t1() < t) k.step(duration);
     while (l.t1() < t) l.step(duration);
     const auto a = k.state_at(t), b = l.state_at(t);
-    TorsoSample s{t, Vector3(a[0], a[1], a[2]), Vector3(b[0], b[1], b[2]), 0.0};
+    TorsoSample s{t, Vector3(a[0], a[1], a[2]), Vector3(b[0], b[1], b[2]), 0.0, 0.0};
     s.e_p = (s.q_k.head<2>() - s.q_l.head<2>()).norm();
+    s.e_p_norms = std::abs(s.q_k.head<2>().norm() - s.q_l.head<2>().norm());
     out.push_back(s);
   }
   return out;

@@ -13,7 +13,8 @@ namespace biped9::sim {
 struct TorsoSample {
   double t;
   model::Vector3 q_k, q_l;  // (x_v, y_v, ψ_v) by Kirchhoff and by Lagrange
-  double e_p;               // |P_1 − P_2|, the position difference (Fig. 5), m
+  double e_p;               // |P_K − P_L|, the norm of the position difference, m
+  double e_p_norms;  // |‖P_K‖ − ‖P_L‖|, the paper's e_p (Fig. 5): a difference of norms, m
 };
 
 // ν0 in Σ_v as the paper gives it; F = 0.

@@ -2,6 +2,7 @@
 // the closed form (the CoM on a parabola, ψ̇ constant), at the CoM and with r_c/v = (0, 0.21).
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 
 #include "scenario_runs.hpp"
@@ -33,6 +34,10 @@ TEST_P(TorsoRun, FormulationsAgreeWithEachOtherAndTheClosedForm) {
     const model::Vector2 hip = cm - r;
     gap = std::max(gap, (x.q_k.head<2>() - x.q_l.head<2>()).norm());
     EXPECT_DOUBLE_EQ(x.e_p, (x.q_k.head<2>() - x.q_l.head<2>()).norm());
+    // The paper's e_p, a difference of norms: never more than the distance (triangle
+    // inequality), but for the rounding of the two norms (each within 2 ulp of ‖P‖ ≈ 28 m).
+    EXPECT_DOUBLE_EQ(x.e_p_norms, std::abs(x.q_k.head<2>().norm() - x.q_l.head<2>().norm()));
+    EXPECT_LE(x.e_p_norms, x.e_p + 4 * DBL_EPSILON * x.q_k.head<2>().norm());
     k = std::max(k, (x.q_k.head<2>() - hip).norm());
     l = std::max(l, (x.q_l.head<2>() - hip).norm());
     spin = std::max({spin, std::abs(x.q_k.z() - psi), std::abs(x.q_l.z() - psi)});
