@@ -35,9 +35,9 @@ class CsvWriter {
 // A whole CSV file in memory.
 class CsvTable {
  public:
-  // Reads FILE, gzipped or not; throws InputError naming the file, the line and the problem (unreadable,
-  // empty, a header without rows, a row with the wrong number of cells, duplicate column
-  // names). A leading UTF-8 byte order mark is skipped. Every message is "FILE: reason",
+  // Reads FILE, gzipped or not; throws InputError naming the file, the line and the problem
+  // (unreadable, empty, a header without rows, a row with the wrong number of cells, duplicate
+  // column names). A leading UTF-8 byte order mark is skipped. Every message is "FILE: reason",
   // "FILE: line N: reason" or "FILE: column 'c': reason", N the line in the file (1-based,
   // blank lines counted).
   static CsvTable read(const std::string& file);
