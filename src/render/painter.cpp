@@ -184,6 +184,19 @@ float Painter::text(Vec2 anchor, std::string_view utf8, const TextStyle& style) 
   return width;
 }
 
+namespace {
+
+// A pixel bound in [0, limit]: clamped as a float first, since the vertices of a far-away pose
+// (a diverged run) lie beyond the range of int.
+int pixel_floor(float v, int limit) {
+  return static_cast<int>(std::floor(std::clamp(v, 0.0f, float(limit))));
+}
+int pixel_ceil(float v, int limit) {
+  return static_cast<int>(std::ceil(std::clamp(v, 0.0f, float(limit))));
+}
+
+}  // namespace
+
 std::vector<PixelRect> touched_regions(const Painter& painter, int width, int height) {
   const int columns = (width + kTileSize - 1) / kTileSize;
   const int rows = (height + kTileSize - 1) / kTileSize;
@@ -201,10 +214,9 @@ std::vector<PixelRect> touched_regions(const Painter& painter, int width, int he
         lo_y = std::max(lo_y, batch.clip->y);
         hi_y = std::min(hi_y, batch.clip->bottom());
       }
-      const int x0 = std::max(0, static_cast<int>(std::floor(lo_x)));
-      const int x1 = std::min(width, static_cast<int>(std::ceil(hi_x)));
-      const int y0 = std::max(0, static_cast<int>(std::floor(lo_y)));
-      const int y1 = std::min(height, static_cast<int>(std::ceil(hi_y)));
+      if (!(lo_x <= hi_x && lo_y <= hi_y)) continue;  // empty, or not a number
+      const int x0 = pixel_floor(lo_x, width), x1 = pixel_ceil(hi_x, width);
+      const int y0 = pixel_floor(lo_y, height), y1 = pixel_ceil(hi_y, height);
       if (x1 <= x0 || y1 <= y0) continue;
       for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty)
         for (int tx = x0 / kTileSize; tx <= (x1 - 1) / kTileSize; ++tx)
