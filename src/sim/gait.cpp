@@ -182,6 +182,7 @@ GaitPhase single_support(const model::Robot& robot, const Ground& ground, int st
   ph.touchdown_speed = touchdown_speed;
   ph.touchdown_pitch_rate = touchdown_speed / foot_length(robot, swing);
   ph.swing_x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0});
+  ph.swing_rise = Quintic(T, {ph.swing_from.ankle.y(), 0, 0}, {ph.swing_to.ankle.y(), 0, 0});
   ph.swing_pitch = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0});
   return ph;
 }
@@ -211,7 +212,7 @@ FootRef swing_reference(const GaitPhase& ph, double tau) {
   // The clearance profile over the min-jerk rise (or fall) from one foothold's height to the
   // next, with its derivatives.
   Ref y = swing_height(tau, T, ph.clearance);
-  const Ref rise = Quintic(T, {ph.swing_from.ankle.y(), 0, 0}, {ph.swing_to.ankle.y(), 0, 0})(tau);
+  const Ref rise = ph.swing_rise(tau);
   y = {y.p + rise.p, y.v + rise.v, y.a + rise.a};
   const Ref b = ph.swing_pitch(tau), slap = toe_slap(tau, T, ph.touchdown_pitch_rate);
   return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a),

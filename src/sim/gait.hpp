@@ -48,14 +48,15 @@ struct GaitPhase {
   // Planned pose of each foot held in this phase (and of the swing foot at entry).
   std::array<FootPose, model::kNlegs> feet;
 
-  // Single support: the swing foot's ankle path (x and pitch as quintics between the poses).
+  // Single support: the swing foot's ankle path (x, the change of height and pitch as quintics
+  // between the poses, made once with the phase).
   // It lands heel first: the ankle comes to rest on the ground at `duration` while the foot
   // turns flat about it, its toe meeting the ground at `touchdown_speed` (m/s), so the impact
   // stops only the foot's own rotation (README "Impacts").
   FootPose swing_from, swing_to;
   double clearance = 0.0, touchdown_speed = 0.0;
   double touchdown_pitch_rate = 0.0;  // ω_td = touchdown_speed / L3, rad/s
-  Quintic swing_x, swing_pitch;
+  Quintic swing_x, swing_rise, swing_pitch;
 
   // Double support: the feet let go at the end (PhaseEnd::release); their share of the load is
   // capped by 1 − smooth_step(τ, duration) so that they are unloaded by then.
