@@ -21,8 +21,16 @@ target_link_libraries(biped9_cli_tests PRIVATE biped9_model biped9_sim
                       nlohmann_json::nlohmann_json PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB
                       GTest::gtest_main biped9_warnings)
 add_dependencies(biped9_cli_tests biped9)
-# The commands that draw (render, plot, report) under each OpenGL backend.
-biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
+# The commands that draw (render, plot, report) under each OpenGL backend. Sanitized builds run
+# only render and plot again (the backends' own code); the reports under the second backend,
+# which repeat the same code with the same pixels, run in release builds.
+if(BIPED9_SANITIZE)
+  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:ReproducibleRender*")
+  set(report_backends "")
+else()
+  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
+  set(report_backends ${BIPED9_GL_OTHER_BACKENDS})
+endif()
 
 # The default report, written once (every built-in scenario, small frames) by the fixture
 # report_default, read by biped9_report_default_tests: summary/JUnit agreement, links, and
@@ -33,7 +41,7 @@ add_test(NAME report_default COMMAND biped9 report --out ${default_report} ${def
 set_tests_properties(report_default PROPERTIES FIXTURES_SETUP report_default TIMEOUT 900 COST 500)
 # The same report under each other OpenGL backend: the same bytes (frames, animations, plots,
 # CSV, JSON), but for the pages that carry the time of writing.
-foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
+foreach(backend IN LISTS report_backends)
   add_test(NAME report_default.${backend}
            COMMAND biped9 report --out ${default_report}-${backend} ${default_report_size})
   set_tests_properties(report_default.${backend} PROPERTIES ENVIRONMENT BIPED9_GL=${backend}

@@ -255,32 +255,47 @@ TEST(GaitCompare, WalkTouchdownsDeliverTheModelsImpulse) {
 // Longer walks and other timings, which put the transitions anywhere relative to the Box2D steps
 // (each touchdown a little further from a sample time, or between two steps), meet the default
 // walk's thresholds, every step of h.
-TEST(GaitCompare, WalksOfOtherLengthsAndTimingsMeetTheirThresholds) {
-  for (const char* text :
-       {R"({"kind": "walk", "steps": 7})", R"({"kind": "walk", "steps": 8})",
-        R"({"kind": "walk", "steps": 20})", R"({"kind": "walk", "step_length": 0.2})",
-        R"({"kind": "walk", "single_support": 0.4})",
-        R"({"kind": "walk", "single_support": 0.40037, "double_support": 0.10013})"}) {
-    const GaitComparison g = gait_comparison(kRobot, sim::load_scenario_text(text, "walk.json"));
-    ASSERT_TRUE(g.run.failure.empty()) << text << g.run.failure;
-    const Comparison c = run_gait(g);
-    const Thresholds goal = default_thresholds(kRobot);
-    EXPECT_LE(metric(c, "com_position_max").value, goal.com_position) << text;
-    EXPECT_LE(metric(c, "angle_max").value, goal.angle) << text;
-    EXPECT_LE(metric(c, "wrench_force_rms").value, goal.wrench_force_rms) << text;
-    EXPECT_LE(metric(c, "wrench_moment_rms").value, goal.wrench_moment_rms) << text;
-    EXPECT_LE(metric(c, "joint_drift_max").value, goal.joint_drift) << text;
-    EXPECT_GT(metric(c, "wrench_force_rms").samples, 1000) << text;
-    EXPECT_TRUE(c.pass()) << text;
-    // However far the walk goes (Box2D's origin follows the robot; with float32 positions in Σ0
-    // the 20-step walk's CoM gap was 2.3e-4 m): all of them measure 1e-5 to 3.1e-5 m.
-    EXPECT_LT(metric(c, "com_position_max").value, 5e-5) << text;
-    EXPECT_EQ(c.ragdoll_steps, 20 * (long(c.rows.size()) - 1)) << text;
-    EXPECT_LE(c.max_switch_shift, 0.5 * c.time_step) << text;
-    for (const WeldTransient& w : c.welds)
-      EXPECT_LT(std::abs(w.first_step_fy), 1e5) << text << " weld at " << w.t;
-  }
+struct OtherWalk {
+  const char* name;  // the test's name
+  const char* text;  // the scenario file
+};
+
+class OtherWalks : public ::testing::TestWithParam<OtherWalk> {};
+
+TEST_P(OtherWalks, MeetTheDefaultWalksThresholds) {
+  const GaitComparison g =
+      gait_comparison(kRobot, sim::load_scenario_text(GetParam().text, "walk.json"));
+  ASSERT_TRUE(g.run.failure.empty()) << g.run.failure;
+  const Comparison c = run_gait(g);
+  const Thresholds goal = default_thresholds(kRobot);
+  EXPECT_LE(metric(c, "com_position_max").value, goal.com_position);
+  EXPECT_LE(metric(c, "angle_max").value, goal.angle);
+  EXPECT_LE(metric(c, "wrench_force_rms").value, goal.wrench_force_rms);
+  EXPECT_LE(metric(c, "wrench_moment_rms").value, goal.wrench_moment_rms);
+  EXPECT_LE(metric(c, "joint_drift_max").value, goal.joint_drift);
+  EXPECT_GT(metric(c, "wrench_force_rms").samples, 1000);
+  EXPECT_TRUE(c.pass());
+  // However far the walk goes (Box2D's origin follows the robot; with float32 positions in Σ0
+  // the 20-step walk's CoM gap was 2.3e-4 m): all of them measure 1e-5 to 3.1e-5 m.
+  EXPECT_LT(metric(c, "com_position_max").value, 5e-5);
+  EXPECT_EQ(c.ragdoll_steps, 20 * (long(c.rows.size()) - 1));
+  EXPECT_LE(c.max_switch_shift, 0.5 * c.time_step);
+  for (const WeldTransient& w : c.welds)
+    EXPECT_LT(std::abs(w.first_step_fy), 1e5) << "weld at " << w.t;
 }
+
+// One test per walk, so that ctest runs them side by side.
+INSTANTIATE_TEST_SUITE_P(
+    GaitCompare, OtherWalks,
+    ::testing::Values(
+        OtherWalk{"steps7", R"({"kind": "walk", "steps": 7})"},
+        OtherWalk{"steps8", R"({"kind": "walk", "steps": 8})"},
+        OtherWalk{"steps20", R"({"kind": "walk", "steps": 20})"},
+        OtherWalk{"short_steps", R"({"kind": "walk", "step_length": 0.2})"},
+        OtherWalk{"longer_single_support", R"({"kind": "walk", "single_support": 0.4})"},
+        OtherWalk{"off_grid_timing",
+                  R"({"kind": "walk", "single_support": 0.40037, "double_support": 0.10013})"}),
+    [](const ::testing::TestParamInfo<OtherWalk>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace biped9::ragdoll
