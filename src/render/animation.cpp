@@ -20,6 +20,7 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -238,8 +239,19 @@ std::string frame_name(std::size_t k, StillFormat format) {
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times) {
-  AnimationWriter writer(output, options.fps);
   Renderer renderer(options.width, options.height);
+  return render_animation(renderer, robot, main, ghost, options, output, times);
+}
+
+std::size_t render_animation(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
+                             const Trajectory* ghost, const AnimationOptions& options,
+                             const AnimationOutput& output, AnimationTimes* times) {
+  if (renderer.width() != options.width || renderer.height() != options.height)
+    throw std::invalid_argument(
+        "render_animation: the renderer is " + std::to_string(renderer.width()) + "×" +
+        std::to_string(renderer.height()) + ", the frames " + std::to_string(options.width) + "×" +
+        std::to_string(options.height));
+  AnimationWriter writer(output, options.fps);
   const std::vector<Footprint> prints = footprints(robot, main);
   const std::size_t n = frame_count(main.t_end() - main.t_begin(), options.fps);
   for (std::size_t k = 0; k < n; ++k) {

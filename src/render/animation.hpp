@@ -8,6 +8,7 @@
 
 #include "model/robot.hpp"
 #include "render/image.hpp"
+#include "render/renderer.hpp"
 #include "render/trajectory.hpp"
 #include "sim/ground.hpp"
 
@@ -79,6 +80,11 @@ class AnimationWriter {
 // returns the number of frames, its times added to `times` when not null. Throws InputError when
 // an output cannot be created or written.
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
+                             const Trajectory* ghost, const AnimationOptions& options,
+                             const AnimationOutput& output, AnimationTimes* times = nullptr);
+// The same on `renderer`, which must be options.width × options.height (else
+// std::invalid_argument), so that a caller drawing several animations makes one renderer.
+std::size_t render_animation(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);
 

@@ -162,6 +162,11 @@ void Renderer::render(Color background, Image& out) {
   gl.glBindFramebuffer(GL_FRAMEBUFFER, o.msaa_fbo);
   gl.glViewport(0, 0, width_, height_);
   clear_background(background);
+  // The stencil too, whole: cleared only inside each single-coverage batch's scissor, samples at
+  // the edge of a clip kept what an earlier drawing left (llvmpipe), and a renderer used again
+  // drew otherwise than a new one.
+  gl.glClearStencil(0);
+  gl.glClear(GL_STENCIL_BUFFER_BIT);
 
   // Upload the recording and any new glyphs.
   const std::vector<Vertex>& vertices = painter_.vertices();

@@ -1,8 +1,9 @@
 // The report's pipeline. Inputs are validated in full before anything runs (a gait's plan is
 // built once to find unreachable references). Scenarios run on two worker threads, costliest
 // first (cost ≈ simulated time, times three with frames of a Box2D ghost); each worker owns its
-// OpenGL contexts (render_animation's and its plots' renderer). The outputs are then written
-// from one ReportData, so index.html, summary.json, junit.xml and summary.md cannot disagree.
+// OpenGL contexts (a renderer for frames and one for plots, kept from scenario to scenario). The
+// outputs are then written from one ReportData, so index.html, summary.json, junit.xml and
+// summary.md cannot disagree.
 #include "report/report.hpp"
 
 #include <algorithm>
@@ -175,31 +176,103 @@ class Progress {
   std::mutex mutex_;
 };
 
+// One worker's stage clocks for a scenario, by name (StageTimes' seconds in kStageNames' order).
+struct Clocks {
+  double &simulation, &box2d, &identities, &frames, &plots, &encoding;
+  explicit Clocks(StageTimes& t)
+      : simulation(t.seconds[0]),
+        box2d(t.seconds[1]),
+        identities(t.seconds[2]),
+        frames(t.seconds[3]),
+        plots(t.seconds[4]),
+        encoding(t.seconds[5]) {}
+};
+
 struct Worker {
   const Plan& plan;
   const ReportOptions& options;
   const fs::path& root;
   Progress& progress;
   int id;
+  // Made on first use and kept for every scenario of this worker: a new renderer costs about
+  // 90 ms of CPU (an OpenGL context, shaders compiled by LLVM), a frame about 3.5 ms; a renderer
+  // used again draws what a new one draws (tests/report/test_shared_renderer.cpp).
+  std::optional<render::Renderer> frame_renderer, plot_renderer;
 
+  // The scenario's section of the report; its stages' wall time into `times`.
+  ScenarioReport run(const Job& job, StageTimes& times) {
+    const sim::Scenario& s = job.scenario;
+    Clocks clocks(times);
+    times.scenario = s.name;
+    ScenarioReport r;
+    r.name = s.name;
+    r.kind = kind_name(s.kind);
+    r.source = job.source;
+    stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
+    const ScenarioRuns runs = run_with_box2d(s, plan.robot);
+    clocks.simulation += runs.simulation_seconds;
+    clocks.box2d += runs.box2d_seconds;
+    stage(s.name + ": checks");
+    check(s, runs.run, r, clocks);
+    r.csv = "data/" + s.name + ".csv.gz";
+    const std::string csv = write_csv(r.csv, sim::csv_text(runs.run), clocks);
+
+    stage(s.name + ": frames");
+    render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
+    render::AnimationTimes pipeline;  // into clocks.frames and clocks.encoding at the end
+    std::optional<render::Trajectory> trajectory;
+    if (s.kind == sim::ScenarioKind::torso) {
+      r.player = torso_player(s, runs.run, animation, pipeline);
+    } else if (!runs.run.sim.samples.empty()) {
+      trajectory = read_trajectory(csv, r.csv, clocks);
+      r.player = animate(s.name, *trajectory, nullptr, animation, pipeline);
+    }
+    stage(s.name + ": plots");
+    r.figures = plots(s.name, scenario_figures(runs.run, plan.robot), clocks);
+    if (runs.box2d) {
+      stage(s.name + ": Box2D frames");
+      r.box2d = box2d_section(s.name, *runs.box2d, trajectory ? &*trajectory : nullptr, animation,
+                              pipeline, clocks);
+      r.checks.insert(r.checks.end(), r.box2d->checks.begin(), r.box2d->checks.end());
+    }
+    clocks.frames += pipeline.render_seconds;
+    clocks.encoding += pipeline.encode_seconds;
+    return r;
+  }
+
+ private:
   void stage(const std::string& status) {
     if (options.cancel && options.cancel->load()) throw Cancelled();
     progress.set(id, status);
   }
 
-  // Each plot rendered (its time into `plot_time`) and written as a PNG (into `encoding`).
-  std::vector<Figure> plots(render::Renderer& renderer, const std::string& name,
-                            const std::vector<FigureSpec>& specs, double& plot_time,
-                            double& encoding) {
-    std::vector<Figure> out;
-    render::Image image;
-    for (const FigureSpec& f : specs) {
-      const std::string file = "plots/" + name + "_" + f.slug + ".png";
-      timed(plot_time, [&] { render::render_plot(renderer, f.plot, image); });
-      timed(encoding, [&] { render::write_png(image, (root / file).string()); });
-      out.push_back({file, f.plot.title, f.caption});
-    }
-    return out;
+  // The physics checks, and the model's identities along a multibody run; the run's duration,
+  // failure and transitions.
+  void check(const sim::Scenario& s, const sim::ScenarioRun& run, ScenarioReport& r,
+             Clocks& clocks) {
+    const bool torso = s.kind == sim::ScenarioKind::torso;
+    r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
+    r.failure = run.sim.failure;
+    r.transitions = sim::transition_log(run.sim);
+    r.checks = timed(clocks.simulation,
+                     [&] { return in_group(kPhysicsGroup, sim::physics_checks(run, plan.robot)); });
+    if (torso) return;
+    const auto ids = timed(clocks.identities, [&] {
+      return in_group(kIdentityGroup, model_identity_checks(plan.robot, run.sim.samples));
+    });
+    r.checks.insert(r.checks.end(), ids.begin(), ids.end());
+  }
+
+  // TEXT gzipped into FILE (relative to the report); TEXT is returned.
+  std::string write_csv(const std::string& file, std::string text, Clocks& clocks) {
+    timed(clocks.encoding, [&] { write_gzip(root / file, text); });
+    return text;
+  }
+
+  render::Trajectory read_trajectory(const std::string& csv, const std::string& file,
+                                     Clocks& clocks) {
+    return timed(clocks.frames,
+                 [&] { return render::Trajectory::from_table(sim::CsvTable::parse(csv, file)); });
   }
 
   // The frames of `name` (frames/NAME/) and the same frames as one WebP (animations/NAME.webp).
@@ -211,101 +284,59 @@ struct Worker {
     return {(root / p.dir).string(), (root / p.animation).string(), kFrameFormat};
   }
 
-  // The scenario's section of the report; its stages' wall time into `times`.
-  ScenarioReport run(const Job& job, StageTimes& times) {
-    const sim::Scenario& s = job.scenario;
-    double& simulation = times.seconds[0];
-    double& box2d = times.seconds[1];
-    double& identities = times.seconds[2];
-    double& frame_time = times.seconds[3];
-    double& plot_time = times.seconds[4];
-    double& encoding = times.seconds[5];
-    times.scenario = s.name;
-    ScenarioReport r;
-    r.name = s.name;
-    r.kind = kind_name(s.kind);
-    r.source = job.source;
-    stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
-    const ScenarioRuns runs = run_with_box2d(s, plan.robot);
-    simulation += runs.simulation_seconds;
-    box2d += runs.box2d_seconds;
-    const sim::ScenarioRun& run = runs.run;
-    const bool torso = s.kind == sim::ScenarioKind::torso;
-    r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
-    r.failure = run.sim.failure;
-    r.transitions = sim::transition_log(run.sim);
+  Player torso_player(const sim::Scenario& s, const sim::ScenarioRun& run,
+                      const render::AnimationOptions& animation, render::AnimationTimes& pipeline) {
+    Player p = player(s.name);
+    p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
+    return p;
+  }
 
-    stage(s.name + ": checks");
-    r.checks = timed(simulation,
-                     [&] { return in_group(kPhysicsGroup, sim::physics_checks(run, plan.robot)); });
-    if (!torso) {
-      const auto ids = timed(identities, [&] {
-        return in_group(kIdentityGroup, model_identity_checks(plan.robot, run.sim.samples));
-      });
-      r.checks.insert(r.checks.end(), ids.begin(), ids.end());
+  // The robot's frames, with `ghost` drawn behind it when given, on the worker's frame renderer.
+  Player animate(const std::string& name, const render::Trajectory& main,
+                 const render::Trajectory* ghost, const render::AnimationOptions& animation,
+                 render::AnimationTimes& pipeline) {
+    if (!frame_renderer) frame_renderer.emplace(options.width, options.height);
+    Player p = player(name);
+    p.frames = render::render_animation(*frame_renderer, plan.robot, main, ghost, animation,
+                                        output_of(p), &pipeline);
+    return p;
+  }
+
+  // Each plot rendered on the worker's plot renderer and written as a PNG.
+  std::vector<Figure> plots(const std::string& name, const std::vector<FigureSpec>& specs,
+                            Clocks& clocks) {
+    if (!plot_renderer)
+      timed(clocks.plots, [&] { plot_renderer.emplace(kPlotWidth, kPlotHeight); });
+    std::vector<Figure> out;
+    render::Image image;
+    for (const FigureSpec& f : specs) {
+      const std::string file = "plots/" + name + "_" + f.slug + ".png";
+      timed(clocks.plots, [&] { render::render_plot(*plot_renderer, f.plot, image); });
+      timed(clocks.encoding, [&] { render::write_png(image, (root / file).string()); });
+      out.push_back({file, f.plot.title, f.caption});
     }
+    return out;
+  }
 
-    r.csv = "data/" + s.name + ".csv.gz";
-    const std::string csv = timed(encoding, [&] {
-      std::string text = sim::csv_text(run);
-      write_gzip(root / r.csv, text);
-      return text;
-    });
-
-    stage(s.name + ": frames");
-    render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
-    render::AnimationTimes pipeline;  // into frame_time and encoding at the end
-    std::optional<render::Trajectory> trajectory;
-    if (torso) {
-      Player p = player(s.name);
-      p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
-      r.player = p;
-    } else if (!run.sim.samples.empty()) {
-      trajectory = timed(frame_time, [&] {
-        return render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
-      });
-      Player p = player(s.name);
-      p.frames = render::render_animation(plan.robot, *trajectory, nullptr, animation, output_of(p),
-                                          &pipeline);
-      r.player = p;
+  // The Box2D side: its checks, CSV, the frames with the ragdoll as a ghost over `trajectory`
+  // (when the robot's frames were drawn) and its figures, when it was compared.
+  Box2dSection box2d_section(const std::string& name, const Box2dRun& run,
+                             const render::Trajectory* trajectory,
+                             render::AnimationOptions animation, render::AnimationTimes& pipeline,
+                             Clocks& clocks) {
+    Box2dSection b;
+    b.settings = run.settings;
+    b.checks = timed(clocks.box2d, [&] { return box2d_checks(run); });
+    b.csv = "data/" + name + "_box2d.csv.gz";
+    const std::string ghost_csv = write_csv(b.csv, ragdoll_csv_text(run.comparison), clocks);
+    if (!run.not_applicable.empty()) return b;  // no rows to draw
+    if (trajectory) {
+      const render::Trajectory ghost = read_trajectory(ghost_csv, b.csv, clocks);
+      animation.ghost_label = "Box2D ragdoll";
+      b.player = animate(name + "_box2d", *trajectory, &ghost, animation, pipeline);
     }
-
-    stage(s.name + ": plots");
-    std::optional<render::Renderer> renderer;
-    timed(plot_time, [&] { renderer.emplace(kPlotWidth, kPlotHeight); });
-    r.figures = plots(*renderer, s.name, scenario_figures(run, plan.robot), plot_time, encoding);
-
-    if (runs.box2d) {
-      stage(s.name + ": Box2D frames");
-      Box2dSection b;
-      b.settings = runs.box2d->settings;
-      b.checks = timed(box2d, [&] { return box2d_checks(*runs.box2d); });
-      r.checks.insert(r.checks.end(), b.checks.begin(), b.checks.end());
-      b.csv = "data/" + s.name + "_box2d.csv.gz";
-      const std::string ghost_csv = timed(encoding, [&] {
-        std::string text = ragdoll_csv_text(runs.box2d->comparison);
-        write_gzip(root / b.csv, text);
-        return text;
-      });
-      const bool compared = runs.box2d->not_applicable.empty();  // else no rows to draw
-      if (trajectory && compared) {
-        const render::Trajectory ghost = timed(frame_time, [&] {
-          return render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
-        });
-        animation.ghost_label = "Box2D ragdoll";
-        Player p = player(s.name + "_box2d");
-        p.frames = render::render_animation(plan.robot, *trajectory, &ghost, animation,
-                                            output_of(p), &pipeline);
-        b.player = p;
-      }
-      if (compared)
-        b.figures =
-            plots(*renderer, s.name, box2d_figures(runs.box2d->comparison), plot_time, encoding);
-      r.box2d = std::move(b);
-    }
-    frame_time += pipeline.render_seconds;
-    encoding += pipeline.encode_seconds;
-    return r;
+    b.figures = plots(name, box2d_figures(run.comparison), clocks);
+    return b;
   }
 };
 
@@ -324,7 +355,7 @@ std::vector<ScenarioReport> run_jobs(const Plan& plan, const ReportOptions& opti
   std::atomic<bool> failed = false;
   Progress progress(options.progress, plan.jobs.size());
   const auto work = [&](int id) {
-    Worker worker{plan, options, root, progress, id};
+    Worker worker{plan, options, root, progress, id, std::nullopt, std::nullopt};
     for (std::size_t k; !failed && (k = next++) < order.size();) {
       const std::size_t i = order[k];
       try {
