@@ -17,7 +17,6 @@ namespace biped9::render {
 namespace {
 
 constexpr double kForceScale = 0.55;  // arrow length per body weight, m
-constexpr Color kGroundLine = Color::rgb8(0x5a, 0x56, 0x4e);
 constexpr Color kMuted = Color::rgb8(0x77, 0x74, 0x6d);
 constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
 
@@ -86,12 +85,7 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
 // The profile's corners from the image's left edge to its right, Σ0.
 std::vector<model::Vector2> visible_profile(const Camera& cam, const sim::Ground& ground) {
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;
-  const double x_l = cam.center_x - half_span, x_r = cam.center_x + half_span;
-  std::vector<model::Vector2> out = {{x_l, ground.height(x_l)}};
-  for (const model::Vector2& q : ground.points())
-    if (q.x() > x_l && q.x() < x_r) out.push_back(q);
-  out.emplace_back(x_r, ground.height(x_r));
-  return out;
+  return ground.profile(cam.center_x - half_span, cam.center_x + half_span);
 }
 
 // The ground filled below its profile: a background fill below the lowest visible corner, the

@@ -37,6 +37,7 @@ Camera follow_camera(int width, int height, double hip_x, const sim::Ground& gro
 // The colours of a frame, for drawing and for the tests that read pixels back.
 inline constexpr Color kFrameBackground = Color::rgb8(0xfa, 0xfa, 0xf7);
 inline constexpr Color kGroundFill = Color::rgb8(0xef, 0xec, 0xe6);
+inline constexpr Color kGroundLine = Color::rgb8(0x5a, 0x56, 0x4e);  // its surface, in plots too
 inline constexpr Color kTorsoColor = Color::rgb8(0x3d, 0x42, 0x50);
 inline constexpr std::array<Color, 2> kLegColors = {Color::rgb8(0x2f, 0x6d, 0xb5),
                                                     Color::rgb8(0xe0, 0x7b, 0x22)};

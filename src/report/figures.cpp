@@ -205,8 +205,25 @@ void add_ankle_paths(PlotSpec& p, const std::vector<Sample>& v) {
         column(v, [j](const Sample& s) { return s.ankle[j].y(); }), render::kLegColors[j]));
 }
 
-void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& robot) {
-  const std::vector<double> t = times(v);
+// The ground's surface under the x extent of the plot's series, as the frames draw it; the
+// plot's lowest y.
+double add_ground(PlotSpec& p, const sim::Ground& ground) {
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (const Series& s : p.series)
+    for (double x : s.x) x0 = std::min(x0, x), x1 = std::max(x1, x);
+  Series surface = line("ground", {}, {}, render::kGroundLine);
+  double low = INFINITY;
+  for (const model::Vector2& q : ground.profile(x0, x1)) {
+    surface.x.push_back(q.x());
+    surface.y.push_back(q.y());
+    low = std::min(low, q.y());
+  }
+  p.series.insert(p.series.begin(), std::move(surface));  // under the paths
+  return low;
+}
+
+// Fig. 6: the hip's and ankles' paths over the ground.
+void path_figures(Builder& b, const std::vector<Sample>& v, const sim::Ground& ground) {
   PlotSpec paths;
   paths.title = "Fig. 6a: hip and ankle paths";
   paths.x_label = "x (m)";
@@ -220,20 +237,27 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
   double top = 0;
   for (const Sample& s : v) top = std::max(top, s.q(1));
   add_ankle_paths(paths, v);
-  paths.y_range = render::AxisRange{-0.05, top + 0.15};  // from the ground, hip and ankles to scale
+  const double low = add_ground(paths, ground);
+  paths.y_range = render::AxisRange{low - 0.05, top + 0.15};  // ground, hip and ankles to scale
   b.add("fig6-paths",
-        "The Cartesian paths of the hip and the swing ankle (Sec. IV-B), simulated and planned: "
-        "the controller tracks them by inverse dynamics with PD feedback on their errors.",
+        "The Cartesian paths of the hip and the swing ankle (Sec. IV-B), simulated and planned, "
+        "over the ground: the controller tracks them by inverse dynamics with PD feedback on "
+        "their errors.",
         std::move(paths));
   PlotSpec ankle;
   ankle.title = "Fig. 6b: ankle paths, enlarged";
   ankle.x_label = "x (m)";
   ankle.y_label = "y (m)";
   add_ankle_paths(ankle, v);
-  b.add("fig6-ankles", "The ankles' Cartesian paths: each swings while the other foot stands.",
+  add_ground(ankle, ground);
+  b.add("fig6-ankles",
+        "The ankles' Cartesian paths over the ground: each swings while the other foot stands.",
         std::move(ankle));
-  joints(b, v, "Fig. 7: joint trajectories");
+}
 
+// Fig. 8: the toe wrenches.
+void wrench_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& robot) {
+  const std::vector<double> t = times(v);
   PlotSpec f = time_plot("Fig. 8a: toe forces", "force (N)", v);
   // In each leg's colour, as the frames draw the legs: f_y solid, f_x translucent.
   const char* force_names[4] = {"fx1", "fy1", "fx2", "fy2"};
@@ -258,7 +282,11 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
         "Toe moments n = (p_x - toe_x) f_y: the centre of pressure lies on the foot when n is "
         "between (x_ankle - x_toe) f_y and 0.",
         std::move(n));
+}
 
+// The controller's torques and errors.
+void control_figures(Builder& b, const std::vector<Sample>& v) {
+  const std::vector<double> t = times(v);
   PlotSpec tau = time_plot("Joint torques", "torque (N m)", v);
   for (int k = 0; k < 6; ++k)
     tau.series.push_back(line("tau" + std::to_string(k + 1), t,
@@ -279,6 +307,14 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
         std::move(err));
 }
 
+void gait_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& robot) {
+  const std::vector<Sample>& v = run.sim.samples;
+  path_figures(b, v, run.scenario.ground);
+  joints(b, v, "Fig. 7: joint trajectories");
+  wrench_figures(b, v, robot);
+  control_figures(b, v);
+}
+
 }  // namespace
 
 std::vector<FigureSpec> scenario_figures(const sim::ScenarioRun& run, const model::Robot& robot) {
@@ -289,7 +325,7 @@ std::vector<FigureSpec> scenario_figures(const sim::ScenarioRun& run, const mode
     if (run.scenario.kind == sim::ScenarioKind::flight)
       flight_figures(b, run.sim.samples, robot);
     else
-      gait_figures(b, run.sim.samples, robot);
+      gait_figures(b, run, robot);
   }
   return std::move(b.out);
 }

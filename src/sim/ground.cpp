@@ -59,6 +59,14 @@ GroundSegment Ground::segment_under(double x) const {
   return {*(b - 1), *b};
 }
 
+std::vector<Vector2> Ground::profile(double x0, double x1) const {
+  std::vector<Vector2> out = {{x0, height(x0)}};
+  for (const Vector2& p : points_)
+    if (p.x() > x0 && p.x() < x1) out.push_back(p);
+  out.emplace_back(x1, height(x1));
+  return out;
+}
+
 double Ground::mean_height(double x0, double x1) const {
   if (!(x1 > x0)) return height(x0);
   // The trapezoids between x0, the points inside (x0, x1) and x1.

@@ -52,6 +52,9 @@ class Ground {
   // The mean surface height over [x0, x1] (the integral of height / (x1 − x0)); height(x0)
   // when the interval is empty (x1 ≤ x0 in floating point).
   double mean_height(double x0, double x1) const;
+  // The surface from x0 to x1 as a polyline to draw: (x0, height(x0)), the points strictly
+  // between (a riser as its two points), (x1, height(x1)).
+  std::vector<model::Vector2> profile(double x0, double x1) const;
   // The part of a sole from `heel` to `toe` (Σ0) that the segment under the toe supports, as
   // the interval [s_lo, s_hi] of s in p = toe + s t (s ≤ 0 towards the heel): the sole clipped
   // to the segment's ends.

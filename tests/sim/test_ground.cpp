@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "scenario_runs.hpp"
 #include "sim/ground.hpp"
@@ -54,6 +55,21 @@ TEST(Ground, RiserBelongsToTheTreadEndingAtIt) {
   EXPECT_EQ(g.segment_under(1.5).a, Vector2(1, 0.12));
   EXPECT_EQ(g.segment_under(1.5).b, Vector2(2, 0.12));
   EXPECT_EQ(g.height(2.5), 0.12);
+}
+
+// The profile between two x: the heights at the ends and every corner between, a riser as its
+// two points (the staircase of RiserBelongsToTheTreadEndingAtIt, seen from x = 0.5 to 1.5).
+TEST(Ground, ProfileHasTheEndsAndTheCornersBetween) {
+  const Ground g({Vector2(0, 0), Vector2(1, 0), Vector2(1, 0.12), Vector2(2, 0.12)});
+  const std::vector<Vector2> p = g.profile(0.5, 1.5);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], Vector2(0.5, 0));
+  EXPECT_EQ(p[1], Vector2(1, 0));
+  EXPECT_EQ(p[2], Vector2(1, 0.12));
+  EXPECT_EQ(p[3], Vector2(1.5, 0.12));
+  // Beyond the ends the extensions are flat; on the flat floor, just the two ends.
+  EXPECT_EQ(g.profile(-3, -1), (std::vector<Vector2>{Vector2(-3, 0), Vector2(-1, 0)}));
+  EXPECT_EQ(Ground().profile(-1, 4), (std::vector<Vector2>{Vector2(-1, 0), Vector2(4, 0)}));
 }
 
 // The sole from heel to toe (0.2 m) clipped to the tread under the toe: a toe 0.1 m onto the
