@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <boost/program_options.hpp>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::cli {
 

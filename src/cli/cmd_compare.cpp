@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -14,9 +13,10 @@
 #include "cli/json_arrays.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
+#include "io/csv.hpp"
+#include "io/part_file.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
-#include "sim/csv.hpp"
 #include "sim/phase.hpp"
 #include "sim/scenario.hpp"
 
@@ -60,16 +60,16 @@ std::vector<std::string> csv_columns() {
 
 void append_cells(std::string& line, const Eigen::Ref<const Eigen::VectorXd>& values) {
   for (int i = 0; i < values.size(); ++i) {
-    sim::append_number(line, values(i));
+    io::append_number(line, values(i));
     line += ',';
   }
 }
 
-void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
+void write_csv(const ragdoll::Comparison& c, io::CsvWriter& csv) {
   std::string line;
   for (const ragdoll::Row& r : c.rows) {
     line.clear();
-    sim::append_number(line, r.t);
+    io::append_number(line, r.t);
     line += ',';
     append_cells(line, r.model.q);
     append_cells(line, r.ragdoll.q);
@@ -78,7 +78,7 @@ void write_csv(const ragdoll::Comparison& c, sim::CsvWriter& csv) {
     append_cells(line, r.model.F_c);
     append_cells(line, r.ragdoll.F_c);
     line += std::string(sim::phase_name(sim::phase_of(r.model.contacts))) + ",";
-    sim::append_number(line, r.drift);
+    io::append_number(line, r.drift);
     line += r.wrench_before_switch ? ",1" : ",0";
     csv.write_line(line);
   }
@@ -207,34 +207,13 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   return out;
 }
 
-// TEXT into PATH.part; rename_into_place() moves it to PATH.
-void write_part(const std::string& path, const std::string& text) {
-  std::ofstream file(path + ".part", std::ios::binary);
-  file << text;
-  if (!file.flush()) {
-    file.close();
-    std::error_code ignored;  // under a regular file, say: there is nothing to remove
-    std::filesystem::remove(path + ".part", ignored);
-    throw InputError(path + ": cannot be written");
-  }
-}
-
-void rename_into_place(const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(path + ".part", path, ec);
-  if (ec) {
-    std::filesystem::remove(path + ".part", ec);
-    throw InputError(path + ": cannot be written");
-  }
-}
-
 // The CSV and the JSON (stdout without --json), both under temporary names until both are
 // written. Exit status: 0 when everything passed, else 1.
 int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std::string& json,
            bool pass) {
-  std::unique_ptr<sim::CsvWriter> csv;
+  std::unique_ptr<io::CsvWriter> csv;
   if (vm.count("csv")) {
-    csv = std::make_unique<sim::CsvWriter>(vm["csv"].as<std::string>(), csv_columns());
+    csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), csv_columns());
     write_csv(c, *csv);
   }
   if (!vm.count("json")) {
@@ -243,15 +222,14 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
     return pass ? 0 : 1;
   }
   const std::string json_path = vm["json"].as<std::string>();
-  write_part(json_path, json);
+  io::write_part(json_path, json);
   try {
     if (csv) csv->commit();
   } catch (const InputError&) {
-    std::error_code ignored;
-    std::filesystem::remove(json_path + ".part", ignored);
+    io::discard_part(json_path);
     throw;
   }
-  rename_into_place(json_path);
+  io::commit_part(json_path);
   return pass ? 0 : 1;
 }
 

@@ -68,7 +68,7 @@ int run_plot(const std::vector<std::string>& args) {
   const std::string file = vm["csv"].as<std::string>();
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());
   const std::string x_column = vm["x"].as<std::string>();
-  const sim::CsvTable table = sim::CsvTable::read(file);
+  const io::CsvTable table = io::CsvTable::read(file);
 
   render::PlotSpec spec;
   spec.title = vm.count("title") ? vm["title"].as<std::string>()

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::cli {
 

@@ -9,9 +9,9 @@
 #include <memory>
 #include <numbers>
 
+#include "io/input_error.hpp"
 #include "model/kinematics.hpp"
 #include "model/terms.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9::ragdoll {
 

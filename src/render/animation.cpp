@@ -8,12 +8,10 @@
 #include "render/animation.hpp"
 
 #include <array>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <deque>
 #include <exception>
 #include <filesystem>
@@ -23,11 +21,12 @@
 #include <thread>
 #include <utility>
 
+#include "io/input_error.hpp"
+#include "io/part_file.hpp"
 #include "render/figure.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "render/webp.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9::render {
 namespace {
@@ -47,34 +46,32 @@ class OutputFiles {
                          (error ? ": " + error.message() : ""));
     }
     if (!output.webp.empty()) {
-      if (fs::is_directory(output.webp))
-        throw InputError("cannot write " + output.webp + ": it is a directory");
-      std::FILE* file = std::fopen(part_path(output.webp).c_str(), "wb");
-      if (!file) throw InputError("cannot write " + output.webp + ": " + std::strerror(errno));
-      std::fclose(file);
+      if (fs::is_directory(output.webp)) io::fail_write(output.webp, "a folder is there");
+      io::write_part(output.webp, "");
       webp_started_ = true;
     }
   }
   ~OutputFiles() {
     if (committed_) return;
+    for (std::size_t k = 0; k < written_; ++k) io::discard_part(still_path(k));
+    if (webp_started_) io::discard_part(output_.webp);
     std::error_code ignored;  // best effort: nothing more can be done about a failure here
-    for (std::size_t k = 0; k < written_; ++k)
-      if (fs::is_regular_file(still_part(k), ignored)) fs::remove(still_part(k), ignored);
-    if (webp_started_) fs::remove(part_path(output_.webp), ignored);
     if (created_) fs::remove(output_.frames_dir, ignored);
   }
 
   bool stills() const { return !output_.frames_dir.empty(); }
   StillFormat still_format() const { return output_.stills; }
   bool webp() const { return !output_.webp.empty(); }
-  std::string still_part(std::size_t k) const { return part_path(still_path(k)); }
-  std::string webp_part() const { return part_path(output_.webp); }
+  std::string still_path(std::size_t k) const {
+    return (fs::path(output_.frames_dir) / frame_name(k, output_.stills)).string();
+  }
+  const std::string& webp_path() const { return output_.webp; }
   void count(std::size_t frames) { written_ = frames; }
   void commit() {
-    if (webp()) commit_file(output_.webp);
+    if (webp()) io::commit_part(output_.webp);
     try {
       if (stills())
-        for (std::size_t k = 0; k < written_; ++k) commit_file(still_path(k));
+        for (std::size_t k = 0; k < written_; ++k) io::commit_part(still_path(k));
     } catch (...) {
       if (webp()) fs::remove(output_.webp);
       throw;
@@ -83,10 +80,6 @@ class OutputFiles {
   }
 
  private:
-  std::string still_path(std::size_t k) const {
-    return (fs::path(output_.frames_dir) / frame_name(k, output_.stills)).string();
-  }
-
   AnimationOutput output_;
   bool created_ = false, webp_started_ = false, committed_ = false;
   std::size_t written_ = 0;  // frames that may have a temporary still
@@ -115,7 +108,7 @@ struct AnimationWriter::Pipeline {
         encode_webp(image, still);
       else
         encode_png(image, still);
-      write_file(files.still_part(k), still);
+      io::write_part(files.still_path(k), still);
     }
     if (files.webp() && files.stills() && files.still_format() == StillFormat::webp) {
       if (!webp_of_stills) webp_of_stills.emplace(image.width, image.height, fps);
@@ -213,7 +206,7 @@ std::size_t AnimationWriter::finish() {
   if (p.files.webp()) {
     if (!p.webp && !p.webp_of_stills) throw std::runtime_error("an animation needs a frame");
     const auto start = std::chrono::steady_clock::now();
-    write_file(p.files.webp_part(), p.webp ? p.webp->finish() : p.webp_of_stills->finish());
+    io::write_part(p.files.webp_path(), p.webp ? p.webp->finish() : p.webp_of_stills->finish());
     p.times.encode_seconds += Pipeline::seconds_since(start);
   }
   p.files.commit();

@@ -50,7 +50,7 @@ std::string frame_name(std::size_t k, StillFormat format = StillFormat::png);
 // renders each frame into an image from acquire() and hands it to submit(); a second thread
 // encodes and writes the frame before it meanwhile. Images circulate through a pool of three,
 // however many frames, and the WebP encoder keeps only encoded bytes. Every file is written
-// under a temporary name (part_path) and renamed into place by finish(): a run that fails (an
+// under a temporary name (io::part_path) and renamed into place by finish(): a run that fails (an
 // error, or the writer destroyed without finish()) leaves none of its files.
 class AnimationWriter {
  public:

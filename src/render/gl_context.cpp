@@ -13,7 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 #if BIPED9_HAVE_OSMESA
 #include <GL/osmesa.h>

@@ -9,13 +9,9 @@
 #include <png.h>
 #include <zlib.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <memory>
+#include <stdexcept>
 
-#include "sim/input_error.hpp"
+#include "io/part_file.hpp"
 
 namespace biped9::render {
 namespace {
@@ -55,37 +51,10 @@ void encode_png(const Image& image, std::vector<std::uint8_t>& out) {
   png_destroy_write_struct(&png, &info);
 }
 
-void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
-  if (!file) throw InputError("cannot write " + path + ": " + std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
-  const int write_errno = errno;
-  if (!written || std::fclose(file.release()) != 0) {
-    std::filesystem::remove(path);
-    throw InputError("cannot write " + path + ": " + std::strerror(written ? errno : write_errno));
-  }
-}
-
 void write_png(const Image& image, const std::string& path) {
   std::vector<std::uint8_t> bytes;
   encode_png(image, bytes);
-  write_file(part_path(path), bytes);
-  try {
-    commit_file(path);
-  } catch (...) {
-    std::filesystem::remove(part_path(path));
-    throw;
-  }
-}
-
-std::string part_path(const std::string& path) {
-  return path + ".part";
-}
-
-void commit_file(const std::string& path) {
-  std::error_code error;
-  std::filesystem::rename(part_path(path), path, error);
-  if (error) throw InputError("cannot write " + path + ": " + error.message());
+  io::write_file(path, bytes);
 }
 
 }  // namespace biped9::render

@@ -12,16 +12,8 @@ namespace biped9::render {
 // Encodes `image` as an 8-bit RGB PNG into `out` (cleared first; its capacity is reused).
 void encode_png(const Image& image, std::vector<std::uint8_t>& out);
 
-// Encodes `image` into the file `path`, written under part_path(path) and renamed into place;
-// throws InputError naming the file and the reason.
+// Encodes `image` into the file `path`, written under a temporary name and renamed into place
+// (io/part_file.hpp); throws InputError naming the file and the reason.
 void write_png(const Image& image, const std::string& path);
-
-// Writes `bytes` to `path`; throws InputError naming the file and the reason.
-void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes);
-
-// The temporary name a file is written under before commit_file renames it into place.
-std::string part_path(const std::string& path);
-// Renames part_path(path) to path; throws InputError naming the file and the reason.
-void commit_file(const std::string& path);
 
 }  // namespace biped9::render

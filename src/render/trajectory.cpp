@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::render {
 namespace {
@@ -17,7 +17,7 @@ constexpr std::array<double Wrench::*, 3> kWrenchFields = {&Wrench::fx, &Wrench:
 
 }  // namespace
 
-std::vector<Phase> read_phases(const sim::CsvTable& table) {
+std::vector<Phase> read_phases(const io::CsvTable& table) {
   std::vector<Phase> out;
   const std::vector<std::string> text = table.text("phase");
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -30,10 +30,10 @@ std::vector<Phase> read_phases(const sim::CsvTable& table) {
 }
 
 Trajectory Trajectory::read(const std::string& file, const std::string& suffix) {
-  return from_table(sim::CsvTable::read(file), suffix);
+  return from_table(io::CsvTable::read(file), suffix);
 }
 
-Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string& suffix) {
+Trajectory Trajectory::from_table(const io::CsvTable& table, const std::string& suffix) {
   Trajectory out;
   out.t_ = table.increasing("t");
 

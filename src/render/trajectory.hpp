@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/csv.hpp"
 #include "model/robot.hpp"
-#include "sim/csv.hpp"
 #include "sim/phase.hpp"
 
 namespace biped9::render {
@@ -17,7 +17,7 @@ namespace biped9::render {
 using sim::Phase;
 // The table's phase column; throws InputError naming the file, the line and the text for a
 // cell that is not a phase.
-std::vector<Phase> read_phases(const sim::CsvTable& table);
+std::vector<Phase> read_phases(const io::CsvTable& table);
 
 // The contact wrench at a toe (docs/CONVENTIONS.md "Contact"), Σ0.
 struct Wrench {
@@ -46,7 +46,7 @@ class Trajectory {
   // optional); the names of the q and wrench columns end in `suffix` (as "x_b2d", "fy1_b2d"
   // in biped9 compare's CSV). Throws InputError (the table's messages) for a missing column, a
   // t that does not increase, or an unknown phase.
-  static Trajectory from_table(const sim::CsvTable& table, const std::string& suffix = "");
+  static Trajectory from_table(const io::CsvTable& table, const std::string& suffix = "");
   static Trajectory read(const std::string& file, const std::string& suffix = "");
 
   double t_begin() const { return t_.front(); }

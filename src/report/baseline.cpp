@@ -7,10 +7,10 @@
 #include <optional>
 #include <set>
 
+#include "io/input_error.hpp"
 #include "render/png.hpp"
 #include "report/image_diff.hpp"
 #include "report/png_read.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9::report {
 namespace {

@@ -6,11 +6,11 @@
 
 #include <cstdio>
 
+#include "io/csv.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "ragdoll/weld_transient.hpp"
 #include "report/wall_clock.hpp"
-#include "sim/csv.hpp"
 #include "sim/phase.hpp"
 
 namespace biped9::report {
@@ -145,19 +145,19 @@ std::string ragdoll_csv_text(const ragdoll::Comparison& c) {
       "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2,com_x,com_y,com_error,"
       "angle_error,drift\n";
   for (const ragdoll::Row& r : c.rows) {
-    sim::append_number(out, r.t);
+    io::append_number(out, r.t);
     out += ',';
     out += sim::phase_name(sim::phase_of(r.model.contacts));
     out += ',';
-    for (int i = 0; i < model::kNq; ++i) sim::append_number(out, r.ragdoll.q(i)), out += ',';
-    for (int i = 0; i < model::kNc; ++i) sim::append_number(out, r.ragdoll.F_c(i)), out += ',';
+    for (int i = 0; i < model::kNq; ++i) io::append_number(out, r.ragdoll.q(i)), out += ',';
+    for (int i = 0; i < model::kNc; ++i) io::append_number(out, r.ragdoll.F_c(i)), out += ',';
     const double angle = (r.model.q.tail<7>() - r.ragdoll.q.tail<7>()).cwiseAbs().maxCoeff();
     for (double x :
          {r.com_ragdoll.x(), r.com_ragdoll.y(), (r.com_model - r.com_ragdoll).norm(), angle}) {
-      sim::append_number(out, x);
+      io::append_number(out, x);
       out += ',';
     }
-    sim::append_number(out, r.drift);
+    io::append_number(out, r.drift);
     out += '\n';
   }
   return out;

@@ -7,7 +7,7 @@
 #include <iterator>
 #include <vector>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::report {
 

@@ -17,6 +17,7 @@
 #include <optional>
 #include <thread>
 
+#include "io/input_error.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
 #include "render/png.hpp"
@@ -33,7 +34,6 @@
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
-#include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
 
 namespace biped9::report {
@@ -262,7 +262,7 @@ struct Worker {
       r.player = p;
     } else if (!run.sim.samples.empty()) {
       trajectory = timed(frame_time, [&] {
-        return render::Trajectory::from_table(sim::CsvTable::parse(csv, r.csv));
+        return render::Trajectory::from_table(io::CsvTable::parse(csv, r.csv));
       });
       Player p = player(s.name);
       p.frames = render::render_animation(plan.robot, *trajectory, nullptr, animation, output_of(p),
@@ -290,7 +290,7 @@ struct Worker {
       const bool compared = runs.box2d->not_applicable.empty();  // else no rows to draw
       if (trajectory && compared) {
         const render::Trajectory ghost = timed(frame_time, [&] {
-          return render::Trajectory::from_table(sim::CsvTable::parse(ghost_csv, b.csv));
+          return render::Trajectory::from_table(io::CsvTable::parse(ghost_csv, b.csv));
         });
         animation.ghost_label = "Box2D ragdoll";
         Player p = player(s.name + "_box2d");

@@ -2,7 +2,7 @@
 
 #include <unistd.h>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::report {
 

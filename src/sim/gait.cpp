@@ -13,9 +13,9 @@
 
 #include <Eigen/LU>
 
+#include "io/input_error.hpp"
 #include "model/energy.hpp"
 #include "model/terms.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9::sim {
 namespace {

@@ -1,13 +1,13 @@
 #include "sim/robot_file.hpp"
 
-#include "sim/json_fields.hpp"
+#include "io/json_fields.hpp"
 
 namespace biped9::sim {
 namespace {
 
 const char* const kLinkNames[model::kNlinks] = {"thigh", "shank", "foot"};
 
-model::Link read_link(const JsonFields& f) {
+model::Link read_link(const io::JsonFields& f) {
   model::Link link{f.positive("length"), f.positive("mass"), f.positive("inertia"),
                    f.number("com_fraction")};
   if (link.com_fraction < 0.0 || link.com_fraction > 1.0)
@@ -17,17 +17,17 @@ model::Link read_link(const JsonFields& f) {
 }
 
 model::Robot robot_of(const nlohmann::json& j, const std::string& file) {
-  const JsonFields f(j, file, "");
+  const io::JsonFields f(j, file, "");
   model::Robot robot;
   robot.gravity = f.positive("gravity");
-  const JsonFields torso = f.child("torso");
+  const io::JsonFields torso = f.child("torso");
   robot.torso.length = torso.positive("length");
   robot.torso.mass = torso.positive("mass");
   robot.torso.inertia = torso.positive("inertia");
   robot.torso.r_cv = torso.vector("com", 2);
   torso.reject_unknown();
   for (int leg = 0; leg < model::kNlegs; ++leg) {
-    const JsonFields l = f.child(leg == 0 ? "leg1" : "leg2");
+    const io::JsonFields l = f.child(leg == 0 ? "leg1" : "leg2");
     for (int k = 0; k < model::kNlinks; ++k) robot.legs[leg][k] = read_link(l.child(kLinkNames[k]));
     l.reject_unknown();
   }
@@ -38,11 +38,11 @@ model::Robot robot_of(const nlohmann::json& j, const std::string& file) {
 }  // namespace
 
 model::Robot load_robot(const std::string& file) {
-  return robot_of(JsonFields::parse_file(file), file);
+  return robot_of(io::JsonFields::parse_file(file), file);
 }
 
 model::Robot load_robot_text(const std::string& text, const std::string& name) {
-  return robot_of(JsonFields::parse_text(text, name), name);
+  return robot_of(io::JsonFields::parse_text(text, name), name);
 }
 
 std::vector<std::pair<std::string, double*>> robot_fields(model::Robot& robot) {

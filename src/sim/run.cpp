@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "sim/csv.hpp"
+#include "io/csv.hpp"
 
 namespace biped9::sim {
 
@@ -45,12 +45,12 @@ void for_each_row(const ScenarioRun& run, F&& row) {
   std::string line;
   const auto num = [&](double x) {
     line += ',';
-    append_number(line, x);
+    io::append_number(line, x);
   };
   if (run.scenario.kind == ScenarioKind::torso) {
     for (const TorsoSample& s : run.torso) {
       line.clear();
-      append_number(line, s.t);
+      io::append_number(line, s.t);
       for (int i = 0; i < 3; ++i) num(s.q_k(i));
       for (int i = 0; i < 3; ++i) num(s.q_l(i));
       num(s.e_p);
@@ -60,7 +60,7 @@ void for_each_row(const ScenarioRun& run, F&& row) {
   }
   for (const Sample& s : run.sim.samples) {
     line.clear();
-    append_number(line, s.t);
+    io::append_number(line, s.t);
     line += ',';
     line += phase_name(s.phase);
     for (int i = 0; i < model::kNq; ++i) num(s.q(i));
@@ -91,7 +91,7 @@ std::string csv_text(const ScenarioRun& run) {
 }
 
 void write_csv(const ScenarioRun& run, const std::string& path) {
-  CsvWriter w(path, csv_columns(run));
+  io::CsvWriter w(path, csv_columns(run));
   for_each_row(run, [&](const std::string& line) { w.write_line(line); });
   w.commit();
 }

@@ -22,7 +22,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const model::Robot& robot);
 // The CSV columns of a run: the 9-DOF header (t, phase, q, q̇, τ1..τ6, the toe wrenches)
 // followed by diagnostics, or the torso scenarios' t,x_k,y_k,psi_k,x_l,y_l,psi_l,e_p.
 std::vector<std::string> csv_columns(const ScenarioRun& run);
-// The whole CSV text; written to a file with CsvWriter semantics (atomic) by write_csv.
+// The whole CSV text; written to a file with io::CsvWriter semantics (atomic) by write_csv.
 std::string csv_text(const ScenarioRun& run);
 void write_csv(const ScenarioRun& run, const std::string& path);
 

@@ -7,11 +7,14 @@
 #include <numbers>
 #include <sstream>
 
-#include "sim/input_error.hpp"
-#include "sim/json_fields.hpp"
+#include "io/input_error.hpp"
+#include "io/json_fields.hpp"
 #include "sim/robot_file.hpp"
 
 namespace biped9::sim {
+
+using io::JsonFields;
+
 namespace {
 
 Scenario builtin(const std::string& name) {

@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/input_error.hpp"
 #include "report/report.hpp"
 #include "report/report_dir.hpp"
-#include "sim/input_error.hpp"
 #include "sweep/rows.hpp"
 #include "sweep/sweep.hpp"
 
@@ -35,7 +35,7 @@ std::vector<ShardDir> shards_of(const std::vector<std::string>& dirs) {
         s.shard.count != out.front().shard.count)
       throw InputError(s.dir.string() + ": a shard of another sweep than " +
                        out.front().dir.string() +
-                       " (name, sweep file, --box2d or shard count differ)");
+                       " (name, sweep file, Box2D comparison or shard count differ)");
   std::sort(out.begin(), out.end(),
             [](const ShardDir& a, const ShardDir& b) { return a.shard.index < b.shard.index; });
   for (std::size_t k = 0; k < out.size(); ++k) {

@@ -8,11 +8,11 @@
 #include <map>
 #include <set>
 
+#include "io/input_error.hpp"
+#include "io/json_fields.hpp"
 #include "report/outputs.hpp"
 #include "report/version.hpp"
 #include "sim/checks.hpp"
-#include "sim/input_error.hpp"
-#include "sim/json_fields.hpp"
 #include "sweep/rows.hpp"
 
 namespace biped9::sweep {
@@ -392,7 +392,7 @@ SweepInfo read_info(const fs::path& dir) {
   const std::string file = (dir / "summary.json").string();
   if (!fs::is_regular_file(file))
     throw InputError(dir.string() + ": not a sweep folder (no summary.json)");
-  const nlohmann::json j = JsonFields::parse_file(file);
+  const nlohmann::json j = io::JsonFields::parse_file(file);
   SweepInfo info;
   try {
     info.name = j.at("name").get<std::string>();

@@ -4,15 +4,15 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/csv.hpp"
-#include "sim/input_error.hpp"
+#include "io/csv.hpp"
+#include "io/input_error.hpp"
 
 namespace biped9::sweep {
 namespace {
 
 void append_cell(std::string& line, double x) {
   line += ',';
-  if (!std::isnan(x)) sim::append_number(line, x);
+  if (!std::isnan(x)) io::append_number(line, x);
 }
 
 void append_quoted(std::string& line, const std::string& text) {

@@ -6,12 +6,15 @@
 #include <numbers>
 #include <random>
 
-#include "sim/input_error.hpp"
-#include "sim/json_fields.hpp"
+#include "io/input_error.hpp"
+#include "io/json_fields.hpp"
 #include "sim/robot_file.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sweep {
+
+using io::JsonFields;
+
 namespace {
 
 namespace fs = std::filesystem;

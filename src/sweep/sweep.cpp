@@ -9,9 +9,9 @@
 #include <mutex>
 #include <thread>
 
+#include "io/input_error.hpp"
 #include "report/report.hpp"
 #include "report/report_dir.hpp"
-#include "sim/input_error.hpp"
 #include "sweep/rows.hpp"
 #include "sweep/spec.hpp"
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "io/input_error.hpp"
 #include "report/box2d.hpp"
 #include "sim/checks.hpp"
-#include "sim/input_error.hpp"
 #include "sim/phase.hpp"
 #include "sim/robot_file.hpp"
 

@@ -282,7 +282,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"PlotBomOnly", "plot --csv @case --columns q1 --out @dir/p.png", "@case: is empty",
                 "\xEF\xBB\xBF"},
         BadCall{"PlotOutInMissingFolder", "plot --csv @csv --columns q1 --out @nodir/p.png",
-                "cannot write @nodir/p.png"},
+                "@nodir/p.png: cannot be written (No such file or directory)"},
         BadCall{"PlotLogWithValue", "plot --csv @csv --columns q1 --out @dir/p.png --log=yes",
                 "'--log'"},
         BadCall{"PlotWidthNaN", "plot --csv @csv --columns q1 --out @dir/old.png --width nan",

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
-#include "sim/csv.hpp"
+#include "io/csv.hpp"
 #include "support/number_after.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -33,7 +33,7 @@ struct Recomputed {
 };
 
 // The metrics of compare.hpp from the CSV's columns alone.
-Recomputed recompute(const sim::CsvTable& csv) {
+Recomputed recompute(const io::CsvTable& csv) {
   Recomputed r;
   const auto col = [&](const std::string& c) { return csv.numbers(c); };
   const auto cx = col("com_x"), cy = col("com_y"), bx = col("com_x_b2d"), by = col("com_y_b2d");
@@ -74,7 +74,7 @@ Recomputed recompute(const sim::CsvTable& csv) {
   return r;
 }
 
-void expect_json_matches_csv(const nlohmann::json& j, const sim::CsvTable& csv) {
+void expect_json_matches_csv(const nlohmann::json& j, const io::CsvTable& csv) {
   const Recomputed r = recompute(csv);
   const auto& m = j["metrics"];
   EXPECT_EQ(m["com_position_max"]["value"].get<double>(), r.com);
@@ -102,7 +102,7 @@ TEST(CmdCompare, FlightJsonMetricsAreTheCsvs) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "");
   const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
-  const sim::CsvTable table = sim::CsvTable::read(csv);
+  const io::CsvTable table = io::CsvTable::read(csv);
   EXPECT_EQ(table.rows(), 1001u);
   EXPECT_EQ(table.columns().front(), "t");
   EXPECT_EQ(table.columns()[10], "x_b2d");
@@ -120,7 +120,7 @@ TEST(CmdCompare, StandingJsonMetricsAreTheCsvs) {
   const auto r = run_command(kExe + " compare --scenario standing --duration 0.3 --csv " + csv);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  const sim::CsvTable table = sim::CsvTable::read(csv);
+  const io::CsvTable table = io::CsvTable::read(csv);
   EXPECT_EQ(j["metrics"]["wrench_force_rms"]["samples"], 300);
   EXPECT_EQ(table.text("phase").back(), "single1");
   expect_json_matches_csv(j, table);
@@ -129,14 +129,14 @@ TEST(CmdCompare, StandingJsonMetricsAreTheCsvs) {
 // `biped9 compare ARGS --csv --json` (exit 0): its JSON and CSV.
 struct Outputs {
   nlohmann::json json;
-  sim::CsvTable table;
+  io::CsvTable table;
 };
 Outputs compare_outputs(const std::string& args) {
   test::TempDir dir;
   const auto csv = (dir.path() / "c.csv").string(), json = (dir.path() / "c.json").string();
   const auto r = run_command(kExe + " compare " + args + " --csv " + csv + " --json " + json);
   EXPECT_EQ(r.status, 0) << r.err;
-  return {nlohmann::json::parse(test::slurp(json)), sim::CsvTable::read(csv)};
+  return {nlohmann::json::parse(test::slurp(json)), io::CsvTable::read(csv)};
 }
 
 // The closed-loop step: single support throughout, one weld (at t = 0), the simulator's settings.
@@ -196,7 +196,7 @@ TEST(CmdCompare, SameRunSameBytes) {
   ASSERT_EQ(run_command(kExe + args + a).status, 0);
   ASSERT_EQ(run_command(kExe + args + b).status, 0);
   EXPECT_EQ(test::slurp(a), test::slurp(b));
-  EXPECT_EQ(sim::CsvTable::read(a).numbers("x").front(), 0.1);
+  EXPECT_EQ(io::CsvTable::read(a).numbers("x").front(), 0.1);
 }
 
 TEST(CmdCompare, StepTwiceSameBytes) {

@@ -220,9 +220,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"RenderWebpOutPng", "render --csv CSV --out OUT.png --format webp",
                 "--out: 'OUT.png' does not end in .webp"},
         BadArgs{"RenderWebpUnwritable", "render --csv CSV --out BLOCKED.webp --format webp",
-                "cannot write BLOCKED.webp: Not a directory"},
+                "BLOCKED.webp: cannot be written (Not a directory)"},
         BadArgs{"RenderWebpNoFolder", "render --csv CSV --out /nonexistent/a.webp --format webp",
-                "cannot write /nonexistent/a.webp: No such file or directory"},
+                "/nonexistent/a.webp: cannot be written (No such file or directory)"},
         BadArgs{"RenderWebpBadFps", "render --csv CSV --out OUT.webp --format webp --fps 1001",
                 "--fps: must be above 0 and at most 1000"},
         BadArgs{"PlotUnknownColumn", "plot --csv CSV --columns q1,nope --out OUT.png",
@@ -238,7 +238,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"PlotZeroHeight", "plot --csv CSV --columns q1 --out OUT.png --height 0",
                 "--height: '0' is not a whole number"},
         BadArgs{"PlotUnwritableOut", "plot --csv CSV --columns q1 --out BLOCKED.png",
-                "cannot write BLOCKED.png"}),
+                "BLOCKED.png: cannot be written (Not a directory)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(CmdRenderHelp, DocumentsTheOptions) {

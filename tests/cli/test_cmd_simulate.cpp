@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
-#include "sim/csv.hpp"
+#include "io/csv.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -29,7 +29,7 @@ TEST(CmdSimulate, WritesTheIssueHeaderAndIsDeterministic) {
                        "tau1,tau2,tau3,tau4,tau5,tau6,fx1,fy1,n1,fx2,fy2,n2,",
                        0),
             0u);
-  const sim::CsvTable t = sim::CsvTable::parse(text, "step");
+  const io::CsvTable t = io::CsvTable::parse(text, "step");
   EXPECT_EQ(t.rows(), 701u);  // 0 … 0.699 s every 1 ms, and the touchdown at 0.7 s
   EXPECT_EQ(t.numbers("t")[1], 0.001);
   EXPECT_EQ(t.text("phase")[0], "single1");
@@ -38,7 +38,7 @@ TEST(CmdSimulate, WritesTheIssueHeaderAndIsDeterministic) {
 TEST(CmdSimulate, TorsoColumnsAndStdout) {
   const auto r = run_command(kExe + " simulate --scenario torso --output-dt 0.5");
   ASSERT_EQ(r.status, 0) << r.err;
-  const sim::CsvTable t = sim::CsvTable::parse(r.out, "torso");
+  const io::CsvTable t = io::CsvTable::parse(r.out, "torso");
   EXPECT_EQ(t.columns(),
             (std::vector<std::string>{"t", "x_k", "y_k", "psi_k", "x_l", "y_l", "psi_l", "e_p"}));
   EXPECT_EQ(t.rows(), 11u);
@@ -50,7 +50,7 @@ TEST(CmdSimulate, FlightTakesInitialStateAndDuration) {
                              " simulate --scenario flight --duration 0.1 --output-dt 0.05 "
                              "--q0 -1,3,0,0,0,0,0,0,0 --qd0 0,0,0,0,0,0,0,0,0");
   ASSERT_EQ(r.status, 0) << r.err;
-  const sim::CsvTable t = sim::CsvTable::parse(r.out, "flight");
+  const io::CsvTable t = io::CsvTable::parse(r.out, "flight");
   ASSERT_EQ(t.rows(), 3u);
   // At rest, straight legs: the hip falls ½ g t².
   EXPECT_NEAR(t.numbers("y")[2], 3.0 - 0.5 * 9.81 * 0.01, 1e-12);
@@ -109,12 +109,12 @@ TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
 TEST(CmdSimulate, ADurationShorterThanThePlanCutsTheRun) {
   const auto r = run_command(kExe + " simulate --scenario walk --duration 1 --output-dt 0.1");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(sim::CsvTable::parse(r.out, "walk").numbers("t").back(), 1.0);
+  EXPECT_EQ(io::CsvTable::parse(r.out, "walk").numbers("t").back(), 1.0);
   // The rows of the whole 5.3 s plan up to 1 s, and no more.
   const auto all = run_command(kExe + " simulate --scenario walk --output-dt 0.1");
   ASSERT_EQ(all.status, 0) << all.err;
   EXPECT_EQ(all.out.substr(0, r.out.size()), r.out);
-  EXPECT_NEAR(sim::CsvTable::parse(all.out, "walk").numbers("t").back(), 5.3, 1e-9);
+  EXPECT_NEAR(io::CsvTable::parse(all.out, "walk").numbers("t").back(), 5.3, 1e-9);
   // The plan's own length (the step's touchdown at 0.7 s) is not longer than the plan.
   const auto whole = run_command(kExe + " simulate --scenario step --output-dt 0.1");
   const auto same = run_command(kExe + " simulate --scenario step --output-dt 0.1 --duration 0.7");
@@ -138,7 +138,7 @@ TEST(CmdSimulate, UnwritableCsvIsRefused) {
   const auto r = run_command(kExe + " simulate --scenario step --csv /nonexistent/dir/x.csv");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.substr(r.err.rfind("biped9:")),
-            "biped9: /nonexistent/dir/x.csv: cannot be written\n");
+            "biped9: /nonexistent/dir/x.csv: cannot be written (No such file or directory)\n");
 }
 
 }  // namespace

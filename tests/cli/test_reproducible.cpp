@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
-#include "sim/csv.hpp"
+#include "io/csv.hpp"
 #include "sim/scenario.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -35,7 +35,7 @@ TEST_P(Reproducible, SimulateTwiceGivesTheSameCsvBytes) {
   EXPECT_EQ(text, slurp(b));
   EXPECT_EQ(ra.err, rb.err);  // the transition log too
   // Rows every 10 ms from t = 0: the output-dt option reached the run.
-  const sim::CsvTable t = sim::CsvTable::parse(text, a);
+  const io::CsvTable t = io::CsvTable::parse(text, a);
   ASSERT_GE(t.rows(), 3u);
   EXPECT_EQ(t.numbers("t")[0], 0.0);
   EXPECT_EQ(t.numbers("t")[1], 0.01);

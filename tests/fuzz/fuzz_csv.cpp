@@ -1,4 +1,4 @@
-// libFuzzer target: sim::CsvTable::parse on arbitrary bytes, then every column read as numbers
+// libFuzzer target: io::CsvTable::parse on arbitrary bytes, then every column read as numbers
 // and as text. A table or an InputError are the only acceptable answers; a table's columns
 // all have rows() cells.
 #include <cstddef>
@@ -6,13 +6,13 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/csv.hpp"
-#include "sim/input_error.hpp"
+#include "io/csv.hpp"
+#include "io/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const biped9::sim::CsvTable table = biped9::sim::CsvTable::parse(text, "fuzz.csv");
+    const biped9::io::CsvTable table = biped9::io::CsvTable::parse(text, "fuzz.csv");
     for (const std::string& column : table.columns()) {
       if (table.text(column).size() != table.rows()) std::abort();
       try {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/robot_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

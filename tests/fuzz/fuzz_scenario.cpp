@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

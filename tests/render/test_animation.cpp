@@ -6,12 +6,13 @@
 
 #include <random>
 
+#include "io/input_error.hpp"
+#include "io/part_file.hpp"
 #include "render/animation.hpp"
 #include "render/figure.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "render/webp.hpp"
-#include "sim/input_error.hpp"
 #include "support/gait_csv.hpp"
 #include "support/image_files.hpp"
 #include "support/run_command.hpp"
@@ -92,11 +93,11 @@ TEST(Animation, FailedRunLeavesNoFrames) {
   // Frame 4 cannot be written (a directory holds its temporary name): frames 0–3, written
   // before it, are removed again.
   const fs::path out = dir.path() / "frames";
-  fs::create_directories(out / render::part_path(render::frame_name(4)));
+  fs::create_directories(out / io::part_path(render::frame_name(4)));
   EXPECT_THROW(
       render::render_animation(model::Robot::table2(), walk, nullptr, options, {out.string(), ""}),
       InputError);
-  EXPECT_EQ(names_in(out), std::vector<std::string>{render::part_path(render::frame_name(4))});
+  EXPECT_EQ(names_in(out), std::vector<std::string>{io::part_path(render::frame_name(4))});
 
   // An output path below a regular file cannot be created.
   const fs::path blocked = fs::path(dir.file("plain", "x")) / "frames";
@@ -275,11 +276,11 @@ TEST(Animation, FailedWebpRunLeavesNothing) {
 
   // Frame 4's PNG cannot be written: neither the PNGs before it nor the WebP remain.
   const fs::path out = dir.path() / "frames";
-  fs::create_directories(out / render::part_path(render::frame_name(4)));
+  fs::create_directories(out / io::part_path(render::frame_name(4)));
   const std::string file = (dir.path() / "walk.webp").string();
   EXPECT_THROW(render::render_animation(robot, walk, nullptr, options, {out.string(), file}),
                InputError);
-  EXPECT_EQ(names_in(out), std::vector<std::string>{render::part_path(render::frame_name(4))});
+  EXPECT_EQ(names_in(out), std::vector<std::string>{io::part_path(render::frame_name(4))});
   EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"frames", "walk.csv"}));
 
   // A WebP in a folder that does not exist, or where a folder is: refused before any frame.
@@ -288,7 +289,7 @@ TEST(Animation, FailedWebpRunLeavesNothing) {
       render::render_animation(robot, walk, nullptr, options, {"", bad});
       ADD_FAILURE() << bad;
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("cannot write " + bad + ": ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(bad + ": cannot be written (", 0), 0u) << e.what();
     }
   }
   EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"frames", "walk.csv"}));

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "io/input_error.hpp"
 #include "render/plot.hpp"
-#include "sim/input_error.hpp"
 #include "support/walking_frame.hpp"
 
 namespace biped9 {

@@ -2,11 +2,12 @@
 // frame encodes to the same bytes.
 #include <gtest/gtest.h>
 
+#include "io/input_error.hpp"
+#include "io/part_file.hpp"
 #include "render/figure.hpp"
 #include "render/pixels.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
-#include "sim/input_error.hpp"
 #include "support/image_files.hpp"
 #include "support/temp_dir.hpp"
 
@@ -37,7 +38,7 @@ TEST(Png, RoundTripGivesTheRenderedPixelsTopRowFirst) {
   test::TempDir dir;
   const std::string path = (dir.path() / "marked.png").string();
   render::write_png(image, path);
-  EXPECT_FALSE(std::filesystem::exists(render::part_path(path)));
+  EXPECT_FALSE(std::filesystem::exists(io::part_path(path)));
   const render::Image back = read_png(path);
   EXPECT_EQ(back.width, 64);
   EXPECT_EQ(back.height, 48);

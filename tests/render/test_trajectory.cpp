@@ -3,10 +3,10 @@
 // where the model puts the stance foot, and malformed CSVs are refused with the reason.
 #include <gtest/gtest.h>
 
+#include "io/input_error.hpp"
 #include "model/kinematics.hpp"
 #include "render/figure.hpp"
 #include "render/trajectory.hpp"
-#include "sim/input_error.hpp"
 
 namespace biped9 {
 namespace {
@@ -14,7 +14,7 @@ namespace {
 const std::string kHeader = "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2\n";
 
 render::Trajectory parse(const std::string& rows, const std::string& header = kHeader) {
-  return render::Trajectory::from_table(sim::CsvTable::parse(header + rows, "test.csv"));
+  return render::Trajectory::from_table(io::CsvTable::parse(header + rows, "test.csv"));
 }
 
 TEST(Trajectory, InterpolatesLinearlyBetweenRows) {
@@ -90,7 +90,7 @@ TEST(Trajectory, SuffixSelectsAnotherSetOfColumns) {
   const std::string header =
       "t,x,y,psi,q1,q2,q3,q4,q5,q6,x_b2d,y_b2d,psi_b2d,q1_b2d,q2_b2d,q3_b2d,q4_b2d,q5_b2d,q6_b2d\n";
   const render::Trajectory tr = render::Trajectory::from_table(
-      sim::CsvTable::parse(header + "0,1,2,3,4,5,6,7,8,9,10,20,30,40,50,60,70,80,90\n", "c.csv"),
+      io::CsvTable::parse(header + "0,1,2,3,4,5,6,7,8,9,10,20,30,40,50,60,70,80,90\n", "c.csv"),
       "_b2d");
   for (int k = 0; k < 9; ++k) EXPECT_EQ(tr.at(0).q(k), 10.0 * (k + 1)) << k;
 }

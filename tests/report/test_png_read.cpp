@@ -2,10 +2,11 @@
 // byte in pixels, and a file that is not one refused with its name.
 #include <gtest/gtest.h>
 
+#include "io/input_error.hpp"
+#include "io/part_file.hpp"
 #include "render/png.hpp"
 #include "render/webp.hpp"
 #include "report/png_read.hpp"
-#include "sim/input_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9::report {
@@ -32,7 +33,7 @@ TEST(PngRead, ReadsTheWebpStillsTheRendererWrites) {
   std::vector<std::uint8_t> bytes;
   render::encode_webp(a, bytes);
   const std::string file = (dir.path() / "a.webp").string();
-  render::write_file(file, bytes);
+  io::write_file(file, bytes);
   const render::Image b = read_image(file);
   EXPECT_EQ(b.width, 37);
   EXPECT_EQ(b.height, 11);

@@ -3,8 +3,8 @@
 
 #include <fstream>
 
+#include "io/input_error.hpp"
 #include "report/report_dir.hpp"
-#include "sim/input_error.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace biped9::test {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <random>
 
+#include "io/input_error.hpp"
 #include "model/terms.hpp"
 #include "scenario_runs.hpp"
 #include "sim/checks.hpp"
 #include "sim/impact.hpp"
-#include "sim/input_error.hpp"
 #include "support/number_after.hpp"
 
 namespace biped9::sim {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/input_error.hpp"
 #include "scenario_runs.hpp"
 #include "sim/ground.hpp"
-#include "sim/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {

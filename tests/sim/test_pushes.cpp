@@ -3,8 +3,8 @@
 // the scenario field is read and refused by name.
 #include <gtest/gtest.h>
 
+#include "io/input_error.hpp"
 #include "sim/hybrid_system.hpp"
-#include "sim/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {

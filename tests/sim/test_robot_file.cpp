@@ -5,7 +5,7 @@
 #include <string>
 
 #include "field_cases.hpp"
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/robot_file.hpp"
 #include "support/temp_dir.hpp"
 

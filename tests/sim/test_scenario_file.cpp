@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "field_cases.hpp"
+#include "io/input_error.hpp"
 #include "scenario_runs.hpp"
-#include "sim/input_error.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "io/input_error.hpp"
 #include "scenario_runs.hpp"
-#include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
 #include "support/run_command.hpp"
 

@@ -19,9 +19,9 @@
 #include <random>
 #include <string>
 
+#include "io/input_error.hpp"
 #include "scenario_runs.hpp"
 #include "sim/checks.hpp"
-#include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"

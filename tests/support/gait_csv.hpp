@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/csv.hpp"
 #include "model/robot.hpp"
-#include "sim/csv.hpp"
 
 namespace biped9::test {
 
@@ -29,14 +29,14 @@ struct GaitRow {
 
 // Writes `rows` to `path` (velocities and torques zero).
 inline void write_gait_csv(const std::string& path, const std::vector<GaitRow>& rows) {
-  sim::CsvWriter writer(path, kSimulatorColumns);
+  io::CsvWriter writer(path, kSimulatorColumns);
   for (const GaitRow& r : rows) {
     std::string line;
-    sim::append_number(line, r.t);
+    io::append_number(line, r.t);
     line += "," + r.phase;
-    for (int i = 0; i < model::kNq; ++i) sim::append_number(line += ",", r.q(i));
+    for (int i = 0; i < model::kNq; ++i) io::append_number(line += ",", r.q(i));
     for (int i = 0; i < model::kNq + 6; ++i) line += ",0";
-    for (double f : r.wrench) sim::append_number(line += ",", f);
+    for (double f : r.wrench) io::append_number(line += ",", f);
     writer.write_line(line);
   }
   writer.commit();

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "support/temp_dir.hpp"
 #include "sweep/outputs.hpp"
 #include "sweep/rows.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 #include "sim/robot_file.hpp"
 #include "sweep/spec.hpp"
 

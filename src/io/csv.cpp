@@ -1,17 +1,20 @@
-#include "sim/csv.hpp"
+#include "io/csv.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <set>
 
 #include <zlib.h>
 
-#include "sim/input_error.hpp"
-#include "sim/utf8_bom.hpp"
+#include "io/input_error.hpp"
+#include "io/part_file.hpp"
+#include "io/utf8_bom.hpp"
 
-namespace biped9::sim {
+namespace biped9::io {
 
 void append_number(std::string& line, double x) {
   char buf[32];
@@ -21,9 +24,9 @@ void append_number(std::string& line, double x) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), temp_path_(path + ".part") {
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_) throw InputError(path + ": cannot be written");
+    : path_(path) {
+  file_ = std::fopen(part_path(path).c_str(), "wb");
+  if (!file_) fail_write(path, std::strerror(errno));
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
   write_line(header);
@@ -32,7 +35,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
 CsvWriter::~CsvWriter() {
   if (file_) {
     std::fclose(file_);
-    std::remove(temp_path_.c_str());
+    discard_part(path_);
   }
 }
 
@@ -43,14 +46,14 @@ void CsvWriter::write_line(std::string_view line) {
 
 void CsvWriter::commit() {
   const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  const int error = errno;
   std::fclose(file_);
   file_ = nullptr;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(temp_path_, path_, ec);
-  if (!ok || ec) {
-    std::remove(temp_path_.c_str());
-    throw InputError(path_ + ": cannot be written");
+  if (!ok) {
+    discard_part(path_);
+    fail_write(path_, std::strerror(error));
   }
+  commit_part(path_);
 }
 
 CsvTable CsvTable::read(const std::string& file) {
@@ -172,4 +175,4 @@ std::vector<std::string> CsvTable::text(const std::string& column) const {
   return out;
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::io

@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-namespace biped9 {
+namespace biped9::io {
 
 // TEXT without a leading UTF-8 byte order mark (EF BB BF).
 inline std::string_view without_bom(std::string_view text) {
@@ -12,4 +12,4 @@ inline std::string_view without_bom(std::string_view text) {
   return text.substr(0, kBom.size()) == kBom ? text.substr(kBom.size()) : text;
 }
 
-}  // namespace biped9
+}  // namespace biped9::io

@@ -9,14 +9,14 @@
 #include <string_view>
 #include <vector>
 
-namespace biped9::sim {
+namespace biped9::io {
 
 // Appends x alone, no separator (the caller adds the comma), to a line buffer in the shortest
 // form that reads back to the same double; −0 is written as "0".
 void append_number(std::string& line, double x);
 
-// Streams rows to a file; the file is written under a temporary name and renamed into place
-// by commit(), so a failed run leaves no half-written CSV.
+// Streams rows to a file; the file is written under part_path(path) and renamed into place by
+// commit() (io/part_file.hpp), so a failed run leaves no half-written CSV.
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
@@ -28,7 +28,7 @@ class CsvWriter {
   void commit();                           // flush, close, rename into place
 
  private:
-  std::string path_, temp_path_;
+  std::string path_;
   std::FILE* file_ = nullptr;
 };
 
@@ -68,4 +68,4 @@ class CsvTable {
   std::vector<std::size_t> line_of_row_;  // 1-based line number in the file
 };
 
-}  // namespace biped9::sim
+}  // namespace biped9::io

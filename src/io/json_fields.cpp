@@ -1,4 +1,4 @@
-#include "sim/json_fields.hpp"
+#include "io/json_fields.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -6,9 +6,9 @@
 #include <sstream>
 #include <vector>
 
-#include "sim/utf8_bom.hpp"
+#include "io/utf8_bom.hpp"
 
-namespace biped9 {
+namespace biped9::io {
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string path)
     : object_(object), file_(std::move(file)), path_(std::move(path)) {}
@@ -219,4 +219,4 @@ void JsonFields::reject_unknown() const {
     if (!read_.count(it.key())) fail(it.key(), "unknown key");
 }
 
-}  // namespace biped9
+}  // namespace biped9::io

@@ -12,9 +12,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.hpp"
+#include "io/input_error.hpp"
 
-namespace biped9 {
+namespace biped9::io {
 
 class JsonFields {
  public:
@@ -60,4 +60,4 @@ class JsonFields {
   mutable std::set<std::string> read_;
 };
 
-}  // namespace biped9
+}  // namespace biped9::io
