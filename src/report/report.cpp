@@ -18,6 +18,7 @@
 #include <optional>
 #include <thread>
 
+#include "io/input_error.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
 #include "render/png.hpp"
@@ -34,7 +35,6 @@
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
-#include "sim/input_error.hpp"
 #include "sim/robot_file.hpp"
 
 namespace biped9::report {
@@ -272,7 +272,7 @@ struct Worker {
   render::Trajectory read_trajectory(const std::string& csv, const std::string& file,
                                      Clocks& clocks) {
     return timed(clocks.frames,
-                 [&] { return render::Trajectory::from_table(sim::CsvTable::parse(csv, file)); });
+                 [&] { return render::Trajectory::from_table(io::CsvTable::parse(csv, file)); });
   }
 
   // The frames of `name` (frames/NAME/) and the same frames as one WebP (animations/NAME.webp).

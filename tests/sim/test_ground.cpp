@@ -6,9 +6,9 @@
 #include <numbers>
 #include <vector>
 
+#include "io/input_error.hpp"
 #include "scenario_runs.hpp"
 #include "sim/ground.hpp"
-#include "sim/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
