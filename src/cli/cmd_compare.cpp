@@ -17,6 +17,7 @@
 #include "io/part_file.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
+#include "sim/csv_schema.hpp"
 #include "sim/phase.hpp"
 #include "sim/scenario.hpp"
 
@@ -41,21 +42,6 @@ VectorQ state_option(const po::variables_map& vm, const std::string& option,
                      const VectorQ& fallback) {
   if (!vm.count(option)) return fallback;
   return parse_vector(option, vm[option].as<std::string>(), model::kNq);
-}
-
-std::vector<std::string> csv_columns() {
-  std::vector<std::string> columns = {"t"};
-  const std::vector<std::string> q = {"x", "y", "psi", "q1", "q2", "q3", "q4", "q5", "q6"};
-  const std::vector<std::string> f = {"fx1", "fy1", "n1", "fx2", "fy2", "n2"};
-  for (const auto& c : q) columns.push_back(c);
-  for (const auto& c : q) columns.push_back(c + "_b2d");
-  for (const auto& c : {"com_x", "com_y", "com_x_b2d", "com_y_b2d"}) columns.push_back(c);
-  for (const auto& c : f) columns.push_back(c);
-  for (const auto& c : f) columns.push_back(c + "_b2d");
-  columns.push_back("phase");
-  columns.push_back("drift_b2d");
-  columns.push_back("wrench_before_switch");
-  return columns;
 }
 
 void append_cells(std::string& line, const Eigen::Ref<const Eigen::VectorXd>& values) {
@@ -213,7 +199,7 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
            bool pass) {
   std::unique_ptr<io::CsvWriter> csv;
   if (vm.count("csv")) {
-    csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), csv_columns());
+    csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), sim::compare_columns());
     write_csv(c, *csv);
   }
   if (!vm.count("json")) {

@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
-#include "render/columns.hpp"
 #include "render/plot.hpp"
+#include "sim/csv_schema.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -24,22 +24,23 @@ std::vector<std::string> split_columns(const std::string& text) {
   }
 }
 
-// "t (s)", "angle (rad)", "N, N·m": the quantity when all columns share it, else the units.
+// "t (s)", "angle (rad)", "N, N·m": the quantity when all columns share it, else the units
+// (sim/csv_schema.hpp); nothing for a column the schema does not know.
 std::string axis_label(const std::vector<std::string>& columns, bool name_it) {
-  std::vector<render::ColumnInfo> infos;
+  std::vector<sim::CsvColumn> infos;
   for (const std::string& c : columns) {
-    const auto info = render::column_info(c);
+    const auto info = sim::find_column(c);
     if (!info) return name_it ? c : "";
     infos.push_back(*info);
   }
-  const bool same = std::all_of(infos.begin(), infos.end(), [&](const render::ColumnInfo& i) {
-    return i.quantity == infos.front().quantity;
-  });
-  if (same)
-    return (name_it ? columns.front() : infos.front().quantity) + " (" + infos.front().unit + ")";
+  const std::string quantity = infos.front().quantity, unit = infos.front().unit;
+  const bool same = std::all_of(infos.begin(), infos.end(),
+                                [&](const sim::CsvColumn& i) { return i.quantity == quantity; });
+  if (same) return (name_it ? columns.front() : quantity) + (unit.empty() ? "" : " (" + unit + ")");
   std::string units;
-  for (const render::ColumnInfo& i : infos)
-    if (units.find(i.unit) == std::string::npos) units += (units.empty() ? "" : ", ") + i.unit;
+  for (const sim::CsvColumn& i : infos)
+    if (units.find(i.unit) == std::string::npos)
+      units += (units.empty() ? "" : ", ") + std::string(i.unit);
   return units;
 }
 

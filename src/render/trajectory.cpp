@@ -6,24 +6,23 @@
 #include <algorithm>
 
 #include "io/input_error.hpp"
+#include "sim/csv_schema.hpp"
 
 namespace biped9::render {
 namespace {
 
-constexpr std::array<const char*, model::kNq> kQColumns = {"x",  "y",  "psi", "q1", "q2",
-                                                           "q3", "q4", "q5",  "q6"};
-constexpr std::array<const char*, 6> kWrenchColumns = {"fx1", "fy1", "n1", "fx2", "fy2", "n2"};
 constexpr std::array<double Wrench::*, 3> kWrenchFields = {&Wrench::fx, &Wrench::fy, &Wrench::n};
 
 }  // namespace
 
 std::vector<Phase> read_phases(const io::CsvTable& table) {
   std::vector<Phase> out;
-  const std::vector<std::string> text = table.text("phase");
+  const std::vector<std::string> text = table.text(sim::kPhaseColumn.name);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const std::optional<Phase> phase = sim::parse_phase(text[i]);
     if (!phase)
-      table.fail(i, "phase", "'" + text[i] + "' is not flight, single1, single2 or double");
+      table.fail(i, sim::kPhaseColumn.name,
+                 "'" + text[i] + "' is not flight, single1, single2 or double");
     out.push_back(*phase);
   }
   return out;
@@ -35,21 +34,21 @@ Trajectory Trajectory::read(const std::string& file, const std::string& suffix) 
 
 Trajectory Trajectory::from_table(const io::CsvTable& table, const std::string& suffix) {
   Trajectory out;
-  out.t_ = table.increasing("t");
+  out.t_ = table.increasing(sim::kTimeColumn.name);
 
   out.q_.resize(table.rows());
   for (int k = 0; k < model::kNq; ++k) {
-    const std::vector<double> column = table.numbers(kQColumns[k] + suffix);
+    const std::vector<double> column = table.numbers(sim::kQColumns[k].name + suffix);
     for (std::size_t i = 0; i < column.size(); ++i) out.q_[i](k) = column[i];
   }
 
-  if (table.has("phase")) out.phase_ = read_phases(table);
+  if (table.has(sim::kPhaseColumn.name)) out.phase_ = read_phases(table);
 
-  if (std::all_of(kWrenchColumns.begin(), kWrenchColumns.end(),
-                  [&](const char* c) { return table.has(c + suffix); })) {
+  if (std::all_of(sim::kWrenchColumns.begin(), sim::kWrenchColumns.end(),
+                  [&](const sim::CsvColumn& c) { return table.has(c.name + suffix); })) {
     out.wrench_.resize(table.rows());
     for (int k = 0; k < 6; ++k) {
-      const std::vector<double> column = table.numbers(kWrenchColumns[k] + suffix);
+      const std::vector<double> column = table.numbers(sim::kWrenchColumns[k].name + suffix);
       for (std::size_t i = 0; i < column.size(); ++i) {
         out.wrench_[i][k / 3].*kWrenchFields[k % 3] = column[i];
       }

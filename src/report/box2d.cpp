@@ -11,6 +11,7 @@
 #include "ragdoll/sim_replay.hpp"
 #include "ragdoll/weld_transient.hpp"
 #include "report/wall_clock.hpp"
+#include "sim/csv_schema.hpp"
 #include "sim/phase.hpp"
 
 namespace biped9::report {
@@ -141,9 +142,9 @@ std::vector<ReportCheck> box2d_checks(const Box2dRun& b) {
 }
 
 std::string ragdoll_csv_text(const ragdoll::Comparison& c) {
-  std::string out =
-      "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2,com_x,com_y,com_error,"
-      "angle_error,drift\n";
+  std::string out;
+  for (const std::string& c : sim::ragdoll_columns()) out += (out.empty() ? "" : ",") + c;
+  out += '\n';
   for (const ragdoll::Row& r : c.rows) {
     io::append_number(out, r.t);
     out += ',';

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/csv.hpp"
+#include "sim/csv_schema.hpp"
 
 namespace biped9::sim {
 
@@ -26,15 +27,7 @@ ScenarioRun run_scenario(const Scenario& s, const model::Robot& robot) {
 }
 
 std::vector<std::string> csv_columns(const ScenarioRun& run) {
-  if (run.scenario.kind == ScenarioKind::torso)
-    return {"t", "x_k", "y_k", "psi_k", "x_l", "y_l", "psi_l", "e_p"};
-  return {"t",      "phase",   "x",       "y",      "psi",      "q1",        "q2",       "q3",
-          "q4",     "q5",      "q6",      "xd",     "yd",       "psid",      "qd1",      "qd2",
-          "qd3",    "qd4",     "qd5",     "qd6",    "tau1",     "tau2",      "tau3",     "tau4",
-          "tau5",   "tau6",    "fx1",     "fy1",    "n1",       "fx2",       "fy2",      "n2",
-          "com_x",  "com_y",   "com_xd",  "com_yd", "kinetic",  "potential", "L_com",    "x_ref",
-          "y_ref",  "psi_ref", "e_track", "drift",  "ankle1_x", "ankle1_y",  "ankle2_x", "ankle2_y",
-          "toe1_x", "toe1_y",  "toe2_x",  "toe2_y", "push_fx",  "push_fy"};
+  return run.scenario.kind == ScenarioKind::torso ? torso_columns() : run_columns();
 }
 
 namespace {

@@ -19,8 +19,8 @@ struct ScenarioRun {
 
 ScenarioRun run_scenario(const Scenario& scenario, const model::Robot& robot);
 
-// The CSV columns of a run: the 9-DOF header (t, phase, q, q̇, τ1..τ6, the toe wrenches)
-// followed by diagnostics, or the torso scenarios' t,x_k,y_k,psi_k,x_l,y_l,psi_l,e_p.
+// The CSV columns of a run (sim/csv_schema.hpp): run_columns(), or torso_columns() for the
+// torso scenarios.
 std::vector<std::string> csv_columns(const ScenarioRun& run);
 // The whole CSV text; written to a file with io::CsvWriter semantics (atomic) by write_csv.
 std::string csv_text(const ScenarioRun& run);
