@@ -13,7 +13,9 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel)
+  # parallel and the Slurm daemons: the sweep's scheduler tests (tests/schedulers).
+  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
+    slurmctld slurmd slurm-client munge)
 fi
 
 missing=()

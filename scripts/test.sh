@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 2 (and CI): installs the build and test dependencies, then, in order:
 # checks the format of src/ and tests/; builds in release (gcc) with warnings as errors and runs
-# the whole test suite; builds with clang under ASan + UBSan (preset asan, build-asan/, the
+# the whole test suite; runs a sweep as a Slurm job array on a cluster of one node it starts
+# (tests/schedulers/slurm.sh); builds with clang under ASan + UBSan (preset asan, build-asan/, the
 # libFuzzer targets included) and runs the suite again; runs each libFuzzer target for
 # BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh). Each stage prints its wall time.
 set -euo pipefail
@@ -16,11 +17,15 @@ find src tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z |
   xargs -0 clang-format --dry-run --Werror
 stage_done "dependencies and format"
 bash scripts/build.sh -DBIPED9_WERROR=ON -DBIPED9_BUILD_TESTS=ON
-ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+ctest --test-dir build --output-on-failure --parallel "$(nproc)" -E '^sweep_slurm$'
 stage_done "release build and tests"
+# A Slurm cluster of one node started here (as root), the sweep run as its job array; it says
+# SKIPPED and why where it cannot run (not root, no Slurm).
+bash tests/schedulers/slurm.sh build/src/cli/biped9 tests/schedulers/steps.json || [ $? -eq 77 ]
+stage_done "slurm job array"
 cmake --preset asan >/dev/null
 cmake --build --preset asan --parallel "$(nproc)"
-ctest --preset asan --parallel "$(nproc)"
+ctest --preset asan --parallel "$(nproc)" -E '^sweep_slurm$'
 stage_done "asan build and tests"
 bash scripts/fuzz.sh "${BIPED9_FUZZ_SECONDS:-20}"
 stage_done "fuzz runs"

@@ -60,3 +60,9 @@ add_test(NAME sweep_gnu_parallel
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/schedulers/gnu_parallel.sh $<TARGET_FILE:biped9>
                  ${PROJECT_SOURCE_DIR}/tests/schedulers/steps.json)
 set_tests_properties(sweep_gnu_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# And as a Slurm job array on a single-node cluster the script starts and stops itself (skipped,
+# naming why, when not root or without Debian's slurmctld, slurmd and munge).
+add_test(NAME sweep_slurm
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/schedulers/slurm.sh $<TARGET_FILE:biped9>
+                 ${PROJECT_SOURCE_DIR}/tests/schedulers/steps.json)
+set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
