@@ -151,8 +151,10 @@ int run_merge(const std::vector<std::string>& args) {
   if (!vm.count("dir"))
     throw InputError("merge: no shard folder given (biped9 merge DIR... --out DIR)");
   const auto dirs = vm["dir"].as<std::vector<std::string>>();
-  return guarded("merge", vm["quiet"].as<bool>(),
-                 [&] { return sweep::merge_sweeps(dirs, vm["out"].as<std::string>()); });
+  const Interrupt interrupt;
+  return guarded("merge", vm["quiet"].as<bool>(), [&] {
+    return sweep::merge_sweeps(dirs, vm["out"].as<std::string>(), interrupt.flag());
+  });
 }
 
 }  // namespace biped9::cli

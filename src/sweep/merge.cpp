@@ -52,15 +52,22 @@ std::vector<ShardDir> shards_of(const std::vector<std::string>& dirs) {
   return out;
 }
 
-// Appends the shard's rows to RUNS, checking that they are its ids in order, all of them.
-void append_rows(const ShardDir& s, const std::string& header, std::ostream& runs) {
+// Appends the shard's rows to RUNS, checking that they are its ids in order, all of them; the
+// first shard's header, read once, is written first and HEADER (empty before) set to it.
+void append_rows(const ShardDir& s, std::string& header, std::ostream& runs,
+                 const std::atomic<bool>* cancel) {
   const std::string file = (s.dir / "runs.csv").string();
   RowReader reader(file);
-  if (reader.header() != header)
+  if (header.empty()) {
+    header = reader.header();
+    runs << header << '\n';
+  } else if (reader.header() != header) {
     throw InputError(file + ": line 1: the header differs from the first shard's");
+  }
   Row row;
   std::size_t expected = s.shard.first;
   while (reader.next(row)) {
+    stop_if_cancelled(cancel);
     if (row.id != expected)
       throw InputError(file + ": id " + std::to_string(row.id) + " where " +
                        std::to_string(expected) + " was due");
@@ -72,9 +79,23 @@ void append_rows(const ShardDir& s, const std::string& header, std::ostream& run
                      ", the shard holds up to " + std::to_string(s.shard.end - 1));
 }
 
+// Copies each shard's variants/ID folders into TEMP/variants.
+void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
+                   const std::atomic<bool>* cancel) {
+  fs::create_directory(temp / "variants");
+  for (const ShardDir& s : shards) {
+    if (!fs::is_directory(s.dir / "variants")) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(s.dir / "variants")) {
+      stop_if_cancelled(cancel);
+      fs::copy(e.path(), temp / "variants" / e.path().filename(), fs::copy_options::recursive);
+    }
+  }
+}
+
 }  // namespace
 
-SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out) {
+SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
+                          const std::atomic<bool>* cancel) {
   const std::vector<ShardDir> shards = shards_of(dirs);
   SweepInfo info = shards.front().info;
   info.shard.reset();
@@ -82,16 +103,13 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   report::ReportDir dir(out);
   {
     std::ofstream runs(dir.temp() / "runs.csv", std::ios::binary);
-    const std::string header = RowReader((shards.front().dir / "runs.csv").string()).header();
-    runs << header << '\n';
-    for (const ShardDir& s : shards) append_rows(s, header, runs);
+    std::string header;
+    for (const ShardDir& s : shards) append_rows(s, header, runs, cancel);
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
-  fs::create_directory(dir.temp() / "variants");
-  for (const ShardDir& s : shards)
-    if (fs::is_directory(s.dir / "variants"))
-      fs::copy(s.dir / "variants", dir.temp() / "variants", fs::copy_options::recursive);
+  copy_variants(shards, dir.temp(), cancel);
   const Verdicts verdicts = write_outputs(dir.temp(), info);
+  stop_if_cancelled(cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};
 }

@@ -99,49 +99,66 @@ std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, bool bo
   return {row_line(v, o, box2d), o.verdict != Verdict::pass};
 }
 
+// A worker thread: takes the next variant, runs it, hands its row back, until none is left;
+// an exception stops the sweep.
+void work(const Sweep& sweep, bool box2d, const fs::path& temp, RowQueue& queue) {
+  try {
+    for (std::size_t id; queue.take(id);) {
+      auto [line, failed] = run_one(sweep, id, box2d, temp);
+      queue.put(id, std::move(line), failed);
+    }
+  } catch (...) {
+    queue.fail(std::current_exception());
+  }
+}
+
+// Writes the rows to RUNS in id order as the workers finish them, until every row is written
+// (true) or the sweep is cancelled (false).
+bool write_in_order(const Shard& shard, const SweepOptions& o, RowQueue& queue,
+                    std::ostream& runs) {
+  const auto progress = [&](std::size_t failed) {
+    if (o.progress) o.progress(queue.written() - shard.first, shard.end - shard.first, failed);
+  };
+  while (shard.first < shard.end && queue.drain(runs, progress))
+    if (o.cancel && *o.cancel) return false;
+  return true;
+}
+
+// The shard's rows into RUNS, its variants' files into TEMP, on o.jobs threads.
 void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, const fs::path& temp,
               std::ostream& runs) {
   const unsigned jobs = std::max(1u, o.jobs);
   RowQueue queue(shard.first, shard.end, 4 * std::size_t(jobs));
   std::vector<std::thread> workers;
   for (unsigned k = 0; k < jobs; ++k)
-    workers.emplace_back([&] {
-      try {
-        for (std::size_t id; queue.take(id);) {
-          auto [line, failed] = run_one(sweep, id, o.box2d, temp);
-          queue.put(id, std::move(line), failed);
-        }
-      } catch (...) {
-        queue.fail(std::current_exception());
-      }
-    });
-  const auto progress = [&](std::size_t failed) {
-    if (o.progress) o.progress(queue.written() - shard.first, shard.end - shard.first, failed);
-  };
-  bool cancelled = false;
-  while (shard.first < shard.end && queue.drain(runs, progress))
-    if (o.cancel && *o.cancel) {
-      cancelled = true;
-      break;
-    }
+    workers.emplace_back(work, std::cref(sweep), o.box2d, std::cref(temp), std::ref(queue));
+  const bool complete = write_in_order(shard, o, queue, runs);
   queue.stop();
   for (std::thread& w : workers) w.join();
   if (queue.error()) std::rethrow_exception(queue.error());
-  if (cancelled) throw report::Cancelled();
+  if (!complete) throw report::Cancelled();
+}
+
+// The folder's name: OUT, else sweeps/NAME (a shard's sweeps/NAME.shard-K-of-N).
+std::string folder_of(const Sweep& sweep, const SweepOptions& o) {
+  if (!o.out.empty()) return o.out;
+  if (o.shard_count == 1) return "sweeps/" + sweep.name;
+  return "sweeps/" + sweep.name + ".shard-" + std::to_string(o.shard_index) + "-of-" +
+         std::to_string(o.shard_count);
 }
 
 }  // namespace
+
+void stop_if_cancelled(const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load()) throw report::Cancelled();
+}
 
 SweepOutcome run_sweep(const SweepOptions& o) {
   const Sweep sweep = load_sweep(o.file);
   if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
     throw InputError("shard: K/N needs 1 <= K <= N");
   const Shard shard = shard_of(o.shard_index, o.shard_count, sweep.variants());
-  const std::string out = !o.out.empty() ? o.out
-                          : o.shard_count == 1
-                              ? "sweeps/" + sweep.name
-                              : "sweeps/" + sweep.name + ".shard-" + std::to_string(o.shard_index) +
-                                    "-of-" + std::to_string(o.shard_count);
+  const std::string out = folder_of(sweep, o);
   SweepInfo info{sweep.name,       sweep.definition, o.box2d,
                  sweep.variants(), std::nullopt,     report::report_date()};
   if (o.shard_count > 1) info.shard = shard;
@@ -156,6 +173,7 @@ SweepOutcome run_sweep(const SweepOptions& o) {
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
   const Verdicts verdicts = write_outputs(dir.temp(), info);
+  stop_if_cancelled(o.cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};
 }

@@ -36,7 +36,12 @@ SweepOutcome run_sweep(const SweepOptions& options);
 
 // Merges the folders of every shard of one sweep (any order) into OUT; throws InputError naming
 // the folder for one that is not a shard of the same sweep, a shard given twice, one missing,
-// or an incomplete runs.csv.
-SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out);
+// or an incomplete runs.csv; report::Cancelled, nothing written, once *CANCEL is set (checked
+// per row and per variant's folder).
+SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
+                          const std::atomic<bool>* cancel = nullptr);
+
+// Throws report::Cancelled when CANCEL is given and set.
+void stop_if_cancelled(const std::atomic<bool>* cancel);
 
 }  // namespace biped9::sweep

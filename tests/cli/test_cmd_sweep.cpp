@@ -1,11 +1,19 @@
 // biped9 sweep and merge: the same bytes for any --jobs and for the merge of every shard, rows
 // that agree with summary.json, a failed variant that `biped9 report` reproduces from its files,
 // refused variants and bad input by name, nothing written when interrupted.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -255,6 +263,107 @@ TEST(Sweep, InterruptedLeavesNoFolder) {
   EXPECT_EQ(r.status, 130) << r.err;
   EXPECT_EQ(r.err, "biped9: sweep: interrupted; nothing written\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
+}
+
+// A command started in the background (sh -c 'exec COMMAND'; its pid is the command's), its
+// standard error in ERR.
+pid_t start_command(const std::string& command, const fs::path& err) {
+  const std::string line = "exec " + command + " >/dev/null 2>" + err.string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int exit_status(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// Waits up to 60 s for FILE to exist.
+bool appears(const fs::path& file) {
+  for (int k = 0; k < 6000; ++k) {
+    if (fs::exists(file)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
+// marker alone, no temporary folder.
+void expect_only_the_previous_folder(const fs::path& out) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, std::vector<std::string>({"o", "s.json"}));
+  EXPECT_EQ(slurp(out / "marker"), "previous");
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+}
+
+// SIGTERM once the first variant is being written (its files in the temporary folder): the
+// sweep's 400 walks take far longer than the wait for the variants running at that moment.
+TEST(Sweep, TerminatedMidwayLeavesThePreviousFolderAndNoTemporaryOne) {
+  test::TempDir d;
+  d.file(
+      "s.json",
+      R"({"name": "long", "scenario": "walk", "vary": {"scenario.mu": {"linspace": [0.5, 0.8, 400]}}})");
+  const fs::path out = d.path() / "o",
+                 err = d.path().parent_path() / (d.path().filename().string() + ".err");
+  fs::create_directory(out);
+  std::ofstream(out / "marker") << "previous";
+  const pid_t pid = start_command(
+      kExe + " sweep " + (d.path() / "s.json").string() + " --jobs 2 --out " + out.string(), err);
+  const fs::path temp = d.path() / (".o.tmp-" + std::to_string(pid));
+  ASSERT_TRUE(appears(temp / "variants" / "0" / "robot.json"));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(exit_status(pid), 130);
+  EXPECT_EQ(slurp(err), "biped9: sweep: interrupted; nothing written\n");
+  fs::remove(err);
+  expect_only_the_previous_folder(out);
+}
+
+// Merge interrupted: the first shard's runs.csv is a FIFO, so the merge waits in it, its
+// temporary folder made, until the test has sent SIGINT and then writes the rows.
+TEST(Sweep, MergeInterruptedLeavesThePreviousFolderAndNoTemporaryOne) {
+  test::TempDir shards;
+  shards.file("s.json", kSweep);
+  for (int k = 1; k <= 2; ++k)
+    ASSERT_EQ(run_command(sweep_in(shards, "--jobs 2 --shard " + std::to_string(k) + "/2 --out " +
+                                               (shards.path() / std::to_string(k)).string()))
+                  .status,
+              1);
+  const fs::path runs = shards.path() / "1" / "runs.csv";
+  const std::string rows = slurp(runs);
+  fs::remove(runs);
+  ASSERT_EQ(::mkfifo(runs.c_str(), 0600), 0);
+
+  test::TempDir d;
+  d.file("s.json", "{}");
+  const fs::path out = d.path() / "o", err = shards.path() / "err";
+  fs::create_directory(out);
+  std::ofstream(out / "marker") << "previous";
+  const pid_t pid = start_command(kExe + " merge " + (shards.path() / "2").string() + " " +
+                                      (shards.path() / "1").string() + " --out " + out.string(),
+                                  err);
+  ASSERT_TRUE(appears(d.path() / (".o.tmp-" + std::to_string(pid))));
+  ::kill(pid, SIGINT);
+  // The rows, once merge has the FIFO open for reading (at most 60 s).
+  int fifo = -1;
+  for (int k = 0; k < 6000 && fifo < 0; ++k) {
+    fifo = ::open(runs.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fifo < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GE(fifo, 0) << "merge never read the first shard's runs.csv";
+  ::fcntl(fifo, F_SETFL, 0);
+  EXPECT_EQ(::write(fifo, rows.data(), rows.size()), static_cast<ssize_t>(rows.size()));
+  ::close(fifo);
+  EXPECT_EQ(exit_status(pid), 130);
+  EXPECT_EQ(slurp(err), "biped9: merge: interrupted; nothing written\n");
+  expect_only_the_previous_folder(out);
 }
 
 }  // namespace
