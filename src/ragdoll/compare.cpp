@@ -3,7 +3,8 @@
 //   q_r,k|, wrench_force_rms = sqrt(Σ_S |f_m − f_r|² / |S|),  wrench_moment_rms = sqrt(Σ_S (n_m −
 //   n_r)² / |S|)
 // over S = {i ≥ 1 in single support, not wrench_before_switch}, at the stance toe;
-// joint_drift_max = max_i drift_i.
+// joint_drift_max = max_i drift_i. The ragdoll's torso is pushed with the pushes' mean force
+// over each Box2D step (the impulse ∫ f dt of the step, exactly).
 #include "ragdoll/compare.hpp"
 
 #include <algorithm>
@@ -27,6 +28,17 @@ Vector2 model_com(const model::Robot& robot, const VectorQ& q, const VectorQ& qd
 // drop the NaN).
 void raise_max(double& max, double x) {
   if (!std::isnan(max) && !(x <= max)) max = x;
+}
+
+// The pushes' mean force over the Box2D step [t, t + h]: Σ_p f_p |[t, t + h] ∩ [t_p, t_p + d_p]| /
+// h, so that each step carries the pushes' exact impulse, wherever a push starts or stops.
+Vector2 mean_push(const std::vector<sim::Push>& pushes, double t, double h) {
+  Vector2 impulse = Vector2::Zero();
+  for (const sim::Push& p : pushes) {
+    const double overlap = std::min(t + h, p.t + p.duration) - std::max(t, p.t);
+    if (overlap > 0) impulse += overlap * p.force;
+  }
+  return impulse / h;
 }
 
 SideSample ragdoll_sample(const Ragdoll& ragdoll) {
@@ -102,6 +114,7 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
         const double t = boundary(k);
         ragdoll.state(q, qd);
         ragdoll.apply_torques(control.torques(t, q, qd));
+        ragdoll.apply_torso_force(mean_push(setup.pushes, t, h));
         ragdoll.step(h, watches.empty() ? settings.iterations : weld_iterations);
         raise_max(drift, ragdoll.joint_drift());
         ++out.ragdoll_steps;

@@ -26,6 +26,7 @@
 #include "ragdoll/model_side.hpp"
 #include "ragdoll/ragdoll.hpp"
 #include "ragdoll/weld_transient.hpp"
+#include "sim/simulator.hpp"
 
 namespace biped9::ragdoll {
 
@@ -52,6 +53,9 @@ struct ComparisonSetup {
   std::shared_ptr<RagdollController> controller;  // the ragdoll's torques
   Thresholds thresholds;
   sim::Ground ground;  // the ragdoll's ground (the scenario's; flat by default)
+  // On the ragdoll's torso CoM, as their mean force over each Box2D step (the model side has
+  // them in its own dynamics).
+  std::vector<sim::Push> pushes;
 };
 
 // The step boundary, 0..n, nearest t in the sample interval [t0, t0 + n h] (t outside it: the

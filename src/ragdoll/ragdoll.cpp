@@ -213,6 +213,10 @@ void Ragdoll::apply_torques(const Vector6& tau_m) {
   }
 }
 
+void Ragdoll::apply_torso_force(const Vector2& f) {
+  if (f.x() != 0.0 || f.y() != 0.0) bodies_[0]->ApplyForceToCenter(to_b2(f), true);
+}
+
 void Ragdoll::step(double dt, SolverIterations iterations) {
   if (!(dt >= kMinTimeStep && std::isfinite(dt))) {
     char text[120];

@@ -100,6 +100,11 @@ class Ragdoll {
   // τ_m = (τ1..τ6), N·m: τk on joint k's distal body, −τk on its proximal body. Held for the
   // next step only (Box2D clears forces after each step).
   void apply_torques(const Vector6& tau_m);
+  // A force f (N, Σ0) on the torso's centre of mass (a push, sim::Push),
+  // b2Body::ApplyForceToCenter; held for the next step only. Box2D's step adds h f / m to the
+  // torso's velocity before the joints' impulses, which are equal and opposite on their two bodies,
+  // so the bodies' summed momentum Σ m_b v_b changes by h (f + M g) per step.
+  void apply_torso_force(const Vector2& f);
   // One b2World::Step of dt seconds, with the constructor's iterations or those given; dt at
   // least kMinTimeStep and finite (else std::invalid_argument, nothing stepped).
   void step(double dt) { step(dt, iterations_); }

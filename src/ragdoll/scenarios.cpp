@@ -32,8 +32,15 @@ Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const Vec
   const TorqueSource zero = [](double, const VectorQ&, const VectorQ&) -> model::Vector6 {
     return model::Vector6::Zero();
   };
-  return {{"flight", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(zero),
-           default_thresholds(robot), sim::Ground()},
+  return {{"flight",
+           q0,
+           qd0,
+           duration,
+           1000.0,
+           std::make_shared<TorqueLaw>(zero),
+           default_thresholds(robot),
+           sim::Ground(),
+           {}},
           zero,
           [](double) { return Contacts{}; }};
 }
@@ -78,8 +85,15 @@ Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const V
                            double duration) {
   const model::Vector6 tau = holding_torques(robot, q0, 0);
   const TorqueSource hold = [tau](double, const VectorQ&, const VectorQ&) { return tau; };
-  return {{"standing", q0, qd0, duration, 1000.0, std::make_shared<TorqueLaw>(hold),
-           default_thresholds(robot), sim::Ground()},
+  return {{"standing",
+           q0,
+           qd0,
+           duration,
+           1000.0,
+           std::make_shared<TorqueLaw>(hold),
+           default_thresholds(robot),
+           sim::Ground(),
+           {}},
           hold,
           [](double) {
             return Contacts{true, false};
@@ -102,7 +116,8 @@ GaitComparison gait_comparison(const model::Robot& robot, const sim::Scenario& s
       1.0 / g.settings.output_dt,
       std::make_shared<GaitControl>(robot, g.plan),
       default_thresholds(robot),
-      g.plan.ground};
+      g.plan.ground,
+      s.settings.pushes};
   return g;
 }
 

@@ -2,7 +2,9 @@
 // joints (hip, knee, ankle, toe of each leg, (18)–(20)), the torso's top is the hip plus
 // R(ψ_v) (0, L_h), and model::compute_energetics the centre of mass. The contact wrench
 // (f_x, f_y, n) of a toe acts at its centre of pressure p_x = toe_x + n / f_y on the ground
-// (docs/CONVENTIONS.md "Contact") and is drawn there as an arrow of 0.55 m per body weight.
+// (docs/CONVENTIONS.md "Contact") and is drawn there as an arrow of 0.55 m per body weight. A
+// push f on the torso's CoM c (forward kinematics' torso_cm) is an arrow from c − (kPushScale /
+// (M g)) f to c.
 #include "render/figure.hpp"
 
 #include <algorithm>
@@ -23,7 +25,7 @@ constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
 
 // The figure in Σ0, m.
 struct Pose {
-  model::Vector2 hip, torso_top, com;
+  model::Vector2 hip, torso_top, com, torso_cm;
   std::array<std::array<model::Vector2, 4>, 2> legs;  // hip, knee, ankle, toe of each leg
 };
 
@@ -35,6 +37,7 @@ Pose pose_of(const model::Robot& robot, const model::VectorQ& q) {
   pose.hip = data.leg[0].r_joint[0];
   pose.torso_top = pose.hip + data.R0v * model::Vector2(0, robot.torso.length);
   pose.com = model::compute_energetics(robot, data).com;
+  pose.torso_cm = data.torso_cm;
   for (int leg = 0; leg < 2; ++leg) pose.legs[leg] = data.leg[leg].r_joint;
   return pose;
 }
@@ -164,6 +167,18 @@ void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const
          {static_cast<int>(std::lround(15 * text_scale(u))), color, HAlign::left, VAlign::middle});
 }
 
+// The push on the torso's CoM: an arrow ending there, its magnitude beside its tail.
+void draw_push(Painter& p, const Camera& cam, const Pose& pose, const model::Vector2& f,
+               double weight, float u) {
+  if (f.x() == 0 && f.y() == 0) return;
+  const Vec2 tail = cam.to_pixels(pose.torso_cm - (kPushScale / weight) * f);
+  p.arrow(tail, cam.to_pixels(pose.torso_cm), 5 * u, 18 * u, kPushColor);
+  const bool leftward = f.x() > 0;  // the label outside the arrow, beyond its tail
+  p.text(tail + Vec2(leftward ? -10 * u : 10 * u, 0), format_fixed(f.norm(), 0) + " N push",
+         {static_cast<int>(std::lround(15 * text_scale(u))), kPushColor,
+          leftward ? HAlign::right : HAlign::left, VAlign::middle});
+}
+
 void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
   p.begin_single_coverage();
   p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kGhostColor);
@@ -189,6 +204,8 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
   std::vector<Entry> entries = {
       {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInk}};
   if (in.sample.wrench) entries.push_back({"contact force", 2, kInk});
+  if (in.sample.push && (in.sample.push->x() != 0 || in.sample.push->y() != 0))
+    entries.push_back({"push on the torso", 2, kPushColor});
   if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
   const TextStyle style{px(17), kInk, HAlign::left, VAlign::middle};
   float text_width = 0;
@@ -256,6 +273,7 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
       if (!in.sample.phase || in_contact(*in.sample.phase, leg))
         draw_wrench(p, cam, ground, pose, leg, (*in.sample.wrench)[leg], in.robot->weight(), u);
   draw_com_symbol(p, com, 9 * u, u);
+  if (in.sample.push) draw_push(p, cam, pose, *in.sample.push, in.robot->weight(), u);
 
   if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);
   draw_labels(p, in, width, u);

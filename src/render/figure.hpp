@@ -1,5 +1,6 @@
 // One frame of a gait: the stick figure of the model's kinematics, the ground with its scale,
-// the centre of mass, the contact wrenches and the footprints of past stances.
+// the centre of mass, the contact wrenches, a push on the torso and the footprints of past
+// stances.
 #pragma once
 
 #include <array>
@@ -42,6 +43,12 @@ inline constexpr std::array<Color, 2> kLegColors = {Color::rgb8(0x2f, 0x6d, 0xb5
                                                     Color::rgb8(0xe0, 0x7b, 0x22)};
 inline constexpr Color kJointColor = Color::rgb8(0xff, 0xff, 0xff);
 inline constexpr Color kGhostColor = Color::rgb8(0x8e, 0x44, 0xad, 0.45f);
+inline constexpr Color kPushColor = Color::rgb8(0xc0, 0x22, 0x2b);
+
+// A push f on the torso's CoM is drawn as an arrow ending there, its length kPushScale |f| / (M g)
+// (m in Σ0): ten times the contact forces' scale, so that pushes of a few percent of the weight
+// show.
+inline constexpr double kPushScale = 5.5;  // m per body weight
 
 // A footprint left by a stance: where the foot lay at touchdown.
 struct Footprint {

@@ -55,6 +55,12 @@ Trajectory Trajectory::from_table(const sim::CsvTable& table, const std::string&
       }
     }
   }
+
+  if (table.has("push_fx" + suffix) && table.has("push_fy" + suffix)) {
+    const std::vector<double> fx = table.numbers("push_fx" + suffix);
+    const std::vector<double> fy = table.numbers("push_fy" + suffix);
+    for (std::size_t i = 0; i < fx.size(); ++i) out.push_.emplace_back(fx[i], fy[i]);
+  }
   return out;
 }
 
@@ -78,6 +84,7 @@ Sample Trajectory::at(double t) const {
     }
     out.wrench = w;
   }
+  if (!push_.empty()) out.push = push_[i];
   return out;
 }
 

@@ -1,6 +1,7 @@
 // A simulated trajectory as the renderer reads it from a CSV in the simulator's format: time
 // t (s), q = (x, y, psi, q1..q6) (m, rad; in the order of docs/CONVENTIONS.md) and, when
-// present, the contact phase and the toe wrenches fx1, fy1, n1, fx2, fy2, n2 (N, N·m, Σ0).
+// present, the contact phase, the toe wrenches fx1, fy1, n1, fx2, fy2, n2 (N, N·m, Σ0) and the
+// pushes' force on the torso's CoM push_fx, push_fy (N, Σ0).
 #pragma once
 
 #include <array>
@@ -31,6 +32,7 @@ struct Sample {
   model::VectorQ q = model::VectorQ::Zero();
   std::optional<Phase> phase;                   // absent when the CSV has no phase column
   std::optional<std::array<Wrench, 2>> wrench;  // absent without the force columns
+  std::optional<model::Vector2> push;  // on the torso's CoM, N, Σ0; absent without its columns
 };
 
 // A run of consecutive rows in which a leg touches the ground.
@@ -53,7 +55,8 @@ class Trajectory {
   double t_end() const { return t_.back(); }
 
   // The state at time t (clamped to [t_begin, t_end]): q and the wrenches interpolated
-  // linearly between the neighbouring rows, the phase that of the row at or before t.
+  // linearly between the neighbouring rows, the phase and the push those of the row at or
+  // before t (a push starts and stops between rows: interpolated, it would ramp).
   Sample at(double t) const;
   // The stances of both legs (empty without a phase column), in order of touchdown.
   std::vector<Stance> stances() const;
@@ -63,6 +66,7 @@ class Trajectory {
   std::vector<model::VectorQ> q_;
   std::vector<Phase> phase_;                   // empty without a phase column
   std::vector<std::array<Wrench, 2>> wrench_;  // empty without the force columns
+  std::vector<model::Vector2> push_;           // empty without the push columns
 };
 
 }  // namespace biped9::render

@@ -282,5 +282,27 @@ TEST(GaitCompare, WalksOfOtherLengthsAndTimingsMeetTheirThresholds) {
   }
 }
 
+// A pushed walk (15 N forward for 0.1 s in the second step, then 15 N backward, 10 N up): the
+// ragdoll is pushed as the model is, so the two agree within the walk's thresholds (CoM gap
+// 6.8e-5 m measured); left unpushed, the same ragdoll misses the CoM by far more (3.3e-4 m) —
+// the push itself, which is what the comparison measured before the ragdoll was pushed. A push
+// of the wrong sign or size would give a gap of the unpushed one's order or above.
+TEST(GaitCompare, APushedWalkIsPushedOnBothSides) {
+  const GaitComparison g =
+      gait_comparison(kRobot, sim::load_scenario_text(R"({"kind": "walk", "pushes": [
+        {"t": 1.0, "duration": 0.1, "force": [15, 0]},
+        {"t": 2.6, "duration": 0.1, "force": [-15, 10]}]})",
+                                                      "walk.json"));
+  ASSERT_TRUE(g.run.failure.empty()) << g.run.failure;
+  ASSERT_EQ(g.setup.pushes.size(), 2u);
+  const Comparison c = run_gait(g);
+  EXPECT_TRUE(c.pass());
+  const double pushed = metric(c, "com_position_max").value;
+  EXPECT_LE(pushed, default_thresholds(kRobot).com_position);
+  GaitComparison unpushed = g;
+  unpushed.setup.pushes.clear();
+  EXPECT_GT(metric(run_gait(unpushed), "com_position_max").value, 4 * pushed);
+}
+
 }  // namespace
 }  // namespace biped9::ragdoll

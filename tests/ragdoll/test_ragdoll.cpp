@@ -2,7 +2,8 @@
 // precision, torques act with the sign of docs/CONVENTIONS.md
 // ("Generalized forces") and give the model's accelerations, a welded foot
 // carries the weight standing still, welds hold the toe and release it, Box2D's per-step
-// translation limit is detected, Box2D's origin follows the robot, robots that float32 cannot
+// translation limit is detected, a push on the torso changes the momentum by its impulse,
+// Box2D's origin follows the robot, robots that float32 cannot
 // carry are refused before any Box2D call, and no step shorter than kMinTimeStep is taken.
 #include <gtest/gtest.h>
 
@@ -71,6 +72,53 @@ TEST(Ragdoll, StateSurvivesBox2dToFloatPrecision) {
     model::forward_kinematics(kRobot, data);
     EXPECT_LT((ragdoll.com() - model::compute_energetics(kRobot, data).com).norm(), tol);
     EXPECT_LT(ragdoll.joint_drift(), tol);
+  }
+}
+
+// The bodies' summed momentum Σ m_b v_b under a push f on the torso's CoM, gravity and joint
+// torques (internal: equal and opposite) changes by N h (f + M g) over N steps: the push enters
+// as the impulse ∫ f dt. Tolerance: Box2D rounds each body's float32 velocity at every one of a
+// step's 1 + 20 velocity updates, ε Σ_b m_b |v_b| each, adding up as a random walk over the
+// N · 21 updates (4 standard deviations).
+TEST(Ragdoll, PushOnTheTorsoChangesTheMomentumByItsImpulse) {
+  const auto momentum = [](const Ragdoll& r) {
+    Vector2 p = Vector2::Zero();
+    double sum_abs = 0;  // Σ_b m_b |v_b|
+    for (int b = 0; b < kNbodies; ++b) {
+      const b2Body& body = r.body(b);
+      const b2Vec2 v = body.GetLinearVelocity();
+      p += body.GetMass() * Vector2(v.x, v.y);
+      sum_abs += body.GetMass() * std::hypot(v.x, v.y);
+    }
+    return std::pair{p, sum_abs};
+  };
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  const double h = 5e-5;
+  const int steps = 2000;
+  const SolverIterations iterations;
+  for (int n = 0; n < 3; ++n) {
+    const test::State x = test::random_state(rng);
+    const Vector2 f(4 * u(rng), 4 * u(rng));
+    model::Vector6 tau;
+    for (int i = 0; i < 6; ++i) tau(i) = u(rng);
+    Ragdoll ragdoll(kRobot, iterations);
+    ragdoll.set_state(x.q, x.qd);
+    const auto [p0, sum0] = momentum(ragdoll);
+    double sum_abs = sum0;
+    for (int k = 0; k < steps; ++k) {
+      ragdoll.apply_torques(tau);
+      ragdoll.apply_torso_force(f);
+      ragdoll.step(h);
+      sum_abs = std::max(sum_abs, momentum(ragdoll).second);
+    }
+    const Vector2 expected = steps * h * (f + Vector2(0, -kRobot.weight()));
+    const Vector2 change = momentum(ragdoll).first - p0;
+    const double tol =
+        4.0 * FLT_EPSILON * sum_abs * std::sqrt(double(steps) * (1 + iterations.velocity));
+    EXPECT_NEAR(change.x(), expected.x(), tol) << n;
+    EXPECT_NEAR(change.y(), expected.y(), tol) << n;
+    EXPECT_GT(std::abs(steps * h * f.x()), 100 * tol) << n;  // the push is far above it
   }
 }
 

@@ -25,12 +25,14 @@ model::VectorQ pose() {
   return q;
 }
 
-render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {}) {
+render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {},
+                          std::optional<model::Vector2> push = {}) {
   const model::Robot robot = model::Robot::table2();
   render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::FrameInput in;
   in.robot = &robot;
   in.sample.q = q;
+  in.sample.push = push;
   if (ghost) {
     in.ghost = render::Sample{};
     in.ghost->q = *ghost;
@@ -113,6 +115,30 @@ TEST(Frame, FarAwayPoseOfADivergedRunDrawsOnlyTheGround) {
       static_cast<float>(render::follow_camera(kFrameWidth, kFrameHeight, q(0)).ground_row);
   for (const float y : {0.25f * ground, 0.5f * ground, ground - 20})
     EXPECT_EQ(pixel_at(image, {0.5f * kFrameWidth, y}), rgb_of(render::kFrameBackground)) << y;
+}
+
+// A push on the torso's CoM: an arrow of kPushScale per body weight ending at the CoM, in
+// the push's colour along its shaft and at its head; none for a zero force or no push column.
+TEST(Frame, PushIsAnArrowEndingAtTheTorsosCentreOfMass) {
+  const model::VectorQ q = pose();
+  const model::Robot robot = model::Robot::table2();
+  const model::Vector2 f(120, -40);  // N: forward and down, the arrow comes from behind above
+  const model::Vector2 tail = kinematics(q).torso_cm - (render::kPushScale / robot.weight()) * f;
+  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
+  const test::Rgb push = rgb_of(render::kPushColor), background = rgb_of(render::kFrameBackground);
+  const model::Vector2 cm = kinematics(q).torso_cm;
+  const std::array<model::Vector2, 3> along = {0.75 * tail + 0.25 * cm, 0.5 * (tail + cm),
+                                               0.1 * tail + 0.9 * cm};  // shaft, shaft, head
+  const render::Image pushed = render_pose(q, {}, f);
+  for (const model::Vector2& p : along) EXPECT_EQ(pixel_at(pushed, cam.to_pixels(p)), push);
+  // No push, or a zero one: the background where the shaft was, and the same pixels as none.
+  const render::Image none = render_pose(q), zero = render_pose(q, {}, model::Vector2::Zero());
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(pixel_at(none, cam.to_pixels(along[k])), background);
+  EXPECT_EQ(zero.rgb, none.rgb);
+  std::size_t push_pixels = 0;
+  for (int y = 0; y < kFrameHeight; ++y)
+    for (int x = 0; x < kFrameWidth; ++x) push_pixels += none.at(x, y) == push;
+  EXPECT_EQ(push_pixels, 0u);
 }
 
 TEST(Frame, SameInputSamePixels) {

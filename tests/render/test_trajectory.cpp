@@ -45,6 +45,20 @@ TEST(Trajectory, InterpolatesLinearlyBetweenRows) {
   EXPECT_EQ(*tr.at(7).phase, render::Phase::single2);
 }
 
+// A push is a step in time: between rows the row before's force, not a ramp; none without
+// the columns.
+TEST(Trajectory, PushIsTheRowsBeforeAndAbsentWithoutItsColumns) {
+  const std::string header = "t,x,y,psi,q1,q2,q3,q4,q5,q6,push_fx,push_fy\n";
+  const render::Trajectory tr = render::Trajectory::from_table(sim::CsvTable::parse(
+      header + "0,0,1,0,0,0,0,0,0,0,0,0\n1,0,1,0,0,0,0,0,0,0,40,-30\n2,0,1,0,0,0,0,0,0,0,0,0\n",
+      "test.csv"));
+  EXPECT_EQ(*tr.at(0.75).push, model::Vector2(0, 0));
+  EXPECT_EQ(*tr.at(1.0).push, model::Vector2(40, -30));
+  EXPECT_EQ(*tr.at(1.99).push, model::Vector2(40, -30));
+  EXPECT_EQ(*tr.at(2.0).push, model::Vector2(0, 0));
+  EXPECT_FALSE(parse("0,single1,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").at(0).push);
+}
+
 TEST(Trajectory, StancesAreRunsOfContactRows) {
   const std::string zeros = ",0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
   const render::Trajectory tr =
