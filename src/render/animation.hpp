@@ -8,6 +8,7 @@
 
 #include "model/robot.hpp"
 #include "render/image.hpp"
+#include "render/renderer.hpp"
 #include "render/trajectory.hpp"
 #include "sim/ground.hpp"
 
@@ -50,7 +51,7 @@ std::string frame_name(std::size_t k, StillFormat format = StillFormat::png);
 // renders each frame into an image from acquire() and hands it to submit(); a second thread
 // encodes and writes the frame before it meanwhile. Images circulate through a pool of three,
 // however many frames, and the WebP encoder keeps only encoded bytes. Every file is written
-// under a temporary name (part_path) and renamed into place by finish(): a run that fails (an
+// under a temporary name (io::part_path) and renamed into place by finish(): a run that fails (an
 // error, or the writer destroyed without finish()) leaves none of its files.
 class AnimationWriter {
  public:
@@ -79,6 +80,11 @@ class AnimationWriter {
 // returns the number of frames, its times added to `times` when not null. Throws InputError when
 // an output cannot be created or written.
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
+                             const Trajectory* ghost, const AnimationOptions& options,
+                             const AnimationOutput& output, AnimationTimes* times = nullptr);
+// The same on `renderer`, which must be options.width × options.height (else
+// std::invalid_argument), so that a caller drawing several animations makes one renderer.
+std::size_t render_animation(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);
 
