@@ -49,7 +49,7 @@ TEST(Trajectory, InterpolatesLinearlyBetweenRows) {
 // the columns.
 TEST(Trajectory, PushIsTheRowsBeforeAndAbsentWithoutItsColumns) {
   const std::string header = "t,x,y,psi,q1,q2,q3,q4,q5,q6,push_fx,push_fy\n";
-  const render::Trajectory tr = render::Trajectory::from_table(sim::CsvTable::parse(
+  const render::Trajectory tr = render::Trajectory::from_table(io::CsvTable::parse(
       header + "0,0,1,0,0,0,0,0,0,0,0,0\n1,0,1,0,0,0,0,0,0,0,40,-30\n2,0,1,0,0,0,0,0,0,0,0,0\n",
       "test.csv"));
   EXPECT_EQ(*tr.at(0.75).push, model::Vector2(0, 0));
