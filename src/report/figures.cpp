@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "render/figure.hpp"
+#include "sim/flight_drift.hpp"
 #include "sim/phase.hpp"
 
 namespace biped9::report {
@@ -167,30 +168,20 @@ void flight_figures(Builder& b, const std::vector<Sample>& v, const model::Robot
   joints(b, v, "Joint trajectories in flight");
   energy_and_momenta(b, v);
 
-  const model::Energetics& e0 = v.front().e;
-  const double E0 = e0.kinetic + e0.potential, scale = e0.kinetic + std::abs(e0.potential);
+  // The same four numbers as the flight checks (sim::flight_drift).
+  const auto drift = [&](const Sample& s) {
+    return sim::flight_drift(v.front().e, s.e, s.t - v.front().t, robot.gravity);
+  };
   PlotSpec d = time_plot("Conserved quantities in flight: drift", "drift", v);
   d.log_y = true;
   d.series = {line("|E - E0| / (K0 + |V0|)", t,
-                   column(v,
-                          [&](const Sample& s) {
-                            return std::abs(s.e.kinetic + s.e.potential - E0) / scale;
-                          })),
+                   column(v, [&](const Sample& s) { return drift(s).energy; })),
               line("|c_x' - c_x'(0)| (m/s)", t,
-                   column(v,
-                          [&](const Sample& s) {
-                            return std::abs(s.e.com_velocity.x() - e0.com_velocity.x());
-                          })),
+                   column(v, [&](const Sample& s) { return drift(s).com_velocity_x; })),
               line("|L - L0| (kg m²/s)", t,
-                   column(v,
-                          [&](const Sample& s) {
-                            return std::abs(s.e.angular_momentum - e0.angular_momentum);
-                          })),
-              line("|c_y - parabola| (m)", t, column(v, [&](const Sample& s) {
-                     const double dt = s.t - v.front().t;
-                     return std::abs(s.e.com.y() - (e0.com.y() + e0.com_velocity.y() * dt -
-                                                    0.5 * robot.gravity * dt * dt));
-                   }))};
+                   column(v, [&](const Sample& s) { return drift(s).angular_momentum; })),
+              line("|c_y - parabola| (m)", t,
+                   column(v, [&](const Sample& s) { return drift(s).com_height; }))};
   b.add("drift",
         "What the flight checks measure: energy, horizontal CoM velocity and angular momentum "
         "stay constant, the CoM height follows its parabola (log scale).",

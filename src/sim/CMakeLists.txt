@@ -1,7 +1,7 @@
 # The simulation layer: robot and scenario files, integrators, contacts, phases, controller,
 # scenarios and runs.
 add_library(biped9_sim STATIC
-  robot_file.cpp csv_schema.cpp
+  robot_file.cpp csv_schema.cpp flight_drift.cpp
   ground.cpp phase.cpp ik.cpp reference.cpp gait.cpp controller.cpp impact.cpp hybrid_system.cpp simulator.cpp
   torso_sim.cpp scenario.cpp run.cpp checks.cpp)
 target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

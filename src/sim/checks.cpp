@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/flight_drift.hpp"
 #include "sim/impact.hpp"
 
 namespace biped9::sim {
@@ -53,16 +54,13 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
   if (v.empty()) return;
-  const model::Energetics& e0 = v.front().e;
-  const double E0 = e0.kinetic + e0.potential, scale = e0.kinetic + std::abs(e0.potential);
   Worst dE, dvx, dL, dy;
   for (const Sample& x : v) {
-    const double t = x.t - v.front().t;
-    dE.add(std::abs(x.e.kinetic + x.e.potential - E0) / scale, at(x.t));
-    dvx.add(std::abs(x.e.com_velocity.x() - e0.com_velocity.x()), at(x.t));
-    dL.add(std::abs(x.e.angular_momentum - e0.angular_momentum), at(x.t));
-    const double y = e0.com.y() + e0.com_velocity.y() * t - 0.5 * robot.gravity * t * t;
-    dy.add(std::abs(x.e.com.y() - y), at(x.t));
+    const FlightDrift d = flight_drift(v.front().e, x.e, x.t - v.front().t, robot.gravity);
+    dE.add(d.energy, at(x.t));
+    dvx.add(d.com_velocity_x, at(x.t));
+    dL.add(d.angular_momentum, at(x.t));
+    dy.add(d.com_height, at(x.t));
   }
   out.push_back({"energy drift, relative", dE.value, 1e-8, false, "", dE.where});
   out.push_back({"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where});

@@ -1,0 +1,23 @@
+// What a flight conserves, measured against its first sample: with no contact and no torque
+// from outside, the total energy E = K + V, the CoM's horizontal velocity ċ_x and the angular
+// momentum about the CoM L stay constant, and the CoM height follows the parabola
+// c_y(t) = c_y(0) + ċ_y(0) t − g t² / 2. The flight checks (sim/checks) and the report's drift
+// plot measure these same four numbers.
+#pragma once
+
+#include "model/energy.hpp"
+
+namespace biped9::sim {
+
+struct FlightDrift {
+  double energy;            // |E − E0| / (K0 + |V0|), relative (no unit)
+  double com_velocity_x;    // |ċ_x − ċ_x(0)|, m/s
+  double angular_momentum;  // |L − L0|, kg·m²/s
+  double com_height;        // |c_y − parabola|, m
+};
+
+// The drift at E, t seconds after the flight's first sample E0; gravity g in m/s².
+FlightDrift flight_drift(const model::Energetics& e0, const model::Energetics& e, double t,
+                         double gravity);
+
+}  // namespace biped9::sim
