@@ -20,8 +20,10 @@ bash scripts/build.sh -DBIPED9_WERROR=ON -DBIPED9_BUILD_TESTS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" -E '^sweep_slurm$'
 stage_done "release build and tests"
 # A Slurm cluster of one node started here (as root), the sweep run as its job array; it says
-# SKIPPED and why where it cannot run (not root, no Slurm).
-bash tests/schedulers/slurm.sh build/src/cli/biped9 tests/schedulers/steps.json || [ $? -eq 77 ]
+# SKIPPED and why where it cannot run (not root, no Slurm), which fails the stage in CI (CI=true:
+# root, and the packages were just installed).
+bash tests/schedulers/slurm.sh build/src/cli/biped9 tests/schedulers/steps.json ||
+  { status=$?; [[ $status -eq 77 && "${CI:-}" != true ]] || exit "$status"; }
 stage_done "slurm job array"
 cmake --preset asan >/dev/null
 cmake --build --preset asan --parallel "$(nproc)"
