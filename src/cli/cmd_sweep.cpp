@@ -2,6 +2,7 @@
 // machine's cores or one shard of a cluster's job array (src/sweep/sweep.hpp). Exit 0 when
 // every variant passes, 1 when one fails or is refused (the folder is written), 2 for bad input,
 // 3 when the folder could not be made (nothing written either way), 130 when interrupted.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <charconv>
@@ -55,6 +56,17 @@ std::pair<std::size_t, std::size_t> shard_from(const po::variables_map& vm) {
       whole_number("SLURM_ARRAY_TASK_MIN", env("SLURM_ARRAY_TASK_MIN", "0"), 0, kMaxShards);
   const std::size_t task = whole_number("SLURM_ARRAY_TASK_ID", id, min, min + count - 1);
   return {task - min + 1, count};
+}
+
+// Each variant's run allocates and frees a few MB of samples (5300 rows of the walk). glibc
+// serves blocks that large with mmap and returns them with munmap, so every variant faulted its
+// pages in anew (~1500 minor faults, 10 ms of system time per walk); kept in the heap and not
+// trimmed, the next variant's vectors reuse the same pages (README "How far the walk goes").
+void reuse_freed_memory() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: HEAP_MAX_SIZE / 2 on 64 bits
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
 }
 
 // "\rsweep: [#####               ] 250/1000, 3 failed" on stderr.
@@ -132,6 +144,7 @@ int run_sweep(const std::vector<std::string>& args) {
   if (!quiet && isatty(STDERR_FILENO)) o.progress = draw_progress;
   const Interrupt interrupt;
   o.cancel = interrupt.flag();
+  reuse_freed_memory();
   return guarded("sweep", quiet, [&] { return sweep::run_sweep(o); });
 }
 

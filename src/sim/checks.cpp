@@ -21,17 +21,22 @@ std::string at(double t, const char* what = "") {
   return buf;
 }
 
-// Tracks the worst value and where it occurred; a NaN is the worst of all (its check fails).
+// Tracks the worst value and where it occurred (time and a suffix, formatted only by where():
+// formatting at every sample was a fifth of a walk's checked run); a NaN is the worst of all
+// (its check fails).
 struct Worst {
   double value = 0.0;
-  std::string where = "";
-  void add(double v, const std::string& w) {
+  double t = 0.0;
+  const char* what = nullptr;  // nullptr: nothing added yet
+  void add(double v, double at_t, const char* at_what = "") {
     if (std::isnan(value)) return;
-    if (std::isnan(v) || v > value || where.empty()) {
+    if (std::isnan(v) || v > value || !what) {
       value = v;
-      where = w;
+      t = at_t;
+      what = at_what;
     }
   }
+  std::string where() const { return what ? at(t, what) : ""; }
 };
 
 void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
@@ -40,14 +45,14 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
   for (const TorsoSample& x : run.torso) {
     const model::Vector3 exact =
         torso_closed_form(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, x.t);
-    gap.add(x.e_p, at(x.t));
-    k.add((x.q_k.head<2>() - exact.head<2>()).norm(), at(x.t));
-    l.add((x.q_l.head<2>() - exact.head<2>()).norm(), at(x.t));
+    gap.add(x.e_p, x.t);
+    k.add((x.q_k.head<2>() - exact.head<2>()).norm(), x.t);
+    l.add((x.q_l.head<2>() - exact.head<2>()).norm(), x.t);
   }
   out.push_back(
-      {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, 1e-9, false, "m", gap.where});
-  out.push_back({"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where});
-  out.push_back({"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where});
+      {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, 1e-9, false, "m", gap.where()});
+  out.push_back({"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where()});
+  out.push_back({"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where()});
 }
 
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
@@ -58,17 +63,17 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
   Worst dE, dvx, dL, dy;
   for (const Sample& x : v) {
     const double t = x.t - v.front().t;
-    dE.add(std::abs(x.e.kinetic + x.e.potential - E0) / scale, at(x.t));
-    dvx.add(std::abs(x.e.com_velocity.x() - e0.com_velocity.x()), at(x.t));
-    dL.add(std::abs(x.e.angular_momentum - e0.angular_momentum), at(x.t));
+    dE.add(std::abs(x.e.kinetic + x.e.potential - E0) / scale, x.t);
+    dvx.add(std::abs(x.e.com_velocity.x() - e0.com_velocity.x()), x.t);
+    dL.add(std::abs(x.e.angular_momentum - e0.angular_momentum), x.t);
     const double y = e0.com.y() + e0.com_velocity.y() * t - 0.5 * robot.gravity * t * t;
-    dy.add(std::abs(x.e.com.y() - y), at(x.t));
+    dy.add(std::abs(x.e.com.y() - y), x.t);
   }
-  out.push_back({"energy drift, relative", dE.value, 1e-8, false, "", dE.where});
-  out.push_back({"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where});
+  out.push_back({"energy drift, relative", dE.value, 1e-8, false, "", dE.where()});
+  out.push_back({"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()});
   out.push_back(
-      {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where});
-  out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
+      {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()});
+  out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()});
 }
 
 // How far a toe wrench (f_x, f_y, n) (Σ0, n about the toe) is from the ground's cone: the pull
@@ -104,16 +109,16 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
   for (const Transition& t : run.sim.transitions) {
     if (!t.impact) continue;
     ++impacts;
-    residual.add(t.residual, at(t.t));
-    gained.add(t.kinetic_after - t.kinetic_before, at(t.t));
+    residual.add(t.residual, t.t);
+    gained.add(t.kinetic_after - t.kinetic_before, t.t);
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!contacts_of(t.to).held(j)) continue;
       const ConeViolation v =
           cone_violation(run.plan->ground, t.impulse.segment<3>(3 * j), t.heel[j], t.toe[j], mu);
       const char* foot = j == 0 ? ", foot 1" : ", foot 2";
-      pull.add(v.pull, at(t.t, foot));
-      fric.add(v.friction, at(t.t, foot));
-      cop.add(v.cop, at(t.t, foot));
+      pull.add(v.pull, t.t, foot);
+      fric.add(v.friction, t.t, foot);
+      cop.add(v.cop, t.t, foot);
     }
   }
   if (!impacts && !whole_plan(run)) return;  // cut before its first touchdown
@@ -121,7 +126,7 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
   const double none = std::numeric_limits<double>::quiet_NaN();
   const std::string missing = "no touchdown happened";
   const auto value = [&](const Worst& w) { return impacts ? w.value : none; };
-  const auto where = [&](const Worst& w) { return impacts ? w.where : missing; };
+  const auto where = [&](const Worst& w) { return impacts ? w.where() : missing; };
   const double tol = kImpulseTime * W;
   out.push_back({"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)});
   out.push_back(
@@ -165,25 +170,25 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
       const ConeViolation c =
           cone_violation(plan.ground, x.F_c.segment<3>(3 * j), x.ankle[j], x.toe[j], mu);
       const char* foot = j == 0 ? ", foot 1" : ", foot 2";
-      neg.add(c.pull, at(x.t, foot));
-      fric.add(c.friction, at(x.t, foot));
-      cop.add(c.cop, at(x.t, foot));
+      neg.add(c.pull, x.t, foot);
+      fric.add(c.friction, x.t, foot);
+      cop.add(c.cop, x.t, foot);
       if (held.count() == 1) {
         fy_sum += x.F_c(3 * j + 1);
         ++fy_n;
       }
     }
-    drift.add(x.drift, at(x.t));
-    track.add(x.e_track, at(x.t));
+    drift.add(x.drift, x.t);
+    track.add(x.e_track, x.t);
   }
+  out.push_back({"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N",
+                 neg.where()});
   out.push_back(
-      {"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N", neg.where});
-  out.push_back(
-      {"friction cone |fx| - mu fy, worst", fric.value, 1e-6 * W, false, "N", fric.where});
+      {"friction cone |fx| - mu fy, worst", fric.value, 1e-6 * W, false, "N", fric.where()});
   out.push_back({"centre of pressure off the foot, worst moment", cop.value, 1e-6 * W, false, "N m",
-                 cop.where});
-  out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where});
-  out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where});
+                 cop.where()});
+  out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
+  out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where()});
   plan_check(run, out);
   if (fy_n > 0)
     out.push_back({"mean single-support normal force / weight - 1",
@@ -235,13 +240,13 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     if (!first) first = &x;
     const double t = x.t - first->t;
     const model::Vector2 p = first->e.linear_momentum + t * model::Vector2(0, -M * robot.gravity);
-    dp.add((x.e.linear_momentum - p).norm(), at(x.t));
-    dL.add(std::abs(x.e.angular_momentum - first->e.angular_momentum), at(x.t));
+    dp.add((x.e.linear_momentum - p).norm(), x.t);
+    dL.add(std::abs(x.e.angular_momentum - first->e.angular_momentum), x.t);
   }
   out.push_back(
-      {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where});
+      {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()});
   out.push_back({"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
-                 dL.where});
+                 dL.where()});
   if (!v.empty() && whole_plan(run)) {
     const Sample& end = v.back();
     const double ground_y =
