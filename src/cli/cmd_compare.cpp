@@ -345,8 +345,9 @@ int run_compare(const std::vector<std::string>& args) {
     print_failures(g.setup.scenario, c, g.run.failure);
     return status;
   }
-  const ragdoll::Scenario scenario = flight ? ragdoll::flight_scenario(robot, q0, qd0, duration)
-                                            : ragdoll::standing_scenario(robot, q0, qd0, duration);
+  const ragdoll::ScheduledComparison scenario =
+      flight ? ragdoll::flight_comparison(robot, q0, qd0, duration)
+             : ragdoll::standing_comparison(robot, q0, qd0, duration);
   ragdoll::ScheduledModel model(robot, q0, qd0, scenario.torques, scenario.contacts,
                                 scenario.setup.sample_dt());
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);

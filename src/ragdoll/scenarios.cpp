@@ -27,8 +27,8 @@ VectorQ flight_default_qd0() {
   return qd;
 }
 
-Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
-                         double duration) {
+ScheduledComparison flight_comparison(const model::Robot& robot, const VectorQ& q0,
+                                      const VectorQ& qd0, double duration) {
   const TorqueSource zero = [](double, const VectorQ&, const VectorQ&) -> model::Vector6 {
     return model::Vector6::Zero();
   };
@@ -81,8 +81,8 @@ model::Vector6 holding_torques(const model::Robot& robot, const VectorQ& q0, int
   return model::inverse_dynamics_single(data, leg, VectorQ::Zero()).tau_m;
 }
 
-Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
-                           double duration) {
+ScheduledComparison standing_comparison(const model::Robot& robot, const VectorQ& q0,
+                                        const VectorQ& qd0, double duration) {
   const model::Vector6 tau = holding_torques(robot, q0, 0);
   const TorqueSource hold = [tau](double, const VectorQ&, const VectorQ&) { return tau; };
   return {{"standing",

@@ -11,7 +11,9 @@
 
 namespace biped9::ragdoll {
 
-struct Scenario {
+// A comparison whose model side follows a fixed contact schedule (not sim::Scenario: its
+// `flight` has the ragdoll comparison's own defaults, below).
+struct ScheduledComparison {
   ComparisonSetup setup;     // its controller: a TorqueLaw of `torques`
   TorqueSource torques;      // the law of both sides
   ContactSchedule contacts;  // the ScheduledModel's
@@ -21,8 +23,8 @@ struct Scenario {
 // velocities on every coordinate; ẏ_v = 4.9 m/s brings the hip back to its height at t = 1 s.
 VectorQ flight_default_q0();
 VectorQ flight_default_qd0();
-Scenario flight_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
-                         double duration);
+ScheduledComparison flight_comparison(const model::Robot& robot, const VectorQ& q0,
+                                      const VectorQ& qd0, double duration);
 
 // `standing`: single support on leg 1 throughout, constant torques that hold (q0, q̇ = 0) at
 // rest (model::inverse_dynamics_single with q̈ = 0). Default q0: the standing pose
@@ -34,8 +36,8 @@ VectorQ standing_default_q0(const model::Robot& robot = model::Robot::table2());
 inline constexpr double kStandingTolerance = 1e-9;
 std::string standing_q0_problem(const model::Robot& robot, const VectorQ& q0);
 model::Vector6 holding_torques(const model::Robot& robot, const VectorQ& q0, int leg);
-Scenario standing_scenario(const model::Robot& robot, const VectorQ& q0, const VectorQ& qd0,
-                           double duration);
+ScheduledComparison standing_comparison(const model::Robot& robot, const VectorQ& q0,
+                                        const VectorQ& qd0, double duration);
 
 // The gait comparison of scenario `s` (kind step, walk or jump): the simulator's run at 1 ms
 // output samples (s.settings otherwise) over s.duration (0: the plan's length), the setup from

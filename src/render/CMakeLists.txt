@@ -46,7 +46,7 @@ add_custom_command(
 
 add_library(biped9_render STATIC
   gl_context.cpp renderer.cpp painter.cpp font.cpp png.cpp ticks.cpp trajectory.cpp figure.cpp
-  animation.cpp webp.cpp plot.cpp ${shader_header})
+  animation.cpp webp.cpp plot.cpp torso_frames.cpp ${shader_header})
 # Not in unity batches: gl_context.cpp's backend headers bring GL/gl.h (OpenGL 1.x), which
 # clashes with the glcorearb.h of the other files (and the layer is light on templates).
 set_target_properties(biped9_render PROPERTIES UNITY_BUILD OFF)

@@ -19,8 +19,6 @@ namespace biped9::render {
 namespace {
 
 constexpr double kForceScale = 0.55;  // arrow length per body weight, m
-constexpr Color kMuted = Color::rgb8(0x77, 0x74, 0x6d);
-constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
 
 // The figure in Σ0, m.
 struct Pose {
@@ -79,10 +77,10 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
       const double a0 = start + 0.5 * std::numbers::pi * k / kSteps;
       const double a1 = start + 0.5 * std::numbers::pi * (k + 1) / kSteps;
       p.triangle(at, at + radius * Vec2(std::cos(a0), std::sin(a0)),
-                 at + radius * Vec2(std::cos(a1), std::sin(a1)), kInk);
+                 at + radius * Vec2(std::cos(a1), std::sin(a1)), kInkColor);
     }
   }
-  p.ring(at, radius, 2 * u, kInk);
+  p.ring(at, radius, 2 * u, kInkColor);
 }
 
 // The profile's corners from the image's left edge to its right, Σ0.
@@ -115,7 +113,7 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int h
   // fits.
   const double half_span = 0.5 * cam.width / cam.pixels_per_m;
   const float ut = text_scale(u);
-  const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMuted, HAlign::center,
+  const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMutedColor, HAlign::center,
                         VAlign::top};
   // Counted by an integer: far from the origin (a diverged run) k + 1 may round back to k.
   const double k0 = std::ceil(2 * (cam.center_x - half_span));
@@ -185,10 +183,10 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
   const float u = text_scale(u_image);
   const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
   p.text({28 * u, 26 * u}, "t = " + format_fixed(in.sample.t, 3) + " s",
-         {px(30), kInk, HAlign::left, VAlign::top});
+         {px(30), kInkColor, HAlign::left, VAlign::top});
   if (in.sample.phase)
     p.text({28 * u, 66 * u}, phase_label(*in.sample.phase),
-           {px(20), kMuted, HAlign::left, VAlign::top});
+           {px(20), kMutedColor, HAlign::left, VAlign::top});
 
   struct Entry {
     std::string text;
@@ -196,12 +194,12 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
     Color color;
   };
   std::vector<Entry> entries = {
-      {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInk}};
-  if (in.sample.wrench) entries.push_back({"contact force", 2, kInk});
+      {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInkColor}};
+  if (in.sample.wrench) entries.push_back({"contact force", 2, kInkColor});
   if (in.sample.push && (in.sample.push->x() != 0 || in.sample.push->y() != 0))
     entries.push_back({"push on the torso", 2, kPushColor});
   if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
-  const TextStyle style{px(17), kInk, HAlign::left, VAlign::middle};
+  const TextStyle style{px(17), kInkColor, HAlign::left, VAlign::middle};
   float text_width = 0;
   for (const Entry& e : entries)
     text_width = std::max(text_width, p.font().width(e.text, style.size_px));
@@ -254,8 +252,8 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
              foot = cam.to_pixels({pose.com.x(), ground.height(pose.com.x())});
   // From the image's top at most: a CoM far above it (a diverged run) would take forever.
   for (float y = std::max(com.y(), -14 * u); y < foot.y(); y += 14 * u)
-    p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMuted);
-  p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInk);
+    p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMutedColor);
+  p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInkColor);
 
   draw_leg(p, cam, pose, 1, u);
   p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kTorsoColor);

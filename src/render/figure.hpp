@@ -45,6 +45,8 @@ inline constexpr std::array<Color, 2> kLegColors = {Color::rgb8(0x2f, 0x6d, 0xb5
 inline constexpr Color kJointColor = Color::rgb8(0xff, 0xff, 0xff);
 inline constexpr Color kGhostColor = Color::rgb8(0x8e, 0x44, 0xad, 0.45f);
 inline constexpr Color kPushColor = Color::rgb8(0xc0, 0x22, 0x2b);
+inline constexpr Color kInkColor = Color::rgb8(0x2b, 0x2b, 0x2b);    // text, outlines
+inline constexpr Color kMutedColor = Color::rgb8(0x77, 0x74, 0x6d);  // secondary text, scales
 
 // A push f on the torso's CoM is drawn as an arrow ending there, its length kPushScale |f| / (M g)
 // (m in Σ0): ten times the contact forces' scale, so that pushes of a few percent of the weight
@@ -62,11 +64,11 @@ std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& t
 
 struct FrameInput {
   const model::Robot* robot = nullptr;
-  Sample sample;                                       // what to draw
+  TrajectoryPoint sample;                              // what to draw
   const std::vector<Footprint>* footprints = nullptr;  // drawn when t ≥ their touchdown
-  std::optional<Sample> ghost;          // a second trajectory, drawn translucent on top
-  std::string ghost_label;              // its name in the legend
-  const sim::Ground* ground = nullptr;  // drawn filled; nullptr: the flat floor
+  std::optional<TrajectoryPoint> ghost;  // a second trajectory, drawn translucent on top
+  std::string ghost_label;               // its name in the legend
+  const sim::Ground* ground = nullptr;   // drawn filled; nullptr: the flat floor
 };
 
 // Records the frame into `painter` for an image of `width` × `height` pixels; sizes of lines

@@ -63,7 +63,7 @@ Trajectory Trajectory::from_table(const io::CsvTable& table, const std::string& 
   return out;
 }
 
-Sample Trajectory::at(double t) const {
+TrajectoryPoint Trajectory::at(double t) const {
   // Row i with t_i ≤ t < t_{i+1} (the last row at or after the end).
   const double clamped = std::clamp(t, t_begin(), t_end());
   const auto after = std::upper_bound(t_.begin(), t_.end(), clamped);
@@ -71,7 +71,7 @@ Sample Trajectory::at(double t) const {
   const std::size_t j = std::min(i + 1, t_.size() - 1);
   const double s = j == i ? 0.0 : (clamped - t_[i]) / (t_[j] - t_[i]);
 
-  Sample out;
+  TrajectoryPoint out;
   out.t = clamped;
   out.q = (1 - s) * q_[i] + s * q_[j];
   if (!phase_.empty()) out.phase = phase_[i];

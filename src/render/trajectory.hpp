@@ -26,8 +26,9 @@ struct Wrench {
   double n = 0;           // N·m about the toe
 };
 
-// The state at one instant.
-struct Sample {
+// The trajectory at one instant, interpolated between its rows (sim::Sample is a simulator's
+// output sample, with more than a frame draws).
+struct TrajectoryPoint {
   double t = 0;  // s
   model::VectorQ q = model::VectorQ::Zero();
   std::optional<Phase> phase;                   // absent when the CSV has no phase column
@@ -57,7 +58,7 @@ class Trajectory {
   // The state at time t (clamped to [t_begin, t_end]): q and the wrenches interpolated
   // linearly between the neighbouring rows, the phase and the push those of the row at or
   // before t (a push starts and stops between rows: interpolated, it would ramp).
-  Sample at(double t) const;
+  TrajectoryPoint at(double t) const;
   // The stances of both legs (empty without a phase column), in order of touchdown.
   std::vector<Stance> stances() const;
 

@@ -10,7 +10,7 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/version.hpp @ONLY)
 
 add_library(biped9_report STATIC
-  checks.cpp identities.cpp box2d.cpp figures.cpp torso_frames.cpp png_read.cpp image_diff.cpp
+  check_format.cpp identities.cpp box2d.cpp figures.cpp png_read.cpp image_diff.cpp
   baseline.cpp outputs.cpp page.cpp page_assets.cpp report_dir.cpp gzip.cpp report.cpp)
 # report/version.hpp is public: the sweep's outputs carry the same version and commit.
 target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src

@@ -103,8 +103,8 @@ ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
     });
     const sim::SimResult& result = own ? out.run.sim : resampled;
     if (result.samples.size() < 2) return out;
-    const ragdoll::Scenario flight =
-        ragdoll::flight_scenario(robot, s.q0, s.qd0, double(result.samples.size() - 1) * kSampleDt);
+    const ragdoll::ScheduledComparison flight = ragdoll::flight_comparison(
+        robot, s.q0, s.qd0, double(result.samples.size() - 1) * kSampleDt);
     out.box2d =
         timed(out.box2d_seconds, [&] { return compare(robot, flight.setup, result, settings); });
     return out;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ragdoll/compare.hpp"
-#include "report/checks.hpp"
+#include "report/check_format.hpp"
 #include "sim/run.hpp"
 
 namespace biped9::report {

@@ -23,6 +23,7 @@
 #include "render/plot.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
+#include "render/torso_frames.hpp"
 #include "report/baseline.hpp"
 #include "report/box2d.hpp"
 #include "report/figures.hpp"
@@ -31,7 +32,6 @@
 #include "report/outputs.hpp"
 #include "report/page.hpp"
 #include "report/report_dir.hpp"
-#include "report/torso_frames.hpp"
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
@@ -287,7 +287,7 @@ struct Worker {
   Player torso_player(const sim::Scenario& s, const sim::ScenarioRun& run,
                       const render::AnimationOptions& animation, render::AnimationTimes& pipeline) {
     Player p = player(s.name);
-    p.frames = render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
+    p.frames = render::render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
     return p;
   }
 

@@ -11,7 +11,7 @@
 
 #include "model/robot.hpp"
 #include "render/animation.hpp"
-#include "report/checks.hpp"
+#include "report/check_format.hpp"
 
 namespace biped9::report {
 

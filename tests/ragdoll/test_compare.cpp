@@ -15,13 +15,13 @@ namespace {
 using test::kRobot;
 using test::metric;
 
-Comparison run(const Scenario& s, const RagdollSettings& settings = {}) {
+Comparison run(const ScheduledComparison& s, const RagdollSettings& settings = {}) {
   ScheduledModel model(kRobot, s.setup.q0, s.setup.qd0, s.torques, s.contacts, s.setup.sample_dt());
   return run_comparison(kRobot, s.setup, model, settings);
 }
 
 TEST(Compare, FlightMeetsItsThresholds) {
-  const Comparison c = run(flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 1));
+  const Comparison c = run(flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 1));
   ASSERT_EQ(c.rows.size(), 1001u);
   EXPECT_DOUBLE_EQ(c.rows.back().t, 1.0);
   EXPECT_LE(metric(c, "com_position_max").value, 1e-3);
@@ -38,7 +38,7 @@ TEST(Compare, FlightCoMGapIsSymplecticEulersOffset) {
   RagdollSettings coarse;
   coarse.substeps = 2;
   const Comparison c =
-      run(flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 1), coarse);
+      run(flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 1), coarse);
   const Row& end = c.rows.back();
   EXPECT_DOUBLE_EQ(c.gravity_offset, 0.5 * 9.81 * 1.0 * 5e-4);
   EXPECT_NEAR(end.com_model.y() - end.com_ragdoll.y(), c.gravity_offset, 0.05 * c.gravity_offset);
@@ -46,7 +46,7 @@ TEST(Compare, FlightCoMGapIsSymplecticEulersOffset) {
 }
 
 TEST(Compare, ModelSideFollowsTheCoMParabola) {
-  const Comparison c = run(flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 1));
+  const Comparison c = run(flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 1));
   model::Data data;
   data.q = flight_default_q0();
   data.qd = flight_default_qd0();
@@ -60,7 +60,8 @@ TEST(Compare, ModelSideFollowsTheCoMParabola) {
 }
 
 TEST(Compare, StandingCarriesTheWeightOnTheWeldedFoot) {
-  const Comparison c = run(standing_scenario(kRobot, standing_default_q0(), VectorQ::Zero(), 1.0));
+  const Comparison c =
+      run(standing_comparison(kRobot, standing_default_q0(), VectorQ::Zero(), 1.0));
   const Metric& force = metric(c, "wrench_force_rms");
   EXPECT_EQ(force.samples, 1000);
   EXPECT_LE(force.value, 0.05 * kRobot.weight());
@@ -76,7 +77,7 @@ TEST(Compare, ClosedLoopTorquesRunOnEachSidesState) {
   const TorqueSource pd = [](double, const VectorQ& q, const VectorQ& qd) -> model::Vector6 {
     return -400.0 * q.tail<6>() - 40.0 * qd.tail<6>();
   };
-  Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 0.5);
+  ScheduledComparison s = flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 0.5);
   long calls = 0;
   s.setup.controller =
       std::make_shared<TorqueLaw>([&calls, pd](double t, const VectorQ& q, const VectorQ& qd) {
@@ -88,14 +89,15 @@ TEST(Compare, ClosedLoopTorquesRunOnEachSidesState) {
   EXPECT_EQ(calls, c.ragdoll_steps);
   // The PD law pulls the joints well away from their free-flight paths.
   const Comparison free =
-      run(flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 0.5));
+      run(flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 0.5));
   EXPECT_GT(std::abs(c.rows.back().model.q(4) - free.rows.back().model.q(4)), 0.1);
   EXPECT_LE(metric(c, "angle_max").value, 0.01);
   EXPECT_LE(metric(c, "com_position_max").value, 1e-3);
 }
 
 TEST(Compare, SameRunSameNumbers) {
-  const Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 0.2);
+  const ScheduledComparison s =
+      flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 0.2);
   const Comparison a = run(s), b = run(s);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (std::size_t i = 0; i < a.rows.size(); ++i) {

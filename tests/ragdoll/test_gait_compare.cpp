@@ -132,7 +132,8 @@ class Logger : public RagdollController {
 };
 
 Comparison run_one_switch(double t_switch, Logger& log) {
-  Scenario s = flight_scenario(kRobot, flight_default_q0(), flight_default_qd0(), 3e-3);
+  ScheduledComparison s =
+      flight_comparison(kRobot, flight_default_q0(), flight_default_qd0(), 3e-3);
   s.setup.controller = std::shared_ptr<Logger>(&log, [](Logger*) {});
   OneSwitch model(t_switch);
   return run_comparison(kRobot, s.setup, model, {});

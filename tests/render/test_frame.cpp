@@ -34,7 +34,7 @@ render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ>
   in.sample.q = q;
   in.sample.push = push;
   if (ghost) {
-    in.ghost = render::Sample{};
+    in.ghost = render::TrajectoryPoint{};
     in.ghost->q = *ghost;
   }
   render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);

@@ -25,7 +25,7 @@ TEST(Trajectory, InterpolatesLinearlyBetweenRows) {
   EXPECT_EQ(tr.t_begin(), 0.0);
   EXPECT_EQ(tr.t_end(), 1.0);
 
-  const render::Sample s = tr.at(0.125);  // a quarter of the way from row 0 to row 1
+  const render::TrajectoryPoint s = tr.at(0.125);  // a quarter of the way from row 0 to row 1
   EXPECT_EQ(s.t, 0.125);
   EXPECT_EQ(s.q(0), 0.25);
   EXPECT_EQ(s.q(1), 1.125);

@@ -1,4 +1,4 @@
-#include "report/checks.hpp"
+#include "report/check_format.hpp"
 
 namespace biped9::report {
 const char* ReportCheck::verdict() const {

@@ -1,9 +1,9 @@
-// World to pixels: p_px = (W/2 + (x − c_x) s, H/2 − (y − c_y) s) with c the Kirchhoff CoM and
-// s = H / 3 pixels per metre (3 m of height in view). The torso is the rectangle of length L_h
-// and width L_h / 2 centred on its CoM, r_c/v + R(ψ_v) (±w/2, ±L_h/2) in Σ0; Σ_v's origin and
-// its x_v, y_v axes are drawn at (x_v, y_v). The inset maps the whole path's bounding box into
-// a corner at one scale for both axes.
-#include "report/torso_frames.hpp"
+// World to pixels: the frames' Camera, p_px = (W/2 + (x − c_x) s, H/2 − (y − c_y) s) with c the
+// Kirchhoff CoM and s = H / 3 pixels per metre (3 m of height in view). The torso is the rectangle
+// of length L_h and width L_h / 2 centred on its CoM, r_c/v + R(ψ_v) (±w/2, ±L_h/2) in Σ0; Σ_v's
+// origin and its x_v, y_v axes are drawn at (x_v, y_v). The inset maps the whole path's bounding
+// box into a corner at one scale for both axes.
+#include "render/torso_frames.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,37 +14,26 @@
 #include "render/renderer.hpp"
 #include "render/ticks.hpp"
 
-namespace biped9::report {
+namespace biped9::render {
 namespace {
 
 using model::Vector2;
 using model::Vector3;
-using render::Color;
-using render::Painter;
-using render::Vec2;
-
-constexpr Color kInk = Color::rgb8(0x2b, 0x2b, 0x2b);
-constexpr Color kMuted = Color::rgb8(0x77, 0x74, 0x6d);
 constexpr Color kGrid = Color::rgb8(0xe6, 0xe4, 0xdc);
 constexpr Color kPath = Color::rgb8(0x2f, 0x6d, 0xb5);
 constexpr std::size_t kInsetPoints = 400;  // the whole path in the corner, decimated
 
-struct View {
-  Vector2 centre;
-  double scale;  // pixels per metre
-  int width, height;
-  Vec2 to_pixels(const Vector2& p) const {
-    return Vec2(static_cast<float>(0.5 * width + (p.x() - centre.x()) * scale),
-                static_cast<float>(0.5 * height - (p.y() - centre.y()) * scale));
-  }
-};
+// The camera centred on the CoM c: the gait frames' Camera with c at the image's centre.
+Camera centred_camera(const Vector2& c, int width, int height) {
+  return {c.x(), 0.5 * height, height / 3.0, width, c.y()};
+}
 
 Vector2 com_of(const model::Torso& torso, const Vector3& q) {
   return q.head<2>() + Eigen::Rotation2Dd(q(2)) * torso.r_cv;
 }
 
-void draw_torso(Painter& p, const View& v, const model::Torso& torso, const Vector3& q, Color body,
-                float u, bool axes) {
+void draw_torso(Painter& p, const Camera& v, const model::Torso& torso, const Vector3& q,
+                Color body, float u, bool axes) {
   const Eigen::Rotation2Dd R(q(2));
   const Vector2 c = com_of(torso, q);
   const double hl = 0.5 * torso.length, hw = 0.25 * torso.length;
@@ -55,35 +44,35 @@ void draw_torso(Painter& p, const View& v, const model::Torso& torso, const Vect
   if (!axes) return;
   const Vec2 o = v.to_pixels(q.head<2>());
   const double axis = 0.6 * torso.length;
-  p.arrow(o, v.to_pixels(q.head<2>() + R * Vector2(axis, 0)), 3 * u, 12 * u, render::kLegColors[1]);
-  p.arrow(o, v.to_pixels(q.head<2>() + R * Vector2(0, axis)), 3 * u, 12 * u, render::kLegColors[0]);
-  p.ring(o, 6 * u, 2 * u, kInk);
-  p.disc(v.to_pixels(c), 5 * u, render::kJointColor);
-  p.ring(v.to_pixels(c), 6 * u, 2 * u, kInk);
+  p.arrow(o, v.to_pixels(q.head<2>() + R * Vector2(axis, 0)), 3 * u, 12 * u, kLegColors[1]);
+  p.arrow(o, v.to_pixels(q.head<2>() + R * Vector2(0, axis)), 3 * u, 12 * u, kLegColors[0]);
+  p.ring(o, 6 * u, 2 * u, kInkColor);
+  p.disc(v.to_pixels(c), 5 * u, kJointColor);
+  p.ring(v.to_pixels(c), 6 * u, 2 * u, kInkColor);
 }
 
 // Grid lines every metre, labelled with their height every 5 m.
-void draw_grid(Painter& p, const View& v, float u) {
-  const double half_w = 0.5 * v.width / v.scale, half_h = 0.5 * v.height / v.scale;
-  for (double x = std::floor(v.centre.x() - half_w); x <= v.centre.x() + half_w; x += 1)
-    p.rect({v.to_pixels({x, 0}).x(), 0, 1.5f * u, static_cast<float>(v.height)}, kGrid);
-  const render::TextStyle label{static_cast<int>(std::lround(14 * u)), kMuted, render::HAlign::left,
-                                render::VAlign::bottom};
-  for (double y = std::floor(v.centre.y() - half_h); y <= v.centre.y() + half_h; y += 1) {
+void draw_grid(Painter& p, const Camera& v, int height, float u) {
+  const double half_w = 0.5 * v.width / v.pixels_per_m, half_h = 0.5 * height / v.pixels_per_m;
+  for (double x = std::floor(v.center_x - half_w); x <= v.center_x + half_w; x += 1)
+    p.rect({v.to_pixels({x, 0}).x(), 0, 1.5f * u, static_cast<float>(height)}, kGrid);
+  const TextStyle label{static_cast<int>(std::lround(14 * u)), kMutedColor, HAlign::left,
+                        VAlign::bottom};
+  for (double y = std::floor(v.base_y - half_h); y <= v.base_y + half_h; y += 1) {
     const float row = v.to_pixels({0, y}).y();
     p.rect({0, row, static_cast<float>(v.width), 1.5f * u}, kGrid);
     if (std::fmod(std::abs(y), 5.0) == 0)
-      p.text({8 * u, row - 3 * u}, "y = " + render::format_fixed(y, 0) + " m", label);
+      p.text({8 * u, row - 3 * u}, "y = " + format_fixed(y, 0) + " m", label);
   }
 }
 
 // The path flown up to sample i, as polylines through the points in view (and their
 // neighbours, so that lines run to the edges).
-void draw_trail(Painter& p, const View& v, const std::vector<Vector2>& path, std::size_t i,
-                float u) {
+void draw_trail(Painter& p, const Camera& v, int height, const std::vector<Vector2>& path,
+                std::size_t i, float u) {
   const auto in_view = [&](std::size_t j) {
     const Vec2 q = v.to_pixels(path[j]);
-    return q.x() >= 0 && q.x() <= v.width && q.y() >= 0 && q.y() <= v.height;
+    return q.x() >= 0 && q.x() <= v.width && q.y() >= 0 && q.y() <= height;
   };
   std::vector<Vec2> run;
   for (std::size_t j = 0; j <= i; ++j) {
@@ -95,7 +84,7 @@ void draw_trail(Painter& p, const View& v, const std::vector<Vector2>& path, std
 }
 
 struct Inset {
-  render::Rect box;
+  Rect box;
   Vector2 lo;
   double scale;
   Vec2 to_pixels(const Vector2& p) const {
@@ -120,11 +109,10 @@ Inset make_inset(const std::vector<Vector2>& path, int width, int height, float 
 
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
-                                const render::AnimationOptions& options,
-                                const render::AnimationOutput& output,
-                                render::AnimationTimes& times) {
-  render::AnimationWriter writer(output, options.fps);
-  render::Renderer renderer(options.width, options.height);
+                                const AnimationOptions& options, const AnimationOutput& output,
+                                AnimationTimes& times) {
+  AnimationWriter writer(output, options.fps);
+  Renderer renderer(options.width, options.height);
   Painter& p = renderer.painter();
   const float u = static_cast<float>(options.height) / 720.0f;
   const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
@@ -139,41 +127,41 @@ std::size_t render_torso_frames(const model::Torso& torso,
   inset_path.push_back(inset.to_pixels(path.back()));
 
   const double t0 = samples.front().t;
-  const std::size_t n = render::frame_count(samples.back().t - t0, options.fps);
+  const std::size_t n = frame_count(samples.back().t - t0, options.fps);
   std::size_t i = 0;  // the sample at or before frame k's time
   for (std::size_t k = 0; k < n; ++k) {
-    render::Image* image = writer.acquire();
+    Image* image = writer.acquire();
     if (!image) break;
     const double t = t0 + static_cast<double>(k) / options.fps;
     while (i + 1 < samples.size() && samples[i + 1].t <= t + 1e-12) ++i;
     const sim::TorsoSample& s = samples[i];
-    const View view{path[i], options.height / 3.0, options.width, options.height};
+    const Camera view = centred_camera(path[i], options.width, options.height);
 
-    draw_grid(p, view, u);
-    draw_trail(p, view, path, i, u);
-    draw_torso(p, view, torso, s.q_k, render::kTorsoColor, u, true);
+    draw_grid(p, view, options.height, u);
+    draw_trail(p, view, options.height, path, i, u);
+    draw_torso(p, view, torso, s.q_k, kTorsoColor, u, true);
     p.begin_single_coverage();
-    draw_torso(p, view, torso, s.q_l, render::kGhostColor, u, false);
+    draw_torso(p, view, torso, s.q_l, kGhostColor, u, false);
     p.end_single_coverage();
 
     p.rect(inset.box, Color::rgb8(0xff, 0xff, 0xff, 0.85f));
-    p.polyline(inset_path, 2 * u, kMuted.with_alpha(0.5f));
+    p.polyline(inset_path, 2 * u, kMutedColor.with_alpha(0.5f));
     p.disc(inset.to_pixels(path[i]), 5 * u, kPath);
 
-    p.text({28 * u, 26 * u}, "t = " + render::format_fixed(s.t, 3) + " s",
-           {px(30), kInk, render::HAlign::left, render::VAlign::top});
+    p.text({28 * u, 26 * u}, "t = " + format_fixed(s.t, 3) + " s",
+           {px(30), kInkColor, HAlign::left, VAlign::top});
     char line[96];
     std::snprintf(line, sizeof line, "x_v = %.3f m, y_v = %.3f m, psi_v = %.4f rad, e_p = %.1e m",
                   s.q_k(0), s.q_k(1), s.q_k(2), s.e_p);
-    p.text({28 * u, 66 * u}, line, {px(18), kMuted, render::HAlign::left, render::VAlign::top});
-    const render::TextStyle legend{px(17), kInk, render::HAlign::left, render::VAlign::middle};
+    p.text({28 * u, 66 * u}, line, {px(18), kMutedColor, HAlign::left, VAlign::top});
+    const TextStyle legend{px(17), kInkColor, HAlign::left, VAlign::middle};
     const float lx = options.width - 250 * u;
-    p.segment({lx, 40 * u}, {lx + 26 * u, 40 * u}, 10 * u, render::kTorsoColor);
+    p.segment({lx, 40 * u}, {lx + 26 * u, 40 * u}, 10 * u, kTorsoColor);
     p.text({lx + 40 * u, 40 * u}, "Kirchhoff (13)-(14)", legend);
-    p.segment({lx, 68 * u}, {lx + 26 * u, 68 * u}, 10 * u, render::kGhostColor);
+    p.segment({lx, 68 * u}, {lx + 26 * u, 68 * u}, 10 * u, kGhostColor);
     p.text({lx + 40 * u, 68 * u}, "Lagrange (16)", legend);
 
-    renderer.render(render::kFrameBackground, *image);
+    renderer.render(kFrameBackground, *image);
     writer.submit(image);
   }
   const std::size_t frames = writer.finish();
@@ -182,4 +170,4 @@ std::size_t render_torso_frames(const model::Torso& torso,
   return frames;
 }
 
-}  // namespace biped9::report
+}  // namespace biped9::render

@@ -1,6 +1,7 @@
 // Frames of a torso scenario (Sec. IV-A): the free torso by Kirchhoff, drawn solid, and by
 // Lagrange, drawn as a translucent ghost over it, in a camera that follows the Kirchhoff CoM,
-// with the path flown so far and, in a corner, the whole parabola with the current position.
+// with the path flown so far and, in a corner, the whole parabola with the current position;
+// the camera and the colours are the gait frames' (render/figure.hpp).
 #pragma once
 
 #include <cstddef>
@@ -11,15 +12,14 @@
 #include "render/animation.hpp"
 #include "sim/torso_sim.hpp"
 
-namespace biped9::report {
+namespace biped9::render {
 
-// Frames at t_0 + k / fps (render::frame_count of them) into `output` through the render
-// layer's pipeline (render::AnimationWriter); returns their number. `torso` gives the drawing's
+// Frames at t_0 + k / fps (frame_count of them) into `output` through the frame pipeline
+// (AnimationWriter); returns their number. `torso` gives the drawing's
 // length and r_c/v. The pipeline's times are added to `times`.
 std::size_t render_torso_frames(const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
-                                const render::AnimationOptions& options,
-                                const render::AnimationOutput& output,
-                                render::AnimationTimes& times);
+                                const AnimationOptions& options, const AnimationOutput& output,
+                                AnimationTimes& times);
 
-}  // namespace biped9::report
+}  // namespace biped9::render

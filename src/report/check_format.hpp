@@ -1,6 +1,6 @@
-// A check as the report shows it: a sim::Check (measured value against a threshold) with the
-// group it belongs to, and the words and numbers the three outputs (index.html, summary.json,
-// junit.xml) print for it, so that they always agree.
+// A check as the report shows it (formatting only; sim/checks computes the checks): a sim::Check
+// (measured value against a threshold) with the group it belongs to, and the words and numbers the
+// three outputs (index.html, summary.json, junit.xml) print for it, so that they always agree.
 #pragma once
 
 #include <string>
