@@ -312,16 +312,15 @@ int run_compare(const std::vector<std::string>& args) {
     const auto& builtins = sim::builtin_scenarios();
     if (std::find(builtins.begin(), builtins.end(), name) == builtins.end() &&
         !std::filesystem::is_regular_file(name))
-      throw InputError("--scenario: '" + name +
-                       "' is neither a comparison (flight, standing, step, walk, jump) nor a "
-                       "readable scenario file");
+      throw InputError("--scenario: '" + name + "' is neither a comparison (flight, standing, " +
+                       sim::builtin_names(sim::Kinds::gaits) + ") nor a readable scenario file");
     file = sim::find_scenario(name);
-    if (file.kind == sim::ScenarioKind::torso)
+    if (!sim::kind_info(file.kind).box2d)
       throw InputError(
           "--scenario: " + name +
           ": a torso scenario has no legs to compare (use flight, standing or a gait)");
   }
-  const bool gait = !local && file.kind != sim::ScenarioKind::flight;
+  const bool gait = !local && sim::kind_info(file.kind).gait();
   double duration = local ? 1.0 : file.duration;
   if (vm.count("duration")) {
     duration = parse_number("duration", vm["duration"].as<std::string>());

@@ -68,10 +68,10 @@ int run_report(const std::vector<std::string>& args) {
   options.add_options()(
       "scenario",
       po::value<std::vector<std::string>>()->multitoken()->composing()->value_name("NAME|FILE ..."),
-      "built-in scenarios (torso, torso-offset, flight, step, walk, jump) or scenario files; "
-      "default: every built-in one")(
-      "out", po::value<std::string>()->default_value(defaults.out)->value_name("DIR"),
-      "the report's folder (replaced whole once the new report is complete)")(
+      ("built-in scenarios (" + sim::builtin_names() +
+       ") or scenario files; default: every built-in one")
+          .c_str())("out", po::value<std::string>()->default_value(defaults.out)->value_name("DIR"),
+                    "the report's folder (replaced whole once the new report is complete)")(
       "baseline", po::value<std::string>()->value_name("DIR"),
       "an earlier report to compare with: check deltas, changed frames and plots")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),

@@ -14,9 +14,8 @@ namespace biped9::cli {
 
 int run_simulate(const std::vector<std::string>& args) {
   po::options_description options("options");
-  options.add_options()(
-      "scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
-      "torso, torso-offset, flight, step, walk, jump, or a scenario file (JSON, see README)")(
+  options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
+                        (sim::builtin_names() + ", or a scenario file (JSON, see README)").c_str())(
       "duration", po::value<std::string>()->value_name("S"),
       ("simulated time, s: above 0, at most " + format_number(sim::kMaxDuration) +
        " (gaits: at most the plan's length; shorter cuts the run)")
@@ -49,7 +48,7 @@ int run_simulate(const std::vector<std::string>& args) {
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;
-    if (s.kind != sim::ScenarioKind::flight)
+    if (sim::kind_info(s.kind).simulation != sim::Simulation::flight)
       throw InputError(std::string("--") + opt + ": applies to the flight scenario only");
     (opt[1] == '0' ? s.q0 : s.qd0) = parse_vector(opt, vm[opt].as<std::string>(), model::kNq);
   }

@@ -20,9 +20,7 @@ void check_scenario_option(const std::string& value) {
 }
 
 void check_plan_duration(const sim::Scenario& s, const model::Robot& robot, double duration) {
-  if (s.kind != sim::ScenarioKind::step && s.kind != sim::ScenarioKind::walk &&
-      s.kind != sim::ScenarioKind::jump)
-    return;
+  if (!sim::kind_info(s.kind).gait()) return;
   const double length = sim::plan_length(s, robot);
   if (!sim::longer_than_plan(duration, length)) return;
   char text[96];

@@ -63,7 +63,7 @@ std::string metric_title(const std::string& name) {
 }  // namespace
 
 bool compared_with_box2d(const sim::Scenario& s) {
-  return s.kind != sim::ScenarioKind::torso;
+  return sim::kind_info(s.kind).box2d;
 }
 
 namespace {
@@ -90,7 +90,7 @@ ScenarioRuns run_with_box2d(const sim::Scenario& s, const model::Robot& robot) {
           robot, "the robot's " + unrepresentable->field + ": " + unrepresentable->reason);
     return out;
   }
-  if (s.kind == sim::ScenarioKind::flight) {
+  if (sim::kind_info(s.kind).simulation == sim::Simulation::flight) {
     out.run = timed(out.simulation_seconds, [&] { return sim::run_scenario(s, robot); });
     sim::SimSettings settings = s.settings;
     settings.output_dt = kSampleDt;

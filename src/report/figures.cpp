@@ -283,13 +283,16 @@ void gait_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& 
 
 std::vector<FigureSpec> scenario_figures(const sim::ScenarioRun& run, const model::Robot& robot) {
   Builder b;
-  if (run.scenario.kind == sim::ScenarioKind::torso) {
-    if (!run.torso.empty()) torso_figures(b, run, robot);
-  } else if (!run.sim.samples.empty()) {
-    if (run.scenario.kind == sim::ScenarioKind::flight)
-      flight_figures(b, run.sim.samples, robot);
-    else
-      gait_figures(b, run.sim.samples, robot);
+  switch (sim::kind_info(run.scenario.kind).figures) {
+    case sim::Figures::torso:
+      if (!run.torso.empty()) torso_figures(b, run, robot);
+      break;
+    case sim::Figures::flight:
+      if (!run.sim.samples.empty()) flight_figures(b, run.sim.samples, robot);
+      break;
+    case sim::Figures::gait:
+      if (!run.sim.samples.empty()) gait_figures(b, run.sim.samples, robot);
+      break;
   }
   return std::move(b.out);
 }

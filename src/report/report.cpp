@@ -43,22 +43,6 @@ namespace fs = std::filesystem;
 
 constexpr int kWorkers = 2;
 
-const char* kind_name(sim::ScenarioKind k) {
-  switch (k) {
-    case sim::ScenarioKind::torso:
-      return "torso";
-    case sim::ScenarioKind::flight:
-      return "flight";
-    case sim::ScenarioKind::step:
-      return "step";
-    case sim::ScenarioKind::walk:
-      return "walk";
-    case sim::ScenarioKind::jump:
-      return "jump";
-  }
-  return "?";
-}
-
 struct Job {
   sim::Scenario scenario;
   std::string source;
@@ -110,8 +94,7 @@ Plan validate(const ReportOptions& o) {
             (other.scenario.source.empty() ? other.scenario.name : other.scenario.source) +
             " and this one): the report's files need distinct names");
     double duration = job.scenario.duration;
-    if (job.scenario.kind != sim::ScenarioKind::torso &&
-        job.scenario.kind != sim::ScenarioKind::flight) {
+    if (sim::kind_info(job.scenario.kind).gait()) {
       const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
       if (duration == 0)
         for (const sim::GaitPhase& p : gait.phases) duration += p.duration;
@@ -223,14 +206,14 @@ struct Worker {
     times.scenario = s.name;
     ScenarioReport r;
     r.name = s.name;
-    r.kind = kind_name(s.kind);
+    r.kind = sim::kind_info(s.kind).name;
     r.source = job.source;
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
     simulation += runs.simulation_seconds;
     box2d += runs.box2d_seconds;
     const sim::ScenarioRun& run = runs.run;
-    const bool torso = s.kind == sim::ScenarioKind::torso;
+    const bool torso = sim::kind_info(s.kind).simulation == sim::Simulation::torso;
     r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
     r.failure = run.sim.failure;
     r.transitions = sim::transition_log(run.sim);

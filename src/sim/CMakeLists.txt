@@ -3,7 +3,20 @@ find_package(ZLIB REQUIRED)  # CSV files read gzipped or not
 add_library(biped9_sim STATIC
   json_fields.cpp robot_file.cpp csv.cpp
   ground.cpp phase.cpp ik.cpp reference.cpp gait.cpp controller.cpp impact.cpp hybrid_system.cpp simulator.cpp
-  torso_sim.cpp scenario.cpp run.cpp checks.cpp)
-target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  torso_sim.cpp scenario_kind.cpp scenario.cpp run.cpp checks.cpp)
+target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The scenario files compiled in (their text as it is, by stem), so that the built-ins that are
+# their files (scenario_kind.cpp's table) need no assets folder.
+file(GLOB BIPED9_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenarios/*.json)
+set(BIPED9_BUILTIN_FILE_ENTRIES "")
+foreach(file IN LISTS BIPED9_SCENARIO_FILES)
+  get_filename_component(name ${file} NAME_WE)
+  file(READ ${file} text)
+  string(APPEND BIPED9_BUILTIN_FILE_ENTRIES "    {\"${name}\", R\"biped9(${text})biped9\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+endforeach()
+configure_file(builtin_files.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/builtin_files.hpp @ONLY)
 target_link_libraries(biped9_sim PUBLIC biped9_model nlohmann_json::nlohmann_json Boost::headers
                       PRIVATE ZLIB::ZLIB biped9_warnings)

@@ -34,6 +34,8 @@ struct Worst {
   }
 };
 
+}  // namespace
+
 void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const Scenario& s = run.scenario;
   Worst gap, k, l;
@@ -70,6 +72,8 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
       {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where});
   out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where});
 }
+
+namespace {
 
 // How far a toe wrench (f_x, f_y, n) (Σ0, n about the toe) is from the ground's cone: the pull
 // −f_n, the friction excess |f_t| − μ f_n and the centre of pressure's moment off the sole.
@@ -151,6 +155,8 @@ void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
                  std::to_string(run.sim.phases_ended) + " of " + std::to_string(owed)});
 }
 
+}  // namespace
+
 void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
   const GaitPlan& plan = *run.plan;
@@ -198,8 +204,10 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   }
 }
 
+namespace {
+
 // Walk: single supports alternate legs, one per step (the first from the start).
-void walk_checks(const ScenarioRun& run, std::vector<Check>& out) {
+void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
   int steps = 0;
   Phase last = Phase::flight;
   bool alternate = true;
@@ -217,7 +225,7 @@ void walk_checks(const ScenarioRun& run, std::vector<Check>& out) {
 }
 
 // Jump: flight of at least 0.1 s with p following gravity and L constant; ends standing.
-void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+void jump_outcome(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
   double t_up = -1, t_down = -1;
   for (const Transition& t : run.sim.transitions) {
@@ -252,6 +260,20 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
         {"back to standing: hip height and velocity error", off, 1e-3, false, "", at(end.t)});
   }
 }
+
+}  // namespace
+
+void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  gait_checks(run, robot, out);
+  alternating_steps(run, out);
+}
+
+void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  gait_checks(run, robot, out);
+  jump_outcome(run, robot, out);
+}
+
+namespace {
 
 std::string with_unit(double x, const std::string& unit) {
   return unit.empty() ? format_number(x) : format_number(x) + " " + unit;
@@ -289,28 +311,11 @@ std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& ro
   std::vector<Check> out;
   // The simulator stops at the first sign of divergence (a state not finite, drift, saturation,
   // a singular contact system): the run then fails, whatever its samples up to there show.
-  if (run.scenario.kind != ScenarioKind::torso)
+  const KindInfo& kind = kind_info(run.scenario.kind);
+  if (kind.simulation != Simulation::torso)
     out.push_back(
         {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
-  switch (run.scenario.kind) {
-    case ScenarioKind::torso:
-      torso_checks(run, robot, out);
-      break;
-    case ScenarioKind::flight:
-      flight_checks(run, robot, out);
-      break;
-    case ScenarioKind::step:
-      gait_checks(run, robot, out);
-      break;
-    case ScenarioKind::walk:
-      gait_checks(run, robot, out);
-      walk_checks(run, out);
-      break;
-    case ScenarioKind::jump:
-      gait_checks(run, robot, out);
-      jump_checks(run, robot, out);
-      break;
-  }
+  kind.checks(run, robot, out);
   return out;
 }
 

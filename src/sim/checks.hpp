@@ -19,7 +19,20 @@ struct Check {
   bool pass() const { return at_least ? value >= threshold : value <= threshold; }
 };
 
+// "run completed" (all but the torso) and the checks of the run's kind (scenario_kind.hpp).
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot);
+
+// The checks of each kind, appended to OUT (the table's `checks`).
+// Torso: Kirchhoff against Lagrange and both against the closed form.
+void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+// Flight: energy, horizontal CoM velocity and angular momentum constant, the CoM's parabola.
+void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+// Every gait: contact wrenches, drift, tracking, the plan's phases, impacts, hip advance.
+void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+// gait_checks and the walk's alternating single supports.
+void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+// gait_checks and the jump's flight and return to standing.
+void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 
 // A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
 std::string format_number(double x);

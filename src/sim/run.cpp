@@ -10,15 +10,15 @@ namespace biped9::sim {
 ScenarioRun run_scenario(const Scenario& s, const model::Robot& robot) {
   ScenarioRun run;
   run.scenario = s;
-  switch (s.kind) {
-    case ScenarioKind::torso:
+  switch (kind_info(s.kind).simulation) {
+    case Simulation::torso:
       run.torso = simulate_torso(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, s.duration,
                                  s.settings.integrator, s.settings.output_dt);
       break;
-    case ScenarioKind::flight:
+    case Simulation::flight:
       run.sim = Simulator(robot, s.settings).run_flight(s.q0, s.qd0, s.duration);
       break;
-    default:
+    case Simulation::plan:
       run.plan = plan_of(s, robot);
       run.sim = Simulator(robot, s.settings).run_plan(*run.plan, s.duration);
   }
@@ -26,7 +26,7 @@ ScenarioRun run_scenario(const Scenario& s, const model::Robot& robot) {
 }
 
 std::vector<std::string> csv_columns(const ScenarioRun& run) {
-  if (run.scenario.kind == ScenarioKind::torso)
+  if (kind_info(run.scenario.kind).simulation == Simulation::torso)
     return {"t", "x_k", "y_k", "psi_k", "x_l", "y_l", "psi_l", "e_p"};
   return {"t",      "phase",   "x",       "y",      "psi",      "q1",        "q2",       "q3",
           "q4",     "q5",      "q6",      "xd",     "yd",       "psid",      "qd1",      "qd2",
@@ -47,7 +47,7 @@ void for_each_row(const ScenarioRun& run, F&& row) {
     line += ',';
     append_number(line, x);
   };
-  if (run.scenario.kind == ScenarioKind::torso) {
+  if (kind_info(run.scenario.kind).simulation == Simulation::torso) {
     for (const TorsoSample& s : run.torso) {
       line.clear();
       append_number(line, s.t);

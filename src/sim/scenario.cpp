@@ -14,6 +14,8 @@
 namespace biped9::sim {
 namespace {
 
+Scenario scenario_of(const nlohmann::json& j, const std::string& file);
+
 Scenario builtin(const std::string& name) {
   Scenario s;
   s.name = name;
@@ -21,91 +23,30 @@ Scenario builtin(const std::string& name) {
   s.qd0 << 0.5, 4.9, 0.3, 1.0, -1.0, 0.5, -1.0, 0.5, 0.3;
   s.torso_q0 << 20.0, 20.0, std::numbers::pi / 4;
   s.torso_nu0 << 0.2, 2.0, 0.001;
-  if (name == "torso" || name == "torso-offset") {
-    s.kind = ScenarioKind::torso;
-    s.duration = 5.0;
-    s.torso = model::Torso::table1(model::Vector2(0.0, name == "torso" ? 0.0 : 0.21));
-    s.settings.integrator = {Method::dopri5, 1e-2, 1e-13, 1e-13};
-  } else if (name == "flight") {
-    s.kind = ScenarioKind::flight;
-    s.duration = 1.0;
-    s.settings.integrator = {Method::dopri5, 1e-2, 1e-12, 1e-12};
-  } else if (name == "step") {
-    s.kind = ScenarioKind::step;
-  } else if (name == "walk") {
-    s.kind = ScenarioKind::walk;
-  } else if (name == "jump") {
-    s.kind = ScenarioKind::jump;
-  } else {
-    throw InputError(name +
-                     ": is neither a built-in scenario (torso, torso-offset, flight, step, walk, "
-                     "jump) nor a readable file");
-  }
-  return s;
+  for (const BuiltinScenario& b : builtin_table())
+    if (name == b.name && b.from_file) {
+      s = scenario_of(JsonFields::parse_text(builtin_file_text(name), name), name);
+      s.source = "";
+      return s;
+    } else if (name == b.name) {
+      s.kind = b.kind;
+      if (b.setup) b.setup(s);
+      return s;
+    }
+  throw InputError(name + ": is neither a built-in scenario (" + builtin_names() +
+                   ") nor a readable file");
 }
 
-ScenarioKind kind_of(const JsonFields& f) {
+const KindInfo& kind_of(const JsonFields& f) {
   const std::string k = f.text("kind");
-  if (k == "torso") return ScenarioKind::torso;
-  if (k == "flight") return ScenarioKind::flight;
-  if (k == "step") return ScenarioKind::step;
-  if (k == "walk") return ScenarioKind::walk;
-  if (k == "jump") return ScenarioKind::jump;
-  f.fail("kind", "must be one of torso, flight, step, walk, jump (got '" + k + "')");
-}
-
-const char* kind_name(ScenarioKind k) {
-  switch (k) {
-    case ScenarioKind::torso:
-      return "torso";
-    case ScenarioKind::flight:
-      return "flight";
-    case ScenarioKind::step:
-      return "step";
-    case ScenarioKind::walk:
-      return "walk";
-    case ScenarioKind::jump:
-      return "jump";
-  }
-  return "?";
+  if (const KindInfo* kind = find_kind(k)) return *kind;
+  f.fail("kind", "must be one of " + kind_names() + " (got '" + k + "')");
 }
 
 }  // namespace
 
 std::vector<GaitField> gait_fields(Scenario& s) {
-  switch (s.kind) {
-    case ScenarioKind::step:
-      return {{"step_length", &s.step.step_length, false},
-              {"hip_height", &s.step.hip_height, false},
-              {"step_time", &s.step.duration, false},
-              {"clearance", &s.step.clearance, true},
-              {"touchdown_speed", &s.step.touchdown_speed, false},
-              {"mu", &s.step.mu, true}};
-    case ScenarioKind::walk:
-      return {{"step_length", &s.walk.step_length, false},
-              {"hip_height", &s.walk.hip_height, false},
-              {"single_support", &s.walk.single_support, false},
-              {"double_support", &s.walk.double_support, false},
-              {"stop", &s.walk.stop, false},
-              {"settle", &s.walk.settle, true},
-              {"clearance", &s.walk.clearance, true},
-              {"touchdown_speed", &s.walk.touchdown_speed, false},
-              {"mu", &s.walk.mu, true}};
-    case ScenarioKind::jump:
-      return {{"stand_height", &s.jump.stand_height, false},
-              {"crouch_height", &s.jump.crouch_height, false},
-              {"takeoff_height", &s.jump.takeoff_height, false},
-              {"takeoff_speed", &s.jump.takeoff_speed, false},
-              {"crouch_time", &s.jump.crouch_time, false},
-              {"push_time", &s.jump.push_time, false},
-              {"tuck", &s.jump.tuck, true},
-              {"tuck_time", &s.jump.tuck_time, false},
-              {"land_time", &s.jump.land_time, false},
-              {"settle", &s.jump.settle, true},
-              {"mu", &s.jump.mu, true}};
-    default:
-      return {};
-  }
+  return kind_info(s.kind).fields(s);
 }
 
 namespace {
@@ -139,7 +80,8 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
 
 // The ground of a gait scenario; the other kinds have none.
 void read_ground(const JsonFields& f, Scenario& s) {
-  if (gait_fields(s).empty()) f.fail("ground", "applies only to gait scenarios (step, walk, jump)");
+  if (!kind_info(s.kind).gait())
+    f.fail("ground", "applies only to gait scenarios (" + kind_names(Kinds::gaits) + ")");
   const std::vector<model::Vector2> points = f.points("ground");
   if (const std::string why = ground_problem(points); !why.empty()) f.fail("ground", why);
   s.ground = Ground(points);
@@ -179,8 +121,11 @@ std::string name_problem(const std::string& name) {
 }
 
 const std::vector<std::string>& builtin_scenarios() {
-  static const std::vector<std::string> names = {"torso", "torso-offset", "flight",
-                                                 "step",  "walk",         "jump"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const BuiltinScenario& b : builtin_table()) out.push_back(b.name);
+    return out;
+  }();
   return names;
 }
 
@@ -195,8 +140,8 @@ namespace {
 
 Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
-  const ScenarioKind kind = kind_of(f);
-  Scenario s = builtin(kind == ScenarioKind::torso ? "torso" : kind_name(kind));
+  const KindInfo& kind = kind_of(f);
+  Scenario s = builtin(kind.name);
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
   if (f.has("name"))
     if (const std::string why = name_problem(s.name); !why.empty()) f.fail("name", why);
@@ -206,27 +151,11 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   if (f.has("baumgarte")) s.settings.baumgarte = positive_at_most(f, "baumgarte", kMaxBaumgarte);
   read_integrator(f, s.settings);
   if (f.has("ground")) read_ground(f, s);
-  switch (kind) {
-    case ScenarioKind::torso: {
-      s.torso.mass = f.has("mass") ? f.positive("mass") : s.torso.mass;
-      s.torso.inertia = f.has("inertia") ? f.positive("inertia") : s.torso.inertia;
-      if (f.has("com")) s.torso.r_cv = f.vector("com", 2);
-      if (f.has("q0")) s.torso_q0 = f.vector("q0", 3);
-      if (f.has("nu0")) s.torso_nu0 = f.vector("nu0", 3);
-      break;
-    }
-    case ScenarioKind::flight:
-      if (f.has("q0")) s.q0 = f.vector("q0", model::kNq);
-      if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
-      break;
-    case ScenarioKind::step:
-    case ScenarioKind::walk:
-    case ScenarioKind::jump:
-      if (kind == ScenarioKind::walk && f.has("steps")) s.walk.steps = f.count("steps", 1, 1000);
-      read_params(f, gait_fields(s));
-      s.settings.pushes = read_pushes(f);
-      break;
-  }
+  if (kind.read) kind.read(f, s);
+  for (const CountField& c : kind.counts(s))
+    if (f.has(c.key)) *c.value = f.count(c.key, c.min, c.max);
+  read_params(f, gait_fields(s));
+  if (kind.gait()) s.settings.pushes = read_pushes(f);
   f.reject_unknown();
   return s;
 }
@@ -244,16 +173,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
 namespace {
 
 GaitPlan plan_kind(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  switch (s.kind) {
-    case ScenarioKind::step:
-      return plan_step(robot, s.step, where, s.ground);
-    case ScenarioKind::walk:
-      return plan_walk(robot, s.walk, where, s.ground);
-    case ScenarioKind::jump:
-      return plan_jump(robot, s.jump, where, s.ground);
-    default:
-      throw InputError(where + ": not a gait scenario");
-  }
+  const KindInfo& kind = kind_info(s.kind);
+  if (!kind.plan) throw InputError(where + ": not a gait scenario");
+  return kind.plan(s, robot, where);
 }
 
 std::string number(double x) {
@@ -272,7 +194,7 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
     double* field;
     double default_value;
   };
-  Scenario trial = s, base = builtin(kind_name(s.kind));
+  Scenario trial = s, base = builtin(kind_info(s.kind).name);
   model::Robot robot_trial = robot, table2 = model::Robot::table2();
   std::vector<Changed> changed;
   const std::vector<GaitField> p = gait_fields(trial), p0 = gait_fields(base);

@@ -1,5 +1,5 @@
-// Scenarios: built in by name (torso, torso-offset, flight, step, walk, jump) or loaded from a
-// JSON file (assets/scenarios/*.json, README "Scenario files").
+// Scenarios: built in by name (scenario_kind.hpp's table of built-ins) or loaded from a JSON
+// file (assets/scenarios/*.json, README "Scenario files").
 #pragma once
 
 #include <string>
@@ -8,6 +8,7 @@
 #include "model/robot.hpp"
 #include "sim/gait.hpp"
 #include "sim/ground.hpp"
+#include "sim/scenario_kind.hpp"
 #include "sim/simulator.hpp"
 
 namespace biped9::sim {
@@ -21,8 +22,6 @@ constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
 // A scenario's name names output files (biped9 report's data/NAME.csv, frames/NAME/).
 constexpr std::size_t kMaxNameLength = 64;
 constexpr std::size_t kMaxPushes = 100;  // a gait scenario's pushes
-
-enum class ScenarioKind { torso, flight, step, walk, jump };
 
 struct Scenario {
   std::string name;
@@ -43,14 +42,8 @@ struct Scenario {
   JumpParams jump;
 };
 
-// A number of a gait scenario's file: positive, or (zero_ok) not negative.
-struct GaitField {
-  const char* key;
-  double* value;
-  bool zero_ok;
-};
-// The numeric fields of a step, walk or jump scenario by key, pointing into `s` (none for the
-// other kinds; the walk's integer `steps` is not among them).
+// The numeric fields of a gait scenario by key, pointing into `s` (none for the other kinds;
+// whole numbers such as the walk's `steps` are not among them: kind_info(kind).counts).
 std::vector<GaitField> gait_fields(Scenario& s);
 
 // What is wrong with NAME as a scenario name, "" when nothing: at most kMaxNameLength

@@ -1,5 +1,6 @@
 #include "sweep/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,27 +35,29 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
     s = j.at("scenario");
   } else {
     const std::string given = f.text("scenario");
-    if (given == "flight" || given == "step" || given == "walk" || given == "jump") {
+    const sim::KindInfo* kind = sim::find_kind(given);
+    const std::string kinds = sim::kind_names(sim::Kinds::with_robot);
+    if (kind && kind->simulation != sim::Simulation::torso) {
       s = {{"kind", given}};
-    } else if (given == "torso" || given == "torso-offset") {
+    } else if (std::ranges::any_of(sim::builtin_table(), [&](const sim::BuiltinScenario& b) {
+                 return given == b.name &&
+                        sim::kind_info(b.kind).simulation == sim::Simulation::torso;
+               })) {
       f.fail("scenario",
-             "a torso scenario has no robot to vary: sweeps take flight, step, walk, "
-             "jump or a file of one");
+             "a torso scenario has no robot to vary: sweeps take " + kinds + " or a file of one");
     } else {
       where = resolve(dir, given);
       if (!fs::is_regular_file(where))
-        f.fail("scenario", "'" + given +
-                               "' is neither a built-in gait (flight, step, walk, jump) nor a "
-                               "readable file");
+        f.fail("scenario",
+               "'" + given + "' is neither a built-in gait (" + kinds + ") nor a readable file");
       s = JsonFields::parse_file(where);
     }
   }
   if (!s.contains("name")) s["name"] = sweep_name;
   const sim::Scenario loaded = sim::load_scenario_text(s.dump(), where);
-  if (loaded.kind == sim::ScenarioKind::torso)
-    f.fail("scenario",
-           "a torso scenario has no robot to vary: sweeps take flight, step, walk or "
-           "jump");
+  if (sim::kind_info(loaded.kind).simulation == sim::Simulation::torso)
+    f.fail("scenario", "a torso scenario has no robot to vary: sweeps take " +
+                           sim::kind_names(sim::Kinds::with_robot));
   return s;
 }
 
@@ -66,9 +69,9 @@ double base_value(const JsonFields& vary, const std::string& path, const nlohman
     const std::string key = path.substr(9);
     sim::Scenario s = sim::load_scenario_text(scenario.dump(), where);
     std::string keys;
-    if (s.kind == sim::ScenarioKind::walk) {
-      if (key == "steps") return s.walk.steps;
-      keys = "steps";
+    for (const sim::CountField& c : sim::kind_info(s.kind).counts(s)) {
+      if (key == c.key) return *c.value;
+      keys += (keys.empty() ? "" : ", ") + std::string(c.key);
     }
     for (const sim::GaitField& g : sim::gait_fields(s)) {
       if (key == g.key) return *g.value;

@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Bad{"UnknownScenario", "--scenario sprint",
             "--scenario: 'sprint' is neither a built-in scenario (torso, torso-offset, flight, "
-            "step, walk, jump) nor a readable file"},
+            "step, walk, jump, slope, stairs) nor a readable file"},
         Bad{"NegativeDuration", "--scenario flight --duration -1",
             "--duration: must be above 0 and at most 100 s"},
         Bad{"NanDuration", "--scenario flight --duration nan", "--duration: 'nan' is not finite"},

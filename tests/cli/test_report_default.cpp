@@ -146,10 +146,10 @@ TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
       ++animations;
     }
   }
-  // The 6 scenarios' players and the Box2D ghosts of flight, step, walk and jump.
-  EXPECT_EQ(animations, 10u);
+  // The 8 scenarios' players and the Box2D ghosts of flight, step, walk, jump, slope and stairs.
+  EXPECT_EQ(animations, 14u);
   EXPECT_EQ(std::distance(fs::directory_iterator(kReport / "animations"), fs::directory_iterator()),
-            10);
+            14);
 }
 
 // Chromium's flags for this machine: no sandbox, no GPU, no network services, a fresh profile.
