@@ -5,7 +5,7 @@
 
 #include "sim/builtin_files.hpp"
 #include "sim/checks.hpp"
-#include "sim/json_fields.hpp"
+#include "io/json_fields.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
@@ -19,7 +19,7 @@ std::vector<CountField> no_counts(Scenario&) {
 }
 
 // torso: Sec. IV-A's torso (Table I), its initial pose q0 and twist ν0 (in Σ_v).
-void read_torso(const JsonFields& f, Scenario& s) {
+void read_torso(const io::JsonFields& f, Scenario& s) {
   s.torso.mass = f.has("mass") ? f.positive("mass") : s.torso.mass;
   s.torso.inertia = f.has("inertia") ? f.positive("inertia") : s.torso.inertia;
   if (f.has("com")) s.torso.r_cv = f.vector("com", 2);
@@ -28,7 +28,7 @@ void read_torso(const JsonFields& f, Scenario& s) {
 }
 
 // flight: the initial state.
-void read_flight(const JsonFields& f, Scenario& s) {
+void read_flight(const io::JsonFields& f, Scenario& s) {
   if (f.has("q0")) s.q0 = f.vector("q0", model::kNq);
   if (f.has("qd0")) s.qd0 = f.vector("qd0", model::kNq);
 }

@@ -9,7 +9,7 @@
 
 #include "model/robot.hpp"
 
-namespace biped9 {
+namespace biped9::io {
 class JsonFields;
 }
 
@@ -51,7 +51,7 @@ struct KindInfo {
   std::vector<GaitField> (*fields)(Scenario& s);
   std::vector<CountField> (*counts)(Scenario& s);
   // The kind's own file fields that are neither (torso, flight); nullptr: none.
-  void (*read)(const JsonFields& f, Scenario& s);
+  void (*read)(const io::JsonFields& f, Scenario& s);
   // The gait plan (gaits; nullptr for the others); WHERE names the file in messages.
   GaitPlan (*plan)(const Scenario& s, const model::Robot& robot, const std::string& where);
   // The kind's physics checks, after "run completed" (checks.hpp).
