@@ -21,6 +21,11 @@
 //   left (Σ_j s_j f_nj = m − Σ_j r_j × f_j) takes the least-norm torques, the centres of
 //   pressure clamped to the supported soles;
 //   flight: τ = (H q̈ + b)_legs.
+// A phase that limits its centre of pressure (a run's stance) solves first with the CoM's x
+// row; when the stance wrench F = J_c,tᵀ⁻¹ (H_t q̈ + b_t) (the torso rows of (49)) puts its
+// centre of pressure s = n / f_n off the supported sole, the row becomes n − s* f_n = 0 with s*
+// the sole's nearer end, linear in q̈: uᵀ (H_t q̈ + b_t) = 0, u = J_c,t⁻¹ (−s* n_x, −s* n_y, 1).
+// Its torso angle's row blends into L̇ = A_L q̈ + bias = 0 towards lift-off.
 #include "sim/controller.hpp"
 
 #include <algorithm>
@@ -55,15 +60,20 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
   index_ = index;
   t_entry_ = std::abs(t - planned) <= kClockSnap ? planned : t;
   const GaitPhase& ph = phase();
+  if (ph.from_state) restart_from_state(d);
   if (ph.hip_from_state) {
-    const double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() +
-                                  d.leg[1].r_joint[2].x() + d.leg[1].toe.p.x());
+    double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() + d.leg[1].r_joint[2].x() +
+                            d.leg[1].toe.p.x());
     const double T = ph.hip_rest_time;
     double x = d.q(0), xd = d.qd(0);
     if (ph.com_x) {
       const CoMJacobian c = com_jacobian(robot_, d);
       x = c.p.x();
       xd = c.v.x();
+      if (ph.rest_at_capture_point) {
+        const double h = c.p.y() - plan_.ground.height(c.p.x());
+        x_rest = x + xd * std::sqrt(h / robot_.gravity);
+      }
     }
     hip_from_state_ = {Quintic(T, {x, xd, 0}, {x_rest, 0, 0}),
                        Quintic(T, {d.q(1), d.qd(1), 0}, {ph.hip_rest_y, 0, 0}),
@@ -87,6 +97,33 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
           Quintic(T, {rel.y(), rel_v.y(), up}, {target.y(), 0, 0}),
           Quintic(T, {d.leg[j].theta[2], d.leg[j].omega[2], 0}, {std::numbers::pi / 2 + b, 0, 0})};
     }
+  }
+}
+
+// From the actual state: the hip's (or CoM's) x, y and the torso angle, and each swing path,
+// from where they are to the plan's ends (their p, v, a at the phase's end).
+void GaitController::restart_from_state(const model::Data& d) {
+  GaitPhase& ph = plan_.phases[index_];
+  const double T = ph.duration;
+  Vector2 x(d.q(0), d.qd(0));
+  if (ph.com_x) {
+    const CoMJacobian c = com_jacobian(robot_, d);
+    x << c.p.x(), c.v.x();
+  }
+  ph.hip_x = Quintic(T, {x(0), x(1), 0}, ph.hip_x(T));
+  ph.hip_y = Quintic(T, {d.q(1), d.qd(1), 0}, ph.hip_y(T));
+  ph.psi = Quintic(T, {d.q(2), d.qd(2), 0}, ph.psi(T));
+  const model::Contacts held = contacts_of(ph.phase);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    if (held.held(j) || (ph.phase == Phase::flight && !ph.lands.held(j))) continue;
+    SwingPath& s = ph.swing[j];
+    const model::LegData& L = d.leg[j];
+    const double b = L.theta[2] - std::numbers::pi / 2, L3 = robot_.legs[j][2].length;
+    const Vector2 ankle = L.r_joint[2],
+                  ankle_v = L.toe.v - L3 * L.omega[2] * Vector2(-std::sin(b), std::cos(b));
+    s.x = Quintic(T, {ankle.x(), ankle_v.x(), 0}, {s.to.ankle.x(), s.to_velocity.x(), 0});
+    s.rise = Quintic(T, {ankle.y(), ankle_v.y(), 0}, {s.to.ankle.y(), s.to_velocity.y(), 0});
+    s.pitch = Quintic(T, {b, L.omega[2], 0}, {s.to.pitch, 0, 0});
   }
 }
 
@@ -195,6 +232,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       A.row(2) = m.A_L;
       rhs(2) = -kd_ * m.L - m.bias;
     }
+    if (ph.cop_limited) blend_zero_L(d, tau, A, rhs);
     out.e_track = Vector2(out.hip_ref(0) - x, out.hip_ref(1) - d.q(1)).norm();
   }
 
@@ -210,7 +248,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
     const Vector3 y(L.toe.p.x(), L.toe.p.y(), L.theta[2]);
     const Vector3 yd(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
     std::array<Ref, 3> ref;
-    if (ph.phase == Phase::flight) {
+    if (ph.phase == Phase::flight && !ph.lands.held(j)) {
       // c(τ) = c0 + ċ0 τ − ½ g τ² ĵ plus the offset.
       for (int i = 0; i < 3; ++i) ref[i] = toe_flight_[j][i](tau);
       for (int i = 0; i < 2; ++i) {
@@ -220,7 +258,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       }
     } else {
       // The swing toe from the ankle reference: toe = ankle + L3 (cos β, sin β), angle π/2 + β.
-      const FootRef f = swing_reference(ph, tau);
+      const FootRef f = swing_reference(ph.swing[j], ph.duration, tau);
       const double L3 = robot_.legs[j][2].length, c = std::cos(f.pitch), s = std::sin(f.pitch);
       const Vector2 p = f.ankle + L3 * Vector2(c, s);
       const Vector2 v = f.ankle_v + L3 * f.pitch_v * Vector2(-s, c);
@@ -234,6 +272,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   }
   if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
     out.qdd = A.partialPivLu().solve(rhs);
+    if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
   } else {
     // Torso rows are q̈_t itself: each leg's 3×3 block J_mj then gives its joints.
     out.qdd.head<3>() = rhs.head<3>();
@@ -262,6 +301,39 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       break;
   }
   return out;
+}
+
+// Over [zero_L_from, zero_L_by] the torso angle's row (q̈_ψ = ψ̈*) blends into L̇ = 0 (scaled by
+// A_L's ψ entry, the whole body's inertia about the CoM), which it is from then on.
+void GaitController::blend_zero_L(const model::Data& d, double tau, model::MatrixQ& A,
+                                  model::VectorQ& rhs) const {
+  const GaitPhase& ph = phase();
+  const double w = smooth_step(tau - ph.zero_L_from, ph.zero_L_by - ph.zero_L_from);
+  if (w <= 0.0) return;
+  const CentroidalMomentum m = centroidal_momentum(robot_, d);
+  const double I = m.A_L(2);
+  A.row(2) = (1.0 - w) * A.row(2) + (w / I) * m.A_L;
+  rhs(2) = (1.0 - w) * rhs(2) - (w / I) * m.bias;
+}
+
+// The stance wrench of q̈; if its centre of pressure is off the supported sole, q̈ again with
+// it held at the sole's nearer end instead of the CoM's x row.
+void GaitController::limit_cop(const model::Data& d, model::MatrixQ& A, model::VectorQ& rhs,
+                               model::VectorQ& qdd) const {
+  const int j = phase().phase == Phase::single1 ? 0 : 1;
+  const model::SingleSupportWrench id = model::inverse_dynamics_single(d, j, qdd);
+  const Vector2 toe = d.leg[j].toe.p, n = plan_.ground.segment_under(toe.x()).normal();
+  const auto [s_lo, s_hi] = plan_.ground.supported(d.leg[j].r_joint[2], toe);
+  const double fn = n.dot(id.F_c.head<2>());
+  const double s = fn > 0 ? id.F_c(2) / fn : 0.5 * (s_lo + s_hi);
+  if (fn > 0 && s >= s_lo && s <= s_hi) return;
+  const double s_end = std::clamp(s, s_lo, s_hi);
+  const auto J_t = d.Jc.block<3, 3>(3 * j, 0);
+  const Vector3 u =
+      J_t.triangularView<Eigen::UnitUpper>().solve(Vector3(-s_end * n.x(), -s_end * n.y(), 1.0));
+  A.row(0) = u.transpose() * d.H.topRows<3>();
+  rhs(0) = -u.dot((d.C_qd + d.g).head<3>());
+  qdd = A.partialPivLu().solve(rhs);
 }
 
 void GaitController::distribute_double_support(const model::Data& d, double tau,

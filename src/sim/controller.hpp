@@ -55,6 +55,10 @@ class GaitController {
 
  private:
   std::array<Ref, 3> hip_ref(double tau) const;
+  void restart_from_state(const model::Data& d);
+  void blend_zero_L(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs) const;
+  void limit_cop(const model::Data& d, model::MatrixQ& A, model::VectorQ& rhs,
+                 model::VectorQ& qdd) const;
   void distribute_double_support(const model::Data& d, double tau, const model::VectorQ& qdd,
                                  ControlOutput& out) const;
 

@@ -80,7 +80,7 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
   for (int j = 0; j < model::kNlegs; ++j) {
     FootPose pose = ph.feet[j];
     if (!held.held(j)) {
-      const FootRef f = swing_reference(ph, tau);
+      const FootRef f = swing_reference(ph.swing[j], ph.duration, tau);
       pose = {f.ankle, f.pitch};
     }
     const auto q_m = leg_ik(robot, j, hip, psi, pose);
@@ -143,7 +143,7 @@ void initial_state(const model::Robot& robot, GaitPlan& plan) {
   for (int j = 0; j < model::kNlegs; ++j) {
     model::Vector3 foot_v = model::Vector3::Zero();
     if (!held.held(j)) {
-      const FootRef f = swing_reference(ph, 0.0);
+      const FootRef f = swing_reference(ph.swing[j], ph.duration, 0.0);
       const double L3 = robot.legs[j][2].length;
       foot_v << f.ankle_v + L3 * f.pitch_v * Vector2(-std::sin(f.pitch), std::cos(f.pitch)),
           f.pitch_v;
@@ -168,6 +168,24 @@ GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double 
   return ph;
 }
 
+// A path from rest at FROM to TO in T, landing there at touchdown_speed (or, 0, ending at
+// to_velocity).
+SwingPath swing_path(const model::Robot& robot, int leg, double T, const FootPose& from,
+                     const FootPose& to, double clearance, double touchdown_speed,
+                     const Vector2& to_velocity = Vector2::Zero()) {
+  SwingPath s;
+  s.from = from;
+  s.to = to;
+  s.to_velocity = to_velocity;
+  s.clearance = clearance;
+  s.touchdown_speed = touchdown_speed;
+  s.touchdown_pitch_rate = touchdown_speed / foot_length(robot, leg);
+  s.x = Quintic(T, {from.ankle.x(), 0, 0}, {to.ankle.x(), to_velocity.x(), 0});
+  s.rise = Quintic(T, {from.ankle.y(), 0, 0}, {to.ankle.y(), to_velocity.y(), 0});
+  s.pitch = Quintic(T, {from.pitch, 0, 0}, {to.pitch, 0, 0});
+  return s;
+}
+
 // Single support on `stance`, the hip held `hip_height` above the ground under the stance foot.
 GaitPhase single_support(const model::Robot& robot, const Ground& ground, int stance,
                          double stance_toe, double swing_from, double swing_to, double T, HipX x,
@@ -176,14 +194,10 @@ GaitPhase single_support(const model::Robot& robot, const Ground& ground, int st
                             hip_height + mid_foot_ground(robot, ground, stance, stance_toe));
   const int swing = 1 - stance;
   ph.feet[stance] = foot_on_ground(robot, ground, stance, stance_toe);
-  ph.feet[swing] = ph.swing_from = foot_on_ground(robot, ground, swing, swing_from);
-  ph.swing_to = foot_on_ground(robot, ground, swing, swing_to);
-  ph.clearance = clearance;
-  ph.touchdown_speed = touchdown_speed;
-  ph.touchdown_pitch_rate = touchdown_speed / foot_length(robot, swing);
-  ph.swing_x = Quintic(T, {ph.swing_from.ankle.x(), 0, 0}, {ph.swing_to.ankle.x(), 0, 0});
-  ph.swing_rise = Quintic(T, {ph.swing_from.ankle.y(), 0, 0}, {ph.swing_to.ankle.y(), 0, 0});
-  ph.swing_pitch = Quintic(T, {ph.swing_from.pitch, 0, 0}, {ph.swing_to.pitch, 0, 0});
+  ph.feet[swing] = foot_on_ground(robot, ground, swing, swing_from);
+  ph.swing[swing] =
+      swing_path(robot, swing, T, ph.feet[swing], foot_on_ground(robot, ground, swing, swing_to),
+                 clearance, touchdown_speed);
   return ph;
 }
 
@@ -206,15 +220,14 @@ double phase_window(const GaitPhase& ph) {
   return std::max(0.5 * ph.duration, 0.05);
 }
 
-FootRef swing_reference(const GaitPhase& ph, double tau) {
-  const double T = ph.duration;
-  const Ref x = ph.swing_x(tau);
+FootRef swing_reference(const SwingPath& path, double T, double tau) {
+  const Ref x = path.x(tau);
   // The clearance profile over the min-jerk rise (or fall) from one foothold's height to the
   // next, with its derivatives.
-  Ref y = swing_height(tau, T, ph.clearance);
-  const Ref rise = ph.swing_rise(tau);
+  Ref y = swing_height(tau, T, path.clearance);
+  const Ref rise = path.rise(tau);
   y = {y.p + rise.p, y.v + rise.v, y.a + rise.a};
-  const Ref b = ph.swing_pitch(tau), slap = toe_slap(tau, T, ph.touchdown_pitch_rate);
+  const Ref b = path.pitch(tau), slap = toe_slap(tau, T, path.touchdown_pitch_rate);
   return {Vector2(x.p, y.p), Vector2(x.v, y.v), Vector2(x.a, y.a),
           b.p + slap.p,      b.v + slap.v,      b.a + slap.a};
 }
@@ -353,6 +366,104 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   land.hip_rest_time = p.land_time;
   land.feet = crouch.feet;
   plan.phases = {crouch, push, flight, land};
+  plan.stand_height = p.stand_height;
+  check_reach(robot, plan);
+  initial_state(robot, plan);
+  return plan;
+}
+
+namespace {
+
+// When a quintic's acceleration first falls to A (its end if never), by 1 ms samples.
+double first_below(const Quintic& q, double a) {
+  for (double t = 0; t < q.duration(); t += 1e-3)
+    if (q(t).a <= a) return t;
+  return q.duration();
+}
+
+}  // namespace
+
+GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
+                  const Ground& ground) {
+  require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
+  for (const auto& [field, v] : {std::pair{"speed", p.speed},
+                                 {"hip_height", p.hip_height},
+                                 {"stance_time", p.stance_time},
+                                 {"flight_time", p.flight_time},
+                                 {"stop_reach", p.stop_reach},
+                                 {"stop", p.stop},
+                                 {"touchdown_speed", p.touchdown_speed}})
+    require_positive(name, field, v);
+  const double F = foot_length(robot, 0), g = robot.gravity, v = p.speed;
+  const double Ts = p.stance_time, Tf = p.flight_time, period = Ts + Tf;
+  // The CoM's x moves at v throughout: over the stance foot from heel to toe, margin m each end.
+  const double m = 0.5 * (F - v * Ts);
+  require(m > 0, name, "speed", v, "crosses more than the foot in the stance time");
+  const double v_up = 0.5 * g * Tf;  // a ballistic flight of Tf from and to the same height
+  const auto com_at = [&](int k) { return v * period * k; };  // the CoM at stance k's start
+  const auto ankle_at = [&](int k) { return com_at(k) - m; };
+  const auto foot = [&](int leg, double ankle_x) {
+    return foot_on_ground(robot, ground, leg, ankle_x + F);
+  };
+  const auto hip_y = [&](int k) {
+    return p.hip_height + mid_foot_ground(robot, ground, k % 2, ankle_at(k) + F);
+  };
+
+  GaitPlan plan;
+  plan.mu = p.mu;
+  plan.ground = ground;
+  plan.strides = p.strides;
+  plan.stand_height = p.hip_height;
+  for (int k = 0; k < p.strides; ++k) {
+    const int stance = k % 2, swing = 1 - stance;
+    const bool last = k + 1 == p.strides;
+    // Stance k: the CoM's x at v, the hip from and to its height moving down, then up, at v_up,
+    // ending faster down than gravity so that the foot unloads.
+    GaitPhase st = torso_held(single_on(stance), PhaseEnd::liftoff, Ts,
+                              Quintic(Ts, {com_at(k), v, 0}, {com_at(k) + v * Ts, v, 0}), 0.0);
+    st.com_x = st.from_state = st.cop_limited = true;
+    st.hip_y = Quintic(Ts, {hip_y(k), -v_up, 0}, {hip_y(k), v_up, -1.5 * g});
+    const double unload = first_below(st.hip_y, -g);
+    st.zero_L_from = 0.5 * unload;
+    st.zero_L_by = 0.9 * unload;
+    st.feet[stance] = foot(stance, ankle_at(k));
+    // The swing foot from behind (where the last flight's tuck left it) to just behind and
+    // above its next foothold, moving at v.
+    const double next_ankle = last ? com_at(k + 1) + p.stop_reach - F : ankle_at(k + 1);
+    const FootPose behind = {Vector2(ankle_at(k - 1) + v * Tf, hip_y(k) - p.hip_height + p.tuck),
+                             0.0};
+    const FootPose above = {Vector2(next_ankle - 0.5 * v * Tf, behind.ankle.y() - 0.5 * p.tuck),
+                            0.0};
+    st.feet[swing] = behind;
+    st.swing[swing] = swing_path(robot, swing, Ts, behind, above, 0.0, 0.0, Vector2(v, 0));
+    plan.phases.push_back(st);
+
+    // Flight k: ballistic; the swing foot lands heel first on its foothold at the end, the
+    // stance foot tucks (in the last, it lands again where it was).
+    GaitPhase fl = torso_held(Phase::flight, PhaseEnd::touchdown, Tf, Quintic::hold(0.0), 0.0);
+    fl.from_state = true;
+    fl.lands = {swing == 0 || last, swing == 1 || last};
+    fl.swing[swing] =
+        swing_path(robot, swing, Tf, above, foot(swing, next_ankle), 0.0, p.touchdown_speed);
+    fl.feet[stance] = st.feet[stance];
+    fl.swing[stance] = swing_path(robot, stance, Tf, st.feet[stance], st.feet[stance], p.clearance,
+                                  p.touchdown_speed);
+    fl.tuck_time = 0.8 * Tf;
+    fl.tuck[stance] = {
+        st.feet[stance].ankle - Vector2(com_at(k) + v * Ts, hip_y(k)) + Vector2(0.0, p.tuck),
+        st.feet[stance].pitch};
+    plan.phases.push_back(fl);
+  }
+  // Both feet down: the CoM to rest over its capture point, the hip at its height.
+  GaitPhase stop = torso_held(Phase::double_support, PhaseEnd::time, p.stop + p.settle,
+                              Quintic::hold(0.0), hip_y(p.strides));
+  stop.com_x = stop.hip_from_state = stop.rest_at_capture_point = true;
+  stop.hip_rest_y = hip_y(p.strides);
+  stop.hip_rest_time = p.stop;
+  const int front = p.strides % 2;
+  stop.feet[front] = foot(front, com_at(p.strides) + p.stop_reach - F);
+  stop.feet[1 - front] = plan.phases.back().feet[1 - front];
+  plan.phases.push_back(stop);
   check_reach(robot, plan);
   initial_state(robot, plan);
   return plan;

@@ -28,6 +28,20 @@ enum class PhaseEnd {
   time,       // at `duration` the next phase begins (the last one ends the scenario)
 };
 
+// A free foot's planned path over its phase: ankle x and the change of height and pitch as
+// quintics between the poses (made once with the phase), under the clearance bump. A path that
+// lands (touchdown_speed > 0) lands heel first: the ankle comes to rest on the ground at the
+// phase's end while the foot turns flat about it, its toe meeting the ground at
+// `touchdown_speed` (m/s), so the impact stops only the foot's own rotation (README "Impacts").
+// Else it ends at `to` moving at `to_velocity` (the ankle's, m/s, Σ0).
+struct SwingPath {
+  FootPose from, to;
+  model::Vector2 to_velocity = model::Vector2::Zero();
+  double clearance = 0.0, touchdown_speed = 0.0;
+  double touchdown_pitch_rate = 0.0;  // ω_td = touchdown_speed / L3, rad/s
+  Quintic x, rise, pitch;
+};
+
 struct GaitPhase {
   Phase phase = Phase::double_support;
   PhaseEnd end = PhaseEnd::time;
@@ -42,21 +56,30 @@ struct GaitPhase {
   Quintic hip_y, psi;
   // Hip references restart from the actual state at entry: quintics from (x, ẋ), (y, ẏ), (ψ, ψ̇)
   // to rest at the middle of the feet, hip_rest_y and upright, in hip_rest_time.
-  bool hip_from_state = false;
+  // With rest_at_capture_point, the CoM comes to rest over its capture point at entry,
+  // x + ẋ/ω (ω = √(g/h), h its height above the ground) instead of the middle of the feet.
+  bool hip_from_state = false, rest_at_capture_point = false;
   double hip_rest_y = 0.0, hip_rest_time = 0.0;
 
   // Planned pose of each foot held in this phase (and of the swing foot at entry).
   std::array<FootPose, model::kNlegs> feet;
 
-  // Single support: the swing foot's ankle path (x, the change of height and pitch as quintics
-  // between the poses, made once with the phase).
-  // It lands heel first: the ankle comes to rest on the ground at `duration` while the foot
-  // turns flat about it, its toe meeting the ground at `touchdown_speed` (m/s), so the impact
-  // stops only the foot's own rotation (README "Impacts").
-  FootPose swing_from, swing_to;
-  double clearance = 0.0, touchdown_speed = 0.0;
-  double touchdown_pitch_rate = 0.0;  // ω_td = touchdown_speed / L3, rad/s
-  Quintic swing_x, swing_rise, swing_pitch;
+  // The free feet's paths: single support's swing foot, and in flight the feet in `lands`
+  // (the others follow `tuck`).
+  std::array<SwingPath, model::kNlegs> swing;
+  model::Contacts lands;
+
+  // Run: at entry the references restart from the actual state, quintics from its (p, v) to
+  // the plan's (p, v, a) at `duration`: hip x (the CoM's with com_x), y, the torso angle and
+  // each swing path.
+  bool from_state = false;
+  // Single support: the CoM's x (com_x) tracked while the centre of pressure that takes stays on
+  // the supported sole, else the centre of pressure held at the sole's nearer end instead (the
+  // row n = s f_n for the CoM's), so that it never leaves the foot, down to lift-off. From
+  // `zero_L_from` to `zero_L_by` (s) the torso angle's row blends into L̇ = 0 (angular momentum
+  // about the CoM held), so that the foot unloads with no moment about the CoM.
+  bool cop_limited = false;
+  double zero_L_from = 0.0, zero_L_by = 0.0;
 
   // Double support: the feet let go at the end (PhaseEnd::release); their share of the load is
   // capped by 1 − smooth_step(τ, duration) so that they are unloaded by then.
@@ -75,9 +98,11 @@ double phase_window(const GaitPhase& phase);
 struct GaitPlan {
   std::vector<GaitPhase> phases;
   model::VectorQ q0, qd0;
-  double mu = 0.8;         // friction coefficient for the checks
-  double hip_advance = 0;  // planned forward travel of the hip, m
-  Ground ground;           // what the feet stand on
+  double mu = 0.8;          // friction coefficient for the checks
+  double hip_advance = 0;   // planned forward travel of the hip, m
+  double stand_height = 0;  // the hip's height above the ground at the end, at rest (0: none)
+  int strides = 0;          // planned strides (a single support, then a flight)
+  Ground ground;            // what the feet stand on
 };
 
 struct StepParams {
@@ -95,6 +120,17 @@ struct JumpParams {
          settle = 0.5, mu = 0.8;
 };
 
+// A run: `strides` strides (single support, then flight) at `speed`, starting in single support
+// at that speed, the CoM over the stance heel at touchdown and over its toe at lift-off; the
+// last flight lands on both feet, the front one `stop_reach` (m) ahead of the CoM, and the CoM
+// comes to rest over its capture point in `stop` s.
+struct RunParams {
+  int strides = 8;
+  double speed = 1.55, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1, tuck = 0.15,
+         stop_reach = 0.45, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05,
+         mu = 0.8;
+};
+
 // A plan whose references the legs cannot reach, or that are not finite: what fails, and when.
 // plan_of (scenario.hpp) names the fields that make it so.
 struct UnreachablePlan : std::runtime_error {
@@ -110,12 +146,14 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
                    const Ground& ground = Ground());
 GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name,
                    const Ground& ground = Ground());
+GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
+                  const Ground& ground = Ground());
 
 // The swing foot's reference pose (ankle, pitch) with first and second derivatives at τ.
 struct FootRef {
   model::Vector2 ankle, ankle_v, ankle_a;
   double pitch, pitch_v, pitch_a;
 };
-FootRef swing_reference(const GaitPhase& phase, double tau);
+FootRef swing_reference(const SwingPath& path, double duration, double tau);
 
 }  // namespace biped9::sim

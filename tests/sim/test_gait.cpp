@@ -383,3 +383,77 @@ TEST(Ground, SlopeAndStairsWalksLandOnTheProfile) {
 
 }  // namespace
 }  // namespace biped9::sim
+
+namespace biped9::sim {
+namespace {
+
+// The run (plan_run) over its running part, up to its last touchdown: 8 strides of single
+// support then flight, alternating legs, no double support before the last landing; each
+// flight at least 0.06 s and ballistic (the CoM on the parabola of its first sample, the
+// angular momentum about the CoM constant); every landing toe on the ground to 1e-9 m, every
+// impact plastic and pushing; the hip's mean speed at least 1.5 m/s. (Its stop, the CoM to rest
+// over its capture point on both feet, does not pass yet: README "The run".)
+TEST(Run, StridesAlternateSingleSupportAndBallisticFlights) {
+  const GaitPlan plan = plan_run(table2(), RunParams{}, "run");
+  SimSettings settings;
+  const SimResult r = Simulator(table2(), settings).run_plan(plan, 2.1);
+  int strides = 0, doubles = 0;
+  double last_touchdown = 0, shortest = 1e9, t_up = -1;
+  Phase last_single = Phase::flight;
+  for (const Transition& t : r.transitions) {
+    if (t.to == Phase::flight) {
+      EXPECT_NE(t.from, last_single) << t.t;  // alternating legs
+      last_single = t.from;
+      ++strides;
+      t_up = t.t;
+    }
+    if (t.from == Phase::flight) {
+      shortest = std::min(shortest, t.t - t_up);
+      last_touchdown = t.t;
+      ASSERT_TRUE(t.impact);
+      EXPECT_LT(t.residual, 1e-10);
+      EXPECT_LE(t.kinetic_after, t.kinetic_before);
+      for (int j = 0; j < model::kNlegs; ++j)
+        if (contacts_of(t.to).held(j)) {
+          EXPECT_LT(std::abs(plan.ground.clearance(t.toe[j])), 1e-9) << t.t;
+          EXPECT_GT(t.impulse(3 * j + 1), 0.0) << t.t;
+        }
+    }
+    if (t.to == Phase::double_support && t.t < last_touchdown) ++doubles;
+  }
+  EXPECT_EQ(strides, 8);
+  EXPECT_EQ(doubles, 0);
+  EXPECT_GE(shortest, 0.06);
+  EXPECT_EQ(r.transitions.back().to, Phase::double_support);
+  // Ballistic flights, from each flight's first sample.
+  double parabola = 0, momentum = 0;
+  const Sample* first = nullptr;
+  for (const Sample& s : r.samples) {
+    if (s.phase != Phase::flight) {
+      first = nullptr;
+      continue;
+    }
+    if (!first) first = &s;
+    const double t = s.t - first->t;
+    const model::Vector2 c = first->e.com + t * first->e.com_velocity +
+                             model::Vector2(0, -0.5 * table2().gravity * t * t);
+    parabola = std::max(parabola, (s.e.com - c).norm());
+    momentum = std::max(momentum, std::abs(s.e.angular_momentum - first->e.angular_momentum));
+  }
+  std::printf(
+      "run: %d strides, shortest flight %.4f s, CoM off its parabola %.3g m, L drift "
+      "%.3g kg m^2/s\n",
+      strides, shortest, parabola, momentum);
+  EXPECT_LT(parabola, 1e-9);
+  EXPECT_LT(momentum, 1e-9);
+  const Sample* at_landing = nullptr;
+  for (const Sample& s : r.samples)
+    if (s.t <= last_touchdown) at_landing = &s;
+  const double speed = (at_landing->q(0) - r.samples.front().q(0)) / at_landing->t;
+  std::printf("run: mean hip speed %.4f m/s up to the last touchdown at %.4f s\n", speed,
+              last_touchdown);
+  EXPECT_GE(speed, 1.5);
+}
+
+}  // namespace
+}  // namespace biped9::sim
