@@ -44,22 +44,6 @@ namespace fs = std::filesystem;
 
 constexpr int kWorkers = 2;
 
-const char* kind_name(sim::ScenarioKind k) {
-  switch (k) {
-    case sim::ScenarioKind::torso:
-      return "torso";
-    case sim::ScenarioKind::flight:
-      return "flight";
-    case sim::ScenarioKind::step:
-      return "step";
-    case sim::ScenarioKind::walk:
-      return "walk";
-    case sim::ScenarioKind::jump:
-      return "jump";
-  }
-  return "?";
-}
-
 struct Job {
   sim::Scenario scenario;
   std::string source;
@@ -111,8 +95,7 @@ Plan validate(const ReportOptions& o) {
             (other.scenario.source.empty() ? other.scenario.name : other.scenario.source) +
             " and this one): the report's files need distinct names");
     double duration = job.scenario.duration;
-    if (job.scenario.kind != sim::ScenarioKind::torso &&
-        job.scenario.kind != sim::ScenarioKind::flight) {
+    if (sim::kind_info(job.scenario.kind).gait()) {
       const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
       if (duration == 0)
         for (const sim::GaitPhase& p : gait.phases) duration += p.duration;
@@ -206,7 +189,7 @@ struct Worker {
     times.scenario = s.name;
     ScenarioReport r;
     r.name = s.name;
-    r.kind = kind_name(s.kind);
+    r.kind = sim::kind_info(s.kind).name;
     r.source = job.source;
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
@@ -221,7 +204,7 @@ struct Worker {
     render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
     render::AnimationTimes pipeline;  // into clocks.frames and clocks.encoding at the end
     std::optional<render::Trajectory> trajectory;
-    if (s.kind == sim::ScenarioKind::torso) {
+    if (sim::kind_info(s.kind).simulation == sim::Simulation::torso) {
       r.player = torso_player(s, runs.run, animation, pipeline);
     } else if (!runs.run.sim.samples.empty()) {
       trajectory = read_trajectory(csv, r.csv, clocks);
@@ -250,7 +233,7 @@ struct Worker {
   // failure and transitions.
   void check(const sim::Scenario& s, const sim::ScenarioRun& run, ScenarioReport& r,
              Clocks& clocks) {
-    const bool torso = s.kind == sim::ScenarioKind::torso;
+    const bool torso = sim::kind_info(s.kind).simulation == sim::Simulation::torso;
     r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
     r.failure = run.sim.failure;
     r.transitions = sim::transition_log(run.sim);
