@@ -3,9 +3,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "io/json_fields.hpp"
 #include "sim/builtin_files.hpp"
 #include "sim/checks.hpp"
-#include "io/json_fields.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
