@@ -229,6 +229,14 @@ std::string frame_name(std::size_t k, StillFormat format) {
   return name;
 }
 
+void require_frame_size(const Renderer& renderer, const AnimationOptions& options) {
+  if (renderer.width() != options.width || renderer.height() != options.height)
+    throw std::invalid_argument("the renderer is " + std::to_string(renderer.width()) + "×" +
+                                std::to_string(renderer.height()) + ", the frames " +
+                                std::to_string(options.width) + "×" +
+                                std::to_string(options.height));
+}
+
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times) {
@@ -239,11 +247,7 @@ std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
 std::size_t render_animation(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times) {
-  if (renderer.width() != options.width || renderer.height() != options.height)
-    throw std::invalid_argument(
-        "render_animation: the renderer is " + std::to_string(renderer.width()) + "×" +
-        std::to_string(renderer.height()) + ", the frames " + std::to_string(options.width) + "×" +
-        std::to_string(options.height));
+  require_frame_size(renderer, options);
   AnimationWriter writer(output, options.fps);
   const std::vector<Footprint> prints = footprints(robot, main);
   const std::size_t n = frame_count(main.t_end() - main.t_begin(), options.fps);

@@ -83,7 +83,9 @@ std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);
 // The same on `renderer`, which must be options.width × options.height (else
-// std::invalid_argument), so that a caller drawing several animations makes one renderer.
+// std::invalid_argument, require_frame_size), so that a caller drawing several animations makes
+// one renderer.
+void require_frame_size(const Renderer& renderer, const AnimationOptions& options);
 std::size_t render_animation(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);

@@ -107,12 +107,12 @@ Inset make_inset(const std::vector<Vector2>& path, int width, int height, float 
 
 }  // namespace
 
-std::size_t render_torso_frames(const model::Torso& torso,
+std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const AnimationOptions& options, const AnimationOutput& output,
                                 AnimationTimes& times) {
+  require_frame_size(renderer, options);
   AnimationWriter writer(output, options.fps);
-  Renderer renderer(options.width, options.height);
   Painter& p = renderer.painter();
   const float u = static_cast<float>(options.height) / 720.0f;
   const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };

@@ -16,8 +16,9 @@ namespace biped9::render {
 
 // Frames at t_0 + k / fps (frame_count of them) into `output` through the frame pipeline
 // (AnimationWriter); returns their number. `torso` gives the drawing's
-// length and r_c/v. The pipeline's times are added to `times`.
-std::size_t render_torso_frames(const model::Torso& torso,
+// length and r_c/v. The pipeline's times are added to `times`. `renderer` must be
+// options.width × options.height (require_frame_size).
+std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
                                 const std::vector<sim::TorsoSample>& samples,
                                 const AnimationOptions& options, const AnimationOutput& output,
                                 AnimationTimes& times);

@@ -180,7 +180,7 @@ struct Worker {
   // Made on first use and kept for every scenario of this worker: a new renderer costs about
   // 90 ms of CPU (an OpenGL context, shaders compiled by LLVM), a frame about 3.5 ms; a renderer
   // used again draws what a new one draws (tests/report/test_shared_renderer.cpp).
-  std::optional<render::Renderer> frame_renderer, plot_renderer;
+  std::optional<render::Renderer> frames_, plots_;
 
   // The scenario's section of the report; its stages' wall time into `times`.
   ScenarioReport run(const Job& job, StageTimes& times) {
@@ -224,6 +224,11 @@ struct Worker {
   }
 
  private:
+  render::Renderer& frame_renderer() {
+    if (!frames_) frames_.emplace(options.width, options.height);
+    return *frames_;
+  }
+
   void stage(const std::string& status) {
     if (options.cancel && options.cancel->load()) throw Cancelled();
     progress.set(id, status);
@@ -270,7 +275,8 @@ struct Worker {
   Player torso_player(const sim::Scenario& s, const sim::ScenarioRun& run,
                       const render::AnimationOptions& animation, render::AnimationTimes& pipeline) {
     Player p = player(s.name);
-    p.frames = render::render_torso_frames(s.torso, run.torso, animation, output_of(p), pipeline);
+    p.frames = render::render_torso_frames(frame_renderer(), s.torso, run.torso, animation,
+                                           output_of(p), pipeline);
     return p;
   }
 
@@ -278,9 +284,8 @@ struct Worker {
   Player animate(const std::string& name, const render::Trajectory& main,
                  const render::Trajectory* ghost, const render::AnimationOptions& animation,
                  render::AnimationTimes& pipeline) {
-    if (!frame_renderer) frame_renderer.emplace(options.width, options.height);
     Player p = player(name);
-    p.frames = render::render_animation(*frame_renderer, plan.robot, main, ghost, animation,
+    p.frames = render::render_animation(frame_renderer(), plan.robot, main, ghost, animation,
                                         output_of(p), &pipeline);
     return p;
   }
@@ -288,13 +293,12 @@ struct Worker {
   // Each plot rendered on the worker's plot renderer and written as a PNG.
   std::vector<Figure> plots(const std::string& name, const std::vector<FigureSpec>& specs,
                             Clocks& clocks) {
-    if (!plot_renderer)
-      timed(clocks.plots, [&] { plot_renderer.emplace(kPlotWidth, kPlotHeight); });
+    if (!plots_) timed(clocks.plots, [&] { plots_.emplace(kPlotWidth, kPlotHeight); });
     std::vector<Figure> out;
     render::Image image;
     for (const FigureSpec& f : specs) {
       const std::string file = "plots/" + name + "_" + f.slug + ".png";
-      timed(clocks.plots, [&] { render::render_plot(*plot_renderer, f.plot, image); });
+      timed(clocks.plots, [&] { render::render_plot(*plots_, f.plot, image); });
       timed(clocks.encoding, [&] { render::write_png(image, (root / file).string()); });
       out.push_back({file, f.plot.title, f.caption});
     }
