@@ -17,8 +17,9 @@ option(BIPED9_SANITIZE "Build everything with AddressSanitizer and UBSan (preset
 option(BIPED9_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang, with BIPED9_SANITIZE)"
        OFF)
 # Sanitizers apply to every target, libraries included, so that a bad access in one is caught
-# wherever it happens; with BIPED9_FUZZ every target is also instrumented for the fuzzers'
-# coverage, so one build (preset asan) serves the sanitized test suite and the fuzz targets.
+# wherever it happens. With BIPED9_FUZZ every target is also instrumented for the fuzzers'
+# coverage; that build (preset fuzz) builds only the fuzz targets and what they link, since the
+# coverage counters make the sanitized test suite (preset asan) half again as slow.
 if(BIPED9_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
@@ -26,7 +27,7 @@ if(BIPED9_SANITIZE)
 endif()
 if(BIPED9_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE)
-    message(FATAL_ERROR "BIPED9_FUZZ needs clang and BIPED9_SANITIZE (preset asan)")
+    message(FATAL_ERROR "BIPED9_FUZZ needs clang and BIPED9_SANITIZE (preset fuzz)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
