@@ -8,8 +8,10 @@
 //   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
 // - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
 // The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1 prints each cause).
-// BIPED9_VARIANTS_SAMPLE=K runs only the first K variants of each population, the same K as in
-// a full run (the sanitized stage of CI runs a sample: ASan is ~20 times slower).
+// BIPED9_VARIANTS_SAMPLE=K runs a sample of each population: its first K variants whose plan
+// lasts at most kSampledPlan (or that the planner refuses), each the same variant as in a full
+// run (the sanitized stage of CI runs a sample: ASan is ~20 times slower, and the wide walks of
+// hundreds of steps repeat the same code for minutes).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,17 +57,31 @@ struct Tally {
   int total() const { return right + failed + refused; }
 };
 
-// The population's size, or the sample that BIPED9_VARIANTS_SAMPLE asks for.
-int sampled(int count) {
+// How many variants BIPED9_VARIANTS_SAMPLE asks for (0: the whole population).
+int sample_size() {
   const char* sample = std::getenv("BIPED9_VARIANTS_SAMPLE");
-  return sample ? std::clamp(std::atoi(sample), 1, count) : count;
+  return sample ? std::max(std::atoi(sample), 1) : 0;
 }
 
+// The longest plan a sampled variant may have, s.
+constexpr double kSampledPlan = 30.0;
+
+bool in_sample(const test::Variant& v) {
+  try {
+    return plan_length(v.scenario, v.robot) <= kSampledPlan;
+  } catch (const InputError&) {
+    return true;
+  }
+}
+
+// Runs the population, or its sample, and counts the outcomes.
 Tally run_population(const std::string& kind, test::Spread spread, int count, unsigned seed) {
   std::mt19937_64 rng(seed);
+  const int sample = sample_size();
   Tally tally;
-  for (int i = 0; i < count; ++i) {
+  for (int i = 0; i < count && (sample == 0 || tally.total() < sample); ++i) {
     const test::Variant v = test::make_variant(kind, spread, i, rng);
+    if (sample != 0 && !in_sample(v)) continue;
     const Verdict r = classify(v);
     switch (r.outcome) {
       case Outcome::right:
@@ -95,16 +111,20 @@ Tally run_population(const std::string& kind, test::Spread spread, int count, un
 
 class Variants : public ::testing::TestWithParam<const char*> {};
 
+// Every variant ran (or the whole sample), and each ended in one of the three outcomes.
+int expected_total(int count) {
+  const int sample = sample_size();
+  return sample == 0 ? count : std::min(sample, count);
+}
+
 TEST_P(Variants, WideRangeEndsRightFailedOrRefusedByName) {
-  const int count = sampled(150);
-  const Tally t = run_population(GetParam(), test::Spread::wide, count, 11);
-  EXPECT_EQ(t.total(), count);
+  const Tally t = run_population(GetParam(), test::Spread::wide, 150, 11);
+  EXPECT_EQ(t.total(), expected_total(150));
 }
 
 TEST_P(Variants, NearTheDefaultsEndRightFailedOrRefusedByName) {
-  const int count = sampled(100);
-  const Tally t = run_population(GetParam(), test::Spread::near, count, 23);
-  EXPECT_EQ(t.total(), count);
+  const Tally t = run_population(GetParam(), test::Spread::near, 100, 23);
+  EXPECT_EQ(t.total(), expected_total(100));
 }
 
 INSTANTIATE_TEST_SUITE_P(Gaits, Variants, ::testing::Values("step", "walk", "jump"),
