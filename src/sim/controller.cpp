@@ -48,6 +48,200 @@ namespace {
 // ragdoll's float32 state puts ~1e-7 m of noise between feet that stand side by side, m.
 constexpr double kSideBySide = 1e-6;
 
+// ÿ* = ÿ_ref + K_d (ẏ_ref − ẏ) + K_p (y_ref − y).
+struct PdLaw {
+  double kp, kd;
+  double operator()(const Ref& r, double y, double yd) const {
+    return r.a + kd * (r.v - yd) + kp * (r.p - y);
+  }
+};
+
+// A toe in flight: the CoM's parabola c(τ) = c0 + ċ0 τ − ½ g τ² ĵ plus the toe's offset from
+// it (x, y) and its angle.
+std::array<Ref, 3> flight_toe_reference(const std::array<Quintic, 3>& offset, const Vector2& com0,
+                                        const Vector2& com_v0, double g, double tau) {
+  std::array<Ref, 3> ref;
+  for (int i = 0; i < 3; ++i) ref[i] = offset[i](tau);
+  for (int i = 0; i < 2; ++i) {
+    ref[i].p += com0(i) + com_v0(i) * tau - (i == 1 ? 0.5 * g * tau * tau : 0);
+    ref[i].v += com_v0(i) - (i == 1 ? g * tau : 0);
+    ref[i].a -= i == 1 ? g : 0;
+  }
+  return ref;
+}
+
+// The swing toe from the ankle reference: toe = ankle + L3 (cos β, sin β), angle π/2 + β.
+std::array<Ref, 3> swing_toe_reference(const SwingPath& path, double duration, double tau,
+                                       double L3) {
+  const FootRef f = swing_reference(path, duration, tau);
+  const double c = std::cos(f.pitch), s = std::sin(f.pitch);
+  const Vector2 p = f.ankle + L3 * Vector2(c, s);
+  const Vector2 v = f.ankle_v + L3 * f.pitch_v * Vector2(-s, c);
+  const Vector2 a =
+      f.ankle_a + L3 * f.pitch_a * Vector2(-s, c) - L3 * f.pitch_v * f.pitch_v * Vector2(c, s);
+  return {Ref{p.x(), v.x(), a.x()}, Ref{p.y(), v.y(), a.y()},
+          Ref{std::numbers::pi / 2 + f.pitch, f.pitch_v, f.pitch_a}};
+}
+
+// The torso's rows: in flight the dynamics' own (nothing acts on them), else the hip's (or the
+// CoM's x) and the torso angle's (or L's) PD laws. Returns the hip's tracking error (0 in
+// flight), m.
+double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd,
+                  const std::array<Ref, 3>& hip, const model::Data& d, model::MatrixQ& A,
+                  model::VectorQ& rhs) {
+  if (ph.phase == Phase::flight) {
+    A.topRows<3>() = d.H.topRows<3>();
+    rhs.head<3>() = -(d.C_qd + d.g).head<3>();
+    return 0.0;
+  }
+  A.topLeftCorner<3, 3>().setIdentity();
+  for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
+  double x = d.q(0);
+  if (ph.com_x) {
+    const CoMJacobian c = com_jacobian(robot, d);
+    A.row(0) = c.J.row(0);
+    x = c.p.x();
+    rhs(0) = pd(hip[0], x, c.v.x()) - c.Jdot_qd.x();
+  }
+  if (ph.regulate_L) {
+    const CentroidalMomentum m = centroidal_momentum(robot, d);
+    A.row(2) = m.A_L;
+    rhs(2) = -pd.kd * m.L - m.bias;
+  }
+  return Vector2(hip[0].p - x, hip[1].p - d.q(1)).norm();
+}
+
+// The flight's state at lift-off that its toes' references start from.
+struct FlightToes {
+  const std::array<std::array<Quintic, 3>, model::kNlegs>& offset;
+  const Vector2 &com0, &com_v0;
+};
+
+// Each foot's rows: a held one stays put (its drift corrected by γ), a free one follows its
+// reference (the CoM's parabola in flight, else its swing path). Returns the free toes' largest
+// tracking error, m.
+double foot_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd,
+                 const FlightToes& flight, const model::Data& d, const model::VectorC& gamma,
+                 double tau, model::MatrixQ& A, model::VectorQ& rhs) {
+  const model::Contacts held = contacts_of(ph.phase);
+  double e_track = 0.0;
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const int r = 3 + 3 * j;
+    A.middleRows<3>(r) = d.Jc.middleRows<3>(3 * j);
+    const Vector3 Jdqd = d.Jcdot_qd.segment<3>(3 * j);
+    if (held.held(j)) {
+      rhs.segment<3>(r) = -Jdqd - gamma.segment<3>(3 * j);
+      continue;
+    }
+    const model::LegData& L = d.leg[j];
+    const Vector3 y(L.toe.p.x(), L.toe.p.y(), L.theta[2]);
+    const Vector3 yd(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
+    const std::array<Ref, 3> ref =
+        ph.phase == Phase::flight && !ph.lands.held(j)
+            ? flight_toe_reference(flight.offset[j], flight.com0, flight.com_v0, robot.gravity, tau)
+            : swing_toe_reference(ph.swing[j], ph.duration, tau, robot.legs[j][2].length);
+    for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
+    e_track = std::max(e_track, Vector2(ref[0].p - y(0), ref[1].p - y(1)).norm());
+  }
+  return e_track;
+}
+
+// Each foot's share σ_j of the total force f = w_xy, from the ZMP between the mid-feet; a foot
+// being released capped, over the second half of the phase, by a smooth step down to zero.
+std::array<double, 2> load_shares(const model::Data& d, const model::VectorQ& w,
+                                  const GaitPhase& ph, double tau) {
+  const Vector2 f = w.head<2>();
+  double lo[2], hi[2];
+  for (int j = 0; j < 2; ++j) {
+    lo[j] = std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
+    hi[j] = std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
+  }
+  // ZMP on the line y = y_g through the toes' mean height: the moment about the hip of f at
+  // (p, y_g) is (p − x_v) f_y − (y_g − y_v) f_x = m.
+  const double y_g = 0.5 * (d.leg[0].toe.p.y() + d.leg[1].toe.p.y());
+  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) + (y_g - d.q(1)) * f.x()) / f.y() : 0.0;
+  const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+  std::array<double, 2> share = {0.5, 0.5};
+  if (std::abs(mid[0] - mid[1]) > kSideBySide) {
+    share[0] = std::clamp((zmp - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
+    share[1] = 1.0 - share[0];
+  }
+  const double cap = 1.0 - smooth_step(tau - 0.5 * ph.duration, 0.5 * ph.duration);
+  for (int j = 0; j < 2; ++j)
+    if (ph.release.held(j) && share[j] > cap) {
+      share[1 - j] += share[j] - cap;
+      share[j] = cap;
+    }
+  return share;
+}
+
+// Per foot, in the frame of the ground under its toe: force f_j, normal force f_nj, and the
+// centre of pressure toe + s_j t_j (s_j on the supported sole [s_lo, s_hi]), its moment about
+// the toe s_j f_nj; τ_j = c_j − s_j d_j. R = Σ_j s_j f_nj, the moment the feet's forces leave.
+struct SupportWrenches {
+  Vector2 f[2];
+  double fn[2], s_lo[2], s_hi[2];
+  Vector3 c[2], dd[2];
+  double R;
+};
+
+SupportWrenches support_wrenches(const model::Data& d, const model::VectorQ& w,
+                                 const std::array<double, 2>& share, const Ground& ground) {
+  SupportWrenches sw;
+  sw.R = w(2);
+  for (int j = 0; j < 2; ++j) {
+    const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
+    sw.f[j] = share[j] * w.head<2>();
+    sw.fn[j] = ground.segment_under(toe.x()).normal().dot(sw.f[j]);
+    std::tie(sw.s_lo[j], sw.s_hi[j]) = ground.supported(d.leg[j].r_joint[2], toe);
+    sw.R -= r.x() * sw.f[j].y() - r.y() * sw.f[j].x();
+    const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
+    sw.c[j] =
+        w.segment<3>(model::leg_offset(j)) - J_m.transpose() * Vector3(sw.f[j].x(), sw.f[j].y(), 0);
+    sw.dd[j] = J_m.transpose().col(2) * sw.fn[j];
+  }
+  return sw;
+}
+
+// The centres of pressure s_j: Σ s_j f_nj = R; one foot unloaded leaves no choice, else the
+// least-norm torques over s_1, clamped to both soles. |f_y|: the total normal force's scale.
+std::array<double, 2> centres_of_pressure(const SupportWrenches& sw, double fy_abs) {
+  const double(&fn)[2] = sw.fn;
+  const double R = sw.R;
+  std::array<double, 2> p = {0.5 * (sw.s_lo[0] + sw.s_hi[0]), 0.5 * (sw.s_lo[1] + sw.s_hi[1])};
+  const double eps = 1e-9 * std::max(1.0, fy_abs);
+  if (std::abs(fn[0]) <= eps && std::abs(fn[1]) > eps) {
+    p[1] = R / fn[1];
+  } else if (std::abs(fn[1]) <= eps && std::abs(fn[0]) > eps) {
+    p[0] = R / fn[0];
+  } else if (std::abs(fn[0]) > eps) {
+    const double k = fn[0] / fn[1];
+    const Vector3 c2 = sw.c[1] - (R / fn[1]) * sw.dd[1];
+    double p1 = (sw.dd[0].dot(sw.c[0]) - k * sw.dd[1].dot(c2)) /
+                (sw.dd[0].squaredNorm() + k * k * sw.dd[1].squaredNorm());
+    // s_2 = (R − s_1 f_n1) / f_n2 on foot 2's sole bounds s_1 too.
+    double a = (R - sw.s_hi[1] * fn[1]) / fn[0], bnd = (R - sw.s_lo[1] * fn[1]) / fn[0];
+    if (a > bnd) std::swap(a, bnd);
+    const double p1_lo = std::max(sw.s_lo[0], a), p1_hi = std::min(sw.s_hi[0], bnd);
+    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, sw.s_lo[0], sw.s_hi[0]);
+    p[0] = p1;
+    p[1] = (R - p1 * fn[0]) / fn[1];
+  }
+  return p;
+}
+
+// Torso rows that are q̈_t itself: each leg's 3×3 block J_mj then gives its joints.
+model::VectorQ solve_by_leg(const model::MatrixQ& A, const model::VectorQ& rhs) {
+  model::VectorQ qdd;
+  qdd.head<3>() = rhs.head<3>();
+  for (int j = 0; j < model::kNlegs; ++j) {
+    const int r = 3 + 3 * j, o = model::leg_offset(j);
+    const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * qdd.head<3>();
+    qdd.segment<3>(o) = model::solve_3x3(A.block<3, 3>(r, o), b);
+  }
+  return qdd;
+}
+
 }  // namespace
 
 GaitController::GaitController(const model::Robot& robot, const GaitPlan& plan, double omega_n)
@@ -202,85 +396,22 @@ ControlOutput GaitController::control(double t, const model::Data& d,
                                       const model::VectorC& gamma) const {
   const GaitPhase& ph = phase();
   const double tau = t - t_entry_;
-  const model::Contacts held = contacts_of(ph.phase);
   const model::VectorQ b = d.C_qd + d.g;
-  const auto pd = [&](const Ref& r, double y, double yd) {
-    return r.a + kd_ * (r.v - yd) + kp_ * (r.p - y);
-  };
-
+  const PdLaw pd{kp_, kd_};
   ControlOutput out;
-  out.e_track = 0.0;
   model::MatrixQ A = model::MatrixQ::Zero();
   model::VectorQ rhs;
   const std::array<Ref, 3> hip = hip_ref(tau);
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
-  if (ph.phase == Phase::flight) {
-    A.topRows<3>() = d.H.topRows<3>();
-    rhs.head<3>() = -b.head<3>();
-  } else {
-    A.topLeftCorner<3, 3>().setIdentity();
-    for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
-    double x = d.q(0);
-    if (ph.com_x) {
-      const CoMJacobian c = com_jacobian(robot_, d);
-      A.row(0) = c.J.row(0);
-      x = c.p.x();
-      rhs(0) = pd(hip[0], x, c.v.x()) - c.Jdot_qd.x();
-    }
-    if (ph.regulate_L) {
-      const CentroidalMomentum m = centroidal_momentum(robot_, d);
-      A.row(2) = m.A_L;
-      rhs(2) = -kd_ * m.L - m.bias;
-    }
-    if (ph.cop_limited) blend_zero_L(d, tau, A, rhs);
-    out.e_track = Vector2(out.hip_ref(0) - x, out.hip_ref(1) - d.q(1)).norm();
-  }
-
-  for (int j = 0; j < model::kNlegs; ++j) {
-    const int r = 3 + 3 * j;
-    A.middleRows<3>(r) = d.Jc.middleRows<3>(3 * j);
-    const Vector3 Jdqd = d.Jcdot_qd.segment<3>(3 * j);
-    if (held.held(j)) {
-      rhs.segment<3>(r) = -Jdqd - gamma.segment<3>(3 * j);
-      continue;
-    }
-    const model::LegData& L = d.leg[j];
-    const Vector3 y(L.toe.p.x(), L.toe.p.y(), L.theta[2]);
-    const Vector3 yd(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
-    std::array<Ref, 3> ref;
-    if (ph.phase == Phase::flight && !ph.lands.held(j)) {
-      // c(τ) = c0 + ċ0 τ − ½ g τ² ĵ plus the offset.
-      for (int i = 0; i < 3; ++i) ref[i] = toe_flight_[j][i](tau);
-      for (int i = 0; i < 2; ++i) {
-        ref[i].p += com0_(i) + com_v0_(i) * tau - (i == 1 ? 0.5 * robot_.gravity * tau * tau : 0);
-        ref[i].v += com_v0_(i) - (i == 1 ? robot_.gravity * tau : 0);
-        ref[i].a -= i == 1 ? robot_.gravity : 0;
-      }
-    } else {
-      // The swing toe from the ankle reference: toe = ankle + L3 (cos β, sin β), angle π/2 + β.
-      const FootRef f = swing_reference(ph.swing[j], ph.duration, tau);
-      const double L3 = robot_.legs[j][2].length, c = std::cos(f.pitch), s = std::sin(f.pitch);
-      const Vector2 p = f.ankle + L3 * Vector2(c, s);
-      const Vector2 v = f.ankle_v + L3 * f.pitch_v * Vector2(-s, c);
-      const Vector2 a =
-          f.ankle_a + L3 * f.pitch_a * Vector2(-s, c) - L3 * f.pitch_v * f.pitch_v * Vector2(c, s);
-      ref = {Ref{p.x(), v.x(), a.x()}, Ref{p.y(), v.y(), a.y()},
-             Ref{std::numbers::pi / 2 + f.pitch, f.pitch_v, f.pitch_a}};
-    }
-    for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
-    out.e_track = std::max(out.e_track, Vector2(ref[0].p - y(0), ref[1].p - y(1)).norm());
-  }
+  out.e_track = torso_rows(robot_, ph, pd, hip, d, A, rhs);
+  if (ph.phase != Phase::flight && ph.cop_limited) blend_zero_L(d, tau, A, rhs);
+  const FlightToes flight{toe_flight_, com0_, com_v0_};
+  out.e_track = std::max(out.e_track, foot_rows(robot_, ph, pd, flight, d, gamma, tau, A, rhs));
   if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
   } else {
-    // Torso rows are q̈_t itself: each leg's 3×3 block J_mj then gives its joints.
-    out.qdd.head<3>() = rhs.head<3>();
-    for (int j = 0; j < model::kNlegs; ++j) {
-      const int r = 3 + 3 * j, o = model::leg_offset(j);
-      const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * out.qdd.head<3>();
-      out.qdd.segment<3>(o) = model::solve_3x3(A.block<3, 3>(r, o), b);
-    }
+    out.qdd = solve_by_leg(A, rhs);
   }
 
   out.F_c.setZero();
@@ -339,72 +470,13 @@ void GaitController::limit_cop(const model::Data& d, model::MatrixQ& A, model::V
 void GaitController::distribute_double_support(const model::Data& d, double tau,
                                                const model::VectorQ& qdd,
                                                ControlOutput& out) const {
-  const GaitPhase& ph = phase();
   const model::VectorQ w = d.H * qdd + d.C_qd + d.g;
-  const Vector2 f = w.head<2>();
-  double lo[2], hi[2];
+  const std::array<double, 2> share = load_shares(d, w, phase(), tau);
+  const SupportWrenches sw = support_wrenches(d, w, share, plan_.ground);
+  const std::array<double, 2> p = centres_of_pressure(sw, std::abs(w(1)));
   for (int j = 0; j < 2; ++j) {
-    lo[j] = std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
-    hi[j] = std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
-  }
-  // ZMP on the line y = y_g through the toes' mean height: the moment about the hip of f at
-  // (p, y_g) is (p − x_v) f_y − (y_g − y_v) f_x = m.
-  const double y_g = 0.5 * (d.leg[0].toe.p.y() + d.leg[1].toe.p.y());
-  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) + (y_g - d.q(1)) * f.x()) / f.y() : 0.0;
-  const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
-  double share[2] = {0.5, 0.5};
-  if (std::abs(mid[0] - mid[1]) > kSideBySide) {
-    share[0] = std::clamp((zmp - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
-    share[1] = 1.0 - share[0];
-  }
-  const double cap = 1.0 - smooth_step(tau - 0.5 * ph.duration, 0.5 * ph.duration);
-  for (int j = 0; j < 2; ++j)
-    if (ph.release.held(j) && share[j] > cap) {
-      share[1 - j] += share[j] - cap;
-      share[j] = cap;
-    }
-
-  // Per foot, in the frame of the ground under its toe: force f_j, normal force f_nj, and the
-  // centre of pressure toe + s_j t_j (s_j on the supported sole [s_lo, s_hi]), its moment
-  // about the toe s_j f_nj; τ_j = c_j − s_j d_j.
-  Vector2 f_j[2];
-  double fn[2], s_lo[2], s_hi[2];
-  Vector3 c[2], dd[2];
-  double R = w(2);
-  for (int j = 0; j < 2; ++j) {
-    const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
-    f_j[j] = share[j] * f;
-    fn[j] = plan_.ground.segment_under(toe.x()).normal().dot(f_j[j]);
-    std::tie(s_lo[j], s_hi[j]) = plan_.ground.supported(d.leg[j].r_joint[2], toe);
-    R -= r.x() * f_j[j].y() - r.y() * f_j[j].x();
-    const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
-    c[j] =
-        w.segment<3>(model::leg_offset(j)) - J_m.transpose() * Vector3(f_j[j].x(), f_j[j].y(), 0);
-    dd[j] = J_m.transpose().col(2) * fn[j];
-  }
-  // Σ s_j f_nj = R; one foot unloaded leaves no choice, else minimize over s_1.
-  double p[2] = {0.5 * (s_lo[0] + s_hi[0]), 0.5 * (s_lo[1] + s_hi[1])};
-  const double eps = 1e-9 * std::max(1.0, std::abs(f.y()));
-  if (std::abs(fn[0]) <= eps && std::abs(fn[1]) > eps) {
-    p[1] = R / fn[1];
-  } else if (std::abs(fn[1]) <= eps && std::abs(fn[0]) > eps) {
-    p[0] = R / fn[0];
-  } else if (std::abs(fn[0]) > eps) {
-    const double k = fn[0] / fn[1];
-    const Vector3 c2 = c[1] - (R / fn[1]) * dd[1];
-    double p1 =
-        (dd[0].dot(c[0]) - k * dd[1].dot(c2)) / (dd[0].squaredNorm() + k * k * dd[1].squaredNorm());
-    // s_2 = (R − s_1 f_n1) / f_n2 on foot 2's sole bounds s_1 too.
-    double a = (R - s_hi[1] * fn[1]) / fn[0], bnd = (R - s_lo[1] * fn[1]) / fn[0];
-    if (a > bnd) std::swap(a, bnd);
-    const double p1_lo = std::max(s_lo[0], a), p1_hi = std::min(s_hi[0], bnd);
-    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, s_lo[0], s_hi[0]);
-    p[0] = p1;
-    p[1] = (R - p1 * fn[0]) / fn[1];
-  }
-  for (int j = 0; j < 2; ++j) {
-    out.tau.segment<3>(3 * j) = c[j] - p[j] * dd[j];
-    out.F_c.segment<3>(3 * j) << f_j[j], p[j] * fn[j];
+    out.tau.segment<3>(3 * j) = sw.c[j] - p[j] * sw.dd[j];
+    out.F_c.segment<3>(3 * j) << sw.f[j], p[j] * sw.fn[j];
   }
 }
 
