@@ -97,8 +97,7 @@ Plan validate(const ReportOptions& o) {
     double duration = job.scenario.duration;
     if (sim::kind_info(job.scenario.kind).gait()) {
       const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
-      if (duration == 0)
-        for (const sim::GaitPhase& p : gait.phases) duration += p.duration;
+      if (duration == 0) duration = sim::plan_length(gait);
     }
     job.cost = duration * (compared_with_box2d(job.scenario) ? 3.0 : 1.0);
     plan.jobs.push_back(std::move(job));

@@ -94,9 +94,7 @@ ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
 // Whether the run covers the whole plan: the checks of the plan's outcome (hip advance, steps,
 // flight, back to standing) apply to nothing less. A scenario's duration may cut it short.
 bool whole_plan(const ScenarioRun& run) {
-  double length = 0.0;
-  for (const GaitPhase& ph : run.plan->phases) length += ph.duration;
-  return run.scenario.duration <= 0 || run.scenario.duration >= length - 1e-9;
+  return run.scenario.duration <= 0 || run.scenario.duration >= plan_length(*run.plan) - 1e-9;
 }
 
 // Every impact of a plan that lands: plastic (|J_c q̇⁺| = 0, no energy gained) and unilateral,

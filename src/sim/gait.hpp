@@ -105,6 +105,13 @@ struct GaitPlan {
   Ground ground;            // what the feet stand on
 };
 
+// The plan's length: the sum of its phases' planned durations, s.
+inline double plan_length(const GaitPlan& plan) {
+  double length = 0.0;
+  for (const GaitPhase& ph : plan.phases) length += ph.duration;
+  return length;
+}
+
 struct StepParams {
   double step_length = 0.5, hip_height = 1.05, duration = 0.7, clearance = 0.05,
          touchdown_speed = 0.05, mu = 0.8;

@@ -250,18 +250,12 @@ GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::stri
   }
 }
 
-double length_of(const GaitPlan& plan) {
-  double length = 0.0;
-  for (const GaitPhase& ph : plan.phases) length += ph.duration;
-  return length;
-}
-
 }  // namespace
 
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
   const std::string& where = s.source.empty() ? s.name : s.source;
   GaitPlan plan = gait_plan(s, robot, where);
-  const double length = length_of(plan);
+  const double length = plan_length(plan);
   char text[128];
   if (s.duration == 0.0 && length > kMaxDuration) {
     std::snprintf(text, sizeof text,
@@ -278,7 +272,7 @@ GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
 }
 
 double plan_length(const Scenario& s, const model::Robot& robot) {
-  return length_of(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
+  return plan_length(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
 }
 
 }  // namespace biped9::sim

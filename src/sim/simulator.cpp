@@ -371,8 +371,7 @@ Simulator::Simulator(const model::Robot& robot, const SimSettings& settings)
 
 SimResult Simulator::run_plan(const GaitPlan& plan, double duration) {
   GaitController ctl(robot_, plan);
-  double planned = 0.0;
-  for (const GaitPhase& ph : plan.phases) planned += ph.duration;
+  const double planned = plan_length(plan);
   const double t_end = duration > 0 ? duration : std::numeric_limits<double>::infinity();
   return HybridRun(robot_, settings_, &ctl, plan.phases.front().phase, t_end,
                    duration > 0 ? duration : planned)
