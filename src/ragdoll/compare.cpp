@@ -49,6 +49,137 @@ SideSample ragdoll_sample(const Ragdoll& ragdoll) {
   return s;
 }
 
+// One comparison as it runs: the ragdoll stepped n times per sample behind the model, the
+// model's contact switches applied at the nearest step boundary, new welds watched.
+class ComparisonRun {
+ public:
+  ComparisonRun(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
+                const RagdollSettings& settings)
+      : robot_(robot),
+        setup_(setup),
+        model_(model),
+        settings_(settings),
+        weld_iterations_{settings.weld_velocity_iterations, settings.iterations.position},
+        n_(settings.substeps),
+        h_(1.0 / (setup.sample_rate * n_)),
+        ragdoll_(robot, settings.iterations, setup.ground),
+        control_(*setup.controller) {}
+
+  Comparison run() {
+    const long samples = std::max(1L, std::lround(setup_.duration * setup_.sample_rate));
+    out_.time_step = h_;
+    out_.gravity_offset = 0.5 * robot_.gravity * (double(samples) / setup_.sample_rate) * h_;
+    out_.rows.reserve(std::size_t(samples) + 1);
+    start();
+    for (long i = 1; i <= samples; ++i) advance_sample(i);
+    close_watches();
+    out_.clamped_steps = ragdoll_.clamped_steps();
+    out_.metrics = comparison_metrics(out_.rows, setup_.thresholds);
+    return std::move(out_);
+  }
+
+ private:
+  // Both sides at t = 0, the welds held from the start watched.
+  void start() {
+    m_ = model_.start();
+    ragdoll_.set_state(setup_.q0, setup_.qd0);
+    ragdoll_.set_contacts(m_.contacts);
+    ragdoll_.state(q_, qd_);
+    control_.start(q_, qd_);
+    push_row(0.0, ragdoll_.joint_drift());
+    for (int j = 0; j < model::kNlegs; ++j)
+      if (m_.contacts.held(j)) watches_.emplace_back(0.0, j, 0.0, robot_.weight());
+  }
+
+  // Sample i: the model to t1, the ragdoll's steps with the model's switches between them.
+  void advance_sample(long i) {
+    t0_ = double(i - 1) / setup_.sample_rate;
+    t1_ = double(i) / setup_.sample_rate;
+    const Interval interval = model_.advance(t1_);
+    m_ = interval.end;
+    drift_ = 0.0;
+    k_ = 0;
+    bool switch_at_end = false;
+    for (const ContactSwitch& s : interval.switches) {
+      const int k_s = switch_boundary(t0_, h_, n_, s.t);
+      step_to(k_s);
+      apply_switch(s, boundary(k_s));
+      switch_at_end = k_s == n_;
+    }
+    step_to(n_);
+    push_row(t1_, drift_);
+    out_.rows.back().wrench_before_switch = switch_at_end;
+    retire_full_watches();
+  }
+
+  // The time of step boundary k of the current sample.
+  double boundary(int k) const { return k == n_ ? t1_ : t0_ + double(k) * h_; }
+
+  // Box2D steps of h up to boundary k_to.
+  void step_to(int k_to) {
+    for (; k_ < k_to; ++k_) {
+      const double t = boundary(k_);
+      ragdoll_.state(q_, qd_);
+      ragdoll_.apply_torques(control_.torques(t, q_, qd_));
+      ragdoll_.apply_torso_force(mean_push(setup_.pushes, t, h_));
+      ragdoll_.step(h_, watches_.empty() ? settings_.iterations : weld_iterations_);
+      raise_max(drift_, ragdoll_.joint_drift());
+      ++out_.ragdoll_steps;
+      for (WeldWatch& w : watches_) w.add(t, h_, ragdoll_.toe_wrenches());
+    }
+  }
+
+  // The model's switch s, applied at t_s: its new welds watched until their window is full or
+  // the next switch.
+  void apply_switch(const ContactSwitch& s, double t_s) {
+    close_watches();
+    const Contacts before = ragdoll_.contacts();
+    ragdoll_.set_contacts(s.contacts);
+    ragdoll_.state(q_, qd_);
+    control_.on_switch(s, q_, qd_);
+    out_.switches.push_back(s);
+    out_.applied_at.push_back(t_s);
+    out_.max_switch_shift = std::max(out_.max_switch_shift, std::abs(t_s - s.t));
+    for (int j = 0; j < model::kNlegs; ++j)
+      if (s.contacts.held(j) && !before.held(j))
+        watches_.emplace_back(t_s, j, s.impulse(3 * j + 1), robot_.weight());
+  }
+
+  void close_watches() {
+    for (const WeldWatch& w : watches_) out_.welds.push_back(w.result());
+    watches_.clear();
+  }
+
+  void retire_full_watches() {
+    std::erase_if(watches_, [&](const WeldWatch& w) {
+      if (w.full(t1_)) out_.welds.push_back(w.result());
+      return w.full(t1_);
+    });
+  }
+
+  void push_row(double t, double drift) {
+    out_.rows.push_back(
+        {t, m_, ragdoll_sample(ragdoll_), model_com(robot_, m_.q, m_.qd), ragdoll_.com(), drift});
+  }
+
+  const model::Robot& robot_;
+  const ComparisonSetup& setup_;
+  ModelSide& model_;
+  const RagdollSettings& settings_;
+  const SolverIterations weld_iterations_;
+  const int n_;     // Box2D steps per sample
+  const double h_;  // Box2D step, s
+  Ragdoll ragdoll_;
+  RagdollController& control_;
+  Comparison out_;
+  std::vector<WeldWatch> watches_;
+  SideSample m_;                // the model's latest sample
+  VectorQ q_, qd_;              // the ragdoll's state before a step
+  double t0_ = 0.0, t1_ = 0.0;  // the current sample's interval, s
+  int k_ = 0;                   // the ragdoll's next step boundary in it
+  double drift_ = 0.0;          // the largest joint drift over its steps, m
+};
+
 }  // namespace
 
 Thresholds default_thresholds(const model::Robot& robot) {
@@ -68,89 +199,7 @@ bool Comparison::pass() const {
 
 Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setup, ModelSide& model,
                           const RagdollSettings& settings) {
-  const long samples = std::max(1L, std::lround(setup.duration * setup.sample_rate));
-  const int n = settings.substeps;
-  const double h = 1.0 / (setup.sample_rate * n);
-  Comparison out;
-  out.time_step = h;
-  out.gravity_offset = 0.5 * robot.gravity * (double(samples) / setup.sample_rate) * h;
-  out.rows.reserve(std::size_t(samples) + 1);
-
-  Ragdoll ragdoll(robot, settings.iterations, setup.ground);
-  const SolverIterations weld_iterations{settings.weld_velocity_iterations,
-                                         settings.iterations.position};
-  RagdollController& control = *setup.controller;
-  SideSample m = model.start();
-  VectorQ q, qd;
-  ragdoll.set_state(setup.q0, setup.qd0);
-  ragdoll.set_contacts(m.contacts);
-  ragdoll.state(q, qd);
-  control.start(q, qd);
-  const auto push_row = [&](double t, double drift) {
-    out.rows.push_back(
-        {t, m, ragdoll_sample(ragdoll), model_com(robot, m.q, m.qd), ragdoll.com(), drift});
-  };
-  push_row(0.0, ragdoll.joint_drift());
-  // New welds (those at t = 0 too) watched until their window is full or the next switch.
-  std::vector<WeldWatch> watches;
-  for (int j = 0; j < model::kNlegs; ++j)
-    if (m.contacts.held(j)) watches.emplace_back(0.0, j, 0.0, robot.weight());
-  const auto close_watches = [&] {
-    for (const WeldWatch& w : watches) out.welds.push_back(w.result());
-    watches.clear();
-  };
-
-  for (long i = 1; i <= samples; ++i) {
-    const double t0 = double(i - 1) / setup.sample_rate;
-    const double t1 = double(i) / setup.sample_rate;
-    const Interval interval = model.advance(t1);
-    m = interval.end;
-    const auto boundary = [&](int k) { return k == n ? t1 : t0 + double(k) * h; };
-    // Box2D steps of h up to boundary k_to.
-    double drift = 0.0;
-    int k = 0;
-    const auto step_to = [&](int k_to) {
-      for (; k < k_to; ++k) {
-        const double t = boundary(k);
-        ragdoll.state(q, qd);
-        ragdoll.apply_torques(control.torques(t, q, qd));
-        ragdoll.apply_torso_force(mean_push(setup.pushes, t, h));
-        ragdoll.step(h, watches.empty() ? settings.iterations : weld_iterations);
-        raise_max(drift, ragdoll.joint_drift());
-        ++out.ragdoll_steps;
-        for (WeldWatch& w : watches) w.add(t, h, ragdoll.toe_wrenches());
-      }
-    };
-    bool switch_at_end = false;
-    for (const ContactSwitch& s : interval.switches) {
-      const int k_s = switch_boundary(t0, h, n, s.t);
-      step_to(k_s);
-      const double t_s = boundary(k_s);
-      close_watches();
-      const Contacts before = ragdoll.contacts();
-      ragdoll.set_contacts(s.contacts);
-      ragdoll.state(q, qd);
-      control.on_switch(s, q, qd);
-      out.switches.push_back(s);
-      out.applied_at.push_back(t_s);
-      out.max_switch_shift = std::max(out.max_switch_shift, std::abs(t_s - s.t));
-      for (int j = 0; j < model::kNlegs; ++j)
-        if (s.contacts.held(j) && !before.held(j))
-          watches.emplace_back(t_s, j, s.impulse(3 * j + 1), robot.weight());
-      switch_at_end = k_s == n;
-    }
-    step_to(n);
-    push_row(t1, drift);
-    out.rows.back().wrench_before_switch = switch_at_end;
-    std::erase_if(watches, [&](const WeldWatch& w) {
-      if (w.full(t1)) out.welds.push_back(w.result());
-      return w.full(t1);
-    });
-  }
-  for (const WeldWatch& w : watches) out.welds.push_back(w.result());
-  out.clamped_steps = ragdoll.clamped_steps();
-  out.metrics = comparison_metrics(out.rows, setup.thresholds);
-  return out;
+  return ComparisonRun(robot, setup, model, settings).run();
 }
 
 std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds) {
