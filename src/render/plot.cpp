@@ -84,31 +84,37 @@ void horizontal_line(Painter& p, float y, float left, float right, float w, Colo
   p.rect({left, std::floor(y), right - left, w}, color);
 }
 
-void draw_legend(Painter& p, const PlotSpec& spec, const PlotLayout& layout, const Metrics& m) {
-  struct Entry {
-    std::string text;
-    Color color;
-    bool line;  // a series (line swatch) or a phase (area swatch)
-  };
-  std::vector<Entry> entries;
+// A rectangle's edges, each a crisp line `w` pixels wide inside it.
+void frame_rect(Painter& p, const Rect& r, float w, Color color) {
+  horizontal_line(p, r.y, r.x, r.right(), w, color);
+  horizontal_line(p, r.bottom() - w, r.x, r.right(), w, color);
+  vertical_line(p, r.x, r.y, r.bottom(), w, color);
+  vertical_line(p, r.right() - w, r.y, r.bottom(), w, color);
+}
+
+struct LegendEntry {
+  std::string text;
+  Color color;
+  bool line;  // a series (line swatch) or a phase (area swatch)
+};
+
+// The series, then the phases that the plot shows.
+std::vector<LegendEntry> legend_entries(const PlotSpec& spec) {
+  std::vector<LegendEntry> entries;
   for (std::size_t i = 0; i < spec.series.size(); ++i)
     entries.push_back({spec.series[i].name, series_color(spec, i), true});
   for (const Phase phase : {Phase::single1, Phase::single2, Phase::double_support})
     if (std::any_of(spec.phases.begin(), spec.phases.end(),
                     [&](const PhaseSpan& s) { return s.phase == phase; }))
       entries.push_back({phase_label(phase), phase_color(phase), false});
-  if (entries.empty()) return;
+  return entries;
+}
 
-  const float pad = 10 * m.u, row = 24 * m.u, swatch = 28 * m.u, gap = 8 * m.u;
-  float text_width = 0;
-  for (const Entry& e : entries)
-    text_width = std::max(text_width, p.font().width(e.text, m.legend));
-  const float w = 2 * pad + swatch + gap + text_width;
-  const float h = 2 * pad + row * static_cast<float>(entries.size()) - (row - m.legend * 1.2f);
+// Of the plot area's corners, the w × h box covering the fewest data points: top right, top
+// left, bottom right, bottom left.
+Rect emptiest_corner(const PlotSpec& spec, const PlotLayout& layout, float w, float h,
+                     float inset) {
   const Rect& a = layout.area;
-  const float inset = 12 * m.u;
-
-  // The corner covering the fewest data points: top right, top left, bottom right, bottom left.
   Rect best;
   std::size_t best_count = std::numeric_limits<std::size_t>::max();
   for (const Vec2& corner :
@@ -128,23 +134,110 @@ void draw_legend(Painter& p, const PlotSpec& spec, const PlotLayout& layout, con
       best_count = count;
     }
   }
+  return best;
+}
 
-  p.rect(best, kPlotBackground.with_alpha(0.92f));
-  const float lw = std::max(1.0f, std::round(m.u));
-  horizontal_line(p, best.y, best.x, best.right(), lw, kGrid.darker(0.15f));
-  horizontal_line(p, best.bottom() - lw, best.x, best.right(), lw, kGrid.darker(0.15f));
-  vertical_line(p, best.x, best.y, best.bottom(), lw, kGrid.darker(0.15f));
-  vertical_line(p, best.right() - lw, best.y, best.bottom(), lw, kGrid.darker(0.15f));
+void draw_legend(Painter& p, const PlotSpec& spec, const PlotLayout& layout, const Metrics& m) {
+  const std::vector<LegendEntry> entries = legend_entries(spec);
+  if (entries.empty()) return;
+  const float pad = 10 * m.u, row = 24 * m.u, swatch = 28 * m.u, gap = 8 * m.u;
+  float text_width = 0;
+  for (const LegendEntry& e : entries)
+    text_width = std::max(text_width, p.font().width(e.text, m.legend));
+  const float w = 2 * pad + swatch + gap + text_width;
+  const float h = 2 * pad + row * static_cast<float>(entries.size()) - (row - m.legend * 1.2f);
+  const Rect box = emptiest_corner(spec, layout, w, h, 12 * m.u);
+
+  p.rect(box, kPlotBackground.with_alpha(0.92f));
+  frame_rect(p, box, std::max(1.0f, std::round(m.u)), kGrid.darker(0.15f));
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const Entry& e = entries[i];
-    const float y = best.y + pad + 0.6f * m.legend + row * static_cast<float>(i);
-    const float x = best.x + pad;
+    const LegendEntry& e = entries[i];
+    const float y = box.y + pad + 0.6f * m.legend + row * static_cast<float>(i);
+    const float x = box.x + pad;
     if (e.line)
       p.segment({x + 2 * m.u, y}, {x + swatch - 2 * m.u, y}, 3 * m.u, e.color);
     else
       p.rect({x, y - 0.45f * m.legend, swatch, 0.9f * m.legend}, e.color);
     p.text({x + swatch + gap, y}, e.text, {m.legend, kAxisInk, HAlign::left, VAlign::middle});
   }
+}
+
+// What draw_plot's steps share: the layout, the sizes and the ticks.
+struct PlotFrame {
+  const PlotLayout& layout;
+  Metrics m;
+  float lw;  // line width, px
+  AxisTicks xt, yt;
+};
+
+// Phases and grid, behind the data.
+void draw_phases_and_grid(Painter& p, const PlotSpec& spec, const PlotFrame& f) {
+  const PlotLayout& layout = f.layout;
+  const Rect& a = layout.area;
+  for (const PhaseSpan& s : spec.phases) {
+    if (s.phase == Phase::flight) continue;
+    const float xa = layout.to_pixels(s.x_begin, layout.y.max).x();
+    const float xb = layout.to_pixels(s.x_end, layout.y.max).x();
+    p.rect({xa, a.y, xb - xa, a.height}, phase_color(s.phase));
+  }
+  for (double v : f.yt.minor)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), f.lw, kMinorGrid);
+  for (double v : f.xt.major)
+    vertical_line(p, layout.to_pixels(v, layout.y.max).x(), a.y, a.bottom(), f.lw, kGrid);
+  for (double v : f.yt.major)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), f.lw, kGrid);
+}
+
+// The series: each a single-coverage group, so that its joints do not darken.
+void draw_series(Painter& p, const PlotSpec& spec, const PlotFrame& f) {
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const Series& s = spec.series[k];
+    const Color color = series_color(spec, k);
+    p.begin_single_coverage();
+    for (std::size_t i = 1; i < s.x.size(); ++i)
+      if (drawable(s.x[i - 1], s.y[i - 1], spec.log_y) && drawable(s.x[i], s.y[i], spec.log_y))
+        p.segment(f.layout.to_pixels(s.x[i - 1], s.y[i - 1]), f.layout.to_pixels(s.x[i], s.y[i]),
+                  2.5f * f.m.u, color);
+    p.end_single_coverage();
+  }
+}
+
+// Frame, ticks and tick labels.
+void draw_axes(Painter& p, const PlotFrame& f) {
+  const PlotLayout& layout = f.layout;
+  const Rect& a = layout.area;
+  const Metrics& m = f.m;
+  const float lw = f.lw;
+  frame_rect(p, a, lw, kAxisInk);
+  const TextStyle tick_style{m.tick, kAxisInk, HAlign::center, VAlign::top};
+  for (std::size_t i = 0; i < f.xt.major.size(); ++i) {
+    const float x = layout.to_pixels(f.xt.major[i], layout.y.max).x();
+    vertical_line(p, x, a.bottom(), a.bottom() + 6 * m.u, lw, kAxisInk);
+    p.text({std::floor(x) + 0.5f * lw, a.bottom() + 10 * m.u}, f.xt.labels[i], tick_style);
+  }
+  for (double v : f.yt.minor)
+    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x - 3 * m.u, a.x, lw, kAxisInk);
+  for (std::size_t i = 0; i < f.yt.major.size(); ++i) {
+    const float y = layout.to_pixels(layout.x.min, f.yt.major[i]).y();
+    horizontal_line(p, y, a.x - 6 * m.u, a.x, lw, kAxisInk);
+    p.text({a.x - 10 * m.u, std::floor(y) + 0.5f * lw}, f.yt.labels[i],
+           {m.tick, kAxisInk, HAlign::right, VAlign::middle});
+  }
+}
+
+// Title and axis labels.
+void draw_labels(Painter& p, const PlotSpec& spec, const PlotFrame& f, int height) {
+  const Rect& a = f.layout.area;
+  const Metrics& m = f.m;
+  const float centre_x = a.x + 0.5f * a.width;
+  if (!spec.title.empty())
+    p.text({centre_x, 18 * m.u}, spec.title, {m.title, kAxisInk, HAlign::center, VAlign::top});
+  if (!spec.x_label.empty())
+    p.text({centre_x, static_cast<float>(height) - 14 * m.u}, spec.x_label,
+           {m.label, kAxisInk, HAlign::center, VAlign::bottom});
+  if (!spec.y_label.empty())
+    p.text({16 * m.u, a.y + 0.5f * a.height}, spec.y_label,
+           {m.label, kAxisInk, HAlign::center, VAlign::top, true});
 }
 
 }  // namespace
@@ -222,69 +315,15 @@ PlotLayout layout_plot(const PlotSpec& spec, int width, int height, Font& font) 
 
 void draw_plot(Painter& p, const PlotSpec& spec, const PlotLayout& layout, int height) {
   const Metrics m(height);
-  const Rect& a = layout.area;
-  const float lw = std::max(1.0f, std::round(m.u));
-  const AxisTicks xt = axis_ticks(layout.x, false, a.width, 110 * m.u);
-  const AxisTicks yt = axis_ticks(layout.y, layout.log_y, a.height, 70 * m.u);
-
-  // Phases and grid, behind the data.
-  p.set_clip(a);
-  for (const PhaseSpan& s : spec.phases) {
-    if (s.phase == Phase::flight) continue;
-    const float xa = layout.to_pixels(s.x_begin, layout.y.max).x();
-    const float xb = layout.to_pixels(s.x_end, layout.y.max).x();
-    p.rect({xa, a.y, xb - xa, a.height}, phase_color(s.phase));
-  }
-  for (double v : yt.minor)
-    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), lw, kMinorGrid);
-  for (double v : xt.major)
-    vertical_line(p, layout.to_pixels(v, layout.y.max).x(), a.y, a.bottom(), lw, kGrid);
-  for (double v : yt.major)
-    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), lw, kGrid);
-
-  // The series: each a single-coverage group, so that its joints do not darken.
-  for (std::size_t k = 0; k < spec.series.size(); ++k) {
-    const Series& s = spec.series[k];
-    const Color color = series_color(spec, k);
-    p.begin_single_coverage();
-    for (std::size_t i = 1; i < s.x.size(); ++i)
-      if (drawable(s.x[i - 1], s.y[i - 1], spec.log_y) && drawable(s.x[i], s.y[i], spec.log_y))
-        p.segment(layout.to_pixels(s.x[i - 1], s.y[i - 1]), layout.to_pixels(s.x[i], s.y[i]),
-                  2.5f * m.u, color);
-    p.end_single_coverage();
-  }
+  const PlotFrame f{layout, m, std::max(1.0f, std::round(m.u)),
+                    axis_ticks(layout.x, false, layout.area.width, 110 * m.u),
+                    axis_ticks(layout.y, layout.log_y, layout.area.height, 70 * m.u)};
+  p.set_clip(layout.area);
+  draw_phases_and_grid(p, spec, f);
+  draw_series(p, spec, f);
   p.set_clip(std::nullopt);
-
-  // Frame, ticks and tick labels.
-  horizontal_line(p, a.y, a.x, a.right(), lw, kAxisInk);
-  horizontal_line(p, a.bottom() - lw, a.x, a.right(), lw, kAxisInk);
-  vertical_line(p, a.x, a.y, a.bottom(), lw, kAxisInk);
-  vertical_line(p, a.right() - lw, a.y, a.bottom(), lw, kAxisInk);
-  const TextStyle tick_style{m.tick, kAxisInk, HAlign::center, VAlign::top};
-  for (std::size_t i = 0; i < xt.major.size(); ++i) {
-    const float x = layout.to_pixels(xt.major[i], layout.y.max).x();
-    vertical_line(p, x, a.bottom(), a.bottom() + 6 * m.u, lw, kAxisInk);
-    p.text({std::floor(x) + 0.5f * lw, a.bottom() + 10 * m.u}, xt.labels[i], tick_style);
-  }
-  for (double v : yt.minor)
-    horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x - 3 * m.u, a.x, lw, kAxisInk);
-  for (std::size_t i = 0; i < yt.major.size(); ++i) {
-    const float y = layout.to_pixels(layout.x.min, yt.major[i]).y();
-    horizontal_line(p, y, a.x - 6 * m.u, a.x, lw, kAxisInk);
-    p.text({a.x - 10 * m.u, std::floor(y) + 0.5f * lw}, yt.labels[i],
-           {m.tick, kAxisInk, HAlign::right, VAlign::middle});
-  }
-
-  // Title and axis labels.
-  const float centre_x = a.x + 0.5f * a.width;
-  if (!spec.title.empty())
-    p.text({centre_x, 18 * m.u}, spec.title, {m.title, kAxisInk, HAlign::center, VAlign::top});
-  if (!spec.x_label.empty())
-    p.text({centre_x, static_cast<float>(height) - 14 * m.u}, spec.x_label,
-           {m.label, kAxisInk, HAlign::center, VAlign::bottom});
-  if (!spec.y_label.empty())
-    p.text({16 * m.u, a.y + 0.5f * a.height}, spec.y_label,
-           {m.label, kAxisInk, HAlign::center, VAlign::top, true});
+  draw_axes(p, f);
+  draw_labels(p, spec, f, height);
   draw_legend(p, spec, layout, m);
 }
 

@@ -85,17 +85,23 @@ Renderer::Renderer(int width, int height, GlBackend backend)
   if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize)
     throw std::runtime_error("Renderer: size " + std::to_string(width) + "×" +
                              std::to_string(height) + " is out of range");
+  create_framebuffers();
+  create_painter_program();
+  create_atlas();
+}
+
+// Framebuffers: the multisampled target and its resolve.
+void Renderer::create_framebuffers() {
   const GlFunctions& gl = context_.functions();
   GlObjects& o = *objects_;
-
-  // Framebuffers: multisampled target and its resolve.
   gl.glGenRenderbuffers(3, o.renderbuffers);
   gl.glBindRenderbuffer(GL_RENDERBUFFER, o.renderbuffers[0]);
-  gl.glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA8, width, height);
+  gl.glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA8, width_, height_);
   gl.glBindRenderbuffer(GL_RENDERBUFFER, o.renderbuffers[1]);
-  gl.glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_STENCIL_INDEX8, width, height);
+  gl.glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_STENCIL_INDEX8, width_,
+                                      height_);
   gl.glBindRenderbuffer(GL_RENDERBUFFER, o.renderbuffers[2]);
-  gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
   gl.glGenFramebuffers(1, &o.msaa_fbo);
   gl.glBindFramebuffer(GL_FRAMEBUFFER, o.msaa_fbo);
   gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
@@ -108,8 +114,12 @@ Renderer::Renderer(int width, int height, GlBackend backend)
   gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                o.renderbuffers[2]);
   check_complete(gl, "resolve");
+}
 
-  // The painter's program and vertex layout (Vertex, shaders/painter.vert).
+// The painter's program and vertex layout (Vertex, shaders/painter.vert).
+void Renderer::create_painter_program() {
+  const GlFunctions& gl = context_.functions();
+  GlObjects& o = *objects_;
   o.program = link_painter_program(gl);
   o.viewport_uniform = gl.glGetUniformLocation(o.program, "u_viewport");
   o.hard_edges_uniform = gl.glGetUniformLocation(o.program, "u_hard_edges");
@@ -128,8 +138,12 @@ Renderer::Renderer(int width, int height, GlBackend backend)
     gl.glVertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                              reinterpret_cast<const void*>(attributes[i].offset));
   }
+}
 
-  // The glyph atlas: one 8-bit channel, uploaded when the font has added glyphs.
+// The glyph atlas: one 8-bit channel, uploaded when the font has added glyphs.
+void Renderer::create_atlas() {
+  const GlFunctions& gl = context_.functions();
+  GlObjects& o = *objects_;
   gl.glGenTextures(1, &o.atlas);
   gl.glBindTexture(GL_TEXTURE_2D, o.atlas);
   gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, Font::kAtlasSize, Font::kAtlasSize, 0, GL_RED,
@@ -158,8 +172,7 @@ Renderer::~Renderer() {
 void Renderer::render(Color background, Image& out) {
   context_.make_current();
   const GlFunctions& gl = context_.functions();
-  GlObjects& o = *objects_;
-  gl.glBindFramebuffer(GL_FRAMEBUFFER, o.msaa_fbo);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, objects_->msaa_fbo);
   gl.glViewport(0, 0, width_, height_);
   clear_background(background);
   // The stencil too, whole: cleared only inside each single-coverage batch's scissor, samples at
@@ -167,8 +180,18 @@ void Renderer::render(Color background, Image& out) {
   // drew otherwise than a new one.
   gl.glClearStencil(0);
   gl.glClear(GL_STENCIL_BUFFER_BIT);
+  upload_recording();
+  draw_batches();
+  resolve_touched(background);
+  read_back(out);
+  painter_.clear();
+  if (gl.glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL: rendering failed");
+}
 
-  // Upload the recording and any new glyphs.
+// The recording's vertices and any new glyphs.
+void Renderer::upload_recording() {
+  const GlFunctions& gl = context_.functions();
+  GlObjects& o = *objects_;
   const std::vector<Vertex>& vertices = painter_.vertices();
   gl.glBindVertexArray(o.vao);
   gl.glBindBuffer(GL_ARRAY_BUFFER, o.vbo);
@@ -181,8 +204,12 @@ void Renderer::render(Color background, Image& out) {
                        GL_UNSIGNED_BYTE, font_.atlas().data());
     o.atlas_revision = font_.revision();
   }
+}
 
-  // Draw batch by batch.
+// Batch by batch into the multisampled framebuffer, blended.
+void Renderer::draw_batches() {
+  const GlFunctions& gl = context_.functions();
+  GlObjects& o = *objects_;
   gl.glUseProgram(o.program);
   gl.glUniform2f(o.viewport_uniform, static_cast<float>(width_), static_cast<float>(height_));
   gl.glEnable(GL_BLEND);
@@ -190,26 +217,7 @@ void Renderer::render(Color background, Image& out) {
   gl.glMinSampleShading(1.0f);
   for (const Batch& batch : painter_.batches()) {
     if (batch.count == 0) continue;
-    if (batch.clip) {
-      const GLint x0 = static_cast<GLint>(std::floor(batch.clip->x));
-      const GLint y0 = static_cast<GLint>(std::floor(batch.clip->y));
-      gl.glEnable(GL_SCISSOR_TEST);
-      gl.glScissor(x0, y0, static_cast<GLint>(std::ceil(batch.clip->right())) - x0,
-                   static_cast<GLint>(std::ceil(batch.clip->bottom())) - y0);
-    } else {
-      gl.glDisable(GL_SCISSOR_TEST);
-    }
-    if (batch.single_coverage) {
-      gl.glClearStencil(0);
-      gl.glClear(GL_STENCIL_BUFFER_BIT);
-      gl.glEnable(GL_STENCIL_TEST);
-      gl.glStencilFunc(GL_EQUAL, 0, 0xff);
-      gl.glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-      gl.glEnable(GL_SAMPLE_SHADING);
-    } else {
-      gl.glDisable(GL_STENCIL_TEST);
-      gl.glDisable(GL_SAMPLE_SHADING);
-    }
+    set_batch_state(batch);
     gl.glUniform1i(o.hard_edges_uniform, batch.single_coverage ? 1 : 0);
     gl.glDrawArrays(GL_TRIANGLES, static_cast<GLint>(batch.first),
                     static_cast<GLsizei>(batch.count));
@@ -217,21 +225,51 @@ void Renderer::render(Color background, Image& out) {
   gl.glDisable(GL_STENCIL_TEST);
   gl.glDisable(GL_SAMPLE_SHADING);
   gl.glDisable(GL_BLEND);
+}
 
-  // Resolve what the triangles touched; the rest is background in both framebuffers.
-  gl.glBindFramebuffer(GL_FRAMEBUFFER, o.resolve_fbo);
+// A batch's scissor (its clip, if any) and, for a single-coverage batch, the stencil that lets
+// each sample be blended once, shaded per sample.
+void Renderer::set_batch_state(const Batch& batch) {
+  const GlFunctions& gl = context_.functions();
+  if (batch.clip) {
+    const GLint x0 = static_cast<GLint>(std::floor(batch.clip->x));
+    const GLint y0 = static_cast<GLint>(std::floor(batch.clip->y));
+    gl.glEnable(GL_SCISSOR_TEST);
+    gl.glScissor(x0, y0, static_cast<GLint>(std::ceil(batch.clip->right())) - x0,
+                 static_cast<GLint>(std::ceil(batch.clip->bottom())) - y0);
+  } else {
+    gl.glDisable(GL_SCISSOR_TEST);
+  }
+  if (batch.single_coverage) {
+    gl.glClearStencil(0);
+    gl.glClear(GL_STENCIL_BUFFER_BIT);
+    gl.glEnable(GL_STENCIL_TEST);
+    gl.glStencilFunc(GL_EQUAL, 0, 0xff);
+    gl.glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    gl.glEnable(GL_SAMPLE_SHADING);
+  } else {
+    gl.glDisable(GL_STENCIL_TEST);
+    gl.glDisable(GL_SAMPLE_SHADING);
+  }
+}
+
+// Resolves what the triangles touched; the rest is background in both framebuffers.
+void Renderer::resolve_touched(Color background) {
+  const GlFunctions& gl = context_.functions();
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, objects_->resolve_fbo);
   clear_background(background);
-  gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, o.msaa_fbo);
+  gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, objects_->msaa_fbo);
   for (const PixelRect& r : touched_regions(painter_, width_, height_))
     gl.glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
                          GL_NEAREST);
+}
 
-  // Read back.
-  gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, o.resolve_fbo);
+// The resolved pixels as RGB, row 0 first.
+void Renderer::read_back(Image& out) {
+  const GlFunctions& gl = context_.functions();
+  gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, objects_->resolve_fbo);
   out.resize(width_, height_);
   gl.glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
-  painter_.clear();
-  if (gl.glGetError() != GL_NO_ERROR) throw std::runtime_error("OpenGL: rendering failed");
 }
 
 void Renderer::clear_background(Color background) {

@@ -38,6 +38,15 @@ class Renderer {
   void render(Color background, Image& out);
 
  private:
+  // The constructor's steps and render()'s (renderer.cpp).
+  void create_framebuffers();
+  void create_painter_program();
+  void create_atlas();
+  void upload_recording();
+  void draw_batches();
+  void set_batch_state(const Batch& batch);
+  void resolve_touched(Color background);
+  void read_back(Image& out);
   // Clears the bound framebuffer to `background` and the painter's background fills.
   void clear_background(Color background);
 

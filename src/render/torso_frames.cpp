@@ -105,18 +105,19 @@ Inset make_inset(const std::vector<Vector2>& path, int width, int height, float 
           scale};
 }
 
-}  // namespace
+// What every frame of the torso's animation shares: the CoM's path and its inset.
+struct TorsoScene {
+  const model::Torso& torso;
+  const AnimationOptions& options;
+  float u;                       // one reference pixel (720 high)
+  std::vector<Vector2> path;     // the CoM at each sample, m
+  Inset inset;                   // the whole path, small, in a corner
+  std::vector<Vec2> inset_path;  // the path in the inset's pixels, at most ~kInsetPoints
+};
 
-std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
-                                const std::vector<sim::TorsoSample>& samples,
-                                const AnimationOptions& options, const AnimationOutput& output,
-                                AnimationTimes& times) {
-  require_frame_size(renderer, options);
-  AnimationWriter writer(output, options.fps);
-  Painter& p = renderer.painter();
+TorsoScene torso_scene(const model::Torso& torso, const std::vector<sim::TorsoSample>& samples,
+                       const AnimationOptions& options) {
   const float u = static_cast<float>(options.height) / 720.0f;
-  const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
-
   std::vector<Vector2> path;
   for (const sim::TorsoSample& s : samples) path.push_back(com_of(torso, s.q_k));
   const Inset inset = make_inset(path, options.width, options.height, u);
@@ -125,7 +126,54 @@ std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
   for (std::size_t j = 0; j < path.size(); j += stride)
     inset_path.push_back(inset.to_pixels(path[j]));
   inset_path.push_back(inset.to_pixels(path.back()));
+  return {torso, options, u, std::move(path), inset, std::move(inset_path)};
+}
 
+// Sample i: the grid, the trail, both torsos (Kirchhoff's solid, Lagrange's over it), and the
+// inset with the CoM's place on its path.
+void draw_torso_sample(Painter& p, const TorsoScene& scene, const sim::TorsoSample& s,
+                       std::size_t i) {
+  const float u = scene.u;
+  const int height = scene.options.height;
+  const Camera view = centred_camera(scene.path[i], scene.options.width, height);
+  draw_grid(p, view, height, u);
+  draw_trail(p, view, height, scene.path, i, u);
+  draw_torso(p, view, scene.torso, s.q_k, kTorsoColor, u, true);
+  p.begin_single_coverage();
+  draw_torso(p, view, scene.torso, s.q_l, kGhostColor, u, false);
+  p.end_single_coverage();
+  p.rect(scene.inset.box, Color::rgb8(0xff, 0xff, 0xff, 0.85f));
+  p.polyline(scene.inset_path, 2 * u, kMutedColor.with_alpha(0.5f));
+  p.disc(scene.inset.to_pixels(scene.path[i]), 5 * u, kPath);
+}
+
+// The time, the state and e_p, and the legend of the two formulations.
+void draw_torso_text(Painter& p, const TorsoScene& scene, const sim::TorsoSample& s) {
+  const float u = scene.u;
+  const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
+  p.text({28 * u, 26 * u}, "t = " + format_fixed(s.t, 3) + " s",
+         {px(30), kInkColor, HAlign::left, VAlign::top});
+  char line[96];
+  std::snprintf(line, sizeof line, "x_v = %.3f m, y_v = %.3f m, psi_v = %.4f rad, e_p = %.1e m",
+                s.q_k(0), s.q_k(1), s.q_k(2), s.e_p);
+  p.text({28 * u, 66 * u}, line, {px(18), kMutedColor, HAlign::left, VAlign::top});
+  const TextStyle legend{px(17), kInkColor, HAlign::left, VAlign::middle};
+  const float lx = scene.options.width - 250 * u;
+  p.segment({lx, 40 * u}, {lx + 26 * u, 40 * u}, 10 * u, kTorsoColor);
+  p.text({lx + 40 * u, 40 * u}, "Kirchhoff (13)-(14)", legend);
+  p.segment({lx, 68 * u}, {lx + 26 * u, 68 * u}, 10 * u, kGhostColor);
+  p.text({lx + 40 * u, 68 * u}, "Lagrange (16)", legend);
+}
+
+}  // namespace
+
+std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
+                                const std::vector<sim::TorsoSample>& samples,
+                                const AnimationOptions& options, const AnimationOutput& output,
+                                AnimationTimes& times) {
+  require_frame_size(renderer, options);
+  AnimationWriter writer(output, options.fps);
+  const TorsoScene scene = torso_scene(torso, samples, options);
   const double t0 = samples.front().t;
   const std::size_t n = frame_count(samples.back().t - t0, options.fps);
   std::size_t i = 0;  // the sample at or before frame k's time
@@ -134,33 +182,8 @@ std::size_t render_torso_frames(Renderer& renderer, const model::Torso& torso,
     if (!image) break;
     const double t = t0 + static_cast<double>(k) / options.fps;
     while (i + 1 < samples.size() && samples[i + 1].t <= t + 1e-12) ++i;
-    const sim::TorsoSample& s = samples[i];
-    const Camera view = centred_camera(path[i], options.width, options.height);
-
-    draw_grid(p, view, options.height, u);
-    draw_trail(p, view, options.height, path, i, u);
-    draw_torso(p, view, torso, s.q_k, kTorsoColor, u, true);
-    p.begin_single_coverage();
-    draw_torso(p, view, torso, s.q_l, kGhostColor, u, false);
-    p.end_single_coverage();
-
-    p.rect(inset.box, Color::rgb8(0xff, 0xff, 0xff, 0.85f));
-    p.polyline(inset_path, 2 * u, kMutedColor.with_alpha(0.5f));
-    p.disc(inset.to_pixels(path[i]), 5 * u, kPath);
-
-    p.text({28 * u, 26 * u}, "t = " + format_fixed(s.t, 3) + " s",
-           {px(30), kInkColor, HAlign::left, VAlign::top});
-    char line[96];
-    std::snprintf(line, sizeof line, "x_v = %.3f m, y_v = %.3f m, psi_v = %.4f rad, e_p = %.1e m",
-                  s.q_k(0), s.q_k(1), s.q_k(2), s.e_p);
-    p.text({28 * u, 66 * u}, line, {px(18), kMutedColor, HAlign::left, VAlign::top});
-    const TextStyle legend{px(17), kInkColor, HAlign::left, VAlign::middle};
-    const float lx = options.width - 250 * u;
-    p.segment({lx, 40 * u}, {lx + 26 * u, 40 * u}, 10 * u, kTorsoColor);
-    p.text({lx + 40 * u, 40 * u}, "Kirchhoff (13)-(14)", legend);
-    p.segment({lx, 68 * u}, {lx + 26 * u, 68 * u}, 10 * u, kGhostColor);
-    p.text({lx + 40 * u, 68 * u}, "Lagrange (16)", legend);
-
+    draw_torso_sample(renderer.painter(), scene, samples[i], i);
+    draw_torso_text(renderer.painter(), scene, samples[i]);
     renderer.render(kFrameBackground, *image);
     writer.submit(image);
   }
