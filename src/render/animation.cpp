@@ -260,7 +260,7 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
                      std::nullopt,
                      options.ghost_label,
                      &options.ground};
-    if (ghost) input.ghost = ghost->at(input.sample.t);
+    if (ghost) input.ghost = ghost->at(input.point.t);
     draw_frame(renderer.painter(), options.width, options.height, input);
     renderer.render(kFrameBackground, *image);
     writer.submit(image);

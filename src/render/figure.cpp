@@ -182,10 +182,10 @@ void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
 void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
   const float u = text_scale(u_image);
   const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
-  p.text({28 * u, 26 * u}, "t = " + format_fixed(in.sample.t, 3) + " s",
+  p.text({28 * u, 26 * u}, "t = " + format_fixed(in.point.t, 3) + " s",
          {px(30), kInkColor, HAlign::left, VAlign::top});
-  if (in.sample.phase)
-    p.text({28 * u, 66 * u}, phase_label(*in.sample.phase),
+  if (in.point.phase)
+    p.text({28 * u, 66 * u}, phase_label(*in.point.phase),
            {px(20), kMutedColor, HAlign::left, VAlign::top});
 
   struct Entry {
@@ -195,8 +195,8 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
   };
   std::vector<Entry> entries = {
       {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInkColor}};
-  if (in.sample.wrench) entries.push_back({"contact force", 2, kInkColor});
-  if (in.sample.push && (in.sample.push->x() != 0 || in.sample.push->y() != 0))
+  if (in.point.wrench) entries.push_back({"contact force", 2, kInkColor});
+  if (in.point.push && (in.point.push->x() != 0 || in.point.push->y() != 0))
     entries.push_back({"push on the torso", 2, kPushColor});
   if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
   const TextStyle style{px(17), kInkColor, HAlign::left, VAlign::middle};
@@ -234,13 +234,13 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   const float u = static_cast<float>(height) / 720.0f;
   static const sim::Ground flat;
   const sim::Ground& ground = in.ground ? *in.ground : flat;
-  const Pose pose = pose_of(*in.robot, in.sample.q);
+  const Pose pose = pose_of(*in.robot, in.point.q);
   const Camera cam = follow_camera(width, height, pose.hip.x(), ground);
 
   draw_ground(p, cam, ground, height, u);
   if (in.footprints)
     for (const Footprint& f : *in.footprints)
-      if (f.t <= in.sample.t) {
+      if (f.t <= in.point.t) {
         const Vec2 down(0, 6 * u);  // just under the surface
         p.segment(cam.to_pixels({f.heel.x(), ground.height(f.heel.x())}) + down,
                   cam.to_pixels({f.toe.x(), ground.height(f.toe.x())}) + down, 7 * u,
@@ -260,12 +260,12 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   draw_leg(p, cam, pose, 0, u);
   draw_joint(p, cam.to_pixels(pose.hip), 6 * u, u, kTorsoColor);
 
-  if (in.sample.wrench)
+  if (in.point.wrench)
     for (int leg = 0; leg < 2; ++leg)
-      if (!in.sample.phase || in_contact(*in.sample.phase, leg))
-        draw_wrench(p, cam, ground, pose, leg, (*in.sample.wrench)[leg], in.robot->weight(), u);
+      if (!in.point.phase || in_contact(*in.point.phase, leg))
+        draw_wrench(p, cam, ground, pose, leg, (*in.point.wrench)[leg], in.robot->weight(), u);
   draw_com_symbol(p, com, 9 * u, u);
-  if (in.sample.push) draw_push(p, cam, pose, *in.sample.push, in.robot->weight(), u);
+  if (in.point.push) draw_push(p, cam, pose, *in.point.push, in.robot->weight(), u);
 
   if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);
   draw_labels(p, in, width, u);

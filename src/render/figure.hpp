@@ -64,7 +64,7 @@ std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& t
 
 struct FrameInput {
   const model::Robot* robot = nullptr;
-  TrajectoryPoint sample;                              // what to draw
+  TrajectoryPoint point;  // the trajectory at the frame's time: the robot drawn and its forces
   const std::vector<Footprint>* footprints = nullptr;  // drawn when t ≥ their touchdown
   std::optional<TrajectoryPoint> ghost;  // a second trajectory, drawn translucent on top
   std::string ghost_label;               // its name in the legend

@@ -81,7 +81,7 @@ TEST(GlBackend, AnyOtherValueIsRefusedNamingTheVariableAndTheChoices) {
 render::Image render_frame(GlBackend backend) {
   test::WalkingFrame frame(1280, 720, backend);
   render::FrameInput in = frame.input();
-  in.ghost = in.sample;
+  in.ghost = in.point;
   in.ghost->q[2] += 0.1;
   in.ghost_label = "Box2D ragdoll";
   frame.render(in);

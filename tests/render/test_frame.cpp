@@ -31,8 +31,8 @@ render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ>
   render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::FrameInput in;
   in.robot = &robot;
-  in.sample.q = q;
-  in.sample.push = push;
+  in.point.q = q;
+  in.point.push = push;
   if (ghost) {
     in.ghost = render::TrajectoryPoint{};
     in.ghost->q = *ghost;
@@ -165,7 +165,7 @@ TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
   render::FrameInput in;
   in.robot = &robot;
   in.ground = &stair;
-  in.sample.q = q;
+  in.point.q = q;
   render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);
   render::Image image;
   renderer.render(render::kFrameBackground, image);

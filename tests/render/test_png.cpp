@@ -52,10 +52,10 @@ TEST(Png, SameFrameSameBytes) {
     render::Renderer renderer(640, 360);
     render::FrameInput in;
     in.robot = &robot;
-    in.sample.t = 0.5;
-    in.sample.q << 0.1, 1.1, 0.0, 0.3, -0.5, 0.2, -0.3, -0.2, 0.1;
-    in.sample.phase = render::Phase::single2;
-    in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{}, {-30, 850, -40}};
+    in.point.t = 0.5;
+    in.point.q << 0.1, 1.1, 0.0, 0.3, -0.5, 0.2, -0.3, -0.2, 0.1;
+    in.point.phase = render::Phase::single2;
+    in.point.wrench = std::array<render::Wrench, 2>{render::Wrench{}, {-30, 850, -40}};
     render::draw_frame(renderer.painter(), 640, 360, in);
     render::Image image;
     renderer.render(render::kFrameBackground, image);

@@ -28,11 +28,11 @@ struct WalkingFrame {
   render::FrameInput input(int step = 0) const {
     render::FrameInput in;
     in.robot = &robot;
-    in.sample.t = 1.234 + step / 30.0;
-    in.sample.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
-    in.sample.q.array() += 0.01 * step;
-    in.sample.phase = render::Phase::single1;
-    in.sample.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
+    in.point.t = 1.234 + step / 30.0;
+    in.point.q << 0.8, 1.08, 0.04, 0.35, -0.25, -0.1, -0.3, -0.6, 0.45;
+    in.point.q.array() += 0.01 * step;
+    in.point.phase = render::Phase::single1;
+    in.point.wrench = std::array<render::Wrench, 2>{render::Wrench{60, 880, -90}, {}};
     in.footprints = &prints;
     return in;
   }
