@@ -17,11 +17,11 @@ using render::PlotSpec;
 using render::Series;
 using sim::Sample;
 
-template <class F>
-std::vector<double> column(const std::vector<Sample>& v, F&& f) {
+template <class S, class F>
+std::vector<double> column(const std::vector<S>& v, F&& f) {
   std::vector<double> out;
   out.reserve(v.size());
-  for (const Sample& s : v) out.push_back(f(s));
+  for (const S& s : v) out.push_back(f(s));
   return out;
 }
 
@@ -100,16 +100,10 @@ void energy_and_momenta(Builder& b, const std::vector<Sample>& v) {
         std::move(m));
 }
 
-void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& robot) {
-  const auto& v = run.torso;
-  const sim::Scenario& s = run.scenario;
-  std::vector<double> t;
-  for (const sim::TorsoSample& x : v) t.push_back(x.t);
-  const auto of = [&](auto f) {
-    std::vector<double> out;
-    for (const sim::TorsoSample& x : v) out.push_back(f(x));
-    return out;
-  };
+using TorsoSamples = std::vector<sim::TorsoSample>;
+
+// Figs. 3 and 4: the torso's displacement by each formulation.
+void torso_displacement_figures(Builder& b, const TorsoSamples& v, const std::vector<double>& t) {
   for (const bool kirchhoff : {true, false}) {
     PlotSpec p;
     p.title = kirchhoff ? "Fig. 3: torso displacement, Kirchhoff (13)-(14)"
@@ -117,21 +111,33 @@ void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& 
     p.x_label = "t (s)";
     p.y_label = "position (m)";
     const auto q = [kirchhoff](const sim::TorsoSample& x) { return kirchhoff ? x.q_k : x.q_l; };
-    p.series = {line("x_v", t, of([&](const sim::TorsoSample& x) { return q(x)(0); })),
-                line("y_v", t, of([&](const sim::TorsoSample& x) { return q(x)(1); }))};
+    p.series = {line("x_v", t, column(v, [&](const sim::TorsoSample& x) { return q(x)(0); })),
+                line("y_v", t, column(v, [&](const sim::TorsoSample& x) { return q(x)(1); }))};
     b.add(kirchhoff ? "fig3" : "fig4",
           kirchhoff ? "The torso's free flight by Kirchhoff's equations in (q_t, ν)."
                     : "The same flight by the equivalent Lagrange equations in (q_t, q̇_t).",
           std::move(p));
   }
+}
+
+// The torso angle by both formulations.
+void torso_angle_figure(Builder& b, const TorsoSamples& v, const std::vector<double>& t) {
   PlotSpec psi;
   psi.title = "Figs. 3-4: torso angle by Kirchhoff and Lagrange";
   psi.x_label = "t (s)";
   psi.y_label = "angle (rad)";
-  psi.series = {line("psi_v Kirchhoff", t, of([](const sim::TorsoSample& x) { return x.q_k(2); })),
-                line("psi_v Lagrange", t, of([](const sim::TorsoSample& x) { return x.q_l(2); }))};
+  psi.series = {
+      line("psi_v Kirchhoff", t, column(v, [](const sim::TorsoSample& x) { return x.q_k(2); })),
+      line("psi_v Lagrange", t, column(v, [](const sim::TorsoSample& x) { return x.q_l(2); }))};
   b.add("psi", "ψ_v grows at the constant rate ω0 of the initial twist.", std::move(psi));
+}
 
+// Fig. 5: the paper's e_p, the distance between the two positions, and each against the closed
+// form.
+void torso_error_figure(Builder& b, const sim::ScenarioRun& run, const model::Robot& robot,
+                        const std::vector<double>& t) {
+  const TorsoSamples& v = run.torso;
+  const sim::Scenario& s = run.scenario;
   const auto exact = [&](const sim::TorsoSample& x) {
     return sim::torso_closed_form(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, x.t);
   };
@@ -141,12 +147,14 @@ void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& 
   e.y_label = "position error (m)";
   e.log_y = true;
   e.series = {line("paper's e_p = | |P_K| - |P_L| |", t,
-                   of([](const sim::TorsoSample& x) { return x.e_p_norms; })),
-              line("|P_K - P_L|", t, of([](const sim::TorsoSample& x) { return x.e_p; })),
-              line("|P_K - closed form|", t, of([&](const sim::TorsoSample& x) {
-                     return (x.q_k.head<2>() - exact(x).head<2>()).norm();
-                   })),
-              line("|P_L - closed form|", t, of([&](const sim::TorsoSample& x) {
+                   column(v, [](const sim::TorsoSample& x) { return x.e_p_norms; })),
+              line("|P_K - P_L|", t, column(v, [](const sim::TorsoSample& x) { return x.e_p; })),
+              line("|P_K - closed form|", t,
+                   column(v,
+                          [&](const sim::TorsoSample& x) {
+                            return (x.q_k.head<2>() - exact(x).head<2>()).norm();
+                          })),
+              line("|P_L - closed form|", t, column(v, [&](const sim::TorsoSample& x) {
                      return (x.q_l.head<2>() - exact(x).head<2>()).norm();
                    }))};
   b.add("fig5",
@@ -155,6 +163,13 @@ void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& 
         "of the two position norms, | ‖P_K‖ − ‖P_L‖ |, which can vanish while the positions "
         "differ; ‖P_K − P_L‖ beside it is the distance between them.",
         std::move(e));
+}
+
+void torso_figures(Builder& b, const sim::ScenarioRun& run, const model::Robot& robot) {
+  const std::vector<double> t = column(run.torso, [](const sim::TorsoSample& x) { return x.t; });
+  torso_displacement_figures(b, run.torso, t);
+  torso_angle_figure(b, run.torso, t);
+  torso_error_figure(b, run, robot, t);
 }
 
 void flight_figures(Builder& b, const std::vector<Sample>& v, const model::Robot& robot) {

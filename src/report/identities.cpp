@@ -65,6 +65,63 @@ struct Identity {
 
 }  // namespace
 
+namespace {
+
+// The identities' measures at one state, in the order of model_identity_checks' list.
+struct IdentityMeasures {
+  double symmetry, definiteness, kinetic, skew, gravity, jacobian;
+};
+
+// Ḣ = |q̇| dH/ds along the unit direction q̇ / |q̇| (a fixed step in q, whatever the speed).
+MatrixQ mass_matrix_rate(const model::Robot& robot, const sim::Sample& s) {
+  const double speed = s.qd.norm();
+  if (!(speed > 0)) return MatrixQ::Zero();
+  const VectorQ dq = kStep * s.qd / speed;
+  return (terms_at(robot, s.q + dq, s.qd).H - terms_at(robot, s.q - dq, s.qd).H) *
+         (speed / (2 * kStep));
+}
+
+// ∂V/∂q and ∂(toe pose)/∂q, coordinate by coordinate.
+struct StateDerivatives {
+  VectorQ dV;
+  model::MatrixC dpose;
+};
+
+StateDerivatives central_differences(const model::Robot& robot, const sim::Sample& s) {
+  StateDerivatives out;
+  for (int c = 0; c < model::kNq; ++c) {
+    VectorQ qp = s.q, qm = s.q;
+    qp(c) += kStep;
+    qm(c) -= kStep;
+    const Data dp = terms_at(robot, qp, s.qd), dm = terms_at(robot, qm, s.qd);
+    out.dV(c) = (model::compute_energetics(robot, dp).potential -
+                 model::compute_energetics(robot, dm).potential) /
+                (2 * kStep);
+    out.dpose.col(c) = (toe_poses(dp) - toe_poses(dm)) / (2 * kStep);
+  }
+  return out;
+}
+
+IdentityMeasures identity_measures(const model::Robot& robot, const sim::Sample& s) {
+  const Data d = terms_at(robot, s.q, s.qd);
+  IdentityMeasures m;
+  m.symmetry = max_abs(d.H - d.H.transpose()) / max_abs(d.H);
+  const Eigen::SelfAdjointEigenSolver<MatrixQ> eig(d.H, Eigen::EigenvaluesOnly);
+  m.definiteness = eig.eigenvalues().minCoeff<Eigen::PropagateNaN>() /
+                   eig.eigenvalues().maxCoeff<Eigen::PropagateNaN>();
+  const double K = model::compute_energetics(robot, d).kinetic;
+  m.kinetic = ratio(std::abs(0.5 * s.qd.dot(d.H * s.qd) - K), K);
+  const MatrixQ Hdot = mass_matrix_rate(robot, s);
+  const MatrixQ N = Hdot - 2.0 * d.C;
+  m.skew = ratio(max_abs(N + N.transpose()), std::max(max_abs(Hdot), max_abs(d.C)));
+  const StateDerivatives fd = central_differences(robot, s);
+  m.gravity = max_abs(d.g - fd.dV) / std::max(1.0, max_abs(d.g));
+  m.jacobian = max_abs(d.Jc - fd.dpose) / std::max(1.0, max_abs(d.Jc));
+  return m;
+}
+
+}  // namespace
+
 std::vector<sim::Check> model_identity_checks(const model::Robot& robot,
                                               const std::vector<sim::Sample>& samples, int count) {
   if (samples.empty()) return {};
@@ -80,45 +137,13 @@ std::vector<sim::Check> model_identity_checks(const model::Robot& robot,
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = n == 1 ? 0 : k * (samples.size() - 1) / (n - 1);
     const sim::Sample& s = samples[i];
-    const Data d = terms_at(robot, s.q, s.qd);
-    const double H_max = max_abs(d.H);
-
-    ids[0].add(max_abs(d.H - d.H.transpose()) / H_max, s.t);
-
-    const Eigen::SelfAdjointEigenSolver<MatrixQ> eig(d.H, Eigen::EigenvaluesOnly);
-    ids[1].add(eig.eigenvalues().minCoeff<Eigen::PropagateNaN>() /
-                   eig.eigenvalues().maxCoeff<Eigen::PropagateNaN>(),
-               s.t);
-
-    const double K = model::compute_energetics(robot, d).kinetic;
-    ids[2].add(ratio(std::abs(0.5 * s.qd.dot(d.H * s.qd) - K), K), s.t);
-
-    // Ḣ = |q̇| dH/ds along the unit direction q̇ / |q̇| (a fixed step in q, whatever the speed).
-    const double speed = s.qd.norm();
-    MatrixQ Hdot = MatrixQ::Zero();
-    if (speed > 0) {
-      const VectorQ dq = kStep * s.qd / speed;
-      Hdot = (terms_at(robot, s.q + dq, s.qd).H - terms_at(robot, s.q - dq, s.qd).H) *
-             (speed / (2 * kStep));
-    }
-    const MatrixQ N = Hdot - 2.0 * d.C;
-    ids[3].add(ratio(max_abs(N + N.transpose()), std::max(max_abs(Hdot), max_abs(d.C))), s.t);
-
-    // ∂V/∂q and ∂(toe pose)/∂q, coordinate by coordinate.
-    VectorQ dV;
-    model::MatrixC dpose;
-    for (int c = 0; c < model::kNq; ++c) {
-      VectorQ qp = s.q, qm = s.q;
-      qp(c) += kStep;
-      qm(c) -= kStep;
-      const Data dp = terms_at(robot, qp, s.qd), dm = terms_at(robot, qm, s.qd);
-      dV(c) = (model::compute_energetics(robot, dp).potential -
-               model::compute_energetics(robot, dm).potential) /
-              (2 * kStep);
-      dpose.col(c) = (toe_poses(dp) - toe_poses(dm)) / (2 * kStep);
-    }
-    ids[4].add(max_abs(d.g - dV) / std::max(1.0, max_abs(d.g)), s.t);
-    ids[5].add(max_abs(d.Jc - dpose) / std::max(1.0, max_abs(d.Jc)), s.t);
+    const IdentityMeasures m = identity_measures(robot, s);
+    ids[0].add(m.symmetry, s.t);
+    ids[1].add(m.definiteness, s.t);
+    ids[2].add(m.kinetic, s.t);
+    ids[3].add(m.skew, s.t);
+    ids[4].add(m.gravity, s.t);
+    ids[5].add(m.jacobian, s.t);
   }
 
   std::vector<sim::Check> out;

@@ -226,68 +226,86 @@ std::string markdown_cell(const std::string& text) {
   return out;
 }
 
+namespace {
+
+// A scenario's name linked to its section of index.html.
+std::string markdown_link(const std::string& scenario) {
+  std::string out = "[";  // appended, not "[" + …: GCC 12 misreads that as -Wrestrict
+  out += markdown_cell(scenario);
+  out += "](index.html#s-" + scenario + ")";
+  return out;
+}
+
+// ROWS under HEADER (its two lines), or "none".
+std::string markdown_table(const char* header, const std::string& rows) {
+  return rows.empty() ? "none\n" : header + rows;
+}
+
+std::string scenarios_markdown(const ReportData& r) {
+  std::string out =
+      "### Scenarios\n\n| scenario | checks passed | not applicable | verdict |\n"
+      "|---|---:|---:|---|\n";
+  for (const ScenarioReport& s : r.scenarios) {
+    const CheckCounts c = count_checks(s.checks);
+    out += "| " + markdown_link(s.name) + " | " + std::to_string(c.passed) + " of " +
+           std::to_string(c.total - c.not_applicable) + " | " + std::to_string(c.not_applicable) +
+           " | " + (c.failed ? "**fail**" : "pass") + " |\n";
+  }
+  return out;
+}
+
+std::string failed_checks_markdown(const ReportData& r) {
+  std::string rows;
+  for (const ScenarioReport& s : r.scenarios)
+    for (const ReportCheck& c : s.checks)
+      if (!c.pass())
+        rows += "| " + markdown_link(s.name) + " | " + markdown_cell(c.check.name) + " | " +
+                markdown_cell(value_text(c)) + " | " + markdown_cell(condition_text(c)) + " | " +
+                markdown_cell(c.check.detail) + " |\n";
+  return "\n### Failed checks\n\n" + markdown_table(
+                                         "| scenario | check | measured | threshold | where |\n"
+                                         "|---|---|---:|---:|---|\n",
+                                         rows);
+}
+
+// The checks whose verdict changed since the baseline (or that are new), with both values.
+std::string baseline_markdown(const BaselineComparison& b) {
+  std::string out =
+      "\n### Verdicts changed since the baseline\n\nbaseline: " + markdown_cell(b.dir) +
+      " · biped9 " + markdown_cell(b.version) + " · commit " + markdown_cell(b.commit) + " · " +
+      markdown_cell(b.date) + "\n\n";
+  std::string rows;
+  for (const CheckDelta& d : b.deltas) {
+    if (d.baseline && d.verdict == d.baseline_verdict) continue;
+    const std::string unit = d.unit.empty() ? "" : " " + d.unit;
+    rows += "| " + markdown_link(d.scenario) + " | " + markdown_cell(d.name) + " | " +
+            (d.baseline ? markdown_cell(d.baseline_verdict) : "new") + " → " +
+            markdown_cell(d.verdict) + " | " +
+            (d.baseline ? markdown_cell(format_number(*d.baseline) + unit) : "") + " | " +
+            markdown_cell(format_number(d.value) + unit) + " | " +
+            (d.baseline ? markdown_cell(format_number(d.value - *d.baseline) + unit) : "") + " |\n";
+  }
+  out += markdown_table(
+      "| scenario | check | verdict | baseline | now | delta |\n|---|---|---|---:|---:|---:|\n",
+      rows);
+  if (!b.removed.empty())
+    out += "\nOnly in the baseline: " + std::to_string(b.removed.size()) + " checks.\n";
+  return out;
+}
+
+}  // namespace
+
 std::string summary_markdown(const ReportData& r) {
   const CheckCounts all = count_checks(r.scenarios);
-  const auto link = [](const std::string& scenario) {
-    std::string out = "[";  // appended, not "[" + …: GCC 12 misreads that as -Wrestrict
-    out += markdown_cell(scenario);
-    out += "](index.html#s-" + scenario + ")";
-    return out;
-  };
   std::string out = std::string("## biped9 report: ") + (all.failed ? "FAIL" : "PASS") + " — " +
                     counts_text(all) + "\n\n";
   out += "biped9 " + markdown_cell(r.version) + " · commit " + markdown_cell(r.commit) + " · " +
          markdown_cell(r.date) + " · " + std::to_string(r.scenarios.size()) +
          " scenarios · [index.html](index.html) · [summary.json](summary.json) · "
          "[junit.xml](junit.xml)\n\n";
-
-  out +=
-      "### Scenarios\n\n| scenario | checks passed | not applicable | verdict |\n"
-      "|---|---:|---:|---|\n";
-  for (const ScenarioReport& s : r.scenarios) {
-    const CheckCounts c = count_checks(s.checks);
-    out += "| " + link(s.name) + " | " + std::to_string(c.passed) + " of " +
-           std::to_string(c.total - c.not_applicable) + " | " + std::to_string(c.not_applicable) +
-           " | " + (c.failed ? "**fail**" : "pass") + " |\n";
-  }
-
-  out += "\n### Failed checks\n\n";
-  std::string rows;
-  for (const ScenarioReport& s : r.scenarios)
-    for (const ReportCheck& c : s.checks)
-      if (!c.pass())
-        rows += "| " + link(s.name) + " | " + markdown_cell(c.check.name) + " | " +
-                markdown_cell(value_text(c)) + " | " + markdown_cell(condition_text(c)) + " | " +
-                markdown_cell(c.check.detail) + " |\n";
-  out += rows.empty() ? "none\n"
-                      : "| scenario | check | measured | threshold | where |\n"
-                        "|---|---|---:|---:|---|\n" +
-                            rows;
-
-  if (r.baseline) {
-    const BaselineComparison& b = *r.baseline;
-    out += "\n### Verdicts changed since the baseline\n\nbaseline: " + markdown_cell(b.dir) +
-           " · biped9 " + markdown_cell(b.version) + " · commit " + markdown_cell(b.commit) +
-           " · " + markdown_cell(b.date) + "\n\n";
-    rows.clear();
-    for (const CheckDelta& d : b.deltas) {
-      if (d.baseline && d.verdict == d.baseline_verdict) continue;
-      const std::string unit = d.unit.empty() ? "" : " " + d.unit;
-      rows += "| " + link(d.scenario) + " | " + markdown_cell(d.name) + " | " +
-              (d.baseline ? markdown_cell(d.baseline_verdict) : "new") + " → " +
-              markdown_cell(d.verdict) + " | " +
-              (d.baseline ? markdown_cell(format_number(*d.baseline) + unit) : "") + " | " +
-              markdown_cell(format_number(d.value) + unit) + " | " +
-              (d.baseline ? markdown_cell(format_number(d.value - *d.baseline) + unit) : "") +
-              " |\n";
-    }
-    out += rows.empty() ? "none\n"
-                        : "| scenario | check | verdict | baseline | now | delta |\n"
-                          "|---|---|---|---:|---:|---:|\n" +
-                              rows;
-    if (!b.removed.empty())
-      out += "\nOnly in the baseline: " + std::to_string(b.removed.size()) + " checks.\n";
-  }
+  out += scenarios_markdown(r);
+  out += failed_checks_markdown(r);
+  if (r.baseline) out += baseline_markdown(*r.baseline);
   return out;
 }
 

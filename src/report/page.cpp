@@ -164,11 +164,8 @@ std::string robot_html(const ReportData& r) {
   return out;
 }
 
-std::string baseline_html(const BaselineComparison& b) {
-  std::string out =
-      "<section id=\"baseline\"><h2>Compared with a baseline</h2>\n<p class=\"meta\">" +
-      esc(b.dir) + " · biped9 " + esc(b.version) + " · commit <code>" + esc(b.commit) +
-      "</code> · " + esc(b.date) + "</p>\n";
+// The checks whose value or verdict changed (or that are new) as a table, and how many did not.
+std::string check_deltas_html(const BaselineComparison& b) {
   std::string rows;
   std::size_t unchanged = 0;
   for (const CheckDelta& d : b.deltas) {
@@ -186,43 +183,58 @@ std::string baseline_html(const BaselineComparison& b) {
         (d.baseline ? esc(format_number(d.value - *d.baseline)) : "") + "</td><td>" +
         (d.baseline ? badge(d.baseline_verdict) + " → " : "") + badge(d.verdict) + "</td></tr>\n";
   }
-  out += "<h3>Check values</h3>\n<p class=\"meta\">" + std::to_string(unchanged) +
-         " checks unchanged" +
-         (b.removed.empty() ? "" : "; only in the baseline: " + std::to_string(b.removed.size())) +
-         ".</p>\n";
+  std::string out =
+      "<h3>Check values</h3>\n<p class=\"meta\">" + std::to_string(unchanged) +
+      " checks unchanged" +
+      (b.removed.empty() ? "" : "; only in the baseline: " + std::to_string(b.removed.size())) +
+      ".</p>\n";
   if (!rows.empty())
     out +=
         "<table><thead><tr><th>scenario</th><th>check</th><th>baseline</th><th>now</th>"
         "<th>delta</th><th>verdict</th></tr></thead><tbody>\n" +
         rows + "</tbody></table>\n";
   for (const std::string& r : b.removed) out += "<p class=\"meta\">removed: " + esc(r) + "</p>\n";
+  return out;
+}
 
-  out += "<h3>Images</h3>\n<p class=\"meta\">" + std::to_string(b.images_compared) +
-         " frames and plots compared, " + std::to_string(b.changed.size()) +
-         " differ by more than " + std::to_string(b.tolerance) + "/255 in some channel";
+// A changed image: the baseline's, the new one and, for the same size, their difference.
+std::string image_change_html(const ImageChange& c) {
+  std::string out = "<div><strong>" + esc(c.file) + "</strong> <span class=\"meta\">" +
+                    (c.note.empty() ? std::to_string(c.differing) + " pixels differ, by up to " +
+                                          std::to_string(c.max_difference) + "/255"
+                                    : esc(c.note)) +
+                    "</span><div class=\"sbs\">";
+  out += "<figure><img src=\"" + esc(c.baseline) +
+         "\" alt=\"baseline\"><figcaption>baseline"
+         "</figcaption></figure>";
+  out += "<figure><img src=\"" + esc(c.file) +
+         "\" alt=\"now\"><figcaption>now</figcaption>"
+         "</figure>";
+  if (!c.diff.empty())
+    out += "<figure><img src=\"" + esc(c.diff) +
+           "\" alt=\"difference\"><figcaption>"
+           "difference (red)</figcaption></figure>";
+  return out + "</div></div>\n";
+}
+
+// How many images were compared, changed, new and gone; then each changed one.
+std::string image_changes_html(const BaselineComparison& b) {
+  std::string out = "<h3>Images</h3>\n<p class=\"meta\">" + std::to_string(b.images_compared) +
+                    " frames and plots compared, " + std::to_string(b.changed.size()) +
+                    " differ by more than " + std::to_string(b.tolerance) + "/255 in some channel";
   if (!b.new_images.empty()) out += "; new: " + std::to_string(b.new_images.size());
   if (!b.removed_images.empty())
     out += "; only in the baseline: " + std::to_string(b.removed_images.size());
   out += ".</p>\n";
-  for (const ImageChange& c : b.changed) {
-    out += "<div><strong>" + esc(c.file) + "</strong> <span class=\"meta\">" +
-           (c.note.empty() ? std::to_string(c.differing) + " pixels differ, by up to " +
-                                 std::to_string(c.max_difference) + "/255"
-                           : esc(c.note)) +
-           "</span><div class=\"sbs\">";
-    out += "<figure><img src=\"" + esc(c.baseline) +
-           "\" alt=\"baseline\"><figcaption>baseline"
-           "</figcaption></figure>";
-    out += "<figure><img src=\"" + esc(c.file) +
-           "\" alt=\"now\"><figcaption>now</figcaption>"
-           "</figure>";
-    if (!c.diff.empty())
-      out += "<figure><img src=\"" + esc(c.diff) +
-             "\" alt=\"difference\"><figcaption>"
-             "difference (red)</figcaption></figure>";
-    out += "</div></div>\n";
-  }
-  return out + "</section>\n";
+  for (const ImageChange& c : b.changed) out += image_change_html(c);
+  return out;
+}
+
+std::string baseline_html(const BaselineComparison& b) {
+  return "<section id=\"baseline\"><h2>Compared with a baseline</h2>\n<p class=\"meta\">" +
+         esc(b.dir) + " · biped9 " + esc(b.version) + " · commit <code>" + esc(b.commit) +
+         "</code> · " + esc(b.date) + "</p>\n" + check_deltas_html(b) + image_changes_html(b) +
+         "</section>\n";
 }
 
 // What a scenario of this kind is: which of its settings are the paper's and which biped9's
