@@ -88,20 +88,10 @@ int print_outcome(const sweep::SweepOutcome& r, bool quiet) {
   return pass ? 0 : 1;
 }
 
-// Runs MAKE, turning an interruption and an environment failure into exit statuses.
-template <class Make>
-int guarded(const char* command, bool quiet, Make&& make) {
-  try {
-    return print_outcome(make(), quiet);
-  } catch (const InputError&) {
-    throw;
-  } catch (const report::Cancelled&) {
-    std::cerr << "biped9: " << command << ": interrupted; nothing written\n";
-    return 130;
-  } catch (const std::exception& e) {
-    std::cerr << "biped9: " << command << ": " << e.what() << "; nothing written\n";
-    return 3;
-  }
+// `biped9 report` on a variant's files: the command that index.html and junit.xml give to
+// reproduce a failed variant.
+std::string report_command(const sweep::VariantFiles& f) {
+  return "biped9 report --scenario " + f.scenario + " --robot " + f.robot + " --out " + f.report;
 }
 
 }  // namespace
@@ -140,12 +130,13 @@ int run_sweep(const std::vector<std::string>& args) {
                : cores;
   std::tie(o.shard_index, o.shard_count) = shard_from(vm);
   o.box2d = vm["box2d"].as<bool>();
+  o.reproduce = report_command;
   const bool quiet = vm["quiet"].as<bool>();
   if (!quiet && isatty(STDERR_FILENO)) o.progress = draw_progress;
   const Interrupt interrupt;
   o.cancel = interrupt.flag();
   reuse_freed_memory();
-  return guarded("sweep", quiet, [&] { return sweep::run_sweep(o); });
+  return guarded("sweep", [&] { return print_outcome(sweep::run_sweep(o), quiet); });
 }
 
 int run_merge(const std::vector<std::string>& args) {
@@ -165,8 +156,10 @@ int run_merge(const std::vector<std::string>& args) {
     throw InputError("merge: no shard folder given (biped9 merge DIR... --out DIR)");
   const auto dirs = vm["dir"].as<std::vector<std::string>>();
   const Interrupt interrupt;
-  return guarded("merge", vm["quiet"].as<bool>(), [&] {
-    return sweep::merge_sweeps(dirs, vm["out"].as<std::string>(), interrupt.flag());
+  return guarded("merge", [&] {
+    return print_outcome(
+        sweep::merge_sweeps(dirs, vm["out"].as<std::string>(), report_command, interrupt.flag()),
+        vm["quiet"].as<bool>());
   });
 }
 

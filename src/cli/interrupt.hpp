@@ -4,6 +4,11 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
+#include <iostream>
+
+#include "io/input_error.hpp"
+#include "report/report.hpp"
 
 namespace biped9::cli {
 
@@ -19,5 +24,23 @@ class Interrupt {
   void (*previous_int_)(int);
   void (*previous_term_)(int);
 };
+
+// Runs RUN (which returns the exit status): an interruption (report::Cancelled) gives 130 and an
+// environment failure 3, each with one line on stderr naming COMMAND and saying that nothing was
+// written; bad input (InputError) is thrown on.
+template <class Run>
+int guarded(const char* command, Run&& run) {
+  try {
+    return run();
+  } catch (const InputError&) {
+    throw;
+  } catch (const report::Cancelled&) {
+    std::cerr << "biped9: " << command << ": interrupted; nothing written\n";
+    return 130;
+  } catch (const std::exception& e) {
+    std::cerr << "biped9: " << command << ": " << e.what() << "; nothing written\n";
+    return 3;
+  }
+}
 
 }  // namespace biped9::cli

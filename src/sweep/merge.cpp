@@ -95,7 +95,7 @@ void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
 }  // namespace
 
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
-                          const std::atomic<bool>* cancel) {
+                          const ReproduceCommand& reproduce, const std::atomic<bool>* cancel) {
   const std::vector<ShardDir> shards = shards_of(dirs);
   SweepInfo info = shards.front().info;
   info.shard.reset();
@@ -108,7 +108,7 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
   copy_variants(shards, dir.temp(), cancel);
-  const Verdicts verdicts = write_outputs(dir.temp(), info);
+  const Verdicts verdicts = write_outputs(dir.temp(), info, reproduce);
   stop_if_cancelled(cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};

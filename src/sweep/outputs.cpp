@@ -162,13 +162,9 @@ std::string margins_text(const Stats& s, const Row& r) {
   return out;
 }
 
-std::string reproduce_command(const SweepInfo& info, std::size_t id) {
-  const std::string dir = "variants/" + std::to_string(id);
-  return "biped9 report --scenario " + dir + "/scenario.json --robot " + dir +
-         "/robot.json --out reports/" + info.name + "-" + std::to_string(id);
-}
-
-void junit_case(std::string& out, const SweepInfo& info, const Stats& s, const Row& r) {
+// `command`: the command line that reproduces a variant that did not pass.
+void junit_case(std::string& out, const SweepInfo& info, const Stats& s, const Row& r,
+                const std::string& command) {
   out += "    <testcase";
   xml_attribute(out, "classname", "biped9.sweep." + info.name);
   xml_attribute(out, "name", "variant " + std::to_string(r.id) + " (" + values_text(s, r) + ")");
@@ -181,9 +177,7 @@ void junit_case(std::string& out, const SweepInfo& info, const Stats& s, const R
     out += "      <failure";
     xml_attribute(out, "message", r.cause);
     xml_attribute(out, "type", "check");
-    out += ">" +
-           escape_markup(margins_text(s, r) + "; reproduce: " + reproduce_command(info, r.id)) +
-           "</failure>\n";
+    out += ">" + escape_markup(margins_text(s, r) + "; reproduce: " + command) + "</failure>\n";
   } else {
     out += "      <system-out>" + escape_markup(margins_text(s, r)) + "</system-out>\n";
   }
@@ -298,10 +292,10 @@ void count_row(const Stats& s, const Row& r, std::vector<Grid>& grids,
   }
 }
 
-std::string failed_row_html(const SweepInfo& info, const Stats& s, const Row& r) {
+std::string failed_row_html(const Stats& s, const Row& r, const std::string& command) {
   return "<tr><td>" + std::to_string(r.id) + "</td><td>" + verdict_name(r.verdict) + "</td><td>" +
          escape_markup(values_text(s, r)) + "</td><td>" + escape_markup(r.cause) +
-         "</td><td><code>" + escape_markup(reproduce_command(info, r.id)) + "</code></td></tr>\n";
+         "</td><td><code>" + escape_markup(command) + "</code></td></tr>\n";
 }
 
 std::string index_html(const SweepInfo& info, const Stats& s, const std::vector<Grid>& grids,
@@ -354,7 +348,14 @@ Shard shard_of(std::size_t k, std::size_t n, std::size_t total) {
   return {k, n, (k - 1) * total / n, k * total / n};
 }
 
-Verdicts write_outputs(const fs::path& dir, const SweepInfo& info) {
+VariantFiles variant_files(const std::string& sweep_name, std::size_t id) {
+  const std::string dir = "variants/" + std::to_string(id);
+  return {dir, dir + "/scenario.json", dir + "/robot.json",
+          "reports/" + sweep_name + "-" + std::to_string(id)};
+}
+
+Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
+                       const ReproduceCommand& reproduce) {
   const fs::path runs = dir / "runs.csv";
   const Stats s = first_pass(runs);
   write_text(dir / "summary.json", summary_json(info, s).dump(2) + "\n");
@@ -375,11 +376,13 @@ Verdicts write_outputs(const fs::path& dir, const SweepInfo& info) {
   std::string text;
   while (reader.next(row)) {
     text.clear();
-    junit_case(text, info, s, row);
+    const std::string command =
+        row.verdict == Verdict::pass ? "" : reproduce(variant_files(info.name, row.id));
+    junit_case(text, info, s, row, command);
     junit << text;
     count_row(s, row, grids, hist);
     if (row.verdict != Verdict::pass && listed++ < kMaxListed)
-      failed_rows += failed_row_html(info, s, row);
+      failed_rows += failed_row_html(s, row, command);
   }
   junit << "  </testsuite>\n</testsuites>\n";
   if (!junit.flush())

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -44,8 +45,20 @@ struct Verdicts {
   std::size_t rows() const { return pass + fail + refused; }
 };
 
+// Variant ID's files in a sweep's folder, relative to it: its folder, the scenario and robot
+// files that reproduce it alone, and the folder a report of it is suggested to go to.
+struct VariantFiles {
+  std::string dir, scenario, robot, report;
+};
+VariantFiles variant_files(const std::string& sweep_name, std::size_t id);
+
+// The command line that reproduces a variant from its files, as index.html and junit.xml show
+// it; the caller formats it (only the CLI knows option names).
+using ReproduceCommand = std::function<std::string(const VariantFiles&)>;
+
 // Writes summary.json, junit.xml and index.html into DIR from DIR/runs.csv.
-Verdicts write_outputs(const std::filesystem::path& dir, const SweepInfo& info);
+Verdicts write_outputs(const std::filesystem::path& dir, const SweepInfo& info,
+                       const ReproduceCommand& reproduce);
 
 // A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
 SweepInfo read_info(const std::filesystem::path& dir);

@@ -91,11 +91,11 @@ class RowQueue {
 std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, bool box2d,
                                      const fs::path& temp) {
   const Variant v = make_variant(sweep, id);
-  const std::string where = "variants/" + std::to_string(id);
-  fs::create_directory(temp / where);
-  write_json(temp / where / "scenario.json", v.scenario);
-  write_json(temp / where / "robot.json", v.robot);
-  const Outcome o = run_variant(v, box2d, where);
+  const VariantFiles files = variant_files(sweep.name, id);
+  fs::create_directory(temp / files.dir);
+  write_json(temp / files.scenario, v.scenario);
+  write_json(temp / files.robot, v.robot);
+  const Outcome o = run_variant(v, box2d, files);
   return {row_line(v, o, box2d), o.verdict != Verdict::pass};
 }
 
@@ -172,7 +172,7 @@ SweepOutcome run_sweep(const SweepOptions& o) {
     run_rows(sweep, shard, o, dir.temp(), runs);
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
-  const Verdicts verdicts = write_outputs(dir.temp(), info);
+  const Verdicts verdicts = write_outputs(dir.temp(), info, o.reproduce);
   stop_if_cancelled(o.cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};

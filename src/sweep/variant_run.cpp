@@ -68,13 +68,13 @@ const char* verdict_name(Verdict v) {
   return "?";
 }
 
-Outcome run_variant(const Variant& v, bool with_box2d, const std::string& where) {
+Outcome run_variant(const Variant& v, bool with_box2d, const VariantFiles& files) {
   Outcome o;
   o.margins.fill(kNaN);
   o.box2d.fill(kNaN);
   try {
-    const model::Robot robot = sim::load_robot_text(v.robot.dump(), where + "/robot.json");
-    const sim::Scenario s = sim::load_scenario_text(v.scenario.dump(), where + "/scenario.json");
+    const model::Robot robot = sim::load_robot_text(v.robot.dump(), files.robot);
+    const sim::Scenario s = sim::load_scenario_text(v.scenario.dump(), files.scenario);
     report::ScenarioRuns runs;
     if (with_box2d)
       runs = report::run_with_box2d(s, robot);

@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 
+#include "sweep/outputs.hpp"
 #include "sweep/spec.hpp"
 
 namespace biped9::sweep {
@@ -39,7 +40,7 @@ struct Outcome {
   std::array<double, kBox2dMetrics> box2d{};
 };
 
-// WHERE names the variant's folder in a refusal ("variants/12").
-Outcome run_variant(const Variant& v, bool with_box2d, const std::string& where);
+// A refusal names the variant's file (FILES: "variants/12/robot.json").
+Outcome run_variant(const Variant& v, bool with_box2d, const VariantFiles& files);
 
 }  // namespace biped9::sweep
