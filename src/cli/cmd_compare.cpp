@@ -116,39 +116,29 @@ std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c,
   return text;
 }
 
-nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
-                              const ragdoll::RagdollSettings& settings,
-                              const ragdoll::Comparison& c, const std::string& integrator,
-                              bool closed_loop) {
-  nlohmann::ordered_json out;
-  out["scenario"] = setup.scenario;
-  out["duration"] = c.rows.back().t;
-  out["sample_dt"] = setup.sample_dt();
-  out["samples"] = c.rows.size();
-  out["q0"] = json_list<nlohmann::ordered_json>(setup.q0);
-  out["qd0"] = json_list<nlohmann::ordered_json>(setup.qd0);
-  out["model"] = {{"integrator", integrator}};
+// The Box2D side's settings and what its run counted.
+nlohmann::ordered_json ragdoll_json(const ragdoll::RagdollSettings& settings,
+                                    const ragdoll::Comparison& c) {
   const ragdoll::Box2dLimits limits = ragdoll::box2d_limits();
-  out["ragdoll"] = {{"engine", "Box2D (b2_version " + limits.version + "), float32"},
-                    {"time_step", c.time_step},
-                    {"substeps", settings.substeps},
-                    {"velocity_iterations", settings.iterations.velocity},
-                    {"position_iterations", settings.iterations.position},
-                    {"weld_velocity_iterations", settings.weld_velocity_iterations},
-                    {"weld_window", ragdoll::kWeldWindow},
-                    {"warm_starting", true},
-                    {"steps", c.ragdoll_steps},
-                    {"max_switch_shift", c.max_switch_shift},
-                    {"clamped_steps", c.clamped_steps},
-                    {"gravity_offset", c.gravity_offset},
-                    {"max_translation_per_step", limits.max_translation},
-                    {"max_rotation_per_step", limits.max_rotation},
-                    {"linear_slop", limits.linear_slop}};
-  if (closed_loop)
-    out["controller"] =
-        "sim::GaitController of the same plan on each side, evaluated on that side's own state "
-        "(the ragdoll's before every Box2D step, drift correction gamma = 0: its welds hold the "
-        "feet); the ragdoll's welds and plan phase switch at the model's transition times";
+  return {{"engine", "Box2D (b2_version " + limits.version + "), float32"},
+          {"time_step", c.time_step},
+          {"substeps", settings.substeps},
+          {"velocity_iterations", settings.iterations.velocity},
+          {"position_iterations", settings.iterations.position},
+          {"weld_velocity_iterations", settings.weld_velocity_iterations},
+          {"weld_window", ragdoll::kWeldWindow},
+          {"warm_starting", true},
+          {"steps", c.ragdoll_steps},
+          {"max_switch_shift", c.max_switch_shift},
+          {"clamped_steps", c.clamped_steps},
+          {"gravity_offset", c.gravity_offset},
+          {"max_translation_per_step", limits.max_translation},
+          {"max_rotation_per_step", limits.max_rotation},
+          {"linear_slop", limits.linear_slop}};
+}
+
+// Each metric with its threshold, what the threshold means, its verdict and, when it fails, why.
+nlohmann::ordered_json metrics_json(const ragdoll::Comparison& c, bool closed_loop) {
   nlohmann::ordered_json metrics;
   for (const ragdoll::Metric& m : c.metrics) {
     nlohmann::ordered_json j = {{"value", m.value},
@@ -168,7 +158,11 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
     if (!m.pass()) j["note"] = failure_note(m, c, closed_loop);
     metrics[m.name] = j;
   }
-  out["metrics"] = metrics;
+  return metrics;
+}
+
+// The contact switches, when the model made them and when the ragdoll applied them.
+nlohmann::ordered_json switches_json(const ragdoll::Comparison& c) {
   nlohmann::ordered_json switches = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < c.switches.size(); ++i) {
     const ragdoll::ContactSwitch& s = c.switches[i];
@@ -178,7 +172,11 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                         {"plan_index", s.plan_index},
                         {"impact", s.impact}});
   }
-  out["switches"] = switches;
+  return switches;
+}
+
+// Each new weld's transient against the model's impulse.
+nlohmann::ordered_json welds_json(const ragdoll::Comparison& c) {
   nlohmann::ordered_json welds = nlohmann::ordered_json::array();
   for (const ragdoll::WeldTransient& w : c.welds)
     welds.push_back({{"t", w.t},
@@ -188,7 +186,30 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
                      {"impulse", w.impulse},
                      {"model_impulse", w.model_impulse},
                      {"steps", w.steps}});
-  out["welds"] = welds;
+  return welds;
+}
+
+nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
+                              const ragdoll::RagdollSettings& settings,
+                              const ragdoll::Comparison& c, const std::string& integrator,
+                              bool closed_loop) {
+  nlohmann::ordered_json out;
+  out["scenario"] = setup.scenario;
+  out["duration"] = c.rows.back().t;
+  out["sample_dt"] = setup.sample_dt();
+  out["samples"] = c.rows.size();
+  out["q0"] = json_list<nlohmann::ordered_json>(setup.q0);
+  out["qd0"] = json_list<nlohmann::ordered_json>(setup.qd0);
+  out["model"] = {{"integrator", integrator}};
+  out["ragdoll"] = ragdoll_json(settings, c);
+  if (closed_loop)
+    out["controller"] =
+        "sim::GaitController of the same plan on each side, evaluated on that side's own state "
+        "(the ragdoll's before every Box2D step, drift correction gamma = 0: its welds hold the "
+        "feet); the ragdoll's welds and plan phase switch at the model's transition times";
+  out["metrics"] = metrics_json(c, closed_loop);
+  out["switches"] = switches_json(c);
+  out["welds"] = welds_json(c);
   out["pass"] = c.pass();
   return out;
 }
@@ -232,9 +253,7 @@ void print_failures(const std::string& scenario, const ragdoll::Comparison& c,
                  scenario.c_str(), model_failure.c_str());
 }
 
-}  // namespace
-
-int run_compare(const std::vector<std::string>& args) {
+po::options_description compare_options() {
   const ragdoll::RagdollSettings defaults;
   po::options_description options("options");
   const std::string counts = ", 1 to ";
@@ -262,99 +281,151 @@ int run_compare(const std::vector<std::string>& args) {
       "json", po::value<std::string>()->value_name("FILE"),
       "settings and metrics (default: stdout)");
   add_robot_option(options);
-  po::variables_map vm;
-  if (!parse_options("compare",
-                     "--scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] [--robot FILE] "
-                     "[--csv FILE] [--json FILE] [Box2D options]",
-                     options, args, vm))
-    return 0;
+  return options;
+}
 
-  const std::string name = vm["scenario"].as<std::string>();
-  const bool local = name == "flight" || name == "standing";
-  sim::Scenario file;
-  if (!local) {
+// What --scenario names: a local comparison (flight, standing) or a gait or flight file.
+struct ComparedScenario {
+  std::string name;
+  bool local = false;   // flight or standing, set up here
+  bool gait = false;    // a gait plan, compared in closed loop
+  bool flight = false;  // a flight, the local one or a file's
+  sim::Scenario file;   // when not local
+  double duration = 1.0;
+};
+
+ComparedScenario compared_scenario(const po::variables_map& vm) {
+  ComparedScenario s;
+  s.name = vm["scenario"].as<std::string>();
+  s.local = s.name == "flight" || s.name == "standing";
+  if (!s.local) {
     const auto& builtins = sim::builtin_scenarios();
-    if (std::find(builtins.begin(), builtins.end(), name) == builtins.end() &&
-        !std::filesystem::is_regular_file(name))
-      throw InputError("--scenario: '" + name + "' is neither a comparison (flight, standing, " +
+    if (std::find(builtins.begin(), builtins.end(), s.name) == builtins.end() &&
+        !std::filesystem::is_regular_file(s.name))
+      throw InputError("--scenario: '" + s.name + "' is neither a comparison (flight, standing, " +
                        sim::builtin_names(sim::Kinds::gaits) + ") nor a readable scenario file");
-    file = sim::find_scenario(name);
-    if (!sim::kind_info(file.kind).box2d)
+    s.file = sim::find_scenario(s.name);
+    if (!sim::kind_info(s.file.kind).box2d)
       throw InputError(
-          "--scenario: " + name +
+          "--scenario: " + s.name +
           ": a torso scenario has no legs to compare (use flight, standing or a gait)");
+    s.duration = s.file.duration;
   }
-  const bool gait = !local && sim::kind_info(file.kind).gait();
-  double duration = local ? 1.0 : file.duration;
+  s.gait = !s.local && sim::kind_info(s.file.kind).gait();
+  s.flight = s.name == "flight" || (!s.local && !s.gait);
   if (vm.count("duration")) {
-    duration = parse_number("duration", vm["duration"].as<std::string>());
-    if (!(duration >= kMinDuration && duration <= kMaxDuration))
+    s.duration = parse_number("duration", vm["duration"].as<std::string>());
+    if (!(s.duration >= kMinDuration && s.duration <= kMaxDuration))
       throw InputError("--duration: must be between " + format_number(kMinDuration) + " and " +
                        format_number(kMaxDuration) + " s, got " + vm["duration"].as<std::string>());
   }
   for (const char* opt : {"q0", "qd0"})
-    if (gait && vm.count(opt))
+    if (s.gait && vm.count(opt))
       throw InputError(std::string("--") + opt +
                        ": applies to flight and standing only (a gait starts from its plan)");
+  return s;
+}
+
+// The robot, refused when Box2D's float32 cannot hold one of its values.
+model::Robot compared_robot(const po::variables_map& vm) {
   const model::Robot robot = robot_from(vm);
   if (const auto bad = ragdoll::float32_unrepresentable(robot))
     throw InputError(vm["robot"].as<std::string>() + ": " + bad->field + ": " + bad->reason);
-  const bool flight = name == "flight" || (!local && !gait);
-  const VectorQ q0 = state_option(vm, "q0",
-                                  !local   ? file.q0
-                                  : flight ? ragdoll::flight_default_q0()
-                                           : ragdoll::standing_default_q0(robot));
-  if (name == "standing")
-    if (const std::string problem = ragdoll::standing_q0_problem(robot, q0); !problem.empty())
-      throw InputError("--q0: " + problem);
-  const VectorQ qd0 = state_option(vm, "qd0",
-                                   !local   ? file.qd0
-                                   : flight ? ragdoll::flight_default_qd0()
-                                            : VectorQ::Zero().eval());
+  return robot;
+}
+
+ragdoll::RagdollSettings ragdoll_settings(const po::variables_map& vm) {
   ragdoll::RagdollSettings settings;
   settings.substeps = bounded_count(vm, "substeps", kMaxSubsteps);
   settings.iterations.velocity = bounded_count(vm, "velocity-iterations", kMaxIterations);
   settings.iterations.position = bounded_count(vm, "position-iterations", kMaxIterations);
   settings.weld_velocity_iterations = bounded_count(vm, "weld-velocity-iterations", kMaxIterations);
-  if (gait && vm.count("duration")) check_plan_duration(file, robot, duration);
+  return settings;
+}
 
-  std::string json;
-  bool pass;
-  if (gait) {
-    file.duration = duration;
-    const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, file);
-    if (!g.comparable()) {
-      // Nothing to compare: the outputs say why, every metric not applicable.
-      ragdoll::Comparison none;
-      none.metrics = ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
-      nlohmann::ordered_json out = {
-          {"scenario", file.name}, {"model", {{"failure", g.run.failure}}}, {"pass", false}};
-      const int status = finish(vm, none, out.dump(2) + "\n", false);
-      print_failures(file.name, none, g.run.failure);
-      return status;
-    }
-    ragdoll::SimReplay model(g.run, g.setup.sample_dt(), ragdoll::simulator_summary(g.settings));
-    const ragdoll::Comparison c = ragdoll::run_comparison(robot, g.setup, model, settings);
-    nlohmann::ordered_json out = report(g.setup, settings, c, model.integrator(), true);
-    if (!g.run.failure.empty()) out["model"]["failure"] = g.run.failure;
-    pass = c.pass() && g.run.failure.empty();
-    out["pass"] = pass;
-    json = out.dump(2) + "\n";
-    const int status = finish(vm, c, json, pass);
-    print_failures(g.setup.scenario, c, g.run.failure);
+// A gait in closed loop on both sides; when the model's run gives nothing to compare, the
+// outputs say why, every metric not applicable.
+int compare_gait(const po::variables_map& vm, const model::Robot& robot, sim::Scenario file,
+                 double duration, const ragdoll::RagdollSettings& settings) {
+  file.duration = duration;
+  const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, file);
+  if (!g.comparable()) {
+    ragdoll::Comparison none;
+    none.metrics = ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
+    nlohmann::ordered_json out = {
+        {"scenario", file.name}, {"model", {{"failure", g.run.failure}}}, {"pass", false}};
+    const int status = finish(vm, none, out.dump(2) + "\n", false);
+    print_failures(file.name, none, g.run.failure);
     return status;
   }
+  ragdoll::SimReplay model(g.run, g.setup.sample_dt(), ragdoll::simulator_summary(g.settings));
+  const ragdoll::Comparison c = ragdoll::run_comparison(robot, g.setup, model, settings);
+  nlohmann::ordered_json out = report(g.setup, settings, c, model.integrator(), true);
+  if (!g.run.failure.empty()) out["model"]["failure"] = g.run.failure;
+  const bool pass = c.pass() && g.run.failure.empty();
+  out["pass"] = pass;
+  const int status = finish(vm, c, out.dump(2) + "\n", pass);
+  print_failures(g.setup.scenario, c, g.run.failure);
+  return status;
+}
+
+// q0 and q̇0 of a flight or a standing robot: --q0 and --qd0, else the scenario's.
+struct InitialState {
+  VectorQ q0, qd0;
+};
+
+InitialState initial_state(const po::variables_map& vm, const model::Robot& robot,
+                           const ComparedScenario& s) {
+  const VectorQ q0 = state_option(vm, "q0",
+                                  !s.local   ? s.file.q0
+                                  : s.flight ? ragdoll::flight_default_q0()
+                                             : ragdoll::standing_default_q0(robot));
+  if (s.name == "standing")
+    if (const std::string problem = ragdoll::standing_q0_problem(robot, q0); !problem.empty())
+      throw InputError("--q0: " + problem);
+  const VectorQ qd0 = state_option(vm, "qd0",
+                                   !s.local   ? s.file.qd0
+                                   : s.flight ? ragdoll::flight_default_qd0()
+                                              : VectorQ::Zero().eval());
+  return {q0, qd0};
+}
+
+// A flight or a standing robot, its torques and contacts scheduled.
+int compare_scheduled(const po::variables_map& vm, const model::Robot& robot,
+                      const ComparedScenario& s, const InitialState& x0,
+                      const ragdoll::RagdollSettings& settings) {
   const ragdoll::ScheduledComparison scenario =
-      flight ? ragdoll::flight_comparison(robot, q0, qd0, duration)
-             : ragdoll::standing_comparison(robot, q0, qd0, duration);
-  ragdoll::ScheduledModel model(robot, q0, qd0, scenario.torques, scenario.contacts,
+      s.flight ? ragdoll::flight_comparison(robot, x0.q0, x0.qd0, s.duration)
+               : ragdoll::standing_comparison(robot, x0.q0, x0.qd0, s.duration);
+  ragdoll::ScheduledModel model(robot, x0.q0, x0.qd0, scenario.torques, scenario.contacts,
                                 scenario.setup.sample_dt());
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
-  json = report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
-  pass = c.pass();
-  const int status = finish(vm, c, json, pass);
+  const std::string json =
+      report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
+  const int status = finish(vm, c, json, c.pass());
   print_failures(scenario.setup.scenario, c, "");
   return status;
+}
+
+}  // namespace
+
+// Every input is checked before anything runs.
+int run_compare(const std::vector<std::string>& args) {
+  po::variables_map vm;
+  if (!parse_options("compare",
+                     "--scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] [--robot FILE] "
+                     "[--csv FILE] [--json FILE] [Box2D options]",
+                     compare_options(), args, vm))
+    return 0;
+  const ComparedScenario s = compared_scenario(vm);
+  const model::Robot robot = compared_robot(vm);
+  if (s.gait) {
+    const ragdoll::RagdollSettings settings = ragdoll_settings(vm);
+    if (vm.count("duration")) check_plan_duration(s.file, robot, s.duration);
+    return compare_gait(vm, robot, s.file, s.duration, settings);
+  }
+  const InitialState x0 = initial_state(vm, robot, s);
+  return compare_scheduled(vm, robot, s, x0, ragdoll_settings(vm));
 }
 
 }  // namespace biped9::cli

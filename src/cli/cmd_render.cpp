@@ -16,9 +16,7 @@ namespace {
 // More frames than the simulator's 1 ms rows would repeat them.
 constexpr double kMaxFps = 1000;
 
-}  // namespace
-
-int run_render(const std::vector<std::string>& args) {
+po::options_description render_options() {
   po::options_description options("options");
   options.add_options()("csv", po::value<std::string>()->required()->value_name("FILE"),
                         "trajectory (the simulator's CSV)")(
@@ -38,46 +36,68 @@ int run_render(const std::vector<std::string>& args) {
       "the scenario whose ground profile the frames draw (default: the flat floor y = 0)");
   add_image_size_options(options);
   add_robot_option(options);
-  po::variables_map vm;
-  if (!parse_options("render", "--csv FILE --out DIR|FILE.webp [options]", options, args, vm))
-    return 0;
+  return options;
+}
 
+// The frames' size and rate, and where they go: a folder of PNGs or one WebP file.
+struct RenderTarget {
   render::AnimationOptions animation;
+  render::AnimationOutput output;
+  std::string out;
+};
+
+RenderTarget render_target(const po::variables_map& vm) {
+  RenderTarget t;
   const ImageSize size = image_size_from(vm);
-  animation.width = size.width;
-  animation.height = size.height;
-  animation.fps = parse_number("fps", vm["fps"].as<std::string>());
-  if (!(animation.fps > 0 && animation.fps <= kMaxFps))
+  t.animation.width = size.width;
+  t.animation.height = size.height;
+  t.animation.fps = parse_number("fps", vm["fps"].as<std::string>());
+  if (!(t.animation.fps > 0 && t.animation.fps <= kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
   const std::string format = vm["format"].as<std::string>();
   if (format != "png" && format != "webp")
     throw InputError("--format: '" + format + "' is neither png nor webp");
-  const std::string out = vm["out"].as<std::string>();
-  if (format == "webp" && !has_extension(out, ".webp"))
-    throw InputError("--out: '" + out + "' does not end in .webp (--format webp writes one file)");
+  t.out = vm["out"].as<std::string>();
+  if (format == "webp" && !has_extension(t.out, ".webp"))
+    throw InputError("--out: '" + t.out +
+                     "' does not end in .webp (--format webp writes one file)");
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
+  t.output =
+      format == "webp" ? render::AnimationOutput{"", t.out} : render::AnimationOutput{t.out, ""};
+  return t;
+}
+
+// --ghost with its suffix, named in the legend by its file's stem and the suffix.
+std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
+                                             render::AnimationOptions& animation) {
+  if (!vm.count("ghost")) return std::nullopt;
+  const std::string file = vm["ghost"].as<std::string>();
+  const std::string suffix = vm["ghost-suffix"].as<std::string>();
+  animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
+  return render::Trajectory::read(file, suffix);
+}
+
+}  // namespace
+
+int run_render(const std::vector<std::string>& args) {
+  po::variables_map vm;
+  if (!parse_options("render", "--csv FILE --out DIR|FILE.webp [options]", render_options(), args,
+                     vm))
+    return 0;
+  RenderTarget target = render_target(vm);
   const model::Robot robot = robot_from(vm);
   if (vm.count("scenario")) {
     const std::string scenario = vm["scenario"].as<std::string>();
     check_scenario_option(scenario);
-    animation.ground = sim::find_scenario(scenario).ground;
+    target.animation.ground = sim::find_scenario(scenario).ground;
   }
   const render::Trajectory main = render::Trajectory::read(vm["csv"].as<std::string>());
-  std::optional<render::Trajectory> ghost;
-  if (vm.count("ghost")) {
-    const std::string file = vm["ghost"].as<std::string>();
-    const std::string suffix = vm["ghost-suffix"].as<std::string>();
-    ghost = render::Trajectory::read(file, suffix);
-    animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
-  }
-
-  const render::AnimationOutput output =
-      format == "webp" ? render::AnimationOutput{"", out} : render::AnimationOutput{out, ""};
-  const std::size_t frames =
-      render::render_animation(robot, main, ghost ? &*ghost : nullptr, animation, output);
-  std::cout << "wrote " << frames << " frames (" << size.width << "x" << size.height << ") to "
-            << out << "\n";
+  const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation);
+  const std::size_t frames = render::render_animation(robot, main, ghost ? &*ghost : nullptr,
+                                                      target.animation, target.output);
+  std::cout << "wrote " << frames << " frames (" << target.animation.width << "x"
+            << target.animation.height << ") to " << target.out << "\n";
   return 0;
 }
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
@@ -60,9 +59,7 @@ std::string stage_times_text(const report::ReportOutcome& r) {
   return out;
 }
 
-}  // namespace
-
-int run_report(const std::vector<std::string>& args) {
+po::options_description report_options(const ImageSizeLimits& limits) {
   const report::ReportOptions defaults;
   po::options_description options("options");
   options.add_options()(
@@ -81,16 +78,14 @@ int run_report(const std::vector<std::string>& args) {
       "print nothing but errors (the FAILED lines and a failure to write the report)")(
       "verbose", po::bool_switch(),
       "after the run, print the wall seconds of each stage, per scenario and summed");
-  const ImageSizeLimits limits{report::kMinImageSize, report::kMaxImageSize};
   add_image_size_options(options, {defaults.width, defaults.height}, limits, "frame");
   add_robot_option(options);
-  po::variables_map vm;
-  if (!parse_options("report",
-                     "[--scenario NAME|FILE ...] [--robot FILE] [--out DIR] "
-                     "[--baseline DIR] [--width W --height H --fps F] [--quiet | --verbose]",
-                     options, args, vm))
-    return 0;
+  return options;
+}
 
+// The report's inputs from the options, each checked.
+report::ReportOptions report_options_from(const po::variables_map& vm,
+                                          const ImageSizeLimits& limits) {
   report::ReportOptions o;
   if (vm.count("scenario")) o.scenarios = vm["scenario"].as<std::vector<std::string>>();
   for (const std::string& n : o.scenarios) check_scenario_option(n);
@@ -104,33 +99,41 @@ int run_report(const std::vector<std::string>& args) {
   if (!(o.fps > 0 && o.fps <= report::kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(report::kMaxFps) +
                      ", got " + format_number(o.fps));
+  return o;
+}
+
+// The report, Ctrl-C and SIGTERM cancelling it while it is made.
+report::ReportOutcome write_interruptible(report::ReportOptions o) {
+  const Interrupt interrupt;
+  o.cancel = interrupt.flag();
+  return report::write_report(o);
+}
+
+// The FAILED lines, the verdict line (unless quiet) and the stage times (verbose).
+int print_report(const report::ReportOutcome& r, bool quiet, bool verbose) {
+  for (const std::string& f : r.failures) std::cerr << "FAILED " << f << "\n";
+  if (!quiet)
+    std::cout << "report: " << (r.checks.failed ? "FAIL" : "PASS") << ", "
+              << report::counts_text(r.checks) << ": " << r.index << "\n";
+  if (verbose) std::cout << stage_times_text(r);
+  return r.exit_status;
+}
+
+}  // namespace
+
+int run_report(const std::vector<std::string>& args) {
+  const ImageSizeLimits limits{report::kMinImageSize, report::kMaxImageSize};
+  po::variables_map vm;
+  if (!parse_options("report",
+                     "[--scenario NAME|FILE ...] [--robot FILE] [--out DIR] "
+                     "[--baseline DIR] [--width W --height H --fps F] [--quiet | --verbose]",
+                     report_options(limits), args, vm))
+    return 0;
+  report::ReportOptions o = report_options_from(vm, limits);
   const bool quiet = vm["quiet"].as<bool>(), verbose = vm["verbose"].as<bool>();
   if (quiet && verbose) throw InputError("--quiet and --verbose: one or the other, not both");
   o.progress = !quiet && isatty(STDERR_FILENO);
-  auto interrupt = std::make_unique<Interrupt>();
-  o.cancel = interrupt->flag();
-  const auto restore = [&] { interrupt.reset(); };
-  try {
-    const report::ReportOutcome r = report::write_report(o);
-    restore();
-    for (const std::string& f : r.failures) std::cerr << "FAILED " << f << "\n";
-    if (!quiet)
-      std::cout << "report: " << (r.checks.failed ? "FAIL" : "PASS") << ", "
-                << report::counts_text(r.checks) << ": " << r.index << "\n";
-    if (verbose) std::cout << stage_times_text(r);
-    return r.exit_status;
-  } catch (const InputError&) {
-    restore();
-    throw;
-  } catch (const report::Cancelled&) {
-    restore();
-    std::cerr << "biped9: report: interrupted; nothing written\n";
-    return 130;
-  } catch (const std::exception& e) {
-    restore();
-    std::cerr << "biped9: report: " << e.what() << "; nothing written\n";
-    return 3;
-  }
+  return guarded("report", [&] { return print_report(write_interruptible(o), quiet, verbose); });
 }
 
 }  // namespace biped9::cli

@@ -12,7 +12,9 @@
 
 namespace biped9::cli {
 
-int run_simulate(const std::vector<std::string>& args) {
+namespace {
+
+po::options_description simulate_options() {
   po::options_description options("options");
   options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
                         (sim::builtin_names() + ", or a scenario file (JSON, see README)").c_str())(
@@ -28,12 +30,11 @@ int run_simulate(const std::vector<std::string>& args) {
           .c_str())("csv", po::value<std::string>()->value_name("FILE"),
                     "CSV output (default: stdout)");
   add_robot_option(options);
-  po::variables_map vm;
-  if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;
+  return options;
+}
 
-  check_scenario_option(vm["scenario"].as<std::string>());
-  sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
-  const model::Robot robot = robot_from(vm);
+// --duration, --output-dt, --q0 and --qd0 applied to the scenario, each checked.
+void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::Scenario& s) {
   if (vm.count("duration")) {
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
@@ -52,23 +53,24 @@ int run_simulate(const std::vector<std::string>& args) {
       throw InputError(std::string("--") + opt + ": applies to the flight scenario only");
     (opt[1] == '0' ? s.q0 : s.qd0) = parse_vector(opt, vm[opt].as<std::string>(), model::kNq);
   }
-  if (isatty(STDERR_FILENO))
-    s.settings.progress = [](double t, double t_end) {
-      std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
-    };
+}
 
-  const sim::ScenarioRun run = sim::run_scenario(s, robot);
-  if (s.settings.progress) std::fprintf(stderr, "\r%40s\r", "");
+// The run's CSV (to --csv or stdout) and its transition log (stderr).
+void write_run(const po::variables_map& vm, const sim::ScenarioRun& run) {
   if (vm.count("csv"))
     sim::write_csv(run, vm["csv"].as<std::string>());
   else
     std::cout << sim::csv_text(run);
   std::cerr << sim::transition_log(run.sim);
+}
+
+// 1 for a run that stopped early or that completed but fails a physics check (one line each on
+// stderr), else 0.
+int run_status(const sim::Scenario& s, const sim::ScenarioRun& run, const model::Robot& robot) {
   if (!run.sim.failure.empty()) {
     std::cerr << "biped9: simulate: " << s.name << ": " << run.sim.failure << "\n";
     return 1;
   }
-  // A run that completed but fails a physics check is no success either.
   int failed = 0;
   for (const sim::Check& c : sim::physics_checks(run, robot))
     if (!c.pass()) {
@@ -77,6 +79,26 @@ int run_simulate(const std::vector<std::string>& args) {
       ++failed;
     }
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int run_simulate(const std::vector<std::string>& args) {
+  po::variables_map vm;
+  if (!parse_options("simulate", "--scenario NAME|FILE [options]", simulate_options(), args, vm))
+    return 0;
+  check_scenario_option(vm["scenario"].as<std::string>());
+  sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
+  const model::Robot robot = robot_from(vm);
+  apply_options(vm, robot, s);
+  if (isatty(STDERR_FILENO))
+    s.settings.progress = [](double t, double t_end) {
+      std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
+    };
+  const sim::ScenarioRun run = sim::run_scenario(s, robot);
+  if (s.settings.progress) std::fprintf(stderr, "\r%40s\r", "");
+  write_run(vm, run);
+  return run_status(s, run, robot);
 }
 
 }  // namespace biped9::cli
