@@ -12,16 +12,45 @@ list(REMOVE_AT BIPED9_GL_OTHER_BACKENDS 0)
 
 # The test cases of TARGET, once as they are (the default backend), and those that match the
 # gtest filter (default: all) once more per other built-in OpenGL backend, with BIPED9_GL set
-# and the backend's name as suffix (".egl").
+# and the backend's name as suffix (".egl"). The suites listed third (optional) share one run of
+# their fixture (SetUpTestSuite): each is one test named after it, under the same backends.
 function(biped9_discover_tests_per_backend target)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
   set(filter "*")
   if(ARGC GREATER 1)
     set(filter ${ARGV1})
   endif()
+  set(suites "")
+  if(ARGC GREATER 2)
+    set(suites ${ARGV2})
+  endif()
+  # The filter's patterns as regular expressions, to match the suites' tests against.
+  string(REPLACE ":" ";" patterns "${filter}")
+  list(TRANSFORM patterns REPLACE "\\." "\\\\.")
+  list(TRANSFORM patterns REPLACE "\\*" ".*")
+  list(TRANSFORM patterns REPLACE "\\?" ".")
+  set(excluded "")
+  foreach(suite IN LISTS suites)
+    string(APPEND excluded "${suite}.*:")
+    add_test(NAME ${suite} COMMAND ${target} --gtest_filter=${suite}.*)
+    set(in_filter FALSE)
+    foreach(pattern IN LISTS patterns)
+      if("${suite}.test" MATCHES "^${pattern}$")
+        set(in_filter TRUE)
+      endif()
+    endforeach()
+    if(NOT in_filter)
+      continue()
+    endif()
+    foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
+      add_test(NAME ${suite}.${backend} COMMAND ${target} --gtest_filter=${suite}.*)
+      set_tests_properties(${suite}.${backend} PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
+    endforeach()
+  endforeach()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_FILTER "*-${excluded}")
   foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_SUFFIX .${backend}
-                         TEST_FILTER ${filter} PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
+                         TEST_FILTER "${filter}-${excluded}"
+                         PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
   endforeach()
 endfunction()
 add_subdirectory(model)

@@ -24,11 +24,15 @@ add_dependencies(biped9_cli_tests biped9)
 # The commands that draw (render, plot, report) under each OpenGL backend. Sanitized builds run
 # only render and plot again (the backends' own code); the reports under the second backend,
 # which repeat the same code with the same pixels, run in release builds.
+# The suites whose tests read one report, written once for the suite, run as one test each.
+set(shared_report_suites CmdReportFailingCheck CmdReportStoppedRuns)
 if(BIPED9_SANITIZE)
-  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:ReproducibleRender*")
+  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:ReproducibleRender*"
+                                    "${shared_report_suites}")
   set(report_backends "")
 else()
-  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
+  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*"
+                                    "${shared_report_suites}")
   set(report_backends ${BIPED9_GL_OTHER_BACKENDS})
 endif()
 

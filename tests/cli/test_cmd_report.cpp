@@ -36,19 +36,61 @@ std::vector<std::string> listing(const fs::path& dir) {
   return out;
 }
 
-TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
+// A report written once for the tests of a suite (ctest runs such a suite as one test,
+// tests/cli/CMakeLists.txt): the command's result and what it wrote under dir/r.
+struct SharedReport {
   test::TempDir dir;
-  // Two steps of the walk on ice: the planned forces leave the friction cone.
-  const std::string scenario =
-      dir.file("icy.json", R"({"kind": "walk", "name": "icy-walk", "steps": 2, "mu": 0.05})");
-  const fs::path out = dir.path() / "r";
-  const auto r = run_command(kExe + " report --scenario " + scenario + " torso --out " +
-                             out.string() + kSmall);
-  ASSERT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("FAILED icy-walk: friction cone"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("report: FAIL"), std::string::npos) << r.out;
+  fs::path out = dir.path() / "r";
+  test::CommandResult result;
+  nlohmann::json summary;
+  std::string html;  // index.html
+  std::vector<test::JUnitCase> junit;
 
-  const nlohmann::json summary = test::read_summary(out);
+  // `scenarios` maps each scenario file's name in dir to its text; `extra` follows them on the
+  // command line.
+  SharedReport(const std::vector<std::pair<std::string, std::string>>& scenarios,
+               const std::string& extra) {
+    std::string args;
+    for (const auto& [name, text] : scenarios) {
+      args += ' ';  // appended, not " " + …: GCC 12 misreads that as -Wrestrict
+      args += dir.file(name, text);
+    }
+    result =
+        run_command(kExe + " report --scenario" + args + extra + " --out " + out.string() + kSmall);
+    if (!fs::is_regular_file(out / "summary.json")) return;
+    summary = test::read_summary(out);
+    html = slurp(out / "index.html");
+    junit = test::read_junit(out);
+  }
+};
+
+// Two steps of the walk on ice (the planned forces leave the friction cone) beside the torso.
+class CmdReportFailingCheck : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(report_->summary.is_object()) << report_->result.err; }
+  static void SetUpTestSuite() {
+    report_ = new SharedReport(
+        {{"icy.json", R"({"kind": "walk", "name": "icy-walk", "steps": 2, "mu": 0.05})"}},
+        " torso");
+  }
+  static void TearDownTestSuite() {
+    delete report_;
+    report_ = nullptr;
+  }
+  static constexpr const char* kCheck = "friction cone |fx| - mu fy, worst";
+  static SharedReport* report_;
+};
+SharedReport* CmdReportFailingCheck::report_ = nullptr;
+
+TEST_F(CmdReportFailingCheck, ExitsWith1NamingTheFailedCheck) {
+  const test::CommandResult& r = report_->result;
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(std::string("FAILED icy-walk: ") + kCheck), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("report: FAIL"), std::string::npos) << r.out;
+}
+
+TEST_F(CmdReportFailingCheck, SummaryFailsTheScenarioAndItsCheckAlone) {
+  const nlohmann::json& summary = report_->summary;
   EXPECT_EQ(summary["verdict"], "fail");
   const auto& walk = summary["scenarios"][0];
   EXPECT_EQ(walk["name"], "icy-walk");
@@ -57,97 +99,136 @@ TEST(CmdReport, AFailingCheckGivesExit1AndAWholeReport) {
   std::string failed;
   for (const auto& c : walk["results"])
     if (c["verdict"] == "fail") failed += c["name"].get<std::string>() + ";";
-  EXPECT_NE(failed.find("friction cone |fx| - mu fy, worst"), std::string::npos) << failed;
+  EXPECT_NE(failed.find(kCheck), std::string::npos) << failed;
   EXPECT_GE(summary["checks"]["failed"].get<int>(), 1);
+}
 
+// Every failure of summary.json a <failure> of junit.xml, the friction cone's with its force.
+TEST_F(CmdReportFailingCheck, JUnitHasEachFailureWithItsMeasure) {
   bool in_junit = false;
   std::size_t junit_failures = 0;
-  for (const test::JUnitCase& k : test::read_junit(out)) {
+  for (const test::JUnitCase& k : report_->junit) {
     if (k.verdict != "fail") continue;
     ++junit_failures;
     EXPECT_EQ(k.suite, "icy-walk");
-    if (k.name == "friction cone |fx| - mu fy, worst") {
+    if (k.name == kCheck) {
       in_junit = true;
       EXPECT_NE(k.message.find(" N > "), std::string::npos) << k.message;
     }
   }
   EXPECT_TRUE(in_junit);
-  EXPECT_EQ(junit_failures, summary["checks"]["failed"].get<std::size_t>());
+  EXPECT_EQ(junit_failures, report_->summary["checks"]["failed"].get<std::size_t>());
+}
 
-  // summary.md: FAIL, the same counts and failed checks as summary.json; the check's name has
-  // pipes, escaped so that the row keeps its five cells.
-  test::expect_markdown_agrees_with_summary(out);
-  const std::string md = slurp(out / "summary.md");
+// summary.md: FAIL, the same counts and failed checks as summary.json; the check's name has
+// pipes, escaped so that the row keeps its five cells.
+TEST_F(CmdReportFailingCheck, SummaryMarkdownAgreesAndEscapesTheCheckName) {
+  test::expect_markdown_agrees_with_summary(report_->out);
+  const std::string md = slurp(report_->out / "summary.md");
   EXPECT_EQ(md.rfind("## biped9 report: FAIL — ", 0), 0u) << md;
   EXPECT_NE(
       md.find("| [icy-walk](index.html#s-icy-walk) | friction cone \\|fx\\| - mu fy, worst |"),
       std::string::npos)
       << md;
+}
 
-  // The page: FAIL at the top, the failure listed before any scenario section.
-  const std::string html = slurp(out / "index.html");
+// The page: FAIL at the top, the failure listed before any scenario section.
+TEST_F(CmdReportFailingCheck, PageListsTheFailureBeforeTheScenarios) {
+  const std::string& html = report_->html;
   const std::size_t verdict = html.find("FAIL · "), failures = html.find("id=\"failures\"");
-  const std::size_t listed = html.find("friction cone |fx| - mu fy, worst", failures);
   ASSERT_NE(verdict, std::string::npos);
   ASSERT_NE(failures, std::string::npos);
   EXPECT_LT(verdict, failures);
-  EXPECT_LT(listed, html.find("class=\"scenario\""));
+  EXPECT_LT(html.find(kCheck, failures), html.find("class=\"scenario\""));
+}
 
-  // A whole report, nothing left beside it.
+// A whole report, nothing left beside it.
+TEST_F(CmdReportFailingCheck, IsWholeWithNothingBesideIt) {
   for (const char* f : {"index.html", "summary.json", "junit.xml", "summary.md",
                         "data/icy-walk.csv.gz", "data/icy-walk_box2d.csv.gz", "data/torso.csv.gz",
                         "frames/icy-walk/frame_00000.webp", "frames/torso/frame_00000.webp"})
-    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
-  EXPECT_EQ(listing(dir.path()), (std::vector<std::string>{"icy.json", "r"}));
+    EXPECT_TRUE(fs::is_regular_file(report_->out / f)) << f;
+  EXPECT_EQ(listing(report_->dir.path()), (std::vector<std::string>{"icy.json", "r"}));
 }
 
 // Runs that stop early through their scenario files alone: a step in a seventh of its time (the
-// controller saturates), a flight whose RK4 steps of 0.2 s blow up (its velocities pass 1e6 at
-// the first step). Each is marked failed with its cause and time in index.html, summary.json and
-// junit.xml; the healthy torso beside them keeps its section, frames and passing checks; the
-// report is whole.
-TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
-  test::TempDir dir;
-  const std::string rushed =
-      dir.file("rushed.json", R"({"kind": "step", "name": "rushed-step", "step_time": 0.1})");
-  // Saturates before its first 1 ms sample: nothing for Box2D to compare, still a failed run.
-  const std::string stalled =
-      dir.file("stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})");
-  const std::string wild = dir.file("wild.json", R"({"kind": "flight", "name": "wild-flight",
-      "qd0": [10, 98, 6, 20, -20, 10, -20, 10, 6], "integrator": {"method": "rk4", "dt": 0.2}})");
-  const fs::path out = dir.path() / "r";
-  const auto r = run_command(kExe + " report --scenario " + rushed + " " + stalled + " " + wild +
-                             " torso --out " + out.string() + kSmall);
-  ASSERT_EQ(r.status, 1) << r.err;
+// controller saturates), one that saturates before its first 1 ms sample (nothing for Box2D to
+// compare, still a failed run), a flight whose RK4 steps of 0.2 s blow up (its velocities pass
+// 1e6 at the first step); the healthy torso beside them.
+class CmdReportStoppedRuns : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(report_->summary.is_object()) << report_->result.err; }
+  static void SetUpTestSuite() {
+    report_ = new SharedReport(
+        {{"rushed.json", R"({"kind": "step", "name": "rushed-step", "step_time": 0.1})"},
+         {"stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})"},
+         {"wild.json", R"({"kind": "flight", "name": "wild-flight",
+            "qd0": [10, 98, 6, 20, -20, 10, -20, 10, 6],
+            "integrator": {"method": "rk4", "dt": 0.2}})"}},
+        " torso");
+  }
+  static void TearDownTestSuite() {
+    delete report_;
+    report_ = nullptr;
+  }
+  // The stopped runs' entries in summary.json.
+  static std::vector<nlohmann::json> stopped() {
+    std::vector<nlohmann::json> out;
+    for (const auto& s : report_->summary["scenarios"])
+      if (s["name"] != "torso") out.push_back(s);
+    return out;
+  }
+  static SharedReport* report_;
+};
+SharedReport* CmdReportStoppedRuns::report_ = nullptr;
 
-  // Each cause, and the number in it: the torque limit (N·m) or the state limit.
+TEST_F(CmdReportStoppedRuns, ExitWith1AndAFailedReport) {
+  ASSERT_EQ(report_->result.status, 1) << report_->result.err;
+  EXPECT_EQ(report_->summary["verdict"], "fail");
+  const std::vector<nlohmann::json> runs = stopped();
+  ASSERT_EQ(runs.size(), 3u);
+  for (const auto& s : runs) EXPECT_EQ(s["verdict"], "fail") << s["name"];
+}
+
+// Each cause, and the number in it: the torque limit (N·m) or the state limit.
+TEST_F(CmdReportStoppedRuns, EachCauseNamesItsLimit) {
   const std::map<std::string, std::pair<std::string, double>> causes = {
       {"rushed-step", {"the controller saturated (|tau| > ", 5000.0}},
       {"stalled-step", {"the controller saturated (|tau| > ", 5000.0}},
       {"wild-flight", {"the state diverged (a coordinate or velocity beyond ", 1e6}}};
-  const nlohmann::json summary = test::read_summary(out);
-  EXPECT_EQ(summary["verdict"], "fail");
-  const std::string html = test::unescape_markup(slurp(out / "index.html"));
-  const std::vector<test::JUnitCase> junit = test::read_junit(out);
-  for (const auto& s : summary["scenarios"]) {
+  for (const auto& s : stopped()) {
     const std::string name = s["name"], failure = s["failure"];
-    if (name == "torso") continue;
     SCOPED_TRACE(name);
-    EXPECT_EQ(s["verdict"], "fail");
     const auto& [cause, limit] = causes.at(name);
     EXPECT_EQ(failure.rfind(cause, 0), 0u) << failure;
     EXPECT_EQ(test::number_after(failure, cause), limit) << failure;
-    // The time of the stop is where the run ends, before its planned end: the wild flight's
-    // first RK4 step (0.2 s), the stalled step's first millisecond.
+  }
+}
+
+// The time of the stop is where the run ends, before its planned end: the wild flight's first
+// RK4 step (0.2 s), the stalled step's first millisecond.
+TEST_F(CmdReportStoppedRuns, EachEndsAtTheTimeOfItsStop) {
+  for (const auto& s : stopped()) {
+    const std::string name = s["name"], failure = s["failure"];
+    SCOPED_TRACE(name);
     const double t_stop = test::number_after(failure, " at t = ");
     EXPECT_NEAR(s["duration"].get<double>(), t_stop, 5e-7);
     if (name == "wild-flight") {
       EXPECT_NEAR(t_stop, 0.2, 5e-7);
     }
     EXPECT_LT(t_stop, name == "wild-flight" ? 1.0 : name == "stalled-step" ? 1e-3 : 0.1);
-    EXPECT_NE(r.err.find("FAILED " + name + ": run completed: 0 < 1 (" + failure + ")"),
-              std::string::npos)
-        << r.err;
+  }
+}
+
+// "run completed" fails with the cause as its detail, on stderr, in summary.json and junit.xml.
+TEST_F(CmdReportStoppedRuns, RunCompletedFailsWithTheCauseEverywhere) {
+  for (const auto& s : stopped()) {
+    const std::string name = s["name"], failure = s["failure"];
+    SCOPED_TRACE(name);
+    EXPECT_NE(
+        report_->result.err.find("FAILED " + name + ": run completed: 0 < 1 (" + failure + ")"),
+        std::string::npos)
+        << report_->result.err;
     bool checked = false;
     for (const auto& c : s["results"])
       if (c["name"] == "run completed") {
@@ -156,12 +237,22 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
         EXPECT_EQ(c["detail"], failure);
       }
     EXPECT_TRUE(checked);
+    const std::vector<test::JUnitCase>& junit = report_->junit;
     const auto in_junit = std::find_if(junit.begin(), junit.end(), [&](const test::JUnitCase& k) {
       return k.suite == name && k.name == "run completed";
     });
     ASSERT_NE(in_junit, junit.end());
     EXPECT_EQ(in_junit->verdict, "fail");
     EXPECT_NE(in_junit->message.find(failure), std::string::npos) << in_junit->message;
+  }
+}
+
+// Each scenario's section of the page says that its simulation stopped early, and why.
+TEST_F(CmdReportStoppedRuns, PageNotesEachStopInItsSection) {
+  const std::string html = test::unescape_markup(report_->html);
+  for (const auto& s : stopped()) {
+    const std::string name = s["name"], failure = s["failure"];
+    SCOPED_TRACE(name);
     const std::size_t section = html.find("<section class=\"scenario\" id=\"s-" + name + "\"");
     ASSERT_NE(section, std::string::npos);
     const std::size_t note =
@@ -169,25 +260,30 @@ TEST(CmdReport, RunsThatStopEarlyFailWithCauseAndTimeAndTheRestIsWhole) {
     EXPECT_GT(note, section);
     EXPECT_LT(note, html.find("<section", section + 1));
   }
+}
 
-  // The torso: its section, every check passing, all its frames.
-  const auto& torso = summary["scenarios"][3];
+// The torso beside them: its section, every check passing, all its frames.
+TEST_F(CmdReportStoppedRuns, TheTorsoBesideThemPassesWithAllItsFrames) {
+  const auto& torso = report_->summary["scenarios"][3];
   ASSERT_EQ(torso["name"], "torso");
   EXPECT_EQ(torso["verdict"], "pass");
   EXPECT_EQ(torso["failure"], "");
   EXPECT_EQ(torso["checks"]["failed"], 0);
   EXPECT_GE(torso["checks"]["passed"].get<int>(), 3);
-  EXPECT_NE(html.find("<section class=\"scenario\" id=\"s-torso\""), std::string::npos);
+  EXPECT_NE(report_->html.find("<section class=\"scenario\" id=\"s-torso\""), std::string::npos);
   EXPECT_EQ(torso["files"]["frames"]["frames"], 21);  // 0, 0.25, …, 5 s
   for (int k = 0; k < 21; ++k) {
     char frame[32];
     std::snprintf(frame, sizeof frame, "frames/torso/frame_%05d.webp", k);
-    EXPECT_EQ(slurp(out / frame).substr(8, 4), "WEBP") << frame;
+    EXPECT_EQ(slurp(report_->out / frame).substr(8, 4), "WEBP") << frame;
   }
-  // Whole: every link of the page resolves, nothing left beside the report.
-  for (const std::string& link : test::page_links(out))
-    EXPECT_TRUE(link.rfind("#", 0) == 0 || fs::is_regular_file(out / link)) << link;
-  EXPECT_EQ(listing(dir.path()),
+}
+
+// Whole: every link of the page resolves, nothing left beside the report.
+TEST_F(CmdReportStoppedRuns, IsWholeWithNothingBesideIt) {
+  for (const std::string& link : test::page_links(report_->out))
+    EXPECT_TRUE(link.rfind("#", 0) == 0 || fs::is_regular_file(report_->out / link)) << link;
+  EXPECT_EQ(listing(report_->dir.path()),
             (std::vector<std::string>{"r", "rushed.json", "stalled.json", "wild.json"}));
 }
 
