@@ -7,6 +7,7 @@
 #include "scenario_runs.hpp"
 #include "sim/checks.hpp"
 #include "sim/run.hpp"
+#include "support/number_after.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -61,14 +62,17 @@ TEST(Simulator, AnEventFarFromItsPlanFailsTheRun) {
   Scenario s = find_scenario("jump");
   s.jump.takeoff_speed = 4.0;
   const ScenarioRun run = run_scenario(s, table2());
-  EXPECT_EQ(run.sim.failure.rfind("lift-off of foot 1 (normal force reached zero), lift-off of "
-                                  "foot 2 (normal force reached zero) 0.02",
-                                  0),
-            0u)
-      << run.sim.failure;
-  EXPECT_NE(run.sim.failure.find("into phase double, far from its plan (0.35 s, at least 0.175 s)"),
-            std::string::npos)
-      << run.sim.failure;
+  const std::string& failure = run.sim.failure;
+  const std::string events =
+      "lift-off of foot 1 (normal force reached zero), lift-off of foot 2 (normal force reached "
+      "zero) ";
+  EXPECT_EQ(failure.rfind(events, 0), 0u) << failure;
+  // The event's time into the push, its planned length, and the window about it (phase_window:
+  // half the phase).
+  EXPECT_NEAR(test::number_after(failure, events), 0.026, 0.001) << failure;
+  EXPECT_NE(failure.find("into phase double, far from its plan ("), std::string::npos) << failure;
+  EXPECT_EQ(test::number_after(failure, "far from its plan ("), 0.35) << failure;
+  EXPECT_EQ(test::number_after(failure, ", at least "), 0.175) << failure;
   EXPECT_LT(run.sim.end_time, 0.63);
   const std::vector<Check> checks = physics_checks(run, table2());
   EXPECT_FALSE(checks.front().pass());  // run completed
