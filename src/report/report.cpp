@@ -385,14 +385,10 @@ std::string report_date() {
   return text;
 }
 
-ReportOutcome write_report(const ReportOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const Plan plan = validate(options);
-  ReportDir dir(options.out);
-  const fs::path& root = dir.temp();
-  for (const char* sub : {"data", "frames", "animations", "plots"})
-    fs::create_directory(root / sub);
+namespace {
 
+// What the pages say of the run besides the scenarios: the build, the date, the robot, the sizes.
+ReportData report_header(const Plan& plan, const ReportOptions& options) {
   ReportData data;
   data.version = kVersion;
   data.commit = kGitCommit;
@@ -402,23 +398,21 @@ ReportOutcome write_report(const ReportOptions& options) {
   data.width = options.width;
   data.height = options.height;
   data.fps = options.fps;
-  std::vector<StageTimes> times;
-  data.scenarios = run_jobs(plan, options, root, times);
-  double baseline_seconds = 0, outputs_seconds = 0;
-  if (plan.baseline)
-    data.baseline = timed(baseline_seconds, [&] {
-      return compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
-    });
-  if (options.cancel && options.cancel->load()) throw Cancelled();
+  return data;
+}
 
-  timed(outputs_seconds, [&] {
-    write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
-    write_text(root / "junit.xml", junit_xml(data));
-    write_text(root / "summary.md", summary_markdown(data));
-    write_text(root / "index.html", index_html(data));
-    dir.commit();
-  });
+// summary.json, junit.xml, summary.md and index.html, then the folder renamed into place.
+void write_pages(const ReportData& data, ReportDir& dir) {
+  const fs::path& root = dir.temp();
+  write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
+  write_text(root / "junit.xml", junit_xml(data));
+  write_text(root / "summary.md", summary_markdown(data));
+  write_text(root / "index.html", index_html(data));
+  dir.commit();
+}
 
+// The exit status, the counts and a line per failed check.
+ReportOutcome outcome_of(const ReportData& data, const ReportDir& dir) {
   const CheckCounts counts = count_checks(data.scenarios);
   ReportOutcome out;
   out.exit_status = counts.failed ? 1 : 0;
@@ -428,6 +422,31 @@ ReportOutcome write_report(const ReportOptions& options) {
     for (const ReportCheck& c : s.checks)
       if (!c.pass())
         out.failures.push_back(s.name + ": " + c.check.name + ": " + failure_message(c));
+  return out;
+}
+
+}  // namespace
+
+ReportOutcome write_report(const ReportOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Plan plan = validate(options);
+  ReportDir dir(options.out);
+  const fs::path& root = dir.temp();
+  for (const char* sub : {"data", "frames", "animations", "plots"})
+    fs::create_directory(root / sub);
+
+  ReportData data = report_header(plan, options);
+  std::vector<StageTimes> times;
+  data.scenarios = run_jobs(plan, options, root, times);
+  double baseline_seconds = 0, outputs_seconds = 0;
+  if (plan.baseline)
+    data.baseline = timed(baseline_seconds, [&] {
+      return compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
+    });
+  if (options.cancel && options.cancel->load()) throw Cancelled();
+  timed(outputs_seconds, [&] { write_pages(data, dir); });
+
+  ReportOutcome out = outcome_of(data, dir);
   out.times = std::move(times);
   out.baseline_seconds = baseline_seconds;
   out.outputs_seconds = outputs_seconds;
