@@ -195,12 +195,17 @@ int pixel_ceil(float v, int limit) {
   return static_cast<int>(std::ceil(std::clamp(v, 0.0f, float(limit))));
 }
 
-}  // namespace
+// Which tiles of a columns × rows grid the triangles may touch: each one's bounding box, a pixel
+// wider for the antialiased edge, cut to its batch's clip.
+struct TileMarks {
+  int columns, rows;
+  std::vector<std::uint8_t> marked;  // row by row
+  bool at(int tx, int ty) const { return marked[static_cast<std::size_t>(ty) * columns + tx]; }
+};
 
-std::vector<PixelRect> touched_regions(const Painter& painter, int width, int height) {
-  const int columns = (width + kTileSize - 1) / kTileSize;
-  const int rows = (height + kTileSize - 1) / kTileSize;
-  std::vector<std::uint8_t> marked(static_cast<std::size_t>(columns) * rows, 0);
+TileMarks touched_tiles(const Painter& painter, int width, int height) {
+  TileMarks t{(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize, {}};
+  t.marked.assign(static_cast<std::size_t>(t.columns) * t.rows, 0);
   const std::vector<Vertex>& v = painter.vertices();
   for (const Batch& batch : painter.batches())
     for (std::size_t i = batch.first; i + 3 <= batch.first + batch.count; i += 3) {
@@ -220,17 +225,22 @@ std::vector<PixelRect> touched_regions(const Painter& painter, int width, int he
       if (x1 <= x0 || y1 <= y0) continue;
       for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty)
         for (int tx = x0 / kTileSize; tx <= (x1 - 1) / kTileSize; ++tx)
-          marked[static_cast<std::size_t>(ty) * columns + tx] = 1;
+          t.marked[static_cast<std::size_t>(ty) * t.columns + tx] = 1;
     }
+  return t;
+}
 
-  std::vector<PixelRect> out;     // in tiles until the end
+// The marked tiles as rectangles, in tiles: each row's runs, a run joined to the rectangle
+// above it when that has the same columns.
+std::vector<PixelRect> tile_rectangles(const TileMarks& t) {
+  std::vector<PixelRect> out;
   std::vector<std::size_t> open;  // rectangles that reach the previous row
-  for (int ty = 0; ty < rows; ++ty) {
+  for (int ty = 0; ty < t.rows; ++ty) {
     std::vector<std::size_t> next;
-    for (int tx = 0; tx < columns; ++tx) {
-      if (!marked[static_cast<std::size_t>(ty) * columns + tx]) continue;
+    for (int tx = 0; tx < t.columns; ++tx) {
+      if (!t.at(tx, ty)) continue;
       int end = tx;
-      while (end < columns && marked[static_cast<std::size_t>(ty) * columns + end]) ++end;
+      while (end < t.columns && t.at(end, ty)) ++end;
       const auto same = std::find_if(open.begin(), open.end(), [&](std::size_t k) {
         return out[k].x0 == tx && out[k].x1 == end;
       });
@@ -245,6 +255,13 @@ std::vector<PixelRect> touched_regions(const Painter& painter, int width, int he
     }
     open = std::move(next);
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<PixelRect> touched_regions(const Painter& painter, int width, int height) {
+  std::vector<PixelRect> out = tile_rectangles(touched_tiles(painter, width, height));
   for (PixelRect& r : out)
     r = {r.x0 * kTileSize, r.y0 * kTileSize, std::min(width, r.x1 * kTileSize),
          std::min(height, r.y1 * kTileSize)};
