@@ -98,6 +98,49 @@ std::string number_text(double x) {
   return nlohmann::json(x).dump();
 }
 
+// {"values": [x, …]}: the grid as given, each a finite number.
+void read_values(const JsonFields& spec, const nlohmann::json& a, VariedField& v) {
+  if (!a.is_array() || a.empty() || a.size() > kMaxValues)
+    spec.fail("values", "must be an array of 1 to " + std::to_string(kMaxValues) + " numbers");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_number() || !std::isfinite(a[i].get<double>()))
+      spec.fail("values[" + std::to_string(i) + "]", "must be a finite number");
+    v.grid.push_back(a[i].get<double>());
+  }
+  v.draw = Draw::values;
+}
+
+// {"linspace": [a, b, n]}: n points from a to b, both ends exact (one point: a).
+void read_linspace(const JsonFields& spec, VariedField& v) {
+  const Eigen::VectorXd x = spec.vector("linspace", 3);
+  if (!(x(2) >= 1 && x(2) <= double(kMaxValues) && x(2) == std::floor(x(2))))
+    spec.fail("linspace", "the count (third number) must be a whole number from 1 to " +
+                              std::to_string(kMaxValues) + " (got " + number_text(x(2)) + ")");
+  const auto n = std::size_t(x(2));
+  for (std::size_t k = 0; k < n; ++k)
+    v.grid.push_back(n == 1       ? x(0)
+                     : k + 1 == n ? x(1)
+                                  : x(0) + (x(1) - x(0)) * double(k) / double(n - 1));
+  v.draw = Draw::linspace;
+}
+
+// {"uniform" | "normal" | "scale": [a, b]}: a random draw's two parameters, checked.
+void read_draw(const JsonFields& spec, const std::string& kind, VariedField& v) {
+  const Eigen::VectorXd x = spec.vector(kind, 2);
+  v.a = x(0);
+  v.b = x(1);
+  if (kind == "uniform") {
+    if (v.a > v.b) spec.fail("uniform", "the lower bound must not exceed the upper one");
+    v.draw = Draw::uniform;
+  } else if (kind == "normal") {
+    if (v.b < 0) spec.fail("normal", "the standard deviation must not be negative");
+    v.draw = Draw::normal;
+  } else {
+    if (v.a > v.b) spec.fail("scale", "the lower factor must not exceed the upper one");
+    v.draw = Draw::scale;
+  }
+}
+
 VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json,
                          const std::string& path, double base) {
   const JsonFields spec = vary.child(path);
@@ -107,48 +150,14 @@ VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json
   v.path = path;
   v.base = base;
   const std::string kind = spec_json.begin().key();
-  if (kind == "values") {
-    const nlohmann::json& a = spec_json.at("values");
-    if (!a.is_array() || a.empty() || a.size() > kMaxValues)
-      spec.fail("values", "must be an array of 1 to " + std::to_string(kMaxValues) + " numbers");
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].is_number() || !std::isfinite(a[i].get<double>()))
-        spec.fail("values[" + std::to_string(i) + "]", "must be a finite number");
-      v.grid.push_back(a[i].get<double>());
-    }
-    v.draw = Draw::values;
-    return v;
-  }
-  const auto pair = [&](const char* key) {
-    const Eigen::VectorXd x = spec.vector(key, 2);
-    v.a = x(0);
-    v.b = x(1);
-  };
-  if (kind == "linspace") {
-    const Eigen::VectorXd x = spec.vector("linspace", 3);
-    if (!(x(2) >= 1 && x(2) <= double(kMaxValues) && x(2) == std::floor(x(2))))
-      spec.fail("linspace", "the count (third number) must be a whole number from 1 to " +
-                                std::to_string(kMaxValues) + " (got " + number_text(x(2)) + ")");
-    const auto n = std::size_t(x(2));
-    for (std::size_t k = 0; k < n; ++k)
-      v.grid.push_back(k + 1 == n && n > 1 ? x(1)
-                                           : x(0) + (x(1) - x(0)) * double(k) / double(n - 1));
-    v.draw = Draw::linspace;
-  } else if (kind == "uniform") {
-    pair("uniform");
-    if (v.a > v.b) spec.fail("uniform", "the lower bound must not exceed the upper one");
-    v.draw = Draw::uniform;
-  } else if (kind == "normal") {
-    pair("normal");
-    if (v.b < 0) spec.fail("normal", "the standard deviation must not be negative");
-    v.draw = Draw::normal;
-  } else if (kind == "scale") {
-    pair("scale");
-    if (v.a > v.b) spec.fail("scale", "the lower factor must not exceed the upper one");
-    v.draw = Draw::scale;
-  } else {
+  if (kind == "values")
+    read_values(spec, spec_json.at("values"), v);
+  else if (kind == "linspace")
+    read_linspace(spec, v);
+  else if (kind == "uniform" || kind == "normal" || kind == "scale")
+    read_draw(spec, kind, v);
+  else
     spec.fail(kind, "unknown key (give one of values, linspace, uniform, normal, scale)");
-  }
   return v;
 }
 

@@ -31,6 +31,15 @@ TEST(SweepSpec, GridVariantsRunThroughTheValuesLastFieldFastest) {
   }
 }
 
+// A linspace of one point is its start (n − 1 = 0 would divide by zero).
+TEST(SweepSpec, LinspaceOfOnePointIsItsStart) {
+  const Sweep s = sweep_of(R"({"name": "g", "scenario": "walk", "vary": {
+      "scenario.step_length": {"linspace": [0.35, 0.6, 1]}}})");
+  ASSERT_EQ(s.variants(), 1u);
+  EXPECT_EQ(make_variant(s, 0).values[0], 0.35);
+  EXPECT_EQ(make_variant(s, 0).scenario.at("step_length").get<double>(), 0.35);
+}
+
 TEST(SweepSpec, RandomDrawsDependOnlyOnSeedAndId) {
   const std::string text = R"({"name": "r", "scenario": "walk", "samples": 3, "seed": 42, "vary": {
       "robot.torso.mass": {"scale": [0.8, 1.2]}, "scenario.mu": {"values": [0.4, 0.8]}}})";
