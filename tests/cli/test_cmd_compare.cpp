@@ -178,8 +178,9 @@ TEST(CmdCompare, MissedThresholdExitsOneAndSaysWhy) {
                     m["threshold"].get<double>(), m["unit"].get<std::string>().c_str());
       expected += line;
     }
-  EXPECT_EQ(expected.rfind("FAILED compare flight: com_position_max: 0.00", 0), 0u) << expected;
-  EXPECT_NE(expected.find(" m > 0.001 m\n"), std::string::npos) << expected;
+  EXPECT_EQ(expected.rfind("FAILED compare flight: com_position_max: ", 0), 0u) << expected;
+  EXPECT_GT(j["metrics"]["com_position_max"]["value"].get<double>(), 1e-3);
+  EXPECT_EQ(j["metrics"]["com_position_max"]["threshold"].get<double>(), 1e-3);
   EXPECT_EQ(r.err, expected);
   EXPECT_EQ(j["metrics"]["com_position_max"]["verdict"], "fail");
   EXPECT_NE(j["metrics"]["com_position_max"]["note"].get<std::string>().find("symplectic Euler"),

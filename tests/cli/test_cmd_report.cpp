@@ -363,7 +363,8 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   EXPECT_EQ(rows[0][1], 0.0);
   EXPECT_EQ(rows[0][2], 0.0);
   EXPECT_GT(rows[0][3], 0.0);
-  EXPECT_EQ(lines[6].rfind("baseline comparison: 0.000", 0), 0u) << lines[6];
+  EXPECT_EQ(lines[6].rfind("baseline comparison: ", 0), 0u) << lines[6];
+  EXPECT_EQ(test::number_after(lines[6], "baseline comparison: "), 0.0) << lines[6];  // none
   EXPECT_EQ(lines[7].rfind("summary.json, junit.xml, summary.md, index.html and the rename: ", 0),
             0u)
       << lines[7];

@@ -20,6 +20,7 @@
 #include "model/terms.hpp"
 #include "ragdoll/ragdoll.hpp"
 #include "ragdoll/scenarios.hpp"
+#include "support/number_after.hpp"
 #include "support/random_state.hpp"
 
 namespace biped9::ragdoll {
@@ -237,7 +238,11 @@ TEST(Float32, RefusesAnInertiaLostInTheShiftToTheBodyOrigin) {
   EXPECT_EQ(bad->reason.rfind("1e-09 kg m^2 is below what the float32 ragdoll can represent (", 0),
             0u)
       << bad->reason;
-  EXPECT_NE(bad->reason.find("8.05e-06 kg m^2"), std::string::npos) << bad->reason;
+  // The limit, printed to 3 digits: 8.05e-6 kg m^2 of the closed form above.
+  const double shift = 1.5 * 0.15 * 0.15;
+  EXPECT_NEAR(test::number_after(bad->reason, "again: below "),
+              kMinInertiaShare * shift / (1 - kMinInertiaShare), 5e-9)
+      << bad->reason;
   EXPECT_TRUE(float32_unrepresentable(with_foot_inertia(8.0e-6)));
   EXPECT_FALSE(float32_unrepresentable(with_foot_inertia(8.1e-6)));
   EXPECT_THROW(Ragdoll(with_foot_inertia(1e-9), {}), std::invalid_argument);

@@ -6,6 +6,7 @@
 
 #include "report/identities.hpp"
 #include "sim/run.hpp"
+#include "support/number_after.hpp"
 
 namespace biped9::report {
 namespace {
@@ -50,7 +51,7 @@ TEST(Identities, ANaNStateFailsEveryIdentity) {
   for (const sim::Check& c : model_identity_checks(kRobot, samples, 3)) {
     EXPECT_FALSE(c.pass()) << c.name;
     EXPECT_TRUE(std::isnan(c.value)) << c.name;
-    EXPECT_NE(c.detail.find("t = 0.200 s"), std::string::npos) << c.detail;
+    EXPECT_EQ(test::number_after(c.detail, "t = "), 0.2) << c.detail;  // the NaN's sample
   }
 }
 
