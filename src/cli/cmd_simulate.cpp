@@ -8,9 +8,25 @@
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "sim/checks.hpp"
+#include "sim/gait_file.hpp"
 #include "sim/run.hpp"
 
 namespace biped9::cli {
+namespace {
+
+// --print-phases: the gait file that runs to the same bytes as S.
+int print_phases(const sim::Scenario& s, const model::Robot& robot, const po::variables_map& vm) {
+  if (vm.count("csv"))
+    throw InputError("--print-phases: prints the phases, not a CSV (drop --csv)");
+  if (!sim::kind_info(s.kind).gait())
+    throw InputError("--print-phases: applies to gait scenarios only (" +
+                     sim::kind_names(sim::Kinds::gaits) + "), not " + sim::kind_info(s.kind).name);
+  const std::string text = sim::gait_file_json(s, robot).dump(2) + "\n";
+  std::cout << text;
+  return 0;
+}
+
+}  // namespace
 
 int run_simulate(const std::vector<std::string>& args) {
   po::options_description options("options");
@@ -26,7 +42,12 @@ int run_simulate(const std::vector<std::string>& args) {
       ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
        " to 1 (default 0.001)")
           .c_str())("csv", po::value<std::string>()->value_name("FILE"),
-                    "CSV output (default: stdout)");
+                    "CSV output (default: stdout)")(
+      "print-phases", po::bool_switch(),
+      ("gaits (" + sim::kind_names(sim::Kinds::gaits) +
+       "): print the scenario as a gait file (kind gait: its phases, settings, ground and "
+       "pushes; JSON) to stdout instead of running it")
+          .c_str());
   add_robot_option(options);
   po::variables_map vm;
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", options, args, vm)) return 0;
@@ -52,6 +73,7 @@ int run_simulate(const std::vector<std::string>& args) {
       throw InputError(std::string("--") + opt + ": applies to the flight scenario only");
     (opt[1] == '0' ? s.q0 : s.qd0) = parse_vector(opt, vm[opt].as<std::string>(), model::kNq);
   }
+  if (vm["print-phases"].as<bool>()) return print_phases(s, robot, vm);
   if (isatty(STDERR_FILENO))
     s.settings.progress = [](double t, double t_end) {
       std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);

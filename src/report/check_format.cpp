@@ -2,13 +2,13 @@
 
 namespace biped9::report {
 const char* ReportCheck::verdict() const {
-  if (!applicable) return "n/a";
+  if (!applicable()) return "n/a";
   return check.pass() ? "pass" : "fail";
 }
 
 std::vector<ReportCheck> in_group(const std::string& group, const std::vector<sim::Check>& checks) {
   std::vector<ReportCheck> out;
-  for (const sim::Check& c : checks) out.push_back({group, c, true});
+  for (const sim::Check& c : checks) out.push_back({group, c});
   return out;
 }
 

@@ -17,9 +17,10 @@ inline constexpr const char* kBox2dGroup = "Box2D";
 struct ReportCheck {
   std::string group;  // kPhysicsGroup, kIdentityGroup or kBox2dGroup
   sim::Check check;
-  bool applicable = true;  // false: nothing to measure (a Box2D metric without single support)
-
-  bool pass() const { return !applicable || check.pass(); }
+  // false: the check does not apply (a Box2D metric without single support, a gait check the
+  // gait has nothing for), its detail says why.
+  bool applicable() const { return check.applicable; }
+  bool pass() const { return check.pass(); }
   // "pass", "fail" or "n/a" (not applicable, counted as passed).
   const char* verdict() const;
 };

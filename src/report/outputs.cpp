@@ -121,7 +121,7 @@ CheckCounts count_checks(const std::vector<ReportCheck>& checks) {
   CheckCounts c;
   for (const ReportCheck& x : checks) {
     ++c.total;
-    if (!x.applicable)
+    if (!x.applicable())
       ++c.not_applicable;
     else if (x.pass())
       ++c.passed;
@@ -183,7 +183,7 @@ std::string junit_xml(const ReportData& r) {
       xml_attribute(out, "name", k.check.name);
       const std::string measured = "value " + value_text(k) + ", threshold " + condition_text(k) +
                                    (k.check.detail.empty() ? "" : ", " + k.check.detail);
-      if (!k.applicable) {
+      if (!k.applicable()) {
         out += ">\n      <skipped";
         xml_attribute(out, "message", k.check.detail);
         out += "/>\n    </testcase>\n";

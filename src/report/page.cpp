@@ -38,7 +38,7 @@ std::string checks_table(const std::vector<ReportCheck>& checks, bool with_group
     out += c.pass() ? "<tr>" : "<tr class=\"fail\">";
     out += "<td>" + esc(c.check.name) + "</td>";
     if (with_group) out += "<td>" + esc(c.group) + "</td>";
-    out += "<td class=\"num\">" + (c.applicable ? esc(value_text(c)) : "—") +
+    out += "<td class=\"num\">" + (c.applicable() ? esc(value_text(c)) : "—") +
            "</td><td class=\"num\">" + esc(condition_text(c)) + "</td><td>" + badge(c.verdict()) +
            "</td><td class=\"where\">" + esc(c.check.detail) + "</td></tr>\n";
   }

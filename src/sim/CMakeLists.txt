@@ -3,7 +3,7 @@
 add_library(biped9_sim STATIC
   robot_file.cpp csv_schema.cpp flight_drift.cpp
   ground.cpp phase.cpp ik.cpp reference.cpp gait.cpp controller.cpp impact.cpp hybrid_system.cpp simulator.cpp
-  torso_sim.cpp scenario_kind.cpp scenario.cpp run.cpp checks.cpp)
+  torso_sim.cpp scenario_kind.cpp scenario.cpp run.cpp checks.cpp gait_phases.cpp gait_file.cpp)
 target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

@@ -40,7 +40,19 @@ struct Worst {
   std::string where() const { return what ? at(t, what) : ""; }
 };
 
+// C appended to OUT, not applicable when REASON is not empty.
+void add(std::vector<Check>& out, const Check& c, const std::string& reason) {
+  out.push_back(reason.empty() ? c : not_applicable(c, reason));
+}
+
 }  // namespace
+
+Check not_applicable(Check c, const std::string& reason) {
+  c.value = std::numeric_limits<double>::quiet_NaN();
+  c.detail = "not applicable: " + reason;
+  c.applicable = false;
+  return c;
+}
 
 void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const Scenario& s = run.scenario;
@@ -60,7 +72,6 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
 
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
-  if (v.empty()) return;
   Worst dE, dvx, dL, dy;
   for (const Sample& x : v) {
     const FlightDrift d = flight_drift(v.front().e, x.e, x.t - v.front().t, robot.gravity);
@@ -69,11 +80,12 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
     dL.add(d.angular_momentum, x.t);
     dy.add(d.com_height, x.t);
   }
-  out.push_back({"energy drift, relative", dE.value, 1e-8, false, "", dE.where()});
-  out.push_back({"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()});
-  out.push_back(
-      {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()});
-  out.push_back({"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()});
+  const std::string none = v.empty() ? "the run has no sample" : "";
+  add(out, {"energy drift, relative", dE.value, 1e-8, false, "", dE.where()}, none);
+  add(out, {"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()}, none);
+  add(out, {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()},
+      none);
+  add(out, {"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()}, none);
 }
 
 namespace {
@@ -91,12 +103,15 @@ ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
   return {-fn, std::abs(ft) - mu * fn, std::max(F(2) - s_hi * fn, s_lo * fn - F(2))};
 }
 
-// Whether the run covers the whole plan: the checks of the plan's outcome (hip advance, steps,
-// flight, back to standing) apply to nothing less. A scenario's duration may cut it short.
-bool whole_plan(const ScenarioRun& run) {
+// Why the run does not cover the whole plan, "" when it does: the checks of the plan's outcome
+// (hip advance, steps, flight, back to standing) apply to nothing less. A scenario's duration
+// may cut it short.
+std::string cut_short(const ScenarioRun& run) {
   double length = 0.0;
   for (const GaitPhase& ph : run.plan->phases) length += ph.duration;
-  return run.scenario.duration <= 0 || run.scenario.duration >= length - 1e-9;
+  if (run.scenario.duration <= 0 || run.scenario.duration >= length - 1e-9) return "";
+  return "the scenario's duration (" + format_number(run.scenario.duration) +
+         " s) ends the run before the plan's end (" + format_number(length) + " s)";
 }
 
 // Every impact of a plan that lands: plastic (|J_c q̇⁺| = 0, no energy gained) and unilateral,
@@ -105,7 +120,6 @@ bool whole_plan(const ScenarioRun& run) {
 void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Check>& out) {
   bool lands = false;
   for (const GaitPhase& ph : run.plan->phases) lands = lands || ph.end == PhaseEnd::touchdown;
-  if (!lands) return;
   Worst residual, gained, pull, fric, cop;
   int impacts = 0;
   for (const Transition& t : run.sim.transitions) {
@@ -123,22 +137,31 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
       cop.add(v.cop, t.t, foot);
     }
   }
-  if (!impacts && !whole_plan(run)) return;  // cut before its first touchdown
-  // No impact where the plan lands: the checks fail (NaN) and say so.
+  // Cut before its first touchdown: not applicable; no impact where the plan lands: the checks
+  // fail (NaN) and say so.
+  const std::string cut = impacts ? "" : cut_short(run);
+  const std::string reason = !lands        ? "the plan has no touchdown"
+                             : cut.empty() ? ""
+                                           : cut + ", before its first touchdown";
   const double none = std::numeric_limits<double>::quiet_NaN();
   const std::string missing = "no touchdown happened";
   const auto value = [&](const Worst& w) { return impacts ? w.value : none; };
   const auto where = [&](const Worst& w) { return impacts ? w.where() : missing; };
   const double tol = kImpulseTime * W;
-  out.push_back({"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)});
-  out.push_back(
-      {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)});
-  out.push_back({"impact normal impulse pulling a foot, worst",
-                 impacts ? std::max(0.0, pull.value) : none, tol, false, "N s", where(pull)});
-  out.push_back(
-      {"impact friction |Lx| - mu Ly, worst", value(fric), tol, false, "N s", where(fric)});
-  out.push_back({"impact centre of pressure off the foot, worst moment", value(cop), tol, false,
-                 "N m s", where(cop)});
+  add(out, {"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)},
+      reason);
+  add(out, {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)},
+      reason);
+  add(out,
+      {"impact normal impulse pulling a foot, worst", impacts ? std::max(0.0, pull.value) : none,
+       tol, false, "N s", where(pull)},
+      reason);
+  add(out, {"impact friction |Lx| - mu Ly, worst", value(fric), tol, false, "N s", where(fric)},
+      reason);
+  add(out,
+      {"impact centre of pressure off the foot, worst moment", value(cop), tol, false, "N m s",
+       where(cop)},
+      reason);
 }
 
 // The plan's phases all ended as planned (each by its kind of end, inside its window); a run
@@ -194,17 +217,25 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
   out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where()});
   plan_check(run, out);
-  if (fy_n > 0)
-    out.push_back({"mean single-support normal force / weight - 1",
-                   std::abs(fy_sum / fy_n / W - 1.0), 0.02, false, "",
-                   "mean " + format_number(fy_sum / fy_n) + " N"});
+  // In single support the stance foot carries the weight on average only where no flight
+  // follows (over a stride with flight it carries weight × stride / stance).
+  bool flights = false;
+  for (const GaitPhase& ph : plan.phases) flights = flights || ph.phase == Phase::flight;
+  add(out,
+      {"mean single-support normal force / weight - 1", std::abs(fy_sum / fy_n / W - 1.0), 0.02,
+       false, "", "mean " + format_number(fy_sum / fy_n) + " N"},
+      flights ? "the plan has flights: a stance foot carries more than the weight on average"
+      : !fy_n ? "the run has no single support"
+              : cut_short(run));
 
   impact_checks(run, W, mu, out);
-  if (!v.empty() && plan.hip_advance > 0 && whole_plan(run)) {
-    const double adv = v.back().q(0) - v.front().q(0);
-    out.push_back({"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
-                   "advanced " + format_number(adv) + " m"});
-  }
+  const double adv = v.empty() ? 0.0 : v.back().q(0) - v.front().q(0);
+  add(out,
+      {"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
+       "advanced " + format_number(adv) + " m"},
+      plan.hip_advance <= 0 ? "the plan sets no forward travel of the hip"
+      : v.empty()           ? "the run has no sample"
+                            : cut_short(run));
 }
 
 namespace {
@@ -222,46 +253,70 @@ void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
   };
   if (!run.sim.samples.empty()) single(run.sim.samples.front().phase);
   for (const Transition& t : run.sim.transitions) single(t.to);
-  if (whole_plan(run))
-    out.push_back({"alternating single supports", alternate ? double(steps) : 0.0,
-                   double(run.scenario.walk.steps), true, "steps", ""});
+  add(out,
+      {"alternating single supports", alternate ? double(steps) : 0.0,
+       double(run.scenario.walk.steps), true, "steps", ""},
+      cut_short(run));
 }
 
-// Jump: flight of at least 0.1 s with p following gravity and L constant; ends standing.
-void jump_outcome(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
-  const auto& v = run.sim.samples;
+// Jump: a flight of at least 0.1 s.
+void flight_time(const ScenarioRun& run, std::vector<Check>& out) {
   double t_up = -1, t_down = -1;
   for (const Transition& t : run.sim.transitions) {
     if (t.to == Phase::flight) t_up = t.t;
     if (t.from == Phase::flight) t_down = t.t;
   }
-  if (whole_plan(run))
-    out.push_back(
-        {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""});
+  add(out, {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""},
+      cut_short(run));
+}
+
+// In each flight the linear momentum follows gravity and L stays constant (from the flight's
+// first sample).
+void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  const auto& v = run.sim.samples;
   Worst dp, dL;
   const Sample* first = nullptr;
+  bool flew = false;
   const double M = robot.total_mass();
   for (const Sample& x : v) {
-    if (x.phase != Phase::flight) continue;
+    if (x.phase != Phase::flight) {
+      first = nullptr;
+      continue;
+    }
     if (!first) first = &x;
+    flew = true;
     const double t = x.t - first->t;
     const model::Vector2 p = first->e.linear_momentum + t * model::Vector2(0, -M * robot.gravity);
     dp.add((x.e.linear_momentum - p).norm(), x.t);
     dL.add(std::abs(x.e.angular_momentum - first->e.angular_momentum), x.t);
   }
-  out.push_back(
-      {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()});
-  out.push_back({"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
-                 dL.where()});
-  if (!v.empty() && whole_plan(run)) {
+  // No flight sample: nothing to measure (a whole plan without flight fails its flight time).
+  const std::string no_flight = flew ? "" : "the run has no flight sample";
+  add(out, {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()},
+      no_flight);
+  add(out,
+      {"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
+       dL.where()},
+      no_flight);
+}
+
+// The plan's end: the hip at its standing height above the ground under the feet, at rest.
+void back_to_standing(const ScenarioRun& run, std::vector<Check>& out) {
+  const auto& v = run.sim.samples;
+  const double stand_height = run.plan->stand_height;
+  double off = 0.0;
+  if (!v.empty()) {
     const Sample& end = v.back();
     const double ground_y =
         0.5 * (run.plan->ground.height(end.toe[0].x()) + run.plan->ground.height(end.toe[1].x()));
-    const double off = std::max(std::abs(end.q(1) - ground_y - run.scenario.jump.stand_height),
-                                end.qd.cwiseAbs().maxCoeff());
-    out.push_back(
-        {"back to standing: hip height and velocity error", off, 1e-3, false, "", at(end.t)});
+    off = std::max(std::abs(end.q(1) - ground_y - stand_height), end.qd.cwiseAbs().maxCoeff());
   }
+  add(out,
+      {"back to standing: hip height and velocity error", off, 1e-3, false, "",
+       v.empty() ? "" : at(v.back().t)},
+      stand_height <= 0 ? "the plan sets no standing height at its end"
+      : v.empty()       ? "the run has no sample"
+                        : cut_short(run));
 }
 
 }  // namespace
@@ -273,7 +328,15 @@ void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 
 void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   gait_checks(run, robot, out);
-  jump_outcome(run, robot, out);
+  flight_time(run, out);
+  flight_momentum(run, robot, out);
+  back_to_standing(run, out);
+}
+
+void phase_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  gait_checks(run, robot, out);
+  flight_momentum(run, robot, out);
+  back_to_standing(run, out);
 }
 
 namespace {

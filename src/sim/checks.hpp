@@ -1,5 +1,7 @@
 // The physics checks of a scenario run: each a measured value against a threshold, the
 // numbers the tests assert and the report shows. Values are violations or errors in SI units.
+// A check that does not apply to a run (a gait without single support, a run cut before its
+// plan's end) is kept, not applicable, with the reason in its detail and no value (NaN).
 #pragma once
 
 #include <string>
@@ -15,9 +17,14 @@ struct Check {
   double threshold;
   bool at_least = false;  // pass when value ≥ threshold (else value ≤ threshold)
   std::string unit;
-  std::string detail;  // where the worst value is
-  bool pass() const { return at_least ? value >= threshold : value <= threshold; }
+  std::string detail;      // where the worst value is; not applicable: why not
+  bool applicable = true;  // false: the check does not apply to this run (counted as passed)
+  bool pass() const { return !applicable || (at_least ? value >= threshold : value <= threshold); }
 };
+
+// The check C (its name, threshold, sense and unit as when it applies) not applicable because
+// of REASON: no value (NaN), "not applicable: REASON" as its detail.
+Check not_applicable(Check c, const std::string& reason);
 
 // "run completed" (all but the torso) and the checks of the run's kind (scenario_kind.hpp).
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot);
@@ -33,6 +40,9 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 // gait_checks and the jump's flight and return to standing.
 void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+// A gait file's (kind gait): gait_checks, ballistic flights (not applicable without one) and the
+// return to standing (not applicable when the file sets no stand_height).
+void phase_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 
 // A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
 std::string format_number(double x);

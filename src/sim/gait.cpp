@@ -6,7 +6,12 @@
 //   the centre of pressure from p to p'; a step length L is then d + v0 T_ds, d = L/(1 + k T_ds);
 // - a walk starts in single support at the pendulum's speed (as the paper's step does) and stops
 //   with a quintic to rest.
+// The step, walk and jump are phase sequences (gait_phases.hpp, which compiles them); the run is
+// planned here directly.
 #include "sim/gait.hpp"
+
+#include "sim/gait_build.hpp"
+#include "sim/gait_phases.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -18,7 +23,7 @@
 #include "model/terms.hpp"
 
 namespace biped9::sim {
-namespace {
+namespace build {
 
 using model::Vector2;
 
@@ -28,28 +33,20 @@ std::string fmt(double x) {
   return s.str();
 }
 
-void require(bool ok, const std::string& name, const std::string& field, double value,
-             const std::string& reason) {
-  if (!ok) throw InputError(name + ": " + field + " = " + fmt(value) + ": " + reason);
-}
-
 double foot_length(const model::Robot& r, int leg) {
   return r.legs[leg][2].length;
 }
 
-// A foot lying on the ground under its toe at x = toe_x (flat on that segment).
 FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
   const GroundSegment seg = ground.segment_under(toe_x);
   return foot_with_toe(r.legs[leg][2], Vector2(toe_x, seg.height(toe_x)), seg.angle());
 }
 
-// The ground's height under the middle of a foot whose toe is at x = toe_x.
 double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
   const FootPose f = foot_on_ground(r, ground, leg, toe_x);
   return 0.5 * (f.ankle.y() + toe_of(r.legs[leg][2], f).y());
 }
 
-// CoM height with the hip at `hip_height` over both ankles at the origin.
 double com_height(const model::Robot& robot, double hip_height) {
   model::VectorQ q = model::VectorQ::Zero();
   q(1) = hip_height;
@@ -66,6 +63,7 @@ double com_height(const model::Robot& robot, double hip_height) {
   return model::compute_energetics(robot, d).com.y();
 }
 
+namespace {
 // The joint angles of both legs at local time τ of a phase (held feet at their planned poses,
 // the swing foot on its reference); empty with a reason when a leg cannot reach.
 std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double tau,
@@ -108,7 +106,8 @@ void check_reach(const model::Robot& robot, const GaitPlan& plan) {
         model::VectorQ q;
         const std::string why = leg_angles(robot, ph, ph.duration * i / n, q);
         if (!why.empty())
-          throw UnreachablePlan(why + " (" + fmt(t0 + ph.duration * i / n) + " s into the plan)");
+          throw UnreachablePlan(why + " (" + fmt(t0 + ph.duration * i / n) + " s into the plan)",
+                                int(&ph - plan.phases.data()));
       }
     }
     t0 += ph.duration;
@@ -157,6 +156,8 @@ void initial_state(const model::Robot& robot, GaitPlan& plan) {
   plan.qd0 = qd;
 }
 
+}  // namespace
+
 GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double hip_height) {
   GaitPhase ph;
   ph.phase = phase;
@@ -172,7 +173,7 @@ GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double 
 // to_velocity).
 SwingPath swing_path(const model::Robot& robot, int leg, double T, const FootPose& from,
                      const FootPose& to, double clearance, double touchdown_speed,
-                     const Vector2& to_velocity = Vector2::Zero()) {
+                     const Vector2& to_velocity) {
   SwingPath s;
   s.from = from;
   s.to = to;
@@ -186,28 +187,20 @@ SwingPath swing_path(const model::Robot& robot, int leg, double T, const FootPos
   return s;
 }
 
-// Single support on `stance`, the hip held `hip_height` above the ground under the stance foot.
-GaitPhase single_support(const model::Robot& robot, const Ground& ground, int stance,
-                         double stance_toe, double swing_from, double swing_to, double T, HipX x,
-                         double hip_height, double clearance, double touchdown_speed) {
-  GaitPhase ph = torso_held(single_on(stance), PhaseEnd::touchdown, T, x,
-                            hip_height + mid_foot_ground(robot, ground, stance, stance_toe));
-  const int swing = 1 - stance;
-  ph.feet[stance] = foot_on_ground(robot, ground, stance, stance_toe);
-  ph.feet[swing] = foot_on_ground(robot, ground, swing, swing_from);
-  ph.swing[swing] =
-      swing_path(robot, swing, T, ph.feet[swing], foot_on_ground(robot, ground, swing, swing_to),
-                 clearance, touchdown_speed);
-  return ph;
+void finish(const model::Robot& robot, GaitPlan& plan) {
+  check_reach(robot, plan);
+  initial_state(robot, plan);
 }
 
-GaitPhase double_support(const model::Robot& robot, const Ground& ground, PhaseEnd end, double T,
-                         HipX x, double hip_height, double toe1, double toe2,
-                         model::Contacts release = {}) {
-  GaitPhase ph = torso_held(Phase::double_support, end, T, x, hip_height);
-  ph.feet = {foot_on_ground(robot, ground, 0, toe1), foot_on_ground(robot, ground, 1, toe2)};
-  ph.release = release;
-  return ph;
+}  // namespace build
+
+namespace {
+
+using namespace build;
+
+void require(bool ok, const std::string& name, const std::string& field, double value,
+             const std::string& reason) {
+  if (!ok) throw InputError(name + ": " + field + " = " + fmt(value) + ": " + reason);
 }
 
 void require_positive(const std::string& name, const std::string& field, double v) {
@@ -232,32 +225,32 @@ FootRef swing_reference(const SwingPath& path, double T, double tau) {
           b.p + slap.p,      b.v + slap.v,      b.a + slap.a};
 }
 
-GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name,
-                   const Ground& ground) {
+GaitSpec step_phases(const StepParams& p, const std::string& name) {
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "duration", p.duration);
   require_positive(name, "hip_height", p.hip_height);
   require(p.clearance >= 0, name, "clearance", p.clearance, "must not be negative");
   require_positive(name, "touchdown_speed", p.touchdown_speed);
-  const double L = p.step_length, T = p.duration;
-  const double w = std::sqrt(robot.gravity / com_height(robot, p.hip_height));
-  const double mid = -0.5 * foot_length(robot, 0);  // stance toe at x = 0
-  const double v_mid = 0.5 * L * w / std::sinh(0.5 * w * T);
-  const Lipm hip(w, mid, mid - 0.5 * L, v_mid * std::cosh(0.5 * w * T));
-
-  GaitPlan plan;
-  plan.mu = p.mu;
-  plan.hip_advance = L;
-  plan.ground = ground;
-  plan.phases.push_back(single_support(robot, ground, 0, 0.0, -L, L, T, hip, p.hip_height,
-                                       p.clearance, p.touchdown_speed));
-  check_reach(robot, plan);
-  initial_state(robot, plan);
-  return plan;
+  const double L = p.step_length;
+  // Stance toe at x = 0, the swing toe from L behind it to L ahead; the hip crosses L.
+  PhaseSpec ss;
+  ss.support = Phase::single1;
+  ss.duration = p.duration;
+  ss.toes = {0.0, -L};
+  ss.swing_to = L;
+  ss.hip_height = p.hip_height;
+  ss.hip_travel = L;
+  ss.clearance = p.clearance;
+  ss.touchdown_speed = p.touchdown_speed;
+  GaitSpec spec;
+  spec.phases = {ss};
+  spec.mu = p.mu;
+  spec.hip_advance = L;
+  return spec;
 }
 
-GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name,
-                   const Ground& ground) {
+GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
+                     const Ground& ground) {
   require(p.steps >= 1 && p.steps <= 1000, name, "steps", p.steps, "must be 1 to 1000");
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "single_support", p.single_support);
@@ -267,13 +260,9 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   const double L = p.step_length, h = p.hip_height;
   const double w = std::sqrt(robot.gravity / com_height(robot, h));
   const double k = 0.5 * w / std::tanh(0.5 * w * p.single_support);
-  const double d = L / (1.0 + k * p.double_support), v0 = k * d, a0 = 0.5 * w * w * d;
+  const double d = L / (1.0 + k * p.double_support);
   const double half_foot = 0.5 * foot_length(robot, 0);
   const auto mid = [&](int step) { return step * L - half_foot; };  // stance toe at step·L
-  const auto lipm = [&](int step) {
-    const double v_mid = 0.5 * d * w / std::sinh(0.5 * w * p.single_support);
-    return Lipm(w, mid(step), mid(step) - 0.5 * d, v_mid * std::cosh(0.5 * w * p.single_support));
-  };
 
   // The hip h above the ground under the middle of the stance foot of step s (s = steps: the
   // last foot to land); between steps, halfway. A single support carries the hip from one
@@ -282,40 +271,43 @@ GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::st
   const auto level = [&](int s) { return h + mid_foot_ground(robot, ground, s % 2, s * L); };
   const auto between = [&](int s) { return s < 0 ? level(0) : 0.5 * (level(s) + level(s + 1)); };
 
-  GaitPlan plan;
-  plan.mu = p.mu;
-  plan.hip_advance = p.steps * L;
-  plan.ground = ground;
+  GaitSpec spec;
+  spec.mu = p.mu;
+  spec.hip_advance = p.steps * L;
   for (int s = 0; s < p.steps; ++s) {
     const int stance = s % 2;
-    GaitPhase ss = single_support(robot, ground, stance, s * L, (s - 1) * L, (s + 1) * L,
-                                  p.single_support, lipm(s), h, p.clearance, p.touchdown_speed);
-    ss.hip_y = Quintic(p.single_support, {between(s - 1), 0, 0}, {between(s), 0, 0});
-    plan.phases.push_back(ss);
-    const double toe_stance = s * L, toe_new = (s + 1) * L;
-    const double toe1 = stance == 0 ? toe_stance : toe_new,
-                 toe2 = stance == 0 ? toe_new : toe_stance;
-    if (s + 1 < p.steps) {
-      plan.phases.push_back(double_support(
-          robot, ground, PhaseEnd::release, p.double_support,
-          Quintic(p.double_support, {mid(s) + 0.5 * d, v0, a0}, {mid(s + 1) - 0.5 * d, v0, -a0}),
-          between(s), toe1, toe2, {stance == 0, stance == 1}));
-    } else {
-      // To rest steps · L ahead of where the hip started (3 m for 6 steps of 0.5 m), between
-      // the feet.
-      const double x_end = mid(0) - 0.5 * d + p.steps * L;
-      plan.phases.push_back(double_support(
-          robot, ground, PhaseEnd::time, p.stop + p.settle,
-          Quintic(p.stop, {mid(s) + 0.5 * d, v0, a0}, {x_end, 0, 0}), between(s), toe1, toe2));
+    PhaseSpec ss;
+    ss.support = single_on(stance);
+    ss.duration = p.single_support;
+    ss.toes[stance] = s * L;
+    ss.toes[1 - stance] = (s - 1) * L;
+    ss.swing_to = (s + 1) * L;
+    ss.hip_height = h;
+    ss.hip_travel = d;
+    ss.hip_y = std::array{between(s - 1), between(s)};
+    ss.clearance = p.clearance;
+    ss.touchdown_speed = p.touchdown_speed;
+    spec.phases.push_back(ss);
+    // Both feet down, the hip held at its height; between steps the hip joins the two
+    // pendulums, after the last it comes to rest steps · L ahead of where it started (3 m for
+    // 6 steps of 0.5 m), between the feet.
+    PhaseSpec ds;
+    ds.toes[stance] = s * L;
+    ds.toes[1 - stance] = (s + 1) * L;
+    ds.hip_y = std::array{between(s), between(s)};
+    ds.duration = p.double_support;
+    if (s + 1 == p.steps) {
+      ds.duration = p.stop + p.settle;
+      ds.rest_x = mid(0) - 0.5 * d + p.steps * L;
+      ds.rest_time = p.stop;
     }
+    spec.phases.push_back(ds);
   }
-  check_reach(robot, plan);
-  initial_state(robot, plan);
-  return plan;
+  return spec;
 }
 
-GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name,
-                   const Ground& ground) {
+GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
+                     const Ground& ground) {
   require_positive(name, "stand_height", p.stand_height);
   require_positive(name, "crouch_height", p.crouch_height);
   require(p.crouch_height < p.stand_height, name, "crouch_height", p.crouch_height,
@@ -329,62 +321,45 @@ GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::st
   require_positive(name, "land_time", p.land_time);
   require(p.tuck >= 0, name, "tuck", p.tuck, "must not be negative");
   // Each foot's middle under the hip at x = 0.
-  const double toe1 = 0.5 * foot_length(robot, 0), toe2 = 0.5 * foot_length(robot, 1);
-  const double g = robot.gravity;
+  const std::array<double, 2> toes = {0.5 * foot_length(robot, 0), 0.5 * foot_length(robot, 1)};
 
   // Heights above the ground under the middle of the feet.
-  const double y0 =
-      0.5 * (mid_foot_ground(robot, ground, 0, toe1) + mid_foot_ground(robot, ground, 1, toe2));
+  const double y0 = 0.5 * (mid_foot_ground(robot, ground, 0, toes[0]) +
+                           mid_foot_ground(robot, ground, 1, toes[1]));
   const double stand = y0 + p.stand_height, low = y0 + p.crouch_height,
                takeoff = y0 + p.takeoff_height;
 
-  GaitPlan plan;
-  plan.mu = p.mu;
-  plan.ground = ground;
-  GaitPhase crouch = double_support(robot, ground, PhaseEnd::time, p.crouch_time,
-                                    Quintic::hold(0.0), stand, toe1, toe2);
-  crouch.hip_y = Quintic(p.crouch_time, {stand, 0, 0}, {low, 0, 0});
-  crouch.com_x = true;  // the CoM over the feet: no horizontal force as the feet unload
-  GaitPhase push = crouch;
-  push.end = PhaseEnd::liftoff;
-  push.regulate_L = true;
+  // Crouch with the CoM over the feet (no horizontal force as the feet unload), push off to
+  // the take-off speed, fly, land and stand up.
+  PhaseSpec crouch;
+  crouch.duration = p.crouch_time;
+  crouch.toes = toes;
+  crouch.com_x = std::array{0.0, 0.0};
+  crouch.hip_y = std::array{stand, low};
+  PhaseSpec push = crouch;
   push.duration = p.push_time;
-  // Ending with the hip decelerating faster than gravity, so the feet unload before the end.
-  push.hip_y = Quintic(p.push_time, {low, 0, 0}, {takeoff, p.takeoff_speed, -1.5 * g});
-  GaitPhase flight = torso_held(Phase::flight, PhaseEnd::touchdown, 2 * p.takeoff_speed / g,
-                                Quintic::hold(0.0), takeoff);
+  push.hip_y = std::array{low, takeoff};
+  push.hip_vy = std::array{0.0, p.takeoff_speed};
+  PhaseSpec flight;
+  flight.support = Phase::flight;
+  flight.duration = 2 * p.takeoff_speed / robot.gravity;
+  flight.tuck = p.tuck;
   flight.tuck_time = p.tuck_time;
-  for (int j = 0; j < model::kNlegs; ++j) {
-    const Vector2 ankle_rel = crouch.feet[j].ankle - Vector2(0.0, takeoff);
-    flight.tuck[j] = {ankle_rel + Vector2(0.0, p.tuck), crouch.feet[j].pitch};
-  }
-  GaitPhase land = torso_held(Phase::double_support, PhaseEnd::time, p.land_time + p.settle,
-                              Quintic::hold(0.0), stand);
-  land.com_x = true;
-  land.hip_from_state = true;
-  land.hip_rest_y = stand;
-  land.hip_rest_time = p.land_time;
-  land.feet = crouch.feet;
-  plan.phases = {crouch, push, flight, land};
-  plan.stand_height = p.stand_height;
-  check_reach(robot, plan);
-  initial_state(robot, plan);
-  return plan;
+  PhaseSpec land;
+  land.duration = p.land_time + p.settle;
+  land.toes = toes;
+  land.com_rest = ComRest::feet;
+  land.rest_time = p.land_time;
+  land.rest_y = stand;
+  GaitSpec spec;
+  spec.phases = {crouch, push, flight, land};
+  spec.mu = p.mu;
+  spec.stand_height = p.stand_height;
+  return spec;
 }
 
-namespace {
-
-// When a quintic's acceleration first falls to A (its end if never), by 1 ms samples.
-double first_below(const Quintic& q, double a) {
-  for (double t = 0; t < q.duration(); t += 1e-3)
-    if (q(t).a <= a) return t;
-  return q.duration();
-}
-
-}  // namespace
-
-GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
-                  const Ground& ground) {
+GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
+                    const Ground& ground) {
   require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
   for (const auto& [field, v] : {std::pair{"speed", p.speed},
                                  {"hip_height", p.hip_height},
@@ -402,70 +377,65 @@ GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::stri
   const double v_up = 0.5 * g * Tf;  // a ballistic flight of Tf from and to the same height
   const auto com_at = [&](int k) { return v * period * k; };  // the CoM at stance k's start
   const auto ankle_at = [&](int k) { return com_at(k) - m; };
-  const auto foot = [&](int leg, double ankle_x) {
-    return foot_on_ground(robot, ground, leg, ankle_x + F);
-  };
   const auto hip_y = [&](int k) {
     return p.hip_height + mid_foot_ground(robot, ground, k % 2, ankle_at(k) + F);
   };
 
-  GaitPlan plan;
-  plan.mu = p.mu;
-  plan.ground = ground;
-  plan.strides = p.strides;
-  plan.stand_height = p.hip_height;
+  GaitSpec spec;
+  spec.mu = p.mu;
+  spec.stand_height = p.hip_height;
   for (int k = 0; k < p.strides; ++k) {
     const int stance = k % 2, swing = 1 - stance;
     const bool last = k + 1 == p.strides;
-    // Stance k: the CoM's x at v, the hip from and to its height moving down, then up, at v_up,
-    // ending faster down than gravity so that the foot unloads.
-    GaitPhase st = torso_held(single_on(stance), PhaseEnd::liftoff, Ts,
-                              Quintic(Ts, {com_at(k), v, 0}, {com_at(k) + v * Ts, v, 0}), 0.0);
-    st.com_x = st.from_state = st.cop_limited = true;
-    st.hip_y = Quintic(Ts, {hip_y(k), -v_up, 0}, {hip_y(k), v_up, -1.5 * g});
-    const double unload = first_below(st.hip_y, -g);
-    st.zero_L_from = 0.5 * unload;
-    st.zero_L_by = 0.9 * unload;
-    st.feet[stance] = foot(stance, ankle_at(k));
-    // The swing foot from behind (where the last flight's tuck left it) to just behind and
-    // above its next foothold, moving at v.
+    // Stance k: the CoM's x at v, the hip from and to its height moving down, then up, at v_up
+    // (ending faster down than gravity, so that the foot unloads); the swing foot from behind
+    // (where the last flight's tuck left it) to just behind and above its next foothold,
+    // moving at v.
+    PhaseSpec st;
+    st.support = single_on(stance);
+    st.duration = Ts;
+    st.toes = {ankle_at(k) + F, ankle_at(k) + F};
+    st.com_x = std::array{com_at(k), com_at(k) + v * Ts};
+    st.com_vx = std::array{v, v};
+    st.hip_y = std::array{hip_y(k), hip_y(k)};
+    st.hip_vy = std::array{-v_up, v_up};
     const double next_ankle = last ? com_at(k + 1) + p.stop_reach - F : ankle_at(k + 1);
-    const FootPose behind = {Vector2(ankle_at(k - 1) + v * Tf, hip_y(k) - p.hip_height + p.tuck),
-                             0.0};
-    const FootPose above = {Vector2(next_ankle - 0.5 * v * Tf, behind.ankle.y() - 0.5 * p.tuck),
-                            0.0};
-    st.feet[swing] = behind;
-    st.swing[swing] = swing_path(robot, swing, Ts, behind, above, 0.0, 0.0, Vector2(v, 0));
-    plan.phases.push_back(st);
-
-    // Flight k: ballistic; the swing foot lands heel first on its foothold at the end, the
-    // stance foot tucks (in the last, it lands again where it was).
-    GaitPhase fl = torso_held(Phase::flight, PhaseEnd::touchdown, Tf, Quintic::hold(0.0), 0.0);
-    fl.from_state = true;
+    const std::array<double, 2> behind = {ankle_at(k - 1) + v * Tf,
+                                          hip_y(k) - p.hip_height + p.tuck};
+    st.swing_from = behind;
+    st.swing_via = std::array{next_ankle - 0.5 * v * Tf, behind[1] - 0.5 * p.tuck};
+    st.swing_velocity = std::array{v, 0.0};
+    spec.phases.push_back(st);
+    // Flight k: ballistic; the swing foot lands heel first on its foothold, the stance foot
+    // tucks (in the last, it lands again where it was).
+    PhaseSpec fl;
+    fl.support = Phase::flight;
+    fl.duration = Tf;
     fl.lands = {swing == 0 || last, swing == 1 || last};
-    fl.swing[swing] =
-        swing_path(robot, swing, Tf, above, foot(swing, next_ankle), 0.0, p.touchdown_speed);
-    fl.feet[stance] = st.feet[stance];
-    fl.swing[stance] = swing_path(robot, stance, Tf, st.feet[stance], st.feet[stance], p.clearance,
-                                  p.touchdown_speed);
+    fl.swing_to = next_ankle + F;
+    fl.clearance = p.clearance;
+    fl.touchdown_speed = p.touchdown_speed;
+    fl.tuck = p.tuck;
     fl.tuck_time = 0.8 * Tf;
-    fl.tuck[stance] = {
-        st.feet[stance].ankle - Vector2(com_at(k) + v * Ts, hip_y(k)) + Vector2(0.0, p.tuck),
-        st.feet[stance].pitch};
-    plan.phases.push_back(fl);
+    spec.phases.push_back(fl);
   }
   // Both feet down: the CoM to rest over its capture point, the hip at its height.
-  GaitPhase stop = torso_held(Phase::double_support, PhaseEnd::time, p.stop + p.settle,
-                              Quintic::hold(0.0), hip_y(p.strides));
-  stop.com_x = stop.hip_from_state = stop.rest_at_capture_point = true;
-  stop.hip_rest_y = hip_y(p.strides);
-  stop.hip_rest_time = p.stop;
+  PhaseSpec stop;
+  stop.duration = p.stop + p.settle;
   const int front = p.strides % 2;
-  stop.feet[front] = foot(front, com_at(p.strides) + p.stop_reach - F);
-  stop.feet[1 - front] = plan.phases.back().feet[1 - front];
-  plan.phases.push_back(stop);
-  check_reach(robot, plan);
-  initial_state(robot, plan);
+  stop.toes[front] = com_at(p.strides) + p.stop_reach - F + F;
+  stop.toes[1 - front] = ankle_at(p.strides - 1) + F;
+  stop.com_rest = ComRest::capture_point;
+  stop.rest_y = hip_y(p.strides);
+  stop.rest_time = p.stop;
+  spec.phases.push_back(stop);
+  return spec;
+}
+
+GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
+                  const Ground& ground) {
+  GaitPlan plan = compile_gait(robot, run_phases(robot, p, name, ground), ground, name);
+  plan.strides = p.strides;
   return plan;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/robot.hpp"
+#include "sim/gait_phases.hpp"
 #include "sim/ground.hpp"
 #include "sim/ik.hpp"
 #include "sim/phase.hpp"
@@ -134,18 +135,24 @@ struct RunParams {
 // A plan whose references the legs cannot reach, or that are not finite: what fails, and when.
 // plan_of (scenario.hpp) names the fields that make it so.
 struct UnreachablePlan : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit UnreachablePlan(const std::string& what, int phase_index = -1)
+      : std::runtime_error(what), phase(phase_index) {}
+  int phase;  // the index of the phase that is out of reach, -1: none in particular
 };
 
-// Throw InputError("NAME: field = value: reason") for parameters out of range, UnreachablePlan
-// for references the legs cannot reach. Footholds lie on `ground` (each foot flat on the
-// segment under its toe), hip heights are above the ground under the stance feet.
-GaitPlan plan_step(const model::Robot& robot, const StepParams& p, const std::string& name,
-                   const Ground& ground = Ground());
-GaitPlan plan_walk(const model::Robot& robot, const WalkParams& p, const std::string& name,
-                   const Ground& ground = Ground());
-GaitPlan plan_jump(const model::Robot& robot, const JumpParams& p, const std::string& name,
-                   const Ground& ground = Ground());
+// The phases of the step, walk and jump (compiled by compile_gait, gait_phases.hpp). Throw
+// InputError("NAME: field = value: reason") for parameters out of range. Footholds lie on
+// `ground` (each foot flat on the segment under its toe), hip heights are above the ground
+// under the stance feet.
+GaitSpec step_phases(const StepParams& p, const std::string& name);
+GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
+                     const Ground& ground = Ground());
+GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
+                     const Ground& ground = Ground());
+// The run's phases (not yet a scenario kind) and its plan; InputError for parameters out of
+// range, UnreachablePlan for references the legs cannot reach.
+GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
+                    const Ground& ground = Ground());
 GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
                   const Ground& ground = Ground());
 

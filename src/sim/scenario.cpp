@@ -19,13 +19,19 @@ namespace {
 
 Scenario scenario_of(const nlohmann::json& j, const std::string& file);
 
-Scenario builtin(const std::string& name) {
+// What every scenario starts from (the flight's and the torso's initial states).
+Scenario common_defaults(const std::string& name) {
   Scenario s;
   s.name = name;
   s.q0 << 0.0, 2.0, 0.1, 0.3, -0.6, 0.2, -0.4, -0.3, 0.1;
   s.qd0 << 0.5, 4.9, 0.3, 1.0, -1.0, 0.5, -1.0, 0.5, 0.3;
   s.torso_q0 << 20.0, 20.0, std::numbers::pi / 4;
   s.torso_nu0 << 0.2, 2.0, 0.001;
+  return s;
+}
+
+Scenario builtin(const std::string& name) {
+  Scenario s = common_defaults(name);
   for (const BuiltinScenario& b : builtin_table())
     if (name == b.name && b.from_file) {
       s = scenario_of(JsonFields::parse_text(builtin_file_text(name), name), name);
@@ -40,6 +46,15 @@ Scenario builtin(const std::string& name) {
                    ") nor a readable file");
 }
 
+// The defaults of KIND: its built-in of the same name, else (gait) the common ones.
+Scenario kind_defaults(const KindInfo& kind) {
+  for (const BuiltinScenario& b : builtin_table())
+    if (kind.name == std::string(b.name)) return builtin(b.name);
+  Scenario s = common_defaults(kind.name);
+  s.kind = kind.kind;
+  return s;
+}
+
 const KindInfo& kind_of(const JsonFields& f) {
   const std::string k = f.text("kind");
   if (const KindInfo* kind = find_kind(k)) return *kind;
@@ -50,6 +65,13 @@ const KindInfo& kind_of(const JsonFields& f) {
 
 std::vector<GaitField> gait_fields(Scenario& s) {
   return kind_info(s.kind).fields(s);
+}
+
+GaitSpec gait_phases(const Scenario& s, const model::Robot& robot) {
+  const KindInfo& kind = kind_info(s.kind);
+  const std::string& where = s.source.empty() ? s.name : s.source;
+  if (!kind.phases) throw InputError(where + ": not a gait scenario");
+  return kind.phases(s, robot, where);
 }
 
 namespace {
@@ -144,7 +166,7 @@ namespace {
 Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
   const KindInfo& kind = kind_of(f);
-  Scenario s = builtin(kind.name);
+  Scenario s = kind_defaults(kind);
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
   if (f.has("name"))
     if (const std::string why = name_problem(s.name); !why.empty()) f.fail("name", why);
@@ -176,9 +198,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
 namespace {
 
 GaitPlan plan_kind(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  const KindInfo& kind = kind_info(s.kind);
-  if (!kind.plan) throw InputError(where + ": not a gait scenario");
-  return kind.plan(s, robot, where);
+  return compile_gait(robot, gait_phases(s, robot), s.ground, where);
 }
 
 std::string number(double x) {
@@ -245,8 +265,11 @@ GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::stri
   try {
     return plan_kind(s, robot, where);
   } catch (const UnreachablePlan& e) {
-    throw InputError(where + ": " + unreachable_because(s, robot, where) +
-                     ": the plan is unreachable: " + e.what());
+    // A gait file's phases are its fields: the phase out of reach is to blame.
+    const std::string blame = s.kind != ScenarioKind::gait ? unreachable_because(s, robot, where)
+                              : e.phase >= 0 ? "phases[" + std::to_string(e.phase) + "]"
+                                             : "phases";
+    throw InputError(where + ": " + blame + ": the plan is unreachable: " + e.what());
   }
 }
 

@@ -40,6 +40,7 @@ struct Scenario {
   StepParams step;
   WalkParams walk;
   JumpParams jump;
+  GaitSpec gait;  // gait: the file's phases
 };
 
 // The numeric fields of a gait scenario by key, pointing into `s` (none for the other kinds;
@@ -59,7 +60,10 @@ Scenario load_scenario(const std::string& file);
 // the default scenario name (its stem).
 Scenario load_scenario_text(const std::string& text, const std::string& name);
 
-// The gait plan of a step, walk or jump scenario (validated, reachable, at most kMaxDuration
+// The phases of a gait scenario (its kind's generator, or a gait file's own), which compile_gait
+// turns into its plan; InputError for parameters out of range and for the other kinds.
+GaitSpec gait_phases(const Scenario& s, const model::Robot& robot);
+// The gait plan of a gait scenario (validated, reachable, at most kMaxDuration
 // long unless the scenario's duration cuts it). A duration longer than the plan is refused
 // ("FILE: duration: 9 s is longer than the plan (5.3 s)").
 GaitPlan plan_of(const Scenario& s, const model::Robot& robot);

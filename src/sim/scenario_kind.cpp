@@ -6,6 +6,7 @@
 #include "io/json_fields.hpp"
 #include "sim/builtin_files.hpp"
 #include "sim/checks.hpp"
+#include "sim/gait_file.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
@@ -69,14 +70,24 @@ std::vector<GaitField> jump_fields(Scenario& s) {
           {"mu", &s.jump.mu, true}};
 }
 
-GaitPlan step_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return plan_step(robot, s.step, where, s.ground);
+// gait: the file's phases (gait_file.hpp) and what its checks compare with.
+std::vector<GaitField> gait_kind_fields(Scenario& s) {
+  return {{"mu", &s.gait.mu, true},
+          {"hip_advance", &s.gait.hip_advance, true},
+          {"stand_height", &s.gait.stand_height, true}};
 }
-GaitPlan walk_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return plan_walk(robot, s.walk, where, s.ground);
+
+GaitSpec step_spec(const Scenario& s, const model::Robot&, const std::string& where) {
+  return step_phases(s.step, where);
 }
-GaitPlan jump_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return plan_jump(robot, s.jump, where, s.ground);
+GaitSpec walk_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
+  return walk_phases(robot, s.walk, where, s.ground);
+}
+GaitSpec jump_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
+  return jump_phases(robot, s.jump, where, s.ground);
+}
+GaitSpec gait_spec(const Scenario& s, const model::Robot&, const std::string&) {
+  return s.gait;
 }
 
 // torso and torso-offset: Table I with Σ_v at the CoM, or 0.21 m below it.
@@ -95,11 +106,13 @@ const std::vector<KindInfo>& scenario_kinds() {
       {ScenarioKind::flight, "flight", Simulation::flight, Figures::flight, true, no_fields,
        no_counts, read_flight, nullptr, flight_checks},
       {ScenarioKind::step, "step", Simulation::plan, Figures::gait, true, step_fields, no_counts,
-       nullptr, step_plan, gait_checks},
+       nullptr, step_spec, gait_checks},
       {ScenarioKind::walk, "walk", Simulation::plan, Figures::gait, true, walk_fields, walk_counts,
-       nullptr, walk_plan, walk_checks},
+       nullptr, walk_spec, walk_checks},
       {ScenarioKind::jump, "jump", Simulation::plan, Figures::gait, true, jump_fields, no_counts,
-       nullptr, jump_plan, jump_checks},
+       nullptr, jump_spec, jump_checks},
+      {ScenarioKind::gait, "gait", Simulation::plan, Figures::gait, true, gait_kind_fields,
+       no_counts, read_gait_phases, gait_spec, phase_checks},
   };
   return kinds;
 }

@@ -18,9 +18,9 @@ namespace biped9::sim {
 struct Scenario;
 struct ScenarioRun;
 struct Check;
-struct GaitPlan;
+struct GaitSpec;
 
-enum class ScenarioKind { torso, flight, step, walk, jump };
+enum class ScenarioKind { torso, flight, step, walk, jump, gait };
 
 // How a kind is simulated: the free torso of Sec. IV-A (Kirchhoff and Lagrange), the 9-DOF
 // robot with zero torques and no ground, or a gait plan with its controller.
@@ -52,8 +52,9 @@ struct KindInfo {
   std::vector<CountField> (*counts)(Scenario& s);
   // The kind's own file fields that are neither (torso, flight); nullptr: none.
   void (*read)(const io::JsonFields& f, Scenario& s);
-  // The gait plan (gaits; nullptr for the others); WHERE names the file in messages.
-  GaitPlan (*plan)(const Scenario& s, const model::Robot& robot, const std::string& where);
+  // The gait's phases (gaits; nullptr for the others), which compile_gait turns into its plan;
+  // WHERE names the file in messages.
+  GaitSpec (*phases)(const Scenario& s, const model::Robot& robot, const std::string& where);
   // The kind's physics checks, after "run completed" (checks.hpp).
   void (*checks)(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
   bool gait() const { return simulation == Simulation::plan; }
@@ -63,7 +64,7 @@ const std::vector<KindInfo>& scenario_kinds();
 const KindInfo& kind_info(ScenarioKind kind);
 // The kind named NAME, nullptr for none.
 const KindInfo* find_kind(const std::string& name);
-// The kinds' names, "torso, flight, step, walk, jump": all, those with a robot (not the free
+// The kinds' names, "torso, flight, step, walk, jump, gait": all, those with a robot (not the free
 // torso) or the gaits.
 enum class Kinds { all, with_robot, gaits };
 std::string kind_names(Kinds which = Kinds::all);

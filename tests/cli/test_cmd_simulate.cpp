@@ -91,8 +91,30 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"ZeroOutputDt", "--scenario step --output-dt 0",
             "--output-dt: must be from 0.0001 to 1 s"},
         Bad{"MissingScenario", "--duration 1",
-            "simulate: the option '--scenario' is required but missing"}),
+            "simulate: the option '--scenario' is required but missing"},
+        Bad{"PrintPhasesWithCsv", "--scenario walk --print-phases",
+            "--print-phases: prints the phases, not a CSV (drop --csv)"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// --print-phases writes the walk as a gait file that simulates to the built-in's bytes; a
+// scenario that is not a gait is refused by name, nothing printed.
+TEST(CmdSimulate, PrintPhasesRunsToTheSameBytes) {
+  test::TempDir dir;
+  const auto p = run_command(kExe + " simulate --scenario walk --print-phases");
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(p.out.rfind("{\n  \"kind\": \"gait\",", 0), 0u) << p.out.substr(0, 80);
+  const std::string f = dir.file("walk-phases.json", p.out);
+  const auto a = run_command(kExe + " simulate --scenario " + f);
+  const auto b = run_command(kExe + " simulate --scenario walk");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_TRUE(a.out == b.out);
+  const auto torso = run_command(kExe + " simulate --scenario torso --print-phases");
+  EXPECT_EQ(torso.status, 2);
+  EXPECT_EQ(torso.out, "");
+  EXPECT_EQ(torso.err,
+            "biped9: --print-phases: applies to gait scenarios only (step, walk, jump, gait), not "
+            "torso\n");
+}
 
 TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
   test::TempDir dir;

@@ -35,7 +35,7 @@ TEST(Box2dReport, AnUnrepresentableRobotMakesTheComparisonNotApplicable) {
   const std::vector<ReportCheck> checks = box2d_checks(*runs.box2d);
   ASSERT_EQ(checks.size(), 5u);
   for (const ReportCheck& c : checks) {
-    EXPECT_FALSE(c.applicable) << c.check.name;
+    EXPECT_FALSE(c.applicable()) << c.check.name;
     EXPECT_TRUE(c.pass());
     EXPECT_EQ(c.group, kBox2dGroup);
     EXPECT_EQ(c.check.detail, "not applicable: " + reason);
@@ -51,7 +51,7 @@ TEST(Box2dReport, ARepresentableRobotIsCompared) {
   EXPECT_EQ(runs.box2d->comparison.ragdoll_steps, 50 * 20);
   const std::vector<ReportCheck> checks = box2d_checks(*runs.box2d);
   ASSERT_EQ(checks.size(), 5u);
-  EXPECT_TRUE(checks[0].applicable);
+  EXPECT_TRUE(checks[0].applicable());
   EXPECT_EQ(checks[0].check.detail, "over 51 samples");
   EXPECT_LE(checks[0].check.value, 1e-3);
 }
@@ -67,7 +67,7 @@ TEST(Box2dReport, ARunStoppedBeforeItsFirstSampleMakesTheComparisonNotApplicable
   EXPECT_EQ(runs.box2d->not_applicable,
             "the simulation stopped before its first 1 ms sample (" + runs.run.sim.failure + ")");
   for (const ReportCheck& c : box2d_checks(*runs.box2d)) {
-    EXPECT_FALSE(c.applicable) << c.check.name;
+    EXPECT_FALSE(c.applicable()) << c.check.name;
     EXPECT_EQ(c.check.detail, "not applicable: " + runs.box2d->not_applicable);
   }
 }

@@ -20,7 +20,7 @@ ReportData sample_report() {
   a.kind = "walk";
   a.checks = {{kPhysicsGroup, {"friction <cone> & \"mu\"", 3.5, 0.001, false, "N", "t = 1 s"}},
               {kPhysicsGroup, {"steps", 6, 6, true, "steps", ""}},
-              {kBox2dGroup, {"force RMS", 0, 44, false, "N", "no sample"}, false}};
+              {kBox2dGroup, {"force RMS", 0, 44, false, "N", "no sample", false}}};
   ScenarioReport b;
   b.name = "torso";
   b.kind = "torso";

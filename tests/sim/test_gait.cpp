@@ -178,6 +178,51 @@ TEST(Checks, AllPassOnTheBuiltInScenarios) {
   }
 }
 
+// The check NAME of CHECKS (fails the test when there is none).
+const Check& named(const std::vector<Check>& checks, const std::string& name) {
+  for (const Check& c : checks)
+    if (c.name == name) return c;
+  ADD_FAILURE() << "no check " << name;
+  static const Check none{};
+  return none;
+}
+
+// A check that does not apply is kept, says why and has no value; where it applies it measures.
+TEST(Checks, NotApplicableSayWhy) {
+  const auto expect_na = [](const Check& c, const std::string& reason) {
+    EXPECT_FALSE(c.applicable) << c.name;
+    EXPECT_TRUE(c.pass()) << c.name;
+    EXPECT_TRUE(std::isnan(c.value)) << c.name;
+    EXPECT_EQ(c.detail, "not applicable: " + reason) << c.name;
+  };
+  // The jump: no forward travel, and stance feet that carry its flight.
+  const std::vector<Check> jump = physics_checks(scenario_run("jump"), table2());
+  expect_na(named(jump, "hip advance - planned"), "the plan sets no forward travel of the hip");
+  expect_na(named(jump, "mean single-support normal force / weight - 1"),
+            "the plan has flights: a stance foot carries more than the weight on average");
+  EXPECT_TRUE(named(jump, "flight time").applicable);
+  // The walk cut at 0.3 s, before its first touchdown (0.6 s): nothing landed, nothing to
+  // advance or count yet.
+  Scenario cut = find_scenario("walk");
+  cut.duration = 0.3;
+  const std::vector<Check> walk = physics_checks(run_scenario(cut, table2()), table2());
+  const std::string reason =
+      "the scenario's duration (0.3 s) ends the run before the plan's end (5.3 s)";
+  expect_na(named(walk, "impact |J_c qd+|, max"), reason + ", before its first touchdown");
+  expect_na(named(walk, "impact centre of pressure off the foot, worst moment"),
+            reason + ", before its first touchdown");
+  expect_na(named(walk, "hip advance - planned"), reason);
+  expect_na(named(walk, "alternating single supports"), reason);
+  // The weight is carried on average over whole steps only.
+  expect_na(named(walk, "mean single-support normal force / weight - 1"), reason);
+  EXPECT_TRUE(named(walk, "stance toe drift, max").applicable);
+  // The whole walk: all of them apply and measure.
+  for (const Check& c : physics_checks(scenario_run("walk"), table2())) {
+    EXPECT_TRUE(c.applicable) << c.name << ": " << c.detail;
+    EXPECT_TRUE(std::isfinite(c.value)) << c.name;
+  }
+}
+
 // The message of a plan refused before the run, "" when it is not refused.
 std::string refusal(const Scenario& s, const model::Robot& robot = table2()) {
   try {

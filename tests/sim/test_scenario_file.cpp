@@ -81,7 +81,7 @@ std::vector<test::FieldCase> scenario_cases() {
       {"NoKind", R"({"steps": 3})", "kind: missing"},
       {"KindNumber", R"({"kind": 3})", "kind: must be a string"},
       {"BadKind", R"({"kind": "run"})",
-       "kind: must be one of torso, flight, step, walk, jump (got 'run')"},
+       "kind: must be one of torso, flight, step, walk, jump, gait (got 'run')"},
       {"DuplicateKey", R"({"kind": "walk", "steps": 3, "steps": 4})", "steps: duplicate key"},
       {"FieldOfAnotherKind", R"({"kind": "flight", "steps": 3})", "steps: unknown key"},
       {"Method", R"({"kind": "flight", "integrator": {"method": "euler"}})",
@@ -111,7 +111,7 @@ std::vector<test::FieldCase> scenario_cases() {
       {"GroundOneX", R"({"kind": "jump", "ground": [[0, 0], [0, 1]]})",
        "ground: must span some x (all points at one x)"},
       {"GroundOfAFlight", R"({"kind": "flight", "ground": [[0, 0], [1, 0]]})",
-       "ground: applies only to gait scenarios (step, walk, jump)"}};
+       "ground: applies only to gait scenarios (step, walk, jump, gait)"}};
   for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
     for (test::FieldCase& c :
          test::field_cases(full_scenario(kind), scenario_fields(kind), kind + "_"))

@@ -7,7 +7,9 @@
 // - wide: every gait field across its range (a quarter to four times the default, zero where
 //   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
 // - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
-// The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1 prints each cause).
+// gait-walk and gait-jump vary every number of the phases of the walk's and the jump's gait files
+// (make_phase_variant). The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1
+// prints each cause).
 // BIPED9_VARIANTS_SAMPLE=K runs only the first K variants of each population, the same K as in
 // a full run (the sanitized stage of CI runs a sample: ASan is ~20 times slower).
 #include <gtest/gtest.h>
@@ -40,7 +42,9 @@ struct Verdict {
 Verdict classify(const test::Variant& v) {
   ScenarioRun run;
   try {
-    run = run_scenario(v.scenario, v.robot);
+    const Scenario s =
+        v.file_text.empty() ? v.scenario : load_scenario_text(v.file_text, v.scenario.source);
+    run = run_scenario(s, v.robot);
   } catch (const InputError& e) {
     return {Outcome::refused, e.what()};
   }
@@ -107,8 +111,14 @@ TEST_P(Variants, NearTheDefaultsEndRightFailedOrRefusedByName) {
   EXPECT_EQ(t.total(), count);
 }
 
-INSTANTIATE_TEST_SUITE_P(Gaits, Variants, ::testing::Values("step", "walk", "jump"),
-                         [](const auto& info) { return std::string(info.param); });
+// gait-walk, gait-jump: the walk's and the jump's gait files (their phases varied).
+INSTANTIATE_TEST_SUITE_P(Gaits, Variants,
+                         ::testing::Values("step", "walk", "jump", "gait-walk", "gait-jump"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace biped9::sim

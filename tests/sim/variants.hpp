@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/robot.hpp"
+#include "sim/gait_file.hpp"
 #include "sim/robot_file.hpp"
 #include "sim/scenario.hpp"
 
@@ -21,15 +22,47 @@ enum class Spread {
 struct Variant {
   sim::Scenario scenario;
   model::Robot robot;
-  std::string label;  // "walk variant 12"
+  std::string label;      // "walk variant 12"
+  std::string file_text;  // a gait file's variant: its text (scenario.source names it), loaded
+                          // with the run; empty: the scenario as it is
 };
+
+// Every number of a gait file's phases (durations, toes, heights, travels, targets, speeds),
+// drawn as make_variant draws a gait field: FACTOR(x) for each.
+template <class Factor>
+void vary_numbers(nlohmann::ordered_json& j, Factor factor) {
+  if (j.is_number()) j = factor(j.get<double>());
+  if (j.is_array() || j.is_object())
+    for (auto& x : j) vary_numbers(x, factor);
+}
+
+// A variant of the gait file that `biped9 simulate --scenario BASE --print-phases` writes: every
+// number of its phases varied, read back from its text with the run (so the reader's ranges and
+// the compiler's rules meet it).
+inline Variant make_phase_variant(const std::string& base, Spread spread, int index,
+                                  std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  nlohmann::ordered_json file =
+      sim::gait_file_json(sim::find_scenario(base), model::Robot::table2());
+  vary_numbers(file["phases"], [&](double x) {
+    if (spread == Spread::near) return x * (1.0 + 0.2 * (2.0 * unit(rng) - 1.0));
+    if (unit(rng) < 0.1) return 0.0;
+    return x * std::exp(std::log(4.0) * (2.0 * unit(rng) - 1.0));
+  });
+  Variant v{sim::Scenario{}, model::Robot::table2(),
+            "gait-" + base + " variant " + std::to_string(index), ""};
+  v.scenario.source = "gait-" + base + "-variant-" + std::to_string(index) + ".json";
+  v.file_text = file.dump();
+  return v;
+}
 
 inline Variant make_variant(const std::string& kind, Spread spread, int index,
                             std::mt19937_64& rng) {
+  if (kind.starts_with("gait-")) return make_phase_variant(kind.substr(5), spread, index, rng);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto factor = [&](double spread_) { return 1.0 + spread_ * (2.0 * unit(rng) - 1.0); };
   Variant v{sim::find_scenario(kind), model::Robot::table2(),
-            kind + " variant " + std::to_string(index)};
+            kind + " variant " + std::to_string(index), ""};
   v.scenario.source = kind + "-variant-" + std::to_string(index) + ".json";
   v.scenario.name = kind + "-variant-" + std::to_string(index);
   for (const sim::GaitField& f : sim::gait_fields(v.scenario)) {

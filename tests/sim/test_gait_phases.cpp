@@ -1,0 +1,154 @@
+// Gaits as data: the built-in gaits as phase files run to the same bytes; a phase file's fields
+// are read with their ranges and its sequence compiled or refused by name (README "Gait files").
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/input_error.hpp"
+#include "scenario_runs.hpp"
+#include "sim/checks.hpp"
+#include "sim/gait_file.hpp"
+
+namespace biped9::sim {
+namespace {
+
+using test::scenario_run;
+using test::table2;
+
+// Each built-in gait, written as a gait file from its generator's phases and read back, runs
+// to the same CSV bytes as the built-in.
+TEST(GaitFile, EachBuiltInGaitAsPhasesRunsToTheSameBytes) {
+  for (const char* name : {"step", "walk", "jump", "slope", "stairs"}) {
+    const std::string text = gait_file_json(find_scenario(name), table2()).dump(2);
+    const Scenario phases = load_scenario_text(text, std::string(name) + "-phases.json");
+    EXPECT_EQ(phases.kind, ScenarioKind::gait);
+    const ScenarioRun run = run_scenario(phases, table2());
+    EXPECT_EQ(run.plan->phases.size(), scenario_run(name).plan->phases.size()) << name;
+    EXPECT_TRUE(csv_text(run) == csv_text(scenario_run(name))) << name;
+    for (const Check& c : physics_checks(run, table2()))
+      EXPECT_TRUE(c.pass()) << name << ": " << c.name << ": " << failure_message(c);
+  }
+}
+
+// The walk's phases: a single support on each leg in turn with its pendulum, a double support
+// between steps, the last coming to rest; the ends follow from the supports.
+TEST(GaitFile, WalkPhasesAndTheirEnds) {
+  const GaitSpec spec = gait_phases(find_scenario("walk"), table2());
+  ASSERT_EQ(spec.phases.size(), 12u);
+  EXPECT_EQ(spec.phases[0].support, Phase::single1);
+  EXPECT_EQ(spec.phases[2].support, Phase::single2);
+  EXPECT_EQ(spec.phases[1].support, Phase::double_support);
+  EXPECT_EQ(spec.phases[1].toes, (std::array{0.0, 0.5}));
+  EXPECT_EQ(*spec.phases[2].swing_to, 1.0);
+  EXPECT_EQ(spec.hip_advance, 3.0);
+  const GaitPlan& plan = *scenario_run("walk").plan;
+  EXPECT_EQ(plan.phases[0].end, PhaseEnd::touchdown);
+  EXPECT_EQ(plan.phases[1].end, PhaseEnd::release);
+  EXPECT_TRUE(plan.phases[1].release.foot1 && !plan.phases[1].release.foot2);
+  EXPECT_EQ(plan.phases[11].end, PhaseEnd::time);
+  // The double support joins the pendulums: the hip's x, speed and acceleration continuous
+  // (the pendulum's closed form against its evaluation, to rounding).
+  for (int i : {0, 2}) {
+    const double T = plan.phases[i].duration;
+    const Ref a = plan.phases[i].hip_x(T), b = plan.phases[i + 1].hip_x(0);
+    EXPECT_NEAR(a.p, b.p, 1e-12);
+    EXPECT_NEAR(a.v, b.v, 1e-12);
+    EXPECT_NEAR(a.a, b.a, 1e-11);
+  }
+  const GaitPlan jump = *scenario_run("jump").plan;
+  EXPECT_EQ(jump.phases[1].end, PhaseEnd::liftoff);
+  EXPECT_TRUE(jump.phases[1].regulate_L);
+  EXPECT_EQ(jump.phases[2].end, PhaseEnd::touchdown);
+}
+
+// The message of a gait file refused, "" when it is not.
+std::string refusal(const std::string& text) {
+  try {
+    plan_of(load_scenario_text(text, "g.json"), table2());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string gait(const std::string& phases) {
+  return R"({"kind": "gait", "phases": [)" + phases + "]}";
+}
+
+const std::string kStep =
+    R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.5], "hip_height": 1.05,
+        "hip_travel": 0.5, "swing_to": 0.5, "clearance": 0.05, "touchdown_speed": 0.05})";
+
+TEST(GaitFile, BadPhasesAreRefusedByName) {
+  EXPECT_EQ(refusal(gait(kStep)), "");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {gait(R"({"support": "legs", "duration": 1})"),
+       "g.json: phases[0].support: \"legs\": expected one of leg1, leg2, both, none"},
+      {gait(kStep + R"(, {"support": "both", "duration": -1, "toes": [0, 0.5]})"),
+       "g.json: phases[1].duration: must be from 0.0 to 100.0 (got -1.0)"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "tuck": 1})"),
+       "g.json: phases[1].tuck: does not apply to a phase on support both"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5]})"),
+       "g.json: phases[1].com_x: a double support needs com_x, rest_x or com_rest, unless it "
+       "leads into a single support with hip_travel"},
+      {gait(kStep + R"(, {"support": "leg2", "duration": 0.5, "toes": [0, 0.5]})"),
+       "g.json: phases[1].support: leg2 after leg1: a single support ends when its swing foot "
+       "lands, in double support (both)"},
+      {gait(R"({"support": "none", "duration": 0.3, "tuck": 0.1, "tuck_time": 0.1})"),
+       "g.json: phases[0].support: a gait starts on the ground (leg1, leg2 or both), not in "
+       "flight"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "rest_x": 0.3})"),
+       "g.json: phases[1].rest_time: required with rest_x: above 0, at most the phase's duration"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "rest_x": 0.3,
+                          "com_x": [0, 0]})"),
+       "g.json: phases[1].rest_x: not with com_x: one hip x target"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "rest_y": 1})"),
+       "g.json: phases[1].rest_y: goes with com_rest, which this phase does not set"},
+      {gait(R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.5], "hip_height": 1.05,
+                "hip_travel": 0.5, "clearance": 0.05, "touchdown_speed": 0.05})"),
+       "g.json: phases[0].swing_to: required in single support: where the swing toe lands"},
+      {gait(R"({"support": "leg1", "duration": 0.7, "toes": [0, 2000], "hip_height": 1.05,
+                "hip_travel": 0.5, "swing_to": 0.5, "touchdown_speed": 0.05})"),
+       "g.json: phases[0].toes: each value must be within ±1000.0 (got 2000.0)"},
+      {R"({"kind": "gait", "phases": []})", "g.json: phases: must hold at least one phase"},
+  };
+  for (const auto& [text, message] : cases) EXPECT_EQ(refusal(text), message) << text;
+  // Out of the legs' reach: the phase named.
+  const std::string far = R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.9],
+      "hip_height": 1.05, "hip_travel": 0.5, "swing_to": 0.9, "touchdown_speed": 0.05})";
+  EXPECT_EQ(refusal(gait(far)).rfind("g.json: phases[0]: the plan is unreachable: at t = ", 0), 0u)
+      << refusal(gait(far));
+}
+
+// assets/scenarios/mixed.json: walks 2 steps, runs 4 strides, walks 2 steps, jumps and stands,
+// all in the phase format. Its plan follows the file; the run ends right or failed by name, its
+// impacts plastic. The checks are printed (README "Gait files" gives how far it gets).
+TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
+  const Scenario s = find_scenario(std::string(BIPED9_ASSETS) + "/scenarios/mixed.json");
+  const ScenarioRun run = run_scenario(s, table2());
+  std::string supports;
+  for (const GaitPhase& ph : run.plan->phases) supports += phase_name(ph.phase)[0];
+  EXPECT_EQ(supports, "sdsdsfsfsfsfdsdsdddfd");
+  EXPECT_EQ(run.plan->phases[4].end, PhaseEnd::liftoff);  // the first stance
+  EXPECT_TRUE(run.plan->phases[4].from_state && run.plan->phases[4].cop_limited);
+  EXPECT_TRUE(run.plan->phases[11].lands.foot1 && run.plan->phases[11].lands.foot2);
+  EXPECT_TRUE(run.sim.failure.empty() || run.sim.failure.find(" at t = ") != std::string::npos)
+      << run.sim.failure;
+  int flights = 0;
+  for (const Transition& t : run.sim.transitions) {
+    flights += t.to == Phase::flight;
+    if (!t.impact) continue;
+    EXPECT_LT(t.residual, 1e-10) << t.t;
+    EXPECT_LE(t.kinetic_after, t.kinetic_before) << t.t;
+  }
+  const std::vector<Check> checks = physics_checks(run, table2());
+  for (const Check& c : checks)
+    std::printf("mixed: %s: %s (%s)%s%s\n", c.name.c_str(), value_text(c).c_str(),
+                condition_text(c).c_str(), c.pass() ? "" : " FAILS: ", failure_message(c).c_str());
+  std::printf("mixed: %d of %zu phases ended, %d flights, ended at %.4f s%s%s\n",
+              run.sim.phases_ended, run.plan->phases.size(), flights, run.sim.end_time,
+              run.sim.failure.empty() ? "" : ": ", run.sim.failure.c_str());
+}
+
+}  // namespace
+}  // namespace biped9::sim
