@@ -262,13 +262,17 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
   const double k = 0.5 * w / std::tanh(0.5 * w * p.single_support);
   const double d = L / (1.0 + k * p.double_support);
   const double half_foot = 0.5 * foot_length(robot, 0);
-  const auto mid = [&](int step) { return step * L - half_foot; };  // stance toe at step·L
+  const auto mid = [&](int step) { return step * L - half_foot; };
+  // The mid-foot of step s's stance foot at mid(s), L apart whatever each foot's length.
+  const auto toe = [&](int s) {
+    return s * L + 0.5 * (foot_length(robot, ((s % 2) + 2) % 2) - foot_length(robot, 0));
+  };
 
   // The hip h above the ground under the middle of the stance foot of step s (s = steps: the
   // last foot to land); between steps, halfway. A single support carries the hip from one
   // halfway height to the next, a double support holds it, so that the hip climbs (or
   // descends) over the whole step.
-  const auto level = [&](int s) { return h + mid_foot_ground(robot, ground, s % 2, s * L); };
+  const auto level = [&](int s) { return h + mid_foot_ground(robot, ground, s % 2, toe(s)); };
   const auto between = [&](int s) { return s < 0 ? level(0) : 0.5 * (level(s) + level(s + 1)); };
 
   GaitSpec spec;
@@ -279,9 +283,9 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
     PhaseSpec ss;
     ss.support = single_on(stance);
     ss.duration = p.single_support;
-    ss.toes[stance] = s * L;
-    ss.toes[1 - stance] = (s - 1) * L;
-    ss.swing_to = (s + 1) * L;
+    ss.toes[stance] = toe(s);
+    ss.toes[1 - stance] = toe(s - 1);
+    ss.swing_to = toe(s + 1);
     ss.hip_height = h;
     ss.hip_travel = d;
     ss.hip_y = std::array{between(s - 1), between(s)};
@@ -292,8 +296,8 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
     // pendulums, after the last it comes to rest steps · L ahead of where it started (3 m for
     // 6 steps of 0.5 m), between the feet.
     PhaseSpec ds;
-    ds.toes[stance] = s * L;
-    ds.toes[1 - stance] = (s + 1) * L;
+    ds.toes[stance] = toe(s);
+    ds.toes[1 - stance] = toe(s + 1);
     ds.hip_y = std::array{between(s), between(s)};
     ds.duration = p.double_support;
     if (s + 1 == p.steps) {
