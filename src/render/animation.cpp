@@ -251,6 +251,7 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
   AnimationWriter writer(output, options.fps);
   const std::vector<Footprint> prints = footprints(robot, main);
   const std::size_t n = frame_count(main.t_end() - main.t_begin(), options.fps);
+  const bool has_push = main.has_push();
   for (std::size_t k = 0; k < n; ++k) {
     Image* image = writer.acquire();
     if (!image) break;
@@ -260,6 +261,7 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
                      std::nullopt,
                      options.ghost_label,
                      &options.ground};
+    input.legend_push = has_push;
     if (ghost) input.ghost = ghost->at(input.sample.t);
     draw_frame(renderer.painter(), options.width, options.height, input);
     renderer.render(kFrameBackground, *image);

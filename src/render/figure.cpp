@@ -196,13 +196,16 @@ void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
   std::vector<Entry> entries = {
       {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInkColor}};
   if (in.sample.wrench) entries.push_back({"contact force", 2, kInkColor});
-  if (in.sample.push && (in.sample.push->x() != 0 || in.sample.push->y() != 0))
-    entries.push_back({"push on the torso", 2, kPushColor});
   if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
+  // The push's entry last: its row comes and goes with the push, the others stay.
+  const Entry push_entry{"push on the torso", 2, kPushColor};
+  const bool pushed = in.sample.push && (in.sample.push->x() != 0 || in.sample.push->y() != 0);
   const TextStyle style{px(17), kInkColor, HAlign::left, VAlign::middle};
-  float text_width = 0;
+  // Sized for every entry the animation shows, the push's included.
+  float text_width = in.legend_push || pushed ? p.font().width(push_entry.text, style.size_px) : 0;
   for (const Entry& e : entries)
     text_width = std::max(text_width, p.font().width(e.text, style.size_px));
+  if (pushed) entries.push_back(push_entry);
   const float x = width - 28 * u - text_width - 40 * u;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];

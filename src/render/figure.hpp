@@ -69,6 +69,9 @@ struct FrameInput {
   std::optional<TrajectoryPoint> ghost;  // a second trajectory, drawn translucent on top
   std::string ghost_label;               // its name in the legend
   const sim::Ground* ground = nullptr;   // drawn filled; nullptr: the flat floor
+  // A push acts somewhere in the animation: the legend is laid out with its entry in every
+  // frame (its row last, drawn while the push acts), so that it does not move when one starts.
+  bool legend_push = false;
 };
 
 // Records the frame into `painter` for an image of `width` × `height` pixels; sizes of lines

@@ -87,6 +87,11 @@ TrajectoryPoint Trajectory::at(double t) const {
   return out;
 }
 
+bool Trajectory::has_push() const {
+  return std::any_of(push_.begin(), push_.end(),
+                     [](const model::Vector2& f) { return f.x() != 0 || f.y() != 0; });
+}
+
 std::vector<Stance> Trajectory::stances() const {
   std::vector<Stance> out;
   std::array<std::size_t, 2> open = {0, 0};  // 1 + index in `out` of each leg's stance, 0: none

@@ -59,6 +59,8 @@ class Trajectory {
   // linearly between the neighbouring rows, the phase and the push those of the row at or
   // before t (a push starts and stops between rows: interpolated, it would ramp).
   TrajectoryPoint at(double t) const;
+  // Whether a push acts at some row (a nonzero push).
+  bool has_push() const;
   // The stances of both legs (empty without a phase column), in order of touchdown.
   std::vector<Stance> stances() const;
 

@@ -26,13 +26,14 @@ model::VectorQ pose() {
 }
 
 render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {},
-                          std::optional<model::Vector2> push = {}) {
+                          std::optional<model::Vector2> push = {}, bool legend_push = false) {
   const model::Robot robot = model::Robot::table2();
   render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::FrameInput in;
   in.robot = &robot;
   in.sample.q = q;
   in.sample.push = push;
+  in.legend_push = legend_push;
   if (ghost) {
     in.ghost = render::TrajectoryPoint{};
     in.ghost->q = *ghost;
@@ -139,6 +140,41 @@ TEST(Frame, PushIsAnArrowEndingAtTheTorsosCentreOfMass) {
   for (int y = 0; y < kFrameHeight; ++y)
     for (int x = 0; x < kFrameWidth; ++x) push_pixels += none.at(x, y) == push;
   EXPECT_EQ(push_pixels, 0u);
+}
+
+// The leftmost column of the legend's "leg 1" swatch (its colour in the top right corner).
+int legend_left(const render::Image& image) {
+  const test::Rgb leg1 = rgb_of(render::kLegColors[0]);
+  for (int x = kFrameWidth / 2; x < kFrameWidth; ++x)
+    for (int y = 0; y < 60; ++y)
+      if (image.at(x, y) == leg1) return x;
+  return -1;
+}
+
+// In an animation with a push, the legend is laid out for the push's entry in every frame:
+// while the push acts its row is added below the others, and nothing else in the legend moves.
+TEST(Frame, LegendDoesNotMoveWhenAPushStarts) {
+  const model::VectorQ q = pose();
+  const model::Vector2 f(120, -40);
+  const render::Image before = render_pose(q, pose(), model::Vector2::Zero(), true);
+  const render::Image during = render_pose(q, pose(), f, true);
+  ASSERT_GT(legend_left(before), kFrameWidth / 2);
+  EXPECT_EQ(legend_left(during), legend_left(before));
+  // The legend's rows above the push's (leg 1, leg 2, centre of mass, ghost: 4 rows of 28 px
+  // from 40 px) are the same pixels; the push's row below them differs.
+  const int x0 = kFrameWidth - 400, rows_end = 40 + 28 * 3 + 14;
+  std::size_t differ_above = 0, differ_push_row = 0;
+  for (int x = x0; x < kFrameWidth; ++x) {
+    for (int y = 0; y < rows_end; ++y) differ_above += before.at(x, y) != during.at(x, y);
+    for (int y = rows_end; y < rows_end + 28; ++y)
+      differ_push_row += before.at(x, y) != during.at(x, y);
+  }
+  EXPECT_EQ(differ_above, 0u);
+  EXPECT_GT(differ_push_row, 0u);
+  // Laid out for the visible entries only, the legend moves left when the push's (the widest)
+  // appears: what the animation's layout avoids.
+  EXPECT_LT(legend_left(render_pose(q, pose(), f, false)),
+            legend_left(render_pose(q, pose(), model::Vector2::Zero(), false)));
 }
 
 TEST(Frame, SameInputSamePixels) {

@@ -57,6 +57,12 @@ TEST(Trajectory, PushIsTheRowsBeforeAndAbsentWithoutItsColumns) {
   EXPECT_EQ(*tr.at(1.99).push, model::Vector2(40, -30));
   EXPECT_EQ(*tr.at(2.0).push, model::Vector2(0, 0));
   EXPECT_FALSE(parse("0,single1,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").at(0).push);
+  // has_push: a nonzero force at some row; zero forces or no columns are none.
+  EXPECT_TRUE(tr.has_push());
+  EXPECT_FALSE(render::Trajectory::from_table(
+                   io::CsvTable::parse(header + "0,0,1,0,0,0,0,0,0,0,0,0\n", "test.csv"))
+                   .has_push());
+  EXPECT_FALSE(parse("0,single1,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").has_push());
 }
 
 TEST(Trajectory, StancesAreRunsOfContactRows) {
