@@ -203,22 +203,28 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   const GaitPhase& ph = phase();
   const double tau = t - t_entry_;
   const model::Contacts held = contacts_of(ph.phase);
-  const model::VectorQ b = d.C_qd + d.g;
   const auto pd = [&](const Ref& r, double y, double yd) {
     return r.a + kd_ * (r.v - yd) + kp_ * (r.p - y);
   };
 
   ControlOutput out;
   out.e_track = 0.0;
-  model::MatrixQ A = model::MatrixQ::Zero();
+  // The rows' matrix A (q̈ = A⁻¹ rhs) is assembled only where it is solved as a whole: otherwise
+  // the torso rows are q̈_t itself and each leg's rows its block of J_c.
+  const bool whole = ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited;
+  model::MatrixQ A;
+  if (whole) {
+    A.topLeftCorner<3, 3>().setIdentity();
+    A.block<3, 6>(0, 3).setZero();
+    A.bottomRows<6>() = d.Jc;
+  }
   model::VectorQ rhs;
   const std::array<Ref, 3> hip = hip_ref(tau);
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
   if (ph.phase == Phase::flight) {
     A.topRows<3>() = d.H.topRows<3>();
-    rhs.head<3>() = -b.head<3>();
+    rhs.head<3>() = -(d.C_qd + d.g).head<3>();
   } else {
-    A.topLeftCorner<3, 3>().setIdentity();
     for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
     double x = d.q(0);
     if (ph.com_x) {
@@ -238,7 +244,6 @@ ControlOutput GaitController::control(double t, const model::Data& d,
 
   for (int j = 0; j < model::kNlegs; ++j) {
     const int r = 3 + 3 * j;
-    A.middleRows<3>(r) = d.Jc.middleRows<3>(3 * j);
     const Vector3 Jdqd = d.Jcdot_qd.segment<3>(3 * j);
     if (held.held(j)) {
       rhs.segment<3>(r) = -Jdqd - gamma.segment<3>(3 * j);
@@ -270,7 +275,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
     for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
     out.e_track = std::max(out.e_track, Vector2(ref[0].p - y(0), ref[1].p - y(1)).norm());
   }
-  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
+  if (whole) {
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
   } else {
@@ -278,8 +283,8 @@ ControlOutput GaitController::control(double t, const model::Data& d,
     out.qdd.head<3>() = rhs.head<3>();
     for (int j = 0; j < model::kNlegs; ++j) {
       const int r = 3 + 3 * j, o = model::leg_offset(j);
-      const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * out.qdd.head<3>();
-      out.qdd.segment<3>(o) = model::solve_3x3(A.block<3, 3>(r, o), b);
+      const Vector3 b = rhs.segment<3>(r) - d.Jc.block<3, 3>(3 * j, 0) * out.qdd.head<3>();
+      out.qdd.segment<3>(o) = model::solve_3x3(d.Jc.block<3, 3>(3 * j, o), b);
     }
   }
 
@@ -297,7 +302,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       distribute_double_support(d, tau, out.qdd, out);
       break;
     case Phase::flight:
-      out.tau = (d.H.bottomRows<6>() * out.qdd + b.tail<6>());
+      out.tau = d.H.bottomRows<6>() * out.qdd + (d.C_qd + d.g).tail<6>();
       break;
   }
   return out;

@@ -22,6 +22,9 @@ Quintic::Quintic(double T, Ref start, Ref end) : T_(T), end_(end) {
   c_[3] = x(0);
   c_[4] = x(1);
   c_[5] = x(2);
+  // The derivatives' coefficients once, not at every evaluation.
+  for (int k = 1; k <= 5; ++k) cv_[k - 1] = k * c_[k];
+  for (int k = 2; k <= 5; ++k) ca_[k - 2] = k * (k - 1) * c_[k];
 }
 
 Ref Quintic::operator()(double t) const {
@@ -30,10 +33,11 @@ Ref Quintic::operator()(double t) const {
     const double dt = t - T_;
     return {end_.p + end_.v * dt + 0.5 * end_.a * dt * dt, end_.v + end_.a * dt, end_.a};
   }
+  // Horner's rule on each polynomial.
   Ref r;
   for (int k = 5; k >= 0; --k) r.p = r.p * t + c_[k];
-  for (int k = 5; k >= 1; --k) r.v = r.v * t + k * c_[k];
-  for (int k = 5; k >= 2; --k) r.a = r.a * t + k * (k - 1) * c_[k];
+  for (int k = 4; k >= 0; --k) r.v = r.v * t + cv_[k];
+  for (int k = 3; k >= 0; --k) r.a = r.a * t + ca_[k];
   return r;
 }
 

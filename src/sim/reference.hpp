@@ -24,7 +24,9 @@ class Quintic {
 
  private:
   double T_ = 1.0;
-  std::array<double, 6> c_{};  // p(t) = Σ c_k t^k
+  std::array<double, 6> c_{};   // p(t) = Σ c_k t^k
+  std::array<double, 5> cv_{};  // ṗ(t) = Σ cv_k t^k,  cv_k = (k+1) c_{k+1}
+  std::array<double, 4> ca_{};  // p̈(t) = Σ ca_k t^k,  ca_k = (k+2)(k+1) c_{k+2}
   Ref end_;
 };
 
