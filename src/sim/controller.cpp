@@ -396,7 +396,6 @@ ControlOutput GaitController::control(double t, const model::Data& d,
                                       const model::VectorC& gamma) const {
   const GaitPhase& ph = phase();
   const double tau = t - t_entry_;
-  const model::VectorQ b = d.C_qd + d.g;
   const PdLaw pd{kp_, kd_};
   ControlOutput out;
   model::MatrixQ A = model::MatrixQ::Zero();
@@ -407,7 +406,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   if (ph.phase != Phase::flight && ph.cop_limited) blend_zero_L(d, tau, A, rhs);
   const FlightToes flight{toe_flight_, com0_, com_v0_};
   out.e_track = std::max(out.e_track, foot_rows(robot_, ph, pd, flight, d, gamma, tau, A, rhs));
-  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L) {
+  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited) {
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
   } else {
@@ -428,7 +427,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       distribute_double_support(d, tau, out.qdd, out);
       break;
     case Phase::flight:
-      out.tau = (d.H.bottomRows<6>() * out.qdd + b.tail<6>());
+      out.tau = d.H.bottomRows<6>() * out.qdd + (d.C_qd + d.g).tail<6>();
       break;
   }
   return out;
