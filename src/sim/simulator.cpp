@@ -39,11 +39,6 @@ double toe_height(const Ground& g, const model::Data& d, int leg) {
   return g.clearance(d.leg[leg].toe.p);
 }
 
-// The lower of a foot's heel and toe clearances: never below the ground while it is free.
-double foot_bottom(const Ground& g, const model::Data& d, int leg) {
-  return std::min(g.clearance(d.leg[leg].r_joint[2]), g.clearance(d.leg[leg].toe.p));
-}
-
 // The ground's normal under each toe.
 std::array<model::Vector2, model::kNlegs> normals(const Ground& g, const model::Data& d) {
   return {g.segment_under(d.leg[0].toe.p.x()).normal(),
@@ -57,6 +52,16 @@ model::Contacts with(model::Contacts c, int leg, bool held) {
 
 std::string foot(int leg) {
   return "foot " + std::to_string(leg + 1);
+}
+
+// A free foot below the ground (by more than 1 µm). Its toe's touchdown is an event, so what
+// this finds is mostly a heel (the ankle) that lands before the toe: the model holds a foot by its
+// toe only, and a flat foot's heel and toe meet the ground together.
+std::optional<std::string> free_foot_below(const Ground& g, const model::Data& d, int leg) {
+  if (g.clearance(d.leg[leg].toe.p) < -1e-6) return foot(leg) + " went below the ground unnoticed";
+  if (g.clearance(d.leg[leg].r_joint[2]) < -1e-6)
+    return foot(leg) + "'s heel reached the ground before its toe (the foot's contact point)";
+  return std::nullopt;
 }
 
 const Ground& flat_ground() {
@@ -212,8 +217,8 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
 // What must hold at the end of every step without an event.
 std::optional<std::string> HybridRun::check_step(const Eval& e1) const {
   for (int j = 0; j < model::kNlegs && ctl_; ++j)
-    if (!sys_.contacts.held(j) && foot_bottom(ground_, e1.d, j) < -1e-6)
-      return foot(j) + " went below the ground unnoticed";
+    if (!sys_.contacts.held(j))
+      if (auto below = free_foot_below(ground_, e1.d, j)) return below;
   if (e1.drift > s_.drift_limit)
     return "a held toe drifted " + format_number(e1.drift) + " m from its anchor";
   if (e1.u.tau.cwiseAbs().maxCoeff() > s_.torque_limit)

@@ -1,10 +1,12 @@
 // Pushes on the torso's CoM (sim::Push): in flight the push changes H q̈ by exactly J_cmᵀ f,
 // whose power J_cmᵀ f · q̇ is f · ṗ_cm (the CoM's velocity); only pushes active at t count;
-// the scenario field is read and refused by name.
+// the scenario field is read and refused by name; a push the controller cannot reject ends the
+// run by name.
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
 #include "sim/hybrid_system.hpp"
+#include "sim/run.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
@@ -61,6 +63,20 @@ TEST(Pushes, AreReadFromAGaitScenarioAndRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
+}
+
+// A step pushed forward lands its swing foot's heel first (its toe still above the ground): the
+// model holds a foot by its toe only, so the run stops there and says so, just before the planned
+// touchdown at 0.7 s.
+TEST(Pushes, AStepPushedForwardStopsWhereItsHeelLandsFirst) {
+  const Scenario s = load_scenario_text(
+      R"({"kind": "step", "pushes": [{"t": 0.3, "duration": 0.2, "force": [5, 0]}]})", "s.json");
+  const ScenarioRun run = run_scenario(s, model::Robot::table2());
+  EXPECT_EQ(run.sim.failure.rfind("foot 2's heel reached the ground before its toe", 0), 0u)
+      << run.sim.failure;
+  ASSERT_FALSE(run.sim.samples.empty());
+  EXPECT_GT(run.sim.samples.back().t, 0.69);
+  EXPECT_LT(run.sim.samples.back().t, 0.7);
 }
 
 }  // namespace
