@@ -10,47 +10,42 @@ include(GoogleTest)
 set(BIPED9_GL_OTHER_BACKENDS ${BIPED9_GL_BACKENDS})
 list(REMOVE_AT BIPED9_GL_OTHER_BACKENDS 0)
 
-# The test cases of TARGET, once as they are (the default backend), and those that match the
-# gtest filter (default: all) once more per other built-in OpenGL backend, with BIPED9_GL set
-# and the backend's name as suffix (".egl"). The suites listed third (optional) share one run of
-# their fixture (SetUpTestSuite): each is one test named after it, under the same backends.
-function(biped9_discover_tests_per_backend target)
+# One ctest test per gtest suite of TARGET, its cases run in one process (a sanitized test binary
+# takes longer to start than most cases take to run). FILTER (gtest syntax, default all) selects
+# the cases, SUFFIX follows the suite's name, PROPERTIES (key value …) go to each test. The suites
+# are listed when TARGET is built (tests/cmake/discover_suites.cmake), as gtest_discover_tests
+# lists cases.
+function(biped9_add_test_suites target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SUFFIX;FILTER" "PROPERTIES")
+  if(NOT arg_FILTER)
+    set(arg_FILTER "*")
+  endif()
+  set(ctest_file ${CMAKE_CURRENT_BINARY_DIR}/${target}${arg_SUFFIX}_suites.cmake)
+  add_custom_command(
+    TARGET ${target} POST_BUILD BYPRODUCTS ${ctest_file}
+    COMMAND ${CMAKE_COMMAND} -D EXECUTABLE=$<TARGET_FILE:${target}> -D CTEST_FILE=${ctest_file}
+            -D "FILTER=${arg_FILTER}" -D "SUFFIX=${arg_SUFFIX}" -D "PROPERTIES=${arg_PROPERTIES}"
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cmake/discover_suites.cmake
+    VERBATIM)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}${arg_SUFFIX}_include.cmake)
+  file(WRITE ${include_file}
+       "if(EXISTS [==[${ctest_file}]==])\n  include([==[${ctest_file}]==])\nelse()\n"
+       "  add_test([==[${target}${arg_SUFFIX}_NOT_BUILT]==] [==[${target}_NOT_BUILT]==])\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
+endfunction()
+
+# The suites of TARGET once as they are (the default backend), and those whose cases match the
+# gtest filter (default: all) once more per other built-in OpenGL backend, with BIPED9_GL set and
+# the backend's name as suffix (".egl").
+function(biped9_add_test_suites_per_backend target)
   set(filter "*")
   if(ARGC GREATER 1)
     set(filter ${ARGV1})
   endif()
-  set(suites "")
-  if(ARGC GREATER 2)
-    set(suites ${ARGV2})
-  endif()
-  # The filter's patterns as regular expressions, to match the suites' tests against.
-  string(REPLACE ":" ";" patterns "${filter}")
-  list(TRANSFORM patterns REPLACE "\\." "\\\\.")
-  list(TRANSFORM patterns REPLACE "\\*" ".*")
-  list(TRANSFORM patterns REPLACE "\\?" ".")
-  set(excluded "")
-  foreach(suite IN LISTS suites)
-    string(APPEND excluded "${suite}.*:")
-    add_test(NAME ${suite} COMMAND ${target} --gtest_filter=${suite}.*)
-    set(in_filter FALSE)
-    foreach(pattern IN LISTS patterns)
-      if("${suite}.test" MATCHES "^${pattern}$")
-        set(in_filter TRUE)
-      endif()
-    endforeach()
-    if(NOT in_filter)
-      continue()
-    endif()
-    foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
-      add_test(NAME ${suite}.${backend} COMMAND ${target} --gtest_filter=${suite}.*)
-      set_tests_properties(${suite}.${backend} PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
-    endforeach()
-  endforeach()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_FILTER "*-${excluded}")
+  biped9_add_test_suites(${target})
   foreach(backend IN LISTS BIPED9_GL_OTHER_BACKENDS)
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES TEST_SUFFIX .${backend}
-                         TEST_FILTER "${filter}-${excluded}"
-                         PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
+    biped9_add_test_suites(${target} SUFFIX .${backend} FILTER "${filter}"
+                           PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
   endforeach()
 endfunction()
 add_subdirectory(model)

@@ -24,15 +24,11 @@ add_dependencies(biped9_cli_tests biped9)
 # The commands that draw (render, plot, report) under each OpenGL backend. Sanitized builds run
 # only render and plot again (the backends' own code); the reports under the second backend,
 # which repeat the same code with the same pixels, run in release builds.
-# The suites whose tests read one report, written once for the suite, run as one test each.
-set(shared_report_suites CmdReportFailingCheck CmdReportStoppedRuns)
 if(BIPED9_SANITIZE)
-  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:ReproducibleRender*"
-                                    "${shared_report_suites}")
+  biped9_add_test_suites_per_backend(biped9_cli_tests "CmdRender*:ReproducibleRender*")
   set(report_backends "")
 else()
-  biped9_discover_tests_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*"
-                                    "${shared_report_suites}")
+  biped9_add_test_suites_per_backend(biped9_cli_tests "CmdRender*:CmdReport*:ReproducibleRender*")
   set(report_backends ${BIPED9_GL_OTHER_BACKENDS})
 endif()
 
@@ -63,8 +59,7 @@ target_compile_definitions(biped9_report_default_tests
                                    BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
                       PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main biped9_warnings)
-gtest_discover_tests(biped9_report_default_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-                     PROPERTIES FIXTURES_REQUIRED report_default)
+biped9_add_test_suites(biped9_report_default_tests PROPERTIES FIXTURES_REQUIRED report_default)
 
 # Sweeps on a real scheduler: GNU parallel running shards, then merge and a byte comparison
 # (skipped without GNU parallel).

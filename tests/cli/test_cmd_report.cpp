@@ -289,7 +289,7 @@ TEST_F(CmdReportStoppedRuns, IsWholeWithNothingBesideIt) {
 
 // junit.xml of a failing report (a failed run with its Box2D checks not applicable: <failure>
 // and <skipped> in it) against the xUnit plugin's JUnit schema.
-TEST(CmdReport, JUnitOfAFailingReportValidatesAgainstTheXunitPluginSchema) {
+TEST(CmdReportJUnitSchema, AFailingReportValidatesAgainstTheXunitPluginSchema) {
   const std::string xsd = test::junit_schema();
   if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
   test::TempDir dir;

@@ -72,7 +72,7 @@ TEST(DefaultReport, SummaryMarkdownAgreesWithSummaryJson) {
   EXPECT_EQ(md.find("### Verdicts changed since the baseline"), std::string::npos);  // none given
 }
 
-TEST(DefaultReport, JUnitValidatesAgainstTheXunitPluginSchema) {
+TEST(DefaultReportJUnitSchema, ValidatesAgainstTheXunitPluginSchema) {
   const std::string xsd = test::junit_schema();
   if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
   test::expect_junit_validates(kReport, xsd);

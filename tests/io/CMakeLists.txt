@@ -2,4 +2,4 @@ add_executable(biped9_io_tests test_part_file.cpp test_csv.cpp test_json_fields.
 target_include_directories(biped9_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_io_tests PRIVATE biped9_io ZLIB::ZLIB GTest::gtest_main
                       biped9_warnings)
-gtest_discover_tests(biped9_io_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_io_tests)

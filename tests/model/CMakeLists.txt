@@ -4,11 +4,11 @@ add_executable(biped9_model_tests
 target_include_directories(biped9_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_model_tests PRIVATE biped9_model Boost::headers GTest::gtest_main
                       biped9_warnings)
-gtest_discover_tests(biped9_model_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_model_tests)
 
 # Its own binary: support/allocation_counter.hpp replaces operator new and interposes malloc.
 add_executable(biped9_model_alloc_tests test_no_allocation.cpp)
 target_include_directories(biped9_model_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_model_alloc_tests PRIVATE biped9_model GTest::gtest_main
                       biped9_warnings)
-gtest_discover_tests(biped9_model_alloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_model_alloc_tests)

@@ -16,7 +16,7 @@ namespace {
 using test::allocations_in;
 
 // The counter sees both routes to the heap, so a zero below means something.
-TEST(NoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
+TEST(ModelNoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
   std::vector<double> v;
   EXPECT_EQ(allocations_in([&] { v.resize(kNq); }), 1);
   Eigen::VectorXd x;
@@ -24,7 +24,7 @@ TEST(NoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
   EXPECT_EQ(v.size() + x.size(), 2u * kNq);
 }
 
-TEST(NoAllocation, TermsAndSolversAllocateNothing) {
+TEST(ModelNoAllocation, TermsAndSolversAllocateNothing) {
   const Robot robot = Robot::table2();
   VectorQ q, qd, tau = VectorQ::Zero();
   q << 0.1, 1.1, 0.05, 0.3, -0.6, 0.2, -0.2, -0.3, 0.4;

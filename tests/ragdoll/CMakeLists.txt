@@ -4,4 +4,4 @@ add_executable(biped9_ragdoll_tests test_body_map.cpp test_ragdoll.cpp test_comp
 target_include_directories(biped9_ragdoll_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_ragdoll_tests PRIVATE biped9_ragdoll box2d::box2d GTest::gtest_main
                       biped9_warnings)
-gtest_discover_tests(biped9_ragdoll_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_ragdoll_tests)

@@ -5,4 +5,4 @@ add_executable(biped9_render_tests
 target_include_directories(biped9_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_render_tests PRIVATE biped9_render PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main
                       biped9_warnings)
-biped9_discover_tests_per_backend(biped9_render_tests)
+biped9_add_test_suites_per_backend(biped9_render_tests)

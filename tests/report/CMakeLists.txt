@@ -4,4 +4,4 @@ add_executable(biped9_report_tests test_identities.cpp test_outputs.cpp test_ima
 target_include_directories(biped9_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_tests PRIVATE BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
 target_link_libraries(biped9_report_tests PRIVATE biped9_report GTest::gtest_main biped9_warnings)
-biped9_discover_tests_per_backend(biped9_report_tests)
+biped9_add_test_suites_per_backend(biped9_report_tests)

@@ -166,7 +166,7 @@ TEST(Outputs, PageSaysWhichSettingsAreThePapersAndWhatTheControllerDoes) {
   EXPECT_EQ(html.find("inverse dynamics", torso), std::string::npos);  // no controller there
 }
 
-TEST(Checks, FormatsAndMessages) {
+TEST(ReportChecks, FormatsAndMessages) {
   EXPECT_EQ(format_number(882.9), "882.9");
   EXPECT_EQ(format_number(1.234e-4), "1.234e-04");
   EXPECT_EQ(format_number(0), "0");

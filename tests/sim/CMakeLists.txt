@@ -5,17 +5,16 @@ target_include_directories(biped9_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_sim_tests PRIVATE BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
 target_link_libraries(biped9_sim_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json GTest::gtest_main
                       biped9_warnings)
-gtest_discover_tests(biped9_sim_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_sim_tests)
 
 # Its own binary: it replaces operator new and interposes malloc to count heap allocations.
 add_executable(biped9_sim_alloc_tests test_no_allocation.cpp)
 target_include_directories(biped9_sim_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_sim_alloc_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
-gtest_discover_tests(biped9_sim_alloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_sim_alloc_tests)
 
 # Generated variants (tests/sim/variants.hpp): one test per gait kind and population.
 add_executable(biped9_variant_tests test_variants.cpp)
 target_include_directories(biped9_variant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_variant_tests PRIVATE biped9_sim GTest::gtest_main biped9_warnings)
-gtest_discover_tests(biped9_variant_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-                     PROPERTIES TIMEOUT 900 COST 1000)  # the longest: started first
+biped9_add_test_suites(biped9_variant_tests PROPERTIES TIMEOUT 900 COST 1000)  # the longest: started first

@@ -15,7 +15,7 @@ namespace {
 using test::allocations_in;
 
 // The counter sees both routes to the heap, so a zero below means something.
-TEST(NoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
+TEST(SimNoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
   std::vector<double> v;
   EXPECT_EQ(allocations_in([&] { v.resize(model::kNq); }), 1);
   Eigen::VectorXd x;
@@ -70,11 +70,11 @@ void expect_rhs_allocates_nothing(const std::string& scenario) {
   }
 }
 
-TEST(NoAllocation, HybridSystemRhsInEveryPhaseOfTheWalk) {
+TEST(SimNoAllocation, HybridSystemRhsInEveryPhaseOfTheWalk) {
   expect_rhs_allocates_nothing("walk");
 }
 
-TEST(NoAllocation, HybridSystemRhsInEveryPhaseOfTheJump) {
+TEST(SimNoAllocation, HybridSystemRhsInEveryPhaseOfTheJump) {
   expect_rhs_allocates_nothing("jump");
 }
 

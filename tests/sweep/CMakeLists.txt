@@ -1,4 +1,4 @@
 add_executable(biped9_sweep_tests test_spec.cpp test_rows.cpp)
 target_include_directories(biped9_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_sweep_tests PRIVATE biped9_sweep GTest::gtest_main biped9_warnings)
-gtest_discover_tests(biped9_sweep_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+biped9_add_test_suites(biped9_sweep_tests)
