@@ -4,7 +4,6 @@ find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux libwebp)
 find_package(ZLIB REQUIRED)
-include(GoogleTest)
 
 # The built-in OpenGL backends but the default, that the tests run under a second time.
 set(BIPED9_GL_OTHER_BACKENDS ${BIPED9_GL_BACKENDS})
@@ -48,6 +47,22 @@ function(biped9_add_test_suites_per_backend target)
                            PROPERTIES ENVIRONMENT BIPED9_GL=${backend})
   endforeach()
 endfunction()
+if(BIPED9_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# The tests' own code runs for milliseconds: it is compiled for a short build, while the
+# libraries under test and biped9_bench (above) keep the build type's flags. gcc's -O1 compiles
+# the tests in a third less time than its -O3; under the sanitizers clang's -O1 takes as long as
+# its -O2, so the sanitized build compiles them at -O0.
+if(BIPED9_SANITIZE)
+  set(tests_optimization -O0)
+else()
+  set(tests_optimization -O1)
+endif()
+set(BIPED9_TESTS_OPTIMIZATION ${tests_optimization} CACHE STRING
+    "Optimization of the tests' own code (empty: the build type's)")
+add_compile_options(${BIPED9_TESTS_OPTIMIZATION})
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(sim)
@@ -56,6 +71,3 @@ add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(sweep)
 add_subdirectory(cli)
-if(BIPED9_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()

@@ -81,6 +81,10 @@ void* operator new(std::size_t size, std::align_val_t alignment) {
   return checked(__libc_memalign(static_cast<std::size_t>(alignment), size == 0 ? 1 : size));
 }
 
+// The replaced new allocates with malloc, so free is its match; gcc, where it inlines a delete
+// into a new-expression's cleanup, flags the free as mismatched.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* ptr) noexcept {
   std::free(ptr);
 }
@@ -93,6 +97,7 @@ void operator delete(void* ptr, std::align_val_t) noexcept {
 void operator delete(void* ptr, std::size_t, std::align_val_t) noexcept {
   std::free(ptr);
 }
+#pragma GCC diagnostic pop
 #endif
 
 namespace biped9::test {
