@@ -304,7 +304,11 @@ void GaitController::restart_from_state(const model::Data& d) {
     const CoMJacobian c = com_jacobian(robot_, d);
     x << c.p.x(), c.v.x();
   }
-  ph.hip_x = Quintic(T, {x(0), x(1), 0}, ph.hip_x(T));
+  // A run's stance: the CoM's x on the plan by the time the foot unloads, not accelerating
+  // then (so that the horizontal force vanishes with the normal force).
+  const double T_x = ph.cop_limited ? ph.zero_L_by : T;
+  const Ref x_end = ph.hip_x(T_x);
+  ph.hip_x = Quintic(T_x, {x(0), x(1), 0}, {x_end.p, x_end.v, 0});
   ph.hip_y = Quintic(T, {d.q(1), d.qd(1), 0}, ph.hip_y(T));
   ph.psi = Quintic(T, {d.q(2), d.qd(2), 0}, ph.psi(T));
   const model::Contacts held = contacts_of(ph.phase);

@@ -78,7 +78,12 @@ struct GaitPhase {
   // the supported sole, else the centre of pressure held at the sole's nearer end instead (the
   // row n = s f_n for the CoM's), so that it never leaves the foot, down to lift-off. From
   // `zero_L_from` to `zero_L_by` (s) the torso angle's row blends into L̇ = 0 (angular momentum
-  // about the CoM held), so that the foot unloads with no moment about the CoM.
+  // about the CoM held), so that the foot unloads with no moment about the CoM: late, zero_L_by
+  // being when the hip's planned ÿ first reaches −g (the foot unloads), so that the torso is
+  // held upright and at rest until then and L at lift-off is the legs' own momentum, what the
+  // flight needs for the torso not to pitch. Restarted from the state, the CoM's x reaches the
+  // plan's (p, v) at zero_L_by with no acceleration, so that its horizontal force vanishes with
+  // the normal force (inside the friction cone to lift-off).
   bool cop_limited = false;
   double zero_L_from = 0.0, zero_L_by = 0.0;
 

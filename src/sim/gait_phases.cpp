@@ -195,9 +195,8 @@ class Compiler {
                                  {Vector2((*s.swing_via)[0], (*s.swing_via)[1]), 0.0}, 0.0, 0.0,
                                  Vector2(v[0], v[1]));
     ph.from_state = ph.cop_limited = true;
-    const double unload = first_below(ph.hip_y, -robot_.gravity);
-    ph.zero_L_from = 0.5 * unload;
-    ph.zero_L_by = 0.9 * unload;
+    ph.zero_L_by = first_below(ph.hip_y, -robot_.gravity);  // the foot unloads
+    ph.zero_L_from = 0.7 * ph.zero_L_by;
   }
 
   // When a quintic's acceleration first falls to A (its end if never), by 1 ms samples.

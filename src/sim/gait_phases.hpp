@@ -40,7 +40,8 @@
 //   (gait.hpp, SwingPath). Before a flight (a run's stance) it ends instead at swing_via moving
 //   at swing_velocity; the references restart from the state at entry (quintics to the plan's
 //   ends), the centre of pressure is held on the sole (cop_limited) and the torso angle's row
-//   blends into L̇ = 0 over [τ_u/2, 0.9 τ_u], τ_u when the hip's planned ÿ first reaches −g.
+//   blends into L̇ = 0 over [0.7 τ_u, τ_u], τ_u when the hip's planned ÿ first reaches −g
+//   (the CoM's x restarted to reach the plan's position and speed at τ_u, not accelerating).
 // - Flight: each foot from where it is at lift-off to the tuck, `tuck` (m) above its pose
 //   relative to the hip's planned position at lift-off, in tuck_time; a foot in `lands` instead
 //   lands heel first at touchdown_speed: the stance's swing foot from swing_via on swing_to,

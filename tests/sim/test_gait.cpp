@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "model/terms.hpp"
@@ -498,6 +500,44 @@ TEST(Run, StridesAlternateSingleSupportAndBallisticFlights) {
   std::printf("run: mean hip speed %.4f m/s up to the last touchdown at %.4f s\n", speed,
               last_touchdown);
   EXPECT_GE(speed, 1.5);
+}
+
+// Each stance of the run holds the torso upright and at rest until its foot unloads, so that L
+// about the CoM at lift-off is the legs' own momentum, what the flight needs: over every flight
+// that lands on one foot the torso stays within 0.06 rad of upright (0.31-0.37 rad when L was
+// held from mid-stance on). The CoM's horizontal force vanishes with the normal force: every
+// stance wrench inside the friction cone up to the last touchdown.
+TEST(Run, TorsoStaysUprightInFlightAndStancesInsideTheCone) {
+  const GaitPlan plan = plan_run(table2(), RunParams{}, "run");
+  const SimResult r = Simulator(table2(), SimSettings{}).run_plan(plan, 2.1);
+  // The flights that land on one foot (all but the last), [lift-off, touchdown].
+  std::vector<std::pair<double, double>> flights;
+  for (const Transition& t : r.transitions) {
+    if (t.to == Phase::flight) flights.push_back({t.t, 1e9});
+    if (t.from == Phase::flight) flights.back().second = t.t;
+    if (t.from == Phase::flight && t.to == Phase::double_support) flights.pop_back();
+  }
+  double pitch = 0, friction = -1e9;
+  for (const Sample& s : r.samples) {
+    for (const auto& [up, down] : flights)
+      if (s.t >= up && s.t <= down) pitch = std::max(pitch, std::abs(s.q(2)));
+    if (s.t > r.transitions.back().t) continue;  // up to the last touchdown
+    for (int j = 0; j < model::kNlegs; ++j)
+      if (contacts_of(s.phase).held(j))
+        friction = std::max(friction, std::abs(s.F_c(3 * j)) - plan.mu * s.F_c(3 * j + 1));
+  }
+  for (const auto& [up, down] : flights) {
+    const Sample* at = nullptr;
+    for (const Sample& s : r.samples)
+      if (s.t <= up) at = &s;
+    std::printf("run: lift-off at %.4f s: L about the CoM %.3f kg m^2/s, torso %.4f rad\n", up,
+                at->e.angular_momentum, at->q(2));
+  }
+  std::printf("run: torso pitch in flight %.4f rad, friction |fx| - mu fy %.3g N\n", pitch,
+              friction);
+  EXPECT_EQ(flights.size(), 7u);
+  EXPECT_LT(pitch, 0.06);
+  EXPECT_LT(friction, 1e-6 * table2().weight());
 }
 
 }  // namespace
