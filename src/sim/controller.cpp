@@ -7,7 +7,8 @@
 //   free foot j:       J_cj q̈ = ÿ_j* − J̇_cj q̇        y_j = (toe x, toe y, foot angle) in Σ0
 // with ÿ* = ÿ_ref + K_d (ẏ_ref − ẏ) + K_p (y_ref − y). A swing foot follows the plan's path; in
 // flight a toe follows the CoM's parabola c(τ) (exact in flight) plus a quintic offset from
-// where it is at lift-off (accelerating upwards from rest) to the plan's tuck. Then the torques
+// where it is at lift-off (accelerating upwards from rest) to the plan's tuck (arriving at the
+// plan's tuck speed relative to the CoM). Then the torques
 // from (49):
 //   single support: inverse dynamics, 9 equations in (τ, F_c);
 //   double support: w = H q̈ + b needs Σ_j J_tjᵀ F_j = w_t (total force f, moment m about the
@@ -287,7 +288,7 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
           ph.tuck[j].ankle + L3 * Vector2(std::cos(b), std::sin(b)) + (d.q.head<2>() - com0_);
       const double T = ph.tuck_time;
       toe_flight_[j] = {
-          Quintic(T, {rel.x(), rel_v.x(), 0}, {target.x(), 0, 0}),
+          Quintic(T, {rel.x(), rel_v.x(), 0}, {target.x(), ph.tuck_speed, 0}),
           Quintic(T, {rel.y(), rel_v.y(), up}, {target.y(), 0, 0}),
           Quintic(T, {d.leg[j].theta[2], d.leg[j].omega[2], 0}, {std::numbers::pi / 2 + b, 0, 0})};
     }

@@ -26,6 +26,7 @@ namespace biped9::sim {
 namespace build {
 
 using model::Vector2;
+using model::Vector3;
 
 std::string fmt(double x) {
   std::ostringstream s;
@@ -114,8 +115,34 @@ void check_reach(const model::Robot& robot, const GaitPlan& plan) {
   }
 }
 
+// q̇ at Q with the torso's velocities HIP_V (ẋ, ẏ, ψ̇): held feet at rest, free ones on their
+// references at τ = 0, through J_c.
+model::VectorQ leg_velocities(const model::Robot& robot, const GaitPhase& ph,
+                              const model::VectorQ& q, const model::Vector3& hip_v) {
+  model::VectorQ qd = model::VectorQ::Zero();
+  qd.head<3>() = hip_v;
+  model::Data d;
+  model::compute_terms(robot, q, qd, d);
+  const model::Contacts held = contacts_of(ph.phase);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    model::Vector3 foot_v = model::Vector3::Zero();
+    if (!held.held(j)) {
+      const FootRef f = swing_reference(ph.swing[j], ph.duration, 0.0);
+      const double L3 = robot.legs[j][2].length;
+      foot_v << f.ankle_v + L3 * f.pitch_v * Vector2(-std::sin(f.pitch), std::cos(f.pitch)),
+          f.pitch_v;
+    }
+    const auto J = d.Jc.middleRows<3>(3 * j);
+    const model::Vector3 rhs = foot_v - J.leftCols<3>() * qd.head<3>();
+    qd.segment<3>(model::leg_offset(j)) =
+        J.middleCols<3>(model::leg_offset(j)).partialPivLu().solve(rhs);
+  }
+  return qd;
+}
+
 // q0 from the first phase's references by IK (with com_x, the hip shifted until the CoM is on
-// its reference), q̇0 from their velocities through J_c.
+// its reference), q̇0 from their velocities through J_c (with com_x, the hip's speed shifted
+// until the CoM's is on its reference).
 void initial_state(const model::Robot& robot, GaitPlan& plan) {
   GaitPhase& ph = plan.phases.front();
   model::VectorQ q;
@@ -134,23 +161,18 @@ void initial_state(const model::Robot& robot, GaitPlan& plan) {
       leg_angles(robot, shifted, 0.0, q);
     }
   }
-  model::VectorQ qd = model::VectorQ::Zero();
-  qd.head<3>() << ph.hip_x(0).v, ph.hip_y(0).v, ph.psi(0).v;
-  model::Data d;
-  model::compute_terms(robot, q, qd, d);
-  const model::Contacts held = contacts_of(ph.phase);
-  for (int j = 0; j < model::kNlegs; ++j) {
-    model::Vector3 foot_v = model::Vector3::Zero();
-    if (!held.held(j)) {
-      const FootRef f = swing_reference(ph.swing[j], ph.duration, 0.0);
-      const double L3 = robot.legs[j][2].length;
-      foot_v << f.ankle_v + L3 * f.pitch_v * Vector2(-std::sin(f.pitch), std::cos(f.pitch)),
-          f.pitch_v;
+  model::VectorQ qd =
+      leg_velocities(robot, ph, q, Vector3(ph.hip_x(0).v, ph.hip_y(0).v, ph.psi(0).v));
+  if (ph.com_x) {
+    // The hip's speed shifted until the CoM's is on its reference (the legs move relative to it).
+    const double target = ph.hip_x(0).v;
+    for (int it = 0; it < 50; ++it) {
+      model::Data d;
+      model::compute_terms(robot, q, qd, d);
+      const double err = model::compute_energetics(robot, d).com_velocity.x() - target;
+      if (std::abs(err) < 1e-15) break;
+      qd = leg_velocities(robot, ph, q, Vector3(qd(0) - err, qd(1), qd(2)));
     }
-    const auto J = d.Jc.middleRows<3>(3 * j);
-    const model::Vector3 rhs = foot_v - J.leftCols<3>() * qd.head<3>();
-    qd.segment<3>(model::leg_offset(j)) =
-        J.middleCols<3>(model::leg_offset(j)).partialPivLu().solve(rhs);
   }
   plan.q0 = q;
   plan.qd0 = qd;
@@ -365,22 +387,36 @@ GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
                     const Ground& ground) {
   require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
+  require(p.stop_strides >= 0 && p.stop_strides <= 1000, name, "stop_strides", p.stop_strides,
+          "must be 0 to 1000");
   for (const auto& [field, v] : {std::pair{"speed", p.speed},
+                                 {"stop_speed", p.stop_speed},
                                  {"hip_height", p.hip_height},
                                  {"stance_time", p.stance_time},
                                  {"flight_time", p.flight_time},
-                                 {"stop_reach", p.stop_reach},
                                  {"stop", p.stop},
                                  {"touchdown_speed", p.touchdown_speed}})
     require_positive(name, field, v);
-  const double F = foot_length(robot, 0), g = robot.gravity, v = p.speed;
-  const double Ts = p.stance_time, Tf = p.flight_time, period = Ts + Tf;
-  // The CoM's x moves at v throughout: over the stance foot from heel to toe, margin m each end.
-  const double m = 0.5 * (F - v * Ts);
-  require(m > 0, name, "speed", v, "crosses more than the foot in the stance time");
+  const double F = foot_length(robot, 0), g = robot.gravity;
+  const double Ts = p.stance_time, Tf = p.flight_time;
+  const int n = p.strides + p.stop_strides;
+  // The CoM's speed at the end of stance k (through flight k): `speed` over the running
+  // strides, then falling evenly to stop_speed; before the first, `speed`.
+  const auto speed = [&](int k) {
+    if (k < p.strides || p.stop_strides == 0) return p.speed;
+    const int slowed = std::min(k - p.strides + 1, p.stop_strides);
+    return p.speed + (p.stop_speed - p.speed) * slowed / p.stop_strides;
+  };
+  // Stance k: the CoM's x from com[k] over d(k), centred on the foot with a margin of
+  // (F − d(k))/2 each end (its quintic's mean speed is the mean of its end speeds); com[k + 1]
+  // after flight k.
+  const auto d = [&](int k) { return 0.5 * Ts * (speed(k - 1) + speed(k)); };
+  std::vector<double> com(n + 1, 0.0);
+  for (int k = 0; k < n; ++k) com[k + 1] = com[k] + d(k) + speed(k) * Tf;
+  for (int k = 0; k < n; ++k)
+    require(d(k) < F, name, "speed", speed(k), "crosses more than the foot in the stance time");
+  const auto ankle_at = [&](int k) { return com[k] - 0.5 * (F - d(k)); };
   const double v_up = 0.5 * g * Tf;  // a ballistic flight of Tf from and to the same height
-  const auto com_at = [&](int k) { return v * period * k; };  // the CoM at stance k's start
-  const auto ankle_at = [&](int k) { return com_at(k) - m; };
   const auto hip_y = [&](int k) {
     return p.hip_height + mid_foot_ground(robot, ground, k % 2, ankle_at(k) + F);
   };
@@ -388,30 +424,33 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
   GaitSpec spec;
   spec.mu = p.mu;
   spec.stand_height = p.hip_height;
-  for (int k = 0; k < p.strides; ++k) {
+  for (int k = 0; k < n; ++k) {
     const int stance = k % 2, swing = 1 - stance;
-    const bool last = k + 1 == p.strides;
-    // Stance k: the CoM's x at v, the hip from and to its height moving down, then up, at v_up
-    // (ending faster down than gravity, so that the foot unloads); the swing foot from behind
-    // (where the last flight's tuck left it) to just behind and above its next foothold,
-    // moving at v.
+    const bool last = k + 1 == n;
+    const double v = speed(k);
+    // Stance k: the CoM's x from speed(k − 1) to v, the hip from and to its height moving down,
+    // then up, at v_up (ending faster down than gravity, so that the foot unloads); the swing
+    // foot from behind (where the last flight's tuck left it) to one flight's travel behind
+    // its next foothold, moving at 2v.
     PhaseSpec st;
     st.support = single_on(stance);
     st.duration = Ts;
     st.toes = {ankle_at(k) + F, ankle_at(k) + F};
-    st.com_x = std::array{com_at(k), com_at(k) + v * Ts};
-    st.com_vx = std::array{v, v};
+    st.com_x = std::array{com[k], com[k] + d(k)};
+    st.com_vx = std::array{speed(k - 1), v};
     st.hip_y = std::array{hip_y(k), hip_y(k)};
     st.hip_vy = std::array{-v_up, v_up};
-    const double next_ankle = last ? com_at(k + 1) + p.stop_reach - F : ankle_at(k + 1);
-    const std::array<double, 2> behind = {ankle_at(k - 1) + v * Tf,
-                                          hip_y(k) - p.hip_height + p.tuck};
+    const double next_ankle = ankle_at(k + 1);
+    // (The first swing starts at rest, over the stance ankle: it covers v Ts to reach 2v.)
+    const double behind_x = k > 0 ? ankle_at(k - 1) + speed(k - 1) * Tf : ankle_at(k);
+    const std::array<double, 2> behind = {behind_x, hip_y(k) - p.hip_height + p.tuck};
     st.swing_from = behind;
-    st.swing_via = std::array{next_ankle - 0.5 * v * Tf, behind[1] - 0.5 * p.tuck};
-    st.swing_velocity = std::array{v, 0.0};
+    st.swing_via = std::array{next_ankle - v * Tf, behind[1] - 0.5 * p.tuck};
+    st.swing_velocity = std::array{2 * v, 0.0};
     spec.phases.push_back(st);
     // Flight k: ballistic; the swing foot lands heel first on its foothold, the stance foot
-    // tucks (in the last, it lands again where it was).
+    // tucks and swings forward to v relative to the CoM (in the last, it lands again where it
+    // was).
     PhaseSpec fl;
     fl.support = Phase::flight;
     fl.duration = Tf;
@@ -420,17 +459,18 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
     fl.clearance = p.clearance;
     fl.touchdown_speed = p.touchdown_speed;
     fl.tuck = p.tuck;
-    fl.tuck_time = 0.8 * Tf;
+    fl.tuck_time = Tf;
+    fl.tuck_speed = v;
     spec.phases.push_back(fl);
   }
   // Both feet down: the CoM to rest over its capture point, the hip at its height.
   PhaseSpec stop;
   stop.duration = p.stop + p.settle;
-  const int front = p.strides % 2;
-  stop.toes[front] = com_at(p.strides) + p.stop_reach - F + F;
-  stop.toes[1 - front] = ankle_at(p.strides - 1) + F;
+  const int front = n % 2;
+  stop.toes[front] = ankle_at(n) + F;
+  stop.toes[1 - front] = ankle_at(n - 1) + F;
   stop.com_rest = ComRest::capture_point;
-  stop.rest_y = hip_y(p.strides);
+  stop.rest_y = hip_y(n);
   stop.rest_time = p.stop;
   spec.phases.push_back(stop);
   return spec;

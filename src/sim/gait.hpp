@@ -92,9 +92,10 @@ struct GaitPhase {
   model::Contacts release;
 
   // Flight: each foot moves from where it is at lift-off to `tuck` (ankle relative to the hip,
-  // Σ0 axes, and pitch) in `tuck_time`.
+  // Σ0 axes, and pitch) in `tuck_time`, arriving with `tuck_speed` (m/s, forward, relative to
+  // the CoM).
   std::array<FootPose, model::kNlegs> tuck;
-  double tuck_time = 0.0;
+  double tuck_time = 0.0, tuck_speed = 0.0;
 };
 
 // A phase that ends by an event (touchdown, lift-off) must end within this of its planned
@@ -134,14 +135,18 @@ struct JumpParams {
 };
 
 // A run: `strides` strides (single support, then flight) at `speed`, starting in single support
-// at that speed, the CoM over the stance heel at touchdown and over its toe at lift-off; the
-// last flight lands on both feet, the front one `stop_reach` (m) ahead of the CoM, and the CoM
-// comes to rest over its capture point in `stop` s.
+// at that speed, then `stop_strides` more whose speed falls evenly to `stop_speed`; the CoM over
+// the stance heel at touchdown and over its toe at lift-off. The legs scissor: a swing foot
+// moves at twice the CoM's speed through the stance (forward at the CoM's speed relative to it,
+// as the stance foot moves back), in flight the leg that lifted off swings forward to that
+// speed as the landing leg sweeps back to rest, so that the legs' angular momentum about the
+// CoM stays nearly constant and the torso upright. The last flight lands on both feet, the
+// front one on its stride's foothold (the CoM over its heel), and the CoM comes to rest over its
+// capture point in `stop` s.
 struct RunParams {
-  int strides = 8;
-  double speed = 1.55, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1, tuck = 0.15,
-         stop_reach = 0.45, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05,
-         mu = 0.8;
+  int strides = 8, stop_strides = 4;
+  double speed = 1.55, stop_speed = 0.4, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1,
+         tuck = 0.15, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05, mu = 0.8;
 };
 
 // A plan whose references the legs cannot reach, or that are not finite: what fails, and when.

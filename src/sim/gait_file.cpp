@@ -25,7 +25,8 @@ std::vector<std::string> keys_of(Phase support) {
       return {"toes",      "hip_height", "com_x", "com_vx", "rest_x",     "com_rest",
               "rest_time", "rest_y",     "hip_y", "hip_vy", "torso_angle"};
     case Phase::flight:
-      return {"tuck", "tuck_time", "lands", "swing_to", "clearance", "touchdown_speed"};
+      return {"tuck",     "tuck_time", "tuck_speed",     "lands",
+              "swing_to", "clearance", "touchdown_speed"};
   }
   return {};
 }
@@ -119,6 +120,7 @@ PhaseSpec read_phase(const JsonFields& p) {
   }
   if (p.has("tuck")) ph.tuck = p.non_negative("tuck");
   if (p.has("tuck_time")) ph.tuck_time = p.positive("tuck_time");
+  if (p.has("tuck_speed")) ph.tuck_speed = p.in_range("tuck_speed", -kMaxSpeed, kMaxSpeed);
   p.reject_unknown();
   return ph;
 }
@@ -153,6 +155,7 @@ ordered_json phase_json(const PhaseSpec& ph) {
   if (ph.support == Phase::flight) {
     j["tuck"] = ph.tuck;
     j["tuck_time"] = ph.tuck_time;
+    if (ph.tuck_speed != 0) j["tuck_speed"] = ph.tuck_speed;
   }
   return j;
 }

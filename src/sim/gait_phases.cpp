@@ -254,6 +254,7 @@ class Compiler {
     const PhaseSpec& s = spec_.phases[i];
     if (!(s.tuck_time > 0)) fail(i, "tuck_time", "required in flight: above 0");
     ph.tuck_time = s.tuck_time;
+    ph.tuck_speed = s.tuck_speed;
     for (int j = 0; j < model::kNlegs; ++j) {
       const Vector2 ankle_rel = last.feet[j].ankle - Vector2(before.x.p, before.y.p);
       ph.tuck[j] = {ankle_rel + Vector2(0.0, s.tuck), last.feet[j].pitch};

@@ -43,7 +43,8 @@
 //   blends into L̇ = 0 over [0.7 τ_u, τ_u], τ_u when the hip's planned ÿ first reaches −g
 //   (the CoM's x restarted to reach the plan's position and speed at τ_u, not accelerating).
 // - Flight: each foot from where it is at lift-off to the tuck, `tuck` (m) above its pose
-//   relative to the hip's planned position at lift-off, in tuck_time; a foot in `lands` instead
+//   relative to the hip's planned position at lift-off, in tuck_time, arriving at tuck_speed
+//   forward relative to the CoM (default 0: at rest relative to it); a foot in `lands` instead
 //   lands heel first at touchdown_speed: the stance's swing foot from swing_via on swing_to,
 //   the stance foot back on its foothold over the clearance bump.
 #pragma once
@@ -81,8 +82,8 @@ struct PhaseSpec {
   // Single support: the swing ankle at entry when in the air (m); before a flight, at lift-off
   // (m) and its velocity then (m/s).
   std::optional<std::array<double, 2>> swing_from, swing_via, swing_velocity;
-  double tuck = 0.0, tuck_time = 0.0;  // m, s (flight)
-  model::Contacts lands;               // flight: the feet that land on a path
+  double tuck = 0.0, tuck_time = 0.0, tuck_speed = 0.0;  // m, s, m/s (flight)
+  model::Contacts lands;                                 // flight: the feet that land on a path
 };
 
 // A gait as data: its phases and what its checks compare with.
