@@ -273,6 +273,15 @@ std::string about_html(const std::string& kind) {
         "s, 0.2 s), the stop and settle times (0.4 s, 0.3 s), the swing clearance (0.05 m), the "
         "touchdown speed (0.05 m/s), the start speed and μ (0.8)." +
         controller;
+  else if (kind == "run")
+    text =
+        "Paper: the robot of Table II. biped9's own: the whole run (8 strides at 1.55 m/s of "
+        "0.16 s single support and 0.1 s flight, 4 more slowing to 0.4 m/s, landing on both "
+        "feet and standing; hip height 1.0 m, tuck, μ = 0.8); the paper has no run." +
+        controller +
+        " In each stance the CoM's x stands in for the hip's and the torso is held upright "
+        "until the foot unloads; the legs scissor so that the flight's angular momentum about "
+        "the CoM is what the legs need and the torso does not pitch.";
   else if (kind == "jump")
     text =
         "Paper: the robot of Table II. biped9's own: the whole jump (stand, crouch and take-off "

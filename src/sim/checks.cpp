@@ -299,6 +299,66 @@ void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vec
       no_flight);
 }
 
+// The run: flights of at least this, a mean hip speed of at least this.
+constexpr double kRunMinFlight = 0.06, kRunMinSpeed = 1.5;  // s, m/s
+
+// Run: the strides (a single support, then a flight) alternate legs, none is a double support
+// before the last landing, the shortest flight, and the hip's mean speed from the start to the
+// touchdown that ends the last running stride.
+void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
+  const GaitPlan& plan = *run.plan;
+  int strides = 0, doubles = 0;
+  bool alternate = true;
+  Phase last = Phase::flight;
+  double t_up = -1, shortest = std::numeric_limits<double>::infinity(), running_end = -1;
+  for (const Transition& t : run.sim.transitions) {
+    if (t.to == Phase::flight) {
+      alternate = alternate && t.from != last;
+      last = t.from;
+      ++strides;
+      t_up = t.t;
+    } else if (t.from == Phase::flight && t_up >= 0) {
+      shortest = std::min(shortest, t.t - t_up);
+      if (strides == plan.running_strides) running_end = t.t;
+    }
+    doubles += t.to == Phase::double_support && strides < plan.strides;
+  }
+  const std::string cut = cut_short(run);
+  add(out,
+      {"strides alternating single support and flight", alternate ? double(strides) : 0.0,
+       double(plan.strides), true, "strides", alternate ? "" : "two strides on the same leg"},
+      cut);
+  out.push_back({"double supports before the last landing", double(doubles), 0.0, false, "", ""});
+  add(out, {"shortest flight", strides ? shortest : 0.0, kRunMinFlight, true, "s", ""}, cut);
+  const auto& v = run.sim.samples;
+  double speed = 0.0;
+  for (const Sample& x : v)
+    if (x.t <= running_end && x.t > 0) speed = (x.q(0) - v.front().q(0)) / (x.t - v.front().t);
+  add(out,
+      {"mean hip speed over the running strides", speed, kRunMinSpeed, true, "m/s",
+       running_end < 0 ? "the running strides did not end" : at(running_end, ", their end")},
+      cut);
+}
+
+// In each flight the CoM on the parabola of the flight's first sample.
+void flight_parabola(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  Worst off;
+  const Sample* first = nullptr;
+  for (const Sample& x : run.sim.samples) {
+    if (x.phase != Phase::flight) {
+      first = nullptr;
+      continue;
+    }
+    if (!first) first = &x;
+    const double t = x.t - first->t;
+    const model::Vector2 c =
+        first->e.com + t * first->e.com_velocity + model::Vector2(0, -0.5 * robot.gravity * t * t);
+    off.add((x.e.com - c).norm(), x.t);
+  }
+  add(out, {"flight: CoM off its parabola", off.value, 1e-8, false, "m", off.where()},
+      off.what ? "" : "the run has no flight sample");
+}
+
 // The plan's end: the hip at its standing height above the ground under the feet, at rest.
 void back_to_standing(const ScenarioRun& run, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
@@ -328,6 +388,14 @@ void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   gait_checks(run, robot, out);
   flight_time(run, out);
+  flight_momentum(run, robot, out);
+  back_to_standing(run, out);
+}
+
+void run_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  gait_checks(run, robot, out);
+  run_strides(run, out);
+  flight_parabola(run, robot, out);
   flight_momentum(run, robot, out);
   back_to_standing(run, out);
 }

@@ -424,6 +424,8 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
   GaitSpec spec;
   spec.mu = p.mu;
   spec.stand_height = p.hip_height;
+  spec.strides = n;
+  spec.running_strides = p.strides;
   for (int k = 0; k < n; ++k) {
     const int stance = k % 2, swing = 1 - stance;
     const bool last = k + 1 == n;
@@ -478,9 +480,7 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
 
 GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
                   const Ground& ground) {
-  GaitPlan plan = compile_gait(robot, run_phases(robot, p, name, ground), ground, name);
-  plan.strides = p.strides;
-  return plan;
+  return compile_gait(robot, run_phases(robot, p, name, ground), ground, name);
 }
 
 }  // namespace biped9::sim

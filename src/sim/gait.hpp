@@ -108,7 +108,8 @@ struct GaitPlan {
   double mu = 0.8;          // friction coefficient for the checks
   double hip_advance = 0;   // planned forward travel of the hip, m
   double stand_height = 0;  // the hip's height above the ground at the end, at rest (0: none)
-  int strides = 0;          // planned strides (a single support, then a flight)
+  int strides = 0;          // a run's planned strides (a single support, then a flight)
+  int running_strides = 0;  // of them, those at full speed (the rest slow it to a stop)
   Ground ground;            // what the feet stand on
 };
 
@@ -166,7 +167,7 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
                      const Ground& ground = Ground());
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
                      const Ground& ground = Ground());
-// The run's phases (not yet a scenario kind) and its plan; InputError for parameters out of
+// The run's phases (kind run) and its plan; InputError for parameters out of
 // range, UnreachablePlan for references the legs cannot reach.
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
                     const Ground& ground = Ground());

@@ -51,6 +51,8 @@ class Compiler {
     plan.mu = spec_.mu;
     plan.hip_advance = spec_.hip_advance;
     plan.stand_height = spec_.stand_height;
+    plan.strides = spec_.strides;
+    plan.running_strides = spec_.running_strides;
     plan.ground = ground_;
     require_sequence();
     HipState end{};

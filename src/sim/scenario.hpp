@@ -40,6 +40,7 @@ struct Scenario {
   StepParams step;
   WalkParams walk;
   JumpParams jump;
+  RunParams run;
   GaitSpec gait;  // gait: the file's phases
 };
 

@@ -70,6 +70,23 @@ std::vector<GaitField> jump_fields(Scenario& s) {
           {"mu", &s.jump.mu, true}};
 }
 
+std::vector<GaitField> run_fields(Scenario& s) {
+  return {{"speed", &s.run.speed, false},
+          {"stop_speed", &s.run.stop_speed, false},
+          {"hip_height", &s.run.hip_height, false},
+          {"stance_time", &s.run.stance_time, false},
+          {"flight_time", &s.run.flight_time, false},
+          {"tuck", &s.run.tuck, true},
+          {"stop", &s.run.stop, false},
+          {"settle", &s.run.settle, true},
+          {"clearance", &s.run.clearance, true},
+          {"touchdown_speed", &s.run.touchdown_speed, false},
+          {"mu", &s.run.mu, true}};
+}
+std::vector<CountField> run_counts(Scenario& s) {
+  return {{"strides", &s.run.strides, 1, 1000}, {"stop_strides", &s.run.stop_strides, 0, 1000}};
+}
+
 // gait: the file's phases (gait_file.hpp) and what its checks compare with.
 std::vector<GaitField> gait_kind_fields(Scenario& s) {
   return {{"mu", &s.gait.mu, true},
@@ -85,6 +102,9 @@ GaitSpec walk_spec(const Scenario& s, const model::Robot& robot, const std::stri
 }
 GaitSpec jump_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
   return jump_phases(robot, s.jump, where, s.ground);
+}
+GaitSpec run_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
+  return run_phases(robot, s.run, where, s.ground);
 }
 GaitSpec gait_spec(const Scenario& s, const model::Robot&, const std::string&) {
   return s.gait;
@@ -111,6 +131,8 @@ const std::vector<KindInfo>& scenario_kinds() {
        nullptr, walk_spec, walk_checks},
       {ScenarioKind::jump, "jump", Simulation::plan, Figures::gait, true, jump_fields, no_counts,
        nullptr, jump_spec, jump_checks},
+      {ScenarioKind::run, "run", Simulation::plan, Figures::gait, true, run_fields, run_counts,
+       nullptr, run_spec, run_checks},
       {ScenarioKind::gait, "gait", Simulation::plan, Figures::gait, true, gait_kind_fields,
        no_counts, read_gait_phases, gait_spec, phase_checks},
   };
@@ -170,6 +192,7 @@ const std::vector<BuiltinScenario>& builtin_table() {
       {"step", ScenarioKind::step, nullptr},
       {"walk", ScenarioKind::walk, nullptr},
       {"jump", ScenarioKind::jump, nullptr},
+      {"run", ScenarioKind::run, nullptr},
       {"slope", ScenarioKind::walk, nullptr, true},
       {"stairs", ScenarioKind::walk, nullptr, true},
   };

@@ -20,7 +20,7 @@ struct ScenarioRun;
 struct Check;
 struct GaitSpec;
 
-enum class ScenarioKind { torso, flight, step, walk, jump, gait };
+enum class ScenarioKind { torso, flight, step, walk, jump, run, gait };
 
 // How a kind is simulated: the free torso of Sec. IV-A (Kirchhoff and Lagrange), the 9-DOF
 // robot with zero torques and no ground, or a gait plan with its controller.
@@ -64,8 +64,8 @@ const std::vector<KindInfo>& scenario_kinds();
 const KindInfo& kind_info(ScenarioKind kind);
 // The kind named NAME, nullptr for none.
 const KindInfo* find_kind(const std::string& name);
-// The kinds' names, "torso, flight, step, walk, jump, gait": all, those with a robot (not the free
-// torso) or the gaits.
+// The kinds' names, "torso, flight, step, walk, jump, run, gait": all, those with a robot (not the
+// free torso) or the gaits.
 enum class Kinds { all, with_robot, gaits };
 std::string kind_names(Kinds which = Kinds::all);
 
@@ -80,7 +80,8 @@ struct BuiltinScenario {
 // The text of assets/scenarios/NAME.json as compiled in; nullptr for none.
 const char* builtin_file_text(const std::string& name);
 const std::vector<BuiltinScenario>& builtin_table();
-// The built-ins' names, "torso, torso-offset, flight, step, walk, jump", or those of WHICH kinds.
+// The built-ins' names, "torso, torso-offset, flight, step, walk, jump, run, …", or those of
+// WHICH kinds.
 std::string builtin_names(Kinds which = Kinds::all);
 
 }  // namespace biped9::sim

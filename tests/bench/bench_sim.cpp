@@ -49,6 +49,7 @@ void BM_Scenario(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_Scenario, walk, "walk")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Scenario, step, "step")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Scenario, jump, "jump")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Scenario, run, "run")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Scenario, slope, "slope")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Scenario, stairs, "stairs")->Unit(benchmark::kMillisecond);
 

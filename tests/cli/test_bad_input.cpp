@@ -294,7 +294,7 @@ INSTANTIATE_TEST_SUITE_P(
         // compare: --scenario, --duration, --q0, --qd0, the Box2D counts, --csv, --json, --robot
         BadCall{"CompareUnknownScenario", "compare --scenario hop --csv @dir/x.csv",
                 "--scenario: 'hop' is neither a comparison (flight, standing, step, walk, jump, "
-                "slope, stairs) "
+                "run, slope, stairs) "
                 "nor a readable scenario file"},
         BadCall{"CompareTorso", "compare --scenario torso --csv @dir/x.csv",
                 "--scenario: torso: a torso scenario has no legs to compare (use flight, standing "

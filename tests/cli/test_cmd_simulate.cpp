@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Bad{"UnknownScenario", "--scenario sprint",
             "--scenario: 'sprint' is neither a built-in scenario (torso, torso-offset, flight, "
-            "step, walk, jump, slope, stairs) nor a readable file"},
+            "step, walk, jump, run, slope, stairs) nor a readable file"},
         Bad{"NegativeDuration", "--scenario flight --duration -1",
             "--duration: must be above 0 and at most 100 s"},
         Bad{"NanDuration", "--scenario flight --duration nan", "--duration: 'nan' is not finite"},
@@ -111,9 +111,10 @@ TEST(CmdSimulate, PrintPhasesRunsToTheSameBytes) {
   const auto torso = run_command(kExe + " simulate --scenario torso --print-phases");
   EXPECT_EQ(torso.status, 2);
   EXPECT_EQ(torso.out, "");
-  EXPECT_EQ(torso.err,
-            "biped9: --print-phases: applies to gait scenarios only (step, walk, jump, gait), not "
-            "torso\n");
+  EXPECT_EQ(
+      torso.err,
+      "biped9: --print-phases: applies to gait scenarios only (step, walk, jump, run, gait), not "
+      "torso\n");
 }
 
 TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {

@@ -59,7 +59,7 @@ TEST(DefaultReport, SummaryAndJUnitAgreeAndEveryCheckPasses) {
   for (const auto& s : summary["scenarios"])
     for (const auto& r : s["results"])
       groups.insert(s["kind"].get<std::string>() + "/" + r["group"].get<std::string>());
-  for (const char* kind : {"flight", "step", "walk", "jump"}) {
+  for (const char* kind : {"flight", "step", "walk", "jump", "run"}) {
     EXPECT_TRUE(groups.count(std::string(kind) + "/model identities")) << kind;
     EXPECT_TRUE(groups.count(std::string(kind) + "/Box2D")) << kind;
   }
@@ -146,10 +146,11 @@ TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
       ++animations;
     }
   }
-  // The 8 scenarios' players and the Box2D ghosts of flight, step, walk, jump, slope and stairs.
-  EXPECT_EQ(animations, 14u);
+  // The 9 scenarios' players and the Box2D ghosts of flight, step, walk, jump, run, slope and
+  // stairs.
+  EXPECT_EQ(animations, 16u);
   EXPECT_EQ(std::distance(fs::directory_iterator(kReport / "animations"), fs::directory_iterator()),
-            14);
+            16);
 }
 
 // Chromium's flags for this machine: no sandbox, no GPU, no network services, a fresh profile.

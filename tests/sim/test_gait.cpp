@@ -547,16 +547,25 @@ TEST(Run, TorsoStaysUprightInFlightAndStancesInsideTheCone) {
   EXPECT_LT(friction, 1e-6 * table2().weight());
 }
 
-// The whole run as a gait (its phases, compiled), through every gait check: it decelerates from
-// 1.55 to 0.4 m/s over 4 strides (the centre of pressure leading the CoM inside the sole, the
-// friction cone held) and stops standing on both feet.
-TEST(Run, StopsStandingWithEveryGaitCheckPassing) {
-  Scenario s;
-  s.name = "run";
-  s.kind = ScenarioKind::gait;
-  s.gait = run_phases(table2(), RunParams{}, "run");
-  const ScenarioRun run = run_scenario(s, table2());
-  for (const Check& c : physics_checks(run, table2())) {
+// The built-in run through every check of its kind: every gait check (it decelerates from 1.55
+// to 0.4 m/s over 4 strides, the centre of pressure leading the CoM inside the sole, the
+// friction cone held, and stops standing on both feet), its 12 strides, the shortest flight,
+// the flights' parabola and momenta, the mean hip speed over the 8 running strides.
+TEST(Run, BuiltinPassesEveryCheckOfItsKind) {
+  const ScenarioRun& run = scenario_run("run");
+  const std::vector<Check> checks = physics_checks(run, table2());
+  const auto value = [&](const std::string& name) {
+    for (const Check& c : checks)
+      if (c.name == name) return c.value;
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  EXPECT_EQ(value("strides alternating single support and flight"), 12.0);
+  EXPECT_EQ(value("double supports before the last landing"), 0.0);
+  EXPECT_NEAR(value("shortest flight"), 0.1, 1e-3);
+  EXPECT_GE(value("mean hip speed over the running strides"), 1.5);
+  EXPECT_LT(value("flight: CoM off its parabola"), 1e-9);
+  for (const Check& c : checks) {
     std::printf("run: %s: %s (%s)\n", c.name.c_str(), value_text(c).c_str(),
                 condition_text(c).c_str());
     EXPECT_TRUE(c.pass()) << c.name << ": " << failure_message(c);

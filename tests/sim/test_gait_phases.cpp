@@ -88,6 +88,12 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
        "g.json: phases[1].duration: must be from 0.0 to 100.0 (got -1.0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "tuck": 1})"),
        "g.json: phases[1].tuck: does not apply to a phase on support both"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5],
+                          "tuck_speed": 1})"),
+       "g.json: phases[1].tuck_speed: does not apply to a phase on support both"},
+      {gait(kStep + R"(, {"support": "none", "duration": 0.1, "tuck_time": 0.1,
+                          "tuck_speed": 200})"),
+       "g.json: phases[1].tuck_speed: must be from -100.0 to 100.0 (got 200.0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5]})"),
        "g.json: phases[1].com_x: a double support needs com_x, rest_x or com_rest, unless it "
        "leads into a single support with hip_travel"},

@@ -53,6 +53,12 @@ std::vector<test::Field> scenario_fields(const std::string& kind) {
     add(Rule::positive, {"step_length", "hip_height", "single_support", "double_support", "stop",
                          "touchdown_speed"});
     add(Rule::non_negative, {"settle", "clearance", "mu"});
+  } else if (kind == "run") {
+    f.push_back({"strides", Rule::count, false, 1, 1000});
+    f.push_back({"stop_strides", Rule::count, false, 0, 1000});
+    add(Rule::positive, {"speed", "stop_speed", "hip_height", "stance_time", "flight_time", "stop",
+                         "touchdown_speed"});
+    add(Rule::non_negative, {"tuck", "settle", "clearance", "mu"});
   } else {
     add(Rule::positive, {"stand_height", "crouch_height", "takeoff_height", "takeoff_speed",
                          "crouch_time", "push_time", "tuck_time", "land_time"});
@@ -80,8 +86,8 @@ std::vector<test::FieldCase> scenario_cases() {
        "q0[1]: malformed JSON: parse error"},
       {"NoKind", R"({"steps": 3})", "kind: missing"},
       {"KindNumber", R"({"kind": 3})", "kind: must be a string"},
-      {"BadKind", R"({"kind": "run"})",
-       "kind: must be one of torso, flight, step, walk, jump, gait (got 'run')"},
+      {"BadKind", R"({"kind": "sprint"})",
+       "kind: must be one of torso, flight, step, walk, jump, run, gait (got 'sprint')"},
       {"DuplicateKey", R"({"kind": "walk", "steps": 3, "steps": 4})", "steps: duplicate key"},
       {"FieldOfAnotherKind", R"({"kind": "flight", "steps": 3})", "steps: unknown key"},
       {"Method", R"({"kind": "flight", "integrator": {"method": "euler"}})",
@@ -111,8 +117,8 @@ std::vector<test::FieldCase> scenario_cases() {
       {"GroundOneX", R"({"kind": "jump", "ground": [[0, 0], [0, 1]]})",
        "ground: must span some x (all points at one x)"},
       {"GroundOfAFlight", R"({"kind": "flight", "ground": [[0, 0], [1, 0]]})",
-       "ground: applies only to gait scenarios (step, walk, jump, gait)"}};
-  for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
+       "ground: applies only to gait scenarios (step, walk, jump, run, gait)"}};
+  for (const std::string kind : {"torso", "flight", "step", "walk", "jump", "run"}) {
     for (test::FieldCase& c :
          test::field_cases(full_scenario(kind), scenario_fields(kind), kind + "_"))
       cases.push_back(c);
@@ -136,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadScenarioFile, ::testing::ValuesIn(scenario_ca
 // Every field of the list is one the loader reads: set to a good value, the file loads.
 TEST(ScenarioFile, EveryListedFieldIsRead) {
   test::TempDir dir;
-  for (const std::string kind : {"torso", "flight", "step", "walk", "jump"}) {
+  for (const std::string kind : {"torso", "flight", "step", "walk", "jump", "run"}) {
     const nlohmann::json doc = full_scenario(kind);
     std::size_t listed = 0;
     for (const test::Field& f : scenario_fields(kind))
