@@ -126,20 +126,21 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
       << refusal(gait(far));
 }
 
-// assets/scenarios/mixed.json: walks 2 steps, runs 4 strides, walks 2 steps, jumps and stands,
-// all in the phase format. Its plan follows the file; the run ends right or failed by name, its
-// impacts plastic. The checks are printed (README "Gait files" gives how far it gets).
+// assets/scenarios/mixed.json: walks 2 steps, runs 4 strides (the run's scissor, at 0.5 m/s),
+// walks 2 steps, jumps and stands, all in the phase format. Its plan follows the file; the run
+// completes, every phase ending as planned, its impacts plastic. The checks are printed (README
+// "Gait files" gives the one that fails).
 TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
   const Scenario s = find_scenario(std::string(BIPED9_ASSETS) + "/scenarios/mixed.json");
   const ScenarioRun run = run_scenario(s, table2());
   std::string supports;
   for (const GaitPhase& ph : run.plan->phases) supports += phase_name(ph.phase)[0];
-  EXPECT_EQ(supports, "sdsdsfsfsfsfdsdsdddfd");
-  EXPECT_EQ(run.plan->phases[4].end, PhaseEnd::liftoff);  // the first stance
-  EXPECT_TRUE(run.plan->phases[4].from_state && run.plan->phases[4].cop_limited);
-  EXPECT_TRUE(run.plan->phases[11].lands.foot1 && run.plan->phases[11].lands.foot2);
-  EXPECT_TRUE(run.sim.failure.empty() || run.sim.failure.find(" at t = ") != std::string::npos)
-      << run.sim.failure;
+  EXPECT_EQ(supports, "sdsddsfsfsfsfdsdsdddfd");
+  EXPECT_EQ(run.plan->phases[5].end, PhaseEnd::liftoff);  // the first stance
+  EXPECT_TRUE(run.plan->phases[5].from_state && run.plan->phases[5].cop_limited);
+  EXPECT_TRUE(run.plan->phases[12].lands.foot1 && run.plan->phases[12].lands.foot2);
+  EXPECT_EQ(run.sim.failure, "");
+  EXPECT_EQ(run.sim.phases_ended, 22);
   int flights = 0;
   for (const Transition& t : run.sim.transitions) {
     flights += t.to == Phase::flight;
