@@ -128,8 +128,7 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
 
 // assets/scenarios/mixed.json: walks 2 steps, runs 4 strides (the run's scissor, at 0.5 m/s),
 // walks 2 steps, jumps and stands, all in the phase format. Its plan follows the file; the run
-// completes, every phase ending as planned, its impacts plastic. The checks are printed (README
-// "Gait files" gives the one that fails).
+// completes, every phase ending as planned, its impacts plastic, and every check passes.
 TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
   const Scenario s = find_scenario(std::string(BIPED9_ASSETS) + "/scenarios/mixed.json");
   const ScenarioRun run = run_scenario(s, table2());
@@ -149,9 +148,11 @@ TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
     EXPECT_LE(t.kinetic_after, t.kinetic_before) << t.t;
   }
   const std::vector<Check> checks = physics_checks(run, table2());
-  for (const Check& c : checks)
-    std::printf("mixed: %s: %s (%s)%s%s\n", c.name.c_str(), value_text(c).c_str(),
-                condition_text(c).c_str(), c.pass() ? "" : " FAILS: ", failure_message(c).c_str());
+  for (const Check& c : checks) {
+    std::printf("mixed: %s: %s (%s)\n", c.name.c_str(), value_text(c).c_str(),
+                condition_text(c).c_str());
+    EXPECT_TRUE(c.pass()) << c.name << ": " << failure_message(c);
+  }
   std::printf("mixed: %d of %zu phases ended, %d flights, ended at %.4f s%s%s\n",
               run.sim.phases_ended, run.plan->phases.size(), flights, run.sim.end_time,
               run.sim.failure.empty() ? "" : ": ", run.sim.failure.c_str());
