@@ -6,8 +6,13 @@
 //   the centre of pressure from p to p'; a step length L is then d + v0 T_ds, d = L/(1 + k T_ds);
 // - a walk starts in single support at the pendulum's speed (as the paper's step does) and stops
 //   with a quintic to rest.
-// The step, walk and jump are phase sequences (gait_phases.hpp, which compiles them); the run is
-// planned here directly.
+// - a run's stance k carries the CoM's x over d_k = T_s (v_{k-1} + v_k)/2 (a quintic between the
+//   speeds), centred on the foot with a margin (F − d_k)/2 each end, the hip from and to its
+//   height at ∓v_up, v_up = g T_f / 2 (a ballistic flight of T_f); flight k travels v_k T_f.
+//   The legs scissor: the swing foot leaves the stance at 2 v_k, the tucking leg reaches v_k
+//   relative to the CoM by touchdown, so that the legs' momentum about the CoM stays nearly
+//   constant.
+// The step, walk, jump and run are phase sequences (gait_phases.hpp, which compiles them).
 #include "sim/gait.hpp"
 
 #include "sim/gait_build.hpp"
