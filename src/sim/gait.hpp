@@ -78,7 +78,12 @@ struct GaitPhase {
   // the supported sole, else the centre of pressure held at the sole's nearer end instead (the
   // row n = s f_n for the CoM's), so that it never leaves the foot, down to lift-off. From
   // `zero_L_from` to `zero_L_by` (s) the torso angle's row blends into L̇ = 0 (angular momentum
-  // about the CoM held), so that the foot unloads with no moment about the CoM.
+  // about the CoM held), so that the foot unloads with no moment about the CoM: late, zero_L_by
+  // being when the hip's planned ÿ first reaches −g (the foot unloads), so that the torso is
+  // held upright and at rest until then and L at lift-off is the legs' own momentum, what the
+  // flight needs for the torso not to pitch. Restarted from the state, the CoM's x reaches the
+  // plan's (p, v) at zero_L_by with no acceleration, so that its horizontal force vanishes with
+  // the normal force (inside the friction cone to lift-off).
   bool cop_limited = false;
   double zero_L_from = 0.0, zero_L_by = 0.0;
 
@@ -87,9 +92,10 @@ struct GaitPhase {
   model::Contacts release;
 
   // Flight: each foot moves from where it is at lift-off to `tuck` (ankle relative to the hip,
-  // Σ0 axes, and pitch) in `tuck_time`.
+  // Σ0 axes, and pitch) in `tuck_time`, arriving with `tuck_speed` (m/s, forward, relative to
+  // the CoM).
   std::array<FootPose, model::kNlegs> tuck;
-  double tuck_time = 0.0;
+  double tuck_time = 0.0, tuck_speed = 0.0;
 };
 
 // A phase that ends by an event (touchdown, lift-off) must end within this of its planned
@@ -102,7 +108,8 @@ struct GaitPlan {
   double mu = 0.8;          // friction coefficient for the checks
   double hip_advance = 0;   // planned forward travel of the hip, m
   double stand_height = 0;  // the hip's height above the ground at the end, at rest (0: none)
-  int strides = 0;          // planned strides (a single support, then a flight)
+  int strides = 0;          // a run's planned strides (a single support, then a flight)
+  int running_strides = 0;  // of them, those at full speed (the rest slow it to a stop)
   Ground ground;            // what the feet stand on
 };
 
@@ -129,14 +136,18 @@ struct JumpParams {
 };
 
 // A run: `strides` strides (single support, then flight) at `speed`, starting in single support
-// at that speed, the CoM over the stance heel at touchdown and over its toe at lift-off; the
-// last flight lands on both feet, the front one `stop_reach` (m) ahead of the CoM, and the CoM
-// comes to rest over its capture point in `stop` s.
+// at that speed, then `stop_strides` more whose speed falls evenly to `stop_speed`; the CoM over
+// the stance heel at touchdown and over its toe at lift-off. The legs scissor: a swing foot
+// moves at twice the CoM's speed through the stance (forward at the CoM's speed relative to it,
+// as the stance foot moves back), in flight the leg that lifted off swings forward to that
+// speed as the landing leg sweeps back to rest, so that the legs' angular momentum about the
+// CoM stays nearly constant and the torso upright. The last flight lands on both feet, the
+// front one on its stride's foothold (the CoM over its heel), and the CoM comes to rest over its
+// capture point in `stop` s.
 struct RunParams {
-  int strides = 8;
-  double speed = 1.55, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1, tuck = 0.15,
-         stop_reach = 0.45, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05,
-         mu = 0.8;
+  int strides = 8, stop_strides = 4;
+  double speed = 1.55, stop_speed = 0.4, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1,
+         tuck = 0.15, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05, mu = 0.8;
 };
 
 // A plan whose references the legs cannot reach, or that are not finite: what fails, and when.
@@ -156,7 +167,7 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
                      const Ground& ground = Ground());
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
                      const Ground& ground = Ground());
-// The run's phases (not yet a scenario kind) and its plan; InputError for parameters out of
+// The run's phases (kind run) and its plan; InputError for parameters out of
 // range, UnreachablePlan for references the legs cannot reach.
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
                     const Ground& ground = Ground());

@@ -51,6 +51,8 @@ class Compiler {
     plan.mu = spec_.mu;
     plan.hip_advance = spec_.hip_advance;
     plan.stand_height = spec_.stand_height;
+    plan.strides = spec_.strides;
+    plan.running_strides = spec_.running_strides;
     plan.ground = ground_;
     require_sequence();
     HipState end{};
@@ -195,9 +197,8 @@ class Compiler {
                                  {Vector2((*s.swing_via)[0], (*s.swing_via)[1]), 0.0}, 0.0, 0.0,
                                  Vector2(v[0], v[1]));
     ph.from_state = ph.cop_limited = true;
-    const double unload = first_below(ph.hip_y, -robot_.gravity);
-    ph.zero_L_from = 0.5 * unload;
-    ph.zero_L_by = 0.9 * unload;
+    ph.zero_L_by = first_below(ph.hip_y, -robot_.gravity);  // the foot unloads
+    ph.zero_L_from = 0.7 * ph.zero_L_by;
   }
 
   // When a quintic's acceleration first falls to A (its end if never), by 1 ms samples.
@@ -255,6 +256,7 @@ class Compiler {
     const PhaseSpec& s = spec_.phases[i];
     if (!(s.tuck_time > 0)) fail(i, "tuck_time", "required in flight: above 0");
     ph.tuck_time = s.tuck_time;
+    ph.tuck_speed = s.tuck_speed;
     for (int j = 0; j < model::kNlegs; ++j) {
       const Vector2 ankle_rel = last.feet[j].ankle - Vector2(before.x.p, before.y.p);
       ph.tuck[j] = {ankle_rel + Vector2(0.0, s.tuck), last.feet[j].pitch};

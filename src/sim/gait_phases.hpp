@@ -40,9 +40,11 @@
 //   (gait.hpp, SwingPath). Before a flight (a run's stance) it ends instead at swing_via moving
 //   at swing_velocity; the references restart from the state at entry (quintics to the plan's
 //   ends), the centre of pressure is held on the sole (cop_limited) and the torso angle's row
-//   blends into L̇ = 0 over [τ_u/2, 0.9 τ_u], τ_u when the hip's planned ÿ first reaches −g.
+//   blends into L̇ = 0 over [0.7 τ_u, τ_u], τ_u when the hip's planned ÿ first reaches −g
+//   (the CoM's x restarted to reach the plan's position and speed at τ_u, not accelerating).
 // - Flight: each foot from where it is at lift-off to the tuck, `tuck` (m) above its pose
-//   relative to the hip's planned position at lift-off, in tuck_time; a foot in `lands` instead
+//   relative to the hip's planned position at lift-off, in tuck_time, arriving at tuck_speed
+//   forward relative to the CoM (default 0: at rest relative to it); a foot in `lands` instead
 //   lands heel first at touchdown_speed: the stance's swing foot from swing_via on swing_to,
 //   the stance foot back on its foothold over the clearance bump.
 #pragma once
@@ -80,8 +82,8 @@ struct PhaseSpec {
   // Single support: the swing ankle at entry when in the air (m); before a flight, at lift-off
   // (m) and its velocity then (m/s).
   std::optional<std::array<double, 2>> swing_from, swing_via, swing_velocity;
-  double tuck = 0.0, tuck_time = 0.0;  // m, s (flight)
-  model::Contacts lands;               // flight: the feet that land on a path
+  double tuck = 0.0, tuck_time = 0.0, tuck_speed = 0.0;  // m, s, m/s (flight)
+  model::Contacts lands;                                 // flight: the feet that land on a path
 };
 
 // A gait as data: its phases and what its checks compare with.
@@ -90,6 +92,9 @@ struct GaitSpec {
   double mu = 0.8;            // friction coefficient for the checks
   double hip_advance = 0.0;   // m, the hip's planned forward travel (0: not checked)
   double stand_height = 0.0;  // m, the hip above the ground at the end, at rest (0: not checked)
+  // A run's planned strides (single support, then flight), the first running_strides of them
+  // at full speed (0: not a run).
+  int strides = 0, running_strides = 0;
 };
 
 // The plan of SPEC on GROUND. Throws InputError("WHERE: phases[i].field: reason") for targets

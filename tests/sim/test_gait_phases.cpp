@@ -88,6 +88,12 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
        "g.json: phases[1].duration: must be from 0.0 to 100.0 (got -1.0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "tuck": 1})"),
        "g.json: phases[1].tuck: does not apply to a phase on support both"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5],
+                          "tuck_speed": 1})"),
+       "g.json: phases[1].tuck_speed: does not apply to a phase on support both"},
+      {gait(kStep + R"(, {"support": "none", "duration": 0.1, "tuck_time": 0.1,
+                          "tuck_speed": 200})"),
+       "g.json: phases[1].tuck_speed: must be from -100.0 to 100.0 (got 200.0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5]})"),
        "g.json: phases[1].com_x: a double support needs com_x, rest_x or com_rest, unless it "
        "leads into a single support with hip_travel"},
@@ -120,20 +126,20 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
       << refusal(gait(far));
 }
 
-// assets/scenarios/mixed.json: walks 2 steps, runs 4 strides, walks 2 steps, jumps and stands,
-// all in the phase format. Its plan follows the file; the run ends right or failed by name, its
-// impacts plastic. The checks are printed (README "Gait files" gives how far it gets).
+// assets/scenarios/mixed.json: walks 2 steps, runs 4 strides (the run's scissor, at 0.5 m/s),
+// walks 2 steps, jumps and stands, all in the phase format. Its plan follows the file; the run
+// completes, every phase ending as planned, its impacts plastic, and every check passes.
 TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
   const Scenario s = find_scenario(std::string(BIPED9_ASSETS) + "/scenarios/mixed.json");
   const ScenarioRun run = run_scenario(s, table2());
   std::string supports;
   for (const GaitPhase& ph : run.plan->phases) supports += phase_name(ph.phase)[0];
-  EXPECT_EQ(supports, "sdsdsfsfsfsfdsdsdddfd");
-  EXPECT_EQ(run.plan->phases[4].end, PhaseEnd::liftoff);  // the first stance
-  EXPECT_TRUE(run.plan->phases[4].from_state && run.plan->phases[4].cop_limited);
-  EXPECT_TRUE(run.plan->phases[11].lands.foot1 && run.plan->phases[11].lands.foot2);
-  EXPECT_TRUE(run.sim.failure.empty() || run.sim.failure.find(" at t = ") != std::string::npos)
-      << run.sim.failure;
+  EXPECT_EQ(supports, "sdsddsfsfsfsfdsdsdddfd");
+  EXPECT_EQ(run.plan->phases[5].end, PhaseEnd::liftoff);  // the first stance
+  EXPECT_TRUE(run.plan->phases[5].from_state && run.plan->phases[5].cop_limited);
+  EXPECT_TRUE(run.plan->phases[12].lands.foot1 && run.plan->phases[12].lands.foot2);
+  EXPECT_EQ(run.sim.failure, "");
+  EXPECT_EQ(run.sim.phases_ended, 22);
   int flights = 0;
   for (const Transition& t : run.sim.transitions) {
     flights += t.to == Phase::flight;
@@ -142,9 +148,11 @@ TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
     EXPECT_LE(t.kinetic_after, t.kinetic_before) << t.t;
   }
   const std::vector<Check> checks = physics_checks(run, table2());
-  for (const Check& c : checks)
-    std::printf("mixed: %s: %s (%s)%s%s\n", c.name.c_str(), value_text(c).c_str(),
-                condition_text(c).c_str(), c.pass() ? "" : " FAILS: ", failure_message(c).c_str());
+  for (const Check& c : checks) {
+    std::printf("mixed: %s: %s (%s)\n", c.name.c_str(), value_text(c).c_str(),
+                condition_text(c).c_str());
+    EXPECT_TRUE(c.pass()) << c.name << ": " << failure_message(c);
+  }
   std::printf("mixed: %d of %zu phases ended, %d flights, ended at %.4f s%s%s\n",
               run.sim.phases_ended, run.plan->phases.size(), flights, run.sim.end_time,
               run.sim.failure.empty() ? "" : ": ", run.sim.failure.c_str());
