@@ -2,6 +2,7 @@
 // Lagrangian: d/dt ∂K/∂q̇ − ∂K/∂q = H q̈ + (Ḣ q̇ − ∂K/∂q), so C_T q̇ = Ḣ q̇ − ∂K/∂q.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "support/finite_diff.hpp"
@@ -38,7 +39,11 @@ TEST(Coriolis, MatchesTheLagrangian) {
         [&](const VectorQ& q) { return 0.5 * s.qd.dot(terms_at(q, s.qd).H * s.qd); }, s.q);
     const VectorQ expected = Hdot_fd(s) * s.qd - dK_dq;
     EXPECT_LT(test::rel_error(d.C_qd, expected), 1e-7);
-    EXPECT_LT(test::rel_error(d.C_qd, d.C * s.qd), 1e-15);
+    // C_T q̇ (summed over the bodies) against C_T times q̇: two orderings of sums whose terms
+    // reach Σ_j |C_ij| |q̇_j|, each within kNq ε of that scale (a 9-term dot product).
+    const double scale = (d.C.cwiseAbs() * s.qd.cwiseAbs()).maxCoeff();
+    EXPECT_LE((d.C_qd - d.C * s.qd).cwiseAbs().maxCoeff(),
+              kNq * std::numeric_limits<double>::epsilon() * scale);
   }
 }
 
