@@ -4,12 +4,17 @@
 //   torso:       C_q of (16)             (skew property (17))
 // For K_i = ½ m_i |mmJ_vᵢ q̇|², Lagrange gives d/dt ∂K/∂q̇ − ∂K/∂q = m Jᵀ J q̈ + m Jᵀ J̇ q̇, and
 // Ḣ − 2C = m (J̇ᵀ J − Jᵀ J̇) is skew; the sum over bodies keeps both properties.
-// With mmJ_v = [I₂ | J_ψ | R J_v], mmJ̇_v = [0 | J̇_ψ | (R J_v)˙] (33), J_ψ and J̇_ψ also the hip
-// columns of R J_v and (R J_v)˙, a leg's block C_p = Σ m_i mmJ_vᵢᵀ mmJ̇_vᵢ on q_pj is
+// The simulator needs only the vector C_T q̇ = Ḣ_T q̇ − ∂K/∂q, the same for any such C_T: from
+// the bodies' accelerations at q̈ = 0 (the chain's J̇q̇, kinematics.cpp),
+//   C_T q̇ = Σ_i m_i mmJ_vᵢᵀ (mmJ̇_vᵢ q̇) + C_q q̇_t,   C_q q̇_t = (−m_v ψ̇² R r_c/v, 0)
+// (the torso's CoM accelerates by −ψ̇² R r_c/v at q̈ = 0, and its J_ω is constant). The matrix
+// C_T itself (coriolis_matrix) is for the identity checks: with mmJ̇_v = [0 | J̇_ψ | (R J_v)˙]
+// (33), J̇_ψ also the hip column of (R J_v)˙, a leg's block C_p = Σ m_i mmJ_vᵢᵀ mmJ̇_vᵢ on q_pj is
 //   C_p = [[0, S col 0, S], [0, C_fb(0, 0), C_fb row 0], [0, C_fb col 0, C_fb]],
 //   S = Σ m_i (R J_v,i)˙,   C_fb = Σ m_i (R J_v,i)ᵀ (R J_v,i)˙   (link i: i+1 nonzero columns).
 #include <Eigen/Core>
 
+#include "model/kinematics.hpp"
 #include "model/terms.hpp"
 #include "model/torso.hpp"
 
@@ -18,42 +23,46 @@ namespace {
 
 // Link i's share of C_fb and S.
 template <int i>
-void add_link(double mass, const PointMotion& cm, Matrix3& C_fb, Matrix23& S) {
+void add_link(double mass, const PointMotion& cm, const Matrix26& mmJdot, Matrix3& C_fb,
+              Matrix23& S) {
   const auto RJv = cm.mmJ_v.middleCols<i + 1>(3);
-  const auto RJv_dot = cm.mmJdot_v.middleCols<i + 1>(3);
+  const auto RJv_dot = mmJdot.middleCols<i + 1>(3);
   S.leftCols<i + 1>() += mass * RJv_dot;
   C_fb.topLeftCorner<i + 1, i + 1>().noalias() += mass * RJv.transpose() * RJv_dot;
-}
-
-// C_T q̇ over C_T's nonzero blocks: the legs do not couple, so
-//   (C q̇)_t = C_t· q̇,   (C q̇)_j = C_jt q̇_t + C_jj q̇_j.
-VectorQ legs_uncoupled_times(const MatrixQ& C, const VectorQ& qd) {
-  VectorQ y;
-  y.head<3>().noalias() = C.topRows<3>() * qd;
-  for (int j = 0; j < kNlegs; ++j) {
-    const int o = leg_offset(j);
-    y.segment<3>(o).noalias() = C.block<3, 3>(o, 0) * qd.head<3>();
-    y.segment<3>(o).noalias() += C.block<3, 3>(o, o) * qd.segment<3>(o);
-  }
-  return y;
 }
 
 }  // namespace
 
 void compute_coriolis(const Robot& robot, Data& data) {
+  const double psid = data.qd(2);
+  VectorQ& b = data.C_qd;
+  b.head<2>() = -(robot.torso.mass * psid * psid) * (data.R0v * robot.torso.r_cv);
+  b(2) = 0.0;
+  for (int j = 0; j < kNlegs; ++j) {
+    Eigen::Matrix<double, 6, 1> b_p = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int k = 0; k < kNlinks; ++k) {
+      const PointMotion& cm = data.leg[j].cm[k];
+      b_p.noalias() += robot.legs[j][k].mass * (cm.mmJ_v.transpose() * cm.Jdot_qd);
+    }
+    b.head<3>() += b_p.head<3>();
+    b.segment<3>(leg_offset(j)) = b_p.tail<3>();
+  }
+}
+
+MatrixQ coriolis_matrix(const Robot& robot, const Data& data) {
   static_assert(kNlinks == 3);
-  MatrixQ& C = data.C;
+  MatrixQ C;
   C.topLeftCorner<3, 3>() = C_q(robot.torso, data.R0v, data.qd.head<3>());
   C.block<3, 3>(3, 6).setZero();
   C.block<3, 3>(6, 3).setZero();
   for (int j = 0; j < kNlegs; ++j) {
     const std::array<Link, kNlinks>& links = robot.legs[j];
-    const std::array<PointMotion, kNlinks>& cm = data.leg[j].cm;
+    const LegData& leg = data.leg[j];
     Matrix3 C_fb = Matrix3::Zero();
     Matrix23 S = Matrix23::Zero();
-    add_link<0>(links[0].mass, cm[0], C_fb, S);
-    add_link<1>(links[1].mass, cm[1], C_fb, S);
-    add_link<2>(links[2].mass, cm[2], C_fb, S);
+    add_link<0>(links[0].mass, leg.cm[0], mmJdot_v(leg, leg.cm[0], 0), C_fb, S);
+    add_link<1>(links[1].mass, leg.cm[1], mmJdot_v(leg, leg.cm[1], 1), C_fb, S);
+    add_link<2>(links[2].mass, leg.cm[2], mmJdot_v(leg, leg.cm[2], 2), C_fb, S);
 
     // C_p into C_T, as H_T's blocks (40).
     const int o = leg_offset(j);
@@ -65,7 +74,7 @@ void compute_coriolis(const Robot& robot, Data& data) {
     C.block<3, 1>(o, 2) = C_fb.col(0);
     C.block<3, 3>(o, o) = C_fb;
   }
-  data.C_qd = legs_uncoupled_times(C, data.qd);
+  return C;
 }
 
 }  // namespace biped9::model

@@ -9,9 +9,12 @@ namespace biped9::model {
 LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, const Vector3& qd_m);
 
 // Stage 1: fills data.R0v, the torso CoM and, per leg, every link CoM's and the toe's position,
-// velocity, mmJ_v (33) and its derivative, the joints and the absolute link angles, from
-// data.q, data.qd.
+// velocity, mmJ̇_v q̇ and mmJ_v (33), the joints and the absolute link angles, from data.q, data.qd.
 void forward_kinematics(const Robot& robot, Data& data);
+
+// d/dt mmJ_v (Σ0, 1/s) of `point` of `leg` (forward_kinematics done), on link `link` (the toe:
+// the foot's, 2): columns x_v, y_v zero, column i ≤ link ẑ × (ṗ − ṙ_i), the ψ_v column the hip's.
+Matrix26 mmJdot_v(const LegData& leg, const PointMotion& point, int link);
 
 // Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,
 // then of leg 2. (x, y) is the CoM, the angle that of the link (foot: φ_foot + ψ_v, φ_foot as

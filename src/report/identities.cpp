@@ -112,8 +112,9 @@ IdentityMeasures identity_measures(const model::Robot& robot, const sim::Sample&
   const double K = model::compute_energetics(robot, d).kinetic;
   m.kinetic = ratio(std::abs(0.5 * s.qd.dot(d.H * s.qd) - K), K);
   const MatrixQ Hdot = mass_matrix_rate(robot, s);
-  const MatrixQ N = Hdot - 2.0 * d.C;
-  m.skew = ratio(max_abs(N + N.transpose()), std::max(max_abs(Hdot), max_abs(d.C)));
+  const MatrixQ C = model::coriolis_matrix(robot, d);
+  const MatrixQ N = Hdot - 2.0 * C;
+  m.skew = ratio(max_abs(N + N.transpose()), std::max(max_abs(Hdot), max_abs(C)));
   const StateDerivatives fd = central_differences(robot, s);
   m.gravity = max_abs(d.g - fd.dV) / std::max(1.0, max_abs(d.g));
   m.jacobian = max_abs(d.Jc - fd.dpose) / std::max(1.0, max_abs(d.Jc));

@@ -333,15 +333,13 @@ CoMJacobian com_jacobian(const model::Robot& robot, const model::Data& d) {
   c.Jdot_qd = -robot.torso.mass * d.qd(2) * d.qd(2) * Rr;
   for (int j = 0; j < model::kNlegs; ++j) {
     const int o = model::leg_offset(j);
-    Eigen::Matrix<double, 6, 1> qd_p;
-    qd_p << d.qd.head<3>(), d.qd.segment<3>(o);
     for (int k = 0; k < model::kNlinks; ++k) {
       const double m = robot.legs[j][k].mass;
       const model::PointMotion& cm = d.leg[j].cm[k];
       c.J.leftCols<3>() += m * cm.mmJ_v.leftCols<3>();
       c.J.middleCols<3>(o) += m * cm.mmJ_v.rightCols<3>();
       c.p += m * cm.p;
-      c.Jdot_qd += m * cm.mmJdot_v * qd_p;
+      c.Jdot_qd += m * cm.Jdot_qd;
     }
   }
   c.J /= M;
@@ -368,8 +366,6 @@ CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::D
   m.bias += m_t * cross(r_t, -d.qd(2) * d.qd(2) * Rr);
   for (int j = 0; j < model::kNlegs; ++j) {
     const int o = model::leg_offset(j);
-    Eigen::Matrix<double, 6, 1> qd_p;
-    qd_p << d.qd.head<3>(), d.qd.segment<3>(o);
     for (int k = 0; k < model::kNlinks; ++k) {
       const model::Link& link = robot.legs[j][k];
       const model::PointMotion& cm = d.leg[j].cm[k];
@@ -378,7 +374,7 @@ CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::D
         m.A_L(i < 3 ? i : o + i - 3) += link.mass * cross(r, cm.mmJ_v.col(i));
       m.A_L(2) += link.inertia;
       m.A_L.segment(o, k + 1).array() += link.inertia;
-      m.bias += link.mass * cross(r, cm.mmJdot_v * qd_p);
+      m.bias += link.mass * cross(r, cm.Jdot_qd);
     }
   }
   m.L = m.A_L.dot(d.qd);

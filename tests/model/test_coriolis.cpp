@@ -24,9 +24,9 @@ TEST(Coriolis, HdotMinusTwoCIsSkew) {
   std::mt19937 rng(4);
   for (int i = 0; i < 50; ++i) {
     const test::State s = test::random_state(rng);
-    const Data d = terms_at(s.q, s.qd);
-    const MatrixQ N = Hdot_fd(s) - 2.0 * d.C;
-    EXPECT_LT((N + N.transpose()).cwiseAbs().maxCoeff(), 1e-7 * d.C.cwiseAbs().maxCoeff());
+    const MatrixQ C = coriolis_matrix(test::robot(), terms_at(s.q, s.qd));
+    const MatrixQ N = Hdot_fd(s) - 2.0 * C;
+    EXPECT_LT((N + N.transpose()).cwiseAbs().maxCoeff(), 1e-7 * C.cwiseAbs().maxCoeff());
   }
 }
 
@@ -41,8 +41,9 @@ TEST(Coriolis, MatchesTheLagrangian) {
     EXPECT_LT(test::rel_error(d.C_qd, expected), 1e-7);
     // C_T q̇ (summed over the bodies) against C_T times q̇: two orderings of sums whose terms
     // reach Σ_j |C_ij| |q̇_j|, each within kNq ε of that scale (a 9-term dot product).
-    const double scale = (d.C.cwiseAbs() * s.qd.cwiseAbs()).maxCoeff();
-    EXPECT_LE((d.C_qd - d.C * s.qd).cwiseAbs().maxCoeff(),
+    const MatrixQ C = coriolis_matrix(test::robot(), d);
+    const double scale = (C.cwiseAbs() * s.qd.cwiseAbs()).maxCoeff();
+    EXPECT_LE((d.C_qd - C * s.qd).cwiseAbs().maxCoeff(),
               kNq * std::numeric_limits<double>::epsilon() * scale);
   }
 }

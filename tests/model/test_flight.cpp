@@ -34,11 +34,10 @@ Vector2 com_acceleration(const Data& d, const VectorQ& qdd) {
   Vector2 a =
       r.torso.mass * (qdd.head<2>() + qdd(2) * Vector2(-Rr.y(), Rr.x()) - d.qd(2) * d.qd(2) * Rr);
   for (int j = 0; j < kNlegs; ++j) {
-    Eigen::Matrix<double, 6, 1> qdd_p, qd_p;
+    Eigen::Matrix<double, 6, 1> qdd_p;
     qdd_p << qdd.head<3>(), qdd.segment<3>(leg_offset(j));
-    qd_p << d.qd.head<3>(), d.qd.segment<3>(leg_offset(j));
     for (int k = 0; k < kNlinks; ++k)
-      a += r.legs[j][k].mass * (d.leg[j].cm[k].mmJ_v * qdd_p + d.leg[j].cm[k].mmJdot_v * qd_p);
+      a += r.legs[j][k].mass * (d.leg[j].cm[k].mmJ_v * qdd_p + d.leg[j].cm[k].Jdot_qd);
   }
   return a / r.total_mass();
 }

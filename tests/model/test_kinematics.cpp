@@ -3,6 +3,7 @@
 // central differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -51,8 +52,9 @@ TEST(Kinematics, FlexedKneeSwingsTheShankBack) {
   EXPECT_LT(d.leg[0].r_joint[2].x(), d.leg[0].r_joint[1].x());
 }
 
-// Every point of every leg: position by (20), velocity = mmJ_v q̇_p, mmJ_v = ∂p/∂q_p and
-// mmJ̇_v q̇ = d/dt(mmJ_v) q̇, the fixed-base J_v = ∂r/∂q_m (23) and (34)'s J_x, J_y.
+// Every point of every leg: position by (20), velocity = mmJ_v q̇_p, mmJ_v = ∂p/∂q_p,
+// mmJ̇_v = d/dt(mmJ_v) and the chain's J̇q̇ = mmJ̇_v q̇, the fixed-base J_v = ∂r/∂q_m (23) with its
+// J̇_v q̇_m, and (34)'s J_x, J_y.
 TEST(Kinematics, JacobiansMatchCentralDifferences) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 20; ++trial) {
@@ -83,11 +85,13 @@ TEST(Kinematics, JacobiansMatchCentralDifferences) {
         };
         const Eigen::Matrix<double, 2, 6> Jdot =
             central_difference(J_of_q, s.q, s.qd).reshaped(2, 6);
-        EXPECT_LT(rel_error(pm.mmJdot_v, Jdot), 1e-8);
+        const Eigen::Matrix<double, 2, 6> Jdot_v = mmJdot_v(d.leg[j], pm, std::min(point, 2));
+        EXPECT_LT(rel_error(Jdot_v, Jdot), 1e-8);
+        EXPECT_LT(rel_error(pm.Jdot_qd, Jdot_v * q_p(s.qd)), 1e-14);
 
         // (34): J_x = −(y cos ψ + x sin ψ), J_y = x cos ψ − y sin ψ, with (x, y) in Σ_v.
         const LegFixedBase fb = leg_fixed_base(kRobot, j, s.q.segment<3>(o), s.qd.segment<3>(o));
-        const Vector2 r_v = point < 3 ? fb.r_cm_v[point] : fb.r_joint_v[3];
+        const Vector2 r_v = point < 3 ? fb.chain_v.r_cm[point] : fb.chain_v.r_joint[3];
         const double c = std::cos(s.q(2)), sn = std::sin(s.q(2));
         EXPECT_NEAR(pm.mmJ_v(0, 2), -(r_v.y() * c + r_v.x() * sn), 1e-14);
         EXPECT_NEAR(pm.mmJ_v(1, 2), r_v.x() * c - r_v.y() * sn, 1e-14);
@@ -96,14 +100,16 @@ TEST(Kinematics, JacobiansMatchCentralDifferences) {
       const Vector3 q_m = s.q.segment<3>(o);
       const LegFixedBase fb = leg_fixed_base(kRobot, j, q_m, s.qd.segment<3>(o));
       const auto toe_v = [&](const Vector3& x) {
-        return leg_fixed_base(kRobot, j, x, Vector3::Zero()).r_joint_v[3];
+        return leg_fixed_base(kRobot, j, x, Vector3::Zero()).chain_v.r_joint[3];
       };
       EXPECT_LT(rel_error(fb.Jv_toe, jacobian(toe_v, q_m)), 1e-9);
+      EXPECT_LT(rel_error(fb.chain_v.rdd_joint[3], fb.Jvdot_toe * s.qd.segment<3>(o)), 1e-14);
       for (int k = 0; k < kNlinks; ++k) {
         const auto cm_v = [&](const Vector3& x) {
-          return leg_fixed_base(kRobot, j, x, Vector3::Zero()).r_cm_v[k];
+          return leg_fixed_base(kRobot, j, x, Vector3::Zero()).chain_v.r_cm[k];
         };
         EXPECT_LT(rel_error(fb.Jv_cm[k], jacobian(cm_v, q_m)), 1e-9);
+        EXPECT_LT(rel_error(fb.chain_v.rdd_cm[k], fb.Jvdot_cm[k] * s.qd.segment<3>(o)), 1e-14);
       }
     }
   }
