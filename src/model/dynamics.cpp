@@ -145,8 +145,21 @@ ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, C
   }
 }
 
+VectorQ inverse_dynamics(const Data& data, const VectorQ& qdd) {
+  const MatrixQ& H = data.H;
+  VectorQ w = data.C_qd + data.g;
+  w.head<3>().noalias() += H.topLeftCorner<3, 3>() * qdd.head<3>();
+  for (int j = 0; j < kNlegs; ++j) {
+    const int o = leg_offset(j);
+    w.head<3>().noalias() += H.block<3, 3>(0, o) * qdd.segment<3>(o);
+    w.segment<3>(o).noalias() += H.block<3, 3>(o, 0) * qdd.head<3>();
+    w.segment<3>(o).noalias() += H.block<3, 3>(o, o) * qdd.segment<3>(o);
+  }
+  return w;
+}
+
 SingleSupportWrench inverse_dynamics_single(const Data& data, int leg, const VectorQ& qdd) {
-  const VectorQ w = data.H.lazyProduct(qdd) + data.C_qd + data.g;
+  const VectorQ w = inverse_dynamics(data, qdd);
   const auto J = data.Jc.middleRows<3>(3 * leg);
   SingleSupportWrench out;
   // J_cj,tᵀ is unit lower triangular.

@@ -33,6 +33,9 @@ struct ContactDynamics {
 ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, Contacts contacts,
                                          const VectorC& gamma = VectorC::Zero());
 
+// The left side of (49), H_T q̈ + C_T q̇ + g_T = τ + J_cᵀ F_c, over H_T's nonzero blocks (40).
+VectorQ inverse_dynamics(const Data& data, const VectorQ& qdd);
+
 // Inverse dynamics in single support on `leg`: the 6 joint torques and the toe wrench that
 // produce q̈ (the 9 equations of (49) in 9 unknowns).
 struct SingleSupportWrench {

@@ -83,6 +83,14 @@ std::array<Ref, 3> swing_toe_reference(const SwingPath& path, double duration, d
           Ref{std::numbers::pi / 2 + f.pitch, f.pitch_v, f.pitch_a}};
 }
 
+// The torso's PD targets q̈_t = ÿ_t* (hip x, y and torso angle) into rhs; returns the hip's
+// tracking error, m.
+double torso_targets(const PdLaw& pd, const std::array<Ref, 3>& hip, const model::Data& d,
+                     model::VectorQ& rhs) {
+  for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
+  return Vector2(hip[0].p - d.q(0), hip[1].p - d.q(1)).norm();
+}
+
 // The torso's rows: in flight the dynamics' own (nothing acts on them), else the hip's (or the
 // CoM's x) and the torso angle's (or L's) PD laws. Returns the hip's tracking error (0 in
 // flight), m.
@@ -95,20 +103,19 @@ double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& p
     return 0.0;
   }
   A.topLeftCorner<3, 3>().setIdentity();
-  for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
-  double x = d.q(0);
+  double e_track = torso_targets(pd, hip, d, rhs);
   if (ph.com_x) {
     const CoMJacobian c = com_jacobian(robot, d);
     A.row(0) = c.J.row(0);
-    x = c.p.x();
-    rhs(0) = pd(hip[0], x, c.v.x()) - c.Jdot_qd.x();
+    rhs(0) = pd(hip[0], c.p.x(), c.v.x()) - c.Jdot_qd.x();
+    e_track = Vector2(hip[0].p - c.p.x(), hip[1].p - d.q(1)).norm();
   }
   if (ph.regulate_L) {
     const CentroidalMomentum m = centroidal_momentum(robot, d);
     A.row(2) = m.A_L;
     rhs(2) = -pd.kd * m.L - m.bias;
   }
-  return Vector2(hip[0].p - x, hip[1].p - d.q(1)).norm();
+  return e_track;
 }
 
 // The flight's state at lift-off that its toes' references start from.
@@ -117,17 +124,16 @@ struct FlightToes {
   const Vector2 &com0, &com_v0;
 };
 
-// Each foot's rows: a held one stays put (its drift corrected by γ), a free one follows its
-// reference (the CoM's parabola in flight, else its swing path). Returns the free toes' largest
-// tracking error, m.
+// Each foot's rows J_cj q̈ = rhs_j (into rhs; their matrix is J_c's): a held one stays put (its
+// drift corrected by γ), a free one follows its reference (the CoM's parabola in flight, else
+// its swing path). Returns the free toes' largest tracking error, m.
 double foot_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd,
                  const FlightToes& flight, const model::Data& d, const model::VectorC& gamma,
-                 double tau, model::MatrixQ& A, model::VectorQ& rhs) {
+                 double tau, model::VectorQ& rhs) {
   const model::Contacts held = contacts_of(ph.phase);
   double e_track = 0.0;
   for (int j = 0; j < model::kNlegs; ++j) {
     const int r = 3 + 3 * j;
-    A.middleRows<3>(r) = d.Jc.middleRows<3>(3 * j);
     const Vector3 Jdqd = d.Jcdot_qd.segment<3>(3 * j);
     if (held.held(j)) {
       rhs.segment<3>(r) = -Jdqd - gamma.segment<3>(3 * j);
@@ -230,14 +236,15 @@ std::array<double, 2> centres_of_pressure(const SupportWrenches& sw, double fy_a
   return p;
 }
 
-// Torso rows that are q̈_t itself: each leg's 3×3 block J_mj then gives its joints.
-model::VectorQ solve_by_leg(const model::MatrixQ& A, const model::VectorQ& rhs) {
+// Torso rows that are q̈_t itself, and the feet's J_cj q̈ = rhs_j: each leg's 3×3 block J_mj
+// then gives its joints, J_mj q̈_j = rhs_j − J_tj q̈_t.
+model::VectorQ solve_by_leg(const model::Data& d, const model::VectorQ& rhs) {
   model::VectorQ qdd;
   qdd.head<3>() = rhs.head<3>();
   for (int j = 0; j < model::kNlegs; ++j) {
     const int r = 3 + 3 * j, o = model::leg_offset(j);
-    const Vector3 b = rhs.segment<3>(r) - A.block<3, 3>(r, 0) * qdd.head<3>();
-    qdd.segment<3>(o) = model::solve_3x3(A.block<3, 3>(r, o), b);
+    const Vector3 b = rhs.segment<3>(r) - d.Jc.block<3, 3>(3 * j, 0) * qdd.head<3>();
+    qdd.segment<3>(o) = model::solve_3x3(d.Jc.block<3, 3>(3 * j, o), b);
   }
   return qdd;
 }
@@ -394,20 +401,25 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   const double tau = t - t_entry_;
   const PdLaw pd{kp_, kd_};
   ControlOutput out;
-  model::MatrixQ A = model::MatrixQ::Zero();
   model::VectorQ rhs;
   const std::array<Ref, 3> hip = hip_ref(tau);
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
-  out.e_track = torso_rows(robot_, ph, pd, hip, d, A, rhs);
-  if (ph.phase != Phase::flight && ph.cop_limited) blend_zero_L(d, tau, A, rhs);
   const FlightToes flight{toe_flight_, com0_, com_v0_};
-  out.e_track = std::max(out.e_track, foot_rows(robot_, ph, pd, flight, d, gamma, tau, A, rhs));
+  const double e_feet = foot_rows(robot_, ph, pd, flight, d, gamma, tau, rhs);
   if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited) {
+    // The task matrix, solved whole: the torso's rows and J_c.
+    model::MatrixQ A;
+    A.topRightCorner<3, 6>().setZero();
+    out.e_track = torso_rows(robot_, ph, pd, hip, d, A, rhs);
+    A.bottomRows<6>() = d.Jc;
+    if (ph.phase != Phase::flight && ph.cop_limited) blend_zero_L(d, tau, A, rhs);
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
   } else {
-    out.qdd = solve_by_leg(A, rhs);
+    out.e_track = torso_targets(pd, hip, d, rhs);
+    out.qdd = solve_by_leg(d, rhs);
   }
+  out.e_track = std::max(out.e_track, e_feet);
 
   out.F_c.setZero();
   switch (ph.phase) {
@@ -423,7 +435,7 @@ ControlOutput GaitController::control(double t, const model::Data& d,
       distribute_double_support(d, tau, out.qdd, out);
       break;
     case Phase::flight:
-      out.tau = d.H.bottomRows<6>() * out.qdd + (d.C_qd + d.g).tail<6>();
+      out.tau = model::inverse_dynamics(d, out.qdd).tail<6>();
       break;
   }
   return out;
@@ -465,7 +477,7 @@ void GaitController::limit_cop(const model::Data& d, model::MatrixQ& A, model::V
 void GaitController::distribute_double_support(const model::Data& d, double tau,
                                                const model::VectorQ& qdd,
                                                ControlOutput& out) const {
-  const model::VectorQ w = d.H * qdd + d.C_qd + d.g;
+  const model::VectorQ w = model::inverse_dynamics(d, qdd);
   const std::array<double, 2> share = load_shares(d, w, phase(), tau);
   const SupportWrenches sw = support_wrenches(d, w, share, plan_.ground);
   const std::array<double, 2> p = centres_of_pressure(sw, std::abs(w(1)));
