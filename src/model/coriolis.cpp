@@ -39,11 +39,9 @@ void compute_coriolis(const Robot& robot, Data& data) {
   b.head<2>() = -(robot.torso.mass * psid * psid) * (data.R0v * robot.torso.r_cv);
   b(2) = 0.0;
   for (int j = 0; j < kNlegs; ++j) {
-    Eigen::Matrix<double, 6, 1> b_p = Eigen::Matrix<double, 6, 1>::Zero();
-    for (int k = 0; k < kNlinks; ++k) {
-      const PointMotion& cm = data.leg[j].cm[k];
-      b_p.noalias() += robot.legs[j][k].mass * (cm.mmJ_v.transpose() * cm.Jdot_qd);
-    }
+    std::array<Vector2, kNlinks> f;
+    for (int k = 0; k < kNlinks; ++k) f[k] = robot.legs[j][k].mass * data.leg[j].cm[k].Jdot_qd;
+    const Eigen::Matrix<double, 6, 1> b_p = cm_forces_on_q(data.leg[j], f);
     b.head<3>() += b_p.head<3>();
     b.segment<3>(leg_offset(j)) = b_p.tail<3>();
   }

@@ -16,6 +16,12 @@ void forward_kinematics(const Robot& robot, Data& data);
 // the foot's, 2): columns x_v, y_v zero, column i ≤ link ẑ × (ṗ − ṙ_i), the ψ_v column the hip's.
 Matrix26 mmJdot_v(const LegData& leg, const PointMotion& point, int link);
 
+// Σ_k mmJ_v,kᵀ f_k (on q_pj, N or N·m) of forces f_k (Σ0, N) at the link CoMs of `leg`
+// (forward_kinematics done), over mmJ_v's nonzero columns (33): the ψ_v column is the hip's.
+// (C_T q̇'s legs, coriolis.cpp.)
+Eigen::Matrix<double, 6, 1> cm_forces_on_q(const LegData& leg,
+                                           const std::array<Vector2, kNlinks>& f);
+
 // Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,
 // then of leg 2. (x, y) is the CoM, the angle that of the link (foot: φ_foot + ψ_v, φ_foot as
 // in docs/CONVENTIONS.md "Leg geometry").
