@@ -90,7 +90,7 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
     const int o = leg_offset(j);
-    const auto J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
+    const Matrix3 J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
     P.template middleCols<3>(r) = J_t.transpose();
     P.template middleCols<3>(r).noalias() -= solver.G(j) * J_m.transpose();
     const Matrix3 K = J_m * solver.H_fb_inv(j);
@@ -111,8 +111,12 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
   VectorQ rhs_F = rhs;  // τ − b + J_aᵀ F_a
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
-    out.F_c.segment<3>(3 * j) = F_a.template segment<3>(r);
-    rhs_F.noalias() += data.Jc.middleRows<3>(3 * j).transpose() * F_a.template segment<3>(r);
+    const Vector3 F_j = F_a.template segment<3>(r);
+    out.F_c.segment<3>(3 * j) = F_j;
+    // J_cjᵀ F_j on its nonzero columns (q_t, q_j).
+    rhs_F.head<3>().noalias() += data.Jc.block<3, 3>(3 * j, 0).transpose() * F_j;
+    rhs_F.segment<3>(leg_offset(j)).noalias() +=
+        data.Jc.block<3, 3>(3 * j, leg_offset(j)).transpose() * F_j;
     r += 3;
   }
   out.qdd = solver.solve(rhs_F);
