@@ -31,8 +31,14 @@ class MassMatrixSolver {
     for (int j = 0; j < kNlegs; ++j) {
       const int o = leg_offset(j);
       H_fb_inv_[j] = H.block<3, 3>(o, o).inverse();
-      G_[j].noalias() = H.block<3, 3>(0, o) * H_fb_inv_[j];
-      H_tilde.noalias() -= G_[j] * H.block<3, 3>(o, 0);
+      // H_Aj's ψ_v row is H_fbj's first row (40), so G_j's is e_0ᵀ and G_j H_Ajᵀ's ψ_v row and
+      // column are H_Aj's first column.
+      const auto H_A = H.block<3, 3>(0, o);
+      G_[j].topRows<2>().noalias() = H_A.topRows<2>() * H_fb_inv_[j];
+      G_[j].row(2) << 1.0, 0.0, 0.0;
+      H_tilde.topLeftCorner<2, 2>().noalias() -= G_[j].topRows<2>() * H_A.topRows<2>().transpose();
+      H_tilde.col(2) -= H_A.col(0);
+      H_tilde.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
     }
     H_tilde_inv_ = H_tilde.inverse();
   }
@@ -40,7 +46,10 @@ class MassMatrixSolver {
   // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
   Vector3 reduce(const VectorQ& y) const {
     Vector3 y_t = y.head<3>();
-    for (int j = 0; j < kNlegs; ++j) y_t.noalias() -= G_[j] * y.segment<3>(leg_offset(j));
+    for (int j = 0; j < kNlegs; ++j) {
+      y_t.head<2>().noalias() -= G_[j].topRows<2>() * y.segment<3>(leg_offset(j));
+      y_t(2) -= y(leg_offset(j));  // G_j's ψ_v row is e_0ᵀ
+    }
     return y_t;
   }
 
