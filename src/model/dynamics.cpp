@@ -93,15 +93,17 @@ template <int N>
 ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solver,
                                  const VectorQ& rhs, Contacts contacts, const VectorC& gamma) {
   // Per held foot: P_j, and its diagonal block of A and row block of the right-hand side.
-  Eigen::Matrix<double, 3, N> P;
+  // P_j's ψ_v row is zero: a foot's ψ_v column of J_c is its hip column (48), and G_j's ψ_v row
+  // is e_0ᵀ; so only its x_v, y_v rows are kept.
+  Eigen::Matrix<double, 2, N> P;
   Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
   Eigen::Matrix<double, N, 1> c_a;
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
     const int o = leg_offset(j);
     const Matrix3 J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
-    P.template middleCols<3>(r) = J_t.transpose();
-    P.template middleCols<3>(r).noalias() -= solver.G(j) * J_m.transpose();
+    P.template middleCols<3>(r) = J_t.transpose().topRows<2>();
+    P.template middleCols<3>(r).noalias() -= solver.G(j).topRows<2>() * J_m.transpose();
     const Matrix3 K = J_m * solver.H_fb_inv(j);
     A.template block<3, 3>(r, r).noalias() = K * J_m.transpose();
     c_a.template segment<3>(r) = -data.Jcdot_qd.segment<3>(3 * j) - gamma.segment<3>(3 * j);
@@ -109,9 +111,9 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
     r += 3;
   }
   // The torso's share through H̃⁻¹.
-  const Eigen::Matrix<double, 3, N> Ht_P = solver.H_tilde_inv() * P;
+  const Eigen::Matrix<double, 2, N> Ht_P = solver.H_tilde_inv().topLeftCorner<2, 2>() * P;
   A.noalias() += P.transpose() * Ht_P;
-  const Vector3 Ht_s = solver.H_tilde_inv() * solver.reduce(rhs);
+  const Vector2 Ht_s = solver.H_tilde_inv().topRows<2>() * solver.reduce(rhs);
   c_a.noalias() -= P.transpose() * Ht_s;
   const Eigen::Matrix<double, N, 1> F_a = solve_schur<N>(A, c_a);
 
