@@ -31,8 +31,14 @@ class MassMatrixSolver {
     for (int j = 0; j < kNlegs; ++j) {
       const int o = leg_offset(j);
       H_fb_inv_[j] = H.block<3, 3>(o, o).inverse();
-      G_[j].noalias() = H.block<3, 3>(0, o) * H_fb_inv_[j];
-      H_tilde.noalias() -= G_[j] * H.block<3, 3>(o, 0);
+      // H_Aj's ψ_v row is H_fbj's first row (40), so G_j's is e_0ᵀ and G_j H_Ajᵀ's ψ_v row and
+      // column are H_Aj's first column.
+      const auto H_A = H.block<3, 3>(0, o);
+      G_[j].topRows<2>().noalias() = H_A.topRows<2>() * H_fb_inv_[j];
+      G_[j].row(2) << 1.0, 0.0, 0.0;
+      H_tilde.topLeftCorner<2, 2>().noalias() -= G_[j].topRows<2>() * H_A.topRows<2>().transpose();
+      H_tilde.col(2) -= H_A.col(0);
+      H_tilde.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
     }
     H_tilde_inv_ = H_tilde.inverse();
   }
@@ -40,7 +46,10 @@ class MassMatrixSolver {
   // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
   Vector3 reduce(const VectorQ& y) const {
     Vector3 y_t = y.head<3>();
-    for (int j = 0; j < kNlegs; ++j) y_t.noalias() -= G_[j] * y.segment<3>(leg_offset(j));
+    for (int j = 0; j < kNlegs; ++j) {
+      y_t.head<2>().noalias() -= G_[j].topRows<2>() * y.segment<3>(leg_offset(j));
+      y_t(2) -= y(leg_offset(j));  // G_j's ψ_v row is e_0ᵀ
+    }
     return y_t;
   }
 
@@ -84,15 +93,17 @@ template <int N>
 ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solver,
                                  const VectorQ& rhs, Contacts contacts, const VectorC& gamma) {
   // Per held foot: P_j, and its diagonal block of A and row block of the right-hand side.
-  Eigen::Matrix<double, 3, N> P;
+  // P_j's ψ_v row is zero: a foot's ψ_v column of J_c is its hip column (48), and G_j's ψ_v row
+  // is e_0ᵀ; so only its x_v, y_v rows are kept.
+  Eigen::Matrix<double, 2, N> P;
   Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
   Eigen::Matrix<double, N, 1> c_a;
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
     const int o = leg_offset(j);
-    const auto J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
-    P.template middleCols<3>(r) = J_t.transpose();
-    P.template middleCols<3>(r).noalias() -= solver.G(j) * J_m.transpose();
+    const Matrix3 J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
+    P.template middleCols<3>(r) = J_t.transpose().topRows<2>();
+    P.template middleCols<3>(r).noalias() -= solver.G(j).topRows<2>() * J_m.transpose();
     const Matrix3 K = J_m * solver.H_fb_inv(j);
     A.template block<3, 3>(r, r).noalias() = K * J_m.transpose();
     c_a.template segment<3>(r) = -data.Jcdot_qd.segment<3>(3 * j) - gamma.segment<3>(3 * j);
@@ -100,9 +111,9 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
     r += 3;
   }
   // The torso's share through H̃⁻¹.
-  const Eigen::Matrix<double, 3, N> Ht_P = solver.H_tilde_inv() * P;
+  const Eigen::Matrix<double, 2, N> Ht_P = solver.H_tilde_inv().topLeftCorner<2, 2>() * P;
   A.noalias() += P.transpose() * Ht_P;
-  const Vector3 Ht_s = solver.H_tilde_inv() * solver.reduce(rhs);
+  const Vector2 Ht_s = solver.H_tilde_inv().topRows<2>() * solver.reduce(rhs);
   c_a.noalias() -= P.transpose() * Ht_s;
   const Eigen::Matrix<double, N, 1> F_a = solve_schur<N>(A, c_a);
 
@@ -111,8 +122,12 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
   VectorQ rhs_F = rhs;  // τ − b + J_aᵀ F_a
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
-    out.F_c.segment<3>(3 * j) = F_a.template segment<3>(r);
-    rhs_F.noalias() += data.Jc.middleRows<3>(3 * j).transpose() * F_a.template segment<3>(r);
+    const Vector3 F_j = F_a.template segment<3>(r);
+    out.F_c.segment<3>(3 * j) = F_j;
+    // J_cjᵀ F_j on its nonzero columns (q_t, q_j).
+    rhs_F.head<3>().noalias() += data.Jc.block<3, 3>(3 * j, 0).transpose() * F_j;
+    rhs_F.segment<3>(leg_offset(j)).noalias() +=
+        data.Jc.block<3, 3>(3 * j, leg_offset(j)).transpose() * F_j;
     r += 3;
   }
   out.qdd = solver.solve(rhs_F);
@@ -145,8 +160,21 @@ ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, C
   }
 }
 
+VectorQ inverse_dynamics(const Data& data, const VectorQ& qdd) {
+  const MatrixQ& H = data.H;
+  VectorQ w = data.C_qd + data.g;
+  w.head<3>().noalias() += H.topLeftCorner<3, 3>() * qdd.head<3>();
+  for (int j = 0; j < kNlegs; ++j) {
+    const int o = leg_offset(j);
+    w.head<3>().noalias() += H.block<3, 3>(0, o) * qdd.segment<3>(o);
+    w.segment<3>(o).noalias() += H.block<3, 3>(o, 0) * qdd.head<3>();
+    w.segment<3>(o).noalias() += H.block<3, 3>(o, o) * qdd.segment<3>(o);
+  }
+  return w;
+}
+
 SingleSupportWrench inverse_dynamics_single(const Data& data, int leg, const VectorQ& qdd) {
-  const VectorQ w = data.H.lazyProduct(qdd) + data.C_qd + data.g;
+  const VectorQ w = inverse_dynamics(data, qdd);
   const auto J = data.Jc.middleRows<3>(3 * leg);
   SingleSupportWrench out;
   // J_cj,tᵀ is unit lower triangular.
