@@ -299,7 +299,8 @@ void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vec
       no_flight);
 }
 
-// The run: flights of at least this, a mean hip speed of at least this.
+// What makes a run: flights of at least kRunMinFlight and, over the running strides, a mean hip
+// speed of at least kRunMinSpeed.
 constexpr double kRunMinFlight = 0.06, kRunMinSpeed = 1.5;  // s, m/s
 
 // Run: the strides (a single support, then a flight) alternate legs, none is a double support
