@@ -253,12 +253,17 @@ void print_failures(const std::string& scenario, const ragdoll::Comparison& c,
                  scenario.c_str(), model_failure.c_str());
 }
 
+// What --scenario names: the two comparisons of this command and the built-in gaits.
+std::string comparisons() {
+  return "flight, standing, " + sim::builtin_names(sim::Kinds::gaits);
+}
+
 po::options_description compare_options() {
   const ragdoll::RagdollSettings defaults;
   po::options_description options("options");
   const std::string counts = ", 1 to ";
   options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
-                        "flight, standing, step, walk, jump or a scenario file")(
+                        (comparisons() + " or a scenario file").c_str())(
       "duration", po::value<std::string>()->value_name("S"),
       ("simulated time, s, from " + format_number(kMinDuration) + " to " +
        format_number(kMaxDuration) +
@@ -302,8 +307,8 @@ ComparedScenario compared_scenario(const po::variables_map& vm) {
     const auto& builtins = sim::builtin_scenarios();
     if (std::find(builtins.begin(), builtins.end(), s.name) == builtins.end() &&
         !std::filesystem::is_regular_file(s.name))
-      throw InputError("--scenario: '" + s.name + "' is neither a comparison (flight, standing, " +
-                       sim::builtin_names(sim::Kinds::gaits) + ") nor a readable scenario file");
+      throw InputError("--scenario: '" + s.name + "' is neither a comparison (" + comparisons() +
+                       ") nor a readable scenario file");
     s.file = sim::find_scenario(s.name);
     if (!sim::kind_info(s.file.kind).box2d)
       throw InputError(
