@@ -351,10 +351,7 @@ void flight_parabola(const ScenarioRun& run, const model::Robot& robot, std::vec
       continue;
     }
     if (!first) first = &x;
-    const double t = x.t - first->t;
-    const model::Vector2 c =
-        first->e.com + t * first->e.com_velocity + model::Vector2(0, -0.5 * robot.gravity * t * t);
-    off.add((x.e.com - c).norm(), x.t);
+    off.add(flight_drift(first->e, x.e, x.t - first->t, robot.gravity).com_position, x.t);
   }
   add(out, {"flight: CoM off its parabola", off.value, 1e-8, false, "m", off.where()},
       off.what ? "" : "the run has no flight sample");

@@ -7,10 +7,12 @@ namespace biped9::sim {
 FlightDrift flight_drift(const model::Energetics& e0, const model::Energetics& e, double t,
                          double gravity) {
   const double E0 = e0.kinetic + e0.potential, scale = e0.kinetic + std::abs(e0.potential);
-  const double parabola = e0.com.y() + e0.com_velocity.y() * t - 0.5 * gravity * t * t;
+  const model::Vector2 parabola =
+      e0.com + t * e0.com_velocity + model::Vector2(0, -0.5 * gravity * t * t);
   return {std::abs(e.kinetic + e.potential - E0) / scale,
           std::abs(e.com_velocity.x() - e0.com_velocity.x()),
-          std::abs(e.angular_momentum - e0.angular_momentum), std::abs(e.com.y() - parabola)};
+          std::abs(e.angular_momentum - e0.angular_momentum), std::abs(e.com.y() - parabola.y()),
+          (e.com - parabola).norm()};
 }
 
 }  // namespace biped9::sim

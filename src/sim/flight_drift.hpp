@@ -1,8 +1,8 @@
 // What a flight conserves, measured against its first sample: with no contact and no torque
 // from outside, the total energy E = K + V, the CoM's horizontal velocity ċ_x and the angular
-// momentum about the CoM L stay constant, and the CoM height follows the parabola
-// c_y(t) = c_y(0) + ċ_y(0) t − g t² / 2. The flight checks (sim/checks) and the report's drift
-// plot measure these same four numbers.
+// momentum about the CoM L stay constant, and the CoM follows the parabola
+// c(t) = c(0) + ċ(0) t − g t² ĵ / 2. The flight checks (sim/checks) and the report's drift
+// plot measure these same numbers.
 #pragma once
 
 #include "model/energy.hpp"
@@ -13,7 +13,8 @@ struct FlightDrift {
   double energy;            // |E − E0| / (K0 + |V0|), relative (no unit)
   double com_velocity_x;    // |ċ_x − ċ_x(0)|, m/s
   double angular_momentum;  // |L − L0|, kg·m²/s
-  double com_height;        // |c_y − parabola|, m
+  double com_height;        // |c_y − parabola_y|, m
+  double com_position;      // ‖c − parabola‖, m
 };
 
 // The drift at E, t seconds after the flight's first sample E0; gravity g in m/s².
