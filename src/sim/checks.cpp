@@ -6,8 +6,10 @@
 // and both against the closed form.
 #include "sim/checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 
 #include "sim/flight_drift.hpp"
@@ -331,10 +333,13 @@ void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
       cut);
   out.push_back({"double supports before the last landing", double(doubles), 0.0, false, "", ""});
   add(out, {"shortest flight", strides ? shortest : 0.0, kRunMinFlight, true, "s", ""}, cut);
+  // The hip's advance from the first sample to the last one at or before running_end.
   const auto& v = run.sim.samples;
+  const auto end = std::upper_bound(v.begin(), v.end(), running_end,
+                                    [](double t, const Sample& x) { return t < x.t; });
   double speed = 0.0;
-  for (const Sample& x : v)
-    if (x.t <= running_end && x.t > 0) speed = (x.q(0) - v.front().q(0)) / (x.t - v.front().t);
+  if (end != v.begin() && std::prev(end)->t > 0)
+    speed = (std::prev(end)->q(0) - v.front().q(0)) / (std::prev(end)->t - v.front().t);
   add(out,
       {"mean hip speed over the running strides", speed, kRunMinSpeed, true, "m/s",
        running_end < 0 ? "the running strides did not end" : at(running_end, ", their end")},
