@@ -34,6 +34,9 @@ std::string seconds(double t) {
   return s.str();
 }
 
+// A point within this of the ground counts as on it, m.
+constexpr double kOnGround = 1e-6;
+
 // The height of a foot's contact point, its toe, above the ground under it.
 double toe_height(const Ground& g, const model::Data& d, int leg) {
   return g.clearance(d.leg[leg].toe.p);
@@ -54,12 +57,12 @@ std::string foot(int leg) {
   return "foot " + std::to_string(leg + 1);
 }
 
-// A free foot below the ground (by more than 1 µm). Its toe's touchdown is an event, so what
+// A free foot below the ground (by more than kOnGround). Its toe's touchdown is an event, so what
 // this finds is mostly a heel (the ankle) that lands before the toe: the model holds a foot by its
 // toe only, and a flat foot's heel and toe meet the ground together.
 std::optional<std::string> free_foot_below(const Ground& g, const model::Data& d, int leg) {
-  if (g.clearance(d.leg[leg].toe.p) < -1e-6) return foot(leg) + " went below the ground unnoticed";
-  if (g.clearance(d.leg[leg].r_joint[2]) < -1e-6)
+  if (toe_height(g, d, leg) < -kOnGround) return foot(leg) + " went below the ground unnoticed";
+  if (g.clearance(d.leg[leg].r_joint[2]) < -kOnGround)
     return foot(leg) + "'s heel reached the ground before its toe (the foot's contact point)";
   return std::nullopt;
 }
@@ -236,7 +239,7 @@ void HybridRun::touchdown(const Event& ev, State& x, Eval& e, Transition& tr,
                           model::Contacts& after) {
   model::Contacts touching = after;
   for (int j = 0; j < model::kNlegs; ++j)
-    if (j == ev.leg || (!after.held(j) && toe_height(ground_, e.d, j) < 1e-6)) {
+    if (j == ev.leg || (!after.held(j) && toe_height(ground_, e.d, j) < kOnGround)) {
       touching = with(touching, j, true);
       tr.cause += (tr.cause.empty() ? "" : ", ") + std::string("touchdown of ") + foot(j);
     }
