@@ -20,6 +20,20 @@ foreach(backend osmesa egl)
     endif()
   endif()
 endforeach()
+# libOSMesa is opened by gl_context.cpp when the first OSMesa context is made, not linked: it
+# links LLVM, and loading that costs every process about 0.1 s of CPU at its start, rendering
+# or not. Its headers are used as they are; the name it is opened by is its SONAME.
+if(have_osmesa)
+  find_library(BIPED9_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${BIPED9_OSMESA_LIBRARY} OUTPUT_VARIABLE dump
+                  RESULT_VARIABLE status)
+  if(NOT status EQUAL 0 OR NOT dump MATCHES "SONAME +([^ \n]+)")
+    message(FATAL_ERROR "biped9: no SONAME in ${BIPED9_OSMESA_LIBRARY} (${CMAKE_OBJDUMP} -p)")
+  endif()
+  set(osmesa_soname ${CMAKE_MATCH_1})
+  list(REMOVE_ITEM gl_libraries PkgConfig::OSMESA)
+  list(APPEND gl_libraries ${CMAKE_DL_LIBS})
+endif()
 if(NOT gl_backends)
   message(FATAL_ERROR "biped9 needs an OpenGL backend: OSMesa (libosmesa6-dev) or EGL "
                       "(libegl-dev, libegl-mesa0, libgl1-mesa-dri); scripts/setup-deps.sh")
@@ -56,4 +70,7 @@ target_link_libraries(biped9_render PUBLIC biped9_sim biped9_model
                       PRIVATE ${gl_libraries} PkgConfig::WEBPMUX PNG::PNG Freetype::Freetype Threads::Threads
                               biped9_warnings)
 set_source_files_properties(gl_context.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "BIPED9_HAVE_OSMESA=${have_osmesa};BIPED9_HAVE_EGL=${have_egl}")
+                            "BIPED9_HAVE_OSMESA=${have_osmesa};BIPED9_HAVE_EGL=${have_egl};BIPED9_OSMESA_SONAME=\"${osmesa_soname}\"")
+if(have_osmesa)
+  target_include_directories(biped9_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()

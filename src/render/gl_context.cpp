@@ -1,7 +1,8 @@
 // The backends of GlContext, each an OpenGL 4.0 core profile (per-sample shading for
 // single-coverage groups) rendered by llvmpipe, with LP_NUM_THREADS rasterizer threads
 // (default: one per core; the environment variable is left to the user):
-// - OSMesa: OSMesaCreateContextAttribs, current on a 1×1 RGBA buffer that is never drawn to;
+// - OSMesa (its library opened by the first context): OSMesaCreateContextAttribs, current on
+//   a 1×1 RGBA buffer that is never drawn to;
 // - EGL: the surfaceless platform (EGL_MESA_platform_surfaceless), a context without config
 //   (EGL_KHR_no_config_context) current without surface (EGL_KHR_surfaceless_context). Mesa
 //   picks a GPU's render node when /dev/dri has one, unless LIBGL_ALWAYS_SOFTWARE=1.
@@ -17,6 +18,7 @@
 
 #if BIPED9_HAVE_OSMESA
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #endif
 #if BIPED9_HAVE_EGL
 #include <EGL/egl.h>
@@ -36,7 +38,38 @@ struct GlContext::Backend {
 namespace {
 
 #if BIPED9_HAVE_OSMESA
+// libOSMesa's entry points, the library opened (by its SONAME, src/render/CMakeLists.txt) on
+// the first OSMesa context rather than linked, and never closed: it brings LLVM, which would
+// otherwise load into every process, rendering or not.
+struct OsmesaLibrary {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs;
+  decltype(&OSMesaDestroyContext) destroy_context;
+  decltype(&OSMesaMakeCurrent) make_current;
+  decltype(&OSMesaGetProcAddress) get_proc_address;
+};
+
+template <typename F>
+void find_symbol(void* library, const char* name, F& f) {
+  f = reinterpret_cast<F>(dlsym(library, name));
+  if (!f) throw std::runtime_error(std::string("OSMesa: " BIPED9_OSMESA_SONAME " has no ") + name);
+}
+
+const OsmesaLibrary& osmesa_library() {
+  static const OsmesaLibrary library = [] {
+    void* handle = dlopen(BIPED9_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw std::runtime_error(std::string("OSMesa: cannot load ") + dlerror());
+    OsmesaLibrary l;
+    find_symbol(handle, "OSMesaCreateContextAttribs", l.create_context_attribs);
+    find_symbol(handle, "OSMesaDestroyContext", l.destroy_context);
+    find_symbol(handle, "OSMesaMakeCurrent", l.make_current);
+    find_symbol(handle, "OSMesaGetProcAddress", l.get_proc_address);
+    return l;
+  }();
+  return library;
+}
+
 struct OsmesaBackend final : GlContext::Backend {
+  const OsmesaLibrary& osmesa = osmesa_library();
   OSMesaContext context = nullptr;
   unsigned char buffer[4] = {};  // the unused default framebuffer, 1×1 RGBA
 
@@ -54,17 +87,17 @@ struct OsmesaBackend final : GlContext::Backend {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               0,
                               0};
-    context = OSMesaCreateContextAttribs(attributes, nullptr);
+    context = osmesa.create_context_attribs(attributes, nullptr);
     if (!context)
       throw std::runtime_error("OSMesa: cannot create an OpenGL 4.0 core-profile context");
   }
-  ~OsmesaBackend() override { OSMesaDestroyContext(context); }
+  ~OsmesaBackend() override { osmesa.destroy_context(context); }
 
   void make_current() override {
-    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, 1, 1))
+    if (!osmesa.make_current(context, buffer, GL_UNSIGNED_BYTE, 1, 1))
       throw std::runtime_error("OSMesa: cannot make the OpenGL context current");
   }
-  Proc proc(const char* name) const override { return OSMesaGetProcAddress(name); }
+  Proc proc(const char* name) const override { return osmesa.get_proc_address(name); }
 };
 #endif
 
