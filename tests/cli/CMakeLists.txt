@@ -59,7 +59,14 @@ target_compile_definitions(biped9_report_default_tests
                                    BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
                       PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main biped9_warnings)
-biped9_add_test_suites(biped9_report_default_tests PROPERTIES FIXTURES_REQUIRED report_default)
+# Sanitized builds leave out the page in headless Chromium: none of biped9's code runs in it,
+# and release builds open the same page (its bytes differ only in the time of writing).
+set(default_report_filter "*")
+if(BIPED9_SANITIZE)
+  set(default_report_filter "-DefaultReport.OpensInABrowser*")
+endif()
+biped9_add_test_suites(biped9_report_default_tests FILTER "${default_report_filter}"
+                       PROPERTIES FIXTURES_REQUIRED report_default)
 
 # Sweeps on a real scheduler: GNU parallel running shards, then merge and a byte comparison
 # (skipped without GNU parallel).
