@@ -24,6 +24,12 @@ if(BIPED9_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline` for clang: once ASan
+  # has instrumented them most stay calls, each with its own checked (use-after-return: fake)
+  # stack frame. Forced inline, the sanitized simulation runs 3 to 4 times as fast (the walk
+  # 0.83 -> 0.23 s of CPU, GaitFile's cases 28 -> 4 s) for 5 % more compile time; every memory
+  # access left after inlining is checked as before.
+  add_compile_definitions("EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
 endif()
 if(BIPED9_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE)
