@@ -21,6 +21,12 @@ struct Contacts {
 // (x ← x + A⁻¹ (r − A x)) to bring the residual down to that of a backward-stable solve.
 Vector3 solve_3x3(const Eigen::Matrix3d& A, const Vector3& r);
 
+// J_mj x = b for a foot's leg block J_mj of J_c (48): column i is (ẑ × (p_toe − r_i), 1) over the
+// leg's joints r_1, r_2, r_3, so the foot's row gives x_3 = b_3 − x_1 − x_2 and the toe's rows
+// the 2×2 system [ẑ × (r_3 − r_1), ẑ × (r_3 − r_2)] (x_1, x_2) = b_xy − b_3 ẑ × (p_toe − r_3),
+// solved by Cramer's rule; its determinant is L_1 L_2 sin(q_j2), zero at a straight knee.
+Vector3 solve_leg_block(const Eigen::Matrix3d& J_m, const Vector3& b);
+
 // Flight (41) with F_c = 0.
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau);
 

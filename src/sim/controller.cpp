@@ -245,7 +245,7 @@ model::VectorQ solve_by_leg(const model::Data& d, const model::VectorQ& rhs) {
   for (int j = 0; j < model::kNlegs; ++j) {
     const int r = 3 + 3 * j, o = model::leg_offset(j);
     const Vector3 b = rhs.segment<3>(r) - d.Jc.block<3, 3>(3 * j, 0) * qdd.head<3>();
-    qdd.segment<3>(o) = model::solve_3x3(d.Jc.block<3, 3>(3 * j, o), b);
+    qdd.segment<3>(o) = model::solve_leg_block(d.Jc.block<3, 3>(3 * j, o), b);
   }
   return qdd;
 }

@@ -21,9 +21,8 @@
 #include <cmath>
 #include <sstream>
 
-#include <Eigen/LU>
-
 #include "io/input_error.hpp"
+#include "model/dynamics.hpp"
 #include "model/energy.hpp"
 #include "model/terms.hpp"
 
@@ -140,7 +139,7 @@ model::VectorQ leg_velocities(const model::Robot& robot, const GaitPhase& ph,
     const auto J = d.Jc.middleRows<3>(3 * j);
     const model::Vector3 rhs = foot_v - J.leftCols<3>() * qd.head<3>();
     qd.segment<3>(model::leg_offset(j)) =
-        J.middleCols<3>(model::leg_offset(j)).partialPivLu().solve(rhs);
+        model::solve_leg_block(J.middleCols<3>(model::leg_offset(j)), rhs);
   }
   return qd;
 }
