@@ -119,18 +119,12 @@ double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& p
   return e_track;
 }
 
-// The flight's state at lift-off that its toes' references start from.
-struct FlightToes {
-  const std::array<std::array<Quintic, 3>, model::kNlegs>& offset;
-  const Vector2 &com0, &com_v0;
-};
-
 // Each foot's rows J_cj q̈ = rhs_j (into rhs; their matrix is J_c's): a held one stays put (its
-// drift corrected by γ), a free one follows its reference (the CoM's parabola in flight, else
-// its swing path). Returns the free toes' largest tracking error, m.
-double foot_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd,
-                 const FlightToes& flight, const model::Data& d, const model::VectorC& gamma,
-                 double tau, model::VectorQ& rhs) {
+// drift corrected by γ), a free one follows its reference toe[j]. Returns the free toes' largest
+// tracking error, m.
+double foot_rows(const GaitPhase& ph, const PdLaw& pd,
+                 const std::array<std::array<Ref, 3>, model::kNlegs>& toe, const model::Data& d,
+                 const model::VectorC& gamma, model::VectorQ& rhs) {
   const model::Contacts held = contacts_of(ph.phase);
   double e_track = 0.0;
   for (int j = 0; j < model::kNlegs; ++j) {
@@ -143,10 +137,7 @@ double foot_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd
     const model::LegData& L = d.leg[j];
     const Vector3 y(L.toe.p.x(), L.toe.p.y(), L.theta[2]);
     const Vector3 yd(L.toe.v.x(), L.toe.v.y(), L.omega[2]);
-    const std::array<Ref, 3> ref =
-        ph.phase == Phase::flight && !ph.lands.held(j)
-            ? flight_toe_reference(flight.offset[j], flight.com0, flight.com_v0, robot.gravity, tau)
-            : swing_toe_reference(ph.swing[j], ph.duration, tau, robot.legs[j][2].length);
+    const std::array<Ref, 3>& ref = toe[j];
     for (int i = 0; i < 3; ++i) rhs(r + i) = pd(ref[i], y(i), yd(i)) - Jdqd(i);
     e_track = std::max(e_track, Vector2(ref[0].p - y(0), ref[1].p - y(1)).norm());
   }
@@ -261,6 +252,7 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
   const double planned = index == index_ + 1 ? t_entry_ + phase().duration : t;
   index_ = index;
   t_entry_ = std::abs(t - planned) <= kClockSnap ? planned : t;
+  refs_ = References{};
   const GaitPhase& ph = phase();
   if (ph.from_state) restart_from_state(d);
   if (ph.hip_from_state) {
@@ -393,11 +385,24 @@ CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::D
   return m;
 }
 
-std::array<Ref, 3> GaitController::hip_ref(double tau) const {
+const GaitController::References& GaitController::references(double tau) const {
+  if (refs_.tau == tau) return refs_;
   const GaitPhase& ph = phase();
+  refs_.tau = tau;
   if (ph.hip_from_state)
-    return {hip_from_state_[0](tau), hip_from_state_[1](tau), hip_from_state_[2](tau)};
-  return {ph.hip_x(tau), ph.hip_y(tau), ph.psi(tau)};
+    refs_.hip = {hip_from_state_[0](tau), hip_from_state_[1](tau), hip_from_state_[2](tau)};
+  else
+    refs_.hip = {ph.hip_x(tau), ph.hip_y(tau), ph.psi(tau)};
+  // A free toe: in flight on the CoM's parabola (unless it lands), else on its swing path.
+  const model::Contacts held = contacts_of(ph.phase);
+  for (int j = 0; j < model::kNlegs; ++j) {
+    if (held.held(j)) continue;
+    refs_.toe[j] =
+        ph.phase == Phase::flight && !ph.lands.held(j)
+            ? flight_toe_reference(toe_flight_[j], com0_, com_v0_, robot_.gravity, tau)
+            : swing_toe_reference(ph.swing[j], ph.duration, tau, robot_.legs[j][2].length);
+  }
+  return refs_;
 }
 
 ControlOutput GaitController::control(double t, const model::Data& d,
@@ -407,10 +412,10 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   const PdLaw pd{kp_, kd_};
   ControlOutput out;
   model::VectorQ rhs;
-  const std::array<Ref, 3> hip = hip_ref(tau);
+  const References& ref = references(tau);
+  const std::array<Ref, 3>& hip = ref.hip;
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
-  const FlightToes flight{toe_flight_, com0_, com_v0_};
-  const double e_feet = foot_rows(robot_, ph, pd, flight, d, gamma, tau, rhs);
+  const double e_feet = foot_rows(ph, pd, ref.toe, d, gamma, rhs);
   if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited) {
     // The task matrix, solved whole: the torso's rows and J_c.
     model::MatrixQ A;

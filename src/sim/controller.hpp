@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "model/data.hpp"
 #include "model/dynamics.hpp"
@@ -54,7 +55,16 @@ class GaitController {
   ControlOutput control(double t, const model::Data& d, const model::VectorC& gamma) const;
 
  private:
-  std::array<Ref, 3> hip_ref(double tau) const;
+  // The plan's references at phase time τ, which depend on τ alone: the hip's (x, y, ψ) and each
+  // free toe's (x, y, angle; a held toe's left as it was).
+  struct References {
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    std::array<Ref, 3> hip;
+    std::array<std::array<Ref, 3>, model::kNlegs> toe;
+  };
+  // The references at τ, computed once per τ: an integrator step's stages that share a time,
+  // and a step's end and the next step's start, read them again from refs_ (reset by enter).
+  const References& references(double tau) const;
   void restart_from_state(const model::Data& d);
   void blend_zero_L(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs) const;
   void limit_cop(const model::Data& d, model::MatrixQ& A, model::VectorQ& rhs,
@@ -71,6 +81,7 @@ class GaitController {
   // Flight: the CoM's state at lift-off and each toe's offset from it (x, y) and angle.
   model::Vector2 com0_ = model::Vector2::Zero(), com_v0_ = model::Vector2::Zero();
   std::array<std::array<Quintic, 3>, model::kNlegs> toe_flight_;
+  mutable References refs_;
 };
 
 }  // namespace biped9::sim
