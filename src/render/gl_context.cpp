@@ -235,10 +235,15 @@ std::string GlContext::renderer_name() const {
 
 // OSMesa keeps the buffer of every OSMesaMakeCurrent in a global list that it never frees.
 // LeakSanitizer (the asan preset) reads these hooks: that leak is suppressed, silently, so that
-// commands keep their stderr to themselves. Unused without LeakSanitizer.
+// commands keep their stderr to themselves. And Mesa, opened at run time, keeps its thread-local
+// state in dynamic TLS, whose __tls_get_addr interceptor (compiler-rt before LLVM 17) takes a
+// block that happens to start 16 bytes past a page boundary for one with a glibc 2.19 header and
+// reads the words before it: LeakSanitizer's tracer then faults at exit now and then ("Tracer
+// caught signal 11"). intercept_tls_get_addr=0 leaves that interceptor out. Unused without
+// LeakSanitizer.
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libOSMesa.so\n";
 }
 extern "C" const char* __lsan_default_options() {
-  return "print_suppressions=0";
+  return "print_suppressions=0:intercept_tls_get_addr=0";
 }
