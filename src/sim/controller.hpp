@@ -52,6 +52,8 @@ class GaitController {
   const GaitPlan& plan() const { return plan_; }
 
   // Torques at time t and state d (terms computed); γ: the drift correction of the held feet.
+  // It keeps the references of its last time (references()), so one controller serves one
+  // thread at a time.
   ControlOutput control(double t, const model::Data& d, const model::VectorC& gamma) const;
 
  private:
