@@ -146,9 +146,6 @@ Vector3 solve_leg_block(const Matrix3& J_m, const Vector3& b) {
   const Vector2 c_3 = J_m.col(2).head<2>();
   const Vector2 d_1 = J_m.col(0).head<2>() - c_3, d_2 = J_m.col(1).head<2>() - c_3;
   const Vector2 r = b.head<2>() - b(2) * c_3;
-  const auto cross = [](const Vector2& u, const Vector2& v) {
-    return u.x() * v.y() - u.y() * v.x();
-  };
   const double det = cross(d_1, d_2);
   const double x_1 = cross(r, d_2) / det, x_2 = cross(d_1, r) / det;
   return {x_1, x_2, b(2) - x_1 - x_2};

@@ -23,10 +23,6 @@ void for_each_body(const Robot& robot, const Data& data, F&& f) {
     }
 }
 
-double cross(const Vector2& a, const Vector2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 }  // namespace
 
 Energetics compute_energetics(const Robot& robot, const Data& data) {

@@ -20,6 +20,11 @@ using MatrixQ = Eigen::Matrix<double, kNq, kNq>;
 using Vector3 = Eigen::Vector3d;
 using Vector2 = Eigen::Vector2d;
 
+// The scalar cross product of two plane vectors, a_x b_y − a_y b_x (ẑ · (a × b)).
+inline double cross(const Vector2& a, const Vector2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 // One rigid link of a leg: the segment from its proximal joint along u(φ) (18), as in
 // docs/CONVENTIONS.md "Leg geometry".
 struct Link {

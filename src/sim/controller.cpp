@@ -357,9 +357,7 @@ CoMJacobian com_jacobian(const model::Robot& robot, const model::Data& d) {
 // L̇ = Σ m_b (p_b − c) × (J_b q̈ + J̇_b q̇) + I_b J_ωb q̈.
 CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::Data& d) {
   const Vector2 c = com_jacobian(robot, d).p;
-  const auto cross = [](const Vector2& a, const Vector2& b) {
-    return a.x() * b.y() - a.y() * b.x();
-  };
+  using model::cross;
   CentroidalMomentum m{0.0, 0.0, Eigen::Matrix<double, 1, model::kNq>::Zero()};
   // Torso: J = [I, ẑ × R r], J̇ q̇ = −ψ̇² R r, J_ω = e_ψ.
   const Vector2 Rr = d.R0v * robot.torso.r_cv, r_t = d.torso_cm - c;
