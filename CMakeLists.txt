@@ -24,12 +24,6 @@ if(BIPED9_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  # Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline` for clang: once ASan
-  # has instrumented them most stay calls, each with its own checked (use-after-return: fake)
-  # stack frame. Forced inline, the sanitized simulation runs 3 to 4 times as fast (the walk
-  # 0.83 -> 0.23 s of CPU, GaitFile's cases 28 -> 4 s) for 5 % more compile time; every memory
-  # access left after inlining is checked as before.
-  add_compile_definitions("EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
 endif()
 if(BIPED9_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE)
@@ -60,13 +54,26 @@ add_subdirectory(src/render)
 add_subdirectory(src/report)
 add_subdirectory(src/sweep)
 add_subdirectory(src/cli)
-# Under UBSan, whose checks clang inserts before it inlines, Eigen's small expression functions
-# stay out of line: a higher inline threshold for the code the tests spend their time in (the
-# sanitized walk 1.5 times faster), not for the tests' own code, which it makes slower to compile.
-if(BIPED9_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  foreach(hot biped9_model biped9_sim biped9_ragdoll)
-    target_compile_options(${hot} PRIVATE "SHELL:-mllvm -inline-threshold=600")
+# Sanitized, the code under test is compiled to run fast and the tests' own code to compile fast.
+# Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline` for clang: once ASan has
+# instrumented them most stay calls, each with its own checked (use-after-return: fake) stack
+# frame. Forced inline in the libraries and the CLI, the sanitized simulation runs 3 to 4 times
+# as fast (the walk 0.83 -> 0.23 s of CPU); every memory access left after inlining is checked as
+# before. Not in the tests' own code, compiled at -O0 (tests/CMakeLists.txt), where forced
+# inlining made the model tests' batch take 67 s to compile instead of 16. And since UBSan's
+# checks are inserted before clang inlines, the code the tests spend their time in has a higher
+# inline threshold (the sanitized walk 1.5 times faster).
+if(BIPED9_SANITIZE)
+  foreach(target biped9_model biped9_io biped9_sim biped9_ragdoll biped9_render biped9_report
+                 biped9_sweep biped9)
+    target_compile_definitions(${target}
+                               PRIVATE "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
   endforeach()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    foreach(hot biped9_model biped9_sim biped9_ragdoll)
+      target_compile_options(${hot} PRIVATE "SHELL:-mllvm -inline-threshold=600")
+    endforeach()
+  endif()
 endif()
 
 if(BIPED9_BUILD_TESTS)
