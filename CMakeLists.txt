@@ -17,20 +17,25 @@ option(BIPED9_SANITIZE "Build everything with AddressSanitizer and UBSan (preset
 option(BIPED9_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang, with BIPED9_SANITIZE)"
        OFF)
 # Sanitizers apply to every target, libraries included, so that a bad access in one is caught
-# wherever it happens. With BIPED9_FUZZ every target is also instrumented for the fuzzers'
-# coverage; that build (preset fuzz) builds only the fuzz targets and what they link, since the
-# coverage counters make the sanitized test suite (preset asan) half again as slow.
+# wherever it happens.
 if(BIPED9_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(BIPED9_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE)
-    message(FATAL_ERROR "BIPED9_FUZZ needs clang and BIPED9_SANITIZE (preset fuzz)")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+if(BIPED9_FUZZ AND (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT BIPED9_SANITIZE))
+  message(FATAL_ERROR "BIPED9_FUZZ needs clang and BIPED9_SANITIZE (preset asan)")
 endif()
+# With BIPED9_FUZZ the targets given, the code the fuzzers explore (the input parsers and the
+# gait planner), carry the fuzzers' coverage counters, in the same build as the sanitized suite;
+# the simulation kernels do not, where counters made the sanitized suite half again as slow.
+function(biped9_fuzz_coverage)
+  if(BIPED9_FUZZ)
+    foreach(target IN LISTS ARGN)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
+  endif()
+endfunction()
 
 add_library(biped9_warnings INTERFACE)
 target_compile_options(biped9_warnings INTERFACE -Wall -Wextra $<$<BOOL:${BIPED9_WERROR}>:-Werror>)
@@ -64,8 +69,8 @@ add_subdirectory(src/cli)
 # checks are inserted before clang inlines, the code the tests spend their time in has a higher
 # inline threshold (the sanitized walk 1.5 times faster).
 if(BIPED9_SANITIZE)
-  foreach(target biped9_model biped9_io biped9_sim biped9_ragdoll biped9_render biped9_report
-                 biped9_sweep biped9)
+  foreach(target biped9_model biped9_io biped9_sim_input biped9_sim biped9_ragdoll biped9_render
+                 biped9_report biped9_sweep biped9)
     target_compile_definitions(${target}
                                PRIVATE "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
   endforeach()

@@ -2,9 +2,9 @@
 # Quick start, command 2 (and CI): installs the build and test dependencies, then, in order:
 # checks the format of src/ and tests/; builds in release (gcc) with warnings as errors and runs
 # the whole test suite; runs a sweep as a Slurm job array on a cluster of one node it starts
-# (tests/schedulers/slurm.sh); builds with clang under ASan + UBSan (preset asan, build-asan/) and
-# runs the suite again; builds the libFuzzer targets (preset fuzz, build-fuzz/) and runs them at
-# once for BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh). Each stage prints its wall time.
+# (tests/schedulers/slurm.sh); builds with clang under ASan + UBSan (preset asan, build-asan/, the
+# libFuzzer targets included) and runs the suite again; runs the libFuzzer targets at once for
+# BIPED9_FUZZ_SECONDS (default 20) s (scripts/fuzz.sh). Each stage prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage_start=${SECONDS}
@@ -30,4 +30,4 @@ cmake --build --preset asan --parallel "$(nproc)"
 ctest --preset asan --parallel "$(nproc)" -E '^sweep_slurm$'
 stage_done "asan build and tests"
 bash scripts/fuzz.sh "${BIPED9_FUZZ_SECONDS:-20}"
-stage_done "fuzz build and runs"
+stage_done "fuzz runs"

@@ -1,11 +1,21 @@
 # The simulation layer: robot and scenario files, integrators, contacts, phases, controller,
-# scenarios and runs.
+# scenarios and runs. Its inputs (the robot and scenario files) and the gait planner are the
+# objects of their own target, the code the fuzzers explore (tests/fuzz), which carries their
+# coverage counters with BIPED9_FUZZ.
+add_library(biped9_sim_input OBJECT
+  robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp gait.cpp gait_phases.cpp ik.cpp
+  reference.cpp ground.cpp)
 add_library(biped9_sim STATIC
-  robot_file.cpp csv_schema.cpp flight_drift.cpp
-  ground.cpp phase.cpp ik.cpp reference.cpp gait.cpp controller.cpp impact.cpp hybrid_system.cpp simulator.cpp
-  torso_sim.cpp scenario_kind.cpp scenario.cpp run.cpp checks.cpp gait_phases.cpp gait_file.cpp)
-target_include_directories(biped9_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
-                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  csv_schema.cpp flight_drift.cpp phase.cpp controller.cpp impact.cpp hybrid_system.cpp
+  simulator.cpp torso_sim.cpp run.cpp checks.cpp)
+biped9_fuzz_coverage(biped9_sim_input)
+foreach(target biped9_sim_input biped9_sim)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src
+                             PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_link_libraries(${target} PUBLIC biped9_model biped9_io nlohmann_json::nlohmann_json
+                        Boost::headers PRIVATE biped9_warnings)
+endforeach()
+target_link_libraries(biped9_sim PRIVATE biped9_sim_input)
 
 # The scenario files compiled in (their text as it is, by stem), so that the built-ins that are
 # their files (scenario_kind.cpp's table) need no assets folder.
@@ -18,5 +28,3 @@ foreach(file IN LISTS BIPED9_SCENARIO_FILES)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
 endforeach()
 configure_file(builtin_files.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/builtin_files.hpp @ONLY)
-target_link_libraries(biped9_sim PUBLIC biped9_model biped9_io nlohmann_json::nlohmann_json
-                      Boost::headers PRIVATE biped9_warnings)
