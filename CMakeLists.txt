@@ -59,26 +59,23 @@ add_subdirectory(src/render)
 add_subdirectory(src/report)
 add_subdirectory(src/sweep)
 add_subdirectory(src/cli)
-# Sanitized, the code under test is compiled to run fast and the tests' own code to compile fast.
-# Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline` for clang: once ASan has
-# instrumented them most stay calls, each with its own checked (use-after-return: fake) stack
-# frame. Forced inline in the libraries and the CLI, the sanitized simulation runs 3 to 4 times
-# as fast (the walk 0.83 -> 0.23 s of CPU); every memory access left after inlining is checked as
-# before. Not in the tests' own code, compiled at -O0 (tests/CMakeLists.txt), where forced
-# inlining made the model tests' batch take 67 s to compile instead of 16. And since UBSan's
-# checks are inserted before clang inlines, the code the tests spend their time in has a higher
-# inline threshold (the sanitized walk 1.5 times faster).
+# Sanitized, the code the tests spend their time in (model, sim, ragdoll) is compiled to run fast,
+# the rest to compile fast. Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline`
+# for clang: once ASan has instrumented them most stay calls, each with its own checked
+# (use-after-return: fake) stack frame. Forced inline there, the sanitized simulation runs 3 to 4
+# times as fast (the walk 0.83 -> 0.23 s of CPU); every memory access left after inlining is
+# checked as before. Elsewhere it only slows the compiler: the model tests' batch (at -O0,
+# tests/CMakeLists.txt) took 67 s to compile instead of 16, the report's identities.cpp 25 s
+# instead of 16. And since UBSan's checks are inserted before clang inlines, the same code has a
+# higher inline threshold (the sanitized walk 1.5 times faster).
 if(BIPED9_SANITIZE)
-  foreach(target biped9_model biped9_io biped9_sim_input biped9_sim biped9_ragdoll biped9_render
-                 biped9_report biped9_sweep biped9)
-    target_compile_definitions(${target}
+  foreach(hot biped9_model biped9_sim_input biped9_sim biped9_ragdoll)
+    target_compile_definitions(${hot}
                                PRIVATE "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
-  endforeach()
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    foreach(hot biped9_model biped9_sim biped9_ragdoll)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
       target_compile_options(${hot} PRIVATE "SHELL:-mllvm -inline-threshold=600")
-    endforeach()
-  endif()
+    endif()
+  endforeach()
 endif()
 
 if(BIPED9_BUILD_TESTS)
