@@ -3,6 +3,6 @@
 foreach(target robot_file scenario csv)
   add_executable(biped9_fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(biped9_fuzz_${target} PRIVATE biped9_sim biped9_warnings)
-  target_compile_options(biped9_fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
+  biped9_fuzz_coverage(biped9_fuzz_${target})
   target_link_options(biped9_fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
