@@ -2,7 +2,8 @@
 // inside the last step (for output samples and event location).
 // - RK4: classical fixed step; inside a step, the state at t is one RK4 step of t − t0 from
 //   the step's start (4th order, like the step itself).
-// - Dormand–Prince 5(4): Boost.Odeint's adaptive runge_kutta_dopri5 with its dense output.
+// - Dormand–Prince 5(4): Boost.Odeint's adaptive runge_kutta_dopri5 with its dense output; an
+//   event's state is one Dormand–Prince step of t − t0 from the step's start.
 #pragma once
 
 #include <array>
@@ -68,20 +69,38 @@ class Stepper {
     return t1_;
   }
 
-  // The state at t ∈ [t0, t1] of the last step.
+  // The state at t ∈ [t0, t1] of the last step: Dormand–Prince's from its dense output.
   State state_at(double t) const {
+    if (s_.method == Method::rk4 || t <= t0_ || t >= t1_) return step_to(t);
+    State x;
+    dense_.calc_state(t, x);
+    return x;
+  }
+
+  // The state at t ∈ [t0, t1] by one step of the method from the last step's start, shorter
+  // than the accepted step: for an event's state. Dormand–Prince's dense output is of lower
+  // order than its step, and at a touchdown it gave velocities 1e-8 m/s off where the step
+  // gives 1e-11.
+  State step_to(double t) const {
     if (t >= t1_) return x1_;
     if (t <= t0_) return x0_;
     State x;
-    if (s_.method == Method::rk4)
-      rk4_.do_step(std::ref(const_cast<System&>(system_)), x0_, t0_, x, t - t0_);
-    else
-      dense_.calc_state(t, x);
+    const auto system = std::ref(const_cast<System&>(system_));
+    if (s_.method == Method::rk4) {
+      rk4_.do_step(system, x0_, t0_, x, t - t0_);
+    } else {
+      // The stepper is given the derivative at x0: its own would be the one it kept last.
+      State dxdt0, dxdt;
+      system_(x0_, dxdt0, t0_);
+      boost::numeric::odeint::runge_kutta_dopri5<State>().do_step(system, x0_, dxdt0, t0_, x, dxdt,
+                                                                  t - t0_);
+    }
     return x;
   }
 
   double t0() const { return t0_; }
   double t1() const { return t1_; }
+  const State& start() const { return x0_; }
   const State& state() const { return x1_; }
 
  private:

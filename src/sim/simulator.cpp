@@ -343,7 +343,7 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
     if (ev) {
       t_ = ev->t;
       emit_until(t_);
-      const State x = stepper_.state_at(t_);
+      const State x = stepper_.step_to(t_);
       Eval e;
       sys_.eval(t_, x, e);
       if (auto why = change_phase(ev, x, e)) return fail(t_, *why);

@@ -167,8 +167,11 @@ TEST(Integrators, Rk4AndDormandPrinceAgree) {
   EXPECT_NEAR(rk4.sim.transitions.at(0).t, dp.sim.transitions.at(0).t, 1e-9);
   const std::size_t n = std::min(rk4.sim.samples.size(), dp.sim.samples.size());
   EXPECT_GE(n, 700u);
+  // Sample 700 is the touchdown's: 2e-11 m/s apart in q̇ elsewhere, 7e-11 there (1.6e-8 when
+  // the event's state came from the dense output).
   for (std::size_t i = 0; i < n; i += 50) {
     EXPECT_LT((rk4.sim.samples[i].q - dp.sim.samples[i].q).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((rk4.sim.samples[i].qd - dp.sim.samples[i].qd).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT(std::abs(rk4.sim.samples[i].F_c(1) - dp.sim.samples[i].F_c(1)), 1e-6);
   }
 }
