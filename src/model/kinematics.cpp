@@ -4,7 +4,8 @@
 // In Σ0 the same chain runs along U_k = R(ψ_v) u(φ_k) = u(θ_k), θ_k = ψ_v + φ_k, from the hip
 // r_v: with ω_k = θ̇_k and U̇_k = ω_k ẑ × U_k, at q̈ = 0 (θ̈_k = 0, r̈_v = 0)
 //   r_{k+1} = r_k + L_k U_k,   ṙ_{k+1} = ṙ_k + L_k ω_k ẑ × U_k,   J̇q̇_{k+1} = J̇q̇_k − L_k ω_k² U_k,
-// so one sincos per absolute angle θ_k (and ψ_v) and no rotation of the chain.
+// so one sine and cosine per absolute angle θ_k (and ψ_v), all seven in one batch (sin_cos.hpp),
+// and no rotation of the chain.
 // Fixed-base Jacobian (23) of a point p on link k: column i ≤ k is ẑ × (p − r_i), and J̇_v's is
 // ẑ × (ṗ − ṙ_i). The mobile-manipulator Jacobian (26), (33) of p is
 //   mmJ_v = [ I₂ | ẑ × (p − r_v) | ẑ × (p − r_i), i ≤ k ],   ẑ × (p − r_v) = (J_x, J_y) of (34),
@@ -16,7 +17,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "model/torso.hpp"
+#include "model/sin_cos.hpp"
 
 namespace biped9::model {
 namespace {
@@ -38,7 +39,7 @@ void set_angles(const Vector3& q_m, const Vector3& qd_m, double psi, double psid
   phid = {psid + qd_m(0), psid + qd_m(0) + qd_m(1), psid + qd_m(0) + qd_m(1) + qd_m(2)};
 }
 
-// u(φ_k) of each link: the leg's only sines and cosines.
+// u(φ_k) of each link, for the fixed-base kinematics (forward_kinematics batches its angles).
 Directions link_directions(const Angles& phi) {
   Directions u;
   for (int k = 0; k < kNlinks; ++k) u[k] = Vector2(std::sin(phi[k]), -std::cos(phi[k]));
@@ -118,20 +119,30 @@ LegFixedBase leg_fixed_base(const Robot& robot, int leg, const Vector3& q_m, con
 
 void forward_kinematics(const Robot& robot, Data& data) {
   static_assert(kNlinks == 3);
+  static_assert(1 + kNlegs * kNlinks <= kNangles);
   const double psi = data.q(2), psid = data.qd(2);
-  data.R0v = R(psi);
-  const Vector2 Rr_c = data.R0v * robot.torso.r_cv;
-  data.torso_cm = data.q.head<2>() + Rr_c;
-  data.torso_cm_v = data.qd.head<2>() + psid * z_cross(Rr_c);
 
-  // Every sine and cosine of the state first, then arithmetic only.
-  std::array<Directions, kNlegs> U;
+  // Every sine and cosine of the state in one batch (lane 0 ψ_v, then θ_jk), then arithmetic.
+  AngleLanes angles{};
+  angles[0] = psi;
   for (int j = 0; j < kNlegs; ++j) {
     const int o = leg_offset(j);
     LegData& L = data.leg[j];
     set_angles(data.q.segment<3>(o), data.qd.segment<3>(o), psi, psid, L.theta, L.omega);
-    U[j] = link_directions(L.theta);
+    for (int k = 0; k < kNlinks; ++k) angles[1 + kNlinks * j + k] = L.theta[k];
   }
+  const SinCos sc = sin_cos(angles);
+  std::array<Directions, kNlegs> U;
+  for (int j = 0; j < kNlegs; ++j)
+    for (int k = 0; k < kNlinks; ++k) {
+      const int lane = 1 + kNlinks * j + k;
+      U[j][k] = Vector2(sc.sin[lane], -sc.cos[lane]);
+    }
+
+  data.R0v << sc.cos[0], -sc.sin[0], sc.sin[0], sc.cos[0];  // R(ψ_v) (2)
+  const Vector2 Rr_c = data.R0v * robot.torso.r_cv;
+  data.torso_cm = data.q.head<2>() + Rr_c;
+  data.torso_cm_v = data.qd.head<2>() + psid * z_cross(Rr_c);
   for (int j = 0; j < kNlegs; ++j) {
     LegData& L = data.leg[j];
     const LegChain c = chain(robot.legs[j], U[j], L.omega);

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "model/dynamics.hpp"
+#include "model/sin_cos.hpp"
 #include "model/terms.hpp"
 
 namespace {
@@ -35,6 +36,25 @@ void BM_ModelTerms(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ModelTerms);
+
+// The state's eight angle lanes, by sin_cos and by its portable path.
+void sin_cos_loop(benchmark::State& state, SinCos (*f)(const AngleLanes&)) {
+  AngleLanes x = {0.05, 1.2, 0.7, 2.4, -0.3, 0.9, 1.8, 0.0};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x.data());
+    const SinCos sc = f(x);
+    benchmark::DoNotOptimize(sc.sin.data());
+    benchmark::DoNotOptimize(sc.cos.data());
+  }
+}
+void BM_SinCos(benchmark::State& state) {
+  sin_cos_loop(state, sin_cos);
+}
+BENCHMARK(BM_SinCos);
+void BM_SinCosScalar(benchmark::State& state) {
+  sin_cos_loop(state, sin_cos_scalar);
+}
+BENCHMARK(BM_SinCosScalar);
 
 // Constrained forward dynamics on top of the terms.
 void contact_dynamics_loop(benchmark::State& state, Contacts contacts) {
