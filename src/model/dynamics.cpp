@@ -16,7 +16,6 @@
 #include "model/dynamics.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace biped9::model {
 namespace {
@@ -30,7 +29,7 @@ class MassMatrixSolver {
     Matrix3 H_tilde = H.topLeftCorner<3, 3>();
     for (int j = 0; j < kNlegs; ++j) {
       const int o = leg_offset(j);
-      H_fb_inv_[j] = H.block<3, 3>(o, o).inverse();
+      H_fb_inv_[j] = inverse_symmetric_3x3(H.block<3, 3>(o, o));
       // H_Aj's ψ_v row is H_fbj's first row (40), so G_j's is e_0ᵀ and G_j H_Ajᵀ's ψ_v row and
       // column are H_Aj's first column.
       const auto H_A = H.block<3, 3>(0, o);
@@ -40,7 +39,7 @@ class MassMatrixSolver {
       H_tilde.col(2) -= H_A.col(0);
       H_tilde.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
     }
-    H_tilde_inv_ = H_tilde.inverse();
+    H_tilde_inv_ = inverse_symmetric_3x3(H_tilde);
   }
 
   // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
@@ -136,8 +135,20 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
 
 }  // namespace
 
+Matrix3 inverse_symmetric_3x3(const Matrix3& A) {
+  const double a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
+  const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
+  const double inv_det = 1.0 / (a * c00 + b * c01 + c * c02);
+  const double i00 = c00 * inv_det, i01 = c01 * inv_det, i02 = c02 * inv_det;
+  const double i11 = (a * f - c * c) * inv_det, i12 = (b * c - a * e) * inv_det,
+               i22 = (a * d - b * b) * inv_det;
+  Matrix3 A_inv;
+  A_inv << i00, i01, i02, i01, i11, i12, i02, i12, i22;
+  return A_inv;
+}
+
 Vector3 solve_3x3(const Matrix3& A, const Vector3& r) {
-  const Matrix3 A_inv = A.inverse();
+  const Matrix3 A_inv = inverse_symmetric_3x3(A);
   const Vector3 x = A_inv * r;
   return x + A_inv * (r - A * x);
 }

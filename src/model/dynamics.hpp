@@ -17,8 +17,13 @@ struct Contacts {
   bool operator==(const Contacts&) const = default;
 };
 
-// A x = r for a 3×3 A: its closed-form inverse, with one step of iterative refinement
-// (x ← x + A⁻¹ (r − A x)) to bring the residual down to that of a backward-stable solve.
+// The inverse of a symmetric 3×3 A from its upper triangle by cofactors: six of them and one
+// determinant (a general inverse takes nine), and the result exactly symmetric.
+Eigen::Matrix3d inverse_symmetric_3x3(const Eigen::Matrix3d& A);
+
+// A x = r for a symmetric 3×3 A: its closed-form inverse, with one step of iterative refinement
+// (x ← x + A⁻¹ (r − A x), with the whole of A) to bring the residual down to that of a
+// backward-stable solve.
 Vector3 solve_3x3(const Eigen::Matrix3d& A, const Vector3& r);
 
 // J_mj x = b for a foot's leg block J_mj of J_c (48): column i is (ẑ × (p_toe − r_i), 1) over the

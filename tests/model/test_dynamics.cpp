@@ -2,7 +2,11 @@
 // against inverse dynamics, and the KKT solution against the equations it solves.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <vector>
+
+#include <Eigen/LU>
 
 #include "model/dynamics.hpp"
 #include "model/energy.hpp"
@@ -66,6 +70,31 @@ TEST_P(ContactSets, KKTSolutionSatisfiesTheEquationsOfMotionAndConstraints) {
       EXPECT_LT(rel_error(id.F_c, fd.F_c.segment<3>(3 * leg)), 1e-9);
     }
   }
+}
+
+// Against Eigen's general inverse, on the 3×3 blocks the solvers invert: each leg's H_fb and
+// the random SPD matrices M Mᵀ + I/10.
+TEST(InverseSymmetric3x3, MatchesTheGeneralInverseAndIsSymmetric) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Matrix3d> blocks;
+  for (int n = 0; n < 50; ++n) {
+    const test::State x = test::random_state(rng);
+    const Data d = terms_at(x.q, x.qd);
+    for (int j = 0; j < kNlegs; ++j)
+      blocks.push_back(d.H.block<3, 3>(leg_offset(j), leg_offset(j)));
+    const Eigen::Matrix3d M = Eigen::Matrix3d::NullaryExpr([&] { return u(rng); });
+    blocks.push_back(M * M.transpose() + 0.1 * Eigen::Matrix3d::Identity());
+  }
+  double worst = 0;
+  for (const Eigen::Matrix3d& A : blocks) {
+    const Eigen::Matrix3d A_inv = inverse_symmetric_3x3(A);
+    EXPECT_EQ(A_inv, A_inv.transpose());
+    const Eigen::Matrix3d general = A.inverse();
+    const double cond = A.norm() * general.norm();
+    worst = std::max(worst, (A_inv - general).norm() / (general.norm() * cond));
+  }
+  EXPECT_LT(worst, std::numeric_limits<double>::epsilon());  // 0.3 ε measured
 }
 
 INSTANTIATE_TEST_SUITE_P(Phases, ContactSets,
