@@ -9,7 +9,7 @@ namespace biped9::model {
 
 void compute_mass_matrix(const Robot& robot, Data& data);  // H_T (37)–(40)
 void compute_coriolis(const Robot& robot, Data& data);     // C_T q̇
-void compute_gravity(const Robot& robot, Data& data);      // g_T (42)–(43)
+void compute_gravity(const Robot& robot, Data& data);      // g_T (42)–(43), from H_T
 void compute_contact_jacobian(Data& data);                 // J_c (48) and J̇_c q̇
 
 // C_T itself (Ḣ_T − 2 C_T skew), at a Data whose kinematics are done: for the identity checks.
