@@ -100,9 +100,9 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
   for (int j = 0, r = 0; j < kNlegs; ++j) {
     if (!contacts.held(j)) continue;
     const int o = leg_offset(j);
-    const Matrix3 J_t = data.Jc.block<3, 3>(3 * j, 0), J_m = data.Jc.block<3, 3>(3 * j, o);
-    P.template middleCols<3>(r) = J_t.transpose().topRows<2>();
-    P.template middleCols<3>(r).noalias() -= solver.G(j).topRows<2>() * J_m.transpose();
+    const Matrix3 J_m = data.Jc.block<3, 3>(3 * j, o);
+    P.template middleCols<3>(r).noalias() = -solver.G(j).topRows<2>() * J_m.transpose();
+    P.template middleCols<2>(r).diagonal().array() += 1.0;  // J_tjᵀ's x_v, y_v rows: [I₂ | 0]
     const Matrix3 K = J_m * solver.H_fb_inv(j);
     A.template block<3, 3>(r, r).noalias() = K * J_m.transpose();
     c_a.template segment<3>(r) = -data.Jcdot_qd.segment<3>(3 * j) - gamma.segment<3>(3 * j);
@@ -123,8 +123,9 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
     if (!contacts.held(j)) continue;
     const Vector3 F_j = F_a.template segment<3>(r);
     out.F_c.segment<3>(3 * j) = F_j;
-    // J_cjᵀ F_j on its nonzero columns (q_t, q_j).
-    rhs_F.head<3>().noalias() += data.Jc.block<3, 3>(3 * j, 0).transpose() * F_j;
+    // J_cjᵀ F_j on its nonzero columns (q_t, q_j); J_tjᵀ F_j = (F_x, F_y, J_x F_x + J_y F_y + n).
+    rhs_F.head<3>() +=
+        Vector3(F_j(0), F_j(1), data.Jc.col(2).segment<2>(3 * j).dot(F_j.head<2>()) + F_j(2));
     rhs_F.segment<3>(leg_offset(j)).noalias() +=
         data.Jc.block<3, 3>(3 * j, leg_offset(j)).transpose() * F_j;
     r += 3;
@@ -134,18 +135,6 @@ ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solve
 }
 
 }  // namespace
-
-Matrix3 inverse_symmetric_3x3(const Matrix3& A) {
-  const double a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
-  const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
-  const double inv_det = 1.0 / (a * c00 + b * c01 + c * c02);
-  const double i00 = c00 * inv_det, i01 = c01 * inv_det, i02 = c02 * inv_det;
-  const double i11 = (a * f - c * c) * inv_det, i12 = (b * c - a * e) * inv_det,
-               i22 = (a * d - b * b) * inv_det;
-  Matrix3 A_inv;
-  A_inv << i00, i01, i02, i01, i11, i12, i02, i12, i22;
-  return A_inv;
-}
 
 Vector3 solve_3x3(const Matrix3& A, const Vector3& r) {
   const Matrix3 A_inv = inverse_symmetric_3x3(A);

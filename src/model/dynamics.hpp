@@ -19,7 +19,17 @@ struct Contacts {
 
 // The inverse of a symmetric 3×3 A from its upper triangle by cofactors: six of them and one
 // determinant (a general inverse takes nine), and the result exactly symmetric.
-Eigen::Matrix3d inverse_symmetric_3x3(const Eigen::Matrix3d& A);
+inline Eigen::Matrix3d inverse_symmetric_3x3(const Eigen::Matrix3d& A) {
+  const double a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
+  const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
+  const double inv_det = 1.0 / (a * c00 + b * c01 + c * c02);
+  const double i00 = c00 * inv_det, i01 = c01 * inv_det, i02 = c02 * inv_det;
+  const double i11 = (a * f - c * c) * inv_det, i12 = (b * c - a * e) * inv_det,
+               i22 = (a * d - b * b) * inv_det;
+  Eigen::Matrix3d A_inv;
+  A_inv << i00, i01, i02, i01, i11, i12, i02, i12, i22;
+  return A_inv;
+}
 
 // A x = r for a symmetric 3×3 A: its closed-form inverse, with one step of iterative refinement
 // (x ← x + A⁻¹ (r − A x), with the whole of A) to bring the residual down to that of a
