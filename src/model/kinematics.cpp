@@ -58,12 +58,17 @@ Directions link_directions(const Angles& phi) {
   for (int k = 0; k < kNlinks; ++k) {
     const Vector2 ud = phid[k] * z_cross(u[k]), udd = -(phid[k] * phid[k]) * u[k];
     const double L = links[k].length, f_L = links[k].com_fraction * links[k].length;
-    c.r_joint[k + 1] = c.r_joint[k] + L * u[k];
-    c.rd_joint[k + 1] = c.rd_joint[k] + L * ud;
-    c.rdd_joint[k + 1] = c.rdd_joint[k] + L * udd;
-    c.r_cm[k] = c.r_joint[k] + f_L * u[k];
-    c.rd_cm[k] = c.rd_joint[k] + f_L * ud;
-    c.rdd_cm[k] = c.rdd_joint[k] + f_L * udd;
+    // r + s d along link k; from the hip (k = 0, where r, ṙ, J̇q̇ are 0) just s d, since the
+    // compiler may not drop the 0 + of 0 + s d (it would turn −0 into +0).
+    const auto along = [k](const Vector2& r, double s, const Vector2& d) -> Vector2 {
+      return k == 0 ? Vector2(s * d) : Vector2(r + s * d);
+    };
+    c.r_joint[k + 1] = along(c.r_joint[k], L, u[k]);
+    c.rd_joint[k + 1] = along(c.rd_joint[k], L, ud);
+    c.rdd_joint[k + 1] = along(c.rdd_joint[k], L, udd);
+    c.r_cm[k] = along(c.r_joint[k], f_L, u[k]);
+    c.rd_cm[k] = along(c.rd_joint[k], f_L, ud);
+    c.rdd_cm[k] = along(c.rdd_joint[k], f_L, udd);
   }
   return c;
 }

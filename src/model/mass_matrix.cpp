@@ -14,12 +14,18 @@
 namespace biped9::model {
 namespace {
 
-// Link i's share of H_fb and of Σ m R J_v: its R J_v has i+1 nonzero columns.
+// Link i's share of H_fb and of Σ m R J_v: its R J_v has i+1 nonzero columns. The foot (i = 2)
+// fills both whole, the thigh and shank add on their leading blocks.
 template <int i>
 void add_link(const Link& link, const PointMotion& cm, Matrix3& H_fb, Matrix23& m_RJv) {
   const auto RJv = cm.mmJ_v.middleCols<i + 1>(3);
-  m_RJv.leftCols<i + 1>() += link.mass * RJv;
-  H_fb.topLeftCorner<i + 1, i + 1>().noalias() += link.mass * RJv.transpose() * RJv;
+  if constexpr (i == 2) {
+    m_RJv.noalias() = link.mass * RJv;
+    H_fb.noalias() = link.mass * RJv.transpose() * RJv;
+  } else {
+    m_RJv.leftCols<i + 1>() += link.mass * RJv;
+    H_fb.topLeftCorner<i + 1, i + 1>().noalias() += link.mass * RJv.transpose() * RJv;
+  }
   H_fb.topLeftCorner<i + 1, i + 1>().array() += link.inertia;
 }
 
@@ -34,11 +40,11 @@ void compute_mass_matrix(const Robot& robot, Data& data) {
   for (int j = 0; j < kNlegs; ++j) {
     const std::array<Link, kNlinks>& links = robot.legs[j];
     const std::array<PointMotion, kNlinks>& cm = data.leg[j].cm;
-    Matrix3 H_fb = Matrix3::Zero();
-    Matrix23 m_RJv = Matrix23::Zero();
-    add_link<0>(links[0], cm[0], H_fb, m_RJv);
-    add_link<1>(links[1], cm[1], H_fb, m_RJv);
+    Matrix3 H_fb;
+    Matrix23 m_RJv;
     add_link<2>(links[2], cm[2], H_fb, m_RJv);
+    add_link<1>(links[1], cm[1], H_fb, m_RJv);
+    add_link<0>(links[0], cm[0], H_fb, m_RJv);
     const double mass = links[0].mass + links[1].mass + links[2].mass;
 
     // (38) into (40).
