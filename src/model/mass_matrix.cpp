@@ -19,12 +19,16 @@ namespace {
 template <int i>
 void add_link(const Link& link, const PointMotion& cm, Matrix3& H_fb, Matrix23& m_RJv) {
   const auto RJv = cm.mmJ_v.middleCols<i + 1>(3);
+  // m RJvᵀ RJv as the outer products of its two rows: as dot products, gcc stored the sums one
+  // by one and loaded them in pairs, a store-forwarding stall (12 % of BM_SimStep against 8 %).
+  const Eigen::Matrix<double, i + 1, 1> x = RJv.row(0).transpose(), y = RJv.row(1).transpose();
+  const Eigen::Matrix<double, i + 1, 1> m_x = link.mass * x, m_y = link.mass * y;
   if constexpr (i == 2) {
     m_RJv.noalias() = link.mass * RJv;
-    H_fb.noalias() = link.mass * RJv.transpose() * RJv;
+    H_fb.noalias() = m_x * x.transpose() + m_y * y.transpose();
   } else {
     m_RJv.leftCols<i + 1>() += link.mass * RJv;
-    H_fb.topLeftCorner<i + 1, i + 1>().noalias() += link.mass * RJv.transpose() * RJv;
+    H_fb.topLeftCorner<i + 1, i + 1>().noalias() += m_x * x.transpose() + m_y * y.transpose();
   }
   H_fb.topLeftCorner<i + 1, i + 1>().array() += link.inertia;
 }
