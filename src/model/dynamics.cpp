@@ -185,11 +185,13 @@ VectorQ inverse_dynamics(const Data& data, const VectorQ& qdd) {
 SingleSupportWrench inverse_dynamics_single(const Data& data, int leg, const VectorQ& qdd) {
   const VectorQ w = inverse_dynamics(data, qdd);
   const auto J = data.Jc.middleRows<3>(3 * leg);
+  // J_cj,tᵀ F = w_t with J_cj,tᵀ = [[1, 0, 0], [0, 1, 0], [J_x, J_y, 1]], in registers (a
+  // triangular solve stored F one coefficient at a time and loaded it in pairs).
+  const Vector3 F(w(0), w(1), w(2) - J(0, 2) * w(0) - J(1, 2) * w(1));
   SingleSupportWrench out;
-  // J_cj,tᵀ is unit lower triangular.
-  out.F_c = J.leftCols<3>().transpose().triangularView<Eigen::UnitLower>().solve(w.head<3>());
   out.tau_m = w.tail<6>();
-  out.tau_m.segment<3>(3 * leg) -= J.middleCols<3>(leg_offset(leg)).transpose() * out.F_c;
+  out.tau_m.segment<3>(3 * leg) -= J.middleCols<3>(leg_offset(leg)).transpose() * F;
+  out.F_c = F;
   return out;
 }
 

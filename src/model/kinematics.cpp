@@ -162,20 +162,6 @@ void forward_kinematics(const Robot& robot, Data& data) {
   }
 }
 
-Eigen::Matrix<double, 6, 1> cm_forces_on_q(const LegData& leg,
-                                           const std::array<Vector2, kNlinks>& f) {
-  static_assert(kNlinks == 3);
-  Eigen::Matrix<double, 6, 1> Q;
-  Q.head<2>() = f[0] + f[1] + f[2];
-  // Joint i moves the CoMs of links k ≥ i.
-  for (int i = 0; i < kNlinks; ++i) {
-    Q(3 + i) = 0.0;
-    for (int k = i; k < kNlinks; ++k) Q(3 + i) += leg.cm[k].mmJ_v.col(3 + i).dot(f[k]);
-  }
-  Q(2) = Q(3);
-  return Q;
-}
-
 Matrix26 mmJdot_v(const LegData& leg, const PointMotion& point, int link) {
   Matrix26 Jdot = Matrix26::Zero();
   Jdot.col(2) = z_cross(point.v - leg.v_joint[0]);

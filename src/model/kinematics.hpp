@@ -18,9 +18,20 @@ Matrix26 mmJdot_v(const LegData& leg, const PointMotion& point, int link);
 
 // Σ_k mmJ_v,kᵀ f_k (on q_pj, N or N·m) of forces f_k (Σ0, N) at the link CoMs of `leg`
 // (forward_kinematics done), over mmJ_v's nonzero columns (33): the ψ_v column is the hip's.
-// (C_T q̇'s legs, coriolis.cpp.)
-Eigen::Matrix<double, 6, 1> cm_forces_on_q(const LegData& leg,
-                                           const std::array<Vector2, kNlinks>& f);
+// (C_T q̇'s legs, coriolis.cpp; inline, so that its result stays in registers.)
+inline Eigen::Matrix<double, 6, 1> cm_forces_on_q(const LegData& leg,
+                                                  const std::array<Vector2, kNlinks>& f) {
+  static_assert(kNlinks == 3);
+  Eigen::Matrix<double, 6, 1> Q;
+  Q.head<2>() = f[0] + f[1] + f[2];
+  // Joint i moves the CoMs of links k ≥ i.
+  for (int i = 0; i < kNlinks; ++i) {
+    Q(3 + i) = 0.0;
+    for (int k = i; k < kNlinks; ++k) Q(3 + i) += leg.cm[k].mmJ_v.col(3 + i).dot(f[k]);
+  }
+  Q(2) = Q(3);
+  return Q;
+}
 
 // Body poses in Σ0 for drawing and tests: index 0 the torso, then thigh, shank, foot of leg 1,
 // then of leg 2. (x, y) is the CoM, the angle that of the link (foot: φ_foot + ψ_v, φ_foot as
