@@ -52,14 +52,15 @@ Vector3 lagrange_qdd(const Torso& torso, double gravity, const Vector3& q_t, con
 // J_v = diag(Rᵀ, 1), J̇_v = diag(d/dt Rᵀ, 0), S = ẑ× (R Ṙᵀ = −ψ̇ S, Ṙ S r = −ψ̇ R r) and
 // P = R p = m_v (ṙ_v + ψ̇ ẑ × R r) the torso's momentum in Σ0, (16) works out to
 //   M_q = [[R M_v,11 Rᵀ, R M_v,12], [M_v,21 Rᵀ, M_v,22]]   (M_v in blocks of 2 and 1)
+//       = [[m I₂, m ẑ × R r], [(m ẑ × R r)ᵀ, I + m |r|²]]   (M_v,11 = m I₂, M_v,12 = m ẑ × r)
 //   C_q = [[−m ψ̇ S, ẑ × P], [−m ψ̇ (R r)ᵀ − (ẑ × P)ᵀ, 0]],   g_q = (0, m g, m g (R r)_x).
 inline Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v) {
-  const Matrix3 Mv = M_v(torso);
+  const double m = torso.mass;
+  const Vector2 Rr = R0v * torso.r_cv;
   Matrix3 M;
-  M.topLeftCorner<2, 2>() = R0v * Mv.topLeftCorner<2, 2>() * R0v.transpose();
-  M.topRightCorner<2, 1>() = R0v * Mv.topRightCorner<2, 1>();
-  M.bottomLeftCorner<1, 2>() = Mv.bottomLeftCorner<1, 2>() * R0v.transpose();
-  M(2, 2) = Mv(2, 2);
+  M << m, 0, -m * Rr.y(),  //
+      0, m, m * Rr.x(),    //
+      -m * Rr.y(), m * Rr.x(), torso.inertia + m * torso.r_cv.squaredNorm();
   return M;
 }
 
