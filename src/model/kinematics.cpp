@@ -18,6 +18,7 @@
 #include <numbers>
 
 #include "model/sin_cos.hpp"
+#include "model/torso.hpp"
 
 namespace biped9::model {
 namespace {
@@ -128,23 +129,21 @@ void forward_kinematics(const Robot& robot, Data& data) {
   const double psi = data.q(2), psid = data.qd(2);
 
   // Every sine and cosine of the state in one batch (lane 0 ψ_v, then θ_jk), then arithmetic.
+  const auto lane = [](int j, int k) { return 1 + kNlinks * j + k; };
   AngleLanes angles{};
   angles[0] = psi;
   for (int j = 0; j < kNlegs; ++j) {
     const int o = leg_offset(j);
     LegData& L = data.leg[j];
     set_angles(data.q.segment<3>(o), data.qd.segment<3>(o), psi, psid, L.theta, L.omega);
-    for (int k = 0; k < kNlinks; ++k) angles[1 + kNlinks * j + k] = L.theta[k];
+    for (int k = 0; k < kNlinks; ++k) angles[lane(j, k)] = L.theta[k];
   }
   const SinCos sc = sin_cos(angles);
   std::array<Directions, kNlegs> U;
   for (int j = 0; j < kNlegs; ++j)
-    for (int k = 0; k < kNlinks; ++k) {
-      const int lane = 1 + kNlinks * j + k;
-      U[j][k] = Vector2(sc.sin[lane], -sc.cos[lane]);
-    }
+    for (int k = 0; k < kNlinks; ++k) U[j][k] = Vector2(sc.sin[lane(j, k)], -sc.cos[lane(j, k)]);
 
-  data.R0v << sc.cos[0], -sc.sin[0], sc.sin[0], sc.cos[0];  // R(ψ_v) (2)
+  data.R0v = R(sc.cos[0], sc.sin[0]);
   const Vector2 Rr_c = data.R0v * robot.torso.r_cv;
   data.torso_cm = data.q.head<2>() + Rr_c;
   data.torso_cm_v = data.qd.head<2>() + psid * z_cross(Rr_c);

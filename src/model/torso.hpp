@@ -15,12 +15,14 @@ namespace biped9::model {
 
 using Matrix3 = Eigen::Matrix3d;
 
-// (2), Σ_v → Σ0.
-inline Eigen::Matrix2d R(double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
+// (2), Σ_v → Σ0, from cos ψ_v and sin ψ_v, or from ψ_v.
+inline Eigen::Matrix2d R(double c, double s) {
   Eigen::Matrix2d r;
   r << c, -s, s, c;
   return r;
+}
+inline Eigen::Matrix2d R(double psi) {
+  return R(std::cos(psi), std::sin(psi));
 }
 Matrix3 J_v(double psi);                  // (9), ν = J_v q̇_t
 Matrix3 Jdot_v(double psi, double psid);  // d/dt J_v
