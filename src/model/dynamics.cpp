@@ -1,15 +1,24 @@
 // Flight (41):        H q̈ = τ − b,                      b = C_T q̇ + g_T
 // Contact (49), KKT:  [[H, −J_aᵀ], [J_a, 0]] (q̈, F_a) = (τ − b, −J̇_a q̇ − γ_a)
-//   with J_a the rows of the held feet, solved by the Schur complement A = J_a H⁻¹ J_aᵀ:
-//   A F_a = −J̇_a q̇ − γ_a − J_a H⁻¹ (τ − b),   q̈ = H⁻¹ (τ − b + J_aᵀ F_a).
-// H⁻¹ through the blocks of H_T (40): the legs couple only through the torso, so with
-//   G_j = H_Aj H_fbj⁻¹ and the torso's Schur complement H̃ = H_tt − Σ_j G_j H_Ajᵀ (SPD),
-//   H x = y  ⇔  x_t = H̃⁻¹ (y_t − Σ_j G_j y_j),   x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t)
-// (block elimination of the legs; the 3×3 inverses in closed form). Foot j's rows of J_c are
-// [J_tj | J_mj] on (q_t, q_j) and zero on the other leg, so H⁻¹ J_aᵀ is never formed: with
-//   P_j = J_tjᵀ − G_j J_mjᵀ,   K_j = J_mj H_fbj⁻¹,   s = (τ − b)_t − Σ_j G_j (τ − b)_j,
+//   with J_a the rows of the held feet. Foot j's rows of J_c are [J_tj | J_mj] on (q_t, q_j) and
+//   zero on the other leg, with J_tj = [[1, 0, J_x], [0, 1, J_y], [0, 0, 1]] (48).
+// The legs couple only through the torso (40), so a leg j is eliminated by
+//   G_j = H_Aj H_fbj⁻¹,   H_tt ← H_tt − G_j H_Ajᵀ,   y_t ← y_t − G_j y_j,
+//   and recovered by x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t) (the 3×3 inverses in closed form). With
+//   both legs eliminated, H̃ = H_tt − Σ_j G_j H_Ajᵀ (SPD) and H x = y ⇔ x_t = H̃⁻¹ (y_t − Σ_j G_j
+//   y_j).
+// Single support on foot s, by the null space of J_s (J_ts is invertible): the constraint fixes
+//   q̈_t = e + E q̈_s,   E = −J_ts⁻¹ J_ms = [[J_xy 1ᵀ − J_ms,xy], [−1ᵀ]],   e = J_ts⁻¹ c_s,
+//   and with the swing leg w eliminated (H' = H_tt − G_w H_Awᵀ, y' = y_t − G_w y_w) and Z = [E; I]
+//   on (q̈_t, q̈_s), J_s Z = 0 removes F: Zᵀ (H_r Z q̈_s + H_r (e, 0) − (y', y_s)) = 0, i.e.
+//   M q̈_s = r,   M = H_fbs + H_Asᵀ E + Eᵀ B,   B = H' E + H_As,   r = y_s − H_Asᵀ e + Eᵀ v,
+//   v = y' − H' e; then the torso rows give J_tsᵀ F = H' q̈_t + H_As q̈_s − y' = B q̈_s − v.
+// Double support, by the Schur complement A = J_a H⁻¹ J_aᵀ:
+//   A F_a = −J̇_a q̇ − γ_a − J_a H⁻¹ (τ − b),   q̈ = H⁻¹ (τ − b + J_aᵀ F_a),
+//   where H⁻¹ J_aᵀ is never formed: with P_j = J_tjᵀ − G_j J_mjᵀ, K_j = J_mj H_fbj⁻¹ and
+//   s = (τ − b)_t − Σ_j G_j (τ − b)_j,
 //   A = Pᵀ H̃⁻¹ P + diag_j(K_j J_mjᵀ),   J_a H⁻¹ (τ − b) = Pᵀ H̃⁻¹ s + (K_j (τ − b)_j)_j
-// (P = [P_j] over the held feet; H_fbj symmetric makes J_mj H_fbj⁻¹ H_Ajᵀ = (G_j J_mjᵀ)ᵀ).
+//   (P = [P_j] over the feet; H_fbj symmetric makes J_mj H_fbj⁻¹ H_Ajᵀ = (G_j J_mjᵀ)ᵀ).
 // Inverse dynamics, single support on leg j: the torso rows of (49) give J_cj,tᵀ F = (H q̈ + b)_t
 // (J_cj,t = [[1, 0, J_x], [0, 1, J_y], [0, 0, 1]], always invertible); the leg rows give
 // τ_j = (H q̈ + b)_j − J_cj,mᵀ F and τ of the swing leg (H q̈ + b) on its rows.
@@ -22,33 +31,48 @@ namespace {
 
 using Matrix3 = Eigen::Matrix3d;
 
-// H_T⁻¹ by block elimination of the legs (40). Keeps a reference to H.
+// Leg j eliminated from H x = y (G_j's ψ_v row is e_0ᵀ, since H_Aj's ψ_v row is H_fbj's first
+// row (40); so G_j H_Ajᵀ's ψ_v row and column are H_Aj's first column, and only G_j's x_v, y_v
+// rows are kept).
+struct LegElimination {
+  Matrix3 H_fb_inv;
+  Matrix23 G;  // G_j's x_v, y_v rows
+
+  // H_tt ← H_tt − G_j H_Ajᵀ.
+  LegElimination(const MatrixQ& H, int j, Matrix3& H_tt) {
+    const int o = leg_offset(j);
+    H_fb_inv = inverse_symmetric_3x3(H.block<3, 3>(o, o));
+    const auto H_A = H.block<3, 3>(0, o);
+    G.noalias() = H_A.topRows<2>() * H_fb_inv;
+    H_tt.topLeftCorner<2, 2>().noalias() -= G * H_A.topRows<2>().transpose();
+    H_tt.col(2) -= H_A.col(0);
+    H_tt.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
+  }
+  // y_t ← y_t − G_j y_j.
+  void reduce(const VectorQ& y, int j, Vector3& y_t) const {
+    y_t.head<2>().noalias() -= G * y.segment<3>(leg_offset(j));
+    y_t(2) -= y(leg_offset(j));
+  }
+  // x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t).
+  Vector3 recover(const MatrixQ& H, int j, const VectorQ& y, const Vector3& x_t) const {
+    const int o = leg_offset(j);
+    return H_fb_inv * (y.segment<3>(o) - H.block<3, 3>(o, 0) * x_t);
+  }
+};
+
+// H_T⁻¹ by block elimination of both legs (40). Keeps a reference to H.
 class MassMatrixSolver {
  public:
-  explicit MassMatrixSolver(const MatrixQ& H) : H_(H) {
-    Matrix3 H_tilde = H.topLeftCorner<3, 3>();
-    for (int j = 0; j < kNlegs; ++j) {
-      const int o = leg_offset(j);
-      H_fb_inv_[j] = inverse_symmetric_3x3(H.block<3, 3>(o, o));
-      // H_Aj's ψ_v row is H_fbj's first row (40), so G_j's is e_0ᵀ and G_j H_Ajᵀ's ψ_v row and
-      // column are H_Aj's first column.
-      const auto H_A = H.block<3, 3>(0, o);
-      G_[j].topRows<2>().noalias() = H_A.topRows<2>() * H_fb_inv_[j];
-      G_[j].row(2) << 1.0, 0.0, 0.0;
-      H_tilde.topLeftCorner<2, 2>().noalias() -= G_[j].topRows<2>() * H_A.topRows<2>().transpose();
-      H_tilde.col(2) -= H_A.col(0);
-      H_tilde.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
-    }
-    H_tilde_inv_ = inverse_symmetric_3x3(H_tilde);
-  }
+  explicit MassMatrixSolver(const MatrixQ& H)
+      : H_(H),
+        H_tilde_(H.topLeftCorner<3, 3>()),
+        legs_{{{H, 0, H_tilde_}, {H, 1, H_tilde_}}},
+        H_tilde_inv_(inverse_symmetric_3x3(H_tilde_)) {}
 
   // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
   Vector3 reduce(const VectorQ& y) const {
     Vector3 y_t = y.head<3>();
-    for (int j = 0; j < kNlegs; ++j) {
-      y_t.head<2>().noalias() -= G_[j].topRows<2>() * y.segment<3>(leg_offset(j));
-      y_t(2) -= y(leg_offset(j));  // G_j's ψ_v row is e_0ᵀ
-    }
+    for (int j = 0; j < kNlegs; ++j) legs_[j].reduce(y, j, y_t);
     return y_t;
   }
 
@@ -56,79 +80,93 @@ class MassMatrixSolver {
   VectorQ solve(const VectorQ& y) const {
     VectorQ x;
     x.head<3>().noalias() = H_tilde_inv_ * reduce(y);
-    for (int j = 0; j < kNlegs; ++j) {
-      const int o = leg_offset(j);
-      const Vector3 y_j = y.segment<3>(o) - H_.block<3, 3>(o, 0) * x.head<3>();
-      x.segment<3>(o).noalias() = H_fb_inv_[j] * y_j;
-    }
+    for (int j = 0; j < kNlegs; ++j)
+      x.segment<3>(leg_offset(j)) = legs_[j].recover(H_, j, y, x.head<3>());
     return x;
   }
 
-  const Matrix3& G(int j) const { return G_[j]; }
-  const Matrix3& H_fb_inv(int j) const { return H_fb_inv_[j]; }
+  const LegElimination& leg(int j) const { return legs_[j]; }
   const Matrix3& H_tilde_inv() const { return H_tilde_inv_; }
 
  private:
   const MatrixQ& H_;
-  std::array<Matrix3, kNlegs> H_fb_inv_, G_;
+  Matrix3 H_tilde_;
+  std::array<LegElimination, kNlegs> legs_;
   Matrix3 H_tilde_inv_;
 };
 
-// A x = r for the SPD Schur complement A of N constraint rows. One foot: A is 3×3 and never
-// singular (J_cj,t is invertible), so solve_3x3 (the constraint residual that of a
-// backward-stable solve). Both feet: Eigen's pivoting LDLT.
-template <int N>
-Eigen::Matrix<double, N, 1> solve_schur(const Eigen::Matrix<double, N, N>& A,
-                                        const Eigen::Matrix<double, N, 1>& r) {
-  if constexpr (N == 3) {
-    return solve_3x3(A, r);
-  } else {
-    return A.ldlt().solve(r);
-  }
+// Single support on foot s by the null space of its rows (the file's opening lines).
+ContactDynamics single_support_dynamics(const Data& data, const VectorQ& y, int s,
+                                        const VectorC& gamma) {
+  const MatrixQ& H = data.H;
+  const int w = 1 - s, o = leg_offset(s);
+  Matrix3 H_t = H.topLeftCorner<3, 3>();  // H' once the swing leg is eliminated
+  const LegElimination swing(H, w, H_t);
+  Vector3 y_t = y.head<3>();
+  swing.reduce(y, w, y_t);
+
+  // q̈_t = e + E q̈_s from J_ts q̈_t + J_ms q̈_s = c_s (J_ms's foot row is 1ᵀ).
+  const Vector2 J_xy = data.Jc.col(2).segment<2>(3 * s);
+  Matrix3 E;
+  E.topRows<2>() = J_xy.replicate<1, 3>() - data.Jc.block<2, 3>(3 * s, o);
+  E.row(2).setConstant(-1.0);
+  const Vector3 c = -data.Jcdot_qd.segment<3>(3 * s) - gamma.segment<3>(3 * s);
+  const Vector3 e(c(0) - J_xy.x() * c(2), c(1) - J_xy.y() * c(2), c(2));
+
+  const auto H_As = H.block<3, 3>(0, o);
+  const Matrix3 B = H_t * E + H_As;
+  const Matrix3 M = H.block<3, 3>(o, o) + H_As.transpose() * E + E.transpose() * B;
+  const Vector3 v = y_t - H_t * e;
+  const Vector3 qdd_s = solve_3x3(M, y.segment<3>(o) - H_As.transpose() * e + E.transpose() * v);
+
+  ContactDynamics out;
+  out.qdd.segment<3>(o) = qdd_s;
+  out.qdd.head<3>() = e + E * qdd_s;
+  out.qdd.segment<3>(leg_offset(w)) = swing.recover(H, w, y, out.qdd.head<3>());
+  // J_tsᵀ F = u with J_tsᵀ = [[1, 0, 0], [0, 1, 0], [J_x, J_y, 1]].
+  const Vector3 u = B * qdd_s - v;
+  out.F_c.setZero();
+  out.F_c.segment<3>(3 * s) = Vector3(u(0), u(1), u(2) - J_xy.dot(u.head<2>()));
+  return out;
 }
 
-// The KKT system of (49) with the N = 3 · (held feet) rows of J_c.
-template <int N>
-ContactDynamics contact_dynamics(const Data& data, const MassMatrixSolver& solver,
-                                 const VectorQ& rhs, Contacts contacts, const VectorC& gamma) {
-  // Per held foot: P_j, and its diagonal block of A and row block of the right-hand side.
+// Double support: the KKT system of (49) with both feet's rows of J_c, by the Schur complement
+// (the file's opening lines), solved by Eigen's pivoting LDLT.
+ContactDynamics double_support_dynamics(const Data& data, const MassMatrixSolver& solver,
+                                        const VectorQ& rhs, const VectorC& gamma) {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  // Per foot: P_j, and its diagonal block of A and row block of the right-hand side.
   // P_j's ψ_v row is zero: a foot's ψ_v column of J_c is its hip column (48), and G_j's ψ_v row
   // is e_0ᵀ; so only its x_v, y_v rows are kept.
-  Eigen::Matrix<double, 2, N> P;
-  Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
-  Eigen::Matrix<double, N, 1> c_a;
-  for (int j = 0, r = 0; j < kNlegs; ++j) {
-    if (!contacts.held(j)) continue;
-    const int o = leg_offset(j);
-    const Matrix3 J_m = data.Jc.block<3, 3>(3 * j, o);
-    P.template middleCols<3>(r).noalias() = -solver.G(j).topRows<2>() * J_m.transpose();
-    P.template middleCols<2>(r).diagonal().array() += 1.0;  // J_tjᵀ's x_v, y_v rows: [I₂ | 0]
-    const Matrix3 K = J_m * solver.H_fb_inv(j);
-    A.template block<3, 3>(r, r).noalias() = K * J_m.transpose();
-    c_a.template segment<3>(r) = -data.Jcdot_qd.segment<3>(3 * j) - gamma.segment<3>(3 * j);
-    c_a.template segment<3>(r).noalias() -= K * rhs.segment<3>(o);
-    r += 3;
+  Eigen::Matrix<double, 2, 6> P;
+  Matrix6 A = Matrix6::Zero();
+  Vector6 c_a;
+  for (int j = 0; j < kNlegs; ++j) {
+    const int o = leg_offset(j), r = 3 * j;
+    const Matrix3 J_m = data.Jc.block<3, 3>(r, o);
+    P.middleCols<3>(r).noalias() = -solver.leg(j).G * J_m.transpose();
+    P.middleCols<2>(r).diagonal().array() += 1.0;  // J_tjᵀ's x_v, y_v rows: [I₂ | 0]
+    const Matrix3 K = J_m * solver.leg(j).H_fb_inv;
+    A.block<3, 3>(r, r).noalias() = K * J_m.transpose();
+    c_a.segment<3>(r) = -data.Jcdot_qd.segment<3>(r) - gamma.segment<3>(r);
+    c_a.segment<3>(r).noalias() -= K * rhs.segment<3>(o);
   }
   // The torso's share through H̃⁻¹.
-  const Eigen::Matrix<double, 2, N> Ht_P = solver.H_tilde_inv().topLeftCorner<2, 2>() * P;
+  const Eigen::Matrix<double, 2, 6> Ht_P = solver.H_tilde_inv().topLeftCorner<2, 2>() * P;
   A.noalias() += P.transpose() * Ht_P;
   const Vector2 Ht_s = solver.H_tilde_inv().topRows<2>() * solver.reduce(rhs);
   c_a.noalias() -= P.transpose() * Ht_s;
-  const Eigen::Matrix<double, N, 1> F_a = solve_schur<N>(A, c_a);
 
   ContactDynamics out;
-  out.F_c.setZero();
+  out.F_c = A.ldlt().solve(c_a);
   VectorQ rhs_F = rhs;  // τ − b + J_aᵀ F_a
-  for (int j = 0, r = 0; j < kNlegs; ++j) {
-    if (!contacts.held(j)) continue;
-    const Vector3 F_j = F_a.template segment<3>(r);
-    out.F_c.segment<3>(3 * j) = F_j;
+  for (int j = 0; j < kNlegs; ++j) {
+    const Vector3 F_j = out.F_c.segment<3>(3 * j);
     // J_cjᵀ F_j on its nonzero columns (q_t, q_j); J_tjᵀ F_j = (F_x, F_y, J_x F_x + J_y F_y + n).
     rhs_F.head<3>() +=
         Vector3(F_j(0), F_j(1), data.Jc.col(2).segment<2>(3 * j).dot(F_j.head<2>()) + F_j(2));
     rhs_F.segment<3>(leg_offset(j)).noalias() +=
         data.Jc.block<3, 3>(3 * j, leg_offset(j)).transpose() * F_j;
-    r += 3;
   }
   out.qdd = solver.solve(rhs_F);
   return out;
@@ -157,15 +195,14 @@ VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau) {
 
 ContactDynamics forward_dynamics_contact(const Data& data, const VectorQ& tau, Contacts contacts,
                                          const VectorC& gamma) {
-  const MassMatrixSolver solver(data.H);
   const VectorQ rhs = tau - data.C_qd - data.g;
   switch (contacts.count()) {
     case 1:
-      return contact_dynamics<3>(data, solver, rhs, contacts, gamma);
+      return single_support_dynamics(data, rhs, contacts.foot1 ? 0 : 1, gamma);
     case 2:
-      return contact_dynamics<6>(data, solver, rhs, contacts, gamma);
+      return double_support_dynamics(data, MassMatrixSolver(data.H), rhs, gamma);
     default:
-      return ContactDynamics{solver.solve(rhs), VectorC::Zero()};
+      return ContactDynamics{MassMatrixSolver(data.H).solve(rhs), VectorC::Zero()};
   }
 }
 
