@@ -174,21 +174,6 @@ ContactDynamics double_support_dynamics(const Data& data, const MassMatrixSolver
 
 }  // namespace
 
-Vector3 solve_3x3(const Matrix3& A, const Vector3& r) {
-  const Matrix3 A_inv = inverse_symmetric_3x3(A);
-  const Vector3 x = A_inv * r;
-  return x + A_inv * (r - A * x);
-}
-
-Vector3 solve_leg_block(const Matrix3& J_m, const Vector3& b) {
-  const Vector2 c_3 = J_m.col(2).head<2>();
-  const Vector2 d_1 = J_m.col(0).head<2>() - c_3, d_2 = J_m.col(1).head<2>() - c_3;
-  const Vector2 r = b.head<2>() - b(2) * c_3;
-  const double det = cross(d_1, d_2);
-  const double x_1 = cross(r, d_2) / det, x_2 = cross(d_1, r) / det;
-  return {x_1, x_2, b(2) - x_1 - x_2};
-}
-
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau) {
   return MassMatrixSolver(data.H).solve(tau - data.C_qd - data.g);
 }

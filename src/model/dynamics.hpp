@@ -34,13 +34,25 @@ inline Eigen::Matrix3d inverse_symmetric_3x3(const Eigen::Matrix3d& A) {
 // A x = r for a symmetric 3×3 A: its closed-form inverse, with one step of iterative refinement
 // (x ← x + A⁻¹ (r − A x), with the whole of A) to bring the residual down to that of a
 // backward-stable solve.
-Vector3 solve_3x3(const Eigen::Matrix3d& A, const Vector3& r);
+// (Inline, as is solve_leg_block, so that the result stays in registers.)
+inline Vector3 solve_3x3(const Eigen::Matrix3d& A, const Vector3& r) {
+  const Eigen::Matrix3d A_inv = inverse_symmetric_3x3(A);
+  const Vector3 x = A_inv * r;
+  return x + A_inv * (r - A * x);
+}
 
 // J_mj x = b for a foot's leg block J_mj of J_c (48): column i is (ẑ × (p_toe − r_i), 1) over the
 // leg's joints r_1, r_2, r_3, so the foot's row gives x_3 = b_3 − x_1 − x_2 and the toe's rows
 // the 2×2 system [ẑ × (r_3 − r_1), ẑ × (r_3 − r_2)] (x_1, x_2) = b_xy − b_3 ẑ × (p_toe − r_3),
 // solved by Cramer's rule; its determinant is L_1 L_2 sin(q_j2), zero at a straight knee.
-Vector3 solve_leg_block(const Eigen::Matrix3d& J_m, const Vector3& b);
+inline Vector3 solve_leg_block(const Eigen::Matrix3d& J_m, const Vector3& b) {
+  const Vector2 c_3 = J_m.col(2).head<2>();
+  const Vector2 d_1 = J_m.col(0).head<2>() - c_3, d_2 = J_m.col(1).head<2>() - c_3;
+  const Vector2 r = b.head<2>() - b(2) * c_3;
+  const double det = cross(d_1, d_2);
+  const double x_1 = cross(r, d_2) / det, x_2 = cross(d_1, r) / det;
+  return {x_1, x_2, b(2) - x_1 - x_2};
+}
 
 // Flight (41) with F_c = 0.
 VectorQ forward_dynamics_flight(const Data& data, const VectorQ& tau);
