@@ -5,12 +5,13 @@
 // The legs couple only through the torso (40), so a leg j is eliminated by
 //   G_j = H_Aj H_fbj⁻¹,   H_tt ← H_tt − G_j H_Ajᵀ,   y_t ← y_t − G_j y_j,
 //   and recovered by x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t) (the 3×3 inverses in closed form). With
-//   both legs eliminated, H̃ = H_tt − Σ_j G_j H_Ajᵀ (SPD) and H x = y ⇔ x_t = H̃⁻¹ (y_t − Σ_j G_j
-//   y_j).
+//   both legs eliminated, H̃ = H_tt − Σ_j G_j H_Ajᵀ (SPD), and H x = y is
+//   x_t = H̃⁻¹ (y_t − Σ_j G_j y_j).
 // Single support on foot s, by the null space of J_s (J_ts is invertible): the constraint fixes
-//   q̈_t = e + E q̈_s,   E = −J_ts⁻¹ J_ms = [[J_xy 1ᵀ − J_ms,xy], [−1ᵀ]],   e = J_ts⁻¹ c_s,
-//   and with the swing leg w eliminated (H' = H_tt − G_w H_Awᵀ, y' = y_t − G_w y_w) and Z = [E; I]
-//   on (q̈_t, q̈_s), J_s Z = 0 removes F: Zᵀ (H_r Z q̈_s + H_r (e, 0) − (y', y_s)) = 0, i.e.
+//   q̈_t = e + E q̈_s,   E = −J_ts⁻¹ J_ms = [[J_xy 1ᵀ − J_ms,xy], [−1ᵀ]],   e = J_ts⁻¹ c_s.
+//   With the swing leg w eliminated (H' = H_tt − G_w H_Awᵀ, y' = y_t − G_w y_w) what is left is
+//   H_r = [[H', H_As], [H_Asᵀ, H_fbs]] on (q̈_t, q̈_s); Z = [E; I] spans J_s's null space there,
+//   so Zᵀ removes F: Zᵀ (H_r (Z q̈_s + (e, 0)) − (y', y_s)) = 0, i.e.
 //   M q̈_s = r,   M = H_fbs + H_Asᵀ E + Eᵀ B,   B = H' E + H_As,   r = y_s − H_Asᵀ e + Eᵀ v,
 //   v = y' − H' e; then the torso rows give J_tsᵀ F = H' q̈_t + H_As q̈_s − y' = B q̈_s − v.
 // Double support, by the Schur complement A = J_a H⁻¹ J_aᵀ:
@@ -63,6 +64,7 @@ struct LegElimination {
 // H_T⁻¹ by block elimination of both legs (40). Keeps a reference to H.
 class MassMatrixSolver {
  public:
+  // (The members in their order: both legs' eliminations update H_tilde_ before its inverse.)
   explicit MassMatrixSolver(const MatrixQ& H)
       : H_(H),
         H_tilde_(H.topLeftCorner<3, 3>()),
