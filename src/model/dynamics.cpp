@@ -34,29 +34,31 @@ using Matrix3 = Eigen::Matrix3d;
 
 // Leg j eliminated from H x = y (G_j's ψ_v row is e_0ᵀ, since H_Aj's ψ_v row is H_fbj's first
 // row (40); so G_j H_Ajᵀ's ψ_v row and column are H_Aj's first column, and only G_j's x_v, y_v
-// rows are kept).
+// rows are kept). Keeps a reference to H.
 struct LegElimination {
+  const MatrixQ& H;
+  int o;  // the leg's offset in q
   Matrix3 H_fb_inv;
   Matrix23 G;  // G_j's x_v, y_v rows
 
+  LegElimination(const MatrixQ& H_T, int j)
+      : H(H_T), o(leg_offset(j)), H_fb_inv(inverse_symmetric_3x3(H_T.block<3, 3>(o, o))) {
+    G.noalias() = H.block<2, 3>(0, o) * H_fb_inv;
+  }
   // H_tt ← H_tt − G_j H_Ajᵀ.
-  LegElimination(const MatrixQ& H, int j, Matrix3& H_tt) {
-    const int o = leg_offset(j);
-    H_fb_inv = inverse_symmetric_3x3(H.block<3, 3>(o, o));
+  void reduce(Matrix3& H_tt) const {
     const auto H_A = H.block<3, 3>(0, o);
-    G.noalias() = H_A.topRows<2>() * H_fb_inv;
     H_tt.topLeftCorner<2, 2>().noalias() -= G * H_A.topRows<2>().transpose();
     H_tt.col(2) -= H_A.col(0);
     H_tt.row(2).head<2>() -= H_A.col(0).head<2>().transpose();
   }
   // y_t ← y_t − G_j y_j.
-  void reduce(const VectorQ& y, int j, Vector3& y_t) const {
-    y_t.head<2>().noalias() -= G * y.segment<3>(leg_offset(j));
-    y_t(2) -= y(leg_offset(j));
+  void reduce(const VectorQ& y, Vector3& y_t) const {
+    y_t.head<2>().noalias() -= G * y.segment<3>(o);
+    y_t(2) -= y(o);
   }
   // x_j = H_fbj⁻¹ (y_j − H_Ajᵀ x_t).
-  Vector3 recover(const MatrixQ& H, int j, const VectorQ& y, const Vector3& x_t) const {
-    const int o = leg_offset(j);
+  Vector3 recover(const VectorQ& y, const Vector3& x_t) const {
     return H_fb_inv * (y.segment<3>(o) - H.block<3, 3>(o, 0) * x_t);
   }
 };
@@ -64,17 +66,16 @@ struct LegElimination {
 // H_T⁻¹ by block elimination of both legs (40). Keeps a reference to H.
 class MassMatrixSolver {
  public:
-  // (The members in their order: both legs' eliminations update H_tilde_ before its inverse.)
-  explicit MassMatrixSolver(const MatrixQ& H)
-      : H_(H),
-        H_tilde_(H.topLeftCorner<3, 3>()),
-        legs_{{{H, 0, H_tilde_}, {H, 1, H_tilde_}}},
-        H_tilde_inv_(inverse_symmetric_3x3(H_tilde_)) {}
+  explicit MassMatrixSolver(const MatrixQ& H) : legs_{{{H, 0}, {H, 1}}} {
+    Matrix3 H_tilde = H.topLeftCorner<3, 3>();
+    for (const LegElimination& leg : legs_) leg.reduce(H_tilde);
+    H_tilde_inv_ = inverse_symmetric_3x3(H_tilde);
+  }
 
   // The torso's reduced right-hand side y_t − Σ_j G_j y_j.
   Vector3 reduce(const VectorQ& y) const {
     Vector3 y_t = y.head<3>();
-    for (int j = 0; j < kNlegs; ++j) legs_[j].reduce(y, j, y_t);
+    for (const LegElimination& leg : legs_) leg.reduce(y, y_t);
     return y_t;
   }
 
@@ -82,8 +83,7 @@ class MassMatrixSolver {
   VectorQ solve(const VectorQ& y) const {
     VectorQ x;
     x.head<3>().noalias() = H_tilde_inv_ * reduce(y);
-    for (int j = 0; j < kNlegs; ++j)
-      x.segment<3>(leg_offset(j)) = legs_[j].recover(H_, j, y, x.head<3>());
+    for (const LegElimination& leg : legs_) x.segment<3>(leg.o) = leg.recover(y, x.head<3>());
     return x;
   }
 
@@ -91,8 +91,6 @@ class MassMatrixSolver {
   const Matrix3& H_tilde_inv() const { return H_tilde_inv_; }
 
  private:
-  const MatrixQ& H_;
-  Matrix3 H_tilde_;
   std::array<LegElimination, kNlegs> legs_;
   Matrix3 H_tilde_inv_;
 };
@@ -102,10 +100,11 @@ ContactDynamics single_support_dynamics(const Data& data, const VectorQ& y, int 
                                         const VectorC& gamma) {
   const MatrixQ& H = data.H;
   const int w = 1 - s, o = leg_offset(s);
+  const LegElimination swing(H, w);
   Matrix3 H_t = H.topLeftCorner<3, 3>();  // H' once the swing leg is eliminated
-  const LegElimination swing(H, w, H_t);
+  swing.reduce(H_t);
   Vector3 y_t = y.head<3>();
-  swing.reduce(y, w, y_t);
+  swing.reduce(y, y_t);
 
   // q̈_t = e + E q̈_s from J_ts q̈_t + J_ms q̈_s = c_s (J_ms's foot row is 1ᵀ).
   const Vector2 J_xy = data.Jc.col(2).segment<2>(3 * s);
@@ -124,7 +123,7 @@ ContactDynamics single_support_dynamics(const Data& data, const VectorQ& y, int 
   ContactDynamics out;
   out.qdd.segment<3>(o) = qdd_s;
   out.qdd.head<3>() = e + E * qdd_s;
-  out.qdd.segment<3>(leg_offset(w)) = swing.recover(H, w, y, out.qdd.head<3>());
+  out.qdd.segment<3>(swing.o) = swing.recover(y, out.qdd.head<3>());
   // J_tsᵀ F = u with J_tsᵀ = [[1, 0, 0], [0, 1, 0], [J_x, J_y, 1]].
   const Vector3 u = B * qdd_s - v;
   out.F_c.setZero();

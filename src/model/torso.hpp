@@ -27,16 +27,22 @@ inline Eigen::Matrix2d R(double psi) {
 Matrix3 J_v(double psi);                  // (9), ν = J_v q̇_t
 Matrix3 Jdot_v(double psi, double psid);  // d/dt J_v
 
-// Kirchhoff form (13)–(14): M_v ν̇ + C_v(ν) ν + g_v(ψ) = F.
-// (7), constant.
-inline Matrix3 M_v(const Torso& torso) {
+// The torso's inertia about the hip, [[m I₂, m ẑ × r], [(m ẑ × r)ᵀ, I + m |r_c/v|²]], with r
+// its CoM's place from the hip in the frame of the twist: r_c/v for M_v (Σ_v), R r_c/v for M_q
+// (Σ0).
+inline Matrix3 inertia_about_hip(const Torso& torso, const Vector2& r) {
   const double m = torso.mass;
-  const Vector2& r = torso.r_cv;
   Matrix3 M;
   M << m, 0, -m * r.y(),  //
       0, m, m * r.x(),    //
-      -m * r.y(), m * r.x(), torso.inertia + m * r.squaredNorm();
+      -m * r.y(), m * r.x(), torso.inertia + m * torso.r_cv.squaredNorm();
   return M;
+}
+
+// Kirchhoff form (13)–(14): M_v ν̇ + C_v(ν) ν + g_v(ψ) = F.
+// (7), constant.
+inline Matrix3 M_v(const Torso& torso) {
+  return inertia_about_hip(torso, torso.r_cv);
 }
 Matrix3 C_v(const Torso& torso, const Vector3& nu);           // (10), C_v + C_vᵀ = 0 (15)
 Vector3 g_v(const Torso& torso, double gravity, double psi);  // (12), general r_c/v
@@ -50,20 +56,15 @@ Vector3 g_q(const Torso& torso, double gravity, double psi);       // J_vᵀ g_v
 Vector3 lagrange_qdd(const Torso& torso, double gravity, const Vector3& q_t, const Vector3& qd_t,
                      const Vector3& F);
 
-// The same three given R(ψ_v) = R0v, inline for the per-state stages of terms.hpp. With
-// J_v = diag(Rᵀ, 1), J̇_v = diag(d/dt Rᵀ, 0), S = ẑ× (R Ṙᵀ = −ψ̇ S, Ṙ S r = −ψ̇ R r) and
-// P = R p = m_v (ṙ_v + ψ̇ ẑ × R r) the torso's momentum in Σ0, (16) works out to
+// The same three given R(ψ_v) = R0v, inline: M_q for the mass matrix stage, C_q for
+// coriolis_matrix (terms.hpp), and all three for the ψ_v overloads above. With J_v = diag(Rᵀ, 1),
+// J̇_v = diag(d/dt Rᵀ, 0), S = ẑ× (R Ṙᵀ = −ψ̇ S, Ṙ S r = −ψ̇ R r) and P = R p = m_v (ṙ_v + ψ̇ ẑ × R r)
+// the torso's momentum in Σ0, (16) works out to
 //   M_q = [[R M_v,11 Rᵀ, R M_v,12], [M_v,21 Rᵀ, M_v,22]]   (M_v in blocks of 2 and 1)
 //       = [[m I₂, m ẑ × R r], [(m ẑ × R r)ᵀ, I + m |r|²]]   (M_v,11 = m I₂, M_v,12 = m ẑ × r)
 //   C_q = [[−m ψ̇ S, ẑ × P], [−m ψ̇ (R r)ᵀ − (ẑ × P)ᵀ, 0]],   g_q = (0, m g, m g (R r)_x).
 inline Matrix3 M_q(const Torso& torso, const Eigen::Matrix2d& R0v) {
-  const double m = torso.mass;
-  const Vector2 Rr = R0v * torso.r_cv;
-  Matrix3 M;
-  M << m, 0, -m * Rr.y(),  //
-      0, m, m * Rr.x(),    //
-      -m * Rr.y(), m * Rr.x(), torso.inertia + m * torso.r_cv.squaredNorm();
-  return M;
+  return inertia_about_hip(torso, R0v * torso.r_cv);
 }
 
 inline Matrix3 C_q(const Torso& torso, const Eigen::Matrix2d& R0v, const Vector3& qd_t) {
