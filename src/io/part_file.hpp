@@ -1,5 +1,8 @@
 // A file is written under a temporary name beside it (PATH.part) and renamed into place once
 // whole, so a run that fails leaves no half-written file; the rename is atomic within a folder.
+// A symbolic link is followed: the file it ends at is written (TARGET.part, renamed to TARGET)
+// and the link stays. What renaming would destroy instead of write (a device such as /dev/null,
+// a pipe, a socket, /dev/stdout) is written to directly, and its part is itself.
 // Every error is InputError("PATH: cannot be written (reason)"), PATH the file asked for.
 #pragma once
 
@@ -10,7 +13,7 @@
 
 namespace biped9::io {
 
-// The temporary name PATH is written under.
+// The temporary name PATH is written under (PATH itself for a device or a pipe).
 std::string part_path(const std::string& path);
 
 // Writes BYTES to part_path(PATH); on failure removes what it wrote and throws.
