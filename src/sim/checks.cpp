@@ -110,7 +110,7 @@ ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
 // may cut it short.
 std::string cut_short(const ScenarioRun& run) {
   const double length = plan_length(*run.plan);
-  if (run.scenario.duration <= 0 || run.scenario.duration >= length - 1e-9) return "";
+  if (!cuts_plan(run.scenario.duration, length)) return "";
   return "the scenario's duration (" + format_number(run.scenario.duration) +
          " s) ends the run before the plan's end (" + format_number(length) + " s)";
 }
@@ -169,13 +169,14 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
 // cut short by the scenario's duration owes only the phases due to end before the cut.
 void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
   const GaitPlan& plan = *run.plan;
+  const bool cut = cuts_plan(run.scenario.duration, plan_length(plan));
   int owed = 0;
   double planned_end = 0.0;
   for (const GaitPhase& ph : plan.phases) {
     planned_end += ph.duration;
     const bool event = ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff;
     const double due = planned_end + (event ? phase_window(ph) : 0.0);
-    if (run.scenario.duration <= 0 || due <= run.sim.end_time) ++owed;
+    if (!cut || due <= run.sim.end_time) ++owed;
   }
   out.push_back({"planned phases ended as planned", double(run.sim.phases_ended), double(owed),
                  true, "phases",
@@ -446,11 +447,11 @@ std::string failure_message(const Check& c) {
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot) {
   std::vector<Check> out;
   // The simulator stops at the first sign of divergence (a state not finite, drift, saturation,
-  // a singular contact system): the run then fails, whatever its samples up to there show.
+  // a singular contact system, its budget of steps spent): the run then fails, whatever its
+  // samples up to there show.
   const KindInfo& kind = kind_info(run.scenario.kind);
-  if (kind.simulation != Simulation::torso)
-    out.push_back(
-        {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
+  out.push_back(
+      {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
   kind.checks(run, robot, out);
   return out;
 }

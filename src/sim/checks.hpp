@@ -26,7 +26,7 @@ struct Check {
 // of REASON: no value (NaN), "not applicable: REASON" as its detail.
 Check not_applicable(Check c, const std::string& reason);
 
-// "run completed" (all but the torso) and the checks of the run's kind (scenario_kind.hpp).
+// "run completed" and the checks of the run's kind (scenario_kind.hpp).
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot);
 
 // The checks of each kind, appended to OUT (the table's `checks`).

@@ -120,6 +120,12 @@ inline double plan_length(const GaitPlan& plan) {
   return length;
 }
 
+// Whether a run's DURATION (0: none) ends before the end of a plan of LENGTH, s: a duration
+// within 1e-9 s of the length (the rounding of the phases' sum) covers the whole plan.
+inline bool cuts_plan(double duration, double length) {
+  return duration > 0 && duration < length - 1e-9;
+}
+
 struct StepParams {
   double step_length = 0.5, hip_height = 1.05, duration = 0.7, clearance = 0.05,
          touchdown_speed = 0.05, mu = 0.8;

@@ -6,9 +6,13 @@
 //   event's state is one Dormand–Prince step of t − t0 from the step's start.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include <boost/numeric/odeint.hpp>
 
@@ -21,7 +25,32 @@ struct IntegratorSettings {
   double dt = 1e-2;        // RK4 step; Dormand–Prince largest step, s
   double abs_tol = 1e-10;  // Dormand–Prince error tolerances
   double rel_tol = 1e-10;
+  // Steps a run may take: an adaptive step that shrinks without end (a stiff or runaway state)
+  // fails the run by name instead of running on. The 100 s walk takes about 55,000.
+  long max_steps = 1'000'000;
 };
+
+// Why a run's integrator gives up after its step number STEPS, from t0 to t1 short of t_max
+// (or "" when it goes on): more steps than max_steps, or a step below 1e-12 s (relative to t
+// beyond 1 s) that does not reach t_max, on its way to stalling at t + h = t.
+inline std::string integrator_gave_up(long steps, long max_steps, double t0, double t1,
+                                      double t_max) {
+  const double h = t1 - t0;
+  char text[160];
+  if (steps > max_steps)
+    std::snprintf(text, sizeof text,
+                  "the integrator took more than %ld steps (integrator.max_steps), the last %.3g "
+                  "s: the state is too stiff or too fast to follow",
+                  max_steps, h);
+  else if (t1 < t_max && h < 1e-12 * std::max(1.0, std::abs(t0)))
+    std::snprintf(text, sizeof text,
+                  "the integrator's step fell to %.3g s: the state is too stiff or too fast to "
+                  "follow",
+                  h);
+  else
+    return "";
+  return text;
+}
 
 template <std::size_t N>
 class Stepper {

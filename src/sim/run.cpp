@@ -12,10 +12,14 @@ ScenarioRun run_scenario(const Scenario& s, const model::Robot& robot) {
   ScenarioRun run;
   run.scenario = s;
   switch (kind_info(s.kind).simulation) {
-    case Simulation::torso:
-      run.torso = simulate_torso(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, s.duration,
-                                 s.settings.integrator, s.settings.output_dt);
+    case Simulation::torso: {
+      TorsoRun torso = simulate_torso(s.torso, robot.gravity, s.torso_q0, s.torso_nu0, s.duration,
+                                      s.settings.integrator, s.settings.output_dt);
+      run.torso = std::move(torso.samples);
+      run.sim.failure = std::move(torso.failure);
+      run.sim.end_time = run.torso.empty() ? 0.0 : run.torso.back().t;
       break;
+    }
     case Simulation::flight:
       run.sim = Simulator(robot, s.settings).run_flight(s.q0, s.qd0, s.duration);
       break;

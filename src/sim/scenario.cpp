@@ -100,6 +100,7 @@ void read_integrator(const JsonFields& f, SimSettings& s) {
       i.has("abs_tol") ? i.in_range("abs_tol", kMinTolerance, 1.0) : s.integrator.abs_tol;
   s.integrator.rel_tol =
       i.has("rel_tol") ? i.in_range("rel_tol", kMinTolerance, 1.0) : s.integrator.rel_tol;
+  if (i.has("max_steps")) s.integrator.max_steps = i.count("max_steps", 1, kMaxSteps);
   i.reject_unknown();
 }
 

@@ -14,11 +14,12 @@
 namespace biped9::sim {
 
 // Limits that keep a run's time and memory bounded (whatever sets them: a file, an option).
-constexpr double kMaxDuration = 100.0;   // s of simulated time (the rows are held in memory)
-constexpr double kMinOutputDt = 1e-4;    // s between rows: at most a million rows
-constexpr double kMaxBaumgarte = 1e3;    // rad/s: beyond it the drift correction is stiff
-constexpr double kMinStepDt = 1e-6;      // s: the integrator's (first) step
-constexpr double kMinTolerance = 1e-15;  // the integrator's abs_tol and rel_tol
+constexpr double kMaxDuration = 100.0;    // s of simulated time (the rows are held in memory)
+constexpr double kMinOutputDt = 1e-4;     // s between rows: at most a million rows
+constexpr double kMaxBaumgarte = 1e3;     // rad/s: beyond it the drift correction is stiff
+constexpr double kMinStepDt = 1e-6;       // s: the integrator's (first) step
+constexpr double kMinTolerance = 1e-15;   // the integrator's abs_tol and rel_tol
+constexpr int kMaxSteps = 1'000'000'000;  // the integrator's max_steps
 // A scenario's name names output files (biped9 report's data/NAME.csv, frames/NAME/).
 constexpr std::size_t kMaxNameLength = 64;
 constexpr std::size_t kMaxPushes = 100;  // a gait scenario's pushes

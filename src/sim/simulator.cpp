@@ -171,11 +171,17 @@ double HybridRun::phase_deadline() const {
   return timed ? planned : planned + phase_window(ph);
 }
 
-// One integrator step towards t_stop; a state beyond s_.state_limit (or not finite) diverged.
+// One integrator step towards t_stop; a state beyond s_.state_limit (or not finite) diverged,
+// and an integrator that gives up (its budget of steps spent, or stalling) ends the run.
 std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
   const double t0 = t_;
   t_ = stepper_.step(t_stop);
-  ++result_.steps;
+  if (const std::string why =
+          integrator_gave_up(++result_.steps, s_.integrator.max_steps, t0, t_, t_stop);
+      !why.empty()) {
+    emit_until(t0);
+    return why;
+  }
   for (double v : stepper_.state())
     if (!(std::abs(v) <= s_.state_limit)) {
       emit_until(t0);
@@ -327,8 +333,7 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
   sys_.eval(t_, x, e);
   ctl_->enter(ctl_->index() + 1, t_, e.d);
   stepper_.reset(t_, x);
-  e0_ = e;
-  next_sample_ = long(std::floor(t_ / s_.output_dt + 1e-9)) + 1;
+  e0_ = e;  // the samples up to t_ are written (emit_until): the next one is due as it was
   return std::nullopt;
 }
 
@@ -380,9 +385,10 @@ Simulator::Simulator(const model::Robot& robot, const SimSettings& settings)
 SimResult Simulator::run_plan(const GaitPlan& plan, double duration) {
   GaitController ctl(robot_, plan);
   const double planned = plan_length(plan);
-  const double t_end = duration > 0 ? duration : std::numeric_limits<double>::infinity();
+  const bool cut = cuts_plan(duration, planned);
+  const double t_end = cut ? duration : std::numeric_limits<double>::infinity();
   return HybridRun(robot_, settings_, &ctl, plan.phases.front().phase, t_end,
-                   duration > 0 ? duration : planned)
+                   cut ? duration : planned)
       .run(plan.q0, plan.qd0);
 }
 

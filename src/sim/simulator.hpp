@@ -77,7 +77,7 @@ struct SimResult {
   std::vector<Transition> transitions;
   std::string failure;  // empty when the run completed
   double end_time = 0;
-  int steps = 0;         // integrator steps taken
+  long steps = 0;        // integrator steps taken
   int phases_ended = 0;  // planned phases that ended as planned
 };
 

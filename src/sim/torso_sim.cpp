@@ -12,9 +12,9 @@ namespace biped9::sim {
 using model::Vector2;
 using model::Vector3;
 
-std::vector<TorsoSample> simulate_torso(const model::Torso& torso, double gravity,
-                                        const Vector3& q0, const Vector3& nu0, double duration,
-                                        const IntegratorSettings& integrator, double output_dt) {
+TorsoRun simulate_torso(const model::Torso& torso, double gravity, const Vector3& q0,
+                        const Vector3& nu0, double duration, const IntegratorSettings& integrator,
+                        double output_dt) {
   using State = std::array<double, 6>;
   const auto kirchhoff = [&](const State& x, State& dx, double) {
     const Vector3 nu(x[3], x[4], x[5]);
@@ -32,17 +32,30 @@ std::vector<TorsoSample> simulate_torso(const model::Torso& torso, double gravit
   k.reset(0.0, {q0(0), q0(1), q0(2), nu0(0), nu0(1), nu0(2)});
   l.reset(0.0, {q0(0), q0(1), q0(2), qd0(0), qd0(1), qd0(2)});
 
-  std::vector<TorsoSample> out;
+  TorsoRun out;
   const long n = std::lround(duration / output_dt);
+  // Each integrator to t, unless it gives up (integrator.hpp); then the run stops with why.
+  long steps_k = 0, steps_l = 0;
+  const auto advance = [&](Stepper<6>& x, long& steps, double t) {
+    while (x.t1() < t) {
+      const double t0 = x.t1();
+      out.failure =
+          integrator_gave_up(++steps, integrator.max_steps, t0, x.step(duration), duration);
+      if (!out.failure.empty()) {
+        out.failure += " at t = " + std::to_string(t0) + " s";
+        return false;
+      }
+    }
+    return true;
+  };
   for (long i = 0; i <= n; ++i) {
     const double t = i * output_dt;
-    while (k.t1() < t) k.step(duration);
-    while (l.t1() < t) l.step(duration);
+    if (!advance(k, steps_k, t) || !advance(l, steps_l, t)) break;
     const auto a = k.state_at(t), b = l.state_at(t);
     TorsoSample s{t, Vector3(a[0], a[1], a[2]), Vector3(b[0], b[1], b[2]), 0.0, 0.0};
     s.e_p = (s.q_k.head<2>() - s.q_l.head<2>()).norm();
     s.e_p_norms = std::abs(s.q_k.head<2>().norm() - s.q_l.head<2>().norm());
-    out.push_back(s);
+    out.samples.push_back(s);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 // both follow: the CoM on a parabola, ψ̇ constant. Σ0, SI units.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "model/torso.hpp"
@@ -17,11 +18,17 @@ struct TorsoSample {
   double e_p_norms;  // |‖P_K‖ − ‖P_L‖|, the paper's e_p (Fig. 5): a difference of norms, m
 };
 
+// The samples at the output times, and why the run stopped before its end ("" when it did not:
+// the integrators' budget of steps, IntegratorSettings::max_steps, each).
+struct TorsoRun {
+  std::vector<TorsoSample> samples;
+  std::string failure;
+};
+
 // ν0 in Σ_v as the paper gives it; F = 0.
-std::vector<TorsoSample> simulate_torso(const model::Torso& torso, double gravity,
-                                        const model::Vector3& q0, const model::Vector3& nu0,
-                                        double duration, const IntegratorSettings& integrator,
-                                        double output_dt);
+TorsoRun simulate_torso(const model::Torso& torso, double gravity, const model::Vector3& q0,
+                        const model::Vector3& nu0, double duration,
+                        const IntegratorSettings& integrator, double output_dt);
 
 // The exact (x_v, y_v, ψ_v) at t.
 model::Vector3 torso_closed_form(const model::Torso& torso, double gravity,

@@ -109,6 +109,22 @@ TEST(Walk, TenSecondWalkKeepsStanceToes) {
   EXPECT_LT(max_stance_toe_motion(run), 1e-6);
 }
 
+// Every output sample is on the grid k Δt, none missing at the events (a touchdown within
+// 1e-9 Δt before a sample once skipped it), then the run's end.
+TEST(Walk, SamplesAreOnTheOutputGridThroughEvents) {
+  for (const double dt : {0.01, 0.3, 0.5, 1.0}) {
+    Scenario s = find_scenario("walk");
+    s.settings.output_dt = dt;
+    const ScenarioRun run = run_scenario(s, table2());
+    ASSERT_EQ(run.sim.failure, "") << dt;
+    const auto& v = run.sim.samples;
+    const long n = long(std::floor(run.sim.end_time / dt + 1e-9));
+    ASSERT_GE(v.size(), std::size_t(n) + 1) << dt;
+    for (long k = 0; k <= n; ++k) EXPECT_EQ(v[k].t, k * dt) << dt << " sample " << k;
+    EXPECT_LE(v.size(), std::size_t(n) + 2) << dt;  // at most the end besides
+  }
+}
+
 TEST(Jump, FlightFollowsGravityAndLandsStanding) {
   const ScenarioRun& run = scenario_run("jump");
   ASSERT_EQ(run.sim.failure, "");
@@ -180,6 +196,22 @@ TEST(Checks, AllPassOnTheBuiltInScenarios) {
   for (const std::string& name : builtin_scenarios()) {
     for (const Check& c : physics_checks(scenario_run(name), table2()))
       EXPECT_TRUE(c.pass()) << name << ": " << c.name << " = " << c.value << " " << c.detail;
+  }
+}
+
+// A duration that reaches the plan's end, to within the rounding of its phases' sum, is the
+// whole run: the same samples and every check passing (it had cut the last phase's end).
+TEST(Checks, ADurationOfThePlansLengthIsTheWholeRun) {
+  for (const char* name : {"walk", "stairs", "jump", "run"}) {
+    Scenario s = find_scenario(name);
+    const double length = plan_length(s, table2());
+    for (const double duration : {length, length - 5e-10, length + 5e-10}) {
+      s.duration = duration;
+      const ScenarioRun run = run_scenario(s, table2());
+      EXPECT_EQ(csv_text(run), csv_text(scenario_run(name))) << name << " " << duration;
+      for (const Check& c : physics_checks(run, table2()))
+        EXPECT_TRUE(c.pass()) << name << " " << duration << ": " << c.name << " " << c.detail;
+    }
   }
 }
 
@@ -349,6 +381,36 @@ TEST(Failures, DivergedFlightFailsRunCompleted) {
   EXPECT_EQ(checks.front().name, "run completed");
   EXPECT_FALSE(checks.front().pass());
   EXPECT_EQ(checks.front().detail, run.sim.failure);
+}
+
+// Runs whose adaptive steps shrink without end had run for hours: a foot of 1e8 kg in flight
+// and a torso spinning at 1e5 rad/s, whose steps stay small, now stop once the integrator's
+// budget of steps is spent; a push of 1e11 N, whose step fell until t + h = t, once the step is
+// below 1e-12 s. Each by name, with its "run completed" check failed.
+TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
+  const std::string spent =
+      "the integrator took more than 20000 steps (integrator.max_steps), the last ";
+  const std::string stalled = "the integrator's step fell to ";
+  const auto expect_gave_up = [](Scenario s, const model::Robot& robot, const std::string& why) {
+    s.settings.integrator.max_steps = 20000;
+    const ScenarioRun run = run_scenario(s, robot);
+    EXPECT_EQ(run.sim.failure.rfind(why, 0), 0u) << run.sim.failure;
+    const std::string what = run.sim.failure;
+    const std::vector<Check> checks = physics_checks(run, robot);
+    ASSERT_FALSE(checks.empty()) << what;
+    EXPECT_EQ(checks.front().name, "run completed") << what;
+    EXPECT_FALSE(checks.front().pass()) << what;
+    EXPECT_LT(run.sim.end_time, run.plan ? plan_length(*run.plan) : s.duration) << what;
+  };
+  model::Robot heavy_foot = test::table2();
+  heavy_foot.legs[0][2].mass = 1e8;
+  expect_gave_up(find_scenario("flight"), heavy_foot, spent);
+  Scenario spun = find_scenario("torso");
+  spun.torso_nu0 << 0.0, 0.0, 1e5;
+  expect_gave_up(spun, test::table2(), spent);
+  Scenario pushed = find_scenario("walk");
+  pushed.settings.pushes = {{1.0, 0.1, model::Vector2(1e11, 0.0)}};
+  expect_gave_up(pushed, test::table2(), stalled);
 }
 
 // The jump stands each foot with its middle under the hip, whatever its length.

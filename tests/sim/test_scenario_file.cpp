@@ -35,7 +35,8 @@ std::vector<test::Field> scenario_fields(const std::string& kind) {
                                 {"integrator.method", Rule::text},
                                 {"integrator.dt", Rule::range, false, kMinStepDt, 1.0},
                                 {"integrator.abs_tol", Rule::range, false, kMinTolerance, 1.0},
-                                {"integrator.rel_tol", Rule::range, false, kMinTolerance, 1.0}};
+                                {"integrator.rel_tol", Rule::range, false, kMinTolerance, 1.0},
+                                {"integrator.max_steps", Rule::count, false, 1, kMaxSteps}};
   const auto add = [&](Rule rule, std::initializer_list<const char*> keys, int size = 0) {
     for (const char* k : keys) f.push_back({k, rule, false, 0, 0, size});
   };
