@@ -7,8 +7,8 @@
 #include <exception>
 #include <iostream>
 
+#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
-#include "report/report.hpp"
 
 namespace biped9::cli {
 
@@ -25,7 +25,7 @@ class Interrupt {
   void (*previous_term_)(int);
 };
 
-// Runs RUN (which returns the exit status): an interruption (report::Cancelled) gives 130 and an
+// Runs RUN (which returns the exit status): an interruption (Cancelled) gives 130 and an
 // environment failure 3, each with one line on stderr naming COMMAND and saying that nothing was
 // written; bad input (InputError) is thrown on.
 template <class Run>
@@ -34,7 +34,7 @@ int guarded(const char* command, Run&& run) {
     return run();
   } catch (const InputError&) {
     throw;
-  } catch (const report::Cancelled&) {
+  } catch (const Cancelled&) {
     std::cerr << "biped9: " << command << ": interrupted; nothing written\n";
     return 130;
   } catch (const std::exception& e) {

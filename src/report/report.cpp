@@ -18,6 +18,7 @@
 #include <optional>
 #include <thread>
 
+#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
@@ -229,7 +230,7 @@ struct Worker {
   }
 
   void stage(const std::string& status) {
-    if (options.cancel && options.cancel->load()) throw Cancelled();
+    stop_if_cancelled(options.cancel);
     progress.set(id, status);
   }
 
@@ -443,7 +444,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     data.baseline = timed(baseline_seconds, [&] {
       return compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
     });
-  if (options.cancel && options.cancel->load()) throw Cancelled();
+  stop_if_cancelled(options.cancel);
   timed(outputs_seconds, [&] { write_pages(data, dir); });
 
   ReportOutcome out = outcome_of(data, dir);

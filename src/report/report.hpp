@@ -7,7 +7,6 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,11 +29,6 @@ inline constexpr int kMinImageSize = 64, kMaxImageSize = 4096;  // pixels, frame
 inline constexpr double kMaxFps = 240;
 inline constexpr int kPlotWidth = 960, kPlotHeight = 540;  // pixels
 inline constexpr int kPixelTolerance = 8;  // --baseline: channel differences up to this are equal
-
-// Thrown when options.cancel is set: nothing is written.
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("cancelled") {}
-};
 
 // Where a scenario's wall time went (steady_clock seconds), stage by stage: the simulation
 // (with its physics checks), the Box2D ragdoll (with its metrics), the model identities, the

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "report/report.hpp"
 #include "report/report_dir.hpp"

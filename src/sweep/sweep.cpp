@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "report/report.hpp"
 #include "report/report_dir.hpp"
@@ -136,7 +137,7 @@ void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, con
   queue.stop();
   for (std::thread& w : workers) w.join();
   if (queue.error()) std::rethrow_exception(queue.error());
-  if (!complete) throw report::Cancelled();
+  if (!complete) throw Cancelled();
 }
 
 // The folder's name: OUT, else sweeps/NAME (a shard's sweeps/NAME.shard-K-of-N).
@@ -148,10 +149,6 @@ std::string folder_of(const Sweep& sweep, const SweepOptions& o) {
 }
 
 }  // namespace
-
-void stop_if_cancelled(const std::atomic<bool>* cancel) {
-  if (cancel && cancel->load()) throw report::Cancelled();
-}
 
 SweepOutcome run_sweep(const SweepOptions& o) {
   const Sweep sweep = load_sweep(o.file);

@@ -24,8 +24,7 @@ struct SweepOptions {
   ReproduceCommand reproduce;                    // a failed variant's command line
   // Called on the calling thread after each row is written: rows written, rows due, failed.
   std::function<void(std::size_t, std::size_t, std::size_t)> progress;
-  const std::atomic<bool>* cancel =
-      nullptr;  // set to stop early: report::Cancelled, nothing written
+  const std::atomic<bool>* cancel = nullptr;  // set to stop early: Cancelled, nothing written
 };
 
 struct SweepOutcome {
@@ -37,13 +36,10 @@ SweepOutcome run_sweep(const SweepOptions& options);
 
 // Merges the folders of every shard of one sweep (any order) into OUT; throws InputError naming
 // the folder for one that is not a shard of the same sweep, a shard given twice, one missing,
-// or an incomplete runs.csv; report::Cancelled, nothing written, once *CANCEL is set (checked
+// or an incomplete runs.csv; Cancelled, nothing written, once *CANCEL is set (checked
 // per row and per variant's folder). REPRODUCE formats a failed variant's command line.
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
                           const ReproduceCommand& reproduce,
                           const std::atomic<bool>* cancel = nullptr);
-
-// Throws report::Cancelled when CANCEL is given and set.
-void stop_if_cancelled(const std::atomic<bool>* cancel);
 
 }  // namespace biped9::sweep
