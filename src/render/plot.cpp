@@ -3,7 +3,8 @@
 // bottom − v · height. Default ranges are the data's extent, y padded by 5 % of its span on each
 // side (of the decades on a log axis); a degenerate extent is widened by ±5 % of |value| (±0.5
 // at zero). The margins are measured from the text they hold: the y tick labels' widest, the
-// line heights of tick labels, axis labels and title. The legend goes in the corner of the
+// line heights of tick labels, axis labels and title; in an image too small for them the data
+// area is empty and the text is cut at the image's edges. The legend goes in the corner of the
 // data area that covers the fewest data points.
 #include "render/plot.hpp"
 
@@ -308,8 +309,11 @@ PlotLayout layout_plot(const PlotSpec& spec, int width, int height, Font& font) 
   const float left = 16 * m.u + (spec.y_label.empty() ? 0 : line_height(font, m.label) + 10 * m.u) +
                      widest + 10 * m.u;
   const float right = static_cast<float>(width) - 32 * m.u;
-  layout.area = {std::round(left), std::round(top), std::round(right) - std::round(left),
-                 std::round(top + area_height) - std::round(top)};
+  // Empty, never inverted, where the margins leave no room (a 120 × 720 image, say): a clip of
+  // negative size is an OpenGL error (glScissor), and to_pixels would turn the axes over.
+  layout.area = {std::round(left), std::round(top),
+                 std::max(0.0f, std::round(right) - std::round(left)),
+                 std::max(0.0f, std::round(top + area_height) - std::round(top))};
   return layout;
 }
 

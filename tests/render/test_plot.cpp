@@ -1,8 +1,10 @@
 // Plots: data land on the pixels of the layout's data-to-pixel map, on linear and log axes,
-// with the phases shaded behind them and the background elsewhere.
+// with the phases shaded behind them and the background elsewhere; any image size draws.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "render/figure.hpp"
 #include "render/pixels.hpp"
@@ -133,6 +135,28 @@ TEST(Plot, PhaseSpansTileTheRows) {
   EXPECT_EQ(spans[2].x_end, 5.0);
   EXPECT_EQ(spans[3].x_begin, 5.0);
   EXPECT_EQ(spans[3].x_end, 5.0);
+}
+
+// Images smaller than the margins' text (the y label, tick labels, title): the data area is
+// empty, never inverted, and the plot is drawn, cut at the image's edges.
+TEST(Plot, DrawsAtSizesTooSmallForItsMargins) {
+  render::PlotSpec spec;
+  spec.title = "a title";
+  spec.x_label = "t (s)";
+  spec.y_label = "angle (rad)";
+  spec.series.push_back({"q1", {0, 1, 2}, {-0.5, 0.25, 1}, std::nullopt});
+  spec.phases = {{0, 1, render::Phase::single1}, {1, 2, render::Phase::double_support}};
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+           {1, 1}, {64, 36}, {100, 50}, {250, 50}, {120, 720}, {1280, 60}, {1, 8192}}) {
+    render::Renderer renderer(w, h);
+    const render::PlotLayout layout = render::layout_plot(spec, w, h, renderer.font());
+    EXPECT_GE(layout.area.width, 0.0f) << w << "x" << h;
+    EXPECT_GE(layout.area.height, 0.0f) << w << "x" << h;
+    render::Image image;
+    ASSERT_NO_THROW(render::render_plot(renderer, spec, image)) << w << "x" << h;
+    EXPECT_EQ(image.width, w);
+    EXPECT_EQ(image.height, h);
+  }
 }
 
 TEST(Plot, NothingToDrawIsRefused) {
