@@ -62,10 +62,11 @@ std::string format_power_of_ten(int exponent) {
 std::string format_tick(double value, double step) {
   const int step_exponent = static_cast<int>(std::floor(std::log10(step) + 1e-9));
   if (value != 0 && (std::fabs(value) >= 1e5 || step_exponent < -5)) {
-    // m × 10^k with the decimals of the step's mantissa.
+    // m × 10^k with the mantissa's decimals down to the step's: ticks 2 × 10⁻⁸ apart at 10⁶
+    // take 14 ("1.00000000000002×10⁶"), so that no two ticks share a label.
     const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(value)) + 1e-9));
     const double mantissa = value / std::pow(10.0, exponent);
-    return format_fixed(mantissa, std::clamp(exponent - step_exponent, 0, 3)) + "\u00d7" +
+    return format_fixed(mantissa, std::max(0, exponent - step_exponent)) + "\u00d7" +
            format_power_of_ten(exponent);
   }
   return format_fixed(value, std::max(0, -step_exponent));  // 1 decimal for 0.5, 2 for 0.02

@@ -28,7 +28,8 @@ struct LogTicks {
 LogTicks log_ticks(const AxisRange& range, int target);
 
 // `value` with the decimals that `step` needs ("0.02", "−1.5", "10"), a real minus sign,
-// never "−0"; beyond 10^±5 as a power of ten ("2×10⁶").
+// never "−0"; beyond 10^±5 as a power of ten ("2×10⁶") with as many digits as the step needs
+// ("1.0000001×10⁶" for a step of 0.1), so that ticks one step apart differ.
 std::string format_tick(double value, double step);
 // 10^k as "10⁻³", "10⁰", "10²".
 std::string format_power_of_ten(int exponent);

@@ -2,6 +2,10 @@
 // with the step's decimals, a real minus sign and powers of ten.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "render/ticks.hpp"
 
 namespace biped9 {
@@ -52,6 +56,25 @@ TEST(Ticks, LabelsCarryTheStepsDecimalsAndARealMinus) {
   EXPECT_EQ(render::format_power_of_ten(0), "10\u2070");
   EXPECT_EQ(render::format_power_of_ten(12), "10\u00b9\u00b2");
   EXPECT_EQ(render::format_fixed(-0.1254, 3), "\u22120.125");
+}
+
+// A narrow range far from zero (t from 10⁶ to 10⁶ + 10⁻⁷ s, say): every tick its own label, the
+// mantissa carrying the step's digits.
+TEST(Ticks, NarrowRangesAtLargeOffsetsHaveDistinctLabels) {
+  EXPECT_EQ(render::format_tick(1e6, 2e-8), "1.00000000000000\u00d710\u2076");
+  EXPECT_EQ(render::format_tick(1e6 + 2e-8, 2e-8), "1.00000000000002\u00d710\u2076");
+  EXPECT_EQ(render::format_tick(-3e9 + 0.5, 0.5), "\u22122.9999999995\u00d710\u2079");
+  for (const auto& [offset, span] : std::vector<std::pair<double, double>>{
+           {1e6, 1e-7}, {1e6, 1e-3}, {1e6, 5}, {-1e6, 1e-6}, {1e9, 1e-4}, {1e12, 0.1}, {3e15, 8}}) {
+    for (const int target : {2, 5, 9}) {
+      const render::LinearTicks t = render::linear_ticks({offset, offset + span}, target);
+      ASSERT_GE(t.values.size(), 2u) << offset << " + " << span;
+      std::vector<std::string> labels;
+      for (const double v : t.values) labels.push_back(render::format_tick(v, t.step));
+      for (std::size_t i = 1; i < labels.size(); ++i)
+        EXPECT_NE(labels[i - 1], labels[i]) << offset << " + " << span << ", target " << target;
+    }
+  }
 }
 
 }  // namespace
