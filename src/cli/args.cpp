@@ -39,6 +39,13 @@ bool parse_options(const std::string& command, const std::string& usage,
         throw InputError(command + ": unexpected argument '" + o.original_tokens.front() + "'");
     po::store(parsed, vm);
     po::notify(vm);
+    // An empty path names no file: "--out ''" would write nowhere, "--csv ''" read nothing.
+    for (const auto& o : parsed_options.options()) {
+      const std::string& name = o->long_name();
+      if (dynamic_cast<const PathValue*>(o->semantic().get()) && vm.count(name) &&
+          vm[name].as<std::string>().empty())
+        throw InputError("--" + name + ": is empty, not a file or folder name");
+    }
   } catch (const po::error& e) {
     throw InputError(command + ": " + e.what());
   }

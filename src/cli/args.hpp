@@ -23,8 +23,18 @@ struct Command {
   std::function<int(const std::vector<std::string>& args)> run;
 };
 
+// The value of an option that names a file or folder (--csv, --out, …): parse_options refuses
+// it empty, naming the option.
+class PathValue : public po::typed_value<std::string> {
+ public:
+  PathValue() : po::typed_value<std::string>(nullptr) {}
+};
+inline po::typed_value<std::string>* path_value() {
+  return new PathValue;
+}
+
 // Parses `args` against `options`; returns false after printing --help. Unknown options,
-// stray positionals and missing values throw InputError.
+// stray positionals, missing values and empty paths (path_value) throw InputError.
 // POSITIONAL, when given, names the words that are not options; they are read as the options
 // of HIDDEN (not shown by --help).
 bool parse_options(const std::string& command, const std::string& usage,

@@ -282,9 +282,8 @@ po::options_description compare_options() {
       po::value<int>()->default_value(defaults.weld_velocity_iterations),
       ("Box2D velocity iterations while a new weld settles (2 ms)" + counts +
        std::to_string(kMaxIterations))
-          .c_str())("csv", po::value<std::string>()->value_name("FILE"), "one row per sample")(
-      "json", po::value<std::string>()->value_name("FILE"),
-      "settings and metrics (default: stdout)");
+          .c_str())("csv", path_value()->value_name("FILE"), "one row per sample")(
+      "json", path_value()->value_name("FILE"), "settings and metrics (default: stdout)");
   add_robot_option(options);
   return options;
 }

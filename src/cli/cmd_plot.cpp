@@ -48,11 +48,10 @@ std::string axis_label(const std::vector<std::string>& columns, bool name_it) {
 
 int run_plot(const std::vector<std::string>& args) {
   po::options_description options("options");
-  options.add_options()("csv", po::value<std::string>()->required()->value_name("FILE"),
-                        "input CSV")("columns",
-                                     po::value<std::string>()->required()->value_name("a,b,..."),
-                                     "columns to plot against x")(
-      "out", po::value<std::string>()->required()->value_name("FILE.png"), "output image (PNG)")(
+  options.add_options()("csv", path_value()->required()->value_name("FILE"), "input CSV")(
+      "columns", po::value<std::string>()->required()->value_name("a,b,..."),
+      "columns to plot against x")("out", path_value()->required()->value_name("FILE.png"),
+                                   "output image (PNG)")(
       "x", po::value<std::string>()->default_value("t")->value_name("COLUMN"), "x axis column")(
       "title", po::value<std::string>()->value_name("T"), "title (default: the CSV's name)")(
       "log", "logarithmic y axis");
@@ -64,8 +63,7 @@ int run_plot(const std::vector<std::string>& args) {
 
   const ImageSize size = image_size_from(vm);
   const std::string out = vm["out"].as<std::string>();
-  if (!has_extension(out, ".png"))
-    throw InputError("--out: '" + out + "' does not end in .png (it is a PNG)");
+  require_extension("out", out, ".png", "it is a PNG");
   const std::string file = vm["csv"].as<std::string>();
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());
   const std::string x_column = vm["x"].as<std::string>();

@@ -18,9 +18,9 @@ constexpr double kMaxFps = 1000;
 
 po::options_description render_options() {
   po::options_description options("options");
-  options.add_options()("csv", po::value<std::string>()->required()->value_name("FILE"),
+  options.add_options()("csv", path_value()->required()->value_name("FILE"),
                         "trajectory (the simulator's CSV)")(
-      "out", po::value<std::string>()->required()->value_name("DIR|FILE.webp"),
+      "out", path_value()->required()->value_name("DIR|FILE.webp"),
       "png: the frames' directory (created if needed); webp: the animation, a file ending in "
       ".webp")(
       "format", po::value<std::string>()->default_value("png")->value_name("png|webp"),
@@ -58,9 +58,7 @@ RenderTarget render_target(const po::variables_map& vm) {
   if (format != "png" && format != "webp")
     throw InputError("--format: '" + format + "' is neither png nor webp");
   t.out = vm["out"].as<std::string>();
-  if (format == "webp" && !has_extension(t.out, ".webp"))
-    throw InputError("--out: '" + t.out +
-                     "' does not end in .webp (--format webp writes one file)");
+  if (format == "webp") require_extension("out", t.out, ".webp", "--format webp writes one file");
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
   t.output =

@@ -67,9 +67,9 @@ po::options_description report_options(const ImageSizeLimits& limits) {
       po::value<std::vector<std::string>>()->multitoken()->composing()->value_name("NAME|FILE ..."),
       ("built-in scenarios (" + sim::builtin_names() +
        ") or scenario files; default: every built-in one")
-          .c_str())("out", po::value<std::string>()->default_value(defaults.out)->value_name("DIR"),
+          .c_str())("out", path_value()->default_value(defaults.out)->value_name("DIR"),
                     "the report's folder (replaced whole once the new report is complete)")(
-      "baseline", po::value<std::string>()->value_name("DIR"),
+      "baseline", path_value()->value_name("DIR"),
       "an earlier report to compare with: check deltas, changed frames and plots")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
       ("frames per second of simulated time, above 0, at most " + format_number(report::kMaxFps))

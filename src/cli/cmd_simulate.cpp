@@ -43,8 +43,7 @@ po::options_description simulate_options() {
       "output-dt", po::value<std::string>()->value_name("S"),
       ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
        " to 1 (default 0.001)")
-          .c_str())("csv", po::value<std::string>()->value_name("FILE"),
-                    "CSV output (default: stdout)")(
+          .c_str())("csv", path_value()->value_name("FILE"), "CSV output (default: stdout)")(
       "print-phases", po::bool_switch(),
       ("gaits (" + sim::kind_names(sim::Kinds::gaits) +
        "): print the scenario as a gait file (kind gait: its phases, settings, ground and "

@@ -99,7 +99,7 @@ std::string report_command(const sweep::VariantFiles& f) {
 int run_sweep(const std::vector<std::string>& args) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   po::options_description options("options");
-  options.add_options()("out", po::value<std::string>()->value_name("DIR"),
+  options.add_options()("out", path_value()->value_name("DIR"),
                         "the sweep's folder (replaced whole once complete); default "
                         "sweeps/NAME, a shard's sweeps/NAME.shard-K-of-N")(
       "jobs", po::value<std::string>()->value_name("N"),
@@ -141,7 +141,7 @@ int run_sweep(const std::vector<std::string>& args) {
 
 int run_merge(const std::vector<std::string>& args) {
   po::options_description options("options");
-  options.add_options()("out", po::value<std::string>()->required()->value_name("DIR"),
+  options.add_options()("out", path_value()->required()->value_name("DIR"),
                         "the merged sweep's folder (replaced whole once complete)")(
       "quiet", po::bool_switch(), "print nothing but errors");
   po::options_description hidden;

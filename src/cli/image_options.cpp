@@ -36,12 +36,20 @@ ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits) {
   return {parse_size(vm, "width", limits), parse_size(vm, "height", limits)};
 }
 
-bool has_extension(const std::string& file, const std::string& extension) {
-  const std::string ext = std::filesystem::path(file).extension().string();
-  return ext.size() == extension.size() &&
-         std::equal(ext.begin(), ext.end(), extension.begin(), [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) == b;
-         });
+void require_extension(const std::string& option, const std::string& file,
+                       const std::string& extension, const std::string& why) {
+  // The file name's tail, not path::extension(): ".png" is a name without an extension to it.
+  const std::string name = std::filesystem::path(file).filename().string();
+  const bool ends =
+      name.size() >= extension.size() &&
+      std::equal(extension.begin(), extension.end(),
+                 name.end() - static_cast<std::ptrdiff_t>(extension.size()),
+                 [](char e, char c) { return std::tolower(static_cast<unsigned char>(c)) == e; });
+  if (!ends)
+    throw InputError("--" + option + ": '" + file + "' does not end in " + extension + " (" + why +
+                     ")");
+  if (name.size() == extension.size())
+    throw InputError("--" + option + ": '" + file + "' has no name before " + extension);
 }
 
 }  // namespace biped9::cli

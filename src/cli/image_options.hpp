@@ -20,7 +20,9 @@ void add_image_size_options(po::options_description& options, ImageSize defaults
 // Whole numbers from limits.min to limits.max; throws InputError naming the option.
 ImageSize image_size_from(const po::variables_map& vm, ImageSizeLimits limits = {});
 
-// Whether `file`'s extension is `extension` (".png", lower case), in any case: "A.PNG" is a PNG.
-bool has_extension(const std::string& file, const std::string& extension);
+// Throws InputError naming `option` unless `file` ends in `extension` (".png", lower case; in any
+// case: "A.PNG" is a PNG) with a name before it; `why` closes the message ("it is a PNG").
+void require_extension(const std::string& option, const std::string& file,
+                       const std::string& extension, const std::string& why);
 
 }  // namespace biped9::cli

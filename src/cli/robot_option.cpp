@@ -5,7 +5,7 @@
 namespace biped9::cli {
 
 void add_robot_option(po::options_description& options) {
-  options.add_options()("robot", po::value<std::string>()->value_name("FILE"),
+  options.add_options()("robot", path_value()->value_name("FILE"),
                         "robot parameter file (JSON, see README); default: Table II");
 }
 

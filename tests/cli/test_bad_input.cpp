@@ -202,6 +202,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "@dir/r: cannot be written"},
         BadCall{"SimulateRobotField", "simulate --scenario flight --robot @case --csv @dir/old.csv",
                 "@case: torso.com", kBadRobot},
+        BadCall{"SimulateEmptyCsv", "simulate --scenario step --csv ''",
+                "biped9: --csv: is empty, not a file or folder name\n"},
+        BadCall{"SimulateEmptyRobot", "simulate --scenario step --robot ''",
+                "biped9: --robot: is empty, not a file or folder name\n"},
         BadCall{"SimulateUnknownOption", "simulate --scenario step --speed 2", "'--speed'"},
         // render: --csv, --out, --fps, --ghost, --ghost-suffix, --width, --height, --robot
         BadCall{"RenderFpsNaN", "render --csv @csv --out @dir/frames --fps nan",
@@ -343,6 +347,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "@nodir/x.csv: cannot be written"},
         BadCall{"CompareRobotField", "compare --scenario flight --robot @case --csv @dir/old.csv",
                 "@case: torso.com", kBadRobot},
+        BadCall{"CompareEmptyJson", "compare --scenario step --json ''",
+                "biped9: --json: is empty, not a file or folder name\n"},
+        BadCall{"CompareEmptyCsv", "compare --scenario step --csv ''",
+                "biped9: --csv: is empty, not a file or folder name\n"},
         BadCall{"CompareUnknownOption", "compare --scenario flight --engine ode", "'--engine'"},
         // report: --scenario, --robot, --out, --baseline, --width, --height, --fps (each with
         // an earlier report in r/ that must stay as it was)
@@ -363,6 +371,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"ReportScenarioTruncated", "report --scenario torso @case --out @dir/r",
                 "@case: kind: malformed JSON", R"({"kind": "wal)"},
         BadCall{"ReportScenarioWithoutValue", "report --out @dir/r --scenario", "'--scenario'"},
+        BadCall{"ReportEmptyOut", "report --scenario torso --out ''",
+                "biped9: --out: is empty, not a file or folder name\n"},
+        BadCall{"ReportEmptyBaseline", "report --scenario torso --out @dir/r --baseline ''",
+                "biped9: --baseline: is empty, not a file or folder name\n"},
         BadCall{"ReportRobotField", "report --scenario torso --robot @case --out @dir/r",
                 "@case: torso.com", kBadRobot},
         BadCall{"ReportRobotMissing", "report --scenario torso --robot @nodir/r.json --out @dir/r",
