@@ -1,11 +1,14 @@
 // biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … (--format png) or one
 // animated WebP (--format webp) at a fixed frame rate, optionally with a second trajectory (the
-// Box2D ragdoll's, say) drawn translucent over it.
+// Box2D ragdoll's, say) drawn translucent over it. Ctrl-C and SIGTERM stop it, nothing written.
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "render/animation.hpp"
@@ -15,6 +18,8 @@ namespace {
 
 // More frames than the simulator's 1 ms rows would repeat them.
 constexpr double kMaxFps = 1000;
+// Five-digit frame names (frame_99999.png) and about 2 GB of 1280×720 PNGs.
+constexpr double kMaxFrames = 100000;
 
 po::options_description render_options() {
   po::options_description options("options");
@@ -27,9 +32,10 @@ po::options_description render_options() {
       "png: one PNG per frame; webp: one animated lossless WebP, looping, each frame shown 1000/F "
       "ms (the frames' start times rounded to whole ms)")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
-      ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps)).c_str())(
-      "ghost", po::value<std::string>()->value_name("CSV"),
-      "second trajectory drawn translucent over the first")(
+      ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps) +
+       ", and at most " + format_number(kMaxFrames) + " frames in all")
+          .c_str())("ghost", path_value()->value_name("CSV"),
+                    "second trajectory drawn translucent over the first")(
       "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
       "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)")(
       "scenario", po::value<std::string>()->value_name("NAME|FILE"),
@@ -76,6 +82,20 @@ std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
   return render::Trajectory::read(file, suffix);
 }
 
+// Refuses a frame rate that gives the CSV's time span more than kMaxFrames frames, before any
+// is rendered: render::frame_count in doubles (inf for a span beyond them), shortest digits.
+void check_frame_count(const std::string& file, const render::Trajectory& main, double fps) {
+  const double span = main.t_end() - main.t_begin();
+  const double frames = std::floor(span * fps) + 1;
+  if (frames <= kMaxFrames) return;
+  char count[32];
+  const std::string digits(count, std::to_chars(count, count + sizeof count, frames).ptr);
+  throw InputError("--fps: " + format_number(fps) + " fps over the " + format_number(span) +
+                   " s of t in " + file + " (" + format_number(main.t_begin()) + " to " +
+                   format_number(main.t_end()) + " s) is " + digits + " frames, more than the " +
+                   format_number(kMaxFrames) + " render writes");
+}
+
 }  // namespace
 
 int run_render(const std::vector<std::string>& args) {
@@ -90,13 +110,19 @@ int run_render(const std::vector<std::string>& args) {
     check_scenario_option(scenario);
     target.animation.ground = sim::find_scenario(scenario).ground;
   }
-  const render::Trajectory main = render::Trajectory::read(vm["csv"].as<std::string>());
+  const std::string file = vm["csv"].as<std::string>();
+  const render::Trajectory main = render::Trajectory::read(file);
+  check_frame_count(file, main, target.animation.fps);
   const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation);
-  const std::size_t frames = render::render_animation(robot, main, ghost ? &*ghost : nullptr,
-                                                      target.animation, target.output);
-  std::cout << "wrote " << frames << " frames (" << target.animation.width << "x"
-            << target.animation.height << ") to " << target.out << "\n";
-  return 0;
+  const Interrupt interrupt;
+  target.animation.cancel = interrupt.flag();
+  return guarded("render", [&] {
+    const std::size_t frames = render::render_animation(robot, main, ghost ? &*ghost : nullptr,
+                                                        target.animation, target.output);
+    std::cout << "wrote " << frames << " frames (" << target.animation.width << "x"
+              << target.animation.height << ") to " << target.out << "\n";
+    return 0;
+  });
 }
 
 }  // namespace biped9::cli

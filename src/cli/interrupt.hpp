@@ -1,6 +1,6 @@
-// Ctrl-C and SIGTERM as a flag that a long command polls (report, sweep): while an Interrupt
-// lives, the signals set interrupted() instead of ending the process; its destructor puts the
-// previous handlers back.
+// Ctrl-C and SIGTERM as a flag that a long command polls (report, sweep, merge, render): while
+// an Interrupt lives, the signals set interrupted() instead of ending the process; its destructor
+// puts the previous handlers back.
 #pragma once
 
 #include <atomic>

@@ -22,6 +22,7 @@
 #include <thread>
 #include <utility>
 
+#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "io/part_file.hpp"
 #include "render/figure.hpp"
@@ -253,6 +254,7 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
   const std::size_t n = frame_count(main.t_end() - main.t_begin(), options.fps);
   const bool has_push = main.has_push();
   for (std::size_t k = 0; k < n; ++k) {
+    stop_if_cancelled(options.cancel);
     Image* image = writer.acquire();
     if (!image) break;
     FrameInput input{&robot,
@@ -267,6 +269,7 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
     renderer.render(kFrameBackground, *image);
     writer.submit(image);
   }
+  stop_if_cancelled(options.cancel);
   const std::size_t frames = writer.finish();
   if (times) {
     times->render_seconds += writer.times().render_seconds;

@@ -2,6 +2,7 @@
 // WebP, rendered and encoded in a pipeline.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@ struct AnimationOptions {
   double fps = 30;                 // frames per second of trajectory time
   std::string ghost_label = "ghost";
   sim::Ground ground;  // what the robot walks on (the scenario's), drawn in every frame
+  const std::atomic<bool>* cancel = nullptr;  // set (by a signal handler, say) to stop early
 };
 
 // The still frames' file format: PNG (render/png.hpp) or lossless WebP (render/webp.hpp), the
@@ -78,7 +80,8 @@ class AnimationWriter {
 
 // Renders `main` (and `ghost` over it when not null, at the same times) into `output` and
 // returns the number of frames, its times added to `times` when not null. Throws InputError when
-// an output cannot be created or written.
+// an output cannot be created or written, and Cancelled once options.cancel is set (checked
+// before each frame and before the files are renamed into place); either way no file is left.
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);

@@ -422,8 +422,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "biped9: error: BIPED9_FONT=@nodir/font.ttf: no such font file", nullptr, 3,
                 "BIPED9_FONT=@nodir/font.ttf"},
         BadCall{"RenderWithoutOpenGl4", "render --csv @csv --out @dir/frames",
-                "biped9: error: @gl: cannot create an OpenGL 4.0 core-profile context", nullptr, 3,
-                "MESA_GL_VERSION_OVERRIDE=2.1"},
+                "biped9: render: @gl: cannot create an OpenGL 4.0 core-profile context; nothing "
+                "written",
+                nullptr, 3, "MESA_GL_VERSION_OVERRIDE=2.1"},
         BadCall{"ReportWithoutOpenGl4",
                 "report --scenario torso --out @dir/r --width 64 --height 64",
                 "biped9: report: @gl: cannot create an OpenGL 4.0 core-profile context; "

@@ -1,12 +1,17 @@
 // `biped9 render` and `biped9 plot`: a good run writes the frames, the animated WebP (the same
-// pixels as the frames) or the plot, and one line; bad input exits 2 with one line on stderr,
-// nothing on stdout and no output file.
+// pixels as the frames) or the plot at any size the options accept, and one line; bad input exits
+// 2 with one line on stderr, nothing on stdout and no output file; an interrupted render exits
+// 130 and leaves nothing of its own.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 
 #include "cli_support.hpp"
+#include "support/background_command.hpp"
 #include "support/gait_csv.hpp"
 #include "support/image_files.hpp"
 #include "support/run_command.hpp"
@@ -20,14 +25,17 @@ using test::run_command;
 
 using test::kExe;
 
-// A temporary directory holding walk.csv (0.3 s of a synthetic walk) and torso.csv (columns
-// of the torso scenarios, no phase).
+// A temporary directory holding walk.csv (0.3 s of a synthetic walk), torso.csv (columns of
+// the torso scenarios, no phase) and long.csv (a standing pose held from t = 0 to 10⁶ s).
 class CmdRender : public ::testing::Test {
  protected:
   void SetUp() override {
     test::write_gait_csv(csv_, test::synthetic_walk(0.3, 0.01));
     dir_.file("torso.csv", "t,x_k,e_p\n0,1,0\n0.5,2,-1e-12\n1,3,1e-9\n");
+    dir_.file("long.csv", std::string(kPose) + "0" + kStanding + "1e6" + kStanding);
   }
+  static constexpr const char* kPose = "t,x,y,psi,q1,q2,q3,q4,q5,q6\n";
+  static constexpr const char* kStanding = ",0,1.1,0,0,0,0,0,0,0\n";
   std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
   std::vector<std::string> listing() const {
     std::vector<std::string> out;
@@ -77,7 +85,8 @@ TEST_F(CmdRender, WritesOneAnimatedWebpOfThePngFrames) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, "wrote 10 frames (160x90) to " + path("walk.webp") + "\n");
-  EXPECT_EQ(listing(), (std::vector<std::string>{"frames", "torso.csv", "walk.csv", "walk.webp"}));
+  EXPECT_EQ(listing(),
+            (std::vector<std::string>{"frames", "long.csv", "torso.csv", "walk.csv", "walk.webp"}));
 
   const test::WebpAnimation webp = test::read_webp(test::slurp(path("walk.webp")));
   ASSERT_TRUE(webp.ok);
@@ -149,6 +158,69 @@ TEST_F(CmdRender, ReadsAGzippedCsvAsThePlainOne) {
   EXPECT_FALSE(fs::exists(path("frames")));
 }
 
+// The sizes whose margins leave the data area no room (the y label, the tick labels and the
+// title are wider or taller than the image) draw as well as the larger ones.
+TEST_F(CmdRender, PlotDrawsAtEverySizeItAccepts) {
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+           {1, 1}, {64, 36}, {100, 50}, {250, 50}, {120, 720}, {1280, 60}, {100, 100}}) {
+    const std::string out = path("p" + std::to_string(w) + "x" + std::to_string(h) + ".png");
+    const auto r = run_command(kExe + " plot --csv " + csv_ + " --columns q1,fy1 --out " + out +
+                               " --width " + std::to_string(w) + " --height " + std::to_string(h));
+    ASSERT_EQ(r.status, 0) << w << "x" << h << ": " << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, "wrote " + out + "\n");
+    const render::Image image = test::read_png(out);
+    EXPECT_EQ(image.width, w);
+    EXPECT_EQ(image.height, h);
+  }
+}
+
+// SIGTERM (or SIGINT) once the third frame is being written under its temporary name: render
+// removes every file it wrote and the folder it made, says so on one line and exits 130. At
+// 1000 fps the 99.9 s of hundred.csv are 99 901 frames, far more than the wait takes.
+class CmdRenderInterrupted : public CmdRender {
+ protected:
+  void SetUp() override {
+    CmdRender::SetUp();
+    dir_.file("hundred.csv", std::string(kPose) + "0" + kStanding + "99.9" + kStanding);
+  }
+  // Starts render with ARGS, signals it once FILE appears, and checks what it says.
+  void interrupt(const std::string& args, const fs::path& file, int signal) {
+    const fs::path err = dir_.path().parent_path() / (dir_.path().filename().string() + ".err");
+    const pid_t pid = test::start_command(kExe + " render --csv " + path("hundred.csv") +
+                                              " --fps 1000 --width 32 --height 18 " + args,
+                                          err);
+    ASSERT_TRUE(test::appears(file));
+    ::kill(pid, signal);
+    EXPECT_EQ(test::exit_status(pid), 130);
+    EXPECT_EQ(test::slurp(err), "biped9: render: interrupted; nothing written\n");
+    fs::remove(err);
+  }
+};
+
+TEST_F(CmdRenderInterrupted, TerminatedMidwayLeavesNoFrameNorItsFolder) {
+  const auto before = listing();
+  interrupt("--out " + path("frames"), path("frames") + "/frame_00002.png.part", SIGTERM);
+  EXPECT_EQ(listing(), before);
+}
+
+TEST_F(CmdRenderInterrupted, TerminatedMidwayLeavesAnEarlierFolderAsItWas) {
+  fs::create_directory(path("frames"));
+  std::ofstream(path("frames") + "/marker") << "earlier";
+  interrupt("--out " + path("frames"), path("frames") + "/frame_00002.png.part", SIGTERM);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(path("frames")))
+    names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"marker"});
+  EXPECT_EQ(test::slurp(path("frames") + "/marker"), "earlier");
+}
+
+TEST_F(CmdRenderInterrupted, InterruptedWebpLeavesNoFile) {
+  const auto before = listing();
+  interrupt("--format webp --out " + path("walk.webp"), path("walk.webp.part"), SIGINT);
+  EXPECT_EQ(listing(), before);
+}
+
 TEST_F(CmdRender, PlotAcceptsAnUpperCasePngExtension) {
   const auto r = run_command(kExe + " plot --csv " + csv_ + " --columns q1 --out " +
                              path("PLOT.PNG") + " --width 200 --height 100");
@@ -164,6 +236,7 @@ class CmdRenderBadInput : public CmdRender, public ::testing::WithParamInterface
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"CSV", csv_},
                                      {"OUT", path("out")},
                                      {"BLOCKED", path("walk.csv") + "/sub"},
+                                     {"LONG", path("long.csv")},
                                      {"TORSO", path("torso.csv")}})
       for (std::size_t at; (at = s.find(key)) != std::string::npos;)
         s.replace(at, key.size(), value);
@@ -223,6 +296,23 @@ INSTANTIATE_TEST_SUITE_P(
                 "BLOCKED.webp: cannot be written (Not a directory)"},
         BadArgs{"RenderWebpNoFolder", "render --csv CSV --out /nonexistent/a.webp --format webp",
                 "/nonexistent/a.webp: cannot be written (No such file or directory)"},
+        BadArgs{"RenderTooManyFrames", "render --csv LONG --out OUT --fps 10",
+                "biped9: --fps: 10 fps over the 1e+06 s of t in LONG (0 to 1e+06 s) is 10000001 "
+                "frames, more than the 100000 render writes\n"},
+        BadArgs{"RenderWebpTooManyFrames",
+                "render --csv LONG --out OUT.webp --format webp --fps 0.1 --width 64 --height 36",
+                "biped9: --fps: 0.1 fps over the 1e+06 s of t in LONG (0 to 1e+06 s) is 100001 "
+                "frames, more than the 100000 render writes\n"},
+        BadArgs{"RenderEmptyOut", "render --csv CSV --out ''",
+                "biped9: --out: is empty, not a file or folder name\n"},
+        BadArgs{"RenderEmptyCsv", "render --csv '' --out OUT",
+                "biped9: --csv: is empty, not a file or folder name\n"},
+        BadArgs{"RenderEmptyGhost", "render --csv CSV --out OUT --ghost ''",
+                "biped9: --ghost: is empty, not a file or folder name\n"},
+        BadArgs{"RenderEmptyWebpOut", "render --csv CSV --out '' --format webp",
+                "biped9: --out: is empty, not a file or folder name\n"},
+        BadArgs{"RenderWebpOutOnlyAnExtension", "render --csv CSV --out OUT/.webp --format webp",
+                "biped9: --out: 'OUT/.webp' has no name before .webp\n"},
         BadArgs{"RenderWebpBadFps", "render --csv CSV --out OUT.webp --format webp --fps 1001",
                 "--fps: must be above 0 and at most 1000"},
         BadArgs{"PlotUnknownColumn", "plot --csv CSV --columns q1,nope --out OUT.png",
@@ -237,6 +327,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "/nonexistent.csv: cannot be read"},
         BadArgs{"PlotZeroHeight", "plot --csv CSV --columns q1 --out OUT.png --height 0",
                 "--height: '0' is not a whole number"},
+        BadArgs{"PlotEmptyOut", "plot --csv CSV --columns q1 --out ''",
+                "biped9: --out: is empty, not a file or folder name\n"},
+        BadArgs{"PlotEmptyCsv", "plot --csv '' --columns q1 --out OUT.png",
+                "biped9: --csv: is empty, not a file or folder name\n"},
+        BadArgs{"PlotOutOnlyAnExtension", "plot --csv CSV --columns q1 --out .png",
+                "biped9: --out: '.png' has no name before .png\n"},
+        BadArgs{"PlotOutOnlyAnUpperCaseExtension", "plot --csv CSV --columns q1 --out OUT/.PNG",
+                "biped9: --out: 'OUT/.PNG' has no name before .png\n"},
         BadArgs{"PlotUnwritableOut", "plot --csv CSV --columns q1 --out BLOCKED.png",
                 "BLOCKED.png: cannot be written (Not a directory)"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/background_command.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -25,8 +25,11 @@ namespace biped9 {
 namespace {
 
 namespace fs = std::filesystem;
+using test::appears;
+using test::exit_status;
 using test::run_command;
 using test::slurp;
+using test::start_command;
 
 const std::string kExe = BIPED9_EXE;
 const std::string kEpoch = "SOURCE_DATE_EPOCH=1700000000 ";
@@ -263,33 +266,6 @@ TEST(Sweep, InterruptedLeavesNoFolder) {
   EXPECT_EQ(r.status, 130) << r.err;
   EXPECT_EQ(r.err, "biped9: sweep: interrupted; nothing written\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
-}
-
-// A command started in the background (sh -c 'exec COMMAND'; its pid is the command's), its
-// standard error in ERR.
-pid_t start_command(const std::string& command, const fs::path& err) {
-  const std::string line = "exec " + command + " >/dev/null 2>" + err.string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int exit_status(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-// Waits up to 60 s for FILE to exist.
-bool appears(const fs::path& file) {
-  for (int k = 0; k < 6000; ++k) {
-    if (fs::exists(file)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
 }
 
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's

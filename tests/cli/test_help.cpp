@@ -60,7 +60,8 @@ INSTANTIATE_TEST_SUITE_P(
         HelpCase{"Render",
                  "render",
                  {"image width, pixels, 1 to 8192", "image height, pixels, 1 to 8192",
-                  "frames per second of trajectory time, above 0, at most 1000"},
+                  "frames per second of trajectory time, above 0, at most 1000, and at most "
+                  "100000 frames in all"},
                  "--csv x.csv --out d --width 8193",
                  "--width: '8193' is not a whole number from 1 to 8192"},
         HelpCase{
