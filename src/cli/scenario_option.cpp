@@ -24,8 +24,9 @@ void check_plan_duration(const sim::Scenario& s, const model::Robot& robot, doub
   const double length = sim::plan_length(s, robot);
   if (!sim::longer_than_plan(duration, length)) return;
   char text[96];
-  std::snprintf(text, sizeof text, "--duration: %g s is longer than the plan (%g s)", duration,
-                length);
+  // 12 digits: the plan's length as printed is a duration that covers it (within 1e-9 s).
+  std::snprintf(text, sizeof text, "--duration: %.12g s is longer than the plan (%.12g s)",
+                duration, length);
   throw InputError(text);
 }
 

@@ -288,8 +288,8 @@ GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
     throw InputError(where + text);
   }
   if (longer_than_plan(s.duration, length)) {
-    std::snprintf(text, sizeof text, ": duration: %g s is longer than the plan (%g s)", s.duration,
-                  length);
+    std::snprintf(text, sizeof text, ": duration: %.12g s is longer than the plan (%.12g s)",
+                  s.duration, length);
     throw InputError(where + text);
   }
   return plan;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
 #include <utility>
 #include <vector>
@@ -200,12 +202,15 @@ TEST(Checks, AllPassOnTheBuiltInScenarios) {
 }
 
 // A duration that reaches the plan's end, to within the rounding of its phases' sum, is the
-// whole run: the same samples and every check passing (it had cut the last phase's end).
+// whole run: the same samples and every check passing (it had cut the last phase's end). So is
+// the length as the refusal of a longer duration prints it (12 digits; %g's 6 had cut the jump).
 TEST(Checks, ADurationOfThePlansLengthIsTheWholeRun) {
   for (const char* name : {"walk", "stairs", "jump", "run"}) {
     Scenario s = find_scenario(name);
     const double length = plan_length(s, table2());
-    for (const double duration : {length, length - 5e-10, length + 5e-10}) {
+    char printed[32];
+    std::snprintf(printed, sizeof printed, "%.12g", length);
+    for (const double duration : {length, length - 5e-10, length + 5e-10, std::stod(printed)}) {
       s.duration = duration;
       const ScenarioRun run = run_scenario(s, table2());
       EXPECT_EQ(csv_text(run), csv_text(scenario_run(name))) << name << " " << duration;
