@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -31,8 +32,8 @@ struct IntegratorSettings {
 };
 
 // Why a run's integrator gives up after its step number STEPS, from t0 to t1 short of t_max
-// (or "" when it goes on): more steps than max_steps, or a step below 1e-12 s (relative to t
-// beyond 1 s) that does not reach t_max, on its way to stalling at t + h = t.
+// (or "" when it goes on): more steps than max_steps, or a step of a few units in the last place
+// of t, which no longer advances it (t + h = t).
 inline std::string integrator_gave_up(long steps, long max_steps, double t0, double t1,
                                       double t_max) {
   const double h = t1 - t0;
@@ -42,7 +43,8 @@ inline std::string integrator_gave_up(long steps, long max_steps, double t0, dou
                   "the integrator took more than %ld steps (integrator.max_steps), the last %.3g "
                   "s: the state is too stiff or too fast to follow",
                   max_steps, h);
-  else if (t1 < t_max && h < 1e-12 * std::max(1.0, std::abs(t0)))
+  else if (t1 < t_max &&
+           h <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t0)))
     std::snprintf(text, sizeof text,
                   "the integrator's step fell to %.3g s: the state is too stiff or too fast to "
                   "follow",

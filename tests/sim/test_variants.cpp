@@ -131,6 +131,40 @@ TEST_P(Variants, NearTheDefaultsEndRightFailedOrRefusedByName) {
   EXPECT_EQ(t.total(), expected_total(100));
 }
 
+// Beyond any range a gait is drawn in: walks with a push of 1 N to 1e12 N on the torso (flights
+// take none), walks and flights with one link's mass times 1e-3 to 1e8, both log-uniform. A run the
+// integrator cannot follow gives up by name (a budget of 1e5 steps here, to keep the test short);
+// none may hang.
+TEST(ExtremeVariants, PushesAndMassesEndRightFailedOrRefusedByName) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Tally tally;
+  for (int i = 0; i < 24; ++i) {
+    test::Variant v{find_scenario(i % 2 ? "flight" : "walk"), test::table2(), "", ""};
+    v.label = std::string(i % 2 ? "flight" : "walk") + " extreme variant " + std::to_string(i);
+    v.scenario.settings.integrator.max_steps = 100000;
+    const double push = std::pow(10.0, 12.0 * unit(rng)),
+                 mass = std::pow(10.0, 11.0 * unit(rng) - 3.0);
+    const Push p{0.2 * unit(rng), 0.1, model::Vector2(push, -push * unit(rng))};
+    if (i % 2 == 0) v.scenario.settings.pushes = {p};
+    const int link = int(6 * unit(rng));
+    v.robot.legs[link / 3][link % 3].mass *= mass;
+    const Verdict r = classify(v);
+    tally.right += r.outcome == Outcome::right;
+    tally.failed += r.outcome == Outcome::failed;
+    tally.refused += r.outcome == Outcome::refused;
+    if (r.outcome != Outcome::right) {
+      EXPECT_FALSE(r.why.empty()) << v.label;
+    }
+    if (std::getenv("BIPED9_VARIANTS_VERBOSE"))
+      std::printf("%s (push %.3g N, mass x %.3g): %s\n", v.label.c_str(), push, mass,
+                  r.why.c_str());
+  }
+  std::printf("variants extreme: %d: %d right, %d failed by name, %d refused by name\n",
+              tally.total(), tally.right, tally.failed, tally.refused);
+  EXPECT_EQ(tally.total(), 24);
+}
+
 // gait-walk, gait-jump: the walk's and the jump's gait files (their phases varied).
 INSTANTIATE_TEST_SUITE_P(Gaits, Variants,
                          ::testing::Values("step", "walk", "jump", "gait-walk", "gait-jump"),
