@@ -64,20 +64,27 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
   return s;
 }
 
+// A varied field's base value.
+struct BaseValue {
+  double value;
+  bool whole;  // a whole number of the scenario (CountField)
+};
+
 // The base value of a varied field; fails naming it when it is neither a scenario field of the
 // base's kind nor a robot field.
-double base_value(const JsonFields& vary, const std::string& path, const nlohmann::json& scenario,
-                  const model::Robot& robot, const std::string& where) {
+BaseValue base_value(const JsonFields& vary, const std::string& path,
+                     const nlohmann::json& scenario, const model::Robot& robot,
+                     const std::string& where) {
   if (path.starts_with("scenario.")) {
     const std::string key = path.substr(9);
     sim::Scenario s = sim::load_scenario_text(scenario.dump(), where);
     std::string keys;
     for (const sim::CountField& c : sim::kind_info(s.kind).counts(s)) {
-      if (key == c.key) return *c.value;
+      if (key == c.key) return {double(*c.value), true};
       keys += (keys.empty() ? "" : ", ") + std::string(c.key);
     }
     for (const sim::GaitField& g : sim::gait_fields(s)) {
-      if (key == g.key) return *g.value;
+      if (key == g.key) return {*g.value, false};
       keys += (keys.empty() ? "" : ", ") + std::string(g.key);
     }
     vary.fail(path, "not a field that a sweep varies in this scenario (" +
@@ -86,7 +93,7 @@ double base_value(const JsonFields& vary, const std::string& path, const nlohman
   if (path.starts_with("robot.")) {
     model::Robot r = robot;
     for (const auto& [name, value] : sim::robot_fields(r))
-      if (path.substr(6) == name) return *value;
+      if (path.substr(6) == name) return {*value, false};
     vary.fail(path,
               "not a robot field (gravity, torso.mass, torso.com[1], leg1.shank.mass, … as "
               "in a robot file)");
@@ -142,13 +149,14 @@ void read_draw(const JsonFields& spec, const std::string& kind, VariedField& v) 
 }
 
 VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json,
-                         const std::string& path, double base) {
+                         const std::string& path, const BaseValue& base) {
   const JsonFields spec = vary.child(path);
   if (spec_json.size() != 1)
     vary.fail(path, "must hold exactly one of values, linspace, uniform, normal, scale");
   VariedField v;
   v.path = path;
-  v.base = base;
+  v.base = base.value;
+  v.whole = base.whole;
   const std::string kind = spec_json.begin().key();
   if (kind == "values")
     read_values(spec, spec_json.at("values"), v);
@@ -158,6 +166,10 @@ VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json
     read_draw(spec, kind, v);
   else
     spec.fail(kind, "unknown key (give one of values, linspace, uniform, normal, scale)");
+  // A whole number takes its values from a grid; a draw would be a fraction.
+  if (v.whole && !v.on_grid())
+    spec.fail(kind, "'" + path.substr(9) +
+                        "' is a whole number: vary it by values or linspace, not a random draw");
   return v;
 }
 
@@ -185,7 +197,7 @@ Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::stri
     f.fail("vary", "must name 1 to " + std::to_string(kMaxFields) + " fields");
   bool random = false;
   for (auto it = vary_json.begin(); it != vary_json.end(); ++it) {
-    const double base = base_value(vary, it.key(), s.scenario, s.robot, file + ": scenario");
+    const BaseValue base = base_value(vary, it.key(), s.scenario, s.robot, file + ": scenario");
     s.fields.push_back(varied_field(vary, it.value(), it.key(), base));
     random = random || !s.fields.back().on_grid();
   }
@@ -228,8 +240,11 @@ double draw(const VariedField& v, std::mt19937_64& e) {
   }
 }
 
-void set_scenario_field(nlohmann::json& scenario, const std::string& key, double value) {
-  if (key == "steps" && value == std::floor(value) && std::abs(value) < 1e15)
+// A whole number's whole value is written as an integer; a fraction stays one, for the scenario
+// loader to refuse by name.
+void set_scenario_field(nlohmann::json& scenario, const VariedField& f, double value) {
+  const std::string key = f.path.substr(9);
+  if (f.whole && value == std::floor(value) && std::abs(value) < 0x1p53)
     scenario[key] = static_cast<long long>(value);
   else
     scenario[key] = value;
@@ -274,7 +289,7 @@ Variant make_variant(const Sweep& sweep, std::size_t id) {
     const VariedField& f = sweep.fields[i];
     const double x = f.on_grid() ? grid_values[i] : draw(f, engine);
     v.values.push_back(x);
-    if (f.path.starts_with("scenario.")) set_scenario_field(v.scenario, f.path.substr(9), x);
+    if (f.path.starts_with("scenario.")) set_scenario_field(v.scenario, f, x);
     for (const auto& [name, value] : robot_fields)
       if (f.path == "robot." + name) *value = x;
   }

@@ -32,6 +32,7 @@ struct VariedField {
   std::vector<double> grid;  // values, linspace: the values in order
   double a = 0, b = 0;       // uniform [a, b], normal (mean a, sd b), scale [a, b]
   double base = 0;           // the base scenario's or robot's value (scale)
+  bool whole = false;        // a whole number of the scenario (steps, strides): written as one
   bool on_grid() const { return draw == Draw::values || draw == Draw::linspace; }
 };
 

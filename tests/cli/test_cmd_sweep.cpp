@@ -233,6 +233,59 @@ TEST(Sweep, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 2);
 }
 
+// One line on stderr, exit 2, nothing written: the sweep file's message for the sweep ARGS.
+void expect_refused(const test::TempDir& d, const std::string& args, const std::string& message) {
+  const auto r = run_command(kExe + " sweep " + args + " --quiet");
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.err, "biped9: " + message + "\n") << args;
+  EXPECT_FALSE(fs::exists(d.path() / "o")) << args;
+}
+
+// The run's strides and stop_strides and the walk's steps are written as integers, at any value
+// of a grid; a fraction is refused by the scenario loader, a random draw up front.
+TEST(Sweep, WholeNumbersStayWholeInTheVariantsFiles) {
+  test::TempDir d;
+  d.file("s.json", R"({"name": "r", "scenario": "run", "vary": {
+    "scenario.strides": {"values": [8, 8.5]}, "scenario.stop_strides": {"linspace": [2, 4, 2]}}})");
+  const auto r = run_command(sweep_in(d, "--out " + (d.path() / "r").string()));
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::string csv = slurp(d.path() / "r" / "runs.csv");
+  for (const char* row : {"\n0,2,8,", "\n2,4,8,pass,",
+                          "\n1,2,8.5,refused,\"variants/1/scenario.json: strides: must be an "
+                          "integer\""})
+    EXPECT_NE(csv.find(row), std::string::npos) << row << "\n" << csv;
+  const auto run =
+      nlohmann::json::parse(slurp(d.path() / "r" / "variants" / "2" / "scenario.json"));
+  EXPECT_TRUE(run.at("strides").is_number_integer());
+  EXPECT_TRUE(run.at("stop_strides").is_number_integer());
+
+  d.file("w.json",
+         R"({"name": "w", "scenario": "walk", "vary": {"scenario.steps": {"values": [2]}}})");
+  const auto w = run_command(kExe + " sweep " + (d.path() / "w.json").string() + " --quiet --out " +
+                             (d.path() / "w").string());
+  EXPECT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d.path() / "w" / "variants" / "0" / "scenario.json"))
+                .at("steps")
+                .dump(),
+            "2");
+
+  const std::pair<const char*, const char*> draws[] = {
+      {R"("scenario": "run", "vary": {"scenario.strides": {"uniform": [1, 3]}})",
+       "vary.scenario.strides.uniform: 'strides' is a whole number: vary it by values or "
+       "linspace, not a random draw"},
+      {R"("scenario": "run", "vary": {"scenario.stop_strides": {"normal": [2, 1]}})",
+       "vary.scenario.stop_strides.normal: 'stop_strides' is a whole number: vary it by values "
+       "or linspace, not a random draw"},
+      {R"("scenario": "walk", "vary": {"scenario.steps": {"scale": [1, 2]}})",
+       "vary.scenario.steps.scale: 'steps' is a whole number: vary it by values or linspace, not "
+       "a random draw"}};
+  for (const auto& [fields, message] : draws) {
+    d.file("x.json", std::string(R"({"name": "x", )") + fields + "}");
+    expect_refused(d, (d.path() / "x.json").string() + " --out " + (d.path() / "o").string(),
+                   (d.path() / "x.json").string() + ": " + message);
+  }
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
