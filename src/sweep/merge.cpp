@@ -109,7 +109,7 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
   copy_variants(shards, dir.temp(), cancel);
-  const Verdicts verdicts = write_outputs(dir.temp(), info, reproduce);
+  const Verdicts verdicts = write_outputs(dir.temp(), out, info, reproduce);
   stop_if_cancelled(cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};

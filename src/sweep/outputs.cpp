@@ -79,8 +79,8 @@ std::vector<std::string> header_cells(const std::string& header) {
   return out;
 }
 
-Stats first_pass(const fs::path& runs) {
-  RowReader reader(runs.string());
+Stats first_pass(const fs::path& runs, const std::string& shown) {
+  RowReader reader(runs.string(), shown);
   Stats s;
   const std::vector<std::string> cells = header_cells(reader.header());
   s.paths.assign(cells.begin() + 1, cells.begin() + 1 + std::ptrdiff_t(reader.fields()));
@@ -336,10 +336,12 @@ std::string index_html(const SweepInfo& info, const Stats& s, const std::vector<
   return out + "</body></html>\n";
 }
 
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
+// DIR/NAME, named SHOWN/NAME in messages.
+void write_text(const fs::path& dir, const std::string& shown, const char* name,
+                const std::string& text) {
+  std::ofstream out(dir / name, std::ios::binary);
   out << text;
-  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
+  if (!out.flush()) throw std::runtime_error(shown + "/" + name + ": cannot be written");
 }
 
 }  // namespace
@@ -354,11 +356,12 @@ VariantFiles variant_files(const std::string& sweep_name, std::size_t id) {
           "reports/" + sweep_name + "-" + std::to_string(id)};
 }
 
-Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
-                       const ReproduceCommand& reproduce) {
+Verdicts write_outputs(const fs::path& dir, const std::string& shown, const SweepInfo& info,
+                       const ReproduceCommand& reproduce) try {
   const fs::path runs = dir / "runs.csv";
-  const Stats s = first_pass(runs);
-  write_text(dir / "summary.json", summary_json(info, s).dump(2) + "\n");
+  const std::string shown_runs = shown + "/runs.csv";
+  const Stats s = first_pass(runs, shown_runs);
+  write_text(dir, shown, "summary.json", summary_json(info, s).dump(2) + "\n");
   std::vector<Grid> grids = pair_grids(s);
   std::vector<Histogram> hist(s.metric_names.size());
   std::string failed_rows;
@@ -370,7 +373,7 @@ Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
   xml_attribute(head, "name", info.name);
   report::junit_counts(head, s.verdicts.rows(), s.verdicts.fail, s.verdicts.refused);
   junit << head;
-  RowReader reader(runs.string());
+  RowReader reader(runs.string(), shown_runs);
   Row row;
   std::size_t listed = 0;
   std::string text;
@@ -385,10 +388,11 @@ Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
       failed_rows += failed_row_html(s, row, command);
   }
   junit << "  </testsuite>\n</testsuites>\n";
-  if (!junit.flush())
-    throw std::runtime_error((dir / "junit.xml").string() + ": cannot be written");
-  write_text(dir / "index.html", index_html(info, s, grids, hist, failed_rows));
+  if (!junit.flush()) throw std::runtime_error(shown + "/junit.xml: cannot be written");
+  write_text(dir, shown, "index.html", index_html(info, s, grids, hist, failed_rows));
   return s.verdicts;
+} catch (const InputError& e) {
+  throw std::runtime_error(e.what());  // rows the sweep or merge wrote itself
 }
 
 SweepInfo read_info(const fs::path& dir) {

@@ -56,9 +56,11 @@ VariantFiles variant_files(const std::string& sweep_name, std::size_t id);
 // it; the caller formats it (only the CLI knows option names).
 using ReproduceCommand = std::function<std::string(const VariantFiles&)>;
 
-// Writes summary.json, junit.xml and index.html into DIR from DIR/runs.csv.
-Verdicts write_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                       const ReproduceCommand& reproduce);
+// Writes summary.json, junit.xml and index.html into DIR (a temporary folder, SHOWN in
+// messages) from DIR/runs.csv; a row that cannot be read back is an internal failure
+// (std::runtime_error naming SHOWN/runs.csv).
+Verdicts write_outputs(const std::filesystem::path& dir, const std::string& shown,
+                       const SweepInfo& info, const ReproduceCommand& reproduce);
 
 // A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
 SweepInfo read_info(const std::filesystem::path& dir);

@@ -72,14 +72,15 @@ std::string row_line(const Variant& v, const Outcome& o, bool with_box2d) {
   return line;
 }
 
-RowReader::RowReader(const std::string& file) : file_(file), in_(file, std::ios::binary) {
-  if (!in_ || !std::getline(in_, header_)) throw InputError(file + ": cannot be read");
+RowReader::RowReader(const std::string& file, const std::string& shown)
+    : file_(shown.empty() ? file : shown), in_(file, std::ios::binary) {
+  if (!in_ || !std::getline(in_, header_)) throw InputError(file_ + ": cannot be read");
   const std::vector<std::string> cells = cells_of(header_);
   std::size_t verdict = 0;
   while (verdict < cells.size() && cells[verdict] != "verdict") ++verdict;
   if (cells.empty() || cells[0] != "id" || verdict + 1 >= cells.size() ||
       cells[verdict + 1] != "cause")
-    throw InputError(file + ": line 1: not the header of a sweep's runs.csv");
+    throw InputError(file_ + ": line 1: not the header of a sweep's runs.csv");
   fields_ = verdict - 1;
   metrics_ = cells.size() - verdict - 2;
 }

@@ -28,10 +28,10 @@ struct Row {
 };
 
 // Reads FILE's rows one at a time; throws InputError("FILE: line N: reason") for a line that
-// is not a row of the header's sweep.
+// is not a row of the header's sweep, naming it SHOWN when given (a temporary folder's file).
 class RowReader {
  public:
-  explicit RowReader(const std::string& file);
+  explicit RowReader(const std::string& file, const std::string& shown = "");
   const std::string& header() const { return header_; }
   std::size_t fields() const { return fields_; }
   std::size_t metrics() const { return metrics_; }

@@ -128,23 +128,49 @@ void read_linspace(const JsonFields& spec, VariedField& v) {
     v.grid.push_back(n == 1       ? x(0)
                      : k + 1 == n ? x(1)
                                   : x(0) + (x(1) - x(0)) * double(k) / double(n - 1));
+  if (!std::ranges::all_of(v.grid, [](double p) { return std::isfinite(p); }))
+    spec.fail("linspace",
+              "the points a + (b - a) k / (n - 1) are not all finite numbers (a and "
+              "b too far apart)");
   v.draw = Draw::linspace;
 }
 
-// {"uniform" | "normal" | "scale": [a, b]}: a random draw's two parameters, checked.
+// A uniform or scale draw at U in [0, 1): monotonic in U, so that its extremes are at U = 0 and
+// U = 1 - 2^-53.
+double spread(const VariedField& v, double u) {
+  const double x = v.a + (v.b - v.a) * u;
+  return v.draw == Draw::scale ? v.base * x : x;
+}
+
+// {"uniform" | "normal" | "scale": [a, b]}: a random draw's two parameters, checked, and every
+// draw a finite number (Box–Muller's radius is at most 8.6 standard deviations).
 void read_draw(const JsonFields& spec, const std::string& kind, VariedField& v) {
   const Eigen::VectorXd x = spec.vector(kind, 2);
   v.a = x(0);
   v.b = x(1);
+  const auto finite_spread = [&] {
+    return std::isfinite(spread(v, 0.0)) && std::isfinite(spread(v, 1.0 - 0x1p-53));
+  };
   if (kind == "uniform") {
     if (v.a > v.b) spec.fail("uniform", "the lower bound must not exceed the upper one");
     v.draw = Draw::uniform;
+    if (!finite_spread())
+      spec.fail("uniform",
+                "the draws a + (b - a) u are not all finite numbers (a and b too far "
+                "apart)");
   } else if (kind == "normal") {
     if (v.b < 0) spec.fail("normal", "the standard deviation must not be negative");
     v.draw = Draw::normal;
+    if (!std::isfinite(std::abs(v.a) + 9.0 * v.b))
+      spec.fail("normal",
+                "the draws are not all finite numbers (mean or standard deviation too "
+                "large)");
   } else {
     if (v.a > v.b) spec.fail("scale", "the lower factor must not exceed the upper one");
     v.draw = Draw::scale;
+    if (!finite_spread())
+      spec.fail("scale", "the draws base (lo + (hi - lo) u) are not all finite numbers (base " +
+                             number_text(v.base) + ")");
   }
 }
 
@@ -227,9 +253,8 @@ double unit(std::mt19937_64& e) {
 double draw(const VariedField& v, std::mt19937_64& e) {
   switch (v.draw) {
     case Draw::uniform:
-      return v.a + (v.b - v.a) * unit(e);
     case Draw::scale:
-      return v.base * (v.a + (v.b - v.a) * unit(e));
+      return spread(v, unit(e));
     case Draw::normal: {
       const double u1 = unit(e), u2 = unit(e);
       return v.a +

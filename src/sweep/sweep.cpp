@@ -21,10 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write_json(const fs::path& file, const nlohmann::json& j) {
-  std::ofstream out(file, std::ios::binary);
+// TEMP/FILE, named SHOWN/FILE in messages.
+void write_json(const fs::path& temp, const std::string& shown, const std::string& file,
+                const nlohmann::json& j) {
+  std::ofstream out(temp / file, std::ios::binary);
   out << j.dump(2) << "\n";
-  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
+  if (!out.flush()) throw std::runtime_error(shown + "/" + file + ": cannot be written");
 }
 
 // Variants taken by worker threads in id order, their rows handed back to the writer.
@@ -88,24 +90,33 @@ class RowQueue {
   std::exception_ptr error_;
 };
 
+// The temporary folder being written and the folder it becomes, as messages name it.
+struct Folder {
+  fs::path temp;
+  std::string shown;
+};
+
 // Variant ID run: its files in variants/ID/, its row.
 std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, bool box2d,
-                                     const fs::path& temp) {
+                                     const Folder& folder) {
   const Variant v = make_variant(sweep, id);
   const VariantFiles files = variant_files(sweep.name, id);
-  fs::create_directory(temp / files.dir);
-  write_json(temp / files.scenario, v.scenario);
-  write_json(temp / files.robot, v.robot);
+  std::error_code ec;
+  fs::create_directory(folder.temp / files.dir, ec);
+  if (ec)
+    throw std::runtime_error(folder.shown + "/" + files.dir + ": cannot be made: " + ec.message());
+  write_json(folder.temp, folder.shown, files.scenario, v.scenario);
+  write_json(folder.temp, folder.shown, files.robot, v.robot);
   const Outcome o = run_variant(v, box2d, files);
   return {row_line(v, o, box2d), o.verdict != Verdict::pass};
 }
 
 // A worker thread: takes the next variant, runs it, hands its row back, until none is left;
 // an exception stops the sweep.
-void work(const Sweep& sweep, bool box2d, const fs::path& temp, RowQueue& queue) {
+void work(const Sweep& sweep, bool box2d, const Folder& folder, RowQueue& queue) {
   try {
     for (std::size_t id; queue.take(id);) {
-      auto [line, failed] = run_one(sweep, id, box2d, temp);
+      auto [line, failed] = run_one(sweep, id, box2d, folder);
       queue.put(id, std::move(line), failed);
     }
   } catch (...) {
@@ -125,14 +136,14 @@ bool write_in_order(const Shard& shard, const SweepOptions& o, RowQueue& queue,
   return true;
 }
 
-// The shard's rows into RUNS, its variants' files into TEMP, on o.jobs threads.
-void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, const fs::path& temp,
+// The shard's rows into RUNS, its variants' files into the folder, on o.jobs threads.
+void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, const Folder& folder,
               std::ostream& runs) {
   const unsigned jobs = std::max(1u, o.jobs);
   RowQueue queue(shard.first, shard.end, 4 * std::size_t(jobs));
   std::vector<std::thread> workers;
   for (unsigned k = 0; k < jobs; ++k)
-    workers.emplace_back(work, std::cref(sweep), o.box2d, std::cref(temp), std::ref(queue));
+    workers.emplace_back(work, std::cref(sweep), o.box2d, std::cref(folder), std::ref(queue));
   const bool complete = write_in_order(shard, o, queue, runs);
   queue.stop();
   for (std::thread& w : workers) w.join();
@@ -166,10 +177,10 @@ SweepOutcome run_sweep(const SweepOptions& o) {
     std::vector<std::string> paths;
     for (const VariedField& f : sweep.fields) paths.push_back(f.path);
     runs << header_line(paths, o.box2d) << '\n';
-    run_rows(sweep, shard, o, dir.temp(), runs);
+    run_rows(sweep, shard, o, Folder{dir.temp(), out}, runs);
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
-  const Verdicts verdicts = write_outputs(dir.temp(), info, o.reproduce);
+  const Verdicts verdicts = write_outputs(dir.temp(), out, info, o.reproduce);
   stop_if_cancelled(o.cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};

@@ -286,6 +286,33 @@ TEST(Sweep, WholeNumbersStayWholeInTheVariantsFiles) {
   }
 }
 
+// Values or draws that would not be finite numbers are refused up front, naming the field.
+TEST(Sweep, NonFiniteValuesOrDrawsAreBadInput) {
+  test::TempDir d;
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"scenario.mu": {"linspace": [-1e308, 1e308, 2]}})",
+       "vary.scenario.mu.linspace: the points a + (b - a) k / (n - 1) are not all finite numbers "
+       "(a and b too far apart)"},
+      {R"({"scenario.mu": {"linspace": [0, 1.5e308, 100000]}})",
+       "vary.scenario.mu.linspace: the points a + (b - a) k / (n - 1) are not all finite numbers "
+       "(a and b too far apart)"},
+      {R"({"scenario.mu": {"uniform": [-1e308, 1e308]}})",
+       "vary.scenario.mu.uniform: the draws a + (b - a) u are not all finite numbers (a and b "
+       "too far apart)"},
+      {R"({"robot.torso.mass": {"scale": [1e307, 1e307]}})",
+       "vary.robot.torso.mass.scale: the draws base (lo + (hi - lo) u) are not all finite "
+       "numbers (base 53.0)"},
+      {R"({"scenario.mu": {"normal": [1e308, 1e308]}})",
+       "vary.scenario.mu.normal: the draws are not all finite numbers (mean or standard "
+       "deviation too large)"}};
+  for (const auto& [vary, message] : cases) {
+    const std::string s = d.file(
+        "s.json",
+        std::string(R"({"name": "n", "scenario": "step", "samples": 2, "vary": )") + vary + "}");
+    expect_refused(d, s + " --out " + (d.path() / "o").string(), s + ": " + message);
+  }
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
