@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 
@@ -80,16 +81,48 @@ void append_rows(const ShardDir& s, std::string& header, std::ostream& runs,
                      ", the shard holds up to " + std::to_string(s.shard.end - 1));
 }
 
-// Copies each shard's variants/ID folders into TEMP/variants.
+// Copies each shard's variants/ID folders into TEMP/variants (OUT in messages); refused unless
+// each of the shard's ids has its folder with its scenario.json and robot.json, and nothing
+// else is there.
 void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
-                   const std::atomic<bool>* cancel) {
-  fs::create_directory(temp / "variants");
+                   const std::string& out, const std::atomic<bool>* cancel) {
+  const char* const kFiles[] = {"scenario.json", "robot.json"};
+  std::error_code ec;
+  fs::create_directory(temp / "variants", ec);
+  if (ec) throw std::runtime_error(out + "/variants: cannot be made: " + ec.message());
   for (const ShardDir& s : shards) {
-    if (!fs::is_directory(s.dir / "variants")) continue;
-    for (const fs::directory_entry& e : fs::directory_iterator(s.dir / "variants")) {
+    const fs::path variants = s.dir / "variants";
+    for (std::size_t id = s.shard.first; id < s.shard.end; ++id) {
       stop_if_cancelled(cancel);
-      fs::copy(e.path(), temp / "variants" / e.path().filename(), fs::copy_options::recursive);
+      const std::string name = std::to_string(id);
+      const fs::path from = variants / name, to = temp / "variants" / name;
+      for (const char* file : kFiles)
+        if (!fs::is_regular_file(from / file))
+          throw InputError((from / file).string() + ": missing (variant " + name +
+                           "'s scenario.json and robot.json reproduce it)");
+      if (std::distance(fs::directory_iterator(from), fs::directory_iterator()) != 2)
+        throw InputError(from.string() + ": holds more than scenario.json and robot.json");
+      fs::create_directory(to, ec);
+      for (const char* file : kFiles)
+        if (!ec) fs::copy_file(from / file, to / file, ec);
+      if (ec)
+        throw std::runtime_error(out + "/variants/" + name +
+                                 ": cannot be written: " + ec.message());
     }
+    // Every id's folder is there: any more is another sweep's.
+    if (fs::is_directory(variants) &&
+        std::size_t(std::distance(fs::directory_iterator(variants), fs::directory_iterator())) !=
+            s.shard.end - s.shard.first)
+      for (const fs::directory_entry& e : fs::directory_iterator(variants)) {
+        std::size_t id = 0;
+        const std::string name = e.path().filename().string();
+        const auto [end, err] = std::from_chars(name.data(), name.data() + name.size(), id);
+        if (err != std::errc() || end != name.data() + name.size() || id < s.shard.first ||
+            id >= s.shard.end || name != std::to_string(id))
+          throw InputError(e.path().string() + ": not a variant of the shard (its ids are " +
+                           std::to_string(s.shard.first) + " to " +
+                           std::to_string(s.shard.end - 1) + ")");
+      }
   }
 }
 
@@ -108,7 +141,7 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     for (const ShardDir& s : shards) append_rows(s, header, runs, cancel);
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
-  copy_variants(shards, dir.temp(), cancel);
+  copy_variants(shards, dir.temp(), out, cancel);
   const Verdicts verdicts = write_outputs(dir.temp(), out, info, reproduce);
   stop_if_cancelled(cancel);
   dir.commit();

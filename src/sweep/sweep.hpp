@@ -36,8 +36,9 @@ SweepOutcome run_sweep(const SweepOptions& options);
 
 // Merges the folders of every shard of one sweep (any order) into OUT; throws InputError naming
 // the folder for one that is not a shard of the same sweep, a shard given twice, one missing,
-// or an incomplete runs.csv; Cancelled, nothing written, once *CANCEL is set (checked
-// per row and per variant's folder). REPRODUCE formats a failed variant's command line.
+// an incomplete runs.csv, or a variant's folder missing, incomplete or not the shard's; Cancelled,
+// nothing written, once *CANCEL is set (checked per row and per variant's folder). REPRODUCE
+// formats a failed variant's command line.
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
                           const ReproduceCommand& reproduce,
                           const std::atomic<bool>* cancel = nullptr);

@@ -313,6 +313,67 @@ TEST(Sweep, NonFiniteValuesOrDrawsAreBadInput) {
   }
 }
 
+// Two shards of a sweep of 4 variants (ids 0, 1 and 2, 3), copied for each test to tamper
+// with: merge refuses them by name, exit 2, nothing written.
+class MergeChecks : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shards_ = new test::TempDir;
+    shards_->file("s.json", R"({"name": "m", "scenario": "step",
+      "vary": {"scenario.mu": {"values": [0.7, 0.8, 0.9, 1.0]}}})");
+    for (int k = 1; k <= 2; ++k)
+      run_command(sweep_in(*shards_, "--jobs 2 --shard " + std::to_string(k) + "/2 --out " +
+                                         (shards_->path() / ("t" + std::to_string(k))).string()));
+  }
+  static void TearDownTestSuite() { delete shards_; }
+  void SetUp() override {
+    for (const char* t : {"t1", "t2"})
+      fs::copy(shards_->path() / t, d_.path() / t, fs::copy_options::recursive);
+  }
+  fs::path t(int k) const { return d_.path() / ("t" + std::to_string(k)); }
+  // merge t1 t2: exit 2 with MESSAGE, nothing at --out.
+  void expect_refused(const std::string& message) const {
+    const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                               " --quiet --out " + (d_.path() / "o").string());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "biped9: " + message + "\n");
+    EXPECT_FALSE(fs::exists(d_.path() / "o"));
+  }
+  static test::TempDir* shards_;
+  test::TempDir d_;
+};
+test::TempDir* MergeChecks::shards_ = nullptr;
+
+TEST_F(MergeChecks, TheUntamperedShardsMerge) {
+  const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + (d_.path() / "o").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(d_.path() / "o" / "variants" / "3" / "robot.json"));
+}
+
+TEST_F(MergeChecks, EachRowsVariantFolderMustBeThereWhole) {
+  fs::remove(t(2) / "variants" / "3" / "robot.json");
+  expect_refused((t(2) / "variants" / "3" / "robot.json").string() +
+                 ": missing (variant 3's scenario.json and robot.json reproduce it)");
+  fs::remove_all(t(2) / "variants" / "3");
+  expect_refused((t(2) / "variants" / "3" / "scenario.json").string() +
+                 ": missing (variant 3's scenario.json and robot.json reproduce it)");
+}
+
+TEST_F(MergeChecks, NothingButTheShardsVariantsIsCopied) {
+  fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "999");
+  expect_refused((t(1) / "variants" / "999").string() +
+                 ": not a variant of the shard (its ids are 0 to 1)");
+  fs::remove_all(t(1) / "variants" / "999");
+  fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "3");
+  expect_refused((t(1) / "variants" / "3").string() +
+                 ": not a variant of the shard (its ids are 0 to 1)");
+  fs::remove_all(t(1) / "variants" / "3");
+  std::ofstream(t(1) / "variants" / "1" / "notes.txt") << "x";
+  expect_refused((t(1) / "variants" / "1").string() +
+                 ": holds more than scenario.json and robot.json");
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
