@@ -131,6 +131,7 @@ void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
                           const ReproduceCommand& reproduce, const std::atomic<bool>* cancel) {
   const std::vector<ShardDir> shards = shards_of(dirs);
+  check_replaceable(out, dirs);
   SweepInfo info = shards.front().info;
   info.shard.reset();
   info.date = report::report_date();

@@ -27,10 +27,11 @@ std::string resolve(const std::string& dir, const std::string& path) {
   return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
 }
 
-// The base scenario: a built-in gait by name, a scenario file, or the object itself; checked
-// by the scenario loader.
+// The base scenario: a built-in gait by name, a scenario file (added to INPUTS), or the object
+// itself; checked by the scenario loader.
 nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const std::string& file,
-                             const std::string& dir, const std::string& sweep_name) {
+                             const std::string& dir, const std::string& sweep_name,
+                             std::vector<std::string>& inputs) {
   nlohmann::json s;
   std::string where = file + ": scenario";
   if (j.contains("scenario") && j.at("scenario").is_object()) {
@@ -54,6 +55,7 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
         f.fail("scenario",
                "'" + given + "' is neither a built-in gait (" + kinds + ") nor a readable file");
       s = JsonFields::parse_file(where);
+      inputs.push_back(where);
     }
   }
   if (!s.contains("name")) s["name"] = sweep_name;
@@ -214,9 +216,10 @@ Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::stri
   s.definition = j;
   s.name = f.text("name");
   if (const std::string why = sim::name_problem(s.name); !why.empty()) f.fail("name", why);
-  s.scenario = base_scenario(f, j, file, dir, s.name);
-  s.robot =
-      f.has("robot") ? sim::load_robot(resolve(dir, f.text("robot"))) : model::Robot::table2();
+  s.inputs = {file};
+  s.scenario = base_scenario(f, j, file, dir, s.name, s.inputs);
+  if (f.has("robot")) s.inputs.push_back(resolve(dir, f.text("robot")));
+  s.robot = f.has("robot") ? sim::load_robot(s.inputs.back()) : model::Robot::table2();
   const JsonFields vary = f.child("vary");
   const nlohmann::json& vary_json = j.at("vary");
   if (vary_json.empty() || vary_json.size() > kMaxFields)

@@ -39,6 +39,7 @@ struct VariedField {
 struct Sweep {
   std::string name;
   std::string file;                 // as given, named in messages
+  std::vector<std::string> inputs;  // the sweep file and the scenario and robot files it names
   nlohmann::json scenario;          // the base scenario, as a scenario file's object
   model::Robot robot;               // the base robot
   std::vector<VariedField> fields;  // in path order

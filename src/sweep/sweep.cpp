@@ -167,6 +167,7 @@ SweepOutcome run_sweep(const SweepOptions& o) {
     throw InputError("shard: K/N needs 1 <= K <= N");
   const Shard shard = shard_of(o.shard_index, o.shard_count, sweep.variants());
   const std::string out = folder_of(sweep, o);
+  check_replaceable(out, sweep.inputs);
   SweepInfo info{sweep.name,       sweep.definition, o.box2d,
                  sweep.variants(), std::nullopt,     report::report_date()};
   if (o.shard_count > 1) info.shard = shard;

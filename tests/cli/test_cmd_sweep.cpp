@@ -374,6 +374,58 @@ TEST_F(MergeChecks, NothingButTheShardsVariantsIsCopied) {
                  ": holds more than scenario.json and robot.json");
 }
 
+TEST_F(MergeChecks, OutMustNotHoldAShardNorBeAnotherFolder) {
+  const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + t(1).string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: --out: " + t(1).string() + " holds " + t(1).string() +
+                       ", which replacing the folder would delete: give another folder\n");
+  const fs::path other = d_.path() / "other";
+  fs::create_directory(other);
+  std::ofstream(other / "notes.txt") << "mine";
+  const auto o = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + other.string());
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err, "biped9: --out: " + other.string() +
+                       " exists and is not a sweep's folder (no sweep's summary.json), which "
+                       "replacing it would delete: give another folder or remove it\n");
+  EXPECT_EQ(slurp(other / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_regular_file(t(1) / "summary.json"));
+}
+
+// --out replaces an empty folder or a sweep's, never another folder nor one holding the sweep's
+// files.
+TEST(Sweep, OutReplacesOnlyASweepsFolder) {
+  test::TempDir d;
+  fs::create_directory(d.path() / "sub");
+  d.file("sub/sc.json", R"({"kind": "step"})");
+  const std::string s = d.file(
+      "s.json",
+      R"({"name": "o", "scenario": "sub/sc.json", "vary": {"scenario.mu": {"values": [0.8]}}})");
+  const auto refused = [&](const fs::path& out, const std::string& why) {
+    const auto r = run_command(kExe + " sweep " + s + " --quiet --out " + out.string());
+    EXPECT_EQ(r.status, 2) << out;
+    EXPECT_EQ(r.err, "biped9: --out: " + out.string() + why + "\n");
+  };
+  refused(d.path(),
+          " holds " + s + ", which replacing the folder would delete: give another folder");
+  refused(d.path() / "sub", " holds " + (d.path() / "sub" / "sc.json").string() +
+                                ", which replacing the folder would delete: give another folder");
+  fs::create_directory(d.path() / "other");
+  d.file("other/notes.txt", "mine");
+  refused(d.path() / "other",
+          " exists and is not a sweep's folder (no sweep's summary.json), which replacing it "
+          "would delete: give another folder or remove it");
+  EXPECT_EQ(slurp(d.path() / "other" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_regular_file(s));
+  fs::create_directory(d.path() / "empty");
+  for (int k = 0; k < 2; ++k) {  // an empty folder, then the sweep's own
+    const auto r =
+        run_command(kExe + " sweep " + s + " --quiet --out " + (d.path() / "empty").string());
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
@@ -409,8 +461,16 @@ TEST(Sweep, InterruptedLeavesNoFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
 }
 
+// A previous sweep's folder OUT: a sweep's summary.json and a marker.
+void make_previous_folder(const fs::path& out) {
+  fs::create_directory(out);
+  std::ofstream(out / "marker") << "previous";
+  std::ofstream(out / "summary.json")
+      << R"({"name": "long", "sweep": {}, "box2d": false, "variants": 1})";
+}
+
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
-// marker alone, no temporary folder.
+// files alone, no temporary folder.
 void expect_only_the_previous_folder(const fs::path& out) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out.parent_path()))
@@ -418,7 +478,7 @@ void expect_only_the_previous_folder(const fs::path& out) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, std::vector<std::string>({"o", "s.json"}));
   EXPECT_EQ(slurp(out / "marker"), "previous");
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
 }
 
 // SIGTERM once the first variant is being written (its files in the temporary folder): the
@@ -430,8 +490,7 @@ TEST(Sweep, TerminatedMidwayLeavesThePreviousFolderAndNoTemporaryOne) {
       R"({"name": "long", "scenario": "walk", "vary": {"scenario.mu": {"linspace": [0.5, 0.8, 400]}}})");
   const fs::path out = d.path() / "o",
                  err = d.path().parent_path() / (d.path().filename().string() + ".err");
-  fs::create_directory(out);
-  std::ofstream(out / "marker") << "previous";
+  make_previous_folder(out);
   const pid_t pid = start_command(
       kExe + " sweep " + (d.path() / "s.json").string() + " --jobs 2 --out " + out.string(), err);
   const fs::path temp = d.path() / (".o.tmp-" + std::to_string(pid));
@@ -461,8 +520,7 @@ TEST(Sweep, MergeInterruptedLeavesThePreviousFolderAndNoTemporaryOne) {
   test::TempDir d;
   d.file("s.json", "{}");
   const fs::path out = d.path() / "o", err = shards.path() / "err";
-  fs::create_directory(out);
-  std::ofstream(out / "marker") << "previous";
+  make_previous_folder(out);
   const pid_t pid = start_command(kExe + " merge " + (shards.path() / "2").string() + " " +
                                       (shards.path() / "1").string() + " --out " + out.string(),
                                   err);
