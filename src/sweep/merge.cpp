@@ -38,6 +38,23 @@ std::vector<ShardDir> shards_of(const std::vector<std::string>& dirs) {
       throw InputError(s.dir.string() + ": a shard of another sweep than " +
                        out.front().dir.string() +
                        " (name, sweep file, Box2D comparison or shard count differ)");
+  // The files the sweep file names, as each shard resolved them: the first field that differs.
+  for (const ShardDir& s : out)
+    if (const nlohmann::json patch = nlohmann::json::diff(first.base, s.info.base);
+        !patch.empty()) {
+      std::string field = "base";
+      const std::string pointer = patch.front().at("path").get<std::string>();
+      for (std::size_t at = 1, end; at <= pointer.size(); at = end + 1) {
+        end = std::min(pointer.find('/', at), pointer.size());
+        const std::string key = pointer.substr(at, end - at);
+        const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+        field += index ? "[" + key + "]" : "." + key;
+      }
+      throw InputError(s.dir.string() + "/summary.json: " + field + " differs from " +
+                       out.front().dir.string() +
+                       "'s (the scenario or robot file the sweep file names changed between "
+                       "shards)");
+    }
   std::sort(out.begin(), out.end(),
             [](const ShardDir& a, const ShardDir& b) { return a.shard.index < b.shard.index; });
   for (std::size_t k = 0; k < out.size(); ++k) {

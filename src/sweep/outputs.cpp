@@ -109,6 +109,7 @@ ordered_json summary_json(const SweepInfo& info, const Stats& s) {
                       {"date", info.date},
                       {"name", info.name},
                       {"sweep", info.definition},
+                      {"base", info.base},
                       {"box2d", info.box2d},
                       {"variants", info.variants}};
   if (info.shard)
@@ -404,6 +405,7 @@ SweepInfo read_info(const fs::path& dir) {
   try {
     info.name = j.at("name").get<std::string>();
     info.definition = j.at("sweep");
+    info.base = j.at("base");
     info.box2d = j.at("box2d").get<bool>();
     info.variants = j.at("variants").get<std::size_t>();
     if (j.contains("shard")) {

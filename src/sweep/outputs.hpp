@@ -2,11 +2,11 @@
 // twice: counts and ranges, then the rest), so that a sweep and a merge of its shards give the
 // same bytes:
 //   summary.json  {biped9: {version, commit}, date, name, sweep (the sweep file's object),
-//                  box2d, variants (of the whole sweep), shard ({index, count, first_id,
-//                  end_id}, only in a shard's folder), rows, verdict, verdicts {pass, fail,
-//                  refused}, pass_fraction, fields [{path, min, max}], metrics [{name,
-//                  measured, min, max}], causes [{cause, count}] (a failed check's name, or
-//                  "refused"; most frequent first), files};
+//                  base {scenario, robot} (the objects the sweep's files resolve to), box2d,
+//                  variants (of the whole sweep), shard ({index, count, first_id, end_id}, only in
+//                  a shard's folder), rows, verdict, verdicts {pass, fail, refused}, pass_fraction,
+//                  fields [{path, min, max}], metrics [{name, measured, min, max}], causes [{cause,
+//                  count}] (a failed check's name, or "refused"; most frequent first), files};
 //   junit.xml     a testsuite of the sweep, a testcase per variant (<failure> with the cause
 //                 for a fail, <skipped> for a refused variant, the margins as system-out);
 //   index.html    the pass fraction over each pair of varied fields (heatmaps), histograms of
@@ -35,6 +35,7 @@ Shard shard_of(std::size_t k, std::size_t n, std::size_t total);
 struct SweepInfo {
   std::string name;
   nlohmann::json definition;
+  nlohmann::json base;  // {scenario, robot}: the base scenario's and robot's objects as loaded
   bool box2d = false;
   std::size_t variants = 0;
   std::optional<Shard> shard;  // a shard's folder

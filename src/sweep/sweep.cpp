@@ -13,6 +13,7 @@
 #include "io/input_error.hpp"
 #include "report/report.hpp"
 #include "report/report_dir.hpp"
+#include "sim/robot_file.hpp"
 #include "sweep/rows.hpp"
 #include "sweep/spec.hpp"
 
@@ -168,8 +169,13 @@ SweepOutcome run_sweep(const SweepOptions& o) {
   const Shard shard = shard_of(o.shard_index, o.shard_count, sweep.variants());
   const std::string out = folder_of(sweep, o);
   check_replaceable(out, sweep.inputs);
-  SweepInfo info{sweep.name,       sweep.definition, o.box2d,
-                 sweep.variants(), std::nullopt,     report::report_date()};
+  SweepInfo info{sweep.name,
+                 sweep.definition,
+                 {{"scenario", sweep.scenario}, {"robot", sim::robot_to_json(sweep.robot)}},
+                 o.box2d,
+                 sweep.variants(),
+                 std::nullopt,
+                 report::report_date()};
   if (o.shard_count > 1) info.shard = shard;
   report::ReportDir dir(out);
   fs::create_directory(dir.temp() / "variants");

@@ -426,6 +426,36 @@ TEST(Sweep, OutReplacesOnlyASweepsFolder) {
   }
 }
 
+// Shards run with different contents of the robot file that the sweep file names.
+TEST(Sweep, MergeRefusesShardsOfChangedFiles) {
+  test::TempDir d;
+  auto robot = nlohmann::json::parse(slurp(std::string(BIPED9_ASSETS) + "/robots/table2.json"));
+  d.file("r.json", robot.dump());
+  d.file("s.json", R"({"name": "f", "scenario": "step", "robot": "r.json",
+    "vary": {"scenario.mu": {"values": [0.8, 0.9]}}})");
+  const auto shard = [&](int k) {
+    return run_command(sweep_in(d, "--shard " + std::to_string(k) + "/2 --out " +
+                                       (d.path() / std::to_string(k)).string()))
+        .status;
+  };
+  ASSERT_EQ(shard(1), 0);
+  robot["torso"]["mass"] = 60.0;
+  d.file("r.json", robot.dump());
+  ASSERT_EQ(shard(2), 0);
+  const auto r = run_command(kExe + " merge " + (d.path() / "1").string() + " " +
+                             (d.path() / "2").string() + " --out " + (d.path() / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: " + (d.path() / "2").string() +
+                       "/summary.json: base.robot.torso.mass differs from " +
+                       (d.path() / "1").string() +
+                       "'s (the scenario or robot file the sweep file names changed between "
+                       "shards)\n");
+  EXPECT_FALSE(fs::exists(d.path() / "o"));
+  const auto s = nlohmann::json::parse(slurp(d.path() / "1" / "summary.json"));
+  EXPECT_EQ(s.at("base").at("scenario").at("kind"), "step");
+  EXPECT_EQ(s.at("base").at("robot").at("torso").at("mass"), 53.0);
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
@@ -466,7 +496,7 @@ void make_previous_folder(const fs::path& out) {
   fs::create_directory(out);
   std::ofstream(out / "marker") << "previous";
   std::ofstream(out / "summary.json")
-      << R"({"name": "long", "sweep": {}, "box2d": false, "variants": 1})";
+      << R"({"name": "long", "sweep": {}, "base": {}, "box2d": false, "variants": 1})";
 }
 
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
