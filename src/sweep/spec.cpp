@@ -27,8 +27,9 @@ std::string resolve(const std::string& dir, const std::string& path) {
   return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
 }
 
-// The base scenario: a built-in gait by name, a scenario file (added to INPUTS), or the object
-// itself; checked by the scenario loader.
+// The base scenario: a built-in by name (of those simulate and report take, a built-in that is
+// not a file being its kind's defaults), a scenario file (added to INPUTS), or the object itself;
+// checked by the scenario loader.
 nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const std::string& file,
                              const std::string& dir, const std::string& sweep_name,
                              std::vector<std::string>& inputs) {
@@ -39,21 +40,21 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
     s = j.at("scenario");
   } else {
     const std::string given = f.text("scenario");
-    const sim::KindInfo* kind = sim::find_kind(given);
-    const std::string kinds = sim::kind_names(sim::Kinds::with_robot);
-    if (kind && kind->simulation != sim::Simulation::torso) {
-      s = {{"kind", given}};
-    } else if (std::ranges::any_of(sim::builtin_table(), [&](const sim::BuiltinScenario& b) {
-                 return given == b.name &&
-                        sim::kind_info(b.kind).simulation == sim::Simulation::torso;
-               })) {
-      f.fail("scenario",
-             "a torso scenario has no robot to vary: sweeps take " + kinds + " or a file of one");
+    const auto& table = sim::builtin_table();
+    const auto builtin =
+        std::ranges::find_if(table, [&](const sim::BuiltinScenario& b) { return given == b.name; });
+    const std::string names = sim::builtin_names(sim::Kinds::with_robot);
+    if (builtin != table.end()) {
+      if (sim::kind_info(builtin->kind).simulation == sim::Simulation::torso)
+        f.fail("scenario",
+               "a torso scenario has no robot to vary: sweeps take " + names + " or a file of one");
+      s = builtin->from_file ? JsonFields::parse_text(sim::builtin_file_text(given), given)
+                             : nlohmann::json{{"kind", sim::kind_info(builtin->kind).name}};
     } else {
       where = resolve(dir, given);
       if (!fs::is_regular_file(where))
-        f.fail("scenario",
-               "'" + given + "' is neither a built-in gait (" + kinds + ") nor a readable file");
+        f.fail("scenario", "'" + given + "' is neither a built-in scenario (" + names +
+                               ") nor a readable file");
       s = JsonFields::parse_file(where);
       inputs.push_back(where);
     }

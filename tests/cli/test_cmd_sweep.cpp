@@ -456,6 +456,20 @@ TEST(Sweep, MergeRefusesShardsOfChangedFiles) {
   EXPECT_EQ(s.at("base").at("robot").at("torso").at("mass"), 53.0);
 }
 
+// The built-ins slope and stairs, as simulate and report run them.
+TEST(Sweep, RunsTheSlopeAndTheStairs) {
+  test::TempDir d;
+  for (const char* name : {"slope", "stairs"}) {
+    const std::string s = d.file("s.json", std::string(R"({"name": "b", "scenario": ")") + name +
+                                               R"(", "vary": {"scenario.mu": {"values": [0.8]}}})");
+    const auto r =
+        run_command(kExe + " sweep " + s + " --quiet --out " + (d.path() / name).string());
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(slurp(d.path() / name / "variants" / "0" / "scenario.json"))
+                    .contains("ground"));
+  }
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(

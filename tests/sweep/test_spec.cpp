@@ -31,6 +31,37 @@ TEST(SweepSpec, GridVariantsRunThroughTheValuesLastFieldFastest) {
   }
 }
 
+// The built-ins with a robot are those of simulate and report (one table, sim/scenario_kind):
+// the files among them as compiled in, the others their kind's defaults; the gait kind is no
+// built-in, the free torso has no robot.
+TEST(SweepSpec, BuiltinScenariosAreThoseOfTheOtherCommands) {
+  for (const char* name : {"flight", "step", "walk", "jump", "run", "slope", "stairs"}) {
+    const Sweep s = sweep_of(std::string(R"({"name": "b", "scenario": ")") + name +
+                             R"(", "vary": {"robot.torso.mass": {"values": [53]}}})");
+    EXPECT_EQ(s.scenario.at("kind"),
+              std::string(name) == "slope" || std::string(name) == "stairs" ? "walk" : name);
+  }
+  EXPECT_TRUE(sweep_of(R"({"name": "b", "scenario": "stairs",
+      "vary": {"robot.torso.mass": {"values": [53]}}})")
+                  .scenario.contains("ground"));
+  const std::pair<const char*, const char*> refused[] = {
+      {"gait",
+       "s.json: scenario: 'gait' is neither a built-in scenario (flight, step, walk, jump, run, "
+       "slope, stairs) nor a readable file"},
+      {"torso-offset",
+       "s.json: scenario: a torso scenario has no robot to vary: sweeps take flight, step, walk, "
+       "jump, run, slope, stairs or a file of one"}};
+  for (const auto& [name, message] : refused) {
+    try {
+      sweep_of(std::string(R"({"name": "b", "scenario": ")") + name +
+               R"(", "vary": {"robot.torso.mass": {"values": [53]}}})");
+      ADD_FAILURE() << name;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+  }
+}
+
 // A linspace of one point is its start (n − 1 = 0 would divide by zero).
 TEST(SweepSpec, LinspaceOfOnePointIsItsStart) {
   const Sweep s = sweep_of(R"({"name": "g", "scenario": "walk", "vary": {
