@@ -148,12 +148,13 @@ double JsonFields::number_or(const std::string& key, double fallback) const {
 
 int JsonFields::count(const std::string& key, int min, int max) const {
   const nlohmann::json& v = at(key);
-  if (!v.is_number_integer()) fail(key, "must be an integer");
-  const auto n = v.get<long long>();
-  if (n < min || n > max)
+  // Out of range before a fraction: 1e12 is a whole number too large, not a fraction.
+  if (!v.is_number()) fail(key, "must be an integer");
+  if (const double x = v.get<double>(); x < min || x > max)
     fail(key, "must be between " + std::to_string(min) + " and " + std::to_string(max) + " (got " +
-                  std::to_string(n) + ")");
-  return int(n);
+                  v.dump() + ")");
+  if (!v.is_number_integer()) fail(key, "must be an integer");
+  return int(v.get<long long>());
 }
 
 std::string JsonFields::text(const std::string& key) const {

@@ -94,8 +94,11 @@ void append_rows(const ShardDir& s, std::string& header, std::ostream& runs,
     ++expected;
   }
   if (expected != s.shard.end)
-    throw InputError(file + ": ends at id " + std::to_string(expected) +
-                     ", the shard holds up to " + std::to_string(s.shard.end - 1));
+    throw InputError(file + ": " +
+                     (expected == s.shard.first ? std::string("holds no row")
+                                                : "ends at id " + std::to_string(expected - 1)) +
+                     ", the shard holds ids " + std::to_string(s.shard.first) + " to " +
+                     std::to_string(s.shard.end - 1));
 }
 
 // Copies each shard's variants/ID folders into TEMP/variants (OUT in messages); refused unless

@@ -14,6 +14,7 @@
 #include "report/version.hpp"
 #include "sim/checks.hpp"
 #include "sweep/rows.hpp"
+#include "sweep/spec.hpp"
 
 namespace biped9::sweep {
 namespace {
@@ -401,20 +402,24 @@ SweepInfo read_info(const fs::path& dir) {
   if (!fs::is_regular_file(file))
     throw InputError(dir.string() + ": not a sweep folder (no summary.json)");
   const nlohmann::json j = io::JsonFields::parse_file(file);
+  if (!j.contains("sweep"))
+    throw InputError(file + ": not a sweep's summary.json (no 'sweep' field: a report's?)");
+  const io::JsonFields f(j, file, "");
   SweepInfo info;
-  try {
-    info.name = j.at("name").get<std::string>();
-    info.definition = j.at("sweep");
-    info.base = j.at("base");
-    info.box2d = j.at("box2d").get<bool>();
-    info.variants = j.at("variants").get<std::size_t>();
-    if (j.contains("shard")) {
-      const nlohmann::json& s = j.at("shard");
-      info.shard = Shard{s.at("index").get<std::size_t>(), s.at("count").get<std::size_t>(),
-                         s.at("first_id").get<std::size_t>(), s.at("end_id").get<std::size_t>()};
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": not a sweep's summary.json: " + e.what());
+  info.name = f.text("name");
+  f.child("sweep");
+  info.definition = j.at("sweep");
+  f.child("base");
+  info.base = j.at("base");
+  if (!f.has("box2d") || !j.at("box2d").is_boolean())
+    f.fail("box2d", f.has("box2d") ? "must be true or false" : "missing");
+  info.variants = std::size_t(f.count("variants", 0, int(kMaxVariants)));
+  if (f.has("shard")) {
+    const io::JsonFields s = f.child("shard");
+    const int count = s.count("count", 1, int(kMaxVariants));
+    info.shard = Shard{std::size_t(s.count("index", 1, count)), std::size_t(count),
+                       std::size_t(s.count("first_id", 0, int(info.variants))),
+                       std::size_t(s.count("end_id", 0, int(info.variants)))};
   }
   return info;
 }

@@ -393,6 +393,37 @@ TEST_F(MergeChecks, OutMustNotHoldAShardNorBeAnotherFolder) {
   EXPECT_TRUE(fs::is_regular_file(t(1) / "summary.json"));
 }
 
+TEST_F(MergeChecks, ATamperedShardIsNamedInPlainWords) {
+  const fs::path runs = t(2) / "runs.csv";
+  const std::string rows = slurp(runs);
+  std::ofstream(runs, std::ios::binary) << rows.substr(0, rows.rfind('\n', rows.size() - 2) + 1);
+  expect_refused(runs.string() + ": ends at id 2, the shard holds ids 2 to 3");
+  std::ofstream(runs, std::ios::binary) << rows.substr(0, rows.find('\n') + 1);
+  expect_refused(runs.string() + ": holds no row, the shard holds ids 2 to 3");
+  std::ofstream(runs, std::ios::binary) << rows;
+
+  const fs::path summary = t(2) / "summary.json";
+  const auto good = nlohmann::json::parse(slurp(summary));
+  const std::pair<const char*, nlohmann::json> fields[] = {
+      {"variants", "4"}, {"box2d", 0}, {"name", 1}, {"base", nullptr}};
+  for (const auto& [key, value] : fields) {
+    auto j = good;
+    j[key] = value;
+    std::ofstream(summary) << j.dump();
+    expect_refused(summary.string() + ": " + key + ": " +
+                   (std::string(key) == "variants" ? "must be an integer"
+                    : std::string(key) == "box2d"  ? "must be true or false"
+                    : std::string(key) == "name"   ? "must be a string"
+                                                   : "must be an object"));
+  }
+  auto j = good;
+  j["shard"]["index"] = "1";
+  std::ofstream(summary) << j.dump();
+  expect_refused(summary.string() + ": shard.index: must be an integer");
+  std::ofstream(summary) << R"({"name": "a report", "verdict": "pass"})";
+  expect_refused(summary.string() + ": not a sweep's summary.json (no 'sweep' field: a report's?)");
+}
+
 // --out replaces an empty folder or a sweep's, never another folder nor one holding the sweep's
 // files.
 TEST(Sweep, OutReplacesOnlyASweepsFolder) {
@@ -467,6 +498,25 @@ TEST(Sweep, RunsTheSlopeAndTheStairs) {
     EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
     EXPECT_TRUE(nlohmann::json::parse(slurp(d.path() / name / "variants" / "0" / "scenario.json"))
                     .contains("ground"));
+  }
+}
+
+// The robot field named when it names no file; a count too large is out of range.
+TEST(Sweep, RobotAndSamplesAreNamedInPlainWords) {
+  test::TempDir d;
+  fs::create_directory(d.path() / "sub");
+  const std::pair<const char*, const char*> cases[] = {
+      {R"("robot": "")", "robot: is empty, not a file name"},
+      {R"("robot": "sub")", "robot: 'sub' is not a readable file"},
+      {R"("samples": 1e12, "vary": {"scenario.mu": {"uniform": [0.5, 0.8]}})",
+       "samples: must be between 1 and 10000000 (got 1000000000000.0)"}};
+  for (const auto& [fields, message] : cases) {
+    const std::string s =
+        d.file("s.json", std::string(R"({"name": "p", "scenario": "step", )") + fields +
+                             (std::string(fields).find("vary") == std::string::npos
+                                  ? R"(, "vary": {"scenario.mu": {"values": [0.8]}}})"
+                                  : "}"));
+    expect_refused(d, s + " --out " + (d.path() / "o").string(), s + ": " + message);
   }
 }
 

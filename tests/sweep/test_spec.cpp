@@ -219,7 +219,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{
             "Robot",
             R"({"name": "b", "scenario": "walk", "robot": "none.json", "vary": {"scenario.mu": {"values": [1]}}})",
-            "none.json: cannot be read"}),
+            "s.json: robot: 'none.json' is not a readable file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
