@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 
@@ -37,6 +38,23 @@ std::vector<ShardDir> shards_of(const std::vector<std::string>& dirs) {
       throw InputError(s.dir.string() + ": a shard of another sweep than " +
                        out.front().dir.string() +
                        " (name, sweep file, Box2D comparison or shard count differ)");
+  // The files the sweep file names, as each shard resolved them: the first field that differs.
+  for (const ShardDir& s : out)
+    if (const nlohmann::json patch = nlohmann::json::diff(first.base, s.info.base);
+        !patch.empty()) {
+      std::string field = "base";
+      const std::string pointer = patch.front().at("path").get<std::string>();
+      for (std::size_t at = 1, end; at <= pointer.size(); at = end + 1) {
+        end = std::min(pointer.find('/', at), pointer.size());
+        const std::string key = pointer.substr(at, end - at);
+        const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+        field += index ? "[" + key + "]" : "." + key;
+      }
+      throw InputError(s.dir.string() + "/summary.json: " + field + " differs from " +
+                       out.front().dir.string() +
+                       "'s (the scenario or robot file the sweep file names changed between "
+                       "shards)");
+    }
   std::sort(out.begin(), out.end(),
             [](const ShardDir& a, const ShardDir& b) { return a.shard.index < b.shard.index; });
   for (std::size_t k = 0; k < out.size(); ++k) {
@@ -76,20 +94,55 @@ void append_rows(const ShardDir& s, std::string& header, std::ostream& runs,
     ++expected;
   }
   if (expected != s.shard.end)
-    throw InputError(file + ": ends at id " + std::to_string(expected) +
-                     ", the shard holds up to " + std::to_string(s.shard.end - 1));
+    throw InputError(file + ": " +
+                     (expected == s.shard.first ? std::string("holds no row")
+                                                : "ends at id " + std::to_string(expected - 1)) +
+                     ", the shard holds ids " + std::to_string(s.shard.first) + " to " +
+                     std::to_string(s.shard.end - 1));
 }
 
-// Copies each shard's variants/ID folders into TEMP/variants.
+// Copies each shard's variants/ID folders into TEMP/variants (OUT in messages); refused unless
+// each of the shard's ids has its folder with its scenario.json and robot.json, and nothing
+// else is there.
 void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
-                   const std::atomic<bool>* cancel) {
-  fs::create_directory(temp / "variants");
+                   const std::string& out, const std::atomic<bool>* cancel) {
+  const char* const kFiles[] = {"scenario.json", "robot.json"};
+  std::error_code ec;
+  fs::create_directory(temp / "variants", ec);
+  if (ec) throw std::runtime_error(out + "/variants: cannot be made: " + ec.message());
   for (const ShardDir& s : shards) {
-    if (!fs::is_directory(s.dir / "variants")) continue;
-    for (const fs::directory_entry& e : fs::directory_iterator(s.dir / "variants")) {
+    const fs::path variants = s.dir / "variants";
+    for (std::size_t id = s.shard.first; id < s.shard.end; ++id) {
       stop_if_cancelled(cancel);
-      fs::copy(e.path(), temp / "variants" / e.path().filename(), fs::copy_options::recursive);
+      const std::string name = std::to_string(id);
+      const fs::path from = variants / name, to = temp / "variants" / name;
+      for (const char* file : kFiles)
+        if (!fs::is_regular_file(from / file))
+          throw InputError((from / file).string() + ": missing (variant " + name +
+                           "'s scenario.json and robot.json reproduce it)");
+      if (std::distance(fs::directory_iterator(from), fs::directory_iterator()) != 2)
+        throw InputError(from.string() + ": holds more than scenario.json and robot.json");
+      fs::create_directory(to, ec);
+      for (const char* file : kFiles)
+        if (!ec) fs::copy_file(from / file, to / file, ec);
+      if (ec)
+        throw std::runtime_error(out + "/variants/" + name +
+                                 ": cannot be written: " + ec.message());
     }
+    // Every id's folder is there: any more is another sweep's.
+    if (fs::is_directory(variants) &&
+        std::size_t(std::distance(fs::directory_iterator(variants), fs::directory_iterator())) !=
+            s.shard.end - s.shard.first)
+      for (const fs::directory_entry& e : fs::directory_iterator(variants)) {
+        std::size_t id = 0;
+        const std::string name = e.path().filename().string();
+        const auto [end, err] = std::from_chars(name.data(), name.data() + name.size(), id);
+        if (err != std::errc() || end != name.data() + name.size() || id < s.shard.first ||
+            id >= s.shard.end || name != std::to_string(id))
+          throw InputError(e.path().string() + ": not a variant of the shard (its ids are " +
+                           std::to_string(s.shard.first) + " to " +
+                           std::to_string(s.shard.end - 1) + ")");
+      }
   }
 }
 
@@ -98,6 +151,7 @@ void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
                           const ReproduceCommand& reproduce, const std::atomic<bool>* cancel) {
   const std::vector<ShardDir> shards = shards_of(dirs);
+  check_replaceable(out, dirs);
   SweepInfo info = shards.front().info;
   info.shard.reset();
   info.date = report::report_date();
@@ -108,8 +162,8 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     for (const ShardDir& s : shards) append_rows(s, header, runs, cancel);
     if (!runs.flush()) throw std::runtime_error(out + "/runs.csv: cannot be written");
   }
-  copy_variants(shards, dir.temp(), cancel);
-  const Verdicts verdicts = write_outputs(dir.temp(), info, reproduce);
+  copy_variants(shards, dir.temp(), out, cancel);
+  const Verdicts verdicts = write_outputs(dir.temp(), out, info, reproduce);
   stop_if_cancelled(cancel);
   dir.commit();
   return {verdicts, dir.dir().string()};

@@ -14,6 +14,7 @@
 #include "report/version.hpp"
 #include "sim/checks.hpp"
 #include "sweep/rows.hpp"
+#include "sweep/spec.hpp"
 
 namespace biped9::sweep {
 namespace {
@@ -79,8 +80,8 @@ std::vector<std::string> header_cells(const std::string& header) {
   return out;
 }
 
-Stats first_pass(const fs::path& runs) {
-  RowReader reader(runs.string());
+Stats first_pass(const fs::path& runs, const std::string& shown) {
+  RowReader reader(runs.string(), shown);
   Stats s;
   const std::vector<std::string> cells = header_cells(reader.header());
   s.paths.assign(cells.begin() + 1, cells.begin() + 1 + std::ptrdiff_t(reader.fields()));
@@ -109,6 +110,7 @@ ordered_json summary_json(const SweepInfo& info, const Stats& s) {
                       {"date", info.date},
                       {"name", info.name},
                       {"sweep", info.definition},
+                      {"base", info.base},
                       {"box2d", info.box2d},
                       {"variants", info.variants}};
   if (info.shard)
@@ -336,10 +338,12 @@ std::string index_html(const SweepInfo& info, const Stats& s, const std::vector<
   return out + "</body></html>\n";
 }
 
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
+// DIR/NAME, named SHOWN/NAME in messages.
+void write_text(const fs::path& dir, const std::string& shown, const char* name,
+                const std::string& text) {
+  std::ofstream out(dir / name, std::ios::binary);
   out << text;
-  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
+  if (!out.flush()) throw std::runtime_error(shown + "/" + name + ": cannot be written");
 }
 
 }  // namespace
@@ -354,11 +358,12 @@ VariantFiles variant_files(const std::string& sweep_name, std::size_t id) {
           "reports/" + sweep_name + "-" + std::to_string(id)};
 }
 
-Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
-                       const ReproduceCommand& reproduce) {
+Verdicts write_outputs(const fs::path& dir, const std::string& shown, const SweepInfo& info,
+                       const ReproduceCommand& reproduce) try {
   const fs::path runs = dir / "runs.csv";
-  const Stats s = first_pass(runs);
-  write_text(dir / "summary.json", summary_json(info, s).dump(2) + "\n");
+  const std::string shown_runs = shown + "/runs.csv";
+  const Stats s = first_pass(runs, shown_runs);
+  write_text(dir, shown, "summary.json", summary_json(info, s).dump(2) + "\n");
   std::vector<Grid> grids = pair_grids(s);
   std::vector<Histogram> hist(s.metric_names.size());
   std::string failed_rows;
@@ -370,7 +375,7 @@ Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
   xml_attribute(head, "name", info.name);
   report::junit_counts(head, s.verdicts.rows(), s.verdicts.fail, s.verdicts.refused);
   junit << head;
-  RowReader reader(runs.string());
+  RowReader reader(runs.string(), shown_runs);
   Row row;
   std::size_t listed = 0;
   std::string text;
@@ -385,10 +390,11 @@ Verdicts write_outputs(const fs::path& dir, const SweepInfo& info,
       failed_rows += failed_row_html(s, row, command);
   }
   junit << "  </testsuite>\n</testsuites>\n";
-  if (!junit.flush())
-    throw std::runtime_error((dir / "junit.xml").string() + ": cannot be written");
-  write_text(dir / "index.html", index_html(info, s, grids, hist, failed_rows));
+  if (!junit.flush()) throw std::runtime_error(shown + "/junit.xml: cannot be written");
+  write_text(dir, shown, "index.html", index_html(info, s, grids, hist, failed_rows));
   return s.verdicts;
+} catch (const InputError& e) {
+  throw std::runtime_error(e.what());  // rows the sweep or merge wrote itself
 }
 
 SweepInfo read_info(const fs::path& dir) {
@@ -396,21 +402,46 @@ SweepInfo read_info(const fs::path& dir) {
   if (!fs::is_regular_file(file))
     throw InputError(dir.string() + ": not a sweep folder (no summary.json)");
   const nlohmann::json j = io::JsonFields::parse_file(file);
+  if (!j.contains("sweep"))
+    throw InputError(file + ": not a sweep's summary.json (no 'sweep' field: a report's?)");
+  const io::JsonFields f(j, file, "");
   SweepInfo info;
-  try {
-    info.name = j.at("name").get<std::string>();
-    info.definition = j.at("sweep");
-    info.box2d = j.at("box2d").get<bool>();
-    info.variants = j.at("variants").get<std::size_t>();
-    if (j.contains("shard")) {
-      const nlohmann::json& s = j.at("shard");
-      info.shard = Shard{s.at("index").get<std::size_t>(), s.at("count").get<std::size_t>(),
-                         s.at("first_id").get<std::size_t>(), s.at("end_id").get<std::size_t>()};
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": not a sweep's summary.json: " + e.what());
+  info.name = f.text("name");
+  f.child("sweep");
+  info.definition = j.at("sweep");
+  f.child("base");
+  info.base = j.at("base");
+  if (!f.has("box2d") || !j.at("box2d").is_boolean())
+    f.fail("box2d", f.has("box2d") ? "must be true or false" : "missing");
+  info.variants = std::size_t(f.count("variants", 0, int(kMaxVariants)));
+  if (f.has("shard")) {
+    const io::JsonFields s = f.child("shard");
+    const int count = s.count("count", 1, int(kMaxVariants));
+    info.shard = Shard{std::size_t(s.count("index", 1, count)), std::size_t(count),
+                       std::size_t(s.count("first_id", 0, int(info.variants))),
+                       std::size_t(s.count("end_id", 0, int(info.variants)))};
   }
   return info;
+}
+
+void check_replaceable(const fs::path& out, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;  // none, or a file: ReportDir's to refuse
+  const fs::path folder = fs::canonical(out, ec);
+  for (const std::string& input : inputs) {
+    const fs::path p = fs::weakly_canonical(input, ec);
+    if (std::mismatch(folder.begin(), folder.end(), p.begin(), p.end()).first == folder.end())
+      throw InputError("--out: " + out.string() + " holds " + input +
+                       ", which replacing the folder would delete: give another folder");
+  }
+  if (fs::is_empty(out, ec)) return;
+  try {
+    read_info(out);
+  } catch (const InputError&) {
+    throw InputError("--out: " + out.string() +
+                     " exists and is not a sweep's folder (no sweep's summary.json), which "
+                     "replacing it would delete: give another folder or remove it");
+  }
 }
 
 }  // namespace biped9::sweep

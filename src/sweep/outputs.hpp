@@ -2,11 +2,11 @@
 // twice: counts and ranges, then the rest), so that a sweep and a merge of its shards give the
 // same bytes:
 //   summary.json  {biped9: {version, commit}, date, name, sweep (the sweep file's object),
-//                  box2d, variants (of the whole sweep), shard ({index, count, first_id,
-//                  end_id}, only in a shard's folder), rows, verdict, verdicts {pass, fail,
-//                  refused}, pass_fraction, fields [{path, min, max}], metrics [{name,
-//                  measured, min, max}], causes [{cause, count}] (a failed check's name, or
-//                  "refused"; most frequent first), files};
+//                  base {scenario, robot} (the objects the sweep's files resolve to), box2d,
+//                  variants (of the whole sweep), shard ({index, count, first_id, end_id}, only in
+//                  a shard's folder), rows, verdict, verdicts {pass, fail, refused}, pass_fraction,
+//                  fields [{path, min, max}], metrics [{name, measured, min, max}], causes [{cause,
+//                  count}] (a failed check's name, or "refused"; most frequent first), files};
 //   junit.xml     a testsuite of the sweep, a testcase per variant (<failure> with the cause
 //                 for a fail, <skipped> for a refused variant, the margins as system-out);
 //   index.html    the pass fraction over each pair of varied fields (heatmaps), histograms of
@@ -19,6 +19,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,7 @@ Shard shard_of(std::size_t k, std::size_t n, std::size_t total);
 struct SweepInfo {
   std::string name;
   nlohmann::json definition;
+  nlohmann::json base;  // {scenario, robot}: the base scenario's and robot's objects as loaded
   bool box2d = false;
   std::size_t variants = 0;
   std::optional<Shard> shard;  // a shard's folder
@@ -56,11 +58,18 @@ VariantFiles variant_files(const std::string& sweep_name, std::size_t id);
 // it; the caller formats it (only the CLI knows option names).
 using ReproduceCommand = std::function<std::string(const VariantFiles&)>;
 
-// Writes summary.json, junit.xml and index.html into DIR from DIR/runs.csv.
-Verdicts write_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                       const ReproduceCommand& reproduce);
+// Writes summary.json, junit.xml and index.html into DIR (a temporary folder, SHOWN in
+// messages) from DIR/runs.csv; a row that cannot be read back is an internal failure
+// (std::runtime_error naming SHOWN/runs.csv).
+Verdicts write_outputs(const std::filesystem::path& dir, const std::string& shown,
+                       const SweepInfo& info, const ReproduceCommand& reproduce);
 
 // A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
 SweepInfo read_info(const std::filesystem::path& dir);
+
+// Throws InputError naming --out unless OUT may be replaced by a sweep's folder: none there, an
+// empty folder or a sweep's (its summary.json a sweep's), and not holding any of INPUTS (the
+// files or folders the command reads).
+void check_replaceable(const std::filesystem::path& out, const std::vector<std::string>& inputs);
 
 }  // namespace biped9::sweep

@@ -27,10 +27,12 @@ std::string resolve(const std::string& dir, const std::string& path) {
   return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
 }
 
-// The base scenario: a built-in gait by name, a scenario file, or the object itself; checked
-// by the scenario loader.
+// The base scenario: a built-in by name (of those simulate and report take, a built-in that is
+// not a file being its kind's defaults), a scenario file (added to INPUTS), or the object itself;
+// checked by the scenario loader.
 nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const std::string& file,
-                             const std::string& dir, const std::string& sweep_name) {
+                             const std::string& dir, const std::string& sweep_name,
+                             std::vector<std::string>& inputs) {
   nlohmann::json s;
   std::string where = file + ": scenario";
   if (j.contains("scenario") && j.at("scenario").is_object()) {
@@ -38,22 +40,23 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
     s = j.at("scenario");
   } else {
     const std::string given = f.text("scenario");
-    const sim::KindInfo* kind = sim::find_kind(given);
-    const std::string kinds = sim::kind_names(sim::Kinds::with_robot);
-    if (kind && kind->simulation != sim::Simulation::torso) {
-      s = {{"kind", given}};
-    } else if (std::ranges::any_of(sim::builtin_table(), [&](const sim::BuiltinScenario& b) {
-                 return given == b.name &&
-                        sim::kind_info(b.kind).simulation == sim::Simulation::torso;
-               })) {
-      f.fail("scenario",
-             "a torso scenario has no robot to vary: sweeps take " + kinds + " or a file of one");
+    const auto& table = sim::builtin_table();
+    const auto builtin =
+        std::ranges::find_if(table, [&](const sim::BuiltinScenario& b) { return given == b.name; });
+    const std::string names = sim::builtin_names(sim::Kinds::with_robot);
+    if (builtin != table.end()) {
+      if (sim::kind_info(builtin->kind).simulation == sim::Simulation::torso)
+        f.fail("scenario",
+               "a torso scenario has no robot to vary: sweeps take " + names + " or a file of one");
+      s = builtin->from_file ? JsonFields::parse_text(sim::builtin_file_text(given), given)
+                             : nlohmann::json{{"kind", sim::kind_info(builtin->kind).name}};
     } else {
       where = resolve(dir, given);
       if (!fs::is_regular_file(where))
-        f.fail("scenario",
-               "'" + given + "' is neither a built-in gait (" + kinds + ") nor a readable file");
+        f.fail("scenario", "'" + given + "' is neither a built-in scenario (" + names +
+                               ") nor a readable file");
       s = JsonFields::parse_file(where);
+      inputs.push_back(where);
     }
   }
   if (!s.contains("name")) s["name"] = sweep_name;
@@ -64,20 +67,27 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
   return s;
 }
 
+// A varied field's base value.
+struct BaseValue {
+  double value;
+  bool whole;  // a whole number of the scenario (CountField)
+};
+
 // The base value of a varied field; fails naming it when it is neither a scenario field of the
 // base's kind nor a robot field.
-double base_value(const JsonFields& vary, const std::string& path, const nlohmann::json& scenario,
-                  const model::Robot& robot, const std::string& where) {
+BaseValue base_value(const JsonFields& vary, const std::string& path,
+                     const nlohmann::json& scenario, const model::Robot& robot,
+                     const std::string& where) {
   if (path.starts_with("scenario.")) {
     const std::string key = path.substr(9);
     sim::Scenario s = sim::load_scenario_text(scenario.dump(), where);
     std::string keys;
     for (const sim::CountField& c : sim::kind_info(s.kind).counts(s)) {
-      if (key == c.key) return *c.value;
+      if (key == c.key) return {double(*c.value), true};
       keys += (keys.empty() ? "" : ", ") + std::string(c.key);
     }
     for (const sim::GaitField& g : sim::gait_fields(s)) {
-      if (key == g.key) return *g.value;
+      if (key == g.key) return {*g.value, false};
       keys += (keys.empty() ? "" : ", ") + std::string(g.key);
     }
     vary.fail(path, "not a field that a sweep varies in this scenario (" +
@@ -86,7 +96,7 @@ double base_value(const JsonFields& vary, const std::string& path, const nlohman
   if (path.starts_with("robot.")) {
     model::Robot r = robot;
     for (const auto& [name, value] : sim::robot_fields(r))
-      if (path.substr(6) == name) return *value;
+      if (path.substr(6) == name) return {*value, false};
     vary.fail(path,
               "not a robot field (gravity, torso.mass, torso.com[1], leg1.shank.mass, … as "
               "in a robot file)");
@@ -121,34 +131,61 @@ void read_linspace(const JsonFields& spec, VariedField& v) {
     v.grid.push_back(n == 1       ? x(0)
                      : k + 1 == n ? x(1)
                                   : x(0) + (x(1) - x(0)) * double(k) / double(n - 1));
+  if (!std::ranges::all_of(v.grid, [](double p) { return std::isfinite(p); }))
+    spec.fail("linspace",
+              "the points a + (b - a) k / (n - 1) are not all finite numbers (a and "
+              "b too far apart)");
   v.draw = Draw::linspace;
 }
 
-// {"uniform" | "normal" | "scale": [a, b]}: a random draw's two parameters, checked.
+// A uniform or scale draw at U in [0, 1): monotonic in U, so that its extremes are at U = 0 and
+// U = 1 - 2^-53.
+double spread(const VariedField& v, double u) {
+  const double x = v.a + (v.b - v.a) * u;
+  return v.draw == Draw::scale ? v.base * x : x;
+}
+
+// {"uniform" | "normal" | "scale": [a, b]}: a random draw's two parameters, checked, and every
+// draw a finite number (Box–Muller's radius is at most 8.6 standard deviations).
 void read_draw(const JsonFields& spec, const std::string& kind, VariedField& v) {
   const Eigen::VectorXd x = spec.vector(kind, 2);
   v.a = x(0);
   v.b = x(1);
+  const auto finite_spread = [&] {
+    return std::isfinite(spread(v, 0.0)) && std::isfinite(spread(v, 1.0 - 0x1p-53));
+  };
   if (kind == "uniform") {
     if (v.a > v.b) spec.fail("uniform", "the lower bound must not exceed the upper one");
     v.draw = Draw::uniform;
+    if (!finite_spread())
+      spec.fail("uniform",
+                "the draws a + (b - a) u are not all finite numbers (a and b too far "
+                "apart)");
   } else if (kind == "normal") {
     if (v.b < 0) spec.fail("normal", "the standard deviation must not be negative");
     v.draw = Draw::normal;
+    if (!std::isfinite(std::abs(v.a) + 9.0 * v.b))
+      spec.fail("normal",
+                "the draws are not all finite numbers (mean or standard deviation too "
+                "large)");
   } else {
     if (v.a > v.b) spec.fail("scale", "the lower factor must not exceed the upper one");
     v.draw = Draw::scale;
+    if (!finite_spread())
+      spec.fail("scale", "the draws base (lo + (hi - lo) u) are not all finite numbers (base " +
+                             number_text(v.base) + ")");
   }
 }
 
 VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json,
-                         const std::string& path, double base) {
+                         const std::string& path, const BaseValue& base) {
   const JsonFields spec = vary.child(path);
   if (spec_json.size() != 1)
     vary.fail(path, "must hold exactly one of values, linspace, uniform, normal, scale");
   VariedField v;
   v.path = path;
-  v.base = base;
+  v.base = base.value;
+  v.whole = base.whole;
   const std::string kind = spec_json.begin().key();
   if (kind == "values")
     read_values(spec, spec_json.at("values"), v);
@@ -158,6 +195,10 @@ VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json
     read_draw(spec, kind, v);
   else
     spec.fail(kind, "unknown key (give one of values, linspace, uniform, normal, scale)");
+  // A whole number takes its values from a grid; a draw would be a fraction.
+  if (v.whole && !v.on_grid())
+    spec.fail(kind, "'" + path.substr(9) +
+                        "' is a whole number: vary it by values or linspace, not a random draw");
   return v;
 }
 
@@ -176,16 +217,23 @@ Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::stri
   s.definition = j;
   s.name = f.text("name");
   if (const std::string why = sim::name_problem(s.name); !why.empty()) f.fail("name", why);
-  s.scenario = base_scenario(f, j, file, dir, s.name);
-  s.robot =
-      f.has("robot") ? sim::load_robot(resolve(dir, f.text("robot"))) : model::Robot::table2();
+  s.inputs = {file};
+  s.scenario = base_scenario(f, j, file, dir, s.name, s.inputs);
+  if (f.has("robot")) {
+    const std::string given = f.text("robot");
+    s.inputs.push_back(resolve(dir, given));
+    if (given.empty() || !fs::is_regular_file(s.inputs.back()))
+      f.fail("robot", given.empty() ? "is empty, not a file name"
+                                    : "'" + given + "' is not a readable file");
+  }
+  s.robot = f.has("robot") ? sim::load_robot(s.inputs.back()) : model::Robot::table2();
   const JsonFields vary = f.child("vary");
   const nlohmann::json& vary_json = j.at("vary");
   if (vary_json.empty() || vary_json.size() > kMaxFields)
     f.fail("vary", "must name 1 to " + std::to_string(kMaxFields) + " fields");
   bool random = false;
   for (auto it = vary_json.begin(); it != vary_json.end(); ++it) {
-    const double base = base_value(vary, it.key(), s.scenario, s.robot, file + ": scenario");
+    const BaseValue base = base_value(vary, it.key(), s.scenario, s.robot, file + ": scenario");
     s.fields.push_back(varied_field(vary, it.value(), it.key(), base));
     random = random || !s.fields.back().on_grid();
   }
@@ -215,9 +263,8 @@ double unit(std::mt19937_64& e) {
 double draw(const VariedField& v, std::mt19937_64& e) {
   switch (v.draw) {
     case Draw::uniform:
-      return v.a + (v.b - v.a) * unit(e);
     case Draw::scale:
-      return v.base * (v.a + (v.b - v.a) * unit(e));
+      return spread(v, unit(e));
     case Draw::normal: {
       const double u1 = unit(e), u2 = unit(e);
       return v.a +
@@ -228,8 +275,11 @@ double draw(const VariedField& v, std::mt19937_64& e) {
   }
 }
 
-void set_scenario_field(nlohmann::json& scenario, const std::string& key, double value) {
-  if (key == "steps" && value == std::floor(value) && std::abs(value) < 1e15)
+// A whole number's whole value is written as an integer; a fraction stays one, for the scenario
+// loader to refuse by name.
+void set_scenario_field(nlohmann::json& scenario, const VariedField& f, double value) {
+  const std::string key = f.path.substr(9);
+  if (f.whole && value == std::floor(value) && std::abs(value) < 0x1p53)
     scenario[key] = static_cast<long long>(value);
   else
     scenario[key] = value;
@@ -274,7 +324,7 @@ Variant make_variant(const Sweep& sweep, std::size_t id) {
     const VariedField& f = sweep.fields[i];
     const double x = f.on_grid() ? grid_values[i] : draw(f, engine);
     v.values.push_back(x);
-    if (f.path.starts_with("scenario.")) set_scenario_field(v.scenario, f.path.substr(9), x);
+    if (f.path.starts_with("scenario.")) set_scenario_field(v.scenario, f, x);
     for (const auto& [name, value] : robot_fields)
       if (f.path == "robot." + name) *value = x;
   }

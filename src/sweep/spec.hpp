@@ -32,12 +32,14 @@ struct VariedField {
   std::vector<double> grid;  // values, linspace: the values in order
   double a = 0, b = 0;       // uniform [a, b], normal (mean a, sd b), scale [a, b]
   double base = 0;           // the base scenario's or robot's value (scale)
+  bool whole = false;        // a whole number of the scenario (steps, strides): written as one
   bool on_grid() const { return draw == Draw::values || draw == Draw::linspace; }
 };
 
 struct Sweep {
   std::string name;
   std::string file;                 // as given, named in messages
+  std::vector<std::string> inputs;  // the sweep file and the scenario and robot files it names
   nlohmann::json scenario;          // the base scenario, as a scenario file's object
   model::Robot robot;               // the base robot
   std::vector<VariedField> fields;  // in path order

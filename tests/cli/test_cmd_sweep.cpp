@@ -233,6 +233,293 @@ TEST(Sweep, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 2);
 }
 
+// One line on stderr, exit 2, nothing written: the sweep file's message for the sweep ARGS.
+void expect_refused(const test::TempDir& d, const std::string& args, const std::string& message) {
+  const auto r = run_command(kExe + " sweep " + args + " --quiet");
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.err, "biped9: " + message + "\n") << args;
+  EXPECT_FALSE(fs::exists(d.path() / "o")) << args;
+}
+
+// The run's strides and stop_strides and the walk's steps are written as integers, at any value
+// of a grid; a fraction is refused by the scenario loader, a random draw up front.
+TEST(Sweep, WholeNumbersStayWholeInTheVariantsFiles) {
+  test::TempDir d;
+  d.file("s.json", R"({"name": "r", "scenario": "run", "vary": {
+    "scenario.strides": {"values": [8, 8.5]}, "scenario.stop_strides": {"linspace": [2, 4, 2]}}})");
+  const auto r = run_command(sweep_in(d, "--out " + (d.path() / "r").string()));
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::string csv = slurp(d.path() / "r" / "runs.csv");
+  for (const char* row : {"\n0,2,8,", "\n2,4,8,pass,",
+                          "\n1,2,8.5,refused,\"variants/1/scenario.json: strides: must be an "
+                          "integer\""})
+    EXPECT_NE(csv.find(row), std::string::npos) << row << "\n" << csv;
+  const auto run =
+      nlohmann::json::parse(slurp(d.path() / "r" / "variants" / "2" / "scenario.json"));
+  EXPECT_TRUE(run.at("strides").is_number_integer());
+  EXPECT_TRUE(run.at("stop_strides").is_number_integer());
+
+  d.file("w.json",
+         R"({"name": "w", "scenario": "walk", "vary": {"scenario.steps": {"values": [2]}}})");
+  const auto w = run_command(kExe + " sweep " + (d.path() / "w.json").string() + " --quiet --out " +
+                             (d.path() / "w").string());
+  EXPECT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d.path() / "w" / "variants" / "0" / "scenario.json"))
+                .at("steps")
+                .dump(),
+            "2");
+
+  const std::pair<const char*, const char*> draws[] = {
+      {R"("scenario": "run", "vary": {"scenario.strides": {"uniform": [1, 3]}})",
+       "vary.scenario.strides.uniform: 'strides' is a whole number: vary it by values or "
+       "linspace, not a random draw"},
+      {R"("scenario": "run", "vary": {"scenario.stop_strides": {"normal": [2, 1]}})",
+       "vary.scenario.stop_strides.normal: 'stop_strides' is a whole number: vary it by values "
+       "or linspace, not a random draw"},
+      {R"("scenario": "walk", "vary": {"scenario.steps": {"scale": [1, 2]}})",
+       "vary.scenario.steps.scale: 'steps' is a whole number: vary it by values or linspace, not "
+       "a random draw"}};
+  for (const auto& [fields, message] : draws) {
+    d.file("x.json", std::string(R"({"name": "x", )") + fields + "}");
+    expect_refused(d, (d.path() / "x.json").string() + " --out " + (d.path() / "o").string(),
+                   (d.path() / "x.json").string() + ": " + message);
+  }
+}
+
+// Values or draws that would not be finite numbers are refused up front, naming the field.
+TEST(Sweep, NonFiniteValuesOrDrawsAreBadInput) {
+  test::TempDir d;
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"scenario.mu": {"linspace": [-1e308, 1e308, 2]}})",
+       "vary.scenario.mu.linspace: the points a + (b - a) k / (n - 1) are not all finite numbers "
+       "(a and b too far apart)"},
+      {R"({"scenario.mu": {"linspace": [0, 1.5e308, 100000]}})",
+       "vary.scenario.mu.linspace: the points a + (b - a) k / (n - 1) are not all finite numbers "
+       "(a and b too far apart)"},
+      {R"({"scenario.mu": {"uniform": [-1e308, 1e308]}})",
+       "vary.scenario.mu.uniform: the draws a + (b - a) u are not all finite numbers (a and b "
+       "too far apart)"},
+      {R"({"robot.torso.mass": {"scale": [1e307, 1e307]}})",
+       "vary.robot.torso.mass.scale: the draws base (lo + (hi - lo) u) are not all finite "
+       "numbers (base 53.0)"},
+      {R"({"scenario.mu": {"normal": [1e308, 1e308]}})",
+       "vary.scenario.mu.normal: the draws are not all finite numbers (mean or standard "
+       "deviation too large)"}};
+  for (const auto& [vary, message] : cases) {
+    const std::string s = d.file(
+        "s.json",
+        std::string(R"({"name": "n", "scenario": "step", "samples": 2, "vary": )") + vary + "}");
+    expect_refused(d, s + " --out " + (d.path() / "o").string(), s + ": " + message);
+  }
+}
+
+// Two shards of a sweep of 4 variants (ids 0, 1 and 2, 3), copied for each test to tamper
+// with: merge refuses them by name, exit 2, nothing written.
+class MergeChecks : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shards_ = new test::TempDir;
+    shards_->file("s.json", R"({"name": "m", "scenario": "step",
+      "vary": {"scenario.mu": {"values": [0.7, 0.8, 0.9, 1.0]}}})");
+    for (int k = 1; k <= 2; ++k)
+      run_command(sweep_in(*shards_, "--jobs 2 --shard " + std::to_string(k) + "/2 --out " +
+                                         (shards_->path() / ("t" + std::to_string(k))).string()));
+  }
+  static void TearDownTestSuite() { delete shards_; }
+  void SetUp() override {
+    for (const char* t : {"t1", "t2"})
+      fs::copy(shards_->path() / t, d_.path() / t, fs::copy_options::recursive);
+  }
+  fs::path t(int k) const { return d_.path() / ("t" + std::to_string(k)); }
+  // merge t1 t2: exit 2 with MESSAGE, nothing at --out.
+  void expect_refused(const std::string& message) const {
+    const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                               " --quiet --out " + (d_.path() / "o").string());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "biped9: " + message + "\n");
+    EXPECT_FALSE(fs::exists(d_.path() / "o"));
+  }
+  static test::TempDir* shards_;
+  test::TempDir d_;
+};
+test::TempDir* MergeChecks::shards_ = nullptr;
+
+TEST_F(MergeChecks, TheUntamperedShardsMerge) {
+  const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + (d_.path() / "o").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(d_.path() / "o" / "variants" / "3" / "robot.json"));
+}
+
+TEST_F(MergeChecks, EachRowsVariantFolderMustBeThereWhole) {
+  fs::remove(t(2) / "variants" / "3" / "robot.json");
+  expect_refused((t(2) / "variants" / "3" / "robot.json").string() +
+                 ": missing (variant 3's scenario.json and robot.json reproduce it)");
+  fs::remove_all(t(2) / "variants" / "3");
+  expect_refused((t(2) / "variants" / "3" / "scenario.json").string() +
+                 ": missing (variant 3's scenario.json and robot.json reproduce it)");
+}
+
+TEST_F(MergeChecks, NothingButTheShardsVariantsIsCopied) {
+  fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "999");
+  expect_refused((t(1) / "variants" / "999").string() +
+                 ": not a variant of the shard (its ids are 0 to 1)");
+  fs::remove_all(t(1) / "variants" / "999");
+  fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "3");
+  expect_refused((t(1) / "variants" / "3").string() +
+                 ": not a variant of the shard (its ids are 0 to 1)");
+  fs::remove_all(t(1) / "variants" / "3");
+  std::ofstream(t(1) / "variants" / "1" / "notes.txt") << "x";
+  expect_refused((t(1) / "variants" / "1").string() +
+                 ": holds more than scenario.json and robot.json");
+}
+
+TEST_F(MergeChecks, OutMustNotHoldAShardNorBeAnotherFolder) {
+  const auto r = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + t(1).string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: --out: " + t(1).string() + " holds " + t(1).string() +
+                       ", which replacing the folder would delete: give another folder\n");
+  const fs::path other = d_.path() / "other";
+  fs::create_directory(other);
+  std::ofstream(other / "notes.txt") << "mine";
+  const auto o = run_command(kExe + " merge " + t(1).string() + " " + t(2).string() +
+                             " --quiet --out " + other.string());
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err, "biped9: --out: " + other.string() +
+                       " exists and is not a sweep's folder (no sweep's summary.json), which "
+                       "replacing it would delete: give another folder or remove it\n");
+  EXPECT_EQ(slurp(other / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_regular_file(t(1) / "summary.json"));
+}
+
+TEST_F(MergeChecks, ATamperedShardIsNamedInPlainWords) {
+  const fs::path runs = t(2) / "runs.csv";
+  const std::string rows = slurp(runs);
+  std::ofstream(runs, std::ios::binary) << rows.substr(0, rows.rfind('\n', rows.size() - 2) + 1);
+  expect_refused(runs.string() + ": ends at id 2, the shard holds ids 2 to 3");
+  std::ofstream(runs, std::ios::binary) << rows.substr(0, rows.find('\n') + 1);
+  expect_refused(runs.string() + ": holds no row, the shard holds ids 2 to 3");
+  std::ofstream(runs, std::ios::binary) << rows;
+
+  const fs::path summary = t(2) / "summary.json";
+  const auto good = nlohmann::json::parse(slurp(summary));
+  const std::pair<const char*, nlohmann::json> fields[] = {
+      {"variants", "4"}, {"box2d", 0}, {"name", 1}, {"base", nullptr}};
+  for (const auto& [key, value] : fields) {
+    auto j = good;
+    j[key] = value;
+    std::ofstream(summary) << j.dump();
+    expect_refused(summary.string() + ": " + key + ": " +
+                   (std::string(key) == "variants" ? "must be an integer"
+                    : std::string(key) == "box2d"  ? "must be true or false"
+                    : std::string(key) == "name"   ? "must be a string"
+                                                   : "must be an object"));
+  }
+  auto j = good;
+  j["shard"]["index"] = "1";
+  std::ofstream(summary) << j.dump();
+  expect_refused(summary.string() + ": shard.index: must be an integer");
+  std::ofstream(summary) << R"({"name": "a report", "verdict": "pass"})";
+  expect_refused(summary.string() + ": not a sweep's summary.json (no 'sweep' field: a report's?)");
+}
+
+// --out replaces an empty folder or a sweep's, never another folder nor one holding the sweep's
+// files.
+TEST(Sweep, OutReplacesOnlyASweepsFolder) {
+  test::TempDir d;
+  fs::create_directory(d.path() / "sub");
+  d.file("sub/sc.json", R"({"kind": "step"})");
+  const std::string s = d.file(
+      "s.json",
+      R"({"name": "o", "scenario": "sub/sc.json", "vary": {"scenario.mu": {"values": [0.8]}}})");
+  const auto refused = [&](const fs::path& out, const std::string& why) {
+    const auto r = run_command(kExe + " sweep " + s + " --quiet --out " + out.string());
+    EXPECT_EQ(r.status, 2) << out;
+    EXPECT_EQ(r.err, "biped9: --out: " + out.string() + why + "\n");
+  };
+  refused(d.path(),
+          " holds " + s + ", which replacing the folder would delete: give another folder");
+  refused(d.path() / "sub", " holds " + (d.path() / "sub" / "sc.json").string() +
+                                ", which replacing the folder would delete: give another folder");
+  fs::create_directory(d.path() / "other");
+  d.file("other/notes.txt", "mine");
+  refused(d.path() / "other",
+          " exists and is not a sweep's folder (no sweep's summary.json), which replacing it "
+          "would delete: give another folder or remove it");
+  EXPECT_EQ(slurp(d.path() / "other" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::is_regular_file(s));
+  fs::create_directory(d.path() / "empty");
+  for (int k = 0; k < 2; ++k) {  // an empty folder, then the sweep's own
+    const auto r =
+        run_command(kExe + " sweep " + s + " --quiet --out " + (d.path() / "empty").string());
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+}
+
+// Shards run with different contents of the robot file that the sweep file names.
+TEST(Sweep, MergeRefusesShardsOfChangedFiles) {
+  test::TempDir d;
+  auto robot = nlohmann::json::parse(slurp(std::string(BIPED9_ASSETS) + "/robots/table2.json"));
+  d.file("r.json", robot.dump());
+  d.file("s.json", R"({"name": "f", "scenario": "step", "robot": "r.json",
+    "vary": {"scenario.mu": {"values": [0.8, 0.9]}}})");
+  const auto shard = [&](int k) {
+    return run_command(sweep_in(d, "--shard " + std::to_string(k) + "/2 --out " +
+                                       (d.path() / std::to_string(k)).string()))
+        .status;
+  };
+  ASSERT_EQ(shard(1), 0);
+  robot["torso"]["mass"] = 60.0;
+  d.file("r.json", robot.dump());
+  ASSERT_EQ(shard(2), 0);
+  const auto r = run_command(kExe + " merge " + (d.path() / "1").string() + " " +
+                             (d.path() / "2").string() + " --out " + (d.path() / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: " + (d.path() / "2").string() +
+                       "/summary.json: base.robot.torso.mass differs from " +
+                       (d.path() / "1").string() +
+                       "'s (the scenario or robot file the sweep file names changed between "
+                       "shards)\n");
+  EXPECT_FALSE(fs::exists(d.path() / "o"));
+  const auto s = nlohmann::json::parse(slurp(d.path() / "1" / "summary.json"));
+  EXPECT_EQ(s.at("base").at("scenario").at("kind"), "step");
+  EXPECT_EQ(s.at("base").at("robot").at("torso").at("mass"), 53.0);
+}
+
+// The built-ins slope and stairs, as simulate and report run them.
+TEST(Sweep, RunsTheSlopeAndTheStairs) {
+  test::TempDir d;
+  for (const char* name : {"slope", "stairs"}) {
+    const std::string s = d.file("s.json", std::string(R"({"name": "b", "scenario": ")") + name +
+                                               R"(", "vary": {"scenario.mu": {"values": [0.8]}}})");
+    const auto r =
+        run_command(kExe + " sweep " + s + " --quiet --out " + (d.path() / name).string());
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(slurp(d.path() / name / "variants" / "0" / "scenario.json"))
+                    .contains("ground"));
+  }
+}
+
+// The robot field named when it names no file; a count too large is out of range.
+TEST(Sweep, RobotAndSamplesAreNamedInPlainWords) {
+  test::TempDir d;
+  fs::create_directory(d.path() / "sub");
+  const std::pair<const char*, const char*> cases[] = {
+      {R"("robot": "")", "robot: is empty, not a file name"},
+      {R"("robot": "sub")", "robot: 'sub' is not a readable file"},
+      {R"("samples": 1e12, "vary": {"scenario.mu": {"uniform": [0.5, 0.8]}})",
+       "samples: must be between 1 and 10000000 (got 1000000000000.0)"}};
+  for (const auto& [fields, message] : cases) {
+    const std::string s =
+        d.file("s.json", std::string(R"({"name": "p", "scenario": "step", )") + fields +
+                             (std::string(fields).find("vary") == std::string::npos
+                                  ? R"(, "vary": {"scenario.mu": {"values": [0.8]}}})"
+                                  : "}"));
+    expect_refused(d, s + " --out " + (d.path() / "o").string(), s + ": " + message);
+  }
+}
+
 TEST(Sweep, SlurmArrayTaskIsTheShardWhenNoneIsGiven) {
   test::TempDir d;
   d.file(
@@ -268,8 +555,16 @@ TEST(Sweep, InterruptedLeavesNoFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
 }
 
+// A previous sweep's folder OUT: a sweep's summary.json and a marker.
+void make_previous_folder(const fs::path& out) {
+  fs::create_directory(out);
+  std::ofstream(out / "marker") << "previous";
+  std::ofstream(out / "summary.json")
+      << R"({"name": "long", "sweep": {}, "base": {}, "box2d": false, "variants": 1})";
+}
+
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
-// marker alone, no temporary folder.
+// files alone, no temporary folder.
 void expect_only_the_previous_folder(const fs::path& out) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out.parent_path()))
@@ -277,7 +572,7 @@ void expect_only_the_previous_folder(const fs::path& out) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, std::vector<std::string>({"o", "s.json"}));
   EXPECT_EQ(slurp(out / "marker"), "previous");
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
 }
 
 // SIGTERM once the first variant is being written (its files in the temporary folder): the
@@ -289,8 +584,7 @@ TEST(Sweep, TerminatedMidwayLeavesThePreviousFolderAndNoTemporaryOne) {
       R"({"name": "long", "scenario": "walk", "vary": {"scenario.mu": {"linspace": [0.5, 0.8, 400]}}})");
   const fs::path out = d.path() / "o",
                  err = d.path().parent_path() / (d.path().filename().string() + ".err");
-  fs::create_directory(out);
-  std::ofstream(out / "marker") << "previous";
+  make_previous_folder(out);
   const pid_t pid = start_command(
       kExe + " sweep " + (d.path() / "s.json").string() + " --jobs 2 --out " + out.string(), err);
   const fs::path temp = d.path() / (".o.tmp-" + std::to_string(pid));
@@ -320,8 +614,7 @@ TEST(Sweep, MergeInterruptedLeavesThePreviousFolderAndNoTemporaryOne) {
   test::TempDir d;
   d.file("s.json", "{}");
   const fs::path out = d.path() / "o", err = shards.path() / "err";
-  fs::create_directory(out);
-  std::ofstream(out / "marker") << "previous";
+  make_previous_folder(out);
   const pid_t pid = start_command(kExe + " merge " + (shards.path() / "2").string() + " " +
                                       (shards.path() / "1").string() + " --out " + out.string(),
                                   err);
