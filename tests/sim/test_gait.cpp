@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
