@@ -2,7 +2,6 @@
 // animated WebP (--format webp) at a fixed frame rate, optionally with a second trajectory (the
 // Box2D ragdoll's, say) drawn translucent over it. Ctrl-C and SIGTERM stop it, nothing written.
 #include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -83,10 +82,10 @@ std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
 }
 
 // Refuses a frame rate that gives the CSV's time span more than kMaxFrames frames, before any
-// is rendered: render::frame_count in doubles (inf for a span beyond them), shortest digits.
+// is rendered: render::frames_in (inf for a span beyond doubles), in shortest digits.
 void check_frame_count(const std::string& file, const render::Trajectory& main, double fps) {
   const double span = main.t_end() - main.t_begin();
-  const double frames = std::floor(span * fps) + 1;
+  const double frames = render::frames_in(span, fps);
   if (frames <= kMaxFrames) return;
   char count[32];
   const std::string digits(count, std::to_chars(count, count + sizeof count, frames).ptr);

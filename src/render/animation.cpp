@@ -219,8 +219,12 @@ AnimationTimes AnimationWriter::times() const {
   return pipeline_->times;
 }
 
+double frames_in(double duration, double fps) {
+  return std::floor(duration * fps + 1e-9) + 1;
+}
+
 std::size_t frame_count(double duration, double fps) {
-  return static_cast<std::size_t>(std::floor(duration * fps + 1e-9)) + 1;
+  return static_cast<std::size_t>(frames_in(duration, fps));
 }
 
 std::string frame_name(std::size_t k, StillFormat format) {

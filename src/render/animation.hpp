@@ -44,7 +44,9 @@ struct AnimationTimes {
   double render_seconds = 0, encode_seconds = 0;
 };
 
-// Frames at t_begin + k / fps for k = 0 … n − 1, the last at or before t_end.
+// Frames at t_begin + k / fps for k = 0 … n − 1, the last at or before t_end; frames_in is n as
+// a double, for a count beyond what can be rendered (inf for a duration beyond doubles).
+double frames_in(double duration, double fps);
 std::size_t frame_count(double duration, double fps);
 // "frame_00000.png" (or .webp), …
 std::string frame_name(std::size_t k, StillFormat format = StillFormat::png);

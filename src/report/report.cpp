@@ -239,7 +239,7 @@ struct Worker {
   void check(const sim::Scenario& s, const sim::ScenarioRun& run, ScenarioReport& r,
              Clocks& clocks) {
     const bool torso = sim::kind_info(s.kind).simulation == sim::Simulation::torso;
-    r.duration = torso ? (run.torso.empty() ? 0.0 : run.torso.back().t) : run.sim.end_time;
+    r.duration = run.sim.end_time;
     r.failure = run.sim.failure;
     r.transitions = sim::transition_log(run.sim);
     r.checks = timed(clocks.simulation,

@@ -31,29 +31,6 @@ struct IntegratorSettings {
   long max_steps = 1'000'000;
 };
 
-// Why a run's integrator gives up after its step number STEPS, from t0 to t1 short of t_max
-// (or "" when it goes on): more steps than max_steps, or a step of a few units in the last place
-// of t, which no longer advances it (t + h = t).
-inline std::string integrator_gave_up(long steps, long max_steps, double t0, double t1,
-                                      double t_max) {
-  const double h = t1 - t0;
-  char text[160];
-  if (steps > max_steps)
-    std::snprintf(text, sizeof text,
-                  "the integrator took more than %ld steps (integrator.max_steps), the last %.3g "
-                  "s: the state is too stiff or too fast to follow",
-                  max_steps, h);
-  else if (t1 < t_max &&
-           h <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t0)))
-    std::snprintf(text, sizeof text,
-                  "the integrator's step fell to %.3g s: the state is too stiff or too fast to "
-                  "follow",
-                  h);
-  else
-    return "";
-  return text;
-}
-
 template <std::size_t N>
 class Stepper {
  public:
@@ -76,6 +53,8 @@ class Stepper {
 
   // One step, not past t_max; returns the new time.
   double step(double t_max) {
+    ++steps_;
+    t_max_ = t_max;
     t0_ = t1_;
     x0_ = x1_;
     if (s_.method == Method::rk4) {
@@ -129,6 +108,29 @@ class Stepper {
     return x;
   }
 
+  // Why the integrator gives up after its last step ("" when it goes on): more than max_steps
+  // steps since it was made (restarts included), or a step of a few units in the last place of
+  // t short of its t_max, which no longer advances t (t + h = t).
+  std::string gave_up() const {
+    const double h = t1_ - t0_;
+    char text[160];
+    if (steps_ > s_.max_steps)
+      std::snprintf(text, sizeof text,
+                    "the integrator took more than %ld steps (integrator.max_steps), the last "
+                    "%.3g s: the state is too stiff or too fast to follow",
+                    s_.max_steps, h);
+    else if (t1_ < t_max_ &&
+             h <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t0_)))
+      std::snprintf(text, sizeof text,
+                    "the integrator's step fell to %.3g s: the state is too stiff or too fast to "
+                    "follow",
+                    h);
+    else
+      return "";
+    return text;
+  }
+
+  long steps() const { return steps_; }
   double t0() const { return t0_; }
   double t1() const { return t1_; }
   const State& start() const { return x0_; }
@@ -142,7 +144,8 @@ class Stepper {
   IntegratorSettings s_;
   mutable boost::numeric::odeint::runge_kutta4<State> rk4_;
   mutable Dense dense_;
-  double t0_ = 0, t1_ = 0;
+  double t0_ = 0, t1_ = 0, t_max_ = 0;
+  long steps_ = 0;
   bool clipped_ = false;
   State x0_{}, x1_{};
 };

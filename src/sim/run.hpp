@@ -14,7 +14,7 @@ struct ScenarioRun {
   Scenario scenario;
   std::optional<GaitPlan> plan;    // gaits
   std::vector<TorsoSample> torso;  // torso scenarios
-  SimResult sim;                   // the others
+  SimResult sim;                   // the others; a torso run's failure and end_time too
 };
 
 ScenarioRun run_scenario(const Scenario& scenario, const model::Robot& robot);

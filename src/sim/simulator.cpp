@@ -176,9 +176,8 @@ double HybridRun::phase_deadline() const {
 std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
   const double t0 = t_;
   t_ = stepper_.step(t_stop);
-  if (const std::string why =
-          integrator_gave_up(++result_.steps, s_.integrator.max_steps, t0, t_, t_stop);
-      !why.empty()) {
+  result_.steps = stepper_.steps();
+  if (const std::string why = stepper_.gave_up(); !why.empty()) {
     emit_until(t0);
     return why;
   }

@@ -34,15 +34,12 @@ TorsoRun simulate_torso(const model::Torso& torso, double gravity, const Vector3
 
   TorsoRun out;
   const long n = std::lround(duration / output_dt);
-  // Each integrator to t, unless it gives up (integrator.hpp); then the run stops with why.
-  long steps_k = 0, steps_l = 0;
-  const auto advance = [&](Stepper<6>& x, long& steps, double t) {
+  // Each integrator to t, unless it gives up (Stepper::gave_up); then the run stops with why.
+  const auto advance = [&](Stepper<6>& x, double t) {
     while (x.t1() < t) {
-      const double t0 = x.t1();
-      out.failure =
-          integrator_gave_up(++steps, integrator.max_steps, t0, x.step(duration), duration);
-      if (!out.failure.empty()) {
-        out.failure += " at t = " + std::to_string(t0) + " s";
+      x.step(duration);
+      if (out.failure = x.gave_up(); !out.failure.empty()) {
+        out.failure += " at t = " + std::to_string(x.t0()) + " s";
         return false;
       }
     }
@@ -50,7 +47,7 @@ TorsoRun simulate_torso(const model::Torso& torso, double gravity, const Vector3
   };
   for (long i = 0; i <= n; ++i) {
     const double t = i * output_dt;
-    if (!advance(k, steps_k, t) || !advance(l, steps_l, t)) break;
+    if (!advance(k, t) || !advance(l, t)) break;
     const auto a = k.state_at(t), b = l.state_at(t);
     TorsoSample s{t, Vector3(a[0], a[1], a[2]), Vector3(b[0], b[1], b[2]), 0.0, 0.0};
     s.e_p = (s.q_k.head<2>() - s.q_l.head<2>()).norm();

@@ -19,7 +19,7 @@ struct TorsoSample {
 };
 
 // The samples at the output times, and why the run stopped before its end ("" when it did not:
-// the integrators' budget of steps, IntegratorSettings::max_steps, each).
+// an integrator that gave up, Stepper::gave_up).
 struct TorsoRun {
   std::vector<TorsoSample> samples;
   std::string failure;

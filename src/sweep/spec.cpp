@@ -219,14 +219,15 @@ Sweep sweep_of(const nlohmann::json& j, const std::string& file, const std::stri
   if (const std::string why = sim::name_problem(s.name); !why.empty()) f.fail("name", why);
   s.inputs = {file};
   s.scenario = base_scenario(f, j, file, dir, s.name, s.inputs);
+  s.robot = model::Robot::table2();
   if (f.has("robot")) {
     const std::string given = f.text("robot");
     s.inputs.push_back(resolve(dir, given));
     if (given.empty() || !fs::is_regular_file(s.inputs.back()))
       f.fail("robot", given.empty() ? "is empty, not a file name"
                                     : "'" + given + "' is not a readable file");
+    s.robot = sim::load_robot(s.inputs.back());
   }
-  s.robot = f.has("robot") ? sim::load_robot(s.inputs.back()) : model::Robot::table2();
   const JsonFields vary = f.child("vary");
   const nlohmann::json& vary_json = j.at("vary");
   if (vary_json.empty() || vary_json.size() > kMaxFields)
