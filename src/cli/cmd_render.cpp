@@ -1,6 +1,8 @@
 // biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … (--format png) or one
-// animated WebP (--format webp) at a fixed frame rate, optionally with a second trajectory (the
-// Box2D ragdoll's, say) drawn translucent over it. Ctrl-C and SIGTERM stop it, nothing written.
+// animated WebP (--format webp; the default for an --out ending in .webp) at a fixed frame rate,
+// optionally with a second trajectory (the Box2D ragdoll's, say) drawn translucent over it. The
+// frames' folder is replaced whole (io::OutputFolder: only an empty folder or render's own).
+// Ctrl-C and SIGTERM stop it, nothing written.
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
+#include "io/output_folder.hpp"
 #include "render/animation.hpp"
 
 namespace biped9::cli {
@@ -25,11 +28,12 @@ po::options_description render_options() {
   options.add_options()("csv", path_value()->required()->value_name("FILE"),
                         "trajectory (the simulator's CSV)")(
       "out", path_value()->required()->value_name("DIR|FILE.webp"),
-      "png: the frames' directory (created if needed); webp: the animation, a file ending in "
-      ".webp")(
-      "format", po::value<std::string>()->default_value("png")->value_name("png|webp"),
+      "png: the frames' folder (created if needed; replaced whole where it is empty or render's "
+      "own); webp: the animation, a file ending in .webp")(
+      "format", po::value<std::string>()->value_name("png|webp"),
       "png: one PNG per frame; webp: one animated lossless WebP, looping, each frame shown 1000/F "
-      "ms (the frames' start times rounded to whole ms)")(
+      "ms (the frames' start times rounded to whole ms); default: webp for an --out ending in "
+      ".webp, else png")(
       "fps", po::value<std::string>()->default_value("30")->value_name("F"),
       ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps) +
        ", and at most " + format_number(kMaxFrames) + " frames in all")
@@ -59,11 +63,17 @@ RenderTarget render_target(const po::variables_map& vm) {
   t.animation.fps = parse_number("fps", vm["fps"].as<std::string>());
   if (!(t.animation.fps > 0 && t.animation.fps <= kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
-  const std::string format = vm["format"].as<std::string>();
+  t.out = vm["out"].as<std::string>();
+  const bool webp_name = std::filesystem::path(t.out).extension() == ".webp";
+  const std::string format =
+      vm.count("format") ? vm["format"].as<std::string>() : (webp_name ? "webp" : "png");
   if (format != "png" && format != "webp")
     throw InputError("--format: '" + format + "' is neither png nor webp");
-  t.out = vm["out"].as<std::string>();
   if (format == "webp") require_extension("out", t.out, ".webp", "--format webp writes one file");
+  if (format == "png" && webp_name)
+    throw InputError("--out: " + t.out +
+                     " ends in .webp, but --format png writes a folder of PNGs: drop --format "
+                     "or name a folder");
   if (!vm["ghost-suffix"].defaulted() && !vm.count("ghost"))
     throw InputError("--ghost-suffix: applies only with --ghost");
   t.output =
@@ -79,6 +89,14 @@ std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
   const std::string suffix = vm["ghost-suffix"].as<std::string>();
   animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
   return render::Trajectory::read(file, suffix);
+}
+
+// The files render reads: --csv, --ghost, --robot and a --scenario file.
+std::vector<std::filesystem::path> input_files(const po::variables_map& vm) {
+  std::vector<std::filesystem::path> files;
+  for (const char* option : {"csv", "ghost", "robot", "scenario"})
+    if (vm.count(option)) files.push_back(vm[option].as<std::string>());
+  return files;
 }
 
 // Refuses a frame rate that gives the CSV's time span more than kMaxFrames frames, before any
@@ -113,13 +131,21 @@ int run_render(const std::vector<std::string>& args) {
   const render::Trajectory main = render::Trajectory::read(file);
   check_frame_count(file, main, target.animation.fps);
   const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation);
+  std::optional<io::OutputFolder> folder;
+  if (!target.output.frames_dir.empty()) {
+    folder.emplace(target.out, io::OutputKind::frames, "out", input_files(vm));
+    target.output.frames_dir = folder->temp().string();
+  }
   const Interrupt interrupt;
   target.animation.cancel = interrupt.flag();
   return guarded("render", [&] {
     const std::size_t frames = render::render_animation(robot, main, ghost ? &*ghost : nullptr,
                                                         target.animation, target.output);
-    std::cout << "wrote " << frames << " frames (" << target.animation.width << "x"
-              << target.animation.height << ") to " << target.out << "\n";
+    stop_if_cancelled(target.animation.cancel);
+    if (folder) folder->commit();
+    std::cout << "wrote " << frames << (frames == 1 ? " frame (" : " frames (")
+              << target.animation.width << "x" << target.animation.height << ") to " << target.out
+              << "\n";
     return 0;
   });
 }

@@ -20,6 +20,7 @@
 
 #include "io/cancelled.hpp"
 #include "io/input_error.hpp"
+#include "io/output_folder.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
 #include "render/png.hpp"
@@ -32,7 +33,6 @@
 #include "report/identities.hpp"
 #include "report/outputs.hpp"
 #include "report/page.hpp"
-#include "report/report_dir.hpp"
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
@@ -59,6 +59,13 @@ struct Plan {
   std::optional<Baseline> baseline;
   std::string date;
 };
+
+// The files the report reads, which its folder must not hold: the scenario and robot files.
+std::vector<fs::path> input_files(const ReportOptions& o) {
+  std::vector<fs::path> files(o.scenarios.begin(), o.scenarios.end());
+  if (!o.robot.empty()) files.push_back(o.robot);
+  return files;
+}
 
 // Names become file names (sim::name_problem). A file's `name` field is checked when it is
 // loaded; a name taken from the file's stem is checked here.
@@ -403,7 +410,7 @@ ReportData report_header(const Plan& plan, const ReportOptions& options) {
 }
 
 // summary.json, junit.xml, summary.md and index.html, then the folder renamed into place.
-void write_pages(const ReportData& data, ReportDir& dir) {
+void write_pages(const ReportData& data, io::OutputFolder& dir) {
   const fs::path& root = dir.temp();
   write_text(root / "summary.json", summary_json(data).dump(2) + "\n");
   write_text(root / "junit.xml", junit_xml(data));
@@ -413,7 +420,7 @@ void write_pages(const ReportData& data, ReportDir& dir) {
 }
 
 // The exit status, the counts and a line per failed check.
-ReportOutcome outcome_of(const ReportData& data, const ReportDir& dir) {
+ReportOutcome outcome_of(const ReportData& data, const io::OutputFolder& dir) {
   const CheckCounts counts = count_checks(data.scenarios);
   ReportOutcome out;
   out.exit_status = counts.failed ? 1 : 0;
@@ -431,7 +438,7 @@ ReportOutcome outcome_of(const ReportData& data, const ReportDir& dir) {
 ReportOutcome write_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const Plan plan = validate(options);
-  ReportDir dir(options.out);
+  io::OutputFolder dir(options.out, io::OutputKind::report, "out", input_files(options));
   const fs::path& root = dir.temp();
   for (const char* sub : {"data", "frames", "animations", "plots"})
     fs::create_directory(root / sub);

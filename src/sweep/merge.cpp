@@ -6,7 +6,7 @@
 #include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "report/report.hpp"
-#include "report/report_dir.hpp"
+#include "io/output_folder.hpp"
 #include "sweep/rows.hpp"
 #include "sweep/sweep.hpp"
 
@@ -151,11 +151,10 @@ void copy_variants(const std::vector<ShardDir>& shards, const fs::path& temp,
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
                           const ReproduceCommand& reproduce, const std::atomic<bool>* cancel) {
   const std::vector<ShardDir> shards = shards_of(dirs);
-  check_replaceable(out, dirs);
   SweepInfo info = shards.front().info;
   info.shard.reset();
   info.date = report::report_date();
-  report::ReportDir dir(out);
+  io::OutputFolder dir(out, io::OutputKind::sweep, "out", {dirs.begin(), dirs.end()});
   {
     std::ofstream runs(dir.temp() / "runs.csv", std::ios::binary);
     std::string header;

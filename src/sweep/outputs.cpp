@@ -424,24 +424,4 @@ SweepInfo read_info(const fs::path& dir) {
   return info;
 }
 
-void check_replaceable(const fs::path& out, const std::vector<std::string>& inputs) {
-  std::error_code ec;
-  if (!fs::is_directory(out, ec)) return;  // none, or a file: ReportDir's to refuse
-  const fs::path folder = fs::canonical(out, ec);
-  for (const std::string& input : inputs) {
-    const fs::path p = fs::weakly_canonical(input, ec);
-    if (std::mismatch(folder.begin(), folder.end(), p.begin(), p.end()).first == folder.end())
-      throw InputError("--out: " + out.string() + " holds " + input +
-                       ", which replacing the folder would delete: give another folder");
-  }
-  if (fs::is_empty(out, ec)) return;
-  try {
-    read_info(out);
-  } catch (const InputError&) {
-    throw InputError("--out: " + out.string() +
-                     " exists and is not a sweep's folder (no sweep's summary.json), which "
-                     "replacing it would delete: give another folder or remove it");
-  }
-}
-
 }  // namespace biped9::sweep

@@ -67,9 +67,4 @@ Verdicts write_outputs(const std::filesystem::path& dir, const std::string& show
 // A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
 SweepInfo read_info(const std::filesystem::path& dir);
 
-// Throws InputError naming --out unless OUT may be replaced by a sweep's folder: none there, an
-// empty folder or a sweep's (its summary.json a sweep's), and not holding any of INPUTS (the
-// files or folders the command reads).
-void check_replaceable(const std::filesystem::path& out, const std::vector<std::string>& inputs);
-
 }  // namespace biped9::sweep

@@ -12,7 +12,7 @@
 #include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "report/report.hpp"
-#include "report/report_dir.hpp"
+#include "io/output_folder.hpp"
 #include "sim/robot_file.hpp"
 #include "sweep/rows.hpp"
 #include "sweep/spec.hpp"
@@ -168,7 +168,6 @@ SweepOutcome run_sweep(const SweepOptions& o) {
     throw InputError("shard: K/N needs 1 <= K <= N");
   const Shard shard = shard_of(o.shard_index, o.shard_count, sweep.variants());
   const std::string out = folder_of(sweep, o);
-  check_replaceable(out, sweep.inputs);
   SweepInfo info{sweep.name,
                  sweep.definition,
                  {{"scenario", sweep.scenario}, {"robot", sim::robot_to_json(sweep.robot)}},
@@ -177,7 +176,8 @@ SweepOutcome run_sweep(const SweepOptions& o) {
                  std::nullopt,
                  report::report_date()};
   if (o.shard_count > 1) info.shard = shard;
-  report::ReportDir dir(out);
+  io::OutputFolder dir(out, io::OutputKind::sweep, "out",
+                     {sweep.inputs.begin(), sweep.inputs.end()});
   fs::create_directory(dir.temp() / "variants");
   {
     std::ofstream runs(dir.temp() / "runs.csv", std::ios::binary);

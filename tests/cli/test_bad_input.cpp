@@ -251,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "@case: column 'q6': not in the header",
                 "t,x,y,psi,q1,q2,q3,q4,q5\n0,0,1,0,0,0,0,0,0\n"},
         BadCall{"RenderOutIsAFile", "render --csv @csv --out @file",
-                "@file: cannot create the directory"},
+                "--out: @file exists and is not a folder"},
         BadCall{"RenderIntoEarlierFramesWithBadFps", "render --csv @csv --out @dir/frames --fps 0",
                 "--fps"},
         BadCall{"RenderRobotField", "render --csv @csv --out @dir/frames --robot @case",

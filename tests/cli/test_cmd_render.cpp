@@ -37,6 +37,13 @@ class CmdRender : public ::testing::Test {
   static constexpr const char* kPose = "t,x,y,psi,q1,q2,q3,q4,q5,q6\n";
   static constexpr const char* kStanding = ",0,1.1,0,0,0,0,0,0,0\n";
   std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
+  std::vector<std::string> frame_files() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(path("frames")))
+      out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
   std::vector<std::string> listing() const {
     std::vector<std::string> out;
     for (const auto& e : fs::directory_iterator(dir_.path()))
@@ -60,7 +67,38 @@ TEST_F(CmdRender, WritesOneFramePerSampleTime) {
         test::slurp(fs::path(path("frames")) / ("frame_0000" + std::to_string(k) + ".png"));
     EXPECT_EQ(png.substr(0, 4), "\x89PNG") << k;
   }
-  EXPECT_EQ(std::distance(fs::directory_iterator(path("frames")), fs::directory_iterator()), 4);
+  EXPECT_EQ(frame_files(),
+            (std::vector<std::string>{".biped9-output", "frame_00000.png", "frame_00001.png",
+                                      "frame_00002.png", "frame_00003.png"}));
+}
+
+// A folder of frames is replaced whole: fewer frames the second time leave no stale ones.
+TEST_F(CmdRender, AFolderOfFramesIsReplacedWhole) {
+  for (const char* fps : {"10", "5"}) {
+    const auto r = run_command(kExe + " render --csv " + csv_ + " --out " + path("frames") +
+                               " --width 32 --height 18 --fps " + fps);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  EXPECT_EQ(frame_files(),
+            (std::vector<std::string>{".biped9-output", "frame_00000.png", "frame_00001.png"}));
+  EXPECT_EQ(listing(), (std::vector<std::string>{"frames", "long.csv", "torso.csv", "walk.csv"}));
+}
+
+// An --out ending in .webp chooses the format: the same bytes as with --format webp; asked for
+// PNGs there, render refuses rather than make a folder of that name.
+TEST_F(CmdRender, AWebpNameChoosesTheFormat) {
+  const std::string args = " --csv " + csv_ + " --width 32 --height 18 --fps 10";
+  ASSERT_EQ(run_command(kExe + " render" + args + " --out " + path("a.webp")).status, 0);
+  ASSERT_EQ(run_command(kExe + " render" + args + " --format webp --out " + path("b.webp")).status,
+            0);
+  EXPECT_TRUE(fs::is_regular_file(path("a.webp")));
+  EXPECT_EQ(test::slurp(path("a.webp")), test::slurp(path("b.webp")));
+  const auto r = run_command(kExe + " render" + args + " --format png --out " + path("c.webp"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: --out: " + path("c.webp") +
+                       " ends in .webp, but --format png writes a folder of PNGs: drop --format "
+                       "or name a folder\n");
+  EXPECT_FALSE(fs::exists(path("c.webp")));
 }
 
 TEST_F(CmdRender, GhostFromSuffixedColumns) {
@@ -175,22 +213,25 @@ TEST_F(CmdRender, PlotDrawsAtEverySizeItAccepts) {
   }
 }
 
-// SIGTERM (or SIGINT) once the third frame is being written under its temporary name: render
-// removes every file it wrote and the folder it made, says so on one line and exits 130. At
-// 1000 fps the 99.9 s of hundred.csv are 99 901 frames, far more than the wait takes.
+// SIGTERM (or SIGINT) once the third frame is being written under its temporary name (in the
+// temporary folder beside --out for PNGs): render removes every file it wrote and the folder it
+// made, says so on one line and exits 130. At 1000 fps the 99.9 s of hundred.csv are 99 901
+// frames, far more than the wait takes.
 class CmdRenderInterrupted : public CmdRender {
  protected:
   void SetUp() override {
     CmdRender::SetUp();
     dir_.file("hundred.csv", std::string(kPose) + "0" + kStanding + "99.9" + kStanding);
   }
-  // Starts render with ARGS, signals it once FILE appears, and checks what it says.
-  void interrupt(const std::string& args, const fs::path& file, int signal) {
+  // Starts render with ARGS, signals it once FILE appears in an entry of the test's folder
+  // whose name starts with PREFIX, and checks what it says.
+  void interrupt(const std::string& args, const std::string& prefix, const fs::path& file,
+                 int signal) {
     const fs::path err = dir_.path().parent_path() / (dir_.path().filename().string() + ".err");
     const pid_t pid = test::start_command(kExe + " render --csv " + path("hundred.csv") +
                                               " --fps 1000 --width 32 --height 18 " + args,
                                           err);
-    ASSERT_TRUE(test::appears(file));
+    ASSERT_TRUE(test::appears_in(dir_.path(), prefix, file));
     ::kill(pid, signal);
     EXPECT_EQ(test::exit_status(pid), 130);
     EXPECT_EQ(test::slurp(err), "biped9: render: interrupted; nothing written\n");
@@ -200,24 +241,27 @@ class CmdRenderInterrupted : public CmdRender {
 
 TEST_F(CmdRenderInterrupted, TerminatedMidwayLeavesNoFrameNorItsFolder) {
   const auto before = listing();
-  interrupt("--out " + path("frames"), path("frames") + "/frame_00002.png.part", SIGTERM);
+  interrupt("--out " + path("frames"), ".frames.tmp-", "frame_00002.png.part", SIGTERM);
   EXPECT_EQ(listing(), before);
 }
 
 TEST_F(CmdRenderInterrupted, TerminatedMidwayLeavesAnEarlierFolderAsItWas) {
-  fs::create_directory(path("frames"));
-  std::ofstream(path("frames") + "/marker") << "earlier";
-  interrupt("--out " + path("frames"), path("frames") + "/frame_00002.png.part", SIGTERM);
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(path("frames")))
-    names.push_back(e.path().filename().string());
-  EXPECT_EQ(names, std::vector<std::string>{"marker"});
-  EXPECT_EQ(test::slurp(path("frames") + "/marker"), "earlier");
+  ASSERT_EQ(run_command(kExe + " render --csv " + csv_ + " --out " + path("frames") +
+                        " --width 32 --height 18 --fps 5")
+                .status,
+            0);
+  const std::string first = test::slurp(path("frames") + "/frame_00000.png");
+  interrupt("--out " + path("frames"), ".frames.tmp-", "frame_00002.png.part", SIGTERM);
+  EXPECT_EQ(frame_files(),
+            (std::vector<std::string>{".biped9-output", "frame_00000.png", "frame_00001.png"}));
+  EXPECT_EQ(test::slurp(path("frames") + "/frame_00000.png"), first);
+  EXPECT_EQ(listing(), (std::vector<std::string>{"frames", "hundred.csv", "long.csv", "torso.csv",
+                                                 "walk.csv"}));
 }
 
 TEST_F(CmdRenderInterrupted, InterruptedWebpLeavesNoFile) {
   const auto before = listing();
-  interrupt("--format webp --out " + path("walk.webp"), path("walk.webp.part"), SIGINT);
+  interrupt("--format webp --out " + path("walk.webp"), "walk.webp.part", "", SIGINT);
   EXPECT_EQ(listing(), before);
 }
 
@@ -280,7 +324,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadArgs{"RenderNotATrajectory", "render --csv TORSO --out OUT",
                 "torso.csv: column 'x': not in the header"},
         BadArgs{"RenderUnwritableOut", "render --csv CSV --out BLOCKED",
-                "cannot create the directory"},
+                "cannot create the folder"},
         BadArgs{"RenderBadRobot", "render --csv CSV --out OUT --robot /nonexistent.json",
                 "/nonexistent.json: cannot be read"},
         BadArgs{"RenderMissingOut", "render --csv CSV", "the option '--out' is required"},

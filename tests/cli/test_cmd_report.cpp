@@ -409,7 +409,8 @@ class CmdReportBadInput : public ::testing::Test {
 TEST_F(CmdReportBadInput, OutUnderARegularFile) {
   expect_refused("--scenario torso --out " + file_ + "/report",
                  file_ + ": cannot create the folder");
-  expect_refused("--scenario torso --out " + file_, file_ + ": exists and is not a folder");
+  expect_refused("--scenario torso --out " + file_,
+                 "--out: " + file_ + " exists and is not a folder");
 }
 
 TEST_F(CmdReportBadInput, BadScenarioLeavesTheReportUntouched) {

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/output_folder.hpp"
 #include "support/background_command.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -387,7 +388,7 @@ TEST_F(MergeChecks, OutMustNotHoldAShardNorBeAnotherFolder) {
                              " --quiet --out " + other.string());
   EXPECT_EQ(o.status, 2);
   EXPECT_EQ(o.err, "biped9: --out: " + other.string() +
-                       " exists and is not a sweep's folder (no sweep's summary.json), which "
+                       " holds files that biped9 did not write (no .biped9-output), which "
                        "replacing it would delete: give another folder or remove it\n");
   EXPECT_EQ(slurp(other / "notes.txt"), "mine");
   EXPECT_TRUE(fs::is_regular_file(t(1) / "summary.json"));
@@ -445,7 +446,7 @@ TEST(Sweep, OutReplacesOnlyASweepsFolder) {
   fs::create_directory(d.path() / "other");
   d.file("other/notes.txt", "mine");
   refused(d.path() / "other",
-          " exists and is not a sweep's folder (no sweep's summary.json), which replacing it "
+          " holds files that biped9 did not write (no .biped9-output), which replacing it "
           "would delete: give another folder or remove it");
   EXPECT_EQ(slurp(d.path() / "other" / "notes.txt"), "mine");
   EXPECT_TRUE(fs::is_regular_file(s));
@@ -555,12 +556,14 @@ TEST(Sweep, InterruptedLeavesNoFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d.path()), fs::directory_iterator()), 1);
 }
 
-// A previous sweep's folder OUT: a sweep's summary.json and a marker.
+// A previous sweep's folder OUT: a sweep's summary.json and a marker, listed in its mark as
+// what the sweep wrote (io::OutputFolder).
 void make_previous_folder(const fs::path& out) {
   fs::create_directory(out);
   std::ofstream(out / "marker") << "previous";
   std::ofstream(out / "summary.json")
       << R"({"name": "long", "sweep": {}, "base": {}, "box2d": false, "variants": 1})";
+  std::ofstream(out / io::kMarkFile) << "sweep\nmarker\nsummary.json\n";
 }
 
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
@@ -572,7 +575,7 @@ void expect_only_the_previous_folder(const fs::path& out) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, std::vector<std::string>({"o", "s.json"}));
   EXPECT_EQ(slurp(out / "marker"), "previous");
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 3);
 }
 
 // SIGTERM once the first variant is being written (its files in the temporary folder): the
@@ -587,8 +590,8 @@ TEST(Sweep, TerminatedMidwayLeavesThePreviousFolderAndNoTemporaryOne) {
   make_previous_folder(out);
   const pid_t pid = start_command(
       kExe + " sweep " + (d.path() / "s.json").string() + " --jobs 2 --out " + out.string(), err);
-  const fs::path temp = d.path() / (".o.tmp-" + std::to_string(pid));
-  ASSERT_TRUE(appears(temp / "variants" / "0" / "robot.json"));
+  ASSERT_TRUE(test::appears_in(d.path(), ".o.tmp-", "runs.csv"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // variants running
   ::kill(pid, SIGTERM);
   EXPECT_EQ(exit_status(pid), 130);
   EXPECT_EQ(slurp(err), "biped9: sweep: interrupted; nothing written\n");
@@ -618,7 +621,7 @@ TEST(Sweep, MergeInterruptedLeavesThePreviousFolderAndNoTemporaryOne) {
   const pid_t pid = start_command(kExe + " merge " + (shards.path() / "2").string() + " " +
                                       (shards.path() / "1").string() + " --out " + out.string(),
                                   err);
-  ASSERT_TRUE(appears(d.path() / (".o.tmp-" + std::to_string(pid))));
+  ASSERT_TRUE(test::appears_in(d.path(), ".o.tmp-"));
   ::kill(pid, SIGINT);
   // The rows, once merge has the FIFO open for reading (at most 60 s).
   int fifo = -1;

@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "io/csv.hpp"
+#include "io/output_folder.hpp"
 #include "sim/scenario.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -56,6 +57,7 @@ TEST(ReproducibleRender, RenderTwiceGivesTheSamePngBytes) {
   }
   int frames = 0;
   for (const auto& e : fs::directory_iterator(dir.path() / "a")) {
+    if (e.path().filename() == io::kMarkFile) continue;
     const std::string png = slurp(e.path());
     EXPECT_EQ(png.substr(0, 4), "\x89PNG") << e.path();
     EXPECT_EQ(png, slurp(dir.path() / "b" / e.path().filename())) << e.path().filename();
@@ -63,7 +65,7 @@ TEST(ReproducibleRender, RenderTwiceGivesTheSamePngBytes) {
   }
   EXPECT_EQ(frames, 8);  // 0 … 0.7 s at 10 frames per second
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path() / "b"), fs::directory_iterator()),
-            frames);
+            frames + 1);  // and the mark
 }
 
 TEST(ReproducibleCompare, CompareTwiceGivesTheSameJsonBytes) {

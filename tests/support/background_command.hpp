@@ -40,4 +40,20 @@ inline bool appears(const std::filesystem::path& file) {
   return false;
 }
 
+// Waits up to 60 s for an entry of DIR whose name starts with PREFIX to hold INNER (a path
+// relative to it; "" for the entry itself): a command's temporary output folder
+// (".NAME.tmp-XXXXXX", io::OutputFolder) once it has written INNER there.
+inline bool appears_in(const std::filesystem::path& dir, const std::string& prefix,
+                       const std::filesystem::path& inner = "") {
+  for (int k = 0; k < 6000; ++k) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0 &&
+          (inner.empty() || std::filesystem::exists(e.path() / inner, ec)))
+        return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
 }  // namespace biped9::test
