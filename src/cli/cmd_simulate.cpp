@@ -1,10 +1,13 @@
-// biped9 simulate: runs a scenario and writes its samples as CSV (to --csv FILE or stdout).
+// biped9 simulate: runs a scenario and writes its samples as CSV (to --csv FILE or stdout,
+// streamed). Ctrl-C and SIGTERM stop it (exit 130) with nothing of its own left behind.
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "sim/checks.hpp"
@@ -75,13 +78,30 @@ void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::
   }
 }
 
-// The run's CSV (to --csv or stdout) and its transition log (stderr).
-void write_run(const po::variables_map& vm, const sim::ScenarioRun& run) {
-  if (vm.count("csv"))
-    sim::write_csv(run, vm["csv"].as<std::string>());
-  else
-    std::cout << sim::csv_text(run);
+// The run's CSV (to --csv or stdout) and its transition log (stderr). Interrupted while it
+// streams to stdout, the rows already there stay (Cancelled is thrown with that said).
+void write_run(const po::variables_map& vm, const sim::ScenarioRun& run,
+               const std::atomic<bool>* cancel) {
+  if (vm.count("csv")) {
+    sim::write_csv(run, vm["csv"].as<std::string>(), cancel);
+  } else {
+    try {
+      sim::write_csv(run, std::cout, cancel);
+    } catch (const Cancelled&) {
+      std::cout.flush();
+      throw Cancelled("the CSV on stdout ends early");
+    }
+  }
   std::cerr << sim::transition_log(run.sim);
+}
+
+// --csv may be neither the scenario file nor the robot file.
+void check_csv_option(const po::variables_map& vm) {
+  const auto given = [&](const char* option) {
+    return vm.count(option) ? vm[option].as<std::string>() : std::string();
+  };
+  check_outputs({{"scenario", scenario_file(given("scenario"))}, {"robot", given("robot")}},
+                {{"csv", given("csv")}});
 }
 
 // 1 for a run that stopped early or that completed but fails a physics check (one line each on
@@ -108,6 +128,7 @@ int run_simulate(const std::vector<std::string>& args) {
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", simulate_options(), args, vm))
     return 0;
   check_scenario_option(vm["scenario"].as<std::string>());
+  check_csv_option(vm);
   sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
   const model::Robot robot = robot_from(vm);
   apply_options(vm, robot, s);
@@ -116,10 +137,15 @@ int run_simulate(const std::vector<std::string>& args) {
     s.settings.progress = [](double t, double t_end) {
       std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
     };
-  const sim::ScenarioRun run = sim::run_scenario(s, robot);
-  if (s.settings.progress) std::fprintf(stderr, "\r%40s\r", "");
-  write_run(vm, run);
-  return run_status(s, run, robot);
+  const Interrupt interrupt;
+  s.settings.cancel = interrupt.flag();
+  return guarded("simulate", [&] {
+    const sim::ScenarioRun run = sim::run_scenario(s, robot);
+    if (s.settings.progress) std::fprintf(stderr, "\r%40s\r", "");
+    stop_if_cancelled(s.settings.cancel);
+    write_run(vm, run, s.settings.cancel);
+    return run_status(s, run, robot);
+  });
 }
 
 }  // namespace biped9::cli

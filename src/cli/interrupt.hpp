@@ -6,6 +6,7 @@
 #include <atomic>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "io/cancelled.hpp"
 #include "io/input_error.hpp"
@@ -27,15 +28,17 @@ class Interrupt {
 
 // Runs RUN (which returns the exit status): an interruption (Cancelled) gives 130 and an
 // environment failure 3, each with one line on stderr naming COMMAND and saying that nothing was
-// written; bad input (InputError) is thrown on.
+// written (or, for an interruption, what was left); bad input (InputError) is thrown on.
 template <class Run>
 int guarded(const char* command, Run&& run) {
   try {
     return run();
   } catch (const InputError&) {
     throw;
-  } catch (const Cancelled&) {
-    std::cerr << "biped9: " << command << ": interrupted; nothing written\n";
+  } catch (const Cancelled& e) {
+    const std::string left = e.what();
+    std::cerr << "biped9: " << command << ": interrupted; "
+              << (left.empty() ? "nothing written" : left) << "\n";
     return 130;
   } catch (const std::exception& e) {
     std::cerr << "biped9: " << command << ": " << e.what() << "; nothing written\n";

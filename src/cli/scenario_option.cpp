@@ -7,16 +7,26 @@
 #include "io/input_error.hpp"
 
 namespace biped9::cli {
+namespace {
+
+bool builtin(const std::string& value) {
+  const auto& builtins = sim::builtin_scenarios();
+  return std::find(builtins.begin(), builtins.end(), value) != builtins.end();
+}
+
+}  // namespace
 
 void check_scenario_option(const std::string& value) {
+  if (builtin(value) || std::filesystem::is_regular_file(value)) return;
   const auto& builtins = sim::builtin_scenarios();
-  if (std::find(builtins.begin(), builtins.end(), value) != builtins.end() ||
-      std::filesystem::is_regular_file(value))
-    return;
   std::string names;
   for (const std::string& n : builtins) names += (names.empty() ? "" : ", ") + n;
   throw InputError("--scenario: '" + value + "' is neither a built-in scenario (" + names +
                    ") nor a readable file");
+}
+
+std::string scenario_file(const std::string& value) {
+  return builtin(value) ? "" : value;
 }
 
 void check_plan_duration(const sim::Scenario& s, const model::Robot& robot, double duration) {

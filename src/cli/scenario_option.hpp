@@ -12,6 +12,8 @@ namespace biped9::cli {
 // Throws InputError("--scenario: 'x' is neither a built-in scenario (…) nor a readable file")
 // unless VALUE is a built-in scenario's name or a regular file.
 void check_scenario_option(const std::string& value);
+// The file --scenario VALUE reads: VALUE, or "" for a built-in scenario's name.
+std::string scenario_file(const std::string& value);
 
 // Throws InputError("--duration: 9 s is longer than the plan (5.3 s)") when S is a gait and
 // DURATION (s) is longer than its plan for ROBOT.

@@ -5,11 +5,13 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
 
 namespace biped9 {
 
+// what(): what was left, where something was ("the CSV on stdout ends early"); else "".
 struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("cancelled") {}
+  explicit Cancelled(const std::string& left = "") : std::runtime_error(left) {}
 };
 
 // Throws Cancelled when CANCEL is given and set.

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/cancelled.hpp"
 #include "io/csv.hpp"
 #include "sim/csv_schema.hpp"
 
@@ -80,18 +81,29 @@ void for_each_row(const ScenarioRun& run, F&& row) {
 }  // namespace
 
 std::string csv_text(const ScenarioRun& run) {
-  std::string out;
-  const auto cols = csv_columns(run);
-  for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i];
-  out += '\n';
-  for_each_row(run, [&](const std::string& line) { out += line + '\n'; });
-  return out;
+  std::ostringstream out;
+  write_csv(run, out);
+  return out.str();
 }
 
-void write_csv(const ScenarioRun& run, const std::string& path) {
+void write_csv(const ScenarioRun& run, const std::string& path, const std::atomic<bool>* cancel) {
   io::CsvWriter w(path, csv_columns(run));
-  for_each_row(run, [&](const std::string& line) { w.write_line(line); });
+  for_each_row(run, [&](const std::string& line) {
+    stop_if_cancelled(cancel);
+    w.write_line(line);
+  });
   w.commit();
+}
+
+void write_csv(const ScenarioRun& run, std::ostream& out, const std::atomic<bool>* cancel) {
+  const auto cols = csv_columns(run);
+  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << '\n';
+  for_each_row(run, [&](const std::string& line) {
+    stop_if_cancelled(cancel);
+    out << line << '\n';
+  });
+  out.flush();
 }
 
 std::string transition_log(const SimResult& result) {

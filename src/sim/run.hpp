@@ -1,6 +1,8 @@
 // Running a scenario and writing its CSV (README "biped9 simulate").
 #pragma once
 
+#include <atomic>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,9 +24,13 @@ ScenarioRun run_scenario(const Scenario& scenario, const model::Robot& robot);
 // The CSV columns of a run (sim/csv_schema.hpp): run_columns(), or torso_columns() for the
 // torso scenarios.
 std::vector<std::string> csv_columns(const ScenarioRun& run);
-// The whole CSV text; written to a file with io::CsvWriter semantics (atomic) by write_csv.
+// The whole CSV text; written to a file with io::CsvWriter semantics (atomic) by write_csv, or
+// streamed row by row to OUT. Both throw Cancelled once CANCEL is set, the file's part removed.
 std::string csv_text(const ScenarioRun& run);
-void write_csv(const ScenarioRun& run, const std::string& path);
+void write_csv(const ScenarioRun& run, const std::string& path,
+               const std::atomic<bool>* cancel = nullptr);
+void write_csv(const ScenarioRun& run, std::ostream& out,
+               const std::atomic<bool>* cancel = nullptr);
 
 // One line per phase transition, e.g. "t = 0.700213 s: single1 -> double, touchdown of foot 2
 // (impact: K 152.1 -> 149.8 J, |J_c qd+| = 3e-16 m/s)".

@@ -10,6 +10,7 @@
 
 #include <boost/math/tools/roots.hpp>
 
+#include "io/cancelled.hpp"
 #include "model/terms.hpp"
 #include "sim/checks.hpp"
 #include "sim/hybrid_system.hpp"
@@ -339,6 +340,7 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
 SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
   start(q0, qd0);
   while (t_ < t_end_) {
+    stop_if_cancelled(s_.cancel);
     const double t0 = t_, t_stop = phase_deadline();
     Eval e1;
     if (auto why = advance(t_stop, e1)) return fail(t_, *why);

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +43,7 @@ struct SimSettings {
   double state_limit = 1e6;      // m, rad, m/s, rad/s: a state coordinate beyond it has diverged
   std::vector<Push> pushes;      // on the torso's CoM (gaits)
   std::function<void(double t, double t_end)> progress;  // called about every 0.1 s of sim time
+  const std::atomic<bool>* cancel = nullptr;  // set to stop: Cancelled thrown at the next step
 };
 
 // One output sample.
