@@ -2,6 +2,7 @@
 // machine's cores or one shard of a cluster's job array (src/sweep/sweep.hpp). Exit 0 when
 // every variant passes, 1 when one fails or is refused (the folder is written), 2 for bad input,
 // 3 when the folder could not be made (nothing written either way), 130 when interrupted.
+// biped9 sweep FILE --variant ID writes one variant's files (exit 0) without running it.
 #include <malloc.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "report/report.hpp"
+#include "sweep/spec.hpp"
 #include "sweep/sweep.hpp"
 
 namespace biped9::cli {
@@ -94,6 +96,34 @@ std::string report_command(const sweep::VariantFiles& f) {
   return "biped9 report --scenario " + f.scenario + " --robot " + f.robot + " --out " + f.report;
 }
 
+// --variant-files failed|all.
+sweep::VariantFolders variant_folders(const po::variables_map& vm) {
+  if (!vm.count("variant-files")) return sweep::VariantFolders::failed;
+  const std::string v = vm["variant-files"].as<std::string>();
+  if (v != "failed" && v != "all")
+    throw InputError("--variant-files: '" + v + "' is not failed or all");
+  return v == "all" ? sweep::VariantFolders::all : sweep::VariantFolders::failed;
+}
+
+// --variant ID: its files alone; the options of a run do not apply.
+int write_variant(const po::variables_map& vm, const sweep::SweepOptions& o) {
+  for (const char* option : {"jobs", "shard", "variant-files"})
+    if (vm.count(option))
+      throw InputError(std::string("--") + option +
+                       ": does not apply with --variant (which runs nothing)");
+  if (vm["box2d"].as<bool>())
+    throw InputError("--box2d: does not apply with --variant (which runs nothing)");
+  const std::string text = vm["variant"].as<std::string>();
+  const std::size_t id = whole_number("--variant", text, 0, sweep::kMaxVariants - 1);
+  return guarded("sweep", [&] {
+    const std::string dir = sweep::write_variant(o.file, id, o.out);
+    if (!vm["quiet"].as<bool>())
+      std::cout << "sweep: variant " << id << ": " << dir << "/scenario.json, " << dir
+                << "/robot.json\n";
+    return 0;
+  });
+}
+
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args) {
@@ -112,19 +142,29 @@ int run_sweep(const std::vector<std::string>& args) {
        "SLURM_ARRAY_TASK_COUNT), else 1/1")
           .c_str())("box2d", po::bool_switch(),
                     "compare every variant with the Box2D ragdoll (its metrics in runs.csv)")(
+      "variant-files", po::value<std::string>()->value_name("failed|all"),
+      "whose variants/ID/scenario.json and robot.json the folder holds: the variants that did "
+      "not pass (default) or all")(
+      "variant", po::value<std::string>()->value_name("ID"),
+      "write variant ID's scenario.json and robot.json into --out (default "
+      "sweeps/NAME.variant-ID), the bytes the sweep writes, and run nothing")(
       "quiet", po::bool_switch(), "print nothing but errors (no progress bar, no result line)");
   po::options_description hidden;
   hidden.add_options()("file", po::value<std::string>());
   po::positional_options_description positional;
   positional.add("file", 1);
   po::variables_map vm;
-  if (!parse_options("sweep", "FILE [--out DIR] [--jobs N] [--shard K/N] [--box2d] [--quiet]",
+  if (!parse_options("sweep",
+                     "FILE [--out DIR] [--jobs N] [--shard K/N] [--box2d] [--variant-files "
+                     "failed|all] [--quiet] | FILE --variant ID [--out DIR]",
                      options, args, vm, &hidden, &positional))
     return 0;
   if (!vm.count("file")) throw InputError("sweep: no sweep file given (biped9 sweep FILE)");
   sweep::SweepOptions o;
   o.file = vm["file"].as<std::string>();
   if (vm.count("out")) o.out = vm["out"].as<std::string>();
+  if (vm.count("variant")) return write_variant(vm, o);
+  o.folders = variant_folders(vm);
   o.jobs = vm.count("jobs")
                ? unsigned(whole_number("--jobs", vm["jobs"].as<std::string>(), 1, kMaxJobs))
                : cores;

@@ -134,9 +134,9 @@ std::vector<ReportCheck> box2d_checks(const Box2dRun& b) {
     const std::string detail = m.applicable() ? "over " + std::to_string(m.samples) + " samples"
                                : b.not_applicable.empty() ? "not applicable: no sample to measure"
                                                           : "not applicable: " + b.not_applicable;
-    out.push_back(
-        {kBox2dGroup,
-         {metric_title(m.name), m.value, m.threshold, false, m.unit, detail, m.applicable()}});
+    out.push_back({kBox2dGroup,
+                   {metric_title(m.name), m.value, m.threshold, false, m.unit, detail,
+                    m.applicable(), "box2d_" + m.name}});
   }
   return out;
 }

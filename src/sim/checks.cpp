@@ -42,8 +42,9 @@ struct Worst {
   std::string where() const { return what ? at(t, what) : ""; }
 };
 
-// C appended to OUT, not applicable when REASON is not empty.
-void add(std::vector<Check>& out, const Check& c, const std::string& reason) {
+// C of id ID appended to OUT, not applicable when REASON is not empty.
+void add(std::vector<Check>& out, const char* id, Check c, const std::string& reason = "") {
+  c.id = id;
   out.push_back(reason.empty() ? c : not_applicable(c, reason));
 }
 
@@ -66,10 +67,12 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
     k.add((x.q_k.head<2>() - exact.head<2>()).norm(), x.t);
     l.add((x.q_l.head<2>() - exact.head<2>()).norm(), x.t);
   }
-  out.push_back(
+  add(out, "kirchhoff_lagrange_gap",
       {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, 1e-9, false, "m", gap.where()});
-  out.push_back({"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where()});
-  out.push_back({"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where()});
+  add(out, "kirchhoff_closed_form",
+      {"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where()});
+  add(out, "lagrange_closed_form",
+      {"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where()});
 }
 
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
@@ -83,11 +86,15 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
     dy.add(d.com_height, x.t);
   }
   const std::string none = v.empty() ? "the run has no sample" : "";
-  add(out, {"energy drift, relative", dE.value, 1e-8, false, "", dE.where()}, none);
-  add(out, {"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()}, none);
-  add(out, {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()},
+  add(out, "flight_energy_drift", {"energy drift, relative", dE.value, 1e-8, false, "", dE.where()},
       none);
-  add(out, {"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()}, none);
+  add(out, "flight_com_velocity_drift",
+      {"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()}, none);
+  add(out, "flight_angular_momentum_drift",
+      {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()},
+      none);
+  add(out, "flight_com_height",
+      {"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()}, none);
 }
 
 namespace {
@@ -149,17 +156,18 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
   const auto value = [&](const Worst& w) { return impacts ? w.value : none; };
   const auto where = [&](const Worst& w) { return impacts ? w.where() : missing; };
   const double tol = kImpulseTime * W;
-  add(out, {"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)},
+  add(out, "impact_residual",
+      {"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)}, reason);
+  add(out, "impact_energy_gained",
+      {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)},
       reason);
-  add(out, {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)},
-      reason);
-  add(out,
+  add(out, "impact_pull",
       {"impact normal impulse pulling a foot, worst", impacts ? std::max(0.0, pull.value) : none,
        tol, false, "N s", where(pull)},
       reason);
-  add(out, {"impact friction |Lx| - mu Ly, worst", value(fric), tol, false, "N s", where(fric)},
-      reason);
-  add(out,
+  add(out, "impact_friction",
+      {"impact friction |Lx| - mu Ly, worst", value(fric), tol, false, "N s", where(fric)}, reason);
+  add(out, "impact_centre_of_pressure",
       {"impact centre of pressure off the foot, worst moment", value(cop), tol, false, "N m s",
        where(cop)},
       reason);
@@ -178,9 +186,9 @@ void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
     const double due = planned_end + (event ? phase_window(ph) : 0.0);
     if (!cut || due <= run.sim.end_time) ++owed;
   }
-  out.push_back({"planned phases ended as planned", double(run.sim.phases_ended), double(owed),
-                 true, "phases",
-                 std::to_string(run.sim.phases_ended) + " of " + std::to_string(owed)});
+  add(out, "phases_ended",
+      {"planned phases ended as planned", double(run.sim.phases_ended), double(owed), true,
+       "phases", std::to_string(run.sim.phases_ended) + " of " + std::to_string(owed)});
 }
 
 }  // namespace
@@ -210,20 +218,22 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     drift.add(x.drift, x.t);
     track.add(x.e_track, x.t);
   }
-  out.push_back({"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N",
-                 neg.where()});
-  out.push_back(
+  add(out, "normal_force",
+      {"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N",
+       neg.where()});
+  add(out, "friction_cone",
       {"friction cone |fx| - mu fy, worst", fric.value, 1e-6 * W, false, "N", fric.where()});
-  out.push_back({"centre of pressure off the foot, worst moment", cop.value, 1e-6 * W, false, "N m",
-                 cop.where()});
-  out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
-  out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where()});
+  add(out, "centre_of_pressure",
+      {"centre of pressure off the foot, worst moment", cop.value, 1e-6 * W, false, "N m",
+       cop.where()});
+  add(out, "toe_drift", {"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
+  add(out, "tracking", {"tracking error, max", track.value, 1e-3, false, "m", track.where()});
   plan_check(run, out);
   // In single support the stance foot carries the weight on average only where no flight
   // follows (over a stride with flight it carries weight × stride / stance).
   bool flights = false;
   for (const GaitPhase& ph : plan.phases) flights = flights || ph.phase == Phase::flight;
-  add(out,
+  add(out, "mean_normal_force",
       {"mean single-support normal force / weight - 1", std::abs(fy_sum / fy_n / W - 1.0), 0.02,
        false, "", "mean " + format_number(fy_sum / fy_n) + " N"},
       flights ? "the plan has flights: a stance foot carries more than the weight on average"
@@ -232,7 +242,7 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 
   impact_checks(run, W, mu, out);
   const double adv = v.empty() ? 0.0 : v.back().q(0) - v.front().q(0);
-  add(out,
+  add(out, "hip_advance",
       {"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
        "advanced " + format_number(adv) + " m"},
       plan.hip_advance <= 0 ? "the plan sets no forward travel of the hip"
@@ -255,7 +265,7 @@ void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
   };
   if (!run.sim.samples.empty()) single(run.sim.samples.front().phase);
   for (const Transition& t : run.sim.transitions) single(t.to);
-  add(out,
+  add(out, "alternating_steps",
       {"alternating single supports", alternate ? double(steps) : 0.0,
        double(run.scenario.walk.steps), true, "steps", ""},
       cut_short(run));
@@ -268,7 +278,8 @@ void flight_time(const ScenarioRun& run, std::vector<Check>& out) {
     if (t.to == Phase::flight) t_up = t.t;
     if (t.from == Phase::flight) t_down = t.t;
   }
-  add(out, {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""},
+  add(out, "flight_time",
+      {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""},
       cut_short(run));
 }
 
@@ -294,9 +305,10 @@ void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vec
   }
   // No flight sample: nothing to measure (a whole plan without flight fails its flight time).
   const std::string no_flight = flew ? "" : "the run has no flight sample";
-  add(out, {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()},
+  add(out, "flight_linear_momentum",
+      {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()},
       no_flight);
-  add(out,
+  add(out, "flight_angular_momentum",
       {"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
        dL.where()},
       no_flight);
@@ -328,12 +340,14 @@ void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
     doubles += t.to == Phase::double_support && strides < plan.strides;
   }
   const std::string cut = cut_short(run);
-  add(out,
+  add(out, "alternating_strides",
       {"strides alternating single support and flight", alternate ? double(strides) : 0.0,
        double(plan.strides), true, "strides", alternate ? "" : "two strides on the same leg"},
       cut);
-  out.push_back({"double supports before the last landing", double(doubles), 0.0, false, "", ""});
-  add(out, {"shortest flight", strides ? shortest : 0.0, kRunMinFlight, true, "s", ""}, cut);
+  add(out, "early_double_supports",
+      {"double supports before the last landing", double(doubles), 0.0, false, "", ""});
+  add(out, "shortest_flight",
+      {"shortest flight", strides ? shortest : 0.0, kRunMinFlight, true, "s", ""}, cut);
   // The hip's advance from the first sample to the last one at or before running_end.
   const auto& v = run.sim.samples;
   const auto end = std::upper_bound(v.begin(), v.end(), running_end,
@@ -341,7 +355,7 @@ void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
   double speed = 0.0;
   if (end != v.begin() && std::prev(end)->t > 0)
     speed = (std::prev(end)->q(0) - v.front().q(0)) / (std::prev(end)->t - v.front().t);
-  add(out,
+  add(out, "running_speed",
       {"mean hip speed over the running strides", speed, kRunMinSpeed, true, "m/s",
        running_end < 0 ? "the running strides did not end" : at(running_end, ", their end")},
       cut);
@@ -359,7 +373,8 @@ void flight_parabola(const ScenarioRun& run, const model::Robot& robot, std::vec
     if (!first) first = &x;
     off.add(flight_drift(first->e, x.e, x.t - first->t, robot.gravity).com_position, x.t);
   }
-  add(out, {"flight: CoM off its parabola", off.value, 1e-8, false, "m", off.where()},
+  add(out, "flight_parabola",
+      {"flight: CoM off its parabola", off.value, 1e-8, false, "m", off.where()},
       off.what ? "" : "the run has no flight sample");
 }
 
@@ -374,7 +389,7 @@ void back_to_standing(const ScenarioRun& run, std::vector<Check>& out) {
         0.5 * (run.plan->ground.height(end.toe[0].x()) + run.plan->ground.height(end.toe[1].x()));
     off = std::max(std::abs(end.q(1) - ground_y - stand_height), end.qd.cwiseAbs().maxCoeff());
   }
-  add(out,
+  add(out, "back_to_standing",
       {"back to standing: hip height and velocity error", off, 1e-3, false, "",
        v.empty() ? "" : at(v.back().t)},
       stand_height <= 0 ? "the plan sets no standing height at its end"
@@ -444,13 +459,23 @@ std::string failure_message(const Check& c) {
   return out;
 }
 
+const Check* find_check(const std::vector<Check>& checks, const std::string& id) {
+  const auto it = std::ranges::find(checks, id, &Check::id);
+  return it == checks.end() ? nullptr : &*it;
+}
+
+double check_margin(const Check& c) {
+  if (!c.applicable) return std::numeric_limits<double>::quiet_NaN();
+  return c.at_least ? c.value - c.threshold : c.threshold - c.value;
+}
+
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot) {
   std::vector<Check> out;
   // The simulator stops at the first sign of divergence (a state not finite, drift, saturation,
   // a singular contact system, its budget of steps spent): the run then fails, whatever its
   // samples up to there show.
   const KindInfo& kind = kind_info(run.scenario.kind);
-  out.push_back(
+  add(out, "run_completed",
       {"run completed", run.sim.failure.empty() ? 1.0 : 0.0, 1.0, true, "", run.sim.failure});
   kind.checks(run, robot, out);
   return out;

@@ -19,6 +19,7 @@ struct Check {
   std::string unit;
   std::string detail;      // where the worst value is; not applicable: why not
   bool applicable = true;  // false: the check does not apply to this run (counted as passed)
+  std::string id{};        // stable, whatever the name says: "friction_cone" (runs.csv, …)
   bool pass() const { return !applicable || (at_least ? value >= threshold : value <= threshold); }
 };
 
@@ -26,7 +27,7 @@ struct Check {
 // of REASON: no value (NaN), "not applicable: REASON" as its detail.
 Check not_applicable(Check c, const std::string& reason);
 
-// "run completed" and the checks of the run's kind (scenario_kind.hpp).
+// "run completed" and the checks of the run's kind (scenario_kind.hpp), each with its id.
 std::vector<Check> physics_checks(const ScenarioRun& run, const model::Robot& robot);
 
 // The checks of each kind, appended to OUT (the table's `checks`).
@@ -47,6 +48,13 @@ void run_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<C
 // A gait file's (kind gait): gait_checks, ballistic flights (not applicable without one) and the
 // return to standing (not applicable when the file sets no stand_height).
 void phase_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
+
+// The check of id ID in CHECKS, nullptr when there is none.
+const Check* find_check(const std::vector<Check>& checks, const std::string& id);
+// How far a check is inside its threshold, in its unit: threshold − value (≤ checks) or
+// value − threshold (≥ checks); negative exactly when it fails, NaN when not applicable or
+// its value is NaN (a failure without a measure).
+double check_margin(const Check& c);
 
 // A number for people: 4 significant digits ("0.0001234" as "1.234e-04", "882.9").
 std::string format_number(double x);

@@ -32,11 +32,16 @@ struct Shard {
 // Shard K of N of a sweep of TOTAL variants: the ids [⌊(K−1) T / N⌋, ⌊K T / N⌋).
 Shard shard_of(std::size_t k, std::size_t n, std::size_t total);
 
+// Which variants' files a sweep's folder holds in variants/ID/: those that did not pass, or all.
+enum class VariantFolders { failed, all };
+const char* folders_name(VariantFolders f);
+
 struct SweepInfo {
   std::string name;
   nlohmann::json definition;
   nlohmann::json base;  // {scenario, robot}: the base scenario's and robot's objects as loaded
   bool box2d = false;
+  VariantFolders folders = VariantFolders::failed;
   std::size_t variants = 0;
   std::optional<Shard> shard;  // a shard's folder
   std::string date;
@@ -67,6 +72,8 @@ Verdicts write_outputs(const std::filesystem::path& dir, const std::string& show
 // A shard folder's SweepInfo as its summary.json holds it; throws InputError naming the file.
 SweepInfo read_info(const std::filesystem::path& dir);
 
+// Throws InputError naming --out when the folder OUT holds one of INPUTS (files or folders).
+void check_not_holding(const std::filesystem::path& out, const std::vector<std::string>& inputs);
 // Throws InputError naming --out unless OUT may be replaced by a sweep's folder: none there, an
 // empty folder or a sweep's (its summary.json a sweep's), and not holding any of INPUTS (the
 // files or folders the command reads).

@@ -47,7 +47,8 @@ std::vector<std::string> cells_of(const std::string& line) {
 }  // namespace
 
 std::vector<std::string> metric_names(bool with_box2d) {
-  std::vector<std::string> out(kMarginNames, kMarginNames + kMargins);
+  std::vector<std::string> out;
+  for (const MarginColumn& m : kMarginColumns) out.push_back(m.name);
   if (with_box2d) out.insert(out.end(), kBox2dNames, kBox2dNames + kBox2dMetrics);
   return out;
 }
@@ -55,7 +56,7 @@ std::vector<std::string> metric_names(bool with_box2d) {
 std::string header_line(const std::vector<std::string>& paths, bool with_box2d) {
   std::string line = "id";
   for (const std::string& p : paths) line += "," + p;
-  line += ",verdict,cause";
+  line += ",verdict,check,cause";
   for (const std::string& m : metric_names(with_box2d)) line += "," + m;
   return line;
 }
@@ -65,6 +66,7 @@ std::string row_line(const Variant& v, const Outcome& o, bool with_box2d) {
   for (const double x : v.values) append_cell(line, x);
   line += ',';
   line += verdict_name(o.verdict);
+  line += ',' + o.check;
   append_quoted(line, o.cause);
   for (const double x : o.margins) append_cell(line, x);
   if (with_box2d)
@@ -78,11 +80,11 @@ RowReader::RowReader(const std::string& file, const std::string& shown)
   const std::vector<std::string> cells = cells_of(header_);
   std::size_t verdict = 0;
   while (verdict < cells.size() && cells[verdict] != "verdict") ++verdict;
-  if (cells.empty() || cells[0] != "id" || verdict + 1 >= cells.size() ||
-      cells[verdict + 1] != "cause")
+  if (cells.empty() || cells[0] != "id" || verdict + 2 >= cells.size() ||
+      cells[verdict + 1] != "check" || cells[verdict + 2] != "cause")
     throw InputError(file_ + ": line 1: not the header of a sweep's runs.csv");
   fields_ = verdict - 1;
-  metrics_ = cells.size() - verdict - 2;
+  metrics_ = cells.size() - verdict - 3;
 }
 
 bool RowReader::next(Row& row) {
@@ -93,9 +95,9 @@ bool RowReader::next(Row& row) {
     throw InputError(file_ + ": line " + std::to_string(line_) + ": " + why);
   };
   const std::vector<std::string> cells = cells_of(line);
-  if (cells.size() != fields_ + metrics_ + 3)
-    bad(std::to_string(cells.size()) + " cells, the header has " +
-        std::to_string(fields_ + metrics_ + 3));
+  const std::size_t width = fields_ + metrics_ + 4;
+  if (cells.size() != width)
+    bad(std::to_string(cells.size()) + " cells, the header has " + std::to_string(width));
   const auto number = [&](const std::string& cell, bool empty_ok) {
     if (cell.empty() && empty_ok) return std::numeric_limits<double>::quiet_NaN();
     double x = 0;
@@ -119,10 +121,11 @@ bool RowReader::next(Row& row) {
     row.verdict = Verdict::refused;
   else
     bad("verdict '" + verdict + "' is not pass, fail or refused");
-  row.cause = cells[2 + fields_];
+  row.check = cells[2 + fields_];
+  row.cause = cells[3 + fields_];
   row.metrics.clear();
   for (std::size_t i = 0; i < metrics_; ++i)
-    row.metrics.push_back(number(cells[3 + fields_ + i], true));
+    row.metrics.push_back(number(cells[4 + fields_ + i], true));
   return true;
 }
 

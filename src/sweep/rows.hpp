@@ -1,7 +1,8 @@
 // runs.csv, one row per variant in id order:
-//   id,<varied path>…,verdict,cause,<margin>…[,<Box2D metric>…]
+//   id,<varied path>…,verdict,check,cause,<margin>…[,<Box2D metric>…]
 // numbers in the shortest form that reads back to the same double (an empty cell: not
-// measured), verdict pass|fail|refused, cause in double quotes ("" for a quote; line breaks as
+// measured), verdict pass|fail|refused, check the first failed check's id (sim::Check::id;
+// "refused"; empty for a pass), cause in double quotes ("" for a quote; line breaks as
 // spaces). Written by the sweep, read back (streamed) for summary.json, junit.xml, index.html
 // and by merge, so that those are the same bytes whichever wrote the rows.
 #pragma once
@@ -23,7 +24,7 @@ struct Row {
   std::size_t id = 0;
   std::vector<double> values;  // one per varied field
   Verdict verdict = Verdict::pass;
-  std::string cause;
+  std::string check, cause;
   std::vector<double> metrics;  // margins then Box2D metrics, NaN for an empty cell
 };
 

@@ -70,14 +70,108 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
 // A varied field's base value.
 struct BaseValue {
   double value;
-  bool whole;  // a whole number of the scenario (CountField)
+  bool whole;             // a whole number of the scenario (CountField)
+  std::string pointer{};  // a push's, ground point's or phase's number: where in the scenario
 };
 
+// "[K]" at AT of TEXT: K, AT moved past it; npos when TEXT has no whole number in brackets there.
+std::size_t index_at(const std::string& text, std::size_t& at) {
+  const std::size_t close = text.find(']', at);
+  if (at >= text.size() || text[at] != '[' || close == std::string::npos || close == at + 1)
+    return std::string::npos;
+  const std::string digits = text.substr(at + 1, close - at - 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+    return std::string::npos;
+  at = close + 1;
+  return std::stoul(digits);
+}
+
+// The numbers of ITEM (an object) a path may name, as "KEY" or "KEY[i]" after PREFIX.
+std::string numbers_of(const nlohmann::json& item, const std::string& prefix) {
+  std::string out;
+  for (auto it = item.begin(); it != item.end(); ++it) {
+    if (it->is_number()) out += (out.empty() ? "" : ", ") + prefix + it.key();
+    if (it->is_array() && !it->empty() && it->front().is_number())
+      out += (out.empty() ? "" : ", ") + prefix + it.key() + "[0.." +
+             std::to_string(it->size() - 1) + "]";
+  }
+  return out.empty() ? "none" : out;
+}
+
+// The element of the base scenario's array LIST ("pushes", "ground", "phases") at the index
+// after AT in KEY; fails naming PATH when the base has no such element.
+const nlohmann::json& element_of(const JsonFields& vary, const std::string& path,
+                                 const nlohmann::json& scenario, const std::string& list,
+                                 const std::string& key, std::size_t& at) {
+  const std::size_t k = index_at(key, at);
+  if (k == std::string::npos) vary.fail(path, "'" + list + "' takes an index: " + list + "[K]");
+  const nlohmann::json* a = scenario.contains(list) ? &scenario.at(list) : nullptr;
+  const std::size_t n = a && a->is_array() ? a->size() : 0;
+  if (k >= n)
+    vary.fail(
+        path,
+        n ? "the base scenario has no " + list + "[" + std::to_string(k) + "] (its " + list + ": " +
+                list + "[0] to " + list + "[" + std::to_string(n - 1) + "])"
+          : "the base scenario has no " + list + " (give them in the scenario the sweep varies)");
+  return a->at(k);
+}
+
+// The base scenario's object as a JSON pointer names: a push's t, duration, force[i]
+// (pushes[K].…), a ground point's coordinate (ground[K][0] x, [1] y) or a gait file's phase
+// field (phases[K].FIELD or FIELD[i], a number the base phase gives). Fails naming PATH.
+nlohmann::json::json_pointer listed_field(const JsonFields& vary, const std::string& path,
+                                          const nlohmann::json& scenario, const std::string& list) {
+  const std::string key = path.substr(9);
+  std::size_t at = list.size();
+  const nlohmann::json& item = element_of(vary, path, scenario, list, key, at);
+  const std::string where = key.substr(0, at);
+  nlohmann::json::json_pointer pointer("/" + list + "/" +
+                                       key.substr(list.size() + 1, at - list.size() - 2));
+  const nlohmann::json* x = &item;
+  if (list == "ground") {
+    const std::size_t i = index_at(key, at);
+    if (i > 1 || at != key.size())
+      vary.fail(path,
+                "not a ground point's number (" + where + "[0] its x, " + where + "[1] its y)");
+    return pointer / i;
+  }
+  const std::string fields = numbers_of(item, where + ".");
+  const std::size_t dot = at < key.size() && key[at] == '.' ? at + 1 : std::string::npos;
+  const std::size_t end = dot == std::string::npos ? dot : key.find('[', dot);
+  const std::string name = dot == std::string::npos ? "" : key.substr(dot, end - dot);
+  if (!name.empty() && item.is_object() && item.contains(name)) {
+    x = &item.at(name);
+    pointer /= name;
+    at = end == std::string::npos ? key.size() : end;
+    if (x->is_array()) {
+      const std::size_t i = index_at(key, at);
+      if (i < x->size()) {
+        x = &x->at(i);
+        pointer /= i;
+      }
+    }
+  }
+  if (!x->is_number() || at != key.size())
+    vary.fail(path, "not a number of " + where + " (its numbers: " + fields + ")");
+  return pointer;
+}
+
+// The list a structured path names ("pushes", "ground", "phases"), empty for a plain key.
+std::string listed_list(const std::string& path) {
+  for (const char* list : {"pushes", "ground", "phases"})
+    if (path.substr(9).starts_with(std::string(list) + "[")) return list;
+  return "";
+}
+
 // The base value of a varied field; fails naming it when it is neither a scenario field of the
-// base's kind nor a robot field.
+// base's kind (a key, or a push's, ground point's or phase's number) nor a robot field.
 BaseValue base_value(const JsonFields& vary, const std::string& path,
                      const nlohmann::json& scenario, const model::Robot& robot,
                      const std::string& where) {
+  if (path.starts_with("scenario.") && !listed_list(path).empty()) {
+    const auto pointer = listed_field(vary, path, scenario, listed_list(path));
+    return {scenario.at(pointer).get<double>(), false, pointer.to_string()};
+  }
   if (path.starts_with("scenario.")) {
     const std::string key = path.substr(9);
     sim::Scenario s = sim::load_scenario_text(scenario.dump(), where);
@@ -90,6 +184,8 @@ BaseValue base_value(const JsonFields& vary, const std::string& path,
       if (key == g.key) return {*g.value, false};
       keys += (keys.empty() ? "" : ", ") + std::string(g.key);
     }
+    if (sim::kind_info(s.kind).gait()) keys += ", pushes[K].…, ground[K][i]";
+    if (s.kind == sim::ScenarioKind::gait) keys += ", phases[K].…";
     vary.fail(path, "not a field that a sweep varies in this scenario (" +
                         (keys.empty() ? std::string("none") : keys) + ")");
   }
@@ -186,6 +282,7 @@ VariedField varied_field(const JsonFields& vary, const nlohmann::json& spec_json
   v.path = path;
   v.base = base.value;
   v.whole = base.whole;
+  v.pointer = base.pointer;
   const std::string kind = spec_json.begin().key();
   if (kind == "values")
     read_values(spec, spec_json.at("values"), v);
@@ -279,6 +376,10 @@ double draw(const VariedField& v, std::mt19937_64& e) {
 // A whole number's whole value is written as an integer; a fraction stays one, for the scenario
 // loader to refuse by name.
 void set_scenario_field(nlohmann::json& scenario, const VariedField& f, double value) {
+  if (!f.pointer.empty()) {
+    scenario[nlohmann::json::json_pointer(f.pointer)] = value;
+    return;
+  }
   const std::string key = f.path.substr(9);
   if (f.whole && value == std::floor(value) && std::abs(value) < 0x1p53)
     scenario[key] = static_cast<long long>(value);

@@ -27,12 +27,14 @@ inline constexpr std::size_t kMaxVariants = 10'000'000;
 enum class Draw { values, linspace, uniform, normal, scale };
 
 struct VariedField {
-  std::string path;  // "scenario.step_length", "robot.leg1.shank.mass"
+  std::string path;  // "scenario.step_length", "scenario.pushes[0].t", "robot.leg1.shank.mass"
   Draw draw = Draw::values;
   std::vector<double> grid;  // values, linspace: the values in order
   double a = 0, b = 0;       // uniform [a, b], normal (mean a, sd b), scale [a, b]
   double base = 0;           // the base scenario's or robot's value (scale)
   bool whole = false;        // a whole number of the scenario (steps, strides): written as one
+  std::string pointer;       // a push's, ground point's or phase's number: its JSON pointer in
+                             // the scenario's object ("/pushes/0/force/1"); empty for a key
   bool on_grid() const { return draw == Draw::values || draw == Draw::linspace; }
 };
 

@@ -97,27 +97,33 @@ struct Folder {
   std::string shown;
 };
 
-// Variant ID run: its files in variants/ID/, its row.
-std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, bool box2d,
+// V's scenario.json and robot.json into the folder TO (made when absent), SHOWN in messages.
+void write_variant_files(const Variant& v, const fs::path& to, const std::string& shown) {
+  std::error_code ec;
+  fs::create_directory(to, ec);
+  if (ec) throw std::runtime_error(shown + ": cannot be made: " + ec.message());
+  write_json(to, shown, "scenario.json", v.scenario);
+  write_json(to, shown, "robot.json", v.robot);
+}
+
+// Variant ID run: its row, and its files in variants/ID/ unless it passed (or FOLDERS is all).
+std::pair<std::string, bool> run_one(const Sweep& sweep, std::size_t id, const SweepOptions& o,
                                      const Folder& folder) {
   const Variant v = make_variant(sweep, id);
   const VariantFiles files = variant_files(sweep.name, id);
-  std::error_code ec;
-  fs::create_directory(folder.temp / files.dir, ec);
-  if (ec)
-    throw std::runtime_error(folder.shown + "/" + files.dir + ": cannot be made: " + ec.message());
-  write_json(folder.temp, folder.shown, files.scenario, v.scenario);
-  write_json(folder.temp, folder.shown, files.robot, v.robot);
-  const Outcome o = run_variant(v, box2d, files);
-  return {row_line(v, o, box2d), o.verdict != Verdict::pass};
+  const Outcome out = run_variant(v, o.box2d, files);
+  const bool failed = out.verdict != Verdict::pass;
+  if (failed || o.folders == VariantFolders::all)
+    write_variant_files(v, folder.temp / files.dir, folder.shown + "/" + files.dir);
+  return {row_line(v, out, o.box2d), failed};
 }
 
 // A worker thread: takes the next variant, runs it, hands its row back, until none is left;
 // an exception stops the sweep.
-void work(const Sweep& sweep, bool box2d, const Folder& folder, RowQueue& queue) {
+void work(const Sweep& sweep, const SweepOptions& o, const Folder& folder, RowQueue& queue) {
   try {
     for (std::size_t id; queue.take(id);) {
-      auto [line, failed] = run_one(sweep, id, box2d, folder);
+      auto [line, failed] = run_one(sweep, id, o, folder);
       queue.put(id, std::move(line), failed);
     }
   } catch (...) {
@@ -144,7 +150,7 @@ void run_rows(const Sweep& sweep, const Shard& shard, const SweepOptions& o, con
   RowQueue queue(shard.first, shard.end, 4 * std::size_t(jobs));
   std::vector<std::thread> workers;
   for (unsigned k = 0; k < jobs; ++k)
-    workers.emplace_back(work, std::cref(sweep), o.box2d, std::cref(folder), std::ref(queue));
+    workers.emplace_back(work, std::cref(sweep), std::cref(o), std::cref(folder), std::ref(queue));
   const bool complete = write_in_order(shard, o, queue, runs);
   queue.stop();
   for (std::thread& w : workers) w.join();
@@ -160,7 +166,36 @@ std::string folder_of(const Sweep& sweep, const SweepOptions& o) {
          std::to_string(o.shard_count);
 }
 
+// Throws InputError naming --out unless OUT may be replaced by a variant's files: none there,
+// an empty folder or one holding scenario.json and robot.json alone, and none of INPUTS.
+void check_variant_folder(const fs::path& out, const std::vector<std::string>& inputs) {
+  check_not_holding(out, inputs);
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;  // none, or a file: ReportDir's to refuse
+  for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || (name != "scenario.json" && name != "robot.json"))
+      throw InputError("--out: " + out.string() +
+                       " holds more than a variant's scenario.json and robot.json, which "
+                       "replacing it would delete: give another folder or remove it");
+  }
+}
+
 }  // namespace
+
+std::string write_variant(const std::string& file, std::size_t id, const std::string& out) {
+  const Sweep sweep = load_sweep(file);
+  if (id >= sweep.variants())
+    throw InputError("--variant: " + std::to_string(id) + " is not a variant of " + file +
+                     " (its ids are 0 to " + std::to_string(sweep.variants() - 1) + ")");
+  const std::string folder =
+      out.empty() ? "sweeps/" + sweep.name + ".variant-" + std::to_string(id) : out;
+  check_variant_folder(folder, sweep.inputs);
+  report::ReportDir dir(folder);
+  write_variant_files(make_variant(sweep, id), dir.temp(), folder);
+  dir.commit();
+  return dir.dir().string();
+}
 
 SweepOutcome run_sweep(const SweepOptions& o) {
   const Sweep sweep = load_sweep(o.file);
@@ -173,6 +208,7 @@ SweepOutcome run_sweep(const SweepOptions& o) {
                  sweep.definition,
                  {{"scenario", sweep.scenario}, {"robot", sim::robot_to_json(sweep.robot)}},
                  o.box2d,
+                 o.folders,
                  sweep.variants(),
                  std::nullopt,
                  report::report_date()};

@@ -1,6 +1,7 @@
 // One variant of a sweep run: its scenario and robot loaded as files are (a variant the loaders
 // or the planner refuse is "refused", with their message), simulated, checked (and with Box2D
-// compared), and the margins that tell how close it came. SI units, Σ0.
+// compared), and the margins that tell how close it came, read from the checks that decide
+// its verdict (never computed again). SI units, Σ0.
 #pragma once
 
 #include <array>
@@ -14,19 +15,20 @@ namespace biped9::sweep {
 enum class Verdict { pass, fail, refused };
 const char* verdict_name(Verdict v);
 
-// The margins, in runs.csv's order (NaN: not measured, an empty cell). The contact margins are
-// over single support (at a release or a touchdown every force passes through zero):
-//   min_normal_force_N    the stance foot's smallest normal force f_y (N);
-//   friction_margin_N     min of μ f_y − |f_x| (N; negative: the friction cone was left);
-//   cop_margin_m          min distance of the centre of pressure inside the foot, from the toe
-//                         or the ankle (m; negative: off the foot);
-//   tracking_error_m      the largest Cartesian tracking error (m);
-//   toe_drift_m           the largest stance toe drift (m);
-//   hip_advance_error_m   |hip advance − planned| over the whole plan (m).
+// The margins, in runs.csv's order: each the margin of a physics check (sim::check_margin of
+// the check of that id: threshold − value, in the check's unit), so that a margin is negative
+// exactly when its check failed; NaN (an empty cell) when the check does not apply or has no
+// measure. The checks are the contact wrench's, over every held foot in the frame of the ground
+// segment under its toe, the drift's, the tracking's and the hip's advance.
 inline constexpr std::size_t kMargins = 6;
-inline constexpr const char* kMarginNames[kMargins] = {"min_normal_force_N", "friction_margin_N",
-                                                       "cop_margin_m",       "tracking_error_m",
-                                                       "toe_drift_m",        "hip_advance_error_m"};
+struct MarginColumn {
+  const char* name;      // runs.csv's column
+  const char* check_id;  // sim::Check::id
+};
+inline constexpr MarginColumn kMarginColumns[kMargins] = {
+    {"normal_force_margin_N", "normal_force"}, {"friction_margin_N", "friction_cone"},
+    {"cop_margin_Nm", "centre_of_pressure"},   {"toe_drift_margin_m", "toe_drift"},
+    {"tracking_margin_m", "tracking"},         {"hip_advance_margin_m", "hip_advance"}};
 // --box2d: the comparison's metrics (ragdoll::comparison_metrics, in its order).
 inline constexpr std::size_t kBox2dMetrics = 5;
 inline constexpr const char* kBox2dNames[kBox2dMetrics] = {
@@ -35,6 +37,7 @@ inline constexpr const char* kBox2dNames[kBox2dMetrics] = {
 
 struct Outcome {
   Verdict verdict = Verdict::pass;
+  std::string check;  // the first failed check's id ("" for a pass, "refused")
   std::string cause;  // "" for a pass; "CHECK — measured > threshold (where)"; the refusal
   std::array<double, kMargins> margins{};
   std::array<double, kBox2dMetrics> box2d{};

@@ -108,15 +108,18 @@ TEST_F(SweepRun, RowsAgreeWithTheSummaryAndTheVariantsFiles) {
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line); ++lines) {
     if (lines == 0) {
-      EXPECT_EQ(line.substr(0, 66),
-                "id,robot.torso.mass,scenario.mu,scenario.step_length,verdict,cause");
+      EXPECT_EQ(line.substr(0, 72),
+                "id,robot.torso.mass,scenario.mu,scenario.step_length,verdict,check,cause");
       continue;
     }
-    const bool passed = line.find(",pass,\"\",") != std::string::npos;
+    const bool passed = line.find(",pass,,\"\",") != std::string::npos;
     pass += passed;
-    fail += line.find(",fail,\"") != std::string::npos;
-    refused += line.find(",refused,\"variants/") != std::string::npos;
+    fail += line.find(",fail,friction_cone,\"friction cone") != std::string::npos;
+    refused += line.find(",refused,refused,\"variants/") != std::string::npos;
     const std::string id = line.substr(0, line.find(','));
+    // Only the variants that did not pass have files.
+    EXPECT_EQ(fs::exists(one() / "variants" / id), !passed) << line;
+    if (passed) continue;
     const auto scenario = nlohmann::json::parse(slurp(one() / "variants" / id / "scenario.json"));
     const auto robot = nlohmann::json::parse(slurp(one() / "variants" / id / "robot.json"));
     const std::string mass = nlohmann::json(robot.at("torso").at("mass")).dump();
@@ -136,8 +139,9 @@ TEST_F(SweepRun, RowsAgreeWithTheSummaryAndTheVariantsFiles) {
             std::string::npos);
 }
 
-// index.html: a heatmap per pair of the 3 fields, a histogram per margin (each measured in
-// some variant), the 8 failed and refused variants listed with their reproducing command.
+// index.html: a pass-rate chart per field and a map per pair of the 3 (top) fields, a histogram
+// per margin (each measured in some variant), the causes' shares by check id, the 8 failed and
+// refused variants listed with their reproducing command.
 TEST_F(SweepRun, IndexShowsThePairsTheMarginsAndTheFailedVariants) {
   const std::string html = slurp(one() / "index.html");
   std::size_t svgs = 0, commands = 0;
@@ -146,18 +150,23 @@ TEST_F(SweepRun, IndexShowsThePairsTheMarginsAndTheFailedVariants) {
   for (std::size_t at = html.find("<code>biped9 report --scenario variants/");
        at != std::string::npos; at = html.find("<code>biped9 report --scenario variants/", at + 1))
     ++commands;
-  EXPECT_EQ(svgs, 3u + 6u);
+  EXPECT_EQ(svgs, 3u + 3u + 6u);
   EXPECT_EQ(commands, 8u);
+  EXPECT_NE(html.find("<tr><td><code>friction_cone</code></td><td>friction cone |fx| - mu fy, "
+                      "worst</td><td>4</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td><code>refused</code></td><td>refused</td><td>4</td>"),
+            std::string::npos);
   EXPECT_NE(html.find("4 of 12 variants passed (33.3 %), 4 failed, 4 refused"), std::string::npos);
 }
 
 TEST_F(SweepRun, AFailedVariantIsReproducedByReportFromItsFiles) {
   const std::string csv = slurp(one() / "runs.csv");
-  const std::size_t at = csv.find(",fail,\"");
+  const std::size_t at = csv.find(",fail,");
   ASSERT_NE(at, std::string::npos);
-  const std::size_t start = csv.rfind('\n', at) + 1;
+  const std::size_t start = csv.rfind('\n', at) + 1, cause = csv.find(",\"", at) + 2;
   const std::string id = csv.substr(start, csv.find(',', start) - start);
-  const std::string check = csv.substr(at + 7, csv.find(" — ", at) - at - 7);
+  const std::string check = csv.substr(cause, csv.find(" — ", cause) - cause);
   const fs::path v = one() / "variants" / id;
   const auto r =
       run_command(kExe + " report --quiet --scenario " + (v / "scenario.json").string() +
@@ -165,6 +174,80 @@ TEST_F(SweepRun, AFailedVariantIsReproducedByReportFromItsFiles) {
                   "--fps 1 --out " + (dir_->path() / "report").string());
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find(check), std::string::npos) << check << "\n" << r.err;
+}
+
+// --variant ID writes the bytes a sweep writes in variants/ID/ (every variant's with
+// --variant-files all), whatever the variant's verdict; its files reproduce the row: simulate's
+// verdict and, for a failed variant, the check that decided.
+TEST_F(SweepRun, AnyVariantsFilesAreWrittenAloneByItsId) {
+  const fs::path all = dir_->path() / "all";
+  ASSERT_EQ(run_command(sweep_in(*dir_, "--variant-files all --out " + all.string())).status, 1);
+  EXPECT_EQ(slurp(all / "runs.csv"), slurp(one() / "runs.csv"));
+  std::istringstream rows(slurp(one() / "runs.csv"));
+  std::string line;
+  std::getline(rows, line);
+  for (std::size_t id = 0; std::getline(rows, line); ++id) {
+    const fs::path v = dir_->path() / ("v" + std::to_string(id));
+    const auto w = run_command(kExe + " sweep " + (dir_->path() / "s.json").string() +
+                               " --variant " + std::to_string(id) + " --out " + v.string());
+    ASSERT_EQ(w.status, 0) << w.err;
+    for (const char* f : {"scenario.json", "robot.json"})
+      EXPECT_EQ(slurp(v / f), slurp(all / "variants" / std::to_string(id) / f)) << id << f;
+    if (line.find(",refused,") != std::string::npos) continue;
+    const auto r =
+        run_command(kExe + " simulate --scenario " + (v / "scenario.json").string() + " --robot " +
+                    (v / "robot.json").string() + " --csv " + (v / "run.csv").string());
+    const bool failed = line.find(",fail,friction_cone,") != std::string::npos;
+    EXPECT_EQ(r.status, failed ? 1 : 0) << line << "\n" << r.err;
+    if (failed) {
+      EXPECT_NE(r.err.find(": friction cone |fx| - mu fy, worst: "), std::string::npos);
+    }
+  }
+  const std::string file = (dir_->path() / "s.json").string();
+  const std::pair<std::string, std::string> bad[] = {
+      {"--variant 12", "--variant: 12 is not a variant of " + file + " (its ids are 0 to 11)"},
+      {"--variant x", "--variant: 'x' is not a whole number from 0 to 9999999"},
+      {"--variant 1 --shard 1/2", "--shard: does not apply with --variant (which runs nothing)"},
+      {"--variant 1 --variant-files all",
+       "--variant-files: does not apply with --variant (which runs nothing)"},
+      {"--variant 1 --out " + one().string(),
+       "--out: " + one().string() +
+           " holds more than a variant's scenario.json and robot.json, which replacing it would "
+           "delete: give another folder or remove it"}};
+  for (const auto& [args, message] : bad) {
+    const auto r = run_command(kExe + " sweep " + file + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.err, "biped9: " + message + "\n");
+  }
+  EXPECT_TRUE(fs::is_regular_file(one() / "index.html"));
+}
+
+// With only the failed variants' files, merge checks each row that did not pass has its folder
+// and no passing row has one.
+TEST_F(SweepRun, MergeChecksTheFoldersOfTheRowsThatDidNotPass) {
+  const fs::path a = dir_->path() / "fa", b = dir_->path() / "fb", o = dir_->path() / "fo";
+  for (const auto& [k, out] : {std::pair{1, a}, std::pair{2, b}})
+    ASSERT_EQ(
+        run_command(sweep_in(*dir_, "--shard " + std::to_string(k) + "/2 --out " + out.string()))
+            .status,
+        1);
+  const auto merge = [&] {
+    return run_command(kExe + " merge " + a.string() + " " + b.string() + " --quiet --out " +
+                       o.string());
+  };
+  fs::copy(b / "variants" / "10", b / "variants" / "6");  // 6 passed
+  auto r = merge();
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: " + (b / "variants" / "6").string() +
+                       ": not a variant of the shard with files (only the variants that did not "
+                       "pass have files)\n");
+  fs::remove_all(b / "variants" / "6");
+  fs::remove_all(a / "variants" / "2");  // 2 failed
+  r = merge();
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "biped9: " + (a / "variants" / "2" / "scenario.json").string() +
+                       ": missing (variant 2's scenario.json and robot.json reproduce it)\n");
+  EXPECT_FALSE(fs::exists(o));
 }
 
 TEST(Sweep, AnUnreachableVariantIsRefusedByName) {
@@ -175,8 +258,8 @@ TEST(Sweep, AnUnreachableVariantIsRefusedByName) {
   const auto r = run_command(sweep_in(d, "--out " + (d.path() / "o").string()));
   EXPECT_EQ(r.status, 1) << r.err;
   const std::string csv = slurp(d.path() / "o" / "runs.csv");
-  EXPECT_NE(csv.find("\n0,0.4,pass,\"\","), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n1,5,refused,\"variants/1/scenario.json: step_length = 5"),
+  EXPECT_NE(csv.find("\n0,0.4,pass,,\"\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,5,refused,refused,\"variants/1/scenario.json: step_length = 5"),
             std::string::npos)
       << csv;
   EXPECT_NE(slurp(d.path() / "o" / "junit.xml").find("<skipped message=\"variants/1/scenario.json"),
@@ -247,12 +330,12 @@ TEST(Sweep, WholeNumbersStayWholeInTheVariantsFiles) {
   test::TempDir d;
   d.file("s.json", R"({"name": "r", "scenario": "run", "vary": {
     "scenario.strides": {"values": [8, 8.5]}, "scenario.stop_strides": {"linspace": [2, 4, 2]}}})");
-  const auto r = run_command(sweep_in(d, "--out " + (d.path() / "r").string()));
+  const auto r = run_command(sweep_in(d, "--variant-files all --out " + (d.path() / "r").string()));
   EXPECT_EQ(r.status, 1) << r.err;
   const std::string csv = slurp(d.path() / "r" / "runs.csv");
   for (const char* row : {"\n0,2,8,", "\n2,4,8,pass,",
-                          "\n1,2,8.5,refused,\"variants/1/scenario.json: strides: must be an "
-                          "integer\""})
+                          "\n1,2,8.5,refused,refused,\"variants/1/scenario.json: strides: must be "
+                          "an integer\""})
     EXPECT_NE(csv.find(row), std::string::npos) << row << "\n" << csv;
   const auto run =
       nlohmann::json::parse(slurp(d.path() / "r" / "variants" / "2" / "scenario.json"));
@@ -261,8 +344,8 @@ TEST(Sweep, WholeNumbersStayWholeInTheVariantsFiles) {
 
   d.file("w.json",
          R"({"name": "w", "scenario": "walk", "vary": {"scenario.steps": {"values": [2]}}})");
-  const auto w = run_command(kExe + " sweep " + (d.path() / "w.json").string() + " --quiet --out " +
-                             (d.path() / "w").string());
+  const auto w = run_command(kExe + " sweep " + (d.path() / "w.json").string() +
+                             " --quiet --variant-files all --out " + (d.path() / "w").string());
   EXPECT_EQ(w.status, 0) << w.err;
   EXPECT_EQ(nlohmann::json::parse(slurp(d.path() / "w" / "variants" / "0" / "scenario.json"))
                 .at("steps")
@@ -322,7 +405,8 @@ class MergeChecks : public ::testing::Test {
     shards_->file("s.json", R"({"name": "m", "scenario": "step",
       "vary": {"scenario.mu": {"values": [0.7, 0.8, 0.9, 1.0]}}})");
     for (int k = 1; k <= 2; ++k)
-      run_command(sweep_in(*shards_, "--jobs 2 --shard " + std::to_string(k) + "/2 --out " +
+      run_command(sweep_in(*shards_, "--jobs 2 --variant-files all --shard " + std::to_string(k) +
+                                         "/2 --out " +
                                          (shards_->path() / ("t" + std::to_string(k))).string()));
   }
   static void TearDownTestSuite() { delete shards_; }
@@ -363,11 +447,11 @@ TEST_F(MergeChecks, EachRowsVariantFolderMustBeThereWhole) {
 TEST_F(MergeChecks, NothingButTheShardsVariantsIsCopied) {
   fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "999");
   expect_refused((t(1) / "variants" / "999").string() +
-                 ": not a variant of the shard (its ids are 0 to 1)");
+                 ": not a variant of the shard with files (its ids are 0 to 1)");
   fs::remove_all(t(1) / "variants" / "999");
   fs::copy(t(2) / "variants" / "3", t(1) / "variants" / "3");
   expect_refused((t(1) / "variants" / "3").string() +
-                 ": not a variant of the shard (its ids are 0 to 1)");
+                 ": not a variant of the shard with files (its ids are 0 to 1)");
   fs::remove_all(t(1) / "variants" / "3");
   std::ofstream(t(1) / "variants" / "1" / "notes.txt") << "x";
   expect_refused((t(1) / "variants" / "1").string() +
@@ -493,8 +577,8 @@ TEST(Sweep, RunsTheSlopeAndTheStairs) {
   for (const char* name : {"slope", "stairs"}) {
     const std::string s = d.file("s.json", std::string(R"({"name": "b", "scenario": ")") + name +
                                                R"(", "vary": {"scenario.mu": {"values": [0.8]}}})");
-    const auto r =
-        run_command(kExe + " sweep " + s + " --quiet --out " + (d.path() / name).string());
+    const auto r = run_command(kExe + " sweep " + s + " --quiet --variant-files all --out " +
+                               (d.path() / name).string());
     EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
     EXPECT_TRUE(nlohmann::json::parse(slurp(d.path() / name / "variants" / "0" / "scenario.json"))
                     .contains("ground"));
@@ -560,7 +644,8 @@ void make_previous_folder(const fs::path& out) {
   fs::create_directory(out);
   std::ofstream(out / "marker") << "previous";
   std::ofstream(out / "summary.json")
-      << R"({"name": "long", "sweep": {}, "base": {}, "box2d": false, "variants": 1})";
+      << R"({"name": "long", "sweep": {}, "base": {}, "box2d": false, "variant_files": "failed",)"
+         R"( "variants": 1})";
 }
 
 // What is left beside a previous folder OUT that an interrupted command was to replace: OUT's
@@ -585,8 +670,9 @@ TEST(Sweep, TerminatedMidwayLeavesThePreviousFolderAndNoTemporaryOne) {
   const fs::path out = d.path() / "o",
                  err = d.path().parent_path() / (d.path().filename().string() + ".err");
   make_previous_folder(out);
-  const pid_t pid = start_command(
-      kExe + " sweep " + (d.path() / "s.json").string() + " --jobs 2 --out " + out.string(), err);
+  const pid_t pid = start_command(kExe + " sweep " + (d.path() / "s.json").string() +
+                                      " --jobs 2 --variant-files all --out " + out.string(),
+                                  err);
   const fs::path temp = d.path() / (".o.tmp-" + std::to_string(pid));
   ASSERT_TRUE(appears(temp / "variants" / "0" / "robot.json"));
   ::kill(pid, SIGTERM);

@@ -1,4 +1,4 @@
-add_executable(biped9_sweep_tests test_spec.cpp test_rows.cpp)
+add_executable(biped9_sweep_tests test_spec.cpp test_rows.cpp test_variants.cpp test_outputs.cpp)
 target_include_directories(biped9_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_sweep_tests PRIVATE biped9_sweep GTest::gtest_main biped9_warnings)
 biped9_add_test_suites(biped9_sweep_tests)

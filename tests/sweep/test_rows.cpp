@@ -47,7 +47,7 @@ TEST(SweepRows, ReadBackToTheSameNumbersAndCause) {
 TEST(SweepRows, AMalformedRowIsRefusedByLine) {
   test::TempDir dir;
   const std::string file = dir.file(
-      "runs.csv", header_line({"scenario.mu"}, false) + "\n0,0.5,maybe,\"\",1,2,3,4,5,6\n");
+      "runs.csv", header_line({"scenario.mu"}, false) + "\n0,0.5,maybe,,\"\",1,2,3,4,5,6\n");
   RowReader reader(file);
   Row row;
   try {
