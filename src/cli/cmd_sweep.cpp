@@ -106,7 +106,8 @@ sweep::VariantFolders variant_folders(const po::variables_map& vm) {
 }
 
 // --variant ID: its files alone; the options of a run do not apply.
-int write_variant(const po::variables_map& vm, const sweep::SweepOptions& o) {
+int write_variant(const po::variables_map& vm, const sweep::SweepOptions& o,
+                  const Interrupt& interrupt) {
   for (const char* option : {"jobs", "shard", "variant-files"})
     if (vm.count(option))
       throw InputError(std::string("--") + option +
@@ -116,7 +117,7 @@ int write_variant(const po::variables_map& vm, const sweep::SweepOptions& o) {
   const std::string text = vm["variant"].as<std::string>();
   const std::size_t id = whole_number("--variant", text, 0, sweep::kMaxVariants - 1);
   return guarded("sweep", [&] {
-    const std::string dir = sweep::write_variant(o.file, id, o.out);
+    const std::string dir = sweep::write_variant(o.file, id, o.out, interrupt.flag());
     if (!vm["quiet"].as<bool>())
       std::cout << "sweep: variant " << id << ": " << dir << "/scenario.json, " << dir
                 << "/robot.json\n";
@@ -163,7 +164,8 @@ int run_sweep(const std::vector<std::string>& args) {
   sweep::SweepOptions o;
   o.file = vm["file"].as<std::string>();
   if (vm.count("out")) o.out = vm["out"].as<std::string>();
-  if (vm.count("variant")) return write_variant(vm, o);
+  const Interrupt interrupt;
+  if (vm.count("variant")) return write_variant(vm, o, interrupt);
   o.folders = variant_folders(vm);
   o.jobs = vm.count("jobs")
                ? unsigned(whole_number("--jobs", vm["jobs"].as<std::string>(), 1, kMaxJobs))
@@ -173,7 +175,6 @@ int run_sweep(const std::vector<std::string>& args) {
   o.reproduce = report_command;
   const bool quiet = vm["quiet"].as<bool>();
   if (!quiet && isatty(STDERR_FILENO)) o.progress = draw_progress;
-  const Interrupt interrupt;
   o.cancel = interrupt.flag();
   reuse_freed_memory();
   return guarded("sweep", [&] { return print_outcome(sweep::run_sweep(o), quiet); });

@@ -1,17 +1,24 @@
 // A sweep folder's outputs besides runs.csv and variants/, all written from runs.csv (streamed
-// twice: counts and ranges, then the rest), so that a sweep and a merge of its shards give the
-// same bytes:
+// three times: counts and ranges; the rows, each field's bins and the margins; the top fields'
+// pairs), so that a sweep and a merge of its shards give the same bytes:
 //   summary.json  {biped9: {version, commit}, date, name, sweep (the sweep file's object),
 //                  base {scenario, robot} (the objects the sweep's files resolve to), box2d,
-//                  variants (of the whole sweep), shard ({index, count, first_id, end_id}, only in
-//                  a shard's folder), rows, verdict, verdicts {pass, fail, refused}, pass_fraction,
-//                  fields [{path, min, max}], metrics [{name, measured, min, max}], causes [{cause,
-//                  count}] (a failed check's name, or "refused"; most frequent first), files};
+//                  variant_files (failed | all), variants (of the whole sweep), shard ({index,
+//                  count, first_id, end_id}, only in a shard's folder), rows, verdict, verdicts
+//                  {pass, fail, refused}, pass_fraction, fields [{path, min, max,
+//                  information_bits, chance_bits, beyond_chance_bits, pass_rate_spread}] ranked
+//                  by their effect on the verdict, metrics [{name, measured, min, max}], causes
+//                  [{check, cause, count}] (the failed check's id and name, or "refused"; most
+//                  frequent first), files};
 //   junit.xml     a testsuite of the sweep, a testcase per variant (<failure> with the cause
-//                 for a fail, <skipped> for a refused variant, the margins as system-out);
-//   index.html    the pass fraction over each pair of varied fields (heatmaps), histograms of
-//                 the margins by verdict, the failed and refused variants with their cause and
-//                 the command that reproduces each (inline SVG, no external file).
+//                 and the check's id as its type, <skipped> for a refused variant, the margins
+//                 as system-out);
+//   index.html    the fields ranked by the mutual information between their bin and the
+//                 verdict, beyond Miller–Madow's chance; each cause's share by check id; the
+//                 pass rate against each field; the pass rate over the top fields' pairs, with
+//                 the cells' values; histograms of the margins by verdict; the failed and refused
+//                 variants with their cause and the command that reproduces each (inline SVG, no
+//                 external file).
 #pragma once
 
 #include <cstddef>

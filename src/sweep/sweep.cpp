@@ -183,7 +183,8 @@ void check_variant_folder(const fs::path& out, const std::vector<std::string>& i
 
 }  // namespace
 
-std::string write_variant(const std::string& file, std::size_t id, const std::string& out) {
+std::string write_variant(const std::string& file, std::size_t id, const std::string& out,
+                          const std::atomic<bool>* cancel) {
   const Sweep sweep = load_sweep(file);
   if (id >= sweep.variants())
     throw InputError("--variant: " + std::to_string(id) + " is not a variant of " + file +
@@ -193,6 +194,7 @@ std::string write_variant(const std::string& file, std::size_t id, const std::st
   check_variant_folder(folder, sweep.inputs);
   report::ReportDir dir(folder);
   write_variant_files(make_variant(sweep, id), dir.temp(), folder);
+  stop_if_cancelled(cancel);
   dir.commit();
   return dir.dir().string();
 }

@@ -40,8 +40,9 @@ SweepOutcome run_sweep(const SweepOptions& options);
 // Writes variant ID's scenario.json and robot.json of the sweep FILE into the folder OUT (the
 // bytes the sweep writes in variants/ID/; default sweeps/NAME.variant-ID), replaced whole; OUT
 // must be absent, empty or a variant's folder (those two files alone) and hold no input.
-// Returns the folder.
-std::string write_variant(const std::string& file, std::size_t id, const std::string& out);
+// Returns the folder; Cancelled, nothing written, once *CANCEL is set.
+std::string write_variant(const std::string& file, std::size_t id, const std::string& out,
+                          const std::atomic<bool>* cancel = nullptr);
 
 // Merges the folders of every shard of one sweep (any order) into OUT; throws InputError naming
 // the folder for one that is not a shard of the same sweep, a shard given twice, one missing,

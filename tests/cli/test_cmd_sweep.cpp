@@ -176,6 +176,13 @@ TEST_F(SweepRun, AFailedVariantIsReproducedByReportFromItsFiles) {
   EXPECT_NE(r.err.find(check), std::string::npos) << check << "\n" << r.err;
 }
 
+// LINE from its Nth comma on (the cells after a row's id and N - 1 values).
+std::string cells_after(const std::string& line, int n) {
+  std::size_t at = 0;
+  for (int k = 0; k < n; ++k) at = line.find(',', at) + 1;
+  return line.substr(at);
+}
+
 // --variant ID writes the bytes a sweep writes in variants/ID/ (every variant's with
 // --variant-files all), whatever the variant's verdict; its files reproduce the row: simulate's
 // verdict and, for a failed variant, the check that decided.
@@ -194,6 +201,18 @@ TEST_F(SweepRun, AnyVariantsFilesAreWrittenAloneByItsId) {
     for (const char* f : {"scenario.json", "robot.json"})
       EXPECT_EQ(slurp(v / f), slurp(all / "variants" / std::to_string(id) / f)) << id << f;
     if (line.find(",refused,") != std::string::npos) continue;
+    // A sweep of the files alone (gravity varied to its own value): the same verdict, check,
+    // cause and margins.
+    const std::string g = nlohmann::json::parse(slurp(v / "robot.json")).at("gravity").dump();
+    const std::string alone = dir_->file(
+        "alone.json", R"({"name": "alone", "scenario": ")" + (v / "scenario.json").string() +
+                          R"(", "robot": ")" + (v / "robot.json").string() +
+                          R"(", "vary": {"robot.gravity": {"values": [)" + g + "]}}}");
+    const fs::path again = dir_->path() / ("again" + std::to_string(id));
+    run_command(kExe + " sweep " + alone + " --quiet --out " + again.string());
+    const std::string rerun = slurp(again / "runs.csv");
+    EXPECT_EQ(cells_after(rerun.substr(rerun.find('\n') + 1), 2), cells_after(line, 4) + "\n")
+        << id;
     const auto r =
         run_command(kExe + " simulate --scenario " + (v / "scenario.json").string() + " --robot " +
                     (v / "robot.json").string() + " --csv " + (v / "run.csv").string());
