@@ -324,6 +324,8 @@ TEST(Sweep, BadInputIsOneLineAndWritesNothing) {
       {(d.path() / "ok.json").string() + " --shard 1", "--shard: '1' is not K/N"},
       {(d.path() / "ok.json").string() + " --jobs 0",
        "--jobs: '0' is not a whole number from 1 to 1024"},
+      {(d.path() / "ok.json").string() + " --variant-files some",
+       "--variant-files: 'some' is not failed or all"},
       {"", "sweep: no sweep file given"}};
   for (const auto& [args, message] : cases) {
     const auto r = run_command(kExe + " sweep " + args + out);
