@@ -84,6 +84,8 @@ const char* output_kind_name(OutputKind kind) {
       return "report";
     case OutputKind::sweep:
       return "sweep";
+    case OutputKind::variant:
+      return "variant";
     case OutputKind::frames:
       return "frames";
   }

@@ -1,9 +1,9 @@
 // An output folder, replaced whole or not at all, and only where nothing of the user's is lost.
 //
-// The rule, the same for every command that writes a folder (report, sweep, merge, render):
-// DIR may be replaced only when it does not exist, is empty, or is an output of the same kind
-// that holds nothing but what biped9 wrote there: its mark (the file kMarkFile: the kind on the
-// first line, then the path of every file and folder the output put there) names the kind and
+// The rule, the same for every command that writes a folder (report, sweep, merge, sweep --variant,
+// render): DIR may be replaced only when it does not exist, is empty, or is an output of the same
+// kind that holds nothing but what biped9 wrote there: its mark (the file kMarkFile: the kind on
+// the first line, then the path of every file and folder the output put there) names the kind and
 // lists every entry below DIR. And never when it holds one of the command's inputs or the
 // working folder. Otherwise the constructor throws InputError naming the option and the first
 // entry in the way ("--out: src holds notes.txt, which biped9 did not write, …").
@@ -24,7 +24,7 @@
 
 namespace biped9::io {
 
-enum class OutputKind { report, sweep, frames };
+enum class OutputKind { report, sweep, variant, frames };
 
 // The file that marks a folder as biped9's output of a kind: output_kind_name(kind), then the
 // folder's entries, a line each.
