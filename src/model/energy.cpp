@@ -3,27 +3,9 @@
 //   L_c = Σ m_b (p_b − c) × v_b + I_b ω_b.
 #include "model/energy.hpp"
 
+#include "model/bodies.hpp"
+
 namespace biped9::model {
-namespace {
-
-struct Body {
-  double mass, inertia;
-  Vector2 p, v;
-  double omega;
-};
-
-template <class F>
-void for_each_body(const Robot& robot, const Data& data, F&& f) {
-  f(Body{robot.torso.mass, robot.torso.inertia, data.torso_cm, data.torso_cm_v, data.qd(2)});
-  for (int j = 0; j < kNlegs; ++j)
-    for (int k = 0; k < kNlinks; ++k) {
-      const Link& link = robot.legs[j][k];
-      const PointMotion& cm = data.leg[j].cm[k];
-      f(Body{link.mass, link.inertia, cm.p, cm.v, data.leg[j].omega[k]});
-    }
-}
-
-}  // namespace
 
 Energetics compute_energetics(const Robot& robot, const Data& data) {
   Energetics e{0.0, 0.0, Vector2::Zero(), Vector2::Zero(), Vector2::Zero(), 0.0};

@@ -1,9 +1,11 @@
 // Model benchmarks: run `biped9_bench` (Release). No timing is asserted anywhere.
 #include <benchmark/benchmark.h>
 
+#include "model/centroidal.hpp"
 #include "model/dynamics.hpp"
 #include "model/sin_cos.hpp"
 #include "model/terms.hpp"
+#include "model/zmp.hpp"
 
 namespace {
 
@@ -87,5 +89,33 @@ void BM_InverseDynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseDynamics);
+
+// p_G, J_G, J̇_G q̇, A_G, Ȧ_G q̇ and h_G on top of the terms.
+void BM_Centroidal(benchmark::State& state) {
+  const BenchState s;
+  const Data data = s.terms();
+  for (auto _ : state) {
+    const Centroidal c = compute_centroidal(s.robot, data);
+    benchmark::DoNotOptimize(c.A.data());
+    benchmark::DoNotOptimize(c.Adot_qd.data());
+  }
+}
+BENCHMARK(BM_Centroidal);
+
+// The ZMP from double support's contact wrenches and from the momentum rate.
+void BM_Zmp(benchmark::State& state) {
+  const BenchState s;
+  const Data data = s.terms();
+  const Centroidal c = compute_centroidal(s.robot, data);
+  const ContactDynamics fd = forward_dynamics_contact(data, VectorQ::Zero(), Contacts{true, true});
+  for (auto _ : state) {
+    const auto from_contacts = zero_moment_point(contact_wrench(data, fd.F_c, c.com), 0.0);
+    const auto from_momentum =
+        zero_moment_point(ground_reaction(c, momentum_rate(c, fd.qdd), s.robot.gravity), 0.0);
+    benchmark::DoNotOptimize(from_contacts);
+    benchmark::DoNotOptimize(from_momentum);
+  }
+}
+BENCHMARK(BM_Zmp);
 
 }  // namespace

@@ -1,6 +1,7 @@
 add_executable(biped9_model_tests
   test_torso.cpp test_kinematics.cpp test_mass_matrix.cpp test_coriolis.cpp test_gravity.cpp
-  test_contact_jacobian.cpp test_dynamics.cpp test_flight.cpp test_sin_cos.cpp)
+  test_contact_jacobian.cpp test_dynamics.cpp test_flight.cpp test_sin_cos.cpp
+  test_centroidal.cpp test_zmp.cpp)
 target_include_directories(biped9_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(biped9_model_tests PRIVATE biped9_model Boost::headers GTest::gtest_main
                       biped9_warnings)

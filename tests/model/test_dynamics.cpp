@@ -37,14 +37,6 @@ TEST(Dynamics, StaticSingleSupportCarriesTheWeightUnderTheCoM) {
   EXPECT_LT(cop, d.leg[0].toe.p.x());
 }
 
-// τ = (0, 0, 0, τ_m), τ_m uniform in ±50 N·m.
-VectorQ random_actuation(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-50.0, 50.0);
-  VectorQ tau = VectorQ::Zero();
-  for (int k = 3; k < kNq; ++k) tau(k) = u(rng);
-  return tau;
-}
-
 class ContactSets : public ::testing::TestWithParam<Contacts> {};
 
 TEST_P(ContactSets, KKTSolutionSatisfiesTheEquationsOfMotionAndConstraints) {
@@ -53,7 +45,7 @@ TEST_P(ContactSets, KKTSolutionSatisfiesTheEquationsOfMotionAndConstraints) {
   for (int i = 0; i < 50; ++i) {
     const test::State s = test::random_state(rng);
     const Data d = terms_at(s.q, s.qd);
-    const VectorQ tau = random_actuation(rng);
+    const VectorQ tau = test::random_actuation(rng);
     const ContactDynamics fd = forward_dynamics_contact(d, tau, contacts);
     const VectorQ lhs = d.H * fd.qdd + d.C_qd + d.g;
     EXPECT_LT(rel_error(lhs, tau + d.Jc.transpose() * fd.F_c), 1e-10);
@@ -88,7 +80,7 @@ TEST_P(ContactSets, MatchesTheDenseKKTSolve) {
   for (int i = 0; i < 50; ++i) {
     const test::State s = test::random_state(rng);
     const Data d = terms_at(s.q, s.qd);
-    const VectorQ tau = random_actuation(rng);
+    const VectorQ tau = test::random_actuation(rng);
     const int n = kNq + kNc;
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n);

@@ -21,4 +21,12 @@ inline State random_state(std::mt19937& rng) {
   return s;
 }
 
+// Joint torques of a brisk gait: τ = (0, 0, 0, τ_m), τ_m uniform in ±50 N·m.
+inline model::VectorQ random_actuation(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  model::VectorQ tau = model::VectorQ::Zero();
+  for (int k = 3; k < model::kNq; ++k) tau(k) = u(rng);
+  return tau;
+}
+
 }  // namespace biped9::test
