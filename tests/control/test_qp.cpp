@@ -19,11 +19,15 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 // x and the objective against brute force, relative to max(1, |value|): both solve the same
-// KKT system of well-conditioned random data, to a few hundred ε.
+// KKT systems of random data, whose conditioning they carry (measured 1.1e-11).
 constexpr double kAgreement = 1e-10;
-// The KKT conditions' residuals relative to their terms' scale (|Q| |x| + |c| + |A|ᵀ |λ| for
-// stationarity, |b| + |A| |x| for the rows): the active-set method's rounding, a few hundred ε.
-constexpr double kKkt = 1e-11;
+// Stationarity relative to its terms' scale (|Q| |x| + |c| + |A|ᵀ |λ|): the rounding of the
+// multipliers' solve, a few hundred ε (measured 6e-14).
+constexpr double kStationarity = 1e-12;
+// The rows' residuals (b − A x, and λ (b − A x)) relative to |b| + |A| |x| (and max(1, λ)): the
+// active rows hold to the conditioning of the active set's system, up to ~1e4 on the random
+// 20-variable problems (measured 8.5e-12).
+constexpr double kRowResidual = 1e-10;
 
 MatrixXd random_matrix(std::mt19937& rng, int rows, int cols) {
   std::normal_distribution<double> g;
@@ -92,7 +96,7 @@ TEST_P(BruteForce, MatchesEveryActiveSetsBest) {
 INSTANTIATE_TEST_SUITE_P(Curvatures, BruteForce,
                          ::testing::Values(Curvature::kDefinite, Curvature::kSemidefinite));
 
-// Stationarity, primal and dual feasibility and complementarity, each within kKkt of its scale.
+// Stationarity, primal and dual feasibility and complementarity, each within its tolerance.
 void expect_kkt(const QpProblem& p, const QpResult& r) {
   ASSERT_EQ(r.status, QpStatus::kOptimal) << to_string(r.status);
   const MatrixXd Q = p.Q.selfadjointView<Eigen::Upper>();
@@ -101,18 +105,19 @@ void expect_kkt(const QpProblem& p, const QpResult& r) {
   const VectorXd grad_scale = Q.cwiseAbs() * r.x.cwiseAbs() + p.c.cwiseAbs() +
                               p.A_eq.cwiseAbs().transpose() * r.lambda_eq.cwiseAbs() +
                               p.A_in.cwiseAbs().transpose() * r.lambda_in.cwiseAbs();
-  EXPECT_LT((grad.array().abs() / (1.0 + grad_scale.array())).maxCoeff(), kKkt);
+  EXPECT_LT((grad.array().abs() / (1.0 + grad_scale.array())).maxCoeff(), kStationarity);
   const VectorXd eq_scale = p.b_eq.cwiseAbs() + p.A_eq.cwiseAbs() * r.x.cwiseAbs();
   if (p.A_eq.rows() > 0) {
-    EXPECT_LT(((p.A_eq * r.x - p.b_eq).array().abs() / (1.0 + eq_scale.array())).maxCoeff(), kKkt);
+    EXPECT_LT(((p.A_eq * r.x - p.b_eq).array().abs() / (1.0 + eq_scale.array())).maxCoeff(),
+              kRowResidual);
   }
   const VectorXd slack = p.b_in - p.A_in * r.x;
   const VectorXd in_scale = 1.0 + (p.b_in.cwiseAbs() + p.A_in.cwiseAbs() * r.x.cwiseAbs()).array();
   for (int i = 0; i < p.A_in.rows(); ++i) {
-    EXPECT_GE(slack(i), -kKkt * in_scale(i)) << "row " << i;
+    EXPECT_GE(slack(i), -kRowResidual * in_scale(i)) << "row " << i;
     EXPECT_GE(r.lambda_in(i), 0.0) << "row " << i;
     EXPECT_LT(std::abs(r.lambda_in(i) * slack(i)),
-              kKkt * in_scale(i) * std::max(1.0, r.lambda_in(i)))
+              kRowResidual * in_scale(i) * std::max(1.0, r.lambda_in(i)))
         << "row " << i;
   }
 }

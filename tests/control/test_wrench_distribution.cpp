@@ -50,7 +50,7 @@ PlanarWrench gravity_compensation(const Stance& s) {
 // (½ (2 f − M g)² + ε f² least).
 TEST(WrenchDistribution, SymmetricStanceSharesTheWeightEqually) {
   const Stance s = walk_double_support(0.0);
-  ASSERT_NEAR(s.centroidal.com.x(), 0.0, 1e-15);
+  ASSERT_NEAR(s.centroidal.com.x(), 0.0, test::kPlacementRounding);
   const WrenchDistributionSettings settings{0.8};
   const WrenchDistribution w = distribute_wrench(s.feet, gravity_compensation(s), settings);
   ASSERT_EQ(w.status, QpStatus::kOptimal);
@@ -106,9 +106,10 @@ TEST(WrenchDistribution, MatchesBruteForce) {
     ASSERT_EQ(w.status, QpStatus::kOptimal);
     EXPECT_LT(test::rel_error(w.F_c, bf.x), kWrenchAgreement);
     // A centre of pressure at a sole's end: the constraints shape the answer.
+    const double tol = kWrenchAgreement * w.F_c.cwiseAbs().maxCoeff();
     for (int j = 0; j < model::kNlegs; ++j) {
       const double n = w.F_c(3 * j + 2), f_n = w.F_c(3 * j + 1);
-      cop_bound += std::abs(n) < 1e-9 * f_n || std::abs(n - s.feet[j].s_lo * f_n) < 1e-9 * f_n;
+      cop_bound += f_n > tol && (std::abs(n) < tol || std::abs(n - s.feet[j].s_lo * f_n) < tol);
     }
   }
   EXPECT_GT(cop_bound, 20);

@@ -44,8 +44,8 @@ TEST(Zmp, StaticDoubleSupportHasItUnderTheCentreOfMass) {
         std::array{-0.05, 1.05, -0.25, -0.05}}) {
     const Data d =
         terms_at(test::flat_feet_stance(robot(), x_hip, y_hip, {a1, a2}), VectorQ::Zero());
-    ASSERT_NEAR(d.leg[0].toe.p.y(), 0.0, 1e-15);
-    ASSERT_NEAR(d.leg[1].toe.p.y(), 0.0, 1e-15);
+    ASSERT_NEAR(d.leg[0].toe.p.y(), 0.0, test::kPlacementRounding);
+    ASSERT_NEAR(d.leg[1].toe.p.y(), 0.0, test::kPlacementRounding);
     const Centroidal c = compute_centroidal(robot(), d);
     const ContactDynamics fd = static_double_support(d);
     EXPECT_LT(fd.qdd.cwiseAbs().maxCoeff(), kStaticAcceleration);
@@ -117,11 +117,11 @@ TEST(Zmp, CmpIsTheZmpWithoutAngularMomentumRate) {
   const auto cmp = centroidal_moment_pivot(com, force, 0.05);
   ASSERT_TRUE(zmp && cmp);
   EXPECT_EQ(*zmp, *cmp);
-  EXPECT_NEAR(cmp->x(), 0.3 - (1.1 - 0.05) * 120.0 / 900.0, 1e-15);
+  EXPECT_NEAR(cmp->x(), 0.3 - (1.1 - 0.05) * 120.0 / 900.0, test::kPlacementRounding);
   // A moment about G moves the ZMP by k̇_G / f_y, not the CMP.
   const auto shifted = zero_moment_point(PlanarWrench{force, 90.0, com}, 0.05);
   ASSERT_TRUE(shifted);
-  EXPECT_NEAR(shifted->x() - cmp->x(), 0.1, 1e-15);
+  EXPECT_NEAR(shifted->x() - cmp->x(), 0.1, test::kPlacementRounding);
 }
 
 TEST(Zmp, NoneWithoutAnUpwardForce) {

@@ -12,6 +12,10 @@
 
 namespace biped9::test {
 
+// A point that a few closed-form operations on lengths under 2 m place (a toe on the ground, a
+// CoM the secant method puts): a few ε of a metre.
+inline constexpr double kPlacementRounding = 1e-15;  // m
+
 // q with the hip at (x_hip, y_hip) and leg j's ankle (its heel) at (ankle_x[j], 0). A leg's
 // hip-to-ankle vector d = L1 u(q1) + L2 u(q1 + q2) fixes cos q2 = (|d|² − L1² − L2²) / (2 L1 L2),
 // q2 ≤ 0, and q1 = α − atan2(L2 sin q2, L1 + L2 cos q2) with u(α) = d / |d|; the flat foot
