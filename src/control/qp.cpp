@@ -51,19 +51,15 @@ constexpr double kFeasibility = 1e3 * kEps;
 // few n ε of |d_p|).
 constexpr double kDependence = 1e3 * kEps;
 
-bool finite(const MatrixXd& m) {
-  return m.allFinite();
-}
-
 bool valid(const QpProblem& p) {
   const Eigen::Index n = p.Q.rows();
   return p.Q.cols() == n && p.c.size() == n && p.A_eq.cols() == n &&
          p.b_eq.size() == p.A_eq.rows() && p.A_in.cols() == n && p.b_in.size() == p.A_in.rows() &&
-         finite(p.Q) && finite(p.c) && finite(p.A_eq) && finite(p.b_eq) && finite(p.A_in) &&
-         finite(p.b_in);
+         p.Q.allFinite() && p.c.allFinite() && p.A_eq.allFinite() && p.b_eq.allFinite() &&
+         p.A_in.allFinite() && p.b_in.allFinite();
 }
 
-// x = x_p + Z y over the equalities' null space, or none if they are inconsistent.
+// x = x_p + Z y over the equalities' null space (consistent: whether A_eq x_p = b_eq holds).
 struct Reduction {
   Eigen::ColPivHouseholderQR<MatrixXd> qr;  // of A_eqᵀ, for λ_eq
   MatrixXd Z;
@@ -169,7 +165,8 @@ QpStatus DualActiveSet::run(int max_changes) {
   return QpStatus::kOptimal;
 }
 
-// Steps on the violated p until it is active (dropping constraints on the way), or infeasible.
+// Steps on the violated p until it is active (kOptimal; dropping constraints on the way), or
+// reports the constraints infeasible or the cap on changes reached.
 QpStatus DualActiveSet::enter(int p, int max_changes) {
   const VectorXd n_p = -C_.row(p).transpose();
   double u_p = 0.0;
