@@ -232,8 +232,7 @@ TEST_F(SweepRun, AnyVariantsFilesAreWrittenAloneByItsId) {
        "--variant-files: does not apply with --variant (which runs nothing)"},
       {"--variant 1 --out " + one().string(),
        "--out: " + one().string() +
-           " holds files that biped9 did not write (no .biped9-output), which replacing it would "
-           "delete: give another folder or remove it"}};
+           " holds biped9's sweep, not its variant: give another folder or remove it"}};
   for (const auto& [args, message] : bad) {
     const auto r = run_command(kExe + " sweep " + file + " " + args);
     EXPECT_EQ(r.status, 2) << args;
