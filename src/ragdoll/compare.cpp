@@ -41,6 +41,13 @@ Vector2 mean_push(const std::vector<sim::Push>& pushes, double t, double h) {
   return impulse / h;
 }
 
+// max_{k ∈ ψ_v, q1..q6} |q_m,k − q_r,k| of row r.
+double angle_gap(const Row& r) {
+  double gap = 0.0;
+  for (int k = 2; k < model::kNq; ++k) raise_max(gap, std::abs(r.model.q(k) - r.ragdoll.q(k)));
+  return gap;
+}
+
 SideSample ragdoll_sample(const Ragdoll& ragdoll) {
   SideSample s;
   ragdoll.state(s.q, s.qd);
@@ -209,7 +216,7 @@ std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thres
     const Row& r = rows[i];
     raise_max(com,
               std::hypot(r.com_model.x() - r.com_ragdoll.x(), r.com_model.y() - r.com_ragdoll.y()));
-    for (int k = 2; k < model::kNq; ++k) raise_max(angle, std::abs(r.model.q(k) - r.ragdoll.q(k)));
+    raise_max(angle, angle_gap(r));
     raise_max(drift, r.drift);
     if (i == 0 || r.model.contacts.count() != 1) continue;
     if (r.wrench_before_switch) {
@@ -235,6 +242,22 @@ std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thres
       {"wrench_moment_rms", "N m", rms(moment_sq), thresholds.wrench_moment_rms, support, excluded},
       {"joint_drift_max", "m", drift, thresholds.joint_drift, n},
   };
+}
+
+std::optional<AngleDivergence> angle_divergence(const std::vector<Row>& rows, double threshold) {
+  double gap_reference = 0.0;
+  for (const Row& r : rows) {
+    const double gap = angle_gap(r);
+    if (r.t <= kDivergenceReference) {
+      if (!(gap <= threshold)) return std::nullopt;
+      gap_reference = gap;
+    } else if (!(gap <= threshold)) {
+      if (!(gap_reference > 0.0)) return std::nullopt;
+      return AngleDivergence{gap_reference, r.t,
+                             (r.t - kDivergenceReference) / std::log(threshold / gap_reference)};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace biped9::ragdoll

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,5 +116,18 @@ Comparison run_comparison(const model::Robot& robot, const ComparisonSetup& setu
 // with wrench_before_switch (the model's toe wrench jumps at a switch; the ragdoll's has not yet
 // been through a step after it).
 std::vector<Metric> comparison_metrics(const std::vector<Row>& rows, const Thresholds& thresholds);
+
+// How an angle gap that grows past the threshold got there: from `gap_reference` at
+// kDivergenceReference (the 1 s flight that the thresholds are set for) to the threshold at
+// `t_threshold`, growing by a factor e every `e_folding` seconds if exponentially, as two runs of
+// a chaotic system (a free chain of seven bodies) diverge from any difference in their states.
+inline constexpr double kDivergenceReference = 1.0;  // s
+struct AngleDivergence {
+  double gap_reference;  // rad, at kDivergenceReference
+  double t_threshold;    // s, the first row whose gap exceeds the threshold
+  double e_folding;  // s, (t_threshold − kDivergenceReference) / ln(threshold / gap_reference)
+};
+// Nothing when the gap stays within `threshold` or exceeds it by kDivergenceReference already.
+std::optional<AngleDivergence> angle_divergence(const std::vector<Row>& rows, double threshold);
 
 }  // namespace biped9::ragdoll

@@ -150,6 +150,7 @@ Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations, const s
     def.collideConnected = false;
     joints_[i] = world_->CreateJoint(&def);
   }
+  fall();  // no weld yet
 }
 
 Ragdoll::~Ragdoll() = default;
@@ -158,20 +159,65 @@ void Ragdoll::set_state(const VectorQ& q, const VectorQ& qd) {
   set_bodies(bodies_from_state(robot_, q, qd));
 }
 
-void Ragdoll::recenter(double x) {
-  const double shift = std::round(x - origin_.x());
-  if (std::abs(shift) < kRecenterDistance) return;
-  // Box2D subtracts the shift (a whole number of metres, exact in float) from every position,
-  // exactly for those within a factor 2 of it (Sterbenz), the ground and its welds included.
-  world_->ShiftOrigin(b2Vec2(float(shift), 0.0f));
-  origin_.x() += shift;
+namespace {
+
+// Whole units of v, per coordinate, where |v_i| reaches `from`; else 0.
+Vector2 whole_part(const Vector2& v, double from) {
+  const auto whole = [from](double x) { return std::abs(x) >= from ? std::round(x) : 0.0; };
+  return {whole(v.x()), whole(v.y())};
+}
+
+}  // namespace
+
+void Ragdoll::recenter(const Vector2& p) {
+  const Vector2 offset = p - origin_;
+  const Vector2 shift(
+      std::abs(std::round(offset.x())) >= kRecenterDistance ? std::round(offset.x()) : 0.0,
+      std::abs(offset.y()) > kRecenterHeight ? std::round(offset.y()) : 0.0);
+  if (shift.isZero()) return;
+  // Box2D subtracts the shift (whole metres, exact in float) from every position, exactly for
+  // those within a factor 2 of it (Sterbenz), the ground and its welds included.
+  world_->ShiftOrigin(to_b2(shift));
+  origin_ += shift;
+}
+
+void Ragdoll::recenter_velocity() {
+  const Vector2 shift = whole_part(from_b2(bodies_[0]->GetLinearVelocity()), kRecenterSpeed);
+  if (shift.isZero()) return;
+  // Subtracting whole m/s is exact or within half a float32 ulp of the result.
+  for (b2Body* body : bodies_) body->SetLinearVelocity(body->GetLinearVelocity() - to_b2(shift));
+  frame_velocity_ += shift;
+}
+
+void Ragdoll::fall() {
+  world_->SetGravity(b2Vec2(0.0f, 0.0f));
+  falling_ = true;
+}
+
+void Ragdoll::land() {
+  if (!falling_) return;
+  // The frame's fraction of a metre and its velocity go back to the bodies (their float32
+  // positions and velocities are small there), the ground under origin() again.
+  const Vector2 whole = origin_.array().round().matrix();
+  const Vector2 fraction = origin_ - whole;
+  if (!fraction.isZero() || !frame_velocity_.isZero())
+    for (b2Body* body : bodies_) {
+      body->SetTransform(to_b2(from_b2(body->GetPosition()) + fraction), body->GetAngle());
+      body->SetLinearVelocity(to_b2(from_b2(body->GetLinearVelocity()) + frame_velocity_));
+    }
+  origin_ = whole;
+  frame_velocity_.setZero();
+  ground_->SetTransform(to_b2(-whole), 0.0f);
+  world_->SetGravity(b2Vec2(0.0f, float(-robot_.gravity)));
+  falling_ = false;
 }
 
 void Ragdoll::set_bodies(const BodyStates& states) {
-  recenter(states[0].origin.x());
+  recenter(states[0].origin);
+  if (falling_) frame_velocity_ = whole_part(states[0].com_velocity, kRecenterSpeed);
   for (int b = 0; b < kNbodies; ++b) {
     bodies_[b]->SetTransform(to_b2(states[b].origin - origin_), float(states[b].angle));
-    bodies_[b]->SetLinearVelocity(to_b2(states[b].com_velocity));
+    bodies_[b]->SetLinearVelocity(to_b2(states[b].com_velocity - frame_velocity_));
     bodies_[b]->SetAngularVelocity(float(states[b].omega));
   }
 }
@@ -180,7 +226,8 @@ BodyStates Ragdoll::bodies() const {
   BodyStates states;
   for (int b = 0; b < kNbodies; ++b)
     states[b] = {from_b2(bodies_[b]->GetPosition()) + origin_, bodies_[b]->GetAngle(),
-                 from_b2(bodies_[b]->GetLinearVelocity()), bodies_[b]->GetAngularVelocity()};
+                 from_b2(bodies_[b]->GetLinearVelocity()) + frame_velocity_,
+                 bodies_[b]->GetAngularVelocity()};
   return states;
 }
 
@@ -189,6 +236,7 @@ void Ragdoll::state(VectorQ& q, VectorQ& qd) const {
 }
 
 void Ragdoll::set_contacts(Contacts contacts) {
+  if (contacts.count() > 0) land();
   for (int j = 0; j < model::kNlegs; ++j) {
     const bool held = contacts.held(j);
     if (held && welds_[j] == nullptr) {
@@ -203,6 +251,7 @@ void Ragdoll::set_contacts(Contacts contacts) {
     }
   }
   contacts_ = contacts;
+  if (contacts.count() == 0) fall();
 }
 
 void Ragdoll::apply_torques(const Vector6& tau_m) {
@@ -226,8 +275,15 @@ void Ragdoll::step(double dt, SolverIterations iterations) {
   }
   world_->Step(float(dt), iterations.velocity, iterations.position);
   last_dt_ = dt;
-  recenter(origin_.x() + bodies_[0]->GetPosition().x);
-  // Box2D scales v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.
+  if (falling_) {
+    // The frame's fall by Box2D's symplectic Euler (v then x) over Box2D's float32 step.
+    const double h = float(dt);
+    frame_velocity_.y() -= h * robot_.gravity;
+    origin_ += h * frame_velocity_;
+    recenter_velocity();
+  }
+  recenter(origin_ + from_b2(bodies_[0]->GetPosition()));
+  // Box2D scales its (relative) v so that |h v| ≤ b2_maxTranslation and |h ω| ≤ b2_maxRotation.
   const float h = float(dt);
   const bool clamped = std::any_of(bodies_.begin(), bodies_.end(), [h](const b2Body* body) {
     return h * body->GetLinearVelocity().Length() >= 0.999f * b2_maxTranslation ||

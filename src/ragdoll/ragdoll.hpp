@@ -4,11 +4,20 @@
 // contact is welded to a static ground body at its pose, the weld's anchor at the toe.
 //
 // Box2D works in float32 (b2Vec2, float): every value crossing this interface is rounded to
-// float on the way in. Box2D's world origin follows the robot: it sits at origin() in Σ0, a
-// whole number of metres within kRecenterDistance of the torso along x (b2World::ShiftOrigin
-// after any step that leaves it further), so float32 positions keep their resolution of a few
-// 1e-8 m however far a walk goes (at x = 60 m float32 resolves only 4e-6 m, a seventh of what
-// a 50 µs step at 0.5 m/s moves). Units SI, Σ0; body order and frames those of body_map.hpp.
+// float on the way in. Box2D's world is a frame that follows the robot, so that float32 carries
+// only the motion relative to it: its origin sits at origin() in Σ0, within kRecenterDistance of
+// the torso along x and kRecenterHeight along y (b2World::ShiftOrigin by whole metres after any
+// step that leaves it further), so positions keep their resolution of a few 1e-8 m however far a
+// walk goes (at x = 60 m float32 resolves only 4e-6 m, a seventh of what a 50 µs step at 0.5 m/s
+// moves). While no foot is welded the frame also falls freely: it moves at frame_velocity()
+// (shifted by whole m/s to within kRecenterSpeed of the torso's) and accelerates with gravity,
+// integrated in double by Box2D's own symplectic Euler, and Box2D's gravity is off. Uniform gravity
+// on every body is the frame's acceleration and the joints see only relative motion, so the
+// dynamics are the same; float32 would otherwise round each step's h g = 4.9e-4 m/s (50 µs) against
+// the fall's speed: at 981 m/s (a 100 s flight) its resolution is 6.1e-5 m/s, an error of 0.5 % of
+// h g per step, 240 m of height after 100 s. A weld holds a foot on the static ground, so the
+// frame stops falling (its velocity given back to the bodies) before one is made.
+// Units SI, Σ0; body order and frames those of body_map.hpp.
 #pragma once
 
 #include <array>
@@ -71,7 +80,14 @@ std::optional<Unrepresentable> float32_unrepresentable(const model::Robot& robot
 // length, and Box2D warm-starts a step with the last step's impulses times the ratio of their
 // lengths.
 inline constexpr double kMinTimeStep = 1e-7;
+// The frame's re-centring (above): along x by whole metres once the torso is kRecenterDistance
+// from origin(); along y beyond kRecenterHeight, above every gait's hip (float32 resolves 4.8e-7 m
+// there, a hundredth of a 50 µs step at 1 m/s), so that a gait on level ground runs in the
+// ground's own frame; its velocity by whole m/s once the torso's Box2D velocity reaches
+// kRecenterSpeed (float32 resolves 1.2e-7 m/s below it).
 inline constexpr double kRecenterDistance = 1.0;  // m
+inline constexpr double kRecenterHeight = 4.0;    // m
+inline constexpr double kRecenterSpeed = 1.0;     // m/s
 
 class Ragdoll {
  public:
@@ -121,12 +137,16 @@ class Ragdoll {
   // b2_maxRotation = π/2 rad): Box2D clamps such velocities.
   long clamped_steps() const { return clamped_steps_; }
 
-  // Box2D's body b (body_map.hpp order), for inspection; its positions are from origin().
+  // Box2D's body b (body_map.hpp order), for inspection; its positions are from origin(), its
+  // velocities relative to frame_velocity().
   const b2Body& body(int b) const { return *bodies_[b]; }
-  // The ground body (its one fixture the chain of the constructor's ground), for inspection.
+  // The ground body (its one fixture the chain of the constructor's ground), for inspection; at
+  // −origin() in Box2D's world whenever a foot is welded (the free-falling frame leaves it).
   const b2Body& ground_body() const { return *ground_; }
-  // The point of Σ0 at Box2D's world origin, m.
+  // The point of Σ0 at Box2D's world origin, m, and the velocity of Box2D's frame in Σ0, m/s
+  // (zero while a foot is welded).
   const Vector2& origin() const { return origin_; }
+  const Vector2& frame_velocity() const { return frame_velocity_; }
 
  private:
   model::Robot robot_;
@@ -141,9 +161,17 @@ class Ragdoll {
   double last_dt_ = 0.0;
   long clamped_steps_ = 0;
   Vector2 origin_ = Vector2::Zero();
+  Vector2 frame_velocity_ = Vector2::Zero();
+  bool falling_ = false;  // the frame falls freely: no weld, Box2D's gravity off
 
-  // Shifts Box2D's world origin by whole metres along x to within kRecenterDistance of x (Σ0).
-  void recenter(double x);
+  // Shifts Box2D's world origin by whole metres towards p (Σ0), as kRecenterDistance and
+  // kRecenterHeight say.
+  void recenter(const Vector2& p);
+  // Whole m/s of the torso's Box2D velocity into frame_velocity() once it reaches kRecenterSpeed.
+  void recenter_velocity();
+  // Into the free-falling frame (no weld), or back to the ground's (before a weld is made).
+  void fall();
+  void land();
 };
 
 }  // namespace biped9::ragdoll

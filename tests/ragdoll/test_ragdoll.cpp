@@ -80,15 +80,16 @@ TEST(Ragdoll, StateSurvivesBox2dToFloatPrecision) {
 // torques (internal: equal and opposite) changes by N h (f + M g) over N steps: the push enters
 // as the impulse ∫ f dt. Tolerance: Box2D rounds each body's float32 velocity at every one of a
 // step's 1 + 20 velocity updates, ε Σ_b m_b |v_b| each, adding up as a random walk over the
-// N · 21 updates (4 standard deviations).
+// N · 21 updates (4 standard deviations), v_b Box2D's own, relative to its falling frame.
 TEST(Ragdoll, PushOnTheTorsoChangesTheMomentumByItsImpulse) {
   const auto momentum = [](const Ragdoll& r) {
     Vector2 p = Vector2::Zero();
     double sum_abs = 0;  // Σ_b m_b |v_b|
+    const BodyStates states = r.bodies();
     for (int b = 0; b < kNbodies; ++b) {
       const b2Body& body = r.body(b);
       const b2Vec2 v = body.GetLinearVelocity();
-      p += body.GetMass() * Vector2(v.x, v.y);
+      p += body.GetMass() * states[b].com_velocity;
       sum_abs += body.GetMass() * std::hypot(v.x, v.y);
     }
     return std::pair{p, sum_abs};
@@ -206,17 +207,25 @@ TEST(Ragdoll, WeldHoldsTheToeUntilLiftOff) {
   EXPECT_GT((toe(ragdoll, 1) - toe0).norm(), 0.01);
 }
 
+// Box2D clamps its own velocities, relative to the falling frame: the whole robot at 1e5 m/s
+// moves with the frame, unclamped; a hip turning at 1e5 rad/s is clamped.
 TEST(Ragdoll, CountsStepsAtBox2dsTranslationLimit) {
   Ragdoll ragdoll(kRobot, {});
   VectorQ qd = VectorQ::Zero();
   qd(0) = 1e5;  // 10 m in a step of 0.1 ms, five times b2_maxTranslation
   const VectorQ q0 = standing_default_q0();
   ragdoll.set_state(q0, qd);
+  EXPECT_EQ(ragdoll.frame_velocity().x(), 1e5);
   ragdoll.step(1e-4);
   VectorQ q, qd1;
   ragdoll.state(q, qd1);
+  EXPECT_EQ(ragdoll.clamped_steps(), 0);
+  EXPECT_NEAR(q(0) - q0(0), 1e5 * double(float(1e-4)), 1e-6);
+  qd.setZero();
+  qd(3) = 1e5;  // 10 rad in a step, six times b2_maxRotation
+  ragdoll.set_state(q0, qd);
+  ragdoll.step(1e-4);
   EXPECT_EQ(ragdoll.clamped_steps(), 1);
-  EXPECT_NEAR(q(0) - q0(0), double(b2_maxTranslation), 1e-5);
   ragdoll.set_state(q0, VectorQ::Zero());
   ragdoll.step(1e-4);
   EXPECT_EQ(ragdoll.clamped_steps(), 1);
@@ -360,6 +369,50 @@ TEST(Ragdoll, GroundBodyCarriesTheProfileAsAChain) {
   ASSERT_EQ(floor->m_count, 2);
   EXPECT_EQ(floor->m_vertices[0].y, 0.0f);
   EXPECT_EQ(floor->m_vertices[1].y, 0.0f);
+}
+
+}  // namespace
+}  // namespace biped9::ragdoll
+
+namespace biped9::ragdoll {
+namespace {
+
+// A 100 s flight (zero torques, no weld) falls 49 km at up to 981 m/s, where float32 resolves
+// only 6.1e-5 m/s and 3.9 mm: Box2D's frame falls with it (in double), so its CoM follows
+// symplectic Euler's parabola c0 + v0 t - g (t^2 + t h) / 2 (Box2D's own scheme, h its float32
+// step). What is left is float32 rounding of the internal motion: each velocity update rounds
+// Σ_b m_b |v_b| by ε (random walk over the N · 21 updates, 4 standard deviations, as the push's
+// momentum), which the CoM carries for up to T; and the joints stay within Box2D's slop.
+TEST(Ragdoll, LongFlightFallsOnSymplecticEulersParabola) {
+  Ragdoll ragdoll(kRobot, {});
+  const VectorQ q0 = flight_default_q0(), qd0 = flight_default_qd0();
+  ragdoll.set_state(q0, qd0);
+  const Vector2 c0 = ragdoll.com();
+  model::Data data;
+  data.q = q0;
+  data.qd = qd0;
+  model::forward_kinematics(kRobot, data);
+  const Vector2 v0 = model::compute_energetics(kRobot, data).com_velocity;
+  const double h = float(1e-3);
+  const long steps = 100000;
+  double sum_abs = 0, drift = 0;
+  for (long n = 1; n <= steps; ++n) {
+    ragdoll.step(h);
+    drift = std::max(drift, ragdoll.joint_drift());
+    if (n % 1000 != 0) continue;
+    double s = 0;
+    for (int b = 0; b < kNbodies; ++b)
+      s += ragdoll.body(b).GetMass() * double(ragdoll.body(b).GetLinearVelocity().Length());
+    sum_abs = std::max(sum_abs, s);
+  }
+  const double t = double(steps) * h;
+  const Vector2 expected = c0 + v0 * t - Vector2(0, 0.5 * kRobot.gravity * (t * t + t * h));
+  const double tol = 4.0 * FLT_EPSILON * sum_abs / kRobot.total_mass() *
+                     std::sqrt(double(steps) * (1 + SolverIterations{}.velocity)) * t;
+  const Vector2 com = ragdoll.com();
+  EXPECT_NEAR(com.x(), expected.x(), tol);
+  EXPECT_NEAR(com.y(), expected.y(), tol);
+  EXPECT_LT(drift, 1e-4);
 }
 
 }  // namespace
