@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/json_arrays.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "io/csv.hpp"
@@ -86,23 +87,49 @@ const char* threshold_basis(const std::string& metric) {
   return "a tenth of the CoM goal (a joint coming apart moves the CoM)";
 }
 
+// Why the CoM of a flight misses: symplectic Euler's closed-form offset, and what is left.
+std::string flight_com_note(const ragdoll::Metric& m, const ragdoll::Comparison& c) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "Box2D's symplectic Euler puts the CoM 1/2 g T h = %.4g m below the parabola at "
+                "the end (h = %g s, T = %g s): the gap grows with T h, not from bookkeeping; the "
+                "gap differs from that offset by %.3g m (float32 rounding)",
+                c.gravity_offset, c.time_step, c.rows.back().t,
+                std::abs(m.value - c.gravity_offset));
+  return text;
+}
+
+// Why the angles of a flight miss: the float32 text, or, when the gap grew past the threshold
+// after the 1 s the thresholds are set for, the chaotic divergence that grew it.
+std::string flight_angle_note(const ragdoll::Metric& m, const ragdoll::Comparison& c) {
+  const bool free = std::all_of(c.rows.begin(), c.rows.end(), [](const ragdoll::Row& r) {
+    return r.model.contacts.count() == 0;
+  });
+  const auto d = free ? ragdoll::angle_divergence(c.rows, m.threshold) : std::nullopt;
+  if (!d)
+    return "float32 positions and velocities: every step rounds x + h v, so the error grows "
+           "with the number of steps and solver iterations, not only with h";
+  char text[480];
+  std::snprintf(text, sizeof text,
+                "chaotic divergence: a free chain of seven bodies amplifies any difference of "
+                "state (here Box2D's float32 rounding, whatever h); the gap grew from %.3g rad at "
+                "t = %g s (the 1 s flight the threshold is set for) past %g rad at t = %.4g s, a "
+                "factor e every %.3g s; after that the two runs' angles no longer correspond",
+                d->gap_reference, ragdoll::kDivergenceReference, m.threshold, d->t_threshold,
+                d->e_folding);
+  return text;
+}
+
 // Why a metric fails, from what the investigation of Box2D 2.4 found (README "Box2D comparison").
 std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c, bool closed_loop) {
+  if (!closed_loop && m.name == "com_position_max") return flight_com_note(m, c);
+  if (!closed_loop && m.name == "angle_max") return flight_angle_note(m, c);
   char text[320];
-  if (m.name == "com_position_max" && !closed_loop)
+  if (m.name == "com_position_max" || m.name == "angle_max")
     std::snprintf(text, sizeof text,
-                  "Box2D's symplectic Euler alone puts the CoM 1/2 g T h = %.3g m below the "
-                  "parabola at the end (h = %g s); float32 rounding adds to it",
-                  c.gravity_offset, c.time_step);
-  else if (m.name == "com_position_max" || m.name == "angle_max")
-    std::snprintf(text, sizeof text,
-                  closed_loop
-                      ? "in closed loop the feedback bounds Box2D's float32 and integration "
-                        "errors; a larger gap comes from the welds: each foot is welded where "
-                        "the ragdoll's foot is when the model's touches down (see welds)"
-                      : "float32 positions and velocities: every step rounds x + h v, so the "
-                        "error grows with the number of steps and solver iterations, not only "
-                        "with h");
+                  "in closed loop the feedback bounds Box2D's float32 and integration errors; a "
+                  "larger gap comes from the welds: each foot is welded where the ragdoll's foot "
+                  "is when the model's touches down (see welds)");
   else if (m.name == "joint_drift_max")
     std::snprintf(text, sizeof text,
                   "Box2D's position solver stops once every joint error is below b2_linearSlop = "
@@ -141,7 +168,9 @@ nlohmann::ordered_json ragdoll_json(const ragdoll::RagdollSettings& settings,
 nlohmann::ordered_json metrics_json(const ragdoll::Comparison& c, bool closed_loop) {
   nlohmann::ordered_json metrics;
   for (const ragdoll::Metric& m : c.metrics) {
-    nlohmann::ordered_json j = {{"value", m.value},
+    // A metric that covers no sample has no value (null).
+    nlohmann::ordered_json j = {{"value", m.applicable() ? nlohmann::ordered_json(m.value)
+                                                         : nlohmann::ordered_json(nullptr)},
                                 {"threshold", m.threshold},
                                 {"unit", m.unit},
                                 {"basis", threshold_basis(m.name)},
@@ -413,6 +442,19 @@ int compare_scheduled(const po::variables_map& vm, const model::Robot& robot,
 
 }  // namespace
 
+// --csv, --json (or standard output) against each other and against the scenario and robot
+// files.
+void check_outputs(const po::variables_map& vm) {
+  std::vector<PathOption> outputs, inputs;
+  add_scenario_input(inputs, vm["scenario"].as<std::string>(), {"flight", "standing"});
+  if (vm.count("csv")) outputs.push_back({"--csv", vm["csv"].as<std::string>()});
+  outputs.push_back(vm.count("json")
+                        ? PathOption{"--json", vm["json"].as<std::string>()}
+                        : PathOption{"standard output (without --json)", "/dev/stdout"});
+  if (vm.count("robot")) inputs.push_back({"--robot", vm["robot"].as<std::string>()});
+  check_output_paths(outputs, inputs);
+}
+
 // Every input is checked before anything runs.
 int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
@@ -421,6 +463,7 @@ int run_compare(const std::vector<std::string>& args) {
                      "[--csv FILE] [--json FILE] [Box2D options]",
                      compare_options(), args, vm))
     return 0;
+  check_outputs(vm);
   const ComparedScenario s = compared_scenario(vm);
   const model::Robot robot = compared_robot(vm);
   if (s.gait) {

@@ -1,5 +1,6 @@
 #include "report/outputs.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include "sim/robot_file.hpp"
@@ -16,10 +17,15 @@ ordered_json counts_json(const CheckCounts& c) {
           {"not_applicable", c.not_applicable}};
 }
 
+// A value, null where the check does not apply.
+ordered_json value_json(const CheckValue& v) {
+  return v ? ordered_json(*v) : ordered_json(nullptr);
+}
+
 ordered_json check_json(const ReportCheck& c) {
   return {{"group", c.group},
           {"name", c.check.name},
-          {"value", c.check.value},
+          {"value", value_json(c.applicable() ? CheckValue(c.check.value) : std::nullopt)},
           {"threshold", c.check.threshold},
           {"comparison", c.check.at_least ? ">=" : "<="},
           {"unit", c.check.unit},
@@ -55,6 +61,7 @@ ordered_json scenario_json(const ScenarioReport& s) {
           {"verdict", counts.failed ? "fail" : "pass"},
           {"checks", counts_json(counts)},
           {"failure", s.failure},
+          {"inputs", s.inputs},
           {"results", results},
           {"files", files}};
 }
@@ -73,15 +80,22 @@ ordered_json baseline_json(const BaselineComparison& b) {
     ordered_json j = {{"scenario", d.scenario},
                       {"group", d.group},
                       {"name", d.name},
-                      {"value", d.value},
+                      {"value", value_json(d.value)},
                       {"verdict", d.verdict}};
     if (d.baseline) {
-      j["baseline"] = *d.baseline;
-      j["delta"] = d.value - *d.baseline;
-      j["baseline_verdict"] = d.baseline_verdict;
+      j["baseline"] = value_json(d.baseline->value);
+      j["delta"] = value_json(value_delta(d));
+      j["baseline_verdict"] = d.baseline->verdict;
+      j["value_change"] = value_change_text(d.value_change);
     }
     deltas.push_back(j);
   }
+  ordered_json inputs = ordered_json::array();
+  for (const InputChange& c : b.inputs)
+    inputs.push_back({{"input", input_name(c)},
+                      {"field", c.field},
+                      {"baseline", c.baseline ? ordered_json(*c.baseline) : ordered_json(nullptr)},
+                      {"now", c.now ? ordered_json(*c.now) : ordered_json(nullptr)}});
   return {{"dir", b.dir},
           {"version", b.version},
           {"commit", b.commit},
@@ -91,8 +105,11 @@ ordered_json baseline_json(const BaselineComparison& b) {
           {"changed_images", changed},
           {"new_images", b.new_images},
           {"removed_images", b.removed_images},
+          {"value_change_share", kValueChangeShare},
           {"checks", deltas},
-          {"removed_checks", b.removed}};
+          {"removed_checks", b.removed},
+          {"inputs_changed", inputs},
+          {"inputs_unrecorded", b.inputs_unrecorded}};
 }
 
 void count_attributes(std::string& out, const CheckCounts& c, bool with_skipped) {
@@ -141,6 +158,41 @@ CheckCounts count_checks(const std::vector<ScenarioReport>& scenarios) {
     c.not_applicable += k.not_applicable;
   }
   return c;
+}
+
+CheckValue value_delta(const CheckDelta& d) {
+  if (!d.value || !d.baseline || !d.baseline->value) return std::nullopt;
+  return *d.value - *d.baseline->value;
+}
+
+std::string measured_text(const CheckValue& v, const std::string& unit) {
+  if (!v) return "n/a";
+  return unit.empty() ? format_number(*v) : format_number(*v) + " " + unit;
+}
+
+std::string delta_text(const CheckDelta& d) {
+  if (d.value_change == ValueChange::became_applicable) return "now applicable";
+  if (d.value_change == ValueChange::became_not_applicable) return "no longer applicable";
+  const CheckValue delta = value_delta(d);
+  return delta ? measured_text(delta, d.unit) : "";
+}
+
+const char* value_change_text(ValueChange c) {
+  switch (c) {
+    case ValueChange::moved:
+      return "moved";
+    case ValueChange::became_applicable:
+      return "became applicable";
+    case ValueChange::became_not_applicable:
+      return "became not applicable";
+    case ValueChange::same:
+      break;
+  }
+  return "same";
+}
+
+std::string input_name(const InputChange& c) {
+  return c.scenario.empty() ? "robot" : "scenario " + c.scenario;
 }
 
 std::string counts_text(const CheckCounts& c) {
@@ -269,25 +321,63 @@ std::string failed_checks_markdown(const ReportData& r) {
 }
 
 // The checks whose verdict changed since the baseline (or that are new), with both values.
-std::string baseline_markdown(const BaselineComparison& b) {
-  std::string out =
-      "\n### Verdicts changed since the baseline\n\nbaseline: " + markdown_cell(b.dir) +
-      " · biped9 " + markdown_cell(b.version) + " · commit " + markdown_cell(b.commit) + " · " +
-      markdown_cell(b.date) + "\n\n";
+std::string verdicts_markdown(const BaselineComparison& b) {
   std::string rows;
   for (const CheckDelta& d : b.deltas) {
-    if (d.baseline && d.verdict == d.baseline_verdict) continue;
-    const std::string unit = d.unit.empty() ? "" : " " + d.unit;
+    if (!d.verdict_changed()) continue;
     rows += "| " + markdown_link(d.scenario) + " | " + markdown_cell(d.name) + " | " +
-            (d.baseline ? markdown_cell(d.baseline_verdict) : "new") + " → " +
+            (d.baseline ? markdown_cell(d.baseline->verdict) : "new") + " → " +
             markdown_cell(d.verdict) + " | " +
-            (d.baseline ? markdown_cell(format_number(*d.baseline) + unit) : "") + " | " +
-            markdown_cell(format_number(d.value) + unit) + " | " +
-            (d.baseline ? markdown_cell(format_number(d.value - *d.baseline) + unit) : "") + " |\n";
+            (d.baseline ? markdown_cell(measured_text(d.baseline->value, d.unit)) : "") + " | " +
+            markdown_cell(measured_text(d.value, d.unit)) + " | " +
+            (d.baseline ? markdown_cell(delta_text(d)) : "") + " |\n";
   }
-  out += markdown_table(
-      "| scenario | check | verdict | baseline | now | delta |\n|---|---|---|---:|---:|---:|\n",
-      rows);
+  return "\n### Verdicts changed since the baseline\n\nbaseline: " + markdown_cell(b.dir) +
+         " · biped9 " + markdown_cell(b.version) + " · commit " + markdown_cell(b.commit) + " · " +
+         markdown_cell(b.date) + "\n\n" +
+         markdown_table(
+             "| scenario | check | verdict | baseline | now | delta "
+             "|\n|---|---|---|---:|---:|---:|\n",
+             rows);
+}
+
+// The checks whose value moved by more than kValueChangeShare of the threshold, or became
+// (not) applicable.
+std::string values_markdown(const BaselineComparison& b) {
+  std::string rows;
+  for (const CheckDelta& d : b.deltas)
+    if (d.baseline && d.value_change != ValueChange::same)
+      rows += "| " + markdown_link(d.scenario) + " | " + markdown_cell(d.name) + " | " +
+              markdown_cell(measured_text(d.baseline->value, d.unit)) + " | " +
+              markdown_cell(measured_text(d.value, d.unit)) + " | " + markdown_cell(delta_text(d)) +
+              " |\n";
+  char share[16];
+  std::snprintf(share, sizeof share, "%g %%", 100 * kValueChangeShare);
+  return "\n### Values changed since the baseline\n\nby more than " + std::string(share) +
+         " of the check's threshold, or to or from n/a\n\n" +
+         markdown_table("| scenario | check | baseline | now | delta |\n|---|---|---:|---:|---:|\n",
+                        rows);
+}
+
+// The robot's and the scenarios' fields that differ from the baseline's.
+std::string inputs_markdown(const BaselineComparison& b) {
+  std::string rows;
+  for (const InputChange& c : b.inputs)
+    rows += "| " + markdown_cell(input_name(c)) + " | " + markdown_cell(c.field) + " | " +
+            markdown_cell(c.baseline ? c.baseline->dump() : "absent") + " | " +
+            markdown_cell(c.now ? c.now->dump() : "absent") + " |\n";
+  std::string out = "\n### Inputs changed since the baseline\n\n" +
+                    markdown_table("| input | field | baseline | now |\n|---|---|---|---|\n", rows);
+  if (!b.inputs_unrecorded.empty()) {
+    out += "\nThe baseline does not record the inputs of:";
+    for (const std::string& s : b.inputs_unrecorded) out += " " + markdown_cell(s);
+    out += ".\n";
+  }
+  return out;
+}
+
+std::string baseline_markdown(const BaselineComparison& b) {
+  std::string out = verdicts_markdown(b) + values_markdown(b) + inputs_markdown(b);
   if (!b.removed.empty())
     out += "\nOnly in the baseline: " + std::to_string(b.removed.size()) + " checks.\n";
   return out;

@@ -164,28 +164,28 @@ std::string robot_html(const ReportData& r) {
   return out;
 }
 
-// The checks whose value or verdict changed (or that are new) as a table, and how many did not.
+// The checks whose value (beyond kValueChangeShare of the threshold) or verdict changed, or
+// that are new, as a table, and how many did not.
 std::string check_deltas_html(const BaselineComparison& b) {
   std::string rows;
   std::size_t unchanged = 0;
   for (const CheckDelta& d : b.deltas) {
-    const bool changed = !d.baseline || *d.baseline != d.value || d.verdict != d.baseline_verdict;
-    if (!changed) {
+    if (!d.verdict_changed() && d.value_change == ValueChange::same) {
       ++unchanged;
       continue;
     }
-    const std::string unit = d.unit.empty() ? "" : " " + esc(d.unit);
-    rows +=
-        std::string(d.verdict == "fail" ? "<tr class=\"fail\">" : "<tr>") + "<td>" +
-        esc(d.scenario) + "</td><td>" + esc(d.name) + "</td><td class=\"num\">" +
-        (d.baseline ? esc(format_number(*d.baseline)) + unit : "new") + "</td><td class=\"num\">" +
-        esc(format_number(d.value)) + unit + "</td><td class=\"num\">" +
-        (d.baseline ? esc(format_number(d.value - *d.baseline)) : "") + "</td><td>" +
-        (d.baseline ? badge(d.baseline_verdict) + " → " : "") + badge(d.verdict) + "</td></tr>\n";
+    rows += std::string(d.verdict == "fail" ? "<tr class=\"fail\">" : "<tr>") + "<td>" +
+            esc(d.scenario) + "</td><td>" + esc(d.name) + "</td><td class=\"num\">" +
+            (d.baseline ? esc(measured_text(d.baseline->value, d.unit)) : "new") +
+            "</td><td class=\"num\">" + esc(measured_text(d.value, d.unit)) +
+            "</td><td class=\"num\">" + (d.baseline ? esc(delta_text(d)) : "") + "</td><td>" +
+            (d.baseline ? badge(d.baseline->verdict) + " → " : "") + badge(d.verdict) +
+            "</td></tr>\n";
   }
   std::string out =
       "<h3>Check values</h3>\n<p class=\"meta\">" + std::to_string(unchanged) +
-      " checks unchanged" +
+      " checks unchanged (within " + format_number(100 * kValueChangeShare) +
+      " % of their threshold)" +
       (b.removed.empty() ? "" : "; only in the baseline: " + std::to_string(b.removed.size())) +
       ".</p>\n";
   if (!rows.empty())
@@ -195,6 +195,24 @@ std::string check_deltas_html(const BaselineComparison& b) {
         rows + "</tbody></table>\n";
   for (const std::string& r : b.removed) out += "<p class=\"meta\">removed: " + esc(r) + "</p>\n";
   return out;
+}
+
+// The robot's and the scenarios' fields that differ from the baseline's.
+std::string input_changes_html(const BaselineComparison& b) {
+  std::string out = "<h3>Inputs</h3>\n<p class=\"meta\">" + std::to_string(b.inputs.size()) +
+                    " fields of the robot and the scenario files differ";
+  for (const std::string& s : b.inputs_unrecorded)
+    out += "; the baseline does not record the inputs of " + esc(s);
+  out += ".</p>\n";
+  if (b.inputs.empty()) return out;
+  out +=
+      "<table><thead><tr><th>input</th><th>field</th><th>baseline</th><th>now</th></tr>"
+      "</thead><tbody>\n";
+  for (const InputChange& c : b.inputs)
+    out += "<tr><td>" + esc(input_name(c)) + "</td><td>" + esc(c.field) + "</td><td>" +
+           esc(c.baseline ? c.baseline->dump() : "absent") + "</td><td>" +
+           esc(c.now ? c.now->dump() : "absent") + "</td></tr>\n";
+  return out + "</tbody></table>\n";
 }
 
 // A changed image: the baseline's, the new one and, for the same size, their difference.
@@ -233,8 +251,8 @@ std::string image_changes_html(const BaselineComparison& b) {
 std::string baseline_html(const BaselineComparison& b) {
   return "<section id=\"baseline\"><h2>Compared with a baseline</h2>\n<p class=\"meta\">" +
          esc(b.dir) + " · biped9 " + esc(b.version) + " · commit <code>" + esc(b.commit) +
-         "</code> · " + esc(b.date) + "</p>\n" + check_deltas_html(b) + image_changes_html(b) +
-         "</section>\n";
+         "</code> · " + esc(b.date) + "</p>\n" + input_changes_html(b) + check_deltas_html(b) +
+         image_changes_html(b) + "</section>\n";
 }
 
 // What a scenario of this kind is: which of its settings are the paper's and which biped9's

@@ -2,7 +2,9 @@
 // through libwebp.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -18,5 +20,8 @@ render::Image read_webp(const std::string& path);
 
 // read_webp for a name ending in .webp, else read_png.
 render::Image read_image(const std::string& path);
+
+// The same for a file's bytes, NAME (its path) naming it in messages and choosing the decoder.
+render::Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 }  // namespace biped9::report

@@ -14,12 +14,14 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 #include "io/cancelled.hpp"
 #include "io/input_error.hpp"
+#include "io/json_fields.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
 #include "render/png.hpp"
@@ -49,6 +51,7 @@ struct Job {
   sim::Scenario scenario;
   std::string source;
   double cost;
+  nlohmann::json inputs;  // ScenarioReport::inputs
 };
 
 // Everything validated, ready to run.
@@ -68,6 +71,22 @@ void check_name(const std::string& source, const std::string& name) {
                      "' (the file's stem; set the field name) " + why);
 }
 
+// Scenario N (a built-in name or a file) with the file's fields as read: a file is read once, so
+// that what runs and what the report records as its inputs are the same bytes.
+Job job_of(const std::string& n) {
+  const auto& builtins = sim::builtin_scenarios();
+  if (std::find(builtins.begin(), builtins.end(), n) != builtins.end()) {
+    const char* text = sim::builtin_file_text(n);
+    return {sim::find_scenario(n), "built-in", 0.0,
+            text ? io::JsonFields::parse_text(text, n) : nlohmann::json::object()};
+  }
+  if (fs::is_directory(n)) throw InputError(n + ": is a folder, not a file");
+  std::ifstream in(n, std::ios::binary);
+  if (!in) return {sim::find_scenario(n), n, 0.0, {}};  // throws, naming the built-ins
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  return {sim::load_scenario_text(text, n), n, 0.0, io::JsonFields::parse_text(text, n)};
+}
+
 Plan validate(const ReportOptions& o) {
   Plan plan;
   const std::string sizes =
@@ -85,9 +104,7 @@ Plan validate(const ReportOptions& o) {
   const std::vector<std::string>& names =
       o.scenarios.empty() ? sim::builtin_scenarios() : o.scenarios;
   for (const std::string& n : names) {
-    const bool builtin = std::find(sim::builtin_scenarios().begin(), sim::builtin_scenarios().end(),
-                                   n) != sim::builtin_scenarios().end();
-    Job job{sim::find_scenario(n), builtin ? "built-in" : n, 0.0};
+    Job job = job_of(n);
     check_name(n, job.scenario.name);
     for (const Job& other : plan.jobs)
       if (other.scenario.name == job.scenario.name)
@@ -191,6 +208,7 @@ struct Worker {
     r.name = s.name;
     r.kind = sim::kind_info(s.kind).name;
     r.source = job.source;
+    r.inputs = job.inputs;
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
     clocks.simulation += runs.simulation_seconds;
@@ -442,7 +460,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   double baseline_seconds = 0, outputs_seconds = 0;
   if (plan.baseline)
     data.baseline = timed(baseline_seconds, [&] {
-      return compare_with_baseline(*plan.baseline, data.scenarios, root, kPixelTolerance);
+      return compare_with_baseline(*plan.baseline, data, root, kPixelTolerance);
     });
   stop_if_cancelled(options.cancel);
   timed(outputs_seconds, [&] { write_pages(data, dir); });

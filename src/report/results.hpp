@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/robot.hpp"
 #include "render/animation.hpp"
 #include "report/check_format.hpp"
@@ -53,6 +55,8 @@ struct ScenarioReport {
   std::vector<Figure> figures;
   std::string csv;  // data/<scenario>.csv
   std::optional<Box2dSection> box2d;
+  // The scenario's file as read (a built-in's compiled-in file; {} for one set up in code).
+  nlohmann::json inputs = nlohmann::json::object();
 };
 
 struct CheckCounts {
@@ -64,13 +68,47 @@ CheckCounts count_checks(const std::vector<ScenarioReport>& scenarios);
 // does not apply is never counted as passed.
 std::string counts_text(const CheckCounts& c);
 
-// --baseline: a check's value now and then, and an image whose pixels changed.
+// --baseline: a check's value now and then, an input field that differs, and an image whose
+// pixels changed. A check's value is absent where the check does not apply (null in JSON, "n/a"
+// in text).
+using CheckValue = std::optional<double>;
+struct EarlierCheck {
+  CheckValue value;
+  std::string verdict;
+};
+// How a check's value differs from the baseline's: within the value tolerance (or n/a on both
+// sides), beyond it (a NaN on one side, too), or n/a on one side only.
+enum class ValueChange { same, moved, became_applicable, became_not_applicable };
+// A value change is listed when it exceeds this share of the check's threshold: the margin the
+// verdict turns on moves by a hundredth of it (a threshold of 0: any change).
+inline constexpr double kValueChangeShare = 0.01;
 struct CheckDelta {
   std::string scenario, group, name, unit;
-  double value = 0;
-  std::optional<double> baseline;  // absent: the baseline has no such check
-  std::string verdict, baseline_verdict;
+  CheckValue value;
+  double threshold = 0;
+  std::string verdict;
+  std::optional<EarlierCheck> baseline;  // absent: the baseline has no such check
+  ValueChange value_change = ValueChange::same;
+  bool verdict_changed() const { return !baseline || baseline->verdict != verdict; }
 };
+// The value now minus the baseline's, when both are numbers.
+CheckValue value_delta(const CheckDelta& d);
+// "0.0123 m", "n/a".
+std::string measured_text(const CheckValue& v, const std::string& unit);
+// The delta with its unit, or "now applicable", "no longer applicable".
+std::string delta_text(const CheckDelta& d);
+// "same", "moved", "became applicable", "became not applicable" (summary.json's value_change).
+const char* value_change_text(ValueChange c);
+
+// A field of the robot or of a scenario's file whose value differs from the baseline's (absent
+// on one side: the field is not in that file).
+struct InputChange {
+  std::string scenario;  // empty: the robot
+  std::string field;     // "torso.mass", "pushes[0].force[1]"
+  std::optional<nlohmann::json> baseline, now;
+};
+// "robot" or "scenario NAME".
+std::string input_name(const InputChange& c);
 struct ImageChange {
   std::string file;      // in this report
   std::string baseline;  // the baseline's image, copied into baseline/
@@ -80,11 +118,13 @@ struct ImageChange {
   std::string note;  // "size 640x360 -> 800x450", ""
 };
 struct BaselineComparison {
-  std::string dir;                    // as given
-  std::string version, commit, date;  // the baseline's
-  int tolerance = 0;                  // channel difference counted as equal, 0..255
-  std::vector<CheckDelta> deltas;     // every check of this report
-  std::vector<std::string> removed;   // "scenario: check" in the baseline only
+  std::string dir;                             // as given
+  std::string version, commit, date;           // the baseline's
+  int tolerance = 0;                           // channel difference counted as equal, 0..255
+  std::vector<CheckDelta> deltas;              // every check of this report
+  std::vector<InputChange> inputs;             // the robot's fields, then each scenario's in order
+  std::vector<std::string> inputs_unrecorded;  // scenarios whose inputs the baseline lacks
+  std::vector<std::string> removed;            // "scenario: check" in the baseline only
   std::size_t images_compared = 0;
   std::vector<ImageChange> changed;
   std::vector<std::string> new_images, removed_images;

@@ -26,6 +26,7 @@ namespace {
 using test::run_command;
 
 using test::kExe;
+namespace fs = std::filesystem;
 
 struct Recomputed {
   double com = 0, angle = 0, force_rms = 0, moment_rms = 0, drift = 0;
@@ -74,21 +75,29 @@ Recomputed recompute(const io::CsvTable& csv) {
   return r;
 }
 
+// A metric's value; one that covers no sample has none (null), recomputed as 0.
+double value_of(const nlohmann::json& metric) {
+  if (metric["samples"].get<long>() > 0) return metric["value"].get<double>();
+  EXPECT_TRUE(metric["value"].is_null()) << metric;
+  EXPECT_EQ(metric["verdict"], "not applicable") << metric;
+  return 0.0;
+}
+
 void expect_json_matches_csv(const nlohmann::json& j, const io::CsvTable& csv) {
   const Recomputed r = recompute(csv);
   const auto& m = j["metrics"];
-  EXPECT_EQ(m["com_position_max"]["value"].get<double>(), r.com);
-  EXPECT_EQ(m["angle_max"]["value"].get<double>(), r.angle);
-  EXPECT_EQ(m["joint_drift_max"]["value"].get<double>(), r.drift);
-  EXPECT_EQ(m["wrench_force_rms"]["value"].get<double>(), r.force_rms);
-  EXPECT_EQ(m["wrench_moment_rms"]["value"].get<double>(), r.moment_rms);
+  EXPECT_EQ(value_of(m["com_position_max"]), r.com);
+  EXPECT_EQ(value_of(m["angle_max"]), r.angle);
+  EXPECT_EQ(value_of(m["joint_drift_max"]), r.drift);
+  EXPECT_EQ(value_of(m["wrench_force_rms"]), r.force_rms);
+  EXPECT_EQ(value_of(m["wrench_moment_rms"]), r.moment_rms);
   EXPECT_EQ(m["wrench_force_rms"]["samples"].get<long>(), r.support);
   EXPECT_EQ(m["wrench_force_rms"].value("excluded", 0L), r.excluded);
   EXPECT_EQ(j["samples"].get<std::size_t>(), csv.rows());
   bool pass = true;
   for (const auto& [name, metric] : m.items()) {
-    const bool ok = metric["value"].get<double>() <= metric["threshold"].get<double>() ||
-                    metric["samples"].get<long>() == 0;
+    const bool ok = metric["samples"].get<long>() == 0 ||
+                    metric["value"].get<double>() <= metric["threshold"].get<double>();
     EXPECT_EQ(metric["verdict"] == "fail", !ok) << name;
     pass = pass && ok;
   }
@@ -311,6 +320,96 @@ TEST(CmdCompare, ARunStoppedBeforeItsFirstSampleFailsByName) {
   EXPECT_LT(test::number_after(failure, " at t = "), 1e-3) << failure;    // s: at once
   EXPECT_EQ(r.err,
             "FAILED compare stalled: model: the simulation stopped early: " + failure + "\n");
+}
+
+// Two outputs that name one file, however spelt (relative, ./, d/.., a link, absolute), and an
+// output that names an input: refused (exit 2) naming both options, before anything is written.
+TEST(CmdCompare, OutputsNamingOneFileOrAnInputAreRefusedBeforeAnyIsWritten) {
+  test::TempDir dir;
+  const fs::path d = dir.path();
+  fs::create_directory(d / "sub");
+  fs::create_symlink(d / "F", d / "link");  // dangling: writing through it creates F
+  const std::string robot =
+      dir.file("robot.json", test::slurp(BIPED9_ASSETS "/robots/table2.json"));
+  const std::string scenario = dir.file("fly.json", R"({"kind": "flight", "duration": 0.01})");
+  const std::string in = "cd " + d.string() + " && " + kExe + " compare --duration 0.01 ";
+  const auto before = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> listing = before();
+  for (const std::string& csv :
+       std::vector<std::string>{"F", "./F", "sub/../F", "link", (d / "F").string()}) {
+    const auto r = run_command(in + "--scenario flight --json F --csv " + csv);
+    EXPECT_EQ(r.status, 2) << csv << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("biped9: --csv and --json: both name " + (d / "F").string(), 0), 0u)
+        << csv << "\n"
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(before(), listing) << csv;
+  }
+  const auto stdout_too = run_command(in + "--scenario flight --csv /dev/stdout");
+  EXPECT_EQ(stdout_too.status, 2) << stdout_too.err;
+  EXPECT_EQ(
+      stdout_too.err.rfind("biped9: --csv and standard output (without --json): both name", 0), 0u)
+      << stdout_too.err;
+  const std::string robot_text = test::slurp(robot), scenario_text = test::slurp(scenario);
+  for (const auto& [args, line] : std::vector<std::pair<std::string, std::string>>{
+           {"--scenario flight --robot robot.json --csv ./robot.json",
+            "biped9: --csv: names ./robot.json, which --robot reads"},
+           {"--scenario fly.json --json sub/../fly.json",
+            "biped9: --json: names sub/../fly.json, which --scenario reads"}}) {
+    const auto r = run_command(in + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(line, 0), 0u) << r.err;
+  }
+  EXPECT_EQ(test::slurp(robot), robot_text);
+  EXPECT_EQ(test::slurp(scenario), scenario_text);
+  EXPECT_EQ(before(), listing);
+}
+
+// A 100 s flight falls 49 km: the CoM gap is Box2D's symplectic Euler offset 1/2 g T h, to within
+// the CoM threshold (the ragdoll's frame falls with it, so float32 adds no more), the joints hold,
+// and the angles, which the free chain's chaotic divergence carries apart, fail with a note whose
+// figures are the CSV's: the gap at 1 s, the first row past the threshold, the e-folding time.
+TEST(CmdCompare, LongFlightGapIsTheIntegratorsAndTheAnglesDivergenceSaysSo) {
+  test::TempDir dir;
+  const auto csv = (dir.path() / "f.csv").string(), json = (dir.path() / "f.json").string();
+  const auto r = run_command(kExe + " compare --scenario flight --duration 100 --csv " + csv +
+                             " --json " + json);
+  ASSERT_EQ(r.status, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
+  const io::CsvTable table = io::CsvTable::read(csv);
+  expect_json_matches_csv(j, table);
+  const auto& m = j["metrics"];
+  const double offset = j["ragdoll"]["gravity_offset"].get<double>();
+  EXPECT_EQ(offset, 0.5 * 9.81 * 100.0 * 5e-5);
+  EXPECT_NEAR(m["com_position_max"]["value"].get<double>(), offset,
+              m["com_position_max"]["threshold"].get<double>());
+  EXPECT_LT(table.numbers("y").back(), -4.8e4);  // m: the fall
+  EXPECT_EQ(m["joint_drift_max"]["verdict"], "pass");
+  const std::string note = m["angle_max"]["note"];
+  ASSERT_EQ(note.rfind("chaotic divergence: ", 0), 0u) << note;
+  double at_1s = 0, crossed = 0;
+  const std::vector<double> t = table.numbers("t");
+  std::vector<std::vector<double>> a, b;
+  for (const char* c : {"psi", "q1", "q2", "q3", "q4", "q5", "q6"}) {
+    a.push_back(table.numbers(c));
+    b.push_back(table.numbers(std::string(c) + "_b2d"));
+  }
+  for (std::size_t i = 0; i < t.size() && crossed == 0; ++i) {
+    double gap = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) gap = std::max(gap, std::abs(a[k][i] - b[k][i]));
+    if (t[i] <= 1.0) at_1s = gap;
+    if (t[i] > 1.0 && gap > 0.01) crossed = t[i];
+  }
+  EXPECT_NEAR(test::number_after(note, "grew from "), at_1s, 5e-3 * at_1s) << note;
+  EXPECT_NEAR(test::number_after(note.substr(note.find("past")), "at t = "), crossed, 1e-3) << note;
+  EXPECT_NEAR(test::number_after(note, "a factor e every "),
+              (crossed - 1.0) / std::log(0.01 / at_1s), 2e-3)
+      << note;
 }
 
 }  // namespace

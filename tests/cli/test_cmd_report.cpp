@@ -511,5 +511,53 @@ TEST(CmdReport, BaselineShowsDeltasAndChangedImages) {
   EXPECT_NE(html.find("src=\"diff/frames/t/frame_00001.png\""), std::string::npos);
 }
 
+// A robot whose torso mass goes 53 → 55 and a scenario file whose duration goes 0.2 → 0.25: the
+// baseline comparison names both fields with both values (summary.json and summary.md), and
+// summary.md lists exactly the checks whose value moved beyond 1 % of their threshold.
+TEST(CmdReport, BaselineNamesTheInputsThatChangedAndTheValuesThatMoved) {
+  test::TempDir dir;
+  const std::string table2 = slurp(fs::path(BIPED9_ASSETS) / "robots/table2.json");
+  std::string heavier = table2;
+  heavier.replace(heavier.find("\"mass\": 53"), 10, "\"mass\": 55");
+  const std::string r53 = dir.file("r53.json", table2), r55 = dir.file("r55.json", heavier);
+  const std::string fly = dir.file("fly.json", R"({"kind": "flight", "duration": 0.2})");
+  const fs::path a = dir.path() / "a", b = dir.path() / "b";
+  const std::string args = kExe + " report --scenario " + fly + kSmall;
+  ASSERT_EQ(run_command(args + " --robot " + r53 + " --out " + a.string()).status, 0);
+  dir.file("fly.json", R"({"kind": "flight", "duration": 0.25})");
+  const auto r =
+      run_command(args + " --robot " + r55 + " --out " + b.string() + " --baseline " + a.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  const nlohmann::json summary = test::read_summary(b), base = summary["baseline"];
+  EXPECT_EQ(base["inputs_changed"], nlohmann::json::parse(R"([
+              {"input": "robot", "field": "torso.mass", "baseline": 53.0, "now": 55.0},
+              {"input": "scenario fly", "field": "duration", "baseline": 0.2, "now": 0.25}])"));
+  const std::string md = slurp(b / "summary.md");
+  const test::MarkdownSection inputs =
+      test::markdown_section(md, "### Inputs changed since the baseline");
+  ASSERT_EQ(inputs.rows.size(), 2u) << md;
+  EXPECT_EQ(inputs.rows[0], (std::vector<std::string>{"robot", "torso.mass", "53.0", "55.0"}));
+  EXPECT_EQ(inputs.rows[1], (std::vector<std::string>{"scenario fly", "duration", "0.2", "0.25"}));
+  // The values table: the checks whose value moved beyond the share of their threshold.
+  std::vector<std::string> moved;
+  const auto& results = summary["scenarios"][0]["results"];
+  for (std::size_t i = 0; i < base["checks"].size(); ++i) {
+    const auto& d = base["checks"][i];
+    if (!d.contains("baseline")) continue;
+    const bool both = d["value"].is_number() && d["baseline"].is_number();
+    const double tolerance = 0.01 * std::abs(results[i]["threshold"].get<double>());
+    const bool changed =
+        both ? std::abs(d["value"].get<double>() - d["baseline"].get<double>()) > tolerance
+             : d["value"].is_null() != d["baseline"].is_null();
+    EXPECT_EQ(d["value_change"] != "same", changed) << d;
+    if (changed) moved.push_back(d["name"]);
+  }
+  const test::MarkdownSection values =
+      test::markdown_section(md, "### Values changed since the baseline");
+  ASSERT_EQ(values.rows.size(), moved.size()) << md;
+  ASSERT_GT(moved.size(), 0u);
+  for (std::size_t k = 0; k < moved.size(); ++k) EXPECT_EQ(values.rows[k][1], moved[k]) << md;
+}
+
 }  // namespace
 }  // namespace biped9

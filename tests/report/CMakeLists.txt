@@ -1,4 +1,4 @@
-add_executable(biped9_report_tests test_identities.cpp test_outputs.cpp test_image_diff.cpp
+add_executable(biped9_report_tests test_identities.cpp test_outputs.cpp test_baseline.cpp test_image_diff.cpp
                                    test_png_read.cpp test_report_dir.cpp test_box2d.cpp test_shared_renderer.cpp
                                    test_figures.cpp)
 target_include_directories(biped9_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

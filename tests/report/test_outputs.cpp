@@ -101,9 +101,12 @@ TEST(Outputs, SummaryMarkdownListsTheChecksWhoseVerdictChanged) {
   ReportData r = sample_report();
   BaselineComparison b;
   b.dir = "reports/main";
-  b.deltas = {{"walk", kPhysicsGroup, "steps", "steps", 6, 4.0, "pass", "fail"},
-              {"walk", kPhysicsGroup, "gap", "m", 2e-13, 1e-13, "pass", "pass"},
-              {"torso", kPhysicsGroup, "new one", "", 1, std::nullopt, "pass", ""}};
+  b.deltas = {
+      {"walk", kPhysicsGroup, "steps", "steps", 6, 6, "pass", EarlierCheck{4.0, "fail"},
+       ValueChange::moved},
+      {"walk", kPhysicsGroup, "gap", "m", 2e-13, 1e-9, "pass", EarlierCheck{1e-13, "pass"},
+       ValueChange::same},
+      {"torso", kPhysicsGroup, "new one", "", 1, 1, "pass", std::nullopt, ValueChange::same}};
   r.baseline = b;
   const std::string md = summary_markdown(r);
   EXPECT_NE(md.find("### Verdicts changed since the baseline\n\nbaseline: reports/main · "),
