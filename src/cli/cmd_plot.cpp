@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
+#include "cli/output_paths.hpp"
 #include "render/plot.hpp"
 #include "sim/csv_schema.hpp"
 
@@ -65,6 +66,7 @@ int run_plot(const std::vector<std::string>& args) {
   const std::string out = vm["out"].as<std::string>();
   require_extension("out", out, ".png", "it is a PNG");
   const std::string file = vm["csv"].as<std::string>();
+  check_output_paths({{"--out", out}}, {{"--csv", file}});
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());
   const std::string x_column = vm["x"].as<std::string>();
   const io::CsvTable table = io::CsvTable::read(file);

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "render/animation.hpp"
@@ -95,6 +96,16 @@ void check_frame_count(const std::string& file, const render::Trajectory& main, 
                    format_number(kMaxFrames) + " render writes");
 }
 
+// --out against the files render reads.
+void check_outputs(const po::variables_map& vm) {
+  std::vector<PathOption> inputs = {{"--csv", vm["csv"].as<std::string>()}};
+  if (vm.count("scenario")) add_scenario_input(inputs, vm["scenario"].as<std::string>());
+  for (const char* option : {"ghost", "robot"})
+    if (vm.count(option))
+      inputs.push_back({std::string("--") + option, vm[option].as<std::string>()});
+  check_output_paths({{"--out", vm["out"].as<std::string>()}}, inputs);
+}
+
 }  // namespace
 
 int run_render(const std::vector<std::string>& args) {
@@ -103,6 +114,7 @@ int run_render(const std::vector<std::string>& args) {
                      vm))
     return 0;
   RenderTarget target = render_target(vm);
+  check_outputs(vm);
   const model::Robot robot = robot_from(vm);
   if (vm.count("scenario")) {
     const std::string scenario = vm["scenario"].as<std::string>();

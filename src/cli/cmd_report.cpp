@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
 #include "cli/scenario_option.hpp"
 #include "report/report.hpp"
@@ -95,6 +96,11 @@ report::ReportOptions report_options_from(const po::variables_map& vm,
   const ImageSize size = image_size_from(vm, limits);
   o.width = size.width;
   o.height = size.height;
+  std::vector<PathOption> inputs;
+  for (const std::string& n : o.scenarios) add_scenario_input(inputs, n);
+  if (!o.robot.empty()) inputs.push_back({"--robot", o.robot});
+  if (!o.baseline.empty()) inputs.push_back({"--baseline", o.baseline});
+  check_output_paths({{"--out", o.out}}, inputs);
   o.fps = parse_number("fps", vm["fps"].as<std::string>());
   if (!(o.fps > 0 && o.fps <= report::kMaxFps))
     throw InputError("--fps: must be above 0 and at most " + format_number(report::kMaxFps) +

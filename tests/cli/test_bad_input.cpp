@@ -110,6 +110,24 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // biped9 itself
         BadCall{"NoCommand", "", "no command given (biped9 --help lists them)"},
+        // an output naming an input, however spelt (output_paths.hpp)
+        BadCall{"PlotOutIsItsCsv", "plot --csv @dir/old.png --columns t --out @dir/./old.png",
+                "--out: names @dir/./old.png, which --csv reads (@dir/old.png)"},
+        BadCall{"RenderOutIsItsCsv", "render --csv @csv --out @dir/nonexistent/../walk.csv",
+                "--out: names @dir/nonexistent/../walk.csv, which --csv reads (@csv)"},
+        BadCall{"RenderOutIsItsGhost", "render --csv @csv --ghost @file --out @file",
+                "--out: names @file, which --ghost reads"},
+        BadCall{"RenderOutIsItsRobot", "render --csv @csv --robot @case --out @case",
+                "--out: names @case, which --robot reads", "{}"},
+        BadCall{"RenderOutIsItsScenario", "render --csv @csv --scenario @case --out @case",
+                "--out: names @case, which --scenario reads", "{}"},
+        BadCall{"ReportOutIsItsBaseline",
+                "report --scenario flight --out @dir/r --baseline @dir/r/.",
+                "--out: names @dir/r, which --baseline reads (@dir/r)"},
+        BadCall{"ReportOutIsItsScenario", "report --scenario @case --out @case",
+                "--out: names @case, which --scenario reads", R"({"kind": "flight"})"},
+        BadCall{"ReportOutIsItsRobot", "report --scenario flight --robot @case --out @case",
+                "--out: names @case, which --robot reads", "{}"},
         BadCall{"OptionForACommand", "--q 0", "unknown command '--q'"},
         // model: --q, --qd, --robot
         BadCall{"ModelQOverflow", "model --q 0,1e999,0,0,0,0,0,0,0",
