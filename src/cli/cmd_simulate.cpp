@@ -97,11 +97,11 @@ void write_run(const po::variables_map& vm, const sim::ScenarioRun& run,
 
 // --csv may be neither the scenario file nor the robot file.
 void check_csv_option(const po::variables_map& vm) {
-  const auto given = [&](const char* option) {
-    return vm.count(option) ? vm[option].as<std::string>() : std::string();
-  };
-  check_outputs({{"scenario", scenario_file(given("scenario"))}, {"robot", given("robot")}},
-                {{"csv", given("csv")}});
+  if (!vm.count("csv")) return;
+  std::vector<PathOption> inputs;
+  add_scenario_input(inputs, vm["scenario"].as<std::string>());
+  if (vm.count("robot")) inputs.push_back({"--robot", vm["robot"].as<std::string>()});
+  check_output_paths({{"--csv", vm["csv"].as<std::string>()}}, inputs);
 }
 
 // 1 for a run that stopped early or that completed but fails a physics check (one line each on

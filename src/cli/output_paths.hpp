@@ -1,8 +1,7 @@
-// A command's outputs checked against its inputs and each other before anything is written:
-// an output that is one of the inputs would destroy what the command reads, and two outputs
-// that are one file would write it twice. "The same file" is the same path once links, "." and
-// ".." are resolved, or the same inode (a hard link); devices and pipes (/dev/null, /dev/stdout)
-// may be named by several options.
+// Outputs that would overwrite each other or an input. Two paths name the same file when they
+// are equal once made absolute, their symbolic links resolved and their `.` and `..` parts
+// removed (what a part file's rename ends at, io/part_file.hpp): `F`, `./F`, `d/../F` and a
+// link to F are all F, and so is a hard link to F.
 #pragma once
 
 #include <string>
@@ -10,12 +9,22 @@
 
 namespace biped9::cli {
 
+// An option and the path it gives ("--csv", "out.csv"); `option` may name another channel
+// ("standard output (without --json)").
 struct PathOption {
-  std::string option;  // without the dashes: "csv"
-  std::string path;    // "" when the option is not given
+  std::string option;
+  std::string path;
 };
 
-// Throws InputError naming the output's option and the other option it collides with.
-void check_outputs(const std::vector<PathOption>& inputs, const std::vector<PathOption>& outputs);
+// Throws InputError, before anything is written, naming both options when two outputs name the
+// same file ("--csv and --json: both name out.csv …"), or the output and the input when an
+// output names a file the command reads ("--csv: names s.json, which --scenario reads …").
+void check_output_paths(const std::vector<PathOption>& outputs,
+                        const std::vector<PathOption>& inputs);
+
+// The file --scenario VALUE reads appended to INPUTS: none for a built-in name (or one of the
+// command's own names, `own`).
+void add_scenario_input(std::vector<PathOption>& inputs, const std::string& value,
+                        const std::vector<std::string>& own = {});
 
 }  // namespace biped9::cli

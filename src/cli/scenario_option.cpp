@@ -25,10 +25,6 @@ void check_scenario_option(const std::string& value) {
                    ") nor a readable file");
 }
 
-std::string scenario_file(const std::string& value) {
-  return builtin(value) ? "" : value;
-}
-
 void check_plan_duration(const sim::Scenario& s, const model::Robot& robot, double duration) {
   if (!sim::kind_info(s.kind).gait()) return;
   const double length = sim::plan_length(s, robot);

@@ -179,12 +179,12 @@ TEST(FileOutputs, SimulateRefusesToWriteItsOwnInput) {
   fs::create_hard_link(d.path() / "step.json", d.path() / "hard.json");
   const std::string run = "cd " + d.path().string() + " && " + kExe + " simulate ";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--scenario step.json --csv step.json", "the file --scenario reads"},
-      {"--scenario step.json --csv ./sub/../step.json", "the file --scenario reads"},
-      {"--scenario link.json --csv step.json", "the file --scenario reads"},
-      {"--scenario step.json --csv link.json", "the file --scenario reads"},
-      {"--scenario hard.json --csv step.json", "the file --scenario reads"},
-      {"--scenario step --robot robot.json --csv robot.json", "the file --robot reads"},
+      {"--scenario step.json --csv step.json", "which --scenario reads"},
+      {"--scenario step.json --csv ./sub/../step.json", "which --scenario reads"},
+      {"--scenario link.json --csv step.json", "which --scenario reads"},
+      {"--scenario step.json --csv link.json", "which --scenario reads"},
+      {"--scenario hard.json --csv step.json", "which --scenario reads"},
+      {"--scenario step --robot robot.json --csv robot.json", "which --robot reads"},
   };
   fs::create_directory(d.path() / "sub");
   const auto before = tree(d.path());
