@@ -1,9 +1,9 @@
 // Contact forces of held feet (docs/CONVENTIONS.md "Contact") in the frame (t, n) of the ground
-// segment under the toe (ground.hpp): f_n = n · f ≥ 0, |t · f| ≤ μ f_n, and the centre of
-// pressure toe + s t on the supported part [s_lo, s_hi] of the sole, n ∈ [s_lo f_n, s_hi f_n]
-// (the linear form, defined as f_n → 0; on flat ground s_lo = x_ankle − x_toe, s_hi = 0). Flight:
-// E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso: Kirchhoff against Lagrange
-// and both against the closed form.
+// surface the sole lies on (ground.hpp, Ground::support): f_n = n · f ≥ 0, |t · f| ≤ μ f_n, and
+// the centre of pressure toe + s t on the supported part [s_lo, s_hi] of the sole, n ∈ [s_lo f_n,
+// s_hi f_n] (the linear form, defined as f_n → 0; on flat ground s_lo = x_ankle − x_toe, s_hi = 0).
+// Flight: E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso: Kirchhoff against
+// Lagrange and both against the closed form.
 #include "sim/checks.hpp"
 
 #include <algorithm>
@@ -99,9 +99,8 @@ struct ConeViolation {
 };
 ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
                              const model::Vector2& heel, const model::Vector2& toe, double mu) {
-  const GroundSegment seg = ground.segment_under(toe.x());
-  const double ft = seg.tangent().dot(F.head<2>()), fn = seg.normal().dot(F.head<2>());
-  const auto [s_lo, s_hi] = ground.supported(heel, toe);
+  const auto [surface, s_lo, s_hi] = ground.support(heel, toe);
+  const double ft = surface.tangent().dot(F.head<2>()), fn = surface.normal().dot(F.head<2>());
   return {-fn, std::abs(ft) - mu * fn, std::max(F(2) - s_hi * fn, s_lo * fn - F(2))};
 }
 

@@ -17,7 +17,7 @@
 //   σ_front = (p − mid_rear)/(mid_front − mid_rear) clamped to
 //   [0, 1] (a foot being released capped, over the second half of the phase, by a smooth step
 //   down to zero so that it is unloaded by then); each
-//   foot's moment n_j = s_j f_nj (f_nj its force along the normal of the ground under its toe)
+//   foot's moment n_j = s_j f_nj (f_nj its force along the normal of the surface under its sole)
 //   puts its centre of pressure at toe_j + s_j t_j on the supported sole, and the one free choice
 //   left (Σ_j s_j f_nj = m − Σ_j r_j × f_j) takes the least-norm torques, the centres of
 //   pressure clamped to the supported soles;
@@ -173,9 +173,10 @@ std::array<double, 2> load_shares(const model::Data& d, const model::VectorQ& w,
   return share;
 }
 
-// Per foot, in the frame of the ground under its toe: force f_j, normal force f_nj, and the
-// centre of pressure toe + s_j t_j (s_j on the supported sole [s_lo, s_hi]), its moment about
-// the toe s_j f_nj; τ_j = c_j − s_j d_j. R = Σ_j s_j f_nj, the moment the feet's forces leave.
+// Per foot, in the frame of the ground surface its sole lies on (Ground::support): force f_j,
+// normal force f_nj, and the centre of pressure toe + s_j t_j (s_j on the supported sole [s_lo,
+// s_hi]), its moment about the toe s_j f_nj; τ_j = c_j − s_j d_j. R = Σ_j s_j f_nj, the moment the
+// feet's forces leave.
 struct SupportWrenches {
   Vector2 f[2];
   double fn[2], s_lo[2], s_hi[2];
@@ -190,8 +191,10 @@ SupportWrenches support_wrenches(const model::Data& d, const model::VectorQ& w,
   for (int j = 0; j < 2; ++j) {
     const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
     sw.f[j] = share[j] * w.head<2>();
-    sw.fn[j] = ground.segment_under(toe.x()).normal().dot(sw.f[j]);
-    std::tie(sw.s_lo[j], sw.s_hi[j]) = ground.supported(d.leg[j].r_joint[2], toe);
+    const Ground::Support under = ground.support(d.leg[j].r_joint[2], toe);
+    sw.fn[j] = under.surface.normal().dot(sw.f[j]);
+    sw.s_lo[j] = under.s_lo;
+    sw.s_hi[j] = under.s_hi;
     sw.R -= r.x() * sw.f[j].y() - r.y() * sw.f[j].x();
     const auto J_m = d.Jc.block<3, 3>(3 * j, model::leg_offset(j));
     sw.c[j] =
@@ -468,8 +471,8 @@ void GaitController::limit_cop(const model::Data& d, model::MatrixQ& A, model::V
                                model::VectorQ& qdd) const {
   const int j = phase().phase == Phase::single1 ? 0 : 1;
   const model::SingleSupportWrench id = model::inverse_dynamics_single(d, j, qdd);
-  const Vector2 toe = d.leg[j].toe.p, n = plan_.ground.segment_under(toe.x()).normal();
-  const auto [s_lo, s_hi] = plan_.ground.supported(d.leg[j].r_joint[2], toe);
+  const auto [surface, s_lo, s_hi] = plan_.ground.support(d.leg[j].r_joint[2], d.leg[j].toe.p);
+  const Vector2 n = surface.normal();
   const double fn = n.dot(id.F_c.head<2>());
   const double s = fn > 0 ? id.F_c(2) / fn : 0.5 * (s_lo + s_hi);
   if (fn > 0 && s >= s_lo && s <= s_hi) return;

@@ -43,8 +43,17 @@ double foot_length(const model::Robot& r, int leg) {
 }
 
 FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
-  const GroundSegment seg = ground.segment_under(toe_x);
-  return foot_with_toe(r.legs[leg][2], Vector2(toe_x, seg.height(toe_x)), seg.angle());
+  const Vector2 toe(toe_x, ground.height(toe_x));
+  const FootPose f = foot_with_toe(r.legs[leg][2], toe, ground.surface_under(toe_x).angle());
+  // Flat on that surface, the sole must not pass under the profile behind the toe (a concave
+  // corner or a riser's edge under the foot).
+  const Ground::SolePoint low = ground.lowest_behind_toe(f.ankle, toe);
+  if (low.clearance < -kFootBelowGround)
+    throw UnreachablePlan("leg " + std::to_string(leg + 1) +
+                          "'s foot with its toe at x = " + fmt(toe_x) + " m lies " +
+                          fmt(-low.clearance) + " m below the ground at x = " + fmt(low.x) +
+                          " m (flat on the surface under its toe)");
+  return f;
 }
 
 double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {

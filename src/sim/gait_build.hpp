@@ -11,7 +11,8 @@ namespace biped9::sim::build {
 
 std::string fmt(double x);
 double foot_length(const model::Robot& r, int leg);
-// A foot lying on the ground under its toe at x = toe_x (flat on that segment).
+// A foot lying on the ground under its toe at x = toe_x (flat on the surface under it);
+// UnreachablePlan when its sole would then pass more than kFootBelowGround under the profile.
 FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x);
 // The ground's height under the middle of a foot whose toe is at x = toe_x.
 double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x);

@@ -3,9 +3,12 @@
 // The default, no points, is the flat floor y = 0. Every layer that touches the ground (the
 // simulator's events and checks, the plans' footholds, the frames, the Box2D ragdoll) takes it.
 //
-// A foot lies behind its toe (its heel at smaller x when flat), so the surface under a point x
+// A foot lies behind its toe (its heel at smaller x when flat), so the segment under a point x
 // is the non-vertical segment with x_a < x ≤ x_b (at a riser, the one ending at its x): its
 // unit tangent t = (b − a)/|b − a| (pointing +x) and normal n = (−t_y, t_x) (pointing up).
+// A surface is a maximal run of collinear segments (within kCollinear, the horizontal
+// extensions included), one straight piece however many points describe it: a sole lies on
+// the surface nearest its line and is supported where it is over that surface.
 #pragma once
 
 #include <string>
@@ -31,16 +34,27 @@ struct GroundSegment {
 // How far the horizontal extensions reach, m: far beyond any run (kMaxDuration at any speed
 // the legs can reach).
 constexpr double kGroundReach = 1e4;
+// A point within this distance of the chord of its neighbours' run is on it (collinear), m:
+// above the rounding of coordinates within ±kGroundReach (~2e-12 m), far below
+// kFootBelowGround, so that a surface deviates from the profile by nothing a foot can feel.
+constexpr double kCollinear = 1e-10;
+// How far below the ground a point of a foot may be, m: the rounding of a foot lying on the
+// ground (a held sole, a heel resting on it at the end of a heel-first swing: ≤ 5e-12 m
+// measured) with a wide margin. A free foot's heel or sole going further is an event that
+// stops the run (simulator.hpp), a foothold whose sole would is refused (gait.hpp).
+constexpr double kFootBelowGround = 1e-9;
 // At most this many points (a file's size bounded), and coordinates within ± kGroundReach / 10.
 constexpr int kMaxGroundPoints = 10000;
 
 class Ground {
  public:
-  Ground() = default;  // flat, y = 0
+  Ground();  // flat, y = 0
   // Throws std::invalid_argument with ground_problem's reason.
   explicit Ground(std::vector<model::Vector2> points);
 
   const std::vector<model::Vector2>& points() const { return points_; }
+  // The straight surfaces, left to right: each run's chord, from its first point to its last.
+  const std::vector<GroundSegment>& surfaces() const { return surfaces_; }
   bool flat() const;  // every point at y = 0 (or none)
 
   // The segment under x (see above).
@@ -55,13 +69,39 @@ class Ground {
   // The surface from x0 to x1 as a polyline to draw: (x0, height(x0)), the points strictly
   // between (a riser as its two points), (x1, height(x1)).
   std::vector<model::Vector2> profile(double x0, double x1) const;
-  // The part of a sole from `heel` to `toe` (Σ0) that the segment under the toe supports, as
-  // the interval [s_lo, s_hi] of s in p = toe + s t (s ≤ 0 towards the heel): the sole clipped
-  // to the segment's ends.
-  std::pair<double, double> supported(const model::Vector2& heel, const model::Vector2& toe) const;
+  // The surface containing the segment under x.
+  const GroundSegment& surface_under(double x) const {
+    return surfaces_[std::size_t(surface_of_[index_under(x)])];
+  }
+  // What supports a sole from `heel` to `toe` (Σ0): of the surfaces under its x span, the one
+  // nearest its line (the least of the larger distance of heel and toe from it; on a tie the
+  // one nearer the toe), and the part of the sole over it as [s_lo, s_hi] of s in p = toe + s t
+  // (t that surface's tangent, s ≤ 0 towards the heel): the sole clipped to its ends.
+  struct Support {
+    GroundSegment surface;
+    double s_lo, s_hi;
+  };
+  Support support(const model::Vector2& heel, const model::Vector2& toe) const;
+  // The lowest point of a sole from `heel` to `toe` but its toe (whose touchdown is the
+  // simulator's event): the heel or a corner of the profile strictly between them in x (a
+  // riser's, either of its two), its clearance (m, the sole's height there above the corner).
+  struct SolePoint {
+    enum class Kind { heel, corner, riser } kind;
+    double x, clearance;
+  };
+  SolePoint lowest_behind_toe(const model::Vector2& heel, const model::Vector2& toe) const;
 
  private:
+  // The index of the segment under x in the profile extended to ±kGroundReach: 0 the left
+  // extension, i the segment ending at points_[i − 1]… (points_.size() the right extension).
+  std::size_t index_under(double x) const;
+  // The profile with its extensions' far ends, P_0 = (−kGroundReach, y_0) … P_n+1.
+  std::vector<model::Vector2> extended() const;
+  void join_surfaces();
+
   std::vector<model::Vector2> points_;
+  std::vector<GroundSegment> surfaces_;  // never empty (the flat floor: one)
+  std::vector<int> surface_of_;          // per extended segment; -1 for a riser
 };
 
 // What is wrong with POINTS as a ground profile, "" when nothing: at least 2 points (none for

@@ -5,7 +5,7 @@
 // The ground can push a foot but not pull it: of the touching feet, A is the largest set whose
 // normal impulses n_j · Λ_j are all non-negative and whose other feet leave the ground afterwards
 // (their toes' velocity along n_j in q̇⁺ not negative), the complementarity of a rigid unilateral
-// impact; n_j is the normal of the ground under toe j (ground.hpp).
+// impact; n_j is the normal of the ground surface foot j lies on (Ground::support).
 #pragma once
 
 #include <array>

@@ -42,10 +42,12 @@ double toe_height(const Ground& g, const model::Data& d, int leg) {
   return g.clearance(d.leg[leg].toe.p);
 }
 
-// The ground's normal under each toe.
+// The normal of the ground surface a foot lies on (Ground::support).
+model::Vector2 normal(const Ground& g, const model::Data& d, int leg) {
+  return g.support(d.leg[leg].r_joint[2], d.leg[leg].toe.p).surface.normal();
+}
 std::array<model::Vector2, model::kNlegs> normals(const Ground& g, const model::Data& d) {
-  return {g.segment_under(d.leg[0].toe.p.x()).normal(),
-          g.segment_under(d.leg[1].toe.p.x()).normal()};
+  return {normal(g, d, 0), normal(g, d, 1)};
 }
 
 model::Contacts with(model::Contacts c, int leg, bool held) {
@@ -57,13 +59,34 @@ std::string foot(int leg) {
   return "foot " + std::to_string(leg + 1);
 }
 
-// A free foot below the ground (by more than kOnGround). Its toe's touchdown is an event, so what
-// this finds is mostly a heel (the ankle) that lands before the toe: the model holds a foot by its
-// toe only, and a flat foot's heel and toe meet the ground together.
-std::optional<std::string> free_foot_below(const Ground& g, const model::Data& d, int leg) {
-  if (toe_height(g, d, leg) < -kOnGround) return foot(leg) + " went below the ground unnoticed";
-  if (g.clearance(d.leg[leg].r_joint[2]) < -kOnGround)
+// The lowest point of a free foot behind its toe, the heel or a corner under the sole.
+Ground::SolePoint lowest_behind_toe(const Ground& g, const model::Data& d, int leg) {
+  return g.lowest_behind_toe(d.leg[leg].r_joint[2], d.leg[leg].toe.p);
+}
+
+// What stopped a run at a sole contact: a free foot's heel or sole more than kFootBelowGround
+// under the ground, or its toe past a riser's foot (an event located in time, as a touchdown
+// is; the model holds a foot by its toe only, and a flat foot's heel and toe meet the ground
+// together).
+std::string sole_contact(const Ground& g, const model::Data& d, int leg) {
+  const Ground::SolePoint p = lowest_behind_toe(g, d, leg);
+  if (toe_height(g, d, leg) < std::min(p.clearance, -kFootBelowGround))
+    return foot(leg) + "'s toe ran into the riser at x = " + format_number(d.leg[leg].toe.p.x()) +
+           " m";
+  if (p.kind == Ground::SolePoint::Kind::heel)
     return foot(leg) + "'s heel reached the ground before its toe (the foot's contact point)";
+  if (p.kind == Ground::SolePoint::Kind::riser)
+    return foot(leg) + " ran into the riser at x = " + format_number(p.x) +
+           " m, its sole below the riser's top";
+  return foot(leg) + "'s sole reached the ground's corner at x = " + format_number(p.x) +
+         " m before its toe (the foot's contact point)";
+}
+
+// A free foot below the ground between two steps, each end above it (an event the step did
+// not see).
+std::optional<std::string> free_foot_below(const Ground& g, const model::Data& d, int leg) {
+  if (std::min(toe_height(g, d, leg), lowest_behind_toe(g, d, leg).clearance) < -kFootBelowGround)
+    return foot(leg) + " went below the ground unnoticed";
   return std::nullopt;
 }
 
@@ -73,9 +96,15 @@ const Ground& flat_ground() {
 }
 
 struct Event {
-  bool touchdown;  // else a held foot's normal force reaching zero
+  enum class Kind {
+    touchdown,     // a free toe reaching the ground
+    liftoff,       // a held foot's normal force reaching zero
+    sole_contact,  // a free foot's heel or sole reaching kFootBelowGround under it, or its toe
+                   // running into a riser: the run stops
+  } kind;
   int leg;
-  double t;
+  double t;         // the event's time: the end of its root's bracket where the guard is ≤ 0
+  double t_before;  // the bracket's other end, the guard still above 0
 };
 
 // One run: the hybrid system, its integrator and the result being written.
@@ -112,6 +141,7 @@ class HybridRun {
 
   void emit_until(double t_hi);
   SimResult& fail(double t, const std::string& why);
+  SimResult& stop_at_sole_contact(const Event& ev);
   void set_anchors(const model::Data& d, model::Contacts feet);
 
   const model::Robot& robot_;
@@ -139,6 +169,19 @@ void HybridRun::emit_until(double t_hi) {
     sys_.eval(ts, stepper_.state_at(ts), es);
     result_.samples.push_back(sys_.sample(ts, es));
   }
+}
+
+// A heel or sole on the ground before its toe ends the run at the event, named by the state
+// there; its last row is the state on the dense output the event was located on, at the end of
+// the root's bracket before it (the point within kFootBelowGround of the ground, to the
+// bracket's width in time; where the profile jumps, a toe against a riser, before the jump).
+SimResult& HybridRun::stop_at_sole_contact(const Event& ev) {
+  Eval at, before;
+  sys_.eval(ev.t, stepper_.state_at(ev.t), at);
+  sys_.eval(ev.t_before, stepper_.state_at(ev.t_before), before);
+  if (result_.samples.empty() || result_.samples.back().t < ev.t_before)
+    result_.samples.push_back(sys_.sample(ev.t_before, before));
+  return fail(ev.t, sole_contact(ground_, at.d, ev.leg));
 }
 
 SimResult& HybridRun::fail(double t, const std::string& why) {
@@ -193,31 +236,41 @@ std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
   return std::nullopt;
 }
 
-// The earliest event inside the last step [t0, t]: a free toe reaching the ground, a held
-// foot's normal force reaching zero; located by TOMS 748 on the dense output.
+// The earliest event inside the last step [t0, t]: a free toe reaching the ground, a free
+// foot's heel or sole going kFootBelowGround under it, a held foot's normal force reaching
+// zero; each located by TOMS 748 on the dense output where its guard reaches zero.
 std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
   std::optional<Event> first;
   if (!ctl_) return first;
   const double tol = 1e-6 * robot_.weight();
-  for (int j = 0; j < model::kNlegs; ++j) {
-    const bool held = sys_.contacts.held(j);
-    const model::Vector2 n = ground_.segment_under(sys_.anchor[j].x()).normal();
-    const auto g = [&, j, held](const Eval& ev) {
-      return held ? n.dot(ev.fd.F_c.segment<2>(3 * j)) + tol : toe_height(ground_, ev.d, j);
-    };
+  const auto locate = [&](Event::Kind kind, int j, const auto& g) {
     const double g0 = g(e0_), g1 = g(e1);
-    if (!(g0 > 0 && g1 <= 0)) continue;
+    if (!(g0 > 0 && g1 <= 0)) return;
     const auto g_at = [&](double tt) {
       Eval ev;
       sys_.eval(tt, stepper_.state_at(tt), ev);
       return g(ev);
     };
     boost::uintmax_t iters = 100;
-    const double te =
-        boost::math::tools::toms748_solve(g_at, t0, t_, g0, g1,
-                                          boost::math::tools::eps_tolerance<double>(50), iters)
-            .second;
-    if (!first || te < first->t) first = Event{!held, j, te};
+    const auto [t_before, te] = boost::math::tools::toms748_solve(
+        g_at, t0, t_, g0, g1, boost::math::tools::eps_tolerance<double>(50), iters);
+    // A toe whose guard jumps below the ground (past a riser's foot) ran into the riser.
+    if (kind == Event::Kind::touchdown && g_at(te) < -kFootBelowGround)
+      kind = Event::Kind::sole_contact;
+    if (!first || te < first->t) first = Event{kind, j, te, t_before};
+  };
+  for (int j = 0; j < model::kNlegs; ++j) {
+    if (sys_.contacts.held(j)) {
+      const model::Vector2 n = normal(ground_, e0_.d, j);
+      locate(Event::Kind::liftoff, j,
+             [&, j](const Eval& ev) { return n.dot(ev.fd.F_c.segment<2>(3 * j)) + tol; });
+      continue;
+    }
+    locate(Event::Kind::touchdown, j,
+           [&, j](const Eval& ev) { return toe_height(ground_, ev.d, j); });
+    locate(Event::Kind::sole_contact, j, [&, j](const Eval& ev) {
+      return lowest_behind_toe(ground_, ev.d, j).clearance + kFootBelowGround;
+    });
   }
   return first;
 }
@@ -297,7 +350,7 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
   tr.from = phase_of(sys_.contacts);
   model::Contacts after = sys_.contacts;
   PhaseEnd end = ph.end;
-  if (ev && ev->touchdown) {
+  if (ev && ev->kind == Event::Kind::touchdown) {
     end = PhaseEnd::touchdown;
     touchdown(*ev, x, e, tr, after);
   } else if (ev) {
@@ -347,6 +400,7 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
     if (ev) {
       t_ = ev->t;
       emit_until(t_);
+      if (ev->kind == Event::Kind::sole_contact) return stop_at_sole_contact(*ev);
       const State x = stepper_.step_to(t_);
       Eval e;
       sys_.eval(t_, x, e);

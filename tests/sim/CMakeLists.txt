@@ -1,4 +1,4 @@
-add_executable(biped9_sim_tests test_ground.cpp test_robot_file.cpp test_torso_sim.cpp test_gait.cpp test_impact.cpp test_csv_schema.cpp test_flight_drift.cpp
+add_executable(biped9_sim_tests test_ground.cpp test_ground_runs.cpp test_robot_file.cpp test_torso_sim.cpp test_gait.cpp test_impact.cpp test_csv_schema.cpp test_flight_drift.cpp
                                 test_simulator.cpp test_controller.cpp test_scenario_file.cpp test_text_loaders.cpp test_pushes.cpp
                                 test_gait_phases.cpp test_integrator.cpp)
 target_include_directories(biped9_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

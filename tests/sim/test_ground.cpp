@@ -72,21 +72,113 @@ TEST(Ground, ProfileHasTheEndsAndTheCornersBetween) {
   EXPECT_EQ(Ground().profile(-1, 4), (std::vector<Vector2>{Vector2(-1, 0), Vector2(4, 0)}));
 }
 
-// The sole from heel to toe (0.2 m) clipped to the tread under the toe: a toe 0.1 m onto the
+// The sole from heel to toe (0.2 m) clipped to the tread it lies on: a toe 0.1 m onto the
 // upper tread has only its front half supported, s ∈ [−0.1, 0]; in the middle of a tread, all.
-TEST(Ground, SupportedSoleIsClippedToTheSegment) {
+TEST(Ground, SupportedSoleIsClippedToTheSurface) {
   const Ground g({Vector2(0, 0), Vector2(1, 0), Vector2(1, 0.12), Vector2(2, 0.12)});
-  auto [lo, hi] = g.supported(Vector2(0.9, 0.12), Vector2(1.1, 0.12));
-  EXPECT_NEAR(lo, -0.1, 1e-15);
-  EXPECT_EQ(hi, 0.0);
-  std::tie(lo, hi) = g.supported(Vector2(1.4, 0.12), Vector2(1.6, 0.12));
-  EXPECT_NEAR(lo, -0.2, 1e-15);
-  EXPECT_EQ(hi, 0.0);
+  Ground::Support under = g.support(Vector2(0.9, 0.12), Vector2(1.1, 0.12));
+  EXPECT_NEAR(under.s_lo, -0.1, 1e-15);
+  EXPECT_EQ(under.s_hi, 0.0);
+  EXPECT_EQ(under.surface.a, Vector2(1, 0.12));
+  under = g.support(Vector2(1.4, 0.12), Vector2(1.6, 0.12));
+  EXPECT_NEAR(under.s_lo, -0.2, 1e-15);
+  EXPECT_EQ(under.s_hi, 0.0);
   // On a 30° slope, along the sole's length.
   const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
   const Ground slope({Vector2(0, 0), Vector2(10 * c, 10 * s)});
-  std::tie(lo, hi) = slope.supported(Vector2(c, s), Vector2(1.2 * c, 1.2 * s));
-  EXPECT_NEAR(lo, -0.2, 1e-15);
+  under = slope.support(Vector2(c, s), Vector2(1.2 * c, 1.2 * s));
+  EXPECT_NEAR(under.s_lo, -0.2, 1e-15);
+  EXPECT_NEAR(under.surface.angle(), std::numbers::pi / 6, 1e-15);
+}
+
+// Collinear points make one surface, the horizontal extensions included: a flat floor written
+// as points is the flat floor's one surface (the whole sole supported wherever it stands, the
+// normal exactly up); a ramp written as three collinear points supports a sole across its
+// middle point; a bend of kCollinear / 2 joins, one of 2 kCollinear does not.
+TEST(Ground, CollinearSegmentsAreOneSurface) {
+  const Ground flat({Vector2(-0.1, 0), Vector2(0, 0), Vector2(0, 0), Vector2(3, 0)});
+  ASSERT_EQ(flat.surfaces().size(), 1u);
+  EXPECT_EQ(flat.surfaces()[0].a, Vector2(-kGroundReach, 0));
+  EXPECT_EQ(flat.surfaces()[0].b, Vector2(kGroundReach, 0));
+  for (double toe : {-0.1, -0.05, 0.0, 1e-13, 0.1, 3.0, 3.1}) {
+    const Ground::Support under = flat.support(Vector2(toe - 0.2, 0), Vector2(toe, 0));
+    EXPECT_EQ(under.s_lo, (toe - 0.2) - toe) << toe;  // the whole sole, as rounded
+    EXPECT_EQ(under.s_hi, 0.0) << toe;
+    EXPECT_EQ(under.surface.normal(), Vector2(0, 1)) << toe;
+  }
+  const Ground ramp({Vector2(0, 0), Vector2(1, 0.1), Vector2(3, 0.3), Vector2(4, 0.3)});
+  EXPECT_EQ(ramp.surfaces().size(), 3u);  // level, the ramp, level
+  const Vector2 t = Vector2(1, 0.1).normalized();
+  const Ground::Support over = ramp.support(Vector2(1, 0.1) - 0.1 * t, Vector2(1, 0.1) + 0.1 * t);
+  EXPECT_NEAR(over.s_lo, -0.2, 1e-15);
+  EXPECT_EQ(over.surface.a, Vector2(0, 0));
+  EXPECT_EQ(over.surface.b, Vector2(3, 0.3));
+  EXPECT_EQ(Ground({Vector2(0, 0), Vector2(1, 0.5 * kCollinear), Vector2(2, 0)}).surfaces().size(),
+            1u);
+  EXPECT_EQ(Ground({Vector2(0, 0), Vector2(1, 2 * kCollinear), Vector2(2, 0)}).surfaces().size(),
+            4u);
+}
+
+// A sole lies on the surface nearest its line: a foot flat on the floor with its toe at a
+// valley's corner, or just past it by rounding, is on the floor (not on the ramp that starts
+// there); one flat on a plateau with its heel over the ramp below is on the plateau, supported
+// from the ridge to the toe.
+TEST(Ground, TheSoleLiesOnTheNearestSurface) {
+  const double rise = 0.1;
+  const Ground valley({Vector2(0, 0), Vector2(1, rise), Vector2(2, rise)});
+  for (double toe : {0.0, 1e-13, 1e-9}) {
+    const Ground::Support under = valley.support(Vector2(toe - 0.2, 0), Vector2(toe, 0));
+    EXPECT_EQ(under.surface.normal(), Vector2(0, 1)) << toe;
+    EXPECT_EQ(under.s_hi, std::min(0.0, -toe)) << toe;
+    EXPECT_NEAR(under.s_lo, -0.2, 1e-15) << toe;
+  }
+  const Ground::Support ridge = valley.support(Vector2(0.9, rise), Vector2(1.1, rise));
+  EXPECT_EQ(ridge.surface.a, Vector2(1, rise));
+  EXPECT_NEAR(ridge.s_lo, -0.1, 1e-15);
+  EXPECT_EQ(ridge.s_hi, 0.0);
+}
+
+// The lowest point of a sole behind its toe: the heel, or a corner of the profile under the
+// sole (a ridge, a riser's top), its clearance the sole's height above it.
+TEST(Ground, LowestPointBehindTheToe) {
+  const Ground stair({Vector2(0, 0), Vector2(1, 0), Vector2(1, 0.12), Vector2(2, 0.12)});
+  Ground::SolePoint p = stair.lowest_behind_toe(Vector2(0.5, 0.05), Vector2(0.7, 0.02));
+  EXPECT_EQ(p.kind, Ground::SolePoint::Kind::heel);
+  EXPECT_EQ(p.clearance, 0.05);
+  // A sole from (0.9, 0.2) to (1.1, 0.1) passes x = 1 at 0.15, 0.03 above the riser's top.
+  p = stair.lowest_behind_toe(Vector2(0.9, 0.2), Vector2(1.1, 0.1));
+  EXPECT_EQ(p.kind, Ground::SolePoint::Kind::riser);
+  EXPECT_EQ(p.x, 1.0);
+  EXPECT_NEAR(p.clearance, 0.03, 1e-15);
+  // Tilted down the other way, the heel is lowest again.
+  p = stair.lowest_behind_toe(Vector2(0.9, 0.02), Vector2(1.1, 0.3));
+  EXPECT_EQ(p.kind, Ground::SolePoint::Kind::heel);
+  EXPECT_EQ(p.clearance, 0.02);
+  // Over a ridge at (1, 0.1), a sole from (0.9, 0.15) to (1.1, 0.09) is 0.02 above it.
+  const Ground ridge({Vector2(0, 0), Vector2(1, 0.1), Vector2(2, 0)});
+  p = ridge.lowest_behind_toe(Vector2(0.9, 0.15), Vector2(1.1, 0.09));
+  EXPECT_EQ(p.kind, Ground::SolePoint::Kind::corner);
+  EXPECT_EQ(p.x, 1.0);
+  EXPECT_NEAR(p.clearance, 0.02, 1e-15);
+}
+
+// A foothold whose sole, flat on the surface under its toe, would pass under the profile (the
+// toe just past a valley's corner, the heel behind it) is refused naming the ground and where:
+// the step's swing toe at 0.5 m on the ramp of slope 1/12 from x = 0.4 m, the 0.3 m foot's heel
+// at x = 0.5 − 0.3 cos(atan(1/12)) = 0.201036 m, (0.4 − 0.201036)/12 = 0.0165803 m under y = 0.
+TEST(Ground, AFootholdUnderTheProfileIsRefused) {
+  const Scenario s =
+      load_scenario_text(R"({"kind": "step", "ground": [[0.4, 0], [4, 0.3]]})", "valley.json");
+  try {
+    plan_of(s, test::table2());
+    ADD_FAILURE() << "refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "valley.json: ground (reachable on the flat floor): the plan is unreachable: leg 2's "
+              "foot with its toe at x = 0.5 m lies 0.0165803 m below the ground at x = 0.201036 m "
+              "(flat on the surface under its toe)")
+        << e.what();
+  }
 }
 
 TEST(Ground, ProblemsAreNamed) {
