@@ -298,16 +298,18 @@ INSTANTIATE_TEST_SUITE_P(
                   R"({"kind": "walk", "single_support": 0.40037, "double_support": 0.10013})"}),
     [](const ::testing::TestParamInfo<OtherWalk>& info) { return std::string(info.param.name); });
 
-// A pushed walk (15 N forward for 0.1 s in the second step, then 15 N backward, 10 N up): the
+// A pushed walk (15 N forward for 0.1 s in the first double support, then 15 N backward, 10 N
+// up in the third; pushed in a single support, the swing heel lands under the ground before
+// its toe and the run stops there, sim::kFootBelowGround): the
 // ragdoll is pushed as the model is, so the two agree within the walk's thresholds (CoM gap
-// 6.8e-5 m measured); left unpushed, the same ragdoll misses the CoM by far more (3.3e-4 m) —
+// 7.0e-5 m measured); left unpushed, the same ragdoll misses the CoM by far more (over 4 times) —
 // the push itself, which is what the comparison measured before the ragdoll was pushed. A push
 // of the wrong sign or size would give a gap of the unpushed one's order or above.
 TEST(GaitCompare, APushedWalkIsPushedOnBothSides) {
   const GaitComparison g =
       gait_comparison(kRobot, sim::load_scenario_text(R"({"kind": "walk", "pushes": [
-        {"t": 1.0, "duration": 0.1, "force": [15, 0]},
-        {"t": 2.6, "duration": 0.1, "force": [-15, 10]}]})",
+        {"t": 0.65, "duration": 0.1, "force": [15, 0]},
+        {"t": 2.25, "duration": 0.1, "force": [-15, 10]}]})",
                                                       "walk.json"));
   ASSERT_TRUE(g.run.failure.empty()) << g.run.failure;
   ASSERT_EQ(g.setup.pushes.size(), 2u);
