@@ -43,6 +43,10 @@ constexpr double kCollinear = 1e-10;
 // measured) with a wide margin. A free foot's heel or sole going further is an event that
 // stops the run (simulator.hpp), a foothold whose sole would is refused (gait.hpp).
 constexpr double kFootBelowGround = 1e-9;
+// How far under the ground a free foot's heel or sole is when its event is located, m: half of
+// kFootBelowGround, so that a foot held where its heel landed (simulator.cpp, kFlatLanding),
+// which then moves by the constraint's drift (≤ 1e-12 m measured), stays within it.
+constexpr double kSoleEventDepth = 0.5 * kFootBelowGround;
 // At most this many points (a file's size bounded), and coordinates within ± kGroundReach / 10.
 constexpr int kMaxGroundPoints = 10000;
 

@@ -37,6 +37,13 @@ std::string seconds(double t) {
 
 // A point within this of the ground counts as on it, m.
 constexpr double kOnGround = 1e-6;
+// A free foot whose heel reaches the ground with its toe at most this high above it has landed
+// flat, heel first, m: the foot is held as it is (its toe's touchdown, the foot's angle kept),
+// as a flat sole's heel and toe meet the ground together. A push in single support tilts the
+// landing foot heel-down by about 5e-8 m of toe height per newton (0.8 µm at 15 N); 1 mm over
+// a 0.2 m sole is a held angle of 5e-3 rad at most. A heel landing with its toe higher stops
+// the run (sole_contact).
+constexpr double kFlatLanding = 1e-3;
 
 // The height of a foot's contact point, its toe, above the ground under it.
 double toe_height(const Ground& g, const model::Data& d, int leg) {
@@ -143,6 +150,7 @@ class HybridRun {
   void emit_until(double t_hi);
   SimResult& fail(double t, const std::string& why);
   SimResult& stop_at_sole_contact(const Event& ev);
+  bool lands_flat(double t, int leg) const;
   void set_anchors(const model::Data& d, model::Contacts feet);
 
   const model::Robot& robot_;
@@ -183,6 +191,16 @@ SimResult& HybridRun::stop_at_sole_contact(const Event& ev) {
   if (result_.samples.empty() || result_.samples.back().t < ev.t_before)
     result_.samples.push_back(sys_.sample(ev.t_before, before));
   return fail(ev.t, sole_contact(ground_, at.d, ev.leg));
+}
+
+// At T, foot LEG's lowest point behind its toe is its heel and the toe is at most kFlatLanding
+// above the ground.
+bool HybridRun::lands_flat(double t, int leg) const {
+  Eval e;
+  sys_.eval(t, stepper_.state_at(t), e);
+  const Ground::SolePoint p = lowest_behind_toe(ground_, e.d, leg);
+  const double toe = toe_height(ground_, e.d, leg);
+  return p.kind == Ground::SolePoint::Kind::heel && toe >= p.clearance && toe <= kFlatLanding;
 }
 
 SimResult& HybridRun::fail(double t, const std::string& why) {
@@ -255,9 +273,11 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
     boost::uintmax_t iters = 100;
     const auto [t_before, te] = boost::math::tools::toms748_solve(
         g_at, t0, t_, g0, g1, boost::math::tools::eps_tolerance<double>(50), iters);
-    // A toe whose guard jumps below the ground (past a riser's foot) ran into the riser.
+    // A toe whose guard jumps below the ground (past a riser's foot) ran into the riser; a
+    // heel reaching the ground with the toe just above it is the foot's flat landing.
     if (kind == Event::Kind::touchdown && g_at(te) < -kFootBelowGround)
       kind = Event::Kind::sole_contact;
+    if (kind == Event::Kind::sole_contact && lands_flat(te, j)) kind = Event::Kind::touchdown;
     if (!first || te < first->t) first = Event{kind, j, te, t_before};
   };
   for (int j = 0; j < model::kNlegs; ++j) {
@@ -270,7 +290,7 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
     locate(Event::Kind::touchdown, j,
            [&, j](const Eval& ev) { return toe_height(ground_, ev.d, j); });
     locate(Event::Kind::sole_contact, j, [&, j](const Eval& ev) {
-      return lowest_behind_toe(ground_, ev.d, j).clearance + kFootBelowGround;
+      return lowest_behind_toe(ground_, ev.d, j).clearance + kSoleEventDepth;
     });
   }
   return first;

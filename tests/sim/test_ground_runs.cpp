@@ -2,7 +2,8 @@
 // seeds): every profile describing the flat floor gives the flat floor's CSV bytes; the world
 // moved by (dx, dy) gives the run moved; on ramps, stairs and ridges no point of a foot is more
 // than kFootBelowGround under the profile in any row, and a heel or sole that reaches the
-// ground before its toe is an event, located where its clearance crosses −kFootBelowGround.
+// ground before its toe is an event, located where its clearance crosses −kSoleEventDepth; a heel
+// that lands with its toe just above the ground is the foot's touchdown.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -194,7 +195,7 @@ Scenario low_stairs(double clearance) {
 // −kFootBelowGround from the profile (measured: −1.2e-12 m at worst where nothing stops): a run
 // passes, fails by name or is refused by name. A run stopped by a heel is stopped at the event:
 // its last row at the end of the root's bracket, within 1e-14 s of the stop (TOMS 748 to 50
-// bits), the heel there at −kFootBelowGround to 1e-13 m (its speed ≤ 1 m/s over the bracket);
+// bits), the heel there at −kSoleEventDepth to 1e-13 m (its speed ≤ 1 m/s over the bracket);
 // one stopped by a riser has its last row before the riser, every foot point above the ground.
 TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
   std::vector<Scenario> scenarios = {
@@ -206,7 +207,7 @@ TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
                                           "[[-1, 0.05], [0, 0.05], [3, 0.3]]"};
   for (std::size_t i = 0; i < ramps.size(); ++i) scenarios.push_back(pushed_step(ramps[i], int(i)));
   for (double clearance : {0.05, 0.1, 0.15, 0.18}) scenarios.push_back(low_stairs(clearance));
-  int heels = 0, risers = 0;
+  int heels = 0, risers = 0, heel_landings = 0;
   for (const Scenario& s : scenarios) {
     ScenarioRun run;
     try {
@@ -218,6 +219,12 @@ TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
     }
     const double low = lowest_foot_point(run);
     EXPECT_GE(low, -kFootBelowGround) << s.source << ": " << run.sim.failure;
+    // A heel-first landing: the touchdown at the heel's event.
+    for (const Transition& tr : run.sim.transitions)
+      for (int j = 0; j < model::kNlegs; ++j)
+        if (tr.cause.find("touchdown of foot " + std::to_string(j + 1)) != std::string::npos &&
+            std::abs(run.plan->ground.clearance(tr.heel[j]) + kSoleEventDepth) < 1e-13)
+          ++heel_landings;
     const bool heel =
         run.sim.failure.find("'s heel reached the ground before its toe") != std::string::npos;
     const bool riser = run.sim.failure.find("ran into the riser") != std::string::npos;
@@ -228,13 +235,14 @@ TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
                               foot_clearance(run.plan->ground, last, 1));
     if (heel) {
       ++heels;
-      EXPECT_NEAR(c, -kFootBelowGround, 1e-13) << s.source << ": " << run.sim.failure;
+      EXPECT_NEAR(c, -kSoleEventDepth, 1e-13) << s.source << ": " << run.sim.failure;
     } else {
       ++risers;
       EXPECT_GE(c, -kFootBelowGround) << s.source << ": " << run.sim.failure;
     }
   }
-  EXPECT_EQ(heels, 4);
+  EXPECT_EQ(heels, 0);
+  EXPECT_EQ(heel_landings, 2);  // the pushed steps on the flat floor and the rising ramp
   EXPECT_EQ(risers, 4);
 }
 

@@ -65,18 +65,20 @@ TEST(Pushes, AreReadFromAGaitScenarioAndRefusedByName) {
   }
 }
 
-// A step pushed forward lands its swing foot's heel first (its toe still above the ground): the
-// model holds a foot by its toe only, so the run stops there and says so, just before the planned
-// touchdown at 0.7 s.
-TEST(Pushes, AStepPushedForwardStopsWhereItsHeelLandsFirst) {
+// A step pushed forward lands its swing foot's heel first, its toe a little above the ground:
+// the foot has landed flat, and its touchdown is the heel's event, located where the heel is
+// kSoleEventDepth under the floor (to TOMS 748's bracket), just before the planned 0.7 s.
+TEST(Pushes, AStepPushedForwardLandsHeelFirstAtTheHeelsEvent) {
   const Scenario s = load_scenario_text(
       R"({"kind": "step", "pushes": [{"t": 0.3, "duration": 0.2, "force": [5, 0]}]})", "s.json");
   const ScenarioRun run = run_scenario(s, model::Robot::table2());
-  EXPECT_EQ(run.sim.failure.rfind("foot 2's heel reached the ground before its toe", 0), 0u)
-      << run.sim.failure;
-  ASSERT_FALSE(run.sim.samples.empty());
-  EXPECT_GT(run.sim.samples.back().t, 0.69);
-  EXPECT_LT(run.sim.samples.back().t, 0.7);
+  ASSERT_FALSE(run.sim.transitions.empty());
+  const Transition& td = run.sim.transitions.front();
+  EXPECT_EQ(td.cause.rfind("touchdown of foot 2", 0), 0u) << td.cause;
+  EXPECT_GT(td.t, 0.69);
+  EXPECT_LT(td.t, 0.7);
+  EXPECT_NEAR(td.heel[1].y(), -kSoleEventDepth, 1e-13);
+  EXPECT_GT(td.toe[1].y(), 0.0);
 }
 
 }  // namespace
