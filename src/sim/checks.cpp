@@ -2,8 +2,9 @@
 // segment under the toe (ground.hpp): f_n = n · f ≥ 0, |t · f| ≤ μ f_n, and the centre of
 // pressure toe + s t on the supported part [s_lo, s_hi] of the sole, n ∈ [s_lo f_n, s_hi f_n]
 // (the linear form, defined as f_n → 0; on flat ground s_lo = x_ankle − x_toe, s_hi = 0). Flight:
-// E, ċ_x, L about the CoM constant and the CoM on its parabola. Torso: Kirchhoff against Lagrange
-// and both against the closed form.
+// E, ċ_x, L about the CoM constant and the CoM on its parabola, but for what the stated pushes
+// add (push_loads.hpp). Torso: Kirchhoff against Lagrange and both against the closed form.
+// The run against its plan: flight times and the running strides' mean speed.
 #include "sim/checks.hpp"
 
 #include <algorithm>
@@ -14,9 +15,29 @@
 
 #include "sim/flight_drift.hpp"
 #include "sim/impact.hpp"
+#include "sim/push_loads.hpp"
 
 namespace biped9::sim {
 namespace {
+
+// Tolerances.
+// Conservation in flight (relative energy; m/s, kg m²/s, m, N s): a hundred times the
+// integrator's default tolerances (1e-10), what a flight of a second accumulates.
+constexpr double kFlightDrift = 1e-8;
+// The stance foot's mean normal force in single support against its load, relative: the CoM
+// accelerates over part of a step (the hip's pendulum), so the average over single supports
+// only is not the load exactly; 0.3 % for the walk.
+constexpr double kMeanLoadFraction = 0.02;
+// The shortest flight time a flight may take, as a fraction of its phase's planned duration. A
+// flight begins at the feet's lift-off and ends at a touchdown, events the plan does not time:
+// the jump's flight is planned as the 2 v/g of a take-off and a landing at one height, and its
+// tucked feet reach down later, 4-24 % (take-off at 1.4-1.0 m/s, Table II); the run's flights
+// land on their planned paths, on time to 1e-10. One ending a fifth early did not fly its plan.
+constexpr double kFlightTimeShortest = 0.8;
+// The CoM's mean speed over the running strides against the plan's, relative: each stance ends
+// at its lift-off event about 2 ms before its planned end, so the strides run 0.8-0.9 % fast
+// (1.2 to 1.8 m/s, Table II).
+constexpr double kRunSpeedFraction = 0.03;
 
 std::string at(double t, const char* what = "") {
   char buf[96];
@@ -74,20 +95,27 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
 
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
+  const std::vector<PushLoads> loads =
+      push_loads(run.scenario.settings.pushes, robot, v.data(), v.size());
   Worst dE, dvx, dL, dy;
-  for (const Sample& x : v) {
-    const FlightDrift d = flight_drift(v.front().e, x.e, x.t - v.front().t, robot.gravity);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Sample& x = v[i];
+    const FlightDrift d =
+        flight_drift(v.front().e, x.e, x.t - v.front().t, robot.gravity, loads[i]);
     dE.add(d.energy, x.t);
     dvx.add(d.com_velocity_x, x.t);
     dL.add(d.angular_momentum, x.t);
     dy.add(d.com_height, x.t);
   }
   const std::string none = v.empty() ? "the run has no sample" : "";
-  add(out, {"energy drift, relative", dE.value, 1e-8, false, "", dE.where()}, none);
-  add(out, {"horizontal CoM velocity drift", dvx.value, 1e-8, false, "m/s", dvx.where()}, none);
-  add(out, {"angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s", dL.where()},
+  add(out, {"energy drift, relative", dE.value, kFlightDrift, false, "", dE.where()}, none);
+  add(out, {"horizontal CoM velocity drift", dvx.value, kFlightDrift, false, "m/s", dvx.where()},
       none);
-  add(out, {"CoM height off its parabola", dy.value, 1e-8, false, "m", dy.where()}, none);
+  add(out,
+      {"angular momentum about the CoM drift", dL.value, kFlightDrift, false, "kg m^2/s",
+       dL.where()},
+      none);
+  add(out, {"CoM height off its parabola", dy.value, kFlightDrift, false, "m", dy.where()}, none);
 }
 
 namespace {
@@ -190,7 +218,7 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   const GaitPlan& plan = *run.plan;
   const double W = robot.weight(), mu = plan.mu;
   Worst neg, fric, cop, drift, track;
-  double fy_sum = 0;
+  double fy_sum = 0, push_fy_sum = 0;  // over single supports: the stance force's and the pushes'
   int fy_n = 0;
   for (const Sample& x : v) {
     const model::Contacts held = contacts_of(x.phase);
@@ -204,6 +232,7 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
       cop.add(c.cop, x.t, foot);
       if (held.count() == 1) {
         fy_sum += x.F_c(3 * j + 1);
+        push_fy_sum += push_force(run.scenario.settings.pushes, x.t).y();
         ++fy_n;
       }
     }
@@ -219,13 +248,19 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
   out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where()});
   plan_check(run, out);
-  // In single support the stance foot carries the weight on average only where no flight
-  // follows (over a stride with flight it carries weight × stride / stance).
+  // In single support the stance foot carries its load, the weight less the stated pushes'
+  // upward force, on average only where no flight follows (over a stride with flight it carries
+  // weight × stride / stance).
   bool flights = false;
   for (const GaitPhase& ph : plan.phases) flights = flights || ph.phase == Phase::flight;
+  const double load = W - push_fy_sum / fy_n;
   add(out,
-      {"mean single-support normal force / weight - 1", std::abs(fy_sum / fy_n / W - 1.0), 0.02,
-       false, "", "mean " + format_number(fy_sum / fy_n) + " N"},
+      {"mean single-support normal force / (weight - push fy) - 1",
+       std::abs(fy_sum / fy_n / load - 1.0), kMeanLoadFraction, false, "",
+       "mean " + format_number(fy_sum / fy_n) + " N, load " + format_number(load) + " N" +
+           (push_fy_sum != 0 ? " (weight " + format_number(W) + " N less the pushes' mean fy " +
+                                   format_number(push_fy_sum / fy_n) + " N)"
+                             : "")},
       flights ? "the plan has flights: a stance foot carries more than the weight on average"
       : !fy_n ? "the run has no single support"
               : cut_short(run));
@@ -261,69 +296,94 @@ void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
       cut_short(run));
 }
 
-// Jump: a flight of at least 0.1 s.
-void flight_time(const ScenarioRun& run, std::vector<Check>& out) {
-  double t_up = -1, t_down = -1;
+// Jump, run: each flight's time against its phase's planned duration, the shortest at least
+// kFlightTimeShortest of it; a plan whose flights never began has a shortest of none (0).
+void flight_times(const ScenarioRun& run, std::vector<Check>& out) {
+  const GaitPlan& plan = *run.plan;
+  double shortest = std::numeric_limits<double>::infinity(), t_up = 0, time = 0, planned = 0;
+  const Transition* up = nullptr;
   for (const Transition& t : run.sim.transitions) {
-    if (t.to == Phase::flight) t_up = t.t;
-    if (t.from == Phase::flight) t_down = t.t;
+    if (t.to == Phase::flight && t.plan_index >= 0) up = &t;
+    if (t.from != Phase::flight || !up) continue;
+    const double T = plan.phases[up->plan_index].duration;
+    if ((t.t - up->t) / T < shortest)
+      shortest = (t.t - up->t) / T, t_up = up->t, time = t.t - up->t, planned = T;
+    up = nullptr;
   }
-  add(out, {"flight time", t_down > t_up && t_up >= 0 ? t_down - t_up : 0.0, 0.1, true, "s", ""},
+  const bool flew = std::isfinite(shortest);
+  const std::string detail = flew ? "flight " + format_number(time) + " s, plan " +
+                                        format_number(planned) + " s (" +
+                                        at(t_up, ", its lift-off") + ")"
+                                  : "no flight";
+  add(out,
+      {"flight time / planned, shortest", flew ? shortest : 0.0, kFlightTimeShortest, true, "",
+       detail},
       cut_short(run));
 }
 
-// In each flight the linear momentum follows gravity and L stays constant (from the flight's
-// first sample).
-void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+// Calls FN(samples, count, loads) for each flight's samples (consecutive), with the stated pushes'
+// loads from its first sample to each (push_loads.hpp).
+template <class Fn>
+void for_each_flight(const ScenarioRun& run, const model::Robot& robot, Fn fn) {
   const auto& v = run.sim.samples;
-  Worst dp, dL;
-  const Sample* first = nullptr;
-  bool flew = false;
-  const double M = robot.total_mass();
-  for (const Sample& x : v) {
-    if (x.phase != Phase::flight) {
-      first = nullptr;
+  for (std::size_t i = 0; i < v.size();) {
+    if (v[i].phase != Phase::flight) {
+      ++i;
       continue;
     }
-    if (!first) first = &x;
-    flew = true;
-    const double t = x.t - first->t;
-    const model::Vector2 p = first->e.linear_momentum + t * model::Vector2(0, -M * robot.gravity);
-    dp.add((x.e.linear_momentum - p).norm(), x.t);
-    dL.add(std::abs(x.e.angular_momentum - first->e.angular_momentum), x.t);
+    std::size_t n = 1;
+    while (i + n < v.size() && v[i + n].phase == Phase::flight) ++n;
+    fn(&v[i], n, push_loads(run.scenario.settings.pushes, robot, &v[i], n));
+    i += n;
   }
+}
+
+// In each flight the linear momentum follows gravity and the pushes' impulse, and L about the CoM
+// changes by the pushes' moment only (from the flight's first sample).
+void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
+  Worst dp, dL;
+  bool flew = false;
+  const double M = robot.total_mass();
+  for_each_flight(run, robot, [&](const Sample* f, std::size_t n, const auto& loads) {
+    flew = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Sample& x = f[i];
+      const double t = x.t - f->t;
+      const model::Vector2 p = f->e.linear_momentum + t * model::Vector2(0, -M * robot.gravity) +
+                               M * loads[i].com_velocity;
+      dp.add((x.e.linear_momentum - p).norm(), x.t);
+      dL.add(std::abs(x.e.angular_momentum - f->e.angular_momentum - loads[i].angular_momentum),
+             x.t);
+    }
+  });
   // No flight sample: nothing to measure (a whole plan without flight fails its flight time).
   const std::string no_flight = flew ? "" : "the run has no flight sample";
-  add(out, {"flight: linear momentum off gravity's line", dp.value, 1e-8, false, "N s", dp.where()},
+  add(out,
+      {"flight: linear momentum off gravity's and the pushes' line", dp.value, kFlightDrift, false,
+       "N s", dp.where()},
       no_flight);
   add(out,
-      {"flight: angular momentum about the CoM drift", dL.value, 1e-8, false, "kg m^2/s",
+      {"flight: angular momentum about the CoM drift", dL.value, kFlightDrift, false, "kg m^2/s",
        dL.where()},
       no_flight);
 }
 
-// What makes a run: flights of at least kRunMinFlight and, over the running strides, a mean hip
-// speed of at least kRunMinSpeed.
-constexpr double kRunMinFlight = 0.06, kRunMinSpeed = 1.5;  // s, m/s
-
 // Run: the strides (a single support, then a flight) alternate legs, none is a double support
-// before the last landing, the shortest flight, and the hip's mean speed from the start to the
-// touchdown that ends the last running stride.
+// before the last landing, and the CoM's mean speed from the start to the touchdown that ends the
+// last running stride is the plan's (kRunSpeedFraction).
 void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
   const GaitPlan& plan = *run.plan;
   int strides = 0, doubles = 0;
   bool alternate = true;
   Phase last = Phase::flight;
-  double t_up = -1, shortest = std::numeric_limits<double>::infinity(), running_end = -1;
+  double running_end = -1;
   for (const Transition& t : run.sim.transitions) {
     if (t.to == Phase::flight) {
       alternate = alternate && t.from != last;
       last = t.from;
       ++strides;
-      t_up = t.t;
-    } else if (t.from == Phase::flight && t_up >= 0) {
-      shortest = std::min(shortest, t.t - t_up);
-      if (strides == plan.running_strides) running_end = t.t;
+    } else if (t.from == Phase::flight && strides == plan.running_strides) {
+      running_end = t.t;
     }
     doubles += t.to == Phase::double_support && strides < plan.strides;
   }
@@ -333,33 +393,34 @@ void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
        double(plan.strides), true, "strides", alternate ? "" : "two strides on the same leg"},
       cut);
   out.push_back({"double supports before the last landing", double(doubles), 0.0, false, "", ""});
-  add(out, {"shortest flight", strides ? shortest : 0.0, kRunMinFlight, true, "s", ""}, cut);
-  // The hip's advance from the first sample to the last one at or before running_end.
+  // The CoM's advance from the first sample to the last one at or before running_end.
   const auto& v = run.sim.samples;
   const auto end = std::upper_bound(v.begin(), v.end(), running_end,
                                     [](double t, const Sample& x) { return t < x.t; });
   double speed = 0.0;
   if (end != v.begin() && std::prev(end)->t > 0)
-    speed = (std::prev(end)->q(0) - v.front().q(0)) / (std::prev(end)->t - v.front().t);
+    speed = (std::prev(end)->e.com.x() - v.front().e.com.x()) / (std::prev(end)->t - v.front().t);
+  char range[64];
+  std::snprintf(range, sizeof range, " ± %g %%", 100 * kRunSpeedFraction);
   add(out,
-      {"mean hip speed over the running strides", speed, kRunMinSpeed, true, "m/s",
-       running_end < 0 ? "the running strides did not end" : at(running_end, ", their end")},
+      {"mean CoM speed over the running strides / planned - 1",
+       std::abs(speed / plan.running_speed - 1), kRunSpeedFraction, false, "",
+       "mean speed " + format_number(speed) + " m/s, plan " + format_number(plan.running_speed) +
+           " m/s" + range +
+           (running_end < 0 ? ", the running strides did not end"
+                            : " (" + at(running_end, ", their end") + ")")},
       cut);
 }
 
-// In each flight the CoM on the parabola of the flight's first sample.
+// In each flight the CoM on the parabola of the flight's first sample, displaced by the pushes.
 void flight_parabola(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   Worst off;
-  const Sample* first = nullptr;
-  for (const Sample& x : run.sim.samples) {
-    if (x.phase != Phase::flight) {
-      first = nullptr;
-      continue;
-    }
-    if (!first) first = &x;
-    off.add(flight_drift(first->e, x.e, x.t - first->t, robot.gravity).com_position, x.t);
-  }
-  add(out, {"flight: CoM off its parabola", off.value, 1e-8, false, "m", off.where()},
+  for_each_flight(run, robot, [&](const Sample* f, std::size_t n, const auto& loads) {
+    for (std::size_t i = 0; i < n; ++i)
+      off.add(flight_drift(f->e, f[i].e, f[i].t - f->t, robot.gravity, loads[i]).com_position,
+              f[i].t);
+  });
+  add(out, {"flight: CoM off its parabola", off.value, kFlightDrift, false, "m", off.where()},
       off.what ? "" : "the run has no flight sample");
 }
 
@@ -391,7 +452,7 @@ void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 
 void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   gait_checks(run, robot, out);
-  flight_time(run, out);
+  flight_times(run, out);
   flight_momentum(run, robot, out);
   back_to_standing(run, out);
 }
@@ -399,6 +460,7 @@ void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
 void run_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   gait_checks(run, robot, out);
   run_strides(run, out);
+  flight_times(run, out);
   flight_parabola(run, robot, out);
   flight_momentum(run, robot, out);
   back_to_standing(run, out);

@@ -38,11 +38,13 @@ void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vecto
 void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 // gait_checks and the walk's alternating single supports.
 void walk_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
-// gait_checks and the jump's flight and return to standing.
+// gait_checks and the jump's flight (its time against the plan's, its momenta) and return to
+// standing.
 void jump_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 // Run: gait_checks; strides alternating single support and flight, no double support before
-// the last landing, each flight at least 0.06 s, on its parabola, with its momenta; the hip's
-// mean speed over the running strides at least 1.5 m/s; back to standing.
+// the last landing, the CoM's mean speed over the running strides against the plan's, each
+// flight's time against the plan's, on its parabola, with its momenta; back to standing. The
+// flights' laws include the pushes the scenario states (push_loads.hpp).
 void run_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
 // A gait file's (kind gait): gait_checks, ballistic flights (not applicable without one) and the
 // return to standing (not applicable when the file sets no stand_height).

@@ -430,6 +430,7 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
   spec.stand_height = p.hip_height;
   spec.strides = n;
   spec.running_strides = p.strides;
+  spec.running_speed = (com[p.strides] - com[0]) / (p.strides * (Ts + Tf));
   for (int k = 0; k < n; ++k) {
     const int stance = k % 2, swing = 1 - stance;
     const bool last = k + 1 == n;

@@ -105,12 +105,13 @@ double phase_window(const GaitPhase& phase);
 struct GaitPlan {
   std::vector<GaitPhase> phases;
   model::VectorQ q0, qd0;
-  double mu = 0.8;          // friction coefficient for the checks
-  double hip_advance = 0;   // planned forward travel of the hip, m
-  double stand_height = 0;  // the hip's height above the ground at the end, at rest (0: none)
-  int strides = 0;          // a run's planned strides (a single support, then a flight)
-  int running_strides = 0;  // of them, those at full speed (the rest slow it to a stop)
-  Ground ground;            // what the feet stand on
+  double mu = 0.8;           // friction coefficient for the checks
+  double hip_advance = 0;    // planned forward travel of the hip, m
+  double stand_height = 0;   // the hip's height above the ground at the end, at rest (0: none)
+  int strides = 0;           // a run's planned strides (a single support, then a flight)
+  int running_strides = 0;   // of them, those at full speed (the rest slow it to a stop)
+  double running_speed = 0;  // the CoM's planned mean speed over the running strides, m/s
+  Ground ground;             // what the feet stand on
 };
 
 // The plan's length: the sum of its phases' planned durations, s.

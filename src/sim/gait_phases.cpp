@@ -53,6 +53,7 @@ class Compiler {
     plan.stand_height = spec_.stand_height;
     plan.strides = spec_.strides;
     plan.running_strides = spec_.running_strides;
+    plan.running_speed = spec_.running_speed;
     plan.ground = ground_;
     require_sequence();
     HipState end{};

@@ -93,8 +93,9 @@ struct GaitSpec {
   double hip_advance = 0.0;   // m, the hip's planned forward travel (0: not checked)
   double stand_height = 0.0;  // m, the hip above the ground at the end, at rest (0: not checked)
   // A run's planned strides (single support, then flight), the first running_strides of them
-  // at full speed (0: not a run).
+  // at full speed (0: not a run), and the CoM's mean speed over those, m/s.
   int strides = 0, running_strides = 0;
+  double running_speed = 0.0;
 };
 
 // The plan of SPEC on GROUND. Throws InputError("WHERE: phases[i].field: reason") for targets

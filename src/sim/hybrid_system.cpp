@@ -1,5 +1,7 @@
 #include "sim/hybrid_system.hpp"
 
+#include <algorithm>
+
 #include "model/terms.hpp"
 
 namespace biped9::sim {
@@ -15,7 +17,23 @@ model::Vector2 push_force(const std::vector<Push>& pushes, double t) {
   return f;
 }
 
-void HybridSystem::eval(double t, const State& x, Eval& e) const {
+std::vector<double> push_edges(const std::vector<Push>& pushes) {
+  std::vector<double> times;
+  for (const Push& p : pushes) times.insert(times.end(), {p.t, p.t + p.duration});
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  // The sum changes only at these times: constant from each to the next.
+  std::vector<double> edges;
+  model::Vector2 before = model::Vector2::Zero();
+  for (const double t : times) {
+    const model::Vector2 f = push_force(pushes, t);
+    if (f != before) edges.push_back(t);
+    before = f;
+  }
+  return edges;
+}
+
+void HybridSystem::eval(double t, const State& x, const model::Vector2& force, Eval& e) const {
   model::compute_terms(robot_, Eigen::Map<const model::VectorQ>(x.data()),
                        Eigen::Map<const model::VectorQ>(x.data() + model::kNq), e.d);
   model::VectorC gamma = model::VectorC::Zero();
@@ -32,7 +50,7 @@ void HybridSystem::eval(double t, const State& x, Eval& e) const {
   e.u = ctl_ ? ctl_->control(t, e.d, gamma) : ControlOutput{};
   model::VectorQ tau = model::actuation(e.u.tau);
   // A push f on the torso's CoM: J_cm^T f = (f, (R(ψ_v) r_cv) × f, 0).
-  e.push = push_force(s_.pushes, t);
+  e.push = force;
   const model::Vector2 r = e.d.torso_cm - e.d.q.head<2>();
   tau.head<2>() += e.push;
   tau(2) += r.x() * e.push.y() - r.y() * e.push.x();

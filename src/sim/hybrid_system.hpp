@@ -1,7 +1,8 @@
 // The simulator's right-hand side in one contact phase: the state x = (q, q̇), the held feet
 // and their anchors, the controller, and ẋ = (q̇, q̈) with q̈ from the KKT system of (49) under
 // Baumgarte's correction γ = 2ω_b J_c q̇ + ω_b² (pose − anchor) of the held feet; the pushes
-// add J_cm^T f to the actuation (sim::Push).
+// add J_cm^T f to the actuation (sim::Push), f held constant over a step (`push`, set at each
+// of the pushes' edges) so that the right-hand side is smooth inside every step.
 #pragma once
 
 #include <array>
@@ -30,12 +31,17 @@ class HybridSystem {
     double drift = 0;  // largest distance of a held toe from its anchor, m
     model::Vector2 push = model::Vector2::Zero();  // the pushes' force on the torso's CoM, N
   };
-  void eval(double t, const State& x, Eval& e) const;
+  // With the pushes' force FORCE on the torso's CoM (N, Σ0).
+  void eval(double t, const State& x, const model::Vector2& force, Eval& e) const;
+  // With the force of the current interval, `push`.
+  void eval(double t, const State& x, Eval& e) const { eval(t, x, push, e); }
   void rhs(const State& x, State& dx, double t) const;
   Sample sample(double t, const Eval& e) const;
 
   model::Contacts contacts;
   std::array<model::Vector3, model::kNlegs> anchor{};
+  // The pushes' force from the last of their edges (push_edges) to the next, N, Σ0.
+  model::Vector2 push = model::Vector2::Zero();
 
  private:
   const model::Robot& robot_;

@@ -1,5 +1,8 @@
 // Integrators of the simulator, behind one small interface: advance, and the state at any time
-// inside the last step (for output samples and event location).
+// inside the last step (for output samples and event location). A step ends at its t_max at the
+// latest (Dormand–Prince's clipped there by its dense output), so that the simulator's stops (a
+// phase's end, a push's edge) are step boundaries; after one the next step restarts from the
+// derivative there (restart), where the right-hand side may have jumped.
 // - RK4: classical fixed step; inside a step, the state at t is one RK4 step of t − t0 from
 //   the step's start (4th order, like the step itself).
 // - Dormand–Prince 5(4): Boost.Odeint's adaptive runge_kutta_dopri5 with its dense output; an
@@ -47,9 +50,14 @@ class Stepper {
       dense_ = boost::numeric::odeint::make_dense_output(
           s_.abs_tol, s_.rel_tol, s_.dt, boost::numeric::odeint::runge_kutta_dopri5<State>());
       dense_.initialize(x, t, std::min(s_.dt, 1e-4));
-      clipped_ = false;
+      restart_ = false;
     }
   }
+
+  // The right-hand side jumps at t1 (a push starts or ends): the next step starts from (t1, x1)
+  // with the derivative there, not the one the last step ended with (Dormand–Prince keeps it),
+  // at the step size reached so far.
+  void restart() { restart_ = true; }
 
   // One step, not past t_max; returns the new time.
   double step(double t_max) {
@@ -61,17 +69,19 @@ class Stepper {
       const double h = std::min(s_.dt, t_max - t0_);
       rk4_.do_step(std::ref(system_), x0_, t0_, x1_, h);
       t1_ = (h == t_max - t0_) ? t_max : t0_ + h;
+      smallest_ = std::min(smallest_, h);
       return t1_;
     }
-    // A step clipped at t_max leaves the dense output valid over it until the next step.
-    if (clipped_) dense_.initialize(x0_, t0_, dense_.current_time_step());
-    clipped_ = false;
+    // A step clipped at t_max leaves the dense output valid over it until the next step, which
+    // starts afresh at t_max.
+    if (restart_) dense_.initialize(x0_, t0_, dense_.current_time_step());
+    restart_ = false;
     const auto [a, b] = dense_.do_step(std::ref(system_));
-    (void)a;
+    smallest_ = std::min(smallest_, b - a);
     if (b >= t_max) {
       dense_.calc_state(t_max, x1_);
       t1_ = t_max;
-      clipped_ = true;
+      restart_ = true;
     } else {
       t1_ = b;
       x1_ = dense_.current_state();
@@ -131,6 +141,9 @@ class Stepper {
   }
 
   long steps() const { return steps_; }
+  // The smallest step the method took, s: Dormand–Prince's as its error control chose it (a step
+  // ending past t_max counts whole), RK4's as taken; infinite before the first.
+  double smallest_step() const { return smallest_; }
   double t0() const { return t0_; }
   double t1() const { return t1_; }
   const State& start() const { return x0_; }
@@ -146,7 +159,8 @@ class Stepper {
   mutable Dense dense_;
   double t0_ = 0, t1_ = 0, t_max_ = 0;
   long steps_ = 0;
-  bool clipped_ = false;
+  double smallest_ = std::numeric_limits<double>::infinity();
+  bool restart_ = false;
   State x0_{}, x1_{};
 };
 

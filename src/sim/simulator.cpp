@@ -1,8 +1,11 @@
 // The simulator's loop as named stages (simulator.hpp): advance one integrator step, check it,
 // locate the first event in it, and at an event or a planned phase end apply the change (a
-// touchdown's impact, a lift-off, a release) and enter the plan's next phase.
+// touchdown's impact, a lift-off, a release) and enter the plan's next phase. A step ends at the
+// next of the pushes' edges at the latest, and the force over it is that of its interval: the
+// right-hand side is smooth inside every step, and the steps need not shrink across a jump.
 #include "sim/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -93,7 +96,8 @@ class HybridRun {
         stepper_([this](const State& x, State& dx, double t) { sys_.rhs(x, dx, t); },
                  settings.integrator),
         t_end_(t_end),
-        t_progress_(t_progress) {
+        t_progress_(t_progress),
+        push_edges_(push_edges(settings.pushes)) {
     sys_.contacts = contacts_of(phase0);
   }
 
@@ -103,6 +107,8 @@ class HybridRun {
   // Stages.
   void start(const model::VectorQ& q0, const model::VectorQ& qd0);
   double phase_deadline() const;
+  double next_push_edge() const;
+  void enter_push_interval();
   std::optional<std::string> advance(double t_stop, Eval& e1);
   std::optional<Event> locate_event(double t0, const Eval& e1) const;
   std::optional<std::string> check_step(const Eval& e1) const;
@@ -121,6 +127,7 @@ class HybridRun {
   HybridSystem sys_;
   Stepper<HybridSystem::kNx> stepper_;
   double t_end_, t_progress_;
+  std::vector<double> push_edges_;
   double t_ = 0.0, next_progress_ = 0.1;
   long next_sample_ = 0;
   Eval e0_;  // the evaluation at the start of the coming step
@@ -135,8 +142,8 @@ void HybridRun::set_anchors(const model::Data& d, model::Contacts feet) {
 void HybridRun::emit_until(double t_hi) {
   for (double ts; (ts = next_sample_ * s_.output_dt) <= t_hi + 1e-12 && ts <= t_end_ + 1e-12;
        ++next_sample_) {
-    Eval es;
-    sys_.eval(ts, stepper_.state_at(ts), es);
+    Eval es;  // a row at an edge carries the force from there on (push_force's interval)
+    sys_.eval(ts, stepper_.state_at(ts), push_force(s_.pushes, ts), es);
     result_.samples.push_back(sys_.sample(ts, es));
   }
 }
@@ -171,12 +178,29 @@ double HybridRun::phase_deadline() const {
   return timed ? planned : planned + phase_window(ph);
 }
 
+// The first of the pushes' edges after t_ (infinite: none).
+double HybridRun::next_push_edge() const {
+  const auto next = std::upper_bound(push_edges_.begin(), push_edges_.end(), t_);
+  return next == push_edges_.end() ? std::numeric_limits<double>::infinity() : *next;
+}
+
+// At an edge (or an event there) the force of the interval from t_ on; the next step restarts
+// from the derivative with it, and e0_ (the event guards' start) is evaluated with it.
+void HybridRun::enter_push_interval() {
+  const model::Vector2 f = push_force(s_.pushes, t_);
+  if (f == sys_.push) return;
+  sys_.push = f;
+  stepper_.restart();
+  sys_.eval(t_, stepper_.state(), e0_);
+}
+
 // One integrator step towards t_stop; a state beyond s_.state_limit (or not finite) diverged,
 // and an integrator that gives up (its budget of steps spent, or stalling) ends the run.
 std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
   const double t0 = t_;
   t_ = stepper_.step(t_stop);
   result_.steps = stepper_.steps();
+  result_.smallest_step = stepper_.smallest_step();
   if (const std::string why = stepper_.gave_up(); !why.empty()) {
     emit_until(t0);
     return why;
@@ -339,9 +363,10 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
 SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
   start(q0, qd0);
   while (t_ < t_end_) {
-    const double t0 = t_, t_stop = phase_deadline();
+    enter_push_interval();
+    const double t0 = t_, deadline = phase_deadline();
     Eval e1;
-    if (auto why = advance(t_stop, e1)) return fail(t_, *why);
+    if (auto why = advance(std::min(deadline, next_push_edge()), e1)) return fail(t_, *why);
     std::optional<Event> ev = locate_event(t0, e1);
     if (ev && ev->t > t_end_) ev.reset();
     if (ev) {
@@ -360,7 +385,7 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
         next_progress_ = t_ + 0.1;
       }
       e0_ = e1;
-      if (!ctl_ || t_ < t_stop || t_ >= t_end_) continue;
+      if (!ctl_ || t_ < deadline || t_ >= t_end_) continue;
       const GaitPhase& ph = ctl_->phase();
       if (ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff)
         return fail(t_, std::string("the planned ") +

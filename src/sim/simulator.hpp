@@ -31,6 +31,10 @@ struct Push {
 };
 // The sum of the pushes acting at t (t ≤ time < t + duration), N.
 model::Vector2 push_force(const std::vector<Push>& pushes, double t);
+// The times, increasing, at which push_force jumps (a start or an end that changes the sum; a
+// push of zero force has none): each is a step boundary of the simulator, the force over a step
+// being constant, that of its interval.
+std::vector<double> push_edges(const std::vector<Push>& pushes);
 
 struct SimSettings {
   IntegratorSettings integrator;
@@ -77,8 +81,9 @@ struct SimResult {
   std::vector<Transition> transitions;
   std::string failure;  // empty when the run completed
   double end_time = 0;
-  long steps = 0;        // integrator steps taken
-  int phases_ended = 0;  // planned phases that ended as planned
+  long steps = 0;            // integrator steps taken
+  double smallest_step = 0;  // the smallest step the integrator chose, s (Stepper::smallest_step)
+  int phases_ended = 0;      // planned phases that ended as planned
 };
 
 class Simulator {

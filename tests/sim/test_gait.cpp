@@ -240,9 +240,9 @@ TEST(Checks, NotApplicableSayWhy) {
   // The jump: no forward travel, and stance feet that carry its flight.
   const std::vector<Check> jump = physics_checks(scenario_run("jump"), table2());
   expect_na(named(jump, "hip advance - planned"), "the plan sets no forward travel of the hip");
-  expect_na(named(jump, "mean single-support normal force / weight - 1"),
+  expect_na(named(jump, "mean single-support normal force / (weight - push fy) - 1"),
             "the plan has flights: a stance foot carries more than the weight on average");
-  EXPECT_TRUE(named(jump, "flight time").applicable);
+  EXPECT_TRUE(named(jump, "flight time / planned, shortest").applicable);
   // The walk cut at 0.3 s, before its first touchdown (0.6 s): nothing landed, nothing to
   // advance or count yet.
   Scenario cut = find_scenario("walk");
@@ -256,7 +256,7 @@ TEST(Checks, NotApplicableSayWhy) {
   expect_na(named(walk, "hip advance - planned"), reason);
   expect_na(named(walk, "alternating single supports"), reason);
   // The weight is carried on average over whole steps only.
-  expect_na(named(walk, "mean single-support normal force / weight - 1"), reason);
+  expect_na(named(walk, "mean single-support normal force / (weight - push fy) - 1"), reason);
   EXPECT_TRUE(named(walk, "stance toe drift, max").applicable);
   // The whole walk: all of them apply and measure.
   for (const Check& c : physics_checks(scenario_run("walk"), table2())) {
@@ -389,13 +389,14 @@ TEST(Failures, DivergedFlightFailsRunCompleted) {
 }
 
 // Runs whose adaptive steps shrink without end had run for hours: a foot of 1e8 kg in flight
-// and a torso spinning at 1e5 rad/s, whose steps stay small, now stop once the integrator's
-// budget of steps is spent; a push of 1e11 N, whose step fell until t + h = t, once the step is
-// below 1e-12 s. Each by name, with its "run completed" check failed.
+// and a torso spinning at 1e5 rad/s, whose steps stay small, stop once the integrator's budget
+// of steps is spent (a step that no longer advances t: test_integrator's jump inside a step).
+// A push of 1e11 N starts at a step boundary, and the controller's first answer to it saturates.
+// Each by name, with its "run completed" check failed.
 TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
   const std::string spent =
       "the integrator took more than 20000 steps (integrator.max_steps), the last ";
-  const std::string stalled = "the integrator's step fell to ";
+  const std::string saturated = "the controller saturated (|tau| > 5000 N m) at t = 1.000000 s";
   const auto expect_gave_up = [](Scenario s, const model::Robot& robot, const std::string& why) {
     s.settings.integrator.max_steps = 20000;
     const ScenarioRun run = run_scenario(s, robot);
@@ -415,7 +416,7 @@ TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
   expect_gave_up(spun, test::table2(), spent);
   Scenario pushed = find_scenario("walk");
   pushed.settings.pushes = {{1.0, 0.1, model::Vector2(1e11, 0.0)}};
-  expect_gave_up(pushed, test::table2(), stalled);
+  expect_gave_up(pushed, test::table2(), saturated);
 }
 
 // The jump stands each foot with its middle under the hip, whatever its length.
@@ -619,8 +620,9 @@ TEST(Run, TorsoStaysUprightInFlightAndStancesInsideTheCone) {
 
 // The built-in run through every check of its kind: every gait check (it decelerates from 1.55
 // to 0.4 m/s over 4 strides, the centre of pressure leading the CoM inside the sole, the
-// friction cone held, and stops standing on both feet), its 12 strides, the shortest flight,
-// the flights' parabola and momenta, the mean hip speed over the 8 running strides.
+// friction cone held, and stops standing on both feet), its 12 strides, the flights' times as
+// planned (0.1 s, to 1e-5 s), their parabola and momenta, the CoM's mean speed over the 8
+// running strides within 1 % of the plan's 1.55 m/s.
 TEST(Run, BuiltinPassesEveryCheckOfItsKind) {
   const ScenarioRun& run = scenario_run("run");
   const std::vector<Check> checks = physics_checks(run, table2());
@@ -632,14 +634,77 @@ TEST(Run, BuiltinPassesEveryCheckOfItsKind) {
   };
   EXPECT_EQ(value("strides alternating single support and flight"), 12.0);
   EXPECT_EQ(value("double supports before the last landing"), 0.0);
-  EXPECT_NEAR(value("shortest flight"), 0.1, 1e-3);
-  EXPECT_GE(value("mean hip speed over the running strides"), 1.5);
+  EXPECT_NEAR(value("flight time / planned, shortest"), 1.0, 1e-9);
+  EXPECT_LT(value("mean CoM speed over the running strides / planned - 1"), 0.01);
   EXPECT_LT(value("flight: CoM off its parabola"), 1e-9);
   for (const Check& c : checks) {
     std::printf("run: %s: %s (%s)\n", c.name.c_str(), value_text(c).c_str(),
                 condition_text(c).c_str());
     EXPECT_TRUE(c.pass()) << c.name << ": " << failure_message(c);
   }
+}
+
+// The checks of the built-in NAME's run against the plan of NAME edited by EDIT.
+template <class Edit>
+std::vector<Check> checked_against(const std::string& name, Edit edit) {
+  ScenarioRun run = scenario_run(name);
+  Scenario s = find_scenario(name);
+  edit(s);
+  run.plan = plan_of(s, table2());
+  return physics_checks(run, table2());
+}
+
+// The run's checks follow its plan: at 1.2 and 1.8 m/s (1.55 by default) the CoM's mean speed
+// over the running strides is the plan's to 1 % (0.8-0.9 % measured), its flights last their
+// planned 0.1 s, or 0.08 s when so planned, to 1e-10 s; the samples of the 1.55 m/s run checked
+// against the plan for 1.2 m/s fail the speed by name, 30 % off; against flights planned at
+// 0.15 s, the flight time (two thirds of the plan's).
+TEST(Run, ChecksFollowThePlan) {
+  const std::string speed = "mean CoM speed over the running strides / planned - 1",
+                    flight = "flight time / planned, shortest";
+  for (const auto& [v, Tf] : {std::pair{1.2, 0.1}, {1.8, 0.1}, {1.55, 0.08}}) {
+    Scenario s = find_scenario("run");
+    s.run.speed = v;
+    s.run.flight_time = Tf;
+    const ScenarioRun run = run_scenario(s, table2());
+    const std::vector<Check> checks = physics_checks(run, table2());
+    EXPECT_LT(named(checks, speed).value, 0.01) << v << ": " << named(checks, speed).detail;
+    EXPECT_TRUE(named(checks, speed).pass()) << v;
+    EXPECT_NEAR(named(checks, flight).value, 1.0, 1e-9)
+        << v << ": " << named(checks, flight).detail;
+    std::printf("run at %g m/s, flights %g s: %s; %s\n", v, Tf, named(checks, speed).detail.c_str(),
+                named(checks, flight).detail.c_str());
+  }
+  const std::vector<Check> slow = checked_against("run", [](Scenario& s) { s.run.speed = 1.2; });
+  const Check& c = named(slow, speed);
+  EXPECT_FALSE(c.pass());
+  EXPECT_NEAR(c.value, 1.563 / 1.2 - 1, 0.01);
+  EXPECT_NE(c.detail.find("plan 1.2 m/s ± 3 %"), std::string::npos) << c.detail;
+  std::printf("run at 1.55 m/s against the plan for 1.2: %s\n", failure_message(c).c_str());
+  const std::vector<Check> longer =
+      checked_against("run", [](Scenario& s) { s.run.flight_time = 0.15; });
+  const Check& f = named(longer, flight);
+  EXPECT_FALSE(f.pass());
+  EXPECT_NEAR(f.value, 0.1 / 0.15, 1e-9) << f.detail;
+}
+
+// The jump's flight against its plan: 2 v/g for the take-off speed v, 1.2 m/s by default and
+// 1.0 or 1.4 here; the tucked feet reach the ground later, 24, 12 and 4 % (Table II); checked
+// against the plan of a take-off at 2 m/s, 0.41 s, the default's flight is two thirds of it.
+TEST(Jump, FlightTimeFollowsThePlan) {
+  const std::string flight = "flight time / planned, shortest";
+  for (const double v : {1.0, 1.2, 1.4}) {
+    Scenario s = find_scenario("jump");
+    s.jump.takeoff_speed = v;
+    const std::vector<Check> checks = physics_checks(run_scenario(s, table2()), table2());
+    EXPECT_TRUE(named(checks, flight).pass()) << v << ": " << named(checks, flight).detail;
+    std::printf("jump at %g m/s: %s\n", v, named(checks, flight).detail.c_str());
+  }
+  const std::vector<Check> higher =
+      checked_against("jump", [](Scenario& s) { s.jump.takeoff_speed = 2.0; });
+  const Check& f = named(higher, flight);
+  EXPECT_FALSE(f.pass()) << f.detail;
+  EXPECT_NEAR(f.value, 0.2746 / (2 * 2.0 / table2().gravity), 1e-3) << f.detail;
 }
 
 }  // namespace

@@ -1,11 +1,19 @@
 // Pushes on the torso's CoM (sim::Push): in flight the push changes H q̈ by exactly J_cmᵀ f,
 // whose power J_cmᵀ f · q̇ is f · ṗ_cm (the CoM's velocity); only pushes active at t count;
 // the scenario field is read and refused by name; a push the controller cannot reject ends the
-// run by name.
+// run by name. The checks' laws count the stated pushes (push_loads.hpp), and a push hidden from
+// them fails them by its own size; the pushes' edges are step boundaries.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <random>
+
 #include "io/input_error.hpp"
+#include "scenario_runs.hpp"
+#include "sim/checks.hpp"
 #include "sim/hybrid_system.hpp"
+#include "sim/push_loads.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
 
@@ -22,7 +30,7 @@ TEST(Pushes, AddTheCoMJacobiansTransposeTimesTheForce) {
                         0.7, -0.4, 1.1, 0.3, 0.9,  -0.6, 0.2,  0.5, -0.8};
   std::copy(q, q + 18, x.begin());
   HybridSystem::Eval a, b;
-  with.eval(0.6, x, a);
+  with.eval(0.6, x, push_force(pushed.pushes, 0.6), a);
   without.eval(0.6, x, b);
   const model::VectorQ Q = a.d.H * (a.fd.qdd - b.fd.qdd);
   const model::Vector2 f(120.0, -35.0), r = a.d.torso_cm - a.d.q.head<2>();
@@ -32,10 +40,18 @@ TEST(Pushes, AddTheCoMJacobiansTransposeTimesTheForce) {
   EXPECT_LT(Q.tail<6>().cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(Q.dot(a.d.qd), f.dot(a.d.torso_cm_v), 1e-9);
   EXPECT_EQ(with.sample(0.6, a).push, f);
-  with.eval(0.7, x, a);  // the push has ended (t < t0 + duration)
+  // Acting from t to t + duration: none at 0.49 s or 0.7 s.
+  EXPECT_EQ(push_force(pushed.pushes, 0.7), model::Vector2::Zero());
+  EXPECT_EQ(push_force(pushed.pushes, 0.49), model::Vector2::Zero());
+  // The system's own force, held over a step, is its interval's (none until the run sets it):
+  // eval without a force uses it.
+  const model::VectorQ qdd = a.fd.qdd;
+  with.eval(0.6, x, a);
   EXPECT_EQ(a.push, model::Vector2::Zero());
-  with.eval(0.49, x, a);
-  EXPECT_EQ(a.push, model::Vector2::Zero());
+  EXPECT_EQ(a.fd.qdd, b.fd.qdd);
+  with.push = f;
+  with.eval(0.6, x, a);
+  EXPECT_EQ(a.fd.qdd, qdd);
 }
 
 TEST(Pushes, AreReadFromAGaitScenarioAndRefusedByName) {
@@ -77,6 +93,146 @@ TEST(Pushes, AStepPushedForwardStopsWhereItsHeelLandsFirst) {
   ASSERT_FALSE(run.sim.samples.empty());
   EXPECT_GT(run.sim.samples.back().t, 0.69);
   EXPECT_LT(run.sim.samples.back().t, 0.7);
+}
+
+const Check& check_named(const std::vector<Check>& checks, const std::string& name) {
+  for (const Check& c : checks)
+    if (c.name == name) return c;
+  ADD_FAILURE() << name;
+  return checks.front();
+}
+
+const std::string kLinear = "flight: linear momentum off gravity's and the pushes' line",
+                  kAngular = "flight: angular momentum about the CoM drift";
+
+// The run of S, and the same samples checked as if the file stated no push.
+std::pair<std::vector<Check>, std::vector<Check>> stated_and_hidden(const Scenario& s) {
+  ScenarioRun run = run_scenario(s, test::table2());
+  const std::vector<Check> stated = physics_checks(run, test::table2());
+  run.scenario.settings.pushes.clear();
+  return {stated, physics_checks(run, test::table2())};
+}
+
+// Jumps pushed in their flight (0.944-1.219 s) by random pushes, some straddling its start or
+// end, up to 20 N: the flight's linear and angular momentum keep their laws to 1e-8 with the
+// pushes counted; hidden from the checks, the same samples are off gravity's line by the pushes'
+// impulse over the flight's samples (to 1e-8) and the angular momentum's drift fails.
+TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 6; ++i) {
+    Scenario s = find_scenario("jump");
+    // The nudge first (0.01 N s), then random ones.
+    const Push p = i == 0 ? Push{1.0, 0.1, model::Vector2(0.1, 0.0)}
+                          : Push{0.9 + 0.3 * unit(rng), 0.02 + 0.1 * unit(rng),
+                                 model::Vector2(40 * unit(rng) - 20, 40 * unit(rng) - 20)};
+    s.settings.pushes = {p};
+    const auto [stated, hidden] = stated_and_hidden(s);
+    ASSERT_TRUE(check_named(stated, "run completed").pass())
+        << check_named(stated, "run completed").detail;
+    for (const char* name : {kLinear.c_str(), kAngular.c_str()}) {
+      EXPECT_TRUE(check_named(stated, name).pass())
+          << i << ": " << failure_message(check_named(stated, name));
+      EXPECT_FALSE(check_named(hidden, name).pass()) << i << ": " << name;
+    }
+    // The flight's samples, from the first at or after lift-off to the last before touchdown.
+    const ScenarioRun run = run_scenario(s, test::table2());
+    double first = -1, last = 0;
+    for (const Sample& x : run.sim.samples)
+      if (x.phase == Phase::flight) first = first < 0 ? x.t : first, last = x.t;
+    const double J = push_impulse(s.settings.pushes, first, last).norm();
+    EXPECT_NEAR(check_named(hidden, kLinear).value, J, 1e-8) << i;
+    std::printf(
+        "jump pushed %g N s in flight (%g, %g N from %.3f s for %.3f s): linear %.3g N s, "
+        "angular %.3g kg m^2/s; hidden %.6g N s, %.3g kg m^2/s\n",
+        J, p.force.x(), p.force.y(), p.t, p.duration, check_named(stated, kLinear).value,
+        check_named(stated, kAngular).value, check_named(hidden, kLinear).value,
+        check_named(hidden, kAngular).value);
+  }
+}
+
+// The run pushed in its flights: the CoM off its parabola counts the pushes' displacement; hidden,
+// the same samples fail it.
+TEST(Pushes, ARunsParabolaCountsTheStatedPushes) {
+  Scenario s = find_scenario("run");
+  s.settings.pushes = {{0.19, 0.05, model::Vector2(15, -10)}, {0.7, 0.2, model::Vector2(-5, 8)}};
+  const auto [stated, hidden] = stated_and_hidden(s);
+  const std::string parabola = "flight: CoM off its parabola";
+  for (const std::string& name : {parabola, kLinear, kAngular}) {
+    EXPECT_TRUE(check_named(stated, name).pass()) << failure_message(check_named(stated, name));
+    EXPECT_FALSE(check_named(hidden, name).pass()) << name;
+  }
+  std::printf("run pushed: parabola %.3g m (hidden %.3g m)\n", check_named(stated, parabola).value,
+              check_named(hidden, parabola).value);
+}
+
+// A walk pressed down by 40 N throughout: the stance foot carries the weight and the push on
+// average (the check against weight − f_y passes, 0.3 % off as unpushed); hidden, the mean
+// normal force is off the weight by the push itself, 40 N, to the pushed and unpushed offsets.
+TEST(Pushes, TheMeanNormalForceCountsTheStatedPushes) {
+  Scenario s = find_scenario("walk");
+  s.settings.pushes = {{0.0, 100.0, model::Vector2(0.0, -40.0)}};
+  const auto [stated, hidden] = stated_and_hidden(s);
+  const std::string name = "mean single-support normal force / (weight - push fy) - 1";
+  const double W = test::table2().weight();
+  const Check& pushed = check_named(stated, name);
+  EXPECT_TRUE(pushed.pass()) << failure_message(pushed);
+  EXPECT_FALSE(check_named(hidden, name).pass());
+  const double unpushed =
+      check_named(physics_checks(test::scenario_run("walk"), test::table2()), name).value;
+  EXPECT_NEAR(check_named(hidden, name).value * W, 40.0, (pushed.value + unpushed) * (W + 40.0));
+  std::printf("walk pressed down by 40 N: %s (unpushed %.3g); hidden %s\n", pushed.detail.c_str(),
+              unpushed, failure_message(check_named(hidden, name)).c_str());
+}
+
+// The flight (no ground, zero torques) pushed by 360 N for 0.05 s and by 85 N for 0.4 s: each edge
+// a step boundary, no step smaller than the unpushed flight's smallest (its first, 1e-4 s), the
+// short push costing no more steps than its two edges; the CoM's velocity changes by g t + J / M,
+// the unpushed flight's change plus J / M, to 1e-12 of J / M (2.7e-13 measured).
+TEST(Pushes, EdgesAreStepBoundaries) {
+  const Scenario flight = find_scenario("flight");
+  const double M = test::table2().total_mass();
+  SimSettings plain = flight.settings;
+  const SimResult free = Simulator(test::table2(), plain).run_flight(flight.q0, flight.qd0, 1.0);
+  for (const Push& p :
+       {Push{0.1, 0.05, model::Vector2(300, -200)}, Push{0.2, 0.4, model::Vector2(-30, 80)}}) {
+    SimSettings pushed = plain;
+    pushed.pushes = {p};
+    const SimResult r = Simulator(test::table2(), pushed).run_flight(flight.q0, flight.qd0, 1.0);
+    ASSERT_TRUE(r.failure.empty()) << r.failure;
+    EXPECT_GE(r.smallest_step, free.smallest_step);
+    EXPECT_GE(r.smallest_step, 1e-6);
+    if (p.duration < 0.1) {
+      EXPECT_LE(r.steps, free.steps + 2);
+    }
+    const model::Vector2 dv =
+        (r.samples.back().e.com_velocity - r.samples.front().e.com_velocity) -
+        (free.samples.back().e.com_velocity - free.samples.front().e.com_velocity);
+    const model::Vector2 J = push_impulse(pushed.pushes, 0.0, 1.0);
+    EXPECT_LT((dv - J / M).norm(), 1e-12 * (J / M).norm());
+    std::printf(
+        "flight pushed %g N s: %ld steps (unpushed %ld), smallest %.3g s (unpushed %.3g "
+        "s); CoM velocity change off J/M by %.3g m/s of %.3g\n",
+        J.norm(), r.steps, free.steps, r.smallest_step, free.smallest_step, (dv - J / M).norm(),
+        (J / M).norm());
+  }
+}
+
+// Pushes whose sum is zero (a zero force; a force and its opposite) and pushes that sum to the same
+// force (two that adjoin, one over both windows) give the same bytes.
+TEST(Pushes, OfTheSameSumGiveTheSameBytes) {
+  const auto csv = [](std::vector<Push> pushes) {
+    Scenario s = find_scenario("walk");
+    s.settings.pushes = std::move(pushes);
+    return csv_text(run_scenario(s, test::table2()));
+  };
+  const model::Vector2 f(12.0, -3.0), zero = model::Vector2::Zero();
+  const std::string unpushed = csv({});
+  EXPECT_EQ(csv({{1.0, 0.1, zero}, {0.37, 2.0, zero}}), unpushed);
+  EXPECT_EQ(csv({{1.0, 0.1, f}, {1.0, 0.1, -f}}), unpushed);
+  const std::string whole = csv({{1.0, 0.5, f}});
+  EXPECT_NE(whole, unpushed);
+  EXPECT_EQ(csv({{1.0, 0.25, f}, {1.25, 0.25, f}}), whole);
 }
 
 }  // namespace
