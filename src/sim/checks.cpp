@@ -21,8 +21,30 @@ namespace biped9::sim {
 namespace {
 
 // Tolerances.
+// The torso's Kirchhoff and Lagrange runs against each other and the closed form, m: ten times
+// the integrator's default tolerances (1e-10).
+constexpr double kTorsoGap = 1e-9;
+// Contact forces, as a fraction of the weight (N; N m for the centre of pressure's moment): the
+// simulator's own lift-off guard, a held foot's normal force reaching −1e-6 W before its lift-off
+// is located.
+constexpr double kForceFraction = 1e-6;
+// A held toe's distance from its anchor, m: a thousandth of the simulator's drift limit, where
+// Baumgarte's correction keeps it near 1e-12 m.
+constexpr double kToeDrift = 1e-6;
+// The controller's tracking error, m: a millimetre, its references followed exactly but where a
+// phase restarts them from the state (6.1e-4 m in the run).
+constexpr double kTracking = 1e-3;
+// An impact's |J_c q̇⁺|, m/s: zero but for the rounding of its KKT solve (7e-16 m/s measured).
+constexpr double kImpactResidual = 1e-10;
+// The kinetic energy an impact gains, J: a plastic impact only loses it; the rounding of K.
+constexpr double kImpactEnergy = 1e-9;
+// The hip's advance against the plan's, m: the last phase brings it to rest at its planned x.
+constexpr double kHipAdvance = 1e-6;
+// Back to standing, the hip's height (m) and every velocity (m/s, rad/s): the rest phases end at
+// rest, tracked to 9e-12 in the run.
+constexpr double kStanding = 1e-3;
 // Conservation in flight (relative energy; m/s, kg m²/s, m, N s): a hundred times the
-// integrator's default tolerances (1e-10), what a flight of a second accumulates.
+// integrator's default tolerances (1e-10); the jump's flight keeps its momenta to 5e-9.
 constexpr double kFlightDrift = 1e-8;
 // The stance foot's mean normal force in single support against its load, relative: the CoM
 // accelerates over part of a step (the hip's pendulum), so the average over single supports
@@ -88,9 +110,9 @@ void torso_checks(const ScenarioRun& run, const model::Robot& robot, std::vector
     l.add((x.q_l.head<2>() - exact.head<2>()).norm(), x.t);
   }
   out.push_back(
-      {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, 1e-9, false, "m", gap.where()});
-  out.push_back({"Kirchhoff vs closed form", k.value, 1e-9, false, "m", k.where()});
-  out.push_back({"Lagrange vs closed form", l.value, 1e-9, false, "m", l.where()});
+      {"Kirchhoff-Lagrange position gap (Fig. 5)", gap.value, kTorsoGap, false, "m", gap.where()});
+  out.push_back({"Kirchhoff vs closed form", k.value, kTorsoGap, false, "m", k.where()});
+  out.push_back({"Lagrange vs closed form", l.value, kTorsoGap, false, "m", l.where()});
 }
 
 void flight_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
@@ -177,9 +199,12 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
   const auto value = [&](const Worst& w) { return impacts ? w.value : none; };
   const auto where = [&](const Worst& w) { return impacts ? w.where() : missing; };
   const double tol = kImpulseTime * W;
-  add(out, {"impact |J_c qd+|, max", value(residual), 1e-10, false, "m/s", where(residual)},
+  add(out,
+      {"impact |J_c qd+|, max", value(residual), kImpactResidual, false, "m/s", where(residual)},
       reason);
-  add(out, {"impact kinetic energy gained, max", value(gained), 1e-9, false, "J", where(gained)},
+  add(out,
+      {"impact kinetic energy gained, max", value(gained), kImpactEnergy, false, "J",
+       where(gained)},
       reason);
   add(out,
       {"impact normal impulse pulling a foot, worst", impacts ? std::max(0.0, pull.value) : none,
@@ -239,14 +264,14 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
     drift.add(x.drift, x.t);
     track.add(x.e_track, x.t);
   }
-  out.push_back({"negative normal force, worst", std::max(0.0, neg.value), 1e-6 * W, false, "N",
-                 neg.where()});
-  out.push_back(
-      {"friction cone |fx| - mu fy, worst", fric.value, 1e-6 * W, false, "N", fric.where()});
-  out.push_back({"centre of pressure off the foot, worst moment", cop.value, 1e-6 * W, false, "N m",
-                 cop.where()});
-  out.push_back({"stance toe drift, max", drift.value, 1e-6, false, "m", drift.where()});
-  out.push_back({"tracking error, max", track.value, 1e-3, false, "m", track.where()});
+  out.push_back({"negative normal force, worst", std::max(0.0, neg.value), kForceFraction * W,
+                 false, "N", neg.where()});
+  out.push_back({"friction cone |fx| - mu fy, worst", fric.value, kForceFraction * W, false, "N",
+                 fric.where()});
+  out.push_back({"centre of pressure off the foot, worst moment", cop.value, kForceFraction * W,
+                 false, "N m", cop.where()});
+  out.push_back({"stance toe drift, max", drift.value, kToeDrift, false, "m", drift.where()});
+  out.push_back({"tracking error, max", track.value, kTracking, false, "m", track.where()});
   plan_check(run, out);
   // In single support the stance foot carries its load, the weight less the stated pushes'
   // upward force, on average only where no flight follows (over a stride with flight it carries
@@ -268,7 +293,7 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   impact_checks(run, W, mu, out);
   const double adv = v.empty() ? 0.0 : v.back().q(0) - v.front().q(0);
   add(out,
-      {"hip advance - planned", std::abs(adv - plan.hip_advance), 1e-6, false, "m",
+      {"hip advance - planned", std::abs(adv - plan.hip_advance), kHipAdvance, false, "m",
        "advanced " + format_number(adv) + " m"},
       plan.hip_advance <= 0 ? "the plan sets no forward travel of the hip"
       : v.empty()           ? "the run has no sample"
@@ -436,7 +461,7 @@ void back_to_standing(const ScenarioRun& run, std::vector<Check>& out) {
     off = std::max(std::abs(end.q(1) - ground_y - stand_height), end.qd.cwiseAbs().maxCoeff());
   }
   add(out,
-      {"back to standing: hip height and velocity error", off, 1e-3, false, "",
+      {"back to standing: hip height and velocity error", off, kStanding, false, "",
        v.empty() ? "" : at(v.back().t)},
       stand_height <= 0 ? "the plan sets no standing height at its end"
       : v.empty()       ? "the run has no sample"
