@@ -166,23 +166,29 @@ TEST(Pushes, ARunsParabolaCountsTheStatedPushes) {
               check_named(hidden, parabola).value);
 }
 
-// A walk pressed down by 40 N throughout: the stance foot carries the weight and the push on
-// average (the check against weight − f_y passes, 0.3 % off as unpushed); hidden, the mean
-// normal force is off the weight by the push itself, 40 N, to the pushed and unpushed offsets.
+// Walks pressed down by 40 or 25 N, or lifted by 25 N, throughout: the stance foot carries the
+// weight less the push on average (the check against weight − f_y passes, 0.3 % off as
+// unpushed); hidden, the mean normal force is off the weight by the push itself, to the pushed
+// and unpushed offsets, and fails.
 TEST(Pushes, TheMeanNormalForceCountsTheStatedPushes) {
-  Scenario s = find_scenario("walk");
-  s.settings.pushes = {{0.0, 100.0, model::Vector2(0.0, -40.0)}};
-  const auto [stated, hidden] = stated_and_hidden(s);
   const std::string name = "mean single-support normal force / (weight - push fy) - 1";
   const double W = test::table2().weight();
-  const Check& pushed = check_named(stated, name);
-  EXPECT_TRUE(pushed.pass()) << failure_message(pushed);
-  EXPECT_FALSE(check_named(hidden, name).pass());
   const double unpushed =
       check_named(physics_checks(test::scenario_run("walk"), test::table2()), name).value;
-  EXPECT_NEAR(check_named(hidden, name).value * W, 40.0, (pushed.value + unpushed) * (W + 40.0));
-  std::printf("walk pressed down by 40 N: %s (unpushed %.3g); hidden %s\n", pushed.detail.c_str(),
-              unpushed, failure_message(check_named(hidden, name)).c_str());
+  for (const double fy : {-40.0, -25.0, 25.0}) {
+    Scenario s = find_scenario("walk");
+    s.settings.pushes = {{0.0, 100.0, model::Vector2(0.0, fy)}};
+    const auto [stated, hidden] = stated_and_hidden(s);
+    const Check& pushed = check_named(stated, name);
+    EXPECT_TRUE(pushed.pass()) << fy << ": " << failure_message(pushed);
+    EXPECT_FALSE(check_named(hidden, name).pass()) << fy;
+    EXPECT_NEAR(check_named(hidden, name).value * W, std::abs(fy),
+                (pushed.value + unpushed) * (W + std::abs(fy)))
+        << fy;
+    std::printf("walk pushed by %g N up: %s (unpushed %.3g); hidden %s\n", fy,
+                pushed.detail.c_str(), unpushed,
+                failure_message(check_named(hidden, name)).c_str());
+  }
 }
 
 // The flight (no ground, zero torques) pushed by 360 N for 0.05 s and by 85 N for 0.4 s: each edge
