@@ -331,8 +331,12 @@ void flight_times(const ScenarioRun& run, std::vector<Check>& out) {
     if (t.to == Phase::flight && t.plan_index >= 0) up = &t;
     if (t.from != Phase::flight || !up) continue;
     const double T = plan.phases[up->plan_index].duration;
-    if ((t.t - up->t) / T < shortest)
-      shortest = (t.t - up->t) / T, t_up = up->t, time = t.t - up->t, planned = T;
+    if ((t.t - up->t) / T < shortest) {
+      shortest = (t.t - up->t) / T;
+      t_up = up->t;
+      time = t.t - up->t;
+      planned = T;
+    }
     up = nullptr;
   }
   const bool flew = std::isfinite(shortest);
