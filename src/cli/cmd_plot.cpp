@@ -67,7 +67,10 @@ int run_plot(const std::vector<std::string>& args) {
   const std::string file = vm["csv"].as<std::string>();
   const std::vector<std::string> columns = split_columns(vm["columns"].as<std::string>());
   const std::string x_column = vm["x"].as<std::string>();
-  const io::CsvTable table = io::CsvTable::read(file);
+  // Only the columns plotted, t (its order checked) and the phase.
+  std::vector<std::string> keep = columns;
+  keep.insert(keep.end(), {x_column, "t", "phase"});
+  const io::CsvTable table = io::CsvTable::read(file, keep);
 
   render::PlotSpec spec;
   spec.title = vm.count("title") ? vm["title"].as<std::string>()

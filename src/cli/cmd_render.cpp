@@ -1,6 +1,6 @@
 // biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … (--format png) or one
 // animated WebP (--format webp) at a fixed frame rate, optionally with a second trajectory (the
-// Box2D ragdoll's, say) drawn translucent over it. Ctrl-C and SIGTERM stop it, nothing written.
+// Box2D ragdoll's, say) drawn behind it. Ctrl-C and SIGTERM stop it, nothing written.
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -34,7 +34,7 @@ po::options_description render_options() {
       ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps) +
        ", and at most " + format_number(kMaxFrames) + " frames in all")
           .c_str())("ghost", path_value()->value_name("CSV"),
-                    "second trajectory drawn translucent over the first")(
+                    "second trajectory drawn behind the first, in its own colour")(
       "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
       "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)")(
       "scenario", po::value<std::string>()->value_name("NAME|FILE"),
@@ -72,13 +72,14 @@ RenderTarget render_target(const po::variables_map& vm) {
 }
 
 // --ghost with its suffix, named in the legend by its file's stem and the suffix.
+// Its rows around the main trajectory's frame times only (from `t_origin`).
 std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
-                                             render::AnimationOptions& animation) {
+                                             render::AnimationOptions& animation, double t_origin) {
   if (!vm.count("ghost")) return std::nullopt;
   const std::string file = vm["ghost"].as<std::string>();
   const std::string suffix = vm["ghost-suffix"].as<std::string>();
   animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
-  return render::Trajectory::read(file, suffix);
+  return render::Trajectory::read(file, suffix, render::FrameTimes{animation.fps, t_origin});
 }
 
 // Refuses a frame rate that gives the CSV's time span more than kMaxFrames frames, before any
@@ -110,9 +111,11 @@ int run_render(const std::vector<std::string>& args) {
     target.animation.ground = sim::find_scenario(scenario).ground;
   }
   const std::string file = vm["csv"].as<std::string>();
-  const render::Trajectory main = render::Trajectory::read(file);
+  // The rows around the frames' times only: memory by the frames, not the file's length.
+  const render::Trajectory main =
+      render::Trajectory::read(file, "", render::FrameTimes{target.animation.fps, std::nullopt});
   check_frame_count(file, main, target.animation.fps);
-  const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation);
+  const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation, main.t_begin());
   const Interrupt interrupt;
   target.animation.cancel = interrupt.flag();
   return guarded("render", [&] {

@@ -8,6 +8,7 @@
 #include "render/figure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -37,12 +38,6 @@ Pose pose_of(const model::Robot& robot, const model::VectorQ& q) {
   pose.torso_cm = data.torso_cm;
   for (int leg = 0; leg < 2; ++leg) pose.legs[leg] = data.leg[leg].r_joint;
   return pose;
-}
-
-// The unit of text sizes and of the labels' layout: height / 720 pixels (u), but not below 3/4,
-// so that small images keep legible text.
-float text_scale(float u) {
-  return std::max(u, 0.75f);
 }
 
 // Line widths of the links, in units of height / 720 pixels.
@@ -85,13 +80,15 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
 
 // The profile's corners from the image's left edge to its right, Σ0.
 std::vector<model::Vector2> visible_profile(const Camera& cam, const sim::Ground& ground) {
-  const double half_span = 0.5 * cam.width / cam.pixels_per_m;
-  return ground.profile(cam.center_x - half_span, cam.center_x + half_span);
+  return ground.profile(cam.left_x(), cam.right_x());
 }
 
 // The ground filled below its profile: a background fill below the lowest visible corner, the
 // rest as the trapezoids between the profile and that row; the profile drawn as a line.
-void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int height, float u) {
+void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground,
+                 const FrameLayout& layout, std::vector<Rect>& taken) {
+  const int height = static_cast<int>(layout.image.height);
+  const float u = layout.u, ut = layout.text_u;
   const float width = static_cast<float>(cam.width);
   std::vector<Vec2> profile;
   float low = 0;
@@ -101,6 +98,10 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int h
   }
   low = std::min(low, static_cast<float>(height));
   p.fill_background({0, low, width, height - low}, kGroundFill);
+  // Below the image (a flight's camera up with the robot): the fill was all there is to draw.
+  if (std::all_of(profile.begin(), profile.end(),
+                  [height](const Vec2& q) { return q.y() > static_cast<float>(height); }))
+    return;
   const float below = low + 1;  // overlapping the fill's whole pixels
   for (std::size_t i = 1; i < profile.size(); ++i) {
     const Vec2 a = profile[i - 1], b = profile[i];
@@ -111,14 +112,12 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int h
 
   // A tick every 0.5 m down from the surface, longer at whole metres, labelled where the label
   // fits.
-  const double half_span = 0.5 * cam.width / cam.pixels_per_m;
-  const float ut = text_scale(u);
   const TextStyle label{static_cast<int>(std::lround(14 * ut)), kMutedColor, HAlign::center,
                         VAlign::top};
   // Counted by an integer: far from the origin (a diverged run) k + 1 may round back to k.
-  const double k0 = std::ceil(2 * (cam.center_x - half_span));
-  const double ticks =
-      std::min(std::floor(2 * (cam.center_x + half_span)) - k0 + 1, std::ceil(4 * half_span) + 1);
+  const double k0 = std::ceil(2 * cam.left_x());
+  const double ticks = std::min(std::floor(2 * cam.right_x()) - k0 + 1,
+                                std::ceil(2 * cam.width / cam.pixels_per_m) + 1);
   for (int i = 0; i < ticks; ++i) {
     const double k = k0 + i;
     const double x = 0.5 * k;
@@ -126,9 +125,7 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int h
     const bool metre = std::fmod(k, 2.0) == 0;
     p.rect({top.x() - 0.75f * u, top.y(), 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
     const std::string text = format_tick(x, 0.5) + " m";
-    const float half_text = 0.5f * p.font().width(text, label.size_px);
-    if (top.x() - half_text >= 0 && top.x() + half_text <= width)  // whole labels only
-      p.text(top + Vec2(0, 8 * u + 10 * ut), text, label);
+    p.text_clear_of({top + Vec2(0, 8 * u + 10 * ut)}, text, label, taken, layout.image);
   }
   for (std::size_t i = 1; i < profile.size(); ++i) {
     const Vec2 a = profile[i - 1], b = profile[i];
@@ -141,7 +138,9 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground, int h
 
 // The toe wrench at its centre of pressure toe + (n / f_n) t on the ground under the toe.
 void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const Pose& pose,
-                 int leg, const Wrench& w, double weight, float u) {
+                 int leg, const Wrench& w, double weight, const FrameLayout& layout,
+                 std::vector<Rect>& taken) {
+  const float u = layout.u;
   const model::Vector2 toe = pose.legs[leg][3], f(w.fx, w.fy);
   const sim::GroundSegment seg = ground.segment_under(toe.x());
   const double fn = seg.normal().dot(f);
@@ -155,73 +154,201 @@ void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const
   p.arrow(from, to, 5 * u, 18 * u, color);
   p.disc(from, 4.5f * u, color);
   const std::string magnitude = format_fixed(std::hypot(w.fx, w.fy), 0) + " N";
-  p.text(to + Vec2(10 * u, 0), magnitude,
-         {static_cast<int>(std::lround(15 * text_scale(u))), color, HAlign::left, VAlign::middle});
+  const TextStyle style{static_cast<int>(std::lround(15 * layout.text_u)), color, HAlign::left,
+                        VAlign::middle};
+  TextStyle before = style;  // the other side of the tip when the first is taken
+  before.h = HAlign::right;
+  if (!p.text_clear_of({to + Vec2(10 * u, 0)}, magnitude, style, taken, layout.image))
+    p.text_clear_of({to - Vec2(10 * u, 0)}, magnitude, before, taken, layout.image);
 }
 
 // The push on the torso's CoM: an arrow ending there, its magnitude beside its tail.
 void draw_push(Painter& p, const Camera& cam, const Pose& pose, const model::Vector2& f,
-               double weight, float u) {
+               double weight, const FrameLayout& layout, std::vector<Rect>& taken) {
+  const float u = layout.u;
   if (f.x() == 0 && f.y() == 0) return;
   const Vec2 tail = cam.to_pixels(pose.torso_cm - (kPushScale / weight) * f);
   p.arrow(tail, cam.to_pixels(pose.torso_cm), 5 * u, 18 * u, kPushColor);
   const bool leftward = f.x() > 0;  // the label outside the arrow, beyond its tail
-  p.text(tail + Vec2(leftward ? -10 * u : 10 * u, 0), format_fixed(f.norm(), 0) + " N push",
-         {static_cast<int>(std::lround(15 * text_scale(u))), kPushColor,
-          leftward ? HAlign::right : HAlign::left, VAlign::middle});
+  p.text_clear_of(tail + Vec2(leftward ? -10 * u : 10 * u, 0),
+                  format_fixed(f.norm(), 0) + " N push",
+                  {static_cast<int>(std::lround(15 * layout.text_u)), kPushColor,
+                   leftward ? HAlign::right : HAlign::left, VAlign::middle},
+                  taken, layout.image);
 }
 
+// Opaque, behind the figure: where they differ the ghost shows its own colour.
 void draw_ghost(Painter& p, const Camera& cam, const Pose& pose, float u) {
-  p.begin_single_coverage();
-  p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kGhostColor);
-  for (int leg = 0; leg < 2; ++leg) draw_links(p, cam, pose, leg, u, kGhostColor);
-  p.end_single_coverage();
+  p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u,
+            kGhostLinkColor);
+  for (int leg = 0; leg < 2; ++leg) draw_links(p, cam, pose, leg, u, kGhostLinkColor);
 }
 
-// Time and phase at the top left, the legend at the top right; sized by text_scale.
-void draw_labels(Painter& p, const FrameInput& in, int width, float u_image) {
-  const float u = text_scale(u_image);
-  const auto px = [u](float size) { return static_cast<int>(std::lround(size * u)); };
-  p.text({28 * u, 26 * u}, "t = " + format_fixed(in.point.t, 3) + " s",
-         {px(30), kInkColor, HAlign::left, VAlign::top});
-  if (in.point.phase)
-    p.text({28 * u, 66 * u}, phase_label(*in.point.phase),
-           {px(20), kMutedColor, HAlign::left, VAlign::top});
+struct LegendEntry {
+  std::string text;
+  int kind;  // 0 link of the colour, 1 CoM, 2 force arrow
+  Color color;
+};
 
-  struct Entry {
-    std::string text;
-    int kind;  // 0 link of the colour, 1 CoM, 2 force arrow
-    Color color;
-  };
-  std::vector<Entry> entries = {
+// The legend's entries in order; `reserve` (the push's when the animation has one) is the
+// widest text it is laid out for.
+std::vector<LegendEntry> legend_entries(const FrameInput& in, bool* pushed = nullptr) {
+  std::vector<LegendEntry> entries = {
       {"leg 1", 0, kLegColors[0]}, {"leg 2", 0, kLegColors[1]}, {"centre of mass", 1, kInkColor}};
   if (in.point.wrench) entries.push_back({"contact force", 2, kInkColor});
-  if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostColor});
+  if (in.ghost) entries.push_back({in.ghost_label, 0, kGhostLinkColor});
   // The push's entry last: its row comes and goes with the push, the others stay.
-  const Entry push_entry{"push on the torso", 2, kPushColor};
-  const bool pushed = in.point.push && (in.point.push->x() != 0 || in.point.push->y() != 0);
-  const TextStyle style{px(17), kInkColor, HAlign::left, VAlign::middle};
-  // Sized for every entry the animation shows, the push's included.
-  float text_width = in.legend_push || pushed ? p.font().width(push_entry.text, style.size_px) : 0;
-  for (const Entry& e : entries)
-    text_width = std::max(text_width, p.font().width(e.text, style.size_px));
-  if (pushed) entries.push_back(push_entry);
-  const float x = width - 28 * u - text_width - 40 * u;
+  const bool acts = in.point.push && (in.point.push->x() != 0 || in.point.push->y() != 0);
+  if (acts || in.legend_push) entries.push_back({"push on the torso", 2, kPushColor});
+  if (pushed) *pushed = acts;
+  return entries;
+}
+
+TextStyle time_style(float t) {
+  return {static_cast<int>(std::lround(30 * t)), kInkColor, HAlign::left, VAlign::top};
+}
+TextStyle phase_style(float t) {
+  return {static_cast<int>(std::lround(20 * t)), kMutedColor, HAlign::left, VAlign::top};
+}
+TextStyle legend_style(float t) {
+  return {static_cast<int>(std::lround(17 * t)), kInkColor, HAlign::left, VAlign::middle};
+}
+Vec2 time_anchor(float t) {
+  return {28 * t, 26 * t};
+}
+Vec2 phase_anchor(float t) {
+  return {28 * t, 66 * t};
+}
+
+// The smallest rectangle holding both.
+Rect bounding(const Rect& a, const Rect& b) {
+  const float x = std::min(a.x, b.x), y = std::min(a.y, b.y);
+  return {x, y, std::max(a.right(), b.right()) - x, std::max(a.bottom(), b.bottom()) - y};
+}
+
+// The header's box: the time and the phase, for the widest each can be (three digits of
+// seconds, any phase) so that it stays put from frame to frame.
+Rect header_box(Font& font, const FrameInput& in, float t) {
+  Rect box = text_box(font, time_anchor(t), "t = 000.000 s", time_style(t));
+  box = bounding(box, text_box(font, time_anchor(t), "t = " + format_fixed(in.point.t, 3) + " s",
+                               time_style(t)));
+  if (in.point.phase)
+    for (const Phase phase : {Phase::flight, Phase::single1, Phase::single2, Phase::double_support})
+      box = bounding(box, text_box(font, phase_anchor(t), phase_label(phase), phase_style(t)));
+  return box;
+}
+
+// The legend's left edge and box: its rows 28 t apart from 40 t, right-aligned 28 t from the
+// image's edge.
+Rect legend_box(Font& font, const FrameInput& in, int width, float t) {
+  const std::vector<LegendEntry> entries = legend_entries(in);
+  float text_width = 0;
+  for (const LegendEntry& e : entries)
+    text_width = std::max(text_width, font.width(e.text, legend_style(t).size_px));
+  const float x = width - 28 * t - text_width - 40 * t;
+  return {x, 26 * t, text_width + 40 * t, 28 * t * static_cast<float>(entries.size())};
+}
+
+// The reference figure's scale in `r`: 1.0 m wide about the hip, 1.7 m tall, margins inside.
+double reference_scale(const Rect& r, float margin) {
+  return std::min((r.width - 2 * margin) / 1.0, (r.height - 2 * margin) / 1.7);
+}
+
+// The largest region for the reference figure clear of `header` and `legend` (either may be
+// absent: an empty rectangle at the image's top left, or top right for the legend).
+Rect clear_region(const FrameLayout& l, int width, int height, float margin) {
+  const float w = static_cast<float>(width), h = static_cast<float>(height), gap = 8 * l.text_u;
+  const float hr = l.header ? l.header_box.right() + gap : 0,
+              hb = l.header ? l.header_box.bottom() + gap : 0;
+  const float ll = l.legend ? l.legend_box.x - gap : w,
+              lb = l.legend ? l.legend_box.bottom() + gap : 0;
+  const std::array<Rect, 4> candidates = {Rect{0, std::max(hb, lb), w, h - std::max(hb, lb)},
+                                          Rect{hr, 0, ll - hr, h}, Rect{0, hb, ll, h - hb},
+                                          Rect{hr, lb, w - hr, h - lb}};
+  Rect best = candidates[0];
+  for (const Rect& r : candidates)
+    if (r.width > 0 && r.height > 0 && reference_scale(r, margin) > reference_scale(best, margin))
+      best = r;
+  return best;
+}
+
+// The header and the legend where the layout put them.
+void draw_labels(Painter& p, const FrameInput& in, const FrameLayout& layout) {
+  const float t = layout.text_u, u = layout.u;
+  if (layout.header) {
+    p.text(time_anchor(t), "t = " + format_fixed(in.point.t, 3) + " s", time_style(t));
+    if (in.point.phase) p.text(phase_anchor(t), phase_label(*in.point.phase), phase_style(t));
+  }
+  if (!layout.legend) return;
+  bool pushed = false;
+  std::vector<LegendEntry> entries = legend_entries(in, &pushed);
+  if (!pushed && in.legend_push) entries.pop_back();  // laid out for, drawn while it acts
+  const float x = layout.legend_box.x;
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const Entry& e = entries[i];
-    const float y = 40 * u + 28 * u * static_cast<float>(i);
-    if (e.kind == 0) p.segment({x + 4 * u, y}, {x + 26 * u, y}, 8 * u, e.color);
-    if (e.kind == 1) draw_com_symbol(p, {x + 15 * u, y}, 7 * u, u);
-    if (e.kind == 2) p.arrow({x, y}, {x + 30 * u, y}, 4 * u, 12 * u, e.color);
-    p.text({x + 40 * u, y}, e.text, style);
+    const LegendEntry& e = entries[i];
+    const float y = 40 * t + 28 * t * static_cast<float>(i);
+    if (e.kind == 0) p.segment({x + 4 * t, y}, {x + 26 * t, y}, 8 * t, e.color);
+    if (e.kind == 1) draw_com_symbol(p, {x + 15 * t, y}, 7 * t, u);
+    if (e.kind == 2) p.arrow({x, y}, {x + 30 * t, y}, 4 * t, 12 * t, e.color);
+    p.text({x + 40 * t, y}, e.text, legend_style(t));
   }
 }
 
 }  // namespace
 
-Camera follow_camera(int width, int height, double hip_x, const sim::Ground& ground) {
-  return Camera{hip_x, 0.82 * height, height / 2.2, width,
-                ground.mean_height(hip_x - 1.0, hip_x + 1.0)};
+std::vector<model::Vector2> figure_points(const model::Robot& robot, const model::VectorQ& q) {
+  const Pose pose = pose_of(robot, q);
+  std::vector<model::Vector2> points = {pose.hip, pose.torso_top, pose.com};
+  for (const auto& leg : pose.legs) points.insert(points.end(), leg.begin() + 1, leg.end());
+  return points;
+}
+
+FrameLayout frame_layout(Font& font, int width, int height, const FrameInput& in) {
+  FrameLayout l;
+  l.image = {0, 0, static_cast<float>(width), static_cast<float>(height)};
+  l.u = static_cast<float>(height) / 720.0f;
+  l.text_u = std::max(std::min(l.u, static_cast<float>(width) / 1280.0f), 0.6f);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  const float margin = std::min(kFrameMargin * l.u, 0.25f * std::min(w, h));
+  const double cap = h / 2.2;
+  const double whole = std::min(cap, reference_scale({0, 0, w, h}, margin));
+  const Rect header = header_box(font, in, l.text_u),
+             legend = legend_box(font, in, width, l.text_u);
+  l.header = header.right() <= w && header.bottom() <= h;
+  l.legend = legend.x >= (l.header ? header.right() + 8 * l.text_u : 0) && legend.bottom() <= h;
+  // Dropped, the legend first, until the figure has at least half the whole image's scale.
+  for (;;) {
+    l.header_box = l.header ? header : Rect{};
+    l.legend_box = l.legend ? legend : Rect{};
+    l.viewport = clear_region(l, width, height, margin);
+    l.pixels_per_m = std::min(cap, reference_scale(l.viewport, margin));
+    if (l.pixels_per_m >= 0.5 * whole || !(l.header || l.legend)) break;
+    (l.legend ? l.legend : l.header) = false;
+  }
+  if (!(l.header || l.legend)) l.pixels_per_m = whole;
+  return l;
+}
+
+Camera frame_camera(const FrameLayout& layout, int width, const std::vector<model::Vector2>& points,
+                    double hip_x, const sim::Ground& ground) {
+  const Rect& vp = layout.viewport;
+  const double margin = std::min(kFrameMargin * layout.u, 0.25f * std::min(vp.width, vp.height));
+  double x_reach = 0, y_min = points.front().y(), y_max = y_min;  // m
+  for (const model::Vector2& q : points) {
+    x_reach = std::max(x_reach, std::fabs(q.x() - hip_x));
+    y_min = std::min(y_min, q.y());
+    y_max = std::max(y_max, q.y());
+  }
+  // The reference scale, or less where the box needs it.
+  double s = layout.pixels_per_m;
+  if (x_reach * s > 0.5 * vp.width - margin) s = (0.5 * vp.width - margin) / x_reach;
+  if ((y_max - y_min) * s > vp.height - 2 * margin) s = (vp.height - 2 * margin) / (y_max - y_min);
+  // The box's bottom row: the ground at 82 % of the viewport, moved to keep the box inside.
+  const double ground_y = ground.mean_height(hip_x - 1.0, hip_x + 1.0);
+  const double preferred = vp.y + 0.82 * vp.height - (y_min - ground_y) * s;
+  const double bottom_row = std::clamp(preferred, vp.y + margin + (y_max - y_min) * s,
+                                       static_cast<double>(vp.bottom()) - margin);
+  return Camera{hip_x, bottom_row, s, width, y_min, vp.x + 0.5 * vp.width};
 }
 
 std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& trajectory) {
@@ -233,14 +360,23 @@ std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& t
   return out;
 }
 
+Camera frame_camera(const FrameLayout& layout, const FrameInput& in) {
+  static const sim::Ground flat;
+  return frame_camera(layout, static_cast<int>(layout.image.width),
+                      figure_points(*in.robot, in.point.q), pose_of(*in.robot, in.point.q).hip.x(),
+                      in.ground ? *in.ground : flat);
+}
+
 void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
-  const float u = static_cast<float>(height) / 720.0f;
+  const FrameLayout layout = frame_layout(p.font(), width, height, in);
+  const float u = layout.u;
   static const sim::Ground flat;
   const sim::Ground& ground = in.ground ? *in.ground : flat;
   const Pose pose = pose_of(*in.robot, in.point.q);
-  const Camera cam = follow_camera(width, height, pose.hip.x(), ground);
+  const Camera cam = frame_camera(layout, in);
+  std::vector<Rect> taken = {layout.header_box, layout.legend_box};  // text goes around these
 
-  draw_ground(p, cam, ground, height, u);
+  draw_ground(p, cam, ground, layout, taken);
   if (in.footprints)
     for (const Footprint& f : *in.footprints)
       if (f.t <= in.point.t) {
@@ -249,14 +385,17 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
                   cam.to_pixels({f.toe.x(), ground.height(f.toe.x())}) + down, 7 * u,
                   kLegColors[f.leg].with_alpha(0.4f));
       }
+  if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);
 
   // The centre of mass's ground projection, a dashed plumb line, behind the figure.
   const Vec2 com = cam.to_pixels(pose.com),
              foot = cam.to_pixels({pose.com.x(), ground.height(pose.com.x())});
-  // From the image's top at most: a CoM far above it (a diverged run) would take forever.
-  for (float y = std::max(com.y(), -14 * u); y < foot.y(); y += 14 * u)
+  // Inside the image at most: a ground far below or a CoM far above would take forever.
+  const float plumb_end = std::min(foot.y(), static_cast<float>(height));
+  for (float y = std::max(com.y(), -14 * u); y < plumb_end; y += 14 * u)
     p.segment({com.x(), y}, {com.x(), std::min(y + 7 * u, foot.y())}, 2 * u, kMutedColor);
-  p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInkColor);
+  if (foot.y() <= static_cast<float>(height))
+    p.triangle(foot, foot + Vec2(-7 * u, 11 * u), foot + Vec2(7 * u, 11 * u), kInkColor);
 
   draw_leg(p, cam, pose, 1, u);
   p.segment(cam.to_pixels(pose.hip), cam.to_pixels(pose.torso_top), kTorsoWidth * u, kTorsoColor);
@@ -266,12 +405,11 @@ void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   if (in.point.wrench)
     for (int leg = 0; leg < 2; ++leg)
       if (!in.point.phase || in_contact(*in.point.phase, leg))
-        draw_wrench(p, cam, ground, pose, leg, (*in.point.wrench)[leg], in.robot->weight(), u);
+        draw_wrench(p, cam, ground, pose, leg, (*in.point.wrench)[leg], in.robot->weight(), layout,
+                    taken);
   draw_com_symbol(p, com, 9 * u, u);
-  if (in.point.push) draw_push(p, cam, pose, *in.point.push, in.robot->weight(), u);
-
-  if (in.ghost) draw_ghost(p, cam, pose_of(*in.robot, in.ghost->q), u);
-  draw_labels(p, in, width, u);
+  if (in.point.push) draw_push(p, cam, pose, *in.point.push, in.robot->weight(), layout, taken);
+  draw_labels(p, in, layout);
 }
 
 }  // namespace biped9::render

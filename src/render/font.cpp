@@ -1,5 +1,6 @@
-// FreeType glyphs in a shelf-packed atlas: glyphs are placed left to right on the current
-// shelf, a new shelf starts below the tallest glyph of the previous one; one texel of padding
+// FreeType glyphs in shelf-packed atlas pages: glyphs are placed left to right on the current
+// shelf, a new shelf starts below the tallest glyph of the previous one, a new page when the
+// page has no room below; one texel of padding
 // keeps linear filtering from bleeding between neighbours. Light hinting (vertical only) with
 // integer advances, so text snapped to whole pixels stays crisp.
 #include "render/font.hpp"
@@ -55,7 +56,8 @@ std::u32string decode_utf8(std::string_view text) {
   return out;
 }
 
-Font::Font(const std::string& path) : atlas_(static_cast<std::size_t>(kAtlasSize) * kAtlasSize) {
+Font::Font(const std::string& path) : pages_(1) {
+  pages_[0].texels.resize(static_cast<std::size_t>(kAtlasSize) * kAtlasSize);
   FT_Library library = nullptr;
   if (FT_Init_FreeType(&library) != 0) throw std::runtime_error("FreeType: cannot initialize");
   library_ = library;
@@ -122,23 +124,31 @@ const Glyph& Font::glyph(char32_t code, int size_px) {
   g.top = slot->bitmap_top;
   g.advance = static_cast<float>(slot->advance.x) / 64.0f;
 
-  // Place it on the current shelf, or on a new one below.
+  // Place it on the current shelf, on a new one below, or on a new page.
+  if (g.width + 2 * kPadding > kAtlasSize || g.height + 2 * kPadding > kAtlasSize)
+    throw std::runtime_error("a glyph of " + std::to_string(g.width) + "×" +
+                             std::to_string(g.height) + " pixels is larger than an atlas page (" +
+                             std::to_string(kAtlasSize) + "² texels)");
   if (shelf_x_ + g.width + kPadding > kAtlasSize) {
     shelf_x_ = 0;
     shelf_y_ += shelf_height_;
     shelf_height_ = 0;
   }
-  if (g.width + 2 * kPadding > kAtlasSize || shelf_y_ + g.height + 2 * kPadding > kAtlasSize)
-    throw std::runtime_error("the glyph atlas is full (" + std::to_string(kAtlasSize) +
-                             "² texels)");
+  if (shelf_y_ + g.height + 2 * kPadding > kAtlasSize) {
+    pages_.push_back(
+        {std::vector<std::uint8_t>(static_cast<std::size_t>(kAtlasSize) * kAtlasSize), 0});
+    shelf_x_ = shelf_y_ = shelf_height_ = 0;
+  }
+  Page& page = pages_.back();
+  g.page = static_cast<int>(pages_.size() - 1);
   g.atlas_x = shelf_x_ + kPadding;
   g.atlas_y = shelf_y_ + kPadding;
   for (int row = 0; row < g.height; ++row)
     std::copy_n(bitmap.buffer + row * bitmap.pitch, g.width,
-                atlas_.begin() + (g.atlas_y + row) * kAtlasSize + g.atlas_x);
+                page.texels.begin() + (g.atlas_y + row) * kAtlasSize + g.atlas_x);
   shelf_x_ += g.width + kPadding;
   shelf_height_ = std::max(shelf_height_, g.height + 2 * kPadding);
-  ++revision_;
+  ++page.revision;
   return glyphs_.emplace(key, g).first->second;
 }
 

@@ -1,5 +1,6 @@
-// Text through FreeType: glyphs are rasterized on first use, at any pixel size, into one
-// 8-bit coverage atlas that the renderer uploads as a texture. Sizes and metrics in pixels.
+// Text through FreeType: glyphs are rasterized on first use, at any pixel size, into 8-bit
+// coverage atlas pages that the renderer uploads as textures; a page that is full starts the
+// next, so the atlas never fills. Sizes and metrics in pixels.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,8 @@ namespace biped9::render {
 
 // One rasterized glyph: its bitmap in the atlas and its placement relative to the pen.
 struct Glyph {
-  int atlas_x = 0, atlas_y = 0;  // top-left texel of the bitmap in the atlas
+  int page = 0;                  // the atlas page holding its bitmap
+  int atlas_x = 0, atlas_y = 0;  // top-left texel of the bitmap in the page
   int width = 0, height = 0;     // bitmap size
   int left = 0, top = 0;         // bitmap's top-left corner: `left` right of, `top` above the pen
   float advance = 0;             // pen advance
@@ -23,7 +25,7 @@ std::u32string decode_utf8(std::string_view text);
 
 class Font {
  public:
-  static constexpr int kAtlasSize = 1024;  // texels per side
+  static constexpr int kAtlasSize = 1024;  // texels per side of a page
 
   // Loads the TrueType file; throws std::runtime_error if FreeType cannot read it.
   explicit Font(const std::string& path);
@@ -36,7 +38,9 @@ class Font {
   // naming the places looked in.
   static std::string default_path();
 
-  // The glyph of `code` at `size_px` (the em size in pixels), rasterized on first use.
+  // The glyph of `code` at `size_px` (the em size in pixels), rasterized on first use; throws
+  // std::runtime_error for a bitmap larger than a page (an em of more than about 800 pixels,
+  // beyond what the renderer's sizes ask: 30 × 8192 / 720 ≈ 342).
   const Glyph& glyph(char32_t code, int size_px);
   // Extra advance between two glyphs (usually ≤ 0), pixels.
   float kerning(char32_t left, char32_t right, int size_px);
@@ -45,8 +49,10 @@ class Font {
   // Advance width of a one-line string.
   float width(std::string_view utf8, int size_px);
 
-  const std::vector<std::uint8_t>& atlas() const { return atlas_; }  // kAtlasSize² coverage
-  std::uint64_t revision() const { return revision_; }  // grows whenever a glyph is added
+  // The pages, kAtlasSize² coverage each, and how often each has changed (a glyph added).
+  std::size_t pages() const { return pages_.size(); }
+  const std::vector<std::uint8_t>& atlas_page(std::size_t k) const { return pages_[k].texels; }
+  std::uint64_t page_revision(std::size_t k) const { return pages_[k].revision; }
 
  private:
   void set_size(int size_px);
@@ -55,9 +61,12 @@ class Font {
   void* face_ = nullptr;     // FT_Face
   int size_px_ = 0;
   std::unordered_map<std::uint64_t, Glyph> glyphs_;
-  std::vector<std::uint8_t> atlas_;
-  int shelf_x_ = 0, shelf_y_ = 0, shelf_height_ = 0;  // shelf packing cursor
-  std::uint64_t revision_ = 0;
+  struct Page {
+    std::vector<std::uint8_t> texels;
+    std::uint64_t revision = 0;
+  };
+  std::vector<Page> pages_;
+  int shelf_x_ = 0, shelf_y_ = 0, shelf_height_ = 0;  // shelf packing cursor on the last page
 };
 
 }  // namespace biped9::render

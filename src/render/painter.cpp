@@ -33,6 +33,7 @@ Vertex vertex_of(Color color, VertexKind kind) {
 void Painter::clear() {
   vertices_.clear();
   fills_.clear();
+  text_boxes_.clear();
   batches_.assign(1, Batch{});
 }
 
@@ -51,7 +52,16 @@ void Painter::set_state(std::optional<Rect> clip, bool single_coverage) {
     last.single_coverage = single_coverage;
     return;
   }
-  batches_.push_back(Batch{vertices_.size(), 0, clip, single_coverage});
+  batches_.push_back(Batch{vertices_.size(), 0, clip, single_coverage, last.atlas_page});
+}
+
+void Painter::use_atlas_page(int page) {
+  Batch& last = batches_.back();
+  if (last.atlas_page == page) return;
+  if (last.count == 0)
+    last.atlas_page = page;
+  else
+    batches_.push_back(Batch{vertices_.size(), 0, last.clip, last.single_coverage, page});
 }
 
 void Painter::set_clip(std::optional<Rect> clip) {
@@ -64,7 +74,7 @@ void Painter::begin_single_coverage() {
   if (last.count == 0)
     last.single_coverage = true;
   else
-    batches_.push_back(Batch{vertices_.size(), 0, last.clip, true});
+    batches_.push_back(Batch{vertices_.size(), 0, last.clip, true, last.atlas_page});
 }
 
 void Painter::end_single_coverage() {
@@ -149,28 +159,68 @@ void Painter::arrow(Vec2 from, Vec2 to, float width, float head_length, Color co
   triangle(to, base + 0.45f * head * n, base - 0.45f * head * n, color);
 }
 
+namespace {
+
+// The pen's start on the baseline for text of `width` aligned as `style` says, before rounding.
+Vec2 pen_start(Font& font, Vec2 anchor, float width, const TextStyle& style, Vec2 d, Vec2 n) {
+  const int size = style.size_px;
+  float along = 0, across = 0;
+  if (style.h == HAlign::center) along = -0.5f * width;
+  if (style.h == HAlign::right) along = -width;
+  if (style.v == VAlign::top) across = font.ascender(size);
+  if (style.v == VAlign::middle) across = 0.5f * (font.ascender(size) - font.descender(size));
+  if (style.v == VAlign::bottom) across = -font.descender(size);
+  const Vec2 start = anchor + std::round(along) * d + std::round(across) * n;
+  return Vec2(std::round(start.x()), std::round(start.y()));
+}
+
+Vec2 baseline_direction(const TextStyle& style) {
+  return style.vertical ? Vec2(0, -1) : Vec2(1, 0);
+}
+
+}  // namespace
+
+Rect text_box(Font& font, Vec2 anchor, std::string_view utf8, const TextStyle& style) {
+  const float width = font.width(utf8, style.size_px);
+  const Vec2 d = baseline_direction(style), n(-d.y(), d.x());
+  const Vec2 pen = pen_start(font, anchor, width, style, d, n);
+  const Vec2 a = pen - font.ascender(style.size_px) * n;
+  const Vec2 b = pen + width * d + font.descender(style.size_px) * n;
+  return {std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::fabs(b.x() - a.x()),
+          std::fabs(b.y() - a.y())};
+}
+
+bool overlap(const Rect& a, const Rect& b) {
+  return a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom();
+}
+
+bool Painter::text_clear_of(Vec2 anchor, std::string_view utf8, const TextStyle& style,
+                            std::vector<Rect>& taken, const std::optional<Rect>& bounds) {
+  const Rect box = text_box(anchor, utf8, style);
+  if (bounds && (box.x < bounds->x || box.right() > bounds->right() || box.y < bounds->y ||
+                 box.bottom() > bounds->bottom()))
+    return false;
+  for (const Rect& r : taken)
+    if (overlap(box, r)) return false;
+  text(anchor, utf8, style);
+  taken.push_back(box);
+  return true;
+}
+
 float Painter::text(Vec2 anchor, std::string_view utf8, const TextStyle& style) {
   const int size = style.size_px;
   const std::u32string codes = decode_utf8(utf8);
   const float width = font_.width(utf8, size);
-  const Vec2 d = style.vertical ? Vec2(0, -1) : Vec2(1, 0);
-  const Vec2 n = style.vertical ? Vec2(1, 0) : Vec2(0, 1);
-
-  // Pen position on the baseline from the alignment.
-  float along = 0, across = 0;
-  if (style.h == HAlign::center) along = -0.5f * width;
-  if (style.h == HAlign::right) along = -width;
-  if (style.v == VAlign::top) across = font_.ascender(size);
-  if (style.v == VAlign::middle) across = 0.5f * (font_.ascender(size) - font_.descender(size));
-  if (style.v == VAlign::bottom) across = -font_.descender(size);
-  const Vec2 start = anchor + std::round(along) * d + std::round(across) * n;
-  Vec2 pen(std::round(start.x()), std::round(start.y()));
+  const Vec2 d = baseline_direction(style), n(-d.y(), d.x());
+  Vec2 pen = pen_start(font_, anchor, width, style, d, n);
+  text_boxes_.push_back(text_box(anchor, utf8, style));
 
   const float texel = 1.0f / Font::kAtlasSize;
   const Vertex v = vertex_of(style.color, kGlyph);
   for (std::size_t i = 0; i < codes.size(); ++i) {
     const Glyph& g = font_.glyph(codes[i], size);
     if (g.width > 0 && g.height > 0) {
+      use_atlas_page(g.page);
       const Vec2 top_left = pen + static_cast<float>(g.left) * d - static_cast<float>(g.top) * n;
       const Vec2 w = static_cast<float>(g.width) * d, h = static_cast<float>(g.height) * n;
       const Vec2 corners[4] = {top_left, top_left + w, top_left + w + h, top_left + h};

@@ -28,6 +28,7 @@ struct Batch {
   std::size_t first = 0, count = 0;  // vertices
   std::optional<Rect> clip;          // scissor rectangle, pixels
   bool single_coverage = false;      // each sample blended at most once (group opacity)
+  int atlas_page = 0;                // the glyphs' Font atlas page
 };
 
 // A rectangle of the background in another opaque colour, on whole pixels.
@@ -52,6 +53,10 @@ struct TextStyle {
   bool vertical = false;  // rotated a quarter turn counter-clockwise (reads bottom to top)
 };
 
+// The box that Painter::text at `anchor` covers: its advance width by ascender + descender
+// (turned for vertical text), pixels; for layout.
+Rect text_box(Font& font, Vec2 anchor, std::string_view utf8, const TextStyle& style);
+
 class Painter {
  public:
   explicit Painter(Font& font) : font_(font) { clear(); }
@@ -74,6 +79,14 @@ class Painter {
   // One line of UTF-8 text at `anchor` (aligned as the style says); returns its advance width.
   // Glyphs are snapped to whole pixels.
   float text(Vec2 anchor, std::string_view utf8, const TextStyle& style);
+  // text() unless its box overlaps one of `taken` or leaves `bounds` (when given); the box is
+  // then added to `taken`. Whether it drew.
+  bool text_clear_of(Vec2 anchor, std::string_view utf8, const TextStyle& style,
+                     std::vector<Rect>& taken, const std::optional<Rect>& bounds = std::nullopt);
+  // render::text_box with this painter's font.
+  Rect text_box(Vec2 anchor, std::string_view utf8, const TextStyle& style) {
+    return render::text_box(font_, anchor, utf8, style);
+  }
 
   // Clips later commands to `clip` (none: the whole image).
   void set_clip(std::optional<Rect> clip);
@@ -86,9 +99,12 @@ class Painter {
   const std::vector<Vertex>& vertices() const { return vertices_; }
   const std::vector<Batch>& batches() const { return batches_; }
   const std::vector<BackgroundFill>& background_fills() const { return fills_; }
+  // The text_box of every text() recorded, in order: what the layout tests check for overlap.
+  const std::vector<Rect>& text_boxes() const { return text_boxes_; }
 
  private:
   void set_state(std::optional<Rect> clip, bool single_coverage);
+  void use_atlas_page(int page);  // a batch of its own when the page changes
   void emit(const Vertex& vertex);
   // Two triangles over the corners p0..p3 (in order around the quad), shared attributes in v.
   void quad(const Vec2 (&corners)[4], Vertex v, const Vec2 (&uv)[4]);
@@ -97,7 +113,11 @@ class Painter {
   std::vector<Vertex> vertices_;
   std::vector<Batch> batches_;
   std::vector<BackgroundFill> fills_;
+  std::vector<Rect> text_boxes_;
 };
+
+// Whether two rectangles share interior points (touching edges do not).
+bool overlap(const Rect& a, const Rect& b);
 
 // A rectangle of whole pixels, [x0, x1) × [y0, y1).
 struct PixelRect {

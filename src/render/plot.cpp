@@ -5,7 +5,7 @@
 // at zero). The margins are measured from the text they hold: the y tick labels' widest, the
 // line heights of tick labels, axis labels and title; in an image too small for them the data
 // area is empty and the text is cut at the image's edges. The legend goes in the corner of the
-// data area that covers the fewest data points.
+// data area under which no data is drawn, else beside the data area (place_legend).
 #include "render/plot.hpp"
 
 #include <algorithm>
@@ -50,8 +50,7 @@ struct AxisTicks {
   std::vector<std::string> labels;
 };
 
-AxisTicks axis_ticks(const AxisRange& range, bool log, float length_px, float spacing_px) {
-  const int target = std::max(2, static_cast<int>(length_px / spacing_px));
+AxisTicks ticks_for(const AxisRange& range, bool log, int target) {
   AxisTicks out;
   if (log) {
     LogTicks t = log_ticks(range, target);
@@ -65,6 +64,51 @@ AxisTicks axis_ticks(const AxisRange& range, bool log, float length_px, float sp
     for (double v : out.major) out.labels.push_back(format_tick(v, t.step));
   }
   return out;
+}
+
+// Where along the axis (pixels from its start) each major tick is.
+std::vector<double> tick_offsets(const AxisTicks& t, const AxisRange& range, bool log,
+                                 float length_px) {
+  const auto f = [log](double v) { return log ? std::log10(v) : v; };
+  std::vector<double> out;
+  for (double v : t.major)
+    out.push_back(length_px * (f(v) - f(range.min)) / (f(range.max) - f(range.min)));
+  return out;
+}
+
+// Whether labels `a` and `b`, `extent` pixels long along the axis and centred at their ticks,
+// are at least `gap` apart.
+bool apart(double at_a, double extent_a, double at_b, double extent_b, double gap) {
+  return std::fabs(at_b - at_a) >= 0.5 * (extent_a + extent_b) + gap;
+}
+
+// Ticks about `spacing_px` apart whose labels (of font size `size`; their widths along a
+// horizontal axis, their line height along a vertical one) never overlap: fewer ticks while
+// neighbours' labels collide, then, at two or fewer, the labels that would still collide
+// left blank (each kept one clear of the kept one before it).
+AxisTicks axis_ticks(const AxisRange& range, bool log, float length_px, float spacing_px,
+                     Font& font, int size, bool horizontal) {
+  const double gap = 0.5 * size;
+  const auto extent = [&](const std::string& label) {
+    return horizontal ? font.width(label, size) : font.ascender(size) + font.descender(size);
+  };
+  for (int target = std::max(2, static_cast<int>(length_px / spacing_px));; --target) {
+    AxisTicks t = ticks_for(range, log, target);
+    const std::vector<double> at = tick_offsets(t, range, log, length_px);
+    bool clear = true;
+    for (std::size_t i = 1; i < at.size() && clear; ++i)
+      clear = apart(at[i - 1], extent(t.labels[i - 1]), at[i], extent(t.labels[i]), gap);
+    if (clear) return t;
+    if (target > 2) continue;
+    std::size_t kept = 0;
+    for (std::size_t i = 1; i < at.size(); ++i) {
+      if (apart(at[kept], extent(t.labels[kept]), at[i], extent(t.labels[i]), gap))
+        kept = i;
+      else
+        t.labels[i].clear();
+    }
+    return t;
+  }
 }
 
 float line_height(Font& font, int size) {
@@ -111,11 +155,69 @@ std::vector<LegendEntry> legend_entries(const PlotSpec& spec) {
   return entries;
 }
 
-// Of the plot area's corners, the w × h box covering the fewest data points: top right, top
-// left, bottom right, bottom left.
-Rect emptiest_corner(const PlotSpec& spec, const PlotLayout& layout, float w, float h,
-                     float inset) {
+// The legend's size in pixels: padding, swatch, gap and the widest text; a row per entry.
+struct LegendMetrics {
+  float pad, row, swatch, gap;
+  explicit LegendMetrics(const Metrics& m)
+      : pad(10 * m.u), row(24 * m.u), swatch(28 * m.u), gap(8 * m.u) {}
+};
+
+Vec2 legend_size(const std::vector<LegendEntry>& entries, const Metrics& m, Font& font) {
+  const LegendMetrics l(m);
+  float text_width = 0;
+  for (const LegendEntry& e : entries)
+    text_width = std::max(text_width, font.width(e.text, m.legend));
+  return {2 * l.pad + l.swatch + l.gap + text_width,
+          2 * l.pad + l.row * static_cast<float>(entries.size()) - (l.row - m.legend * 1.2f)};
+}
+
+// Whether the segment a–b meets the rectangle r (Liang–Barsky: the segment's parameter
+// interval inside each slab, intersected).
+bool segment_meets(Vec2 a, Vec2 b, const Rect& r) {
+  double t0 = 0, t1 = 1;
+  const Vec2 d = b - a;
+  for (const auto& [p, q] :
+       {std::pair{-d.x(), a.x() - r.x}, std::pair{d.x(), r.right() - a.x()},
+        std::pair{-d.y(), a.y() - r.y}, std::pair{d.y(), r.bottom() - a.y()}}) {
+    if (p == 0) {
+      if (q < 0) return false;
+      continue;
+    }
+    const double t = q / p;
+    if (p < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// How many of the series' drawn segments (and lone points) meet `box` grown by `reach` pixels
+// (half the line's width and its edge).
+std::size_t data_under(const PlotSpec& spec, const PlotLayout& layout, const Rect& box,
+                       float reach) {
+  const Rect grown{box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach};
+  std::size_t count = 0;
+  for (const Series& s : spec.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!drawable(s.x[i], s.y[i], spec.log_y)) continue;
+      const Vec2 q = layout.to_pixels(s.x[i], s.y[i]);
+      const bool joined = i > 0 && drawable(s.x[i - 1], s.y[i - 1], spec.log_y);
+      count += segment_meets(joined ? layout.to_pixels(s.x[i - 1], s.y[i - 1]) : q, q, grown);
+    }
+  return count;
+}
+
+// The legend's box: the first of the data area's corners (top right, top left, bottom right,
+// bottom left) under which no data is drawn; else a column right of the data area, which
+// narrows for it (when the legend is at most 40 % of the area's width and as tall as it); else
+// the corner with the least data under it; none where the area cannot hold it.
+std::optional<Rect> place_legend(const PlotSpec& spec, PlotLayout& layout, Vec2 size,
+                                 const Metrics& m) {
+  const float inset = 12 * m.u, reach = 1.25f * m.u + 1;
   const Rect& a = layout.area;
+  const float w = size.x(), h = size.y();
   Rect best;
   std::size_t best_count = std::numeric_limits<std::size_t>::max();
   for (const Vec2& corner :
@@ -123,31 +225,26 @@ Rect emptiest_corner(const PlotSpec& spec, const PlotLayout& layout, float w, fl
         Vec2(a.right() - inset - w, a.bottom() - inset - h),
         Vec2(a.x + inset, a.bottom() - inset - h)}) {
     const Rect box{corner.x(), corner.y(), w, h};
-    std::size_t count = 0;
-    for (const Series& s : spec.series)
-      for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (!drawable(s.x[i], s.y[i], spec.log_y)) continue;
-        const Vec2 q = layout.to_pixels(s.x[i], s.y[i]);
-        count += q.x() >= box.x && q.x() <= box.right() && q.y() >= box.y && q.y() <= box.bottom();
-      }
+    const std::size_t count = data_under(spec, layout, box, reach);
+    if (count == 0) return box;
     if (count < best_count) {
       best = box;
       best_count = count;
     }
   }
-  return best;
+  if (w + inset > 0.4f * a.width || h > a.height)
+    return w + 2 * inset <= a.width && h + 2 * inset <= a.height ? std::optional(best)
+                                                                 : std::nullopt;
+  layout.area.width = std::round(a.width - w - inset);
+  return Rect{layout.area.right() + inset, layout.area.y, w, h};
 }
 
 void draw_legend(Painter& p, const PlotSpec& spec, const PlotLayout& layout, const Metrics& m) {
   const std::vector<LegendEntry> entries = legend_entries(spec);
-  if (entries.empty()) return;
-  const float pad = 10 * m.u, row = 24 * m.u, swatch = 28 * m.u, gap = 8 * m.u;
-  float text_width = 0;
-  for (const LegendEntry& e : entries)
-    text_width = std::max(text_width, p.font().width(e.text, m.legend));
-  const float w = 2 * pad + swatch + gap + text_width;
-  const float h = 2 * pad + row * static_cast<float>(entries.size()) - (row - m.legend * 1.2f);
-  const Rect box = emptiest_corner(spec, layout, w, h, 12 * m.u);
+  if (entries.empty() || !layout.legend) return;
+  const LegendMetrics l(m);
+  const float pad = l.pad, row = l.row, swatch = l.swatch, gap = l.gap;
+  const Rect box = *layout.legend;
 
   p.rect(box, kPlotBackground.with_alpha(0.92f));
   frame_rect(p, box, std::max(1.0f, std::round(m.u)), kGrid.darker(0.15f));
@@ -204,7 +301,7 @@ void draw_series(Painter& p, const PlotSpec& spec, const PlotFrame& f) {
 }
 
 // Frame, ticks and tick labels.
-void draw_axes(Painter& p, const PlotFrame& f) {
+void draw_axes(Painter& p, const PlotFrame& f, std::vector<Rect>& taken) {
   const PlotLayout& layout = f.layout;
   const Rect& a = layout.area;
   const Metrics& m = f.m;
@@ -214,31 +311,36 @@ void draw_axes(Painter& p, const PlotFrame& f) {
   for (std::size_t i = 0; i < f.xt.major.size(); ++i) {
     const float x = layout.to_pixels(f.xt.major[i], layout.y.max).x();
     vertical_line(p, x, a.bottom(), a.bottom() + 6 * m.u, lw, kAxisInk);
-    p.text({std::floor(x) + 0.5f * lw, a.bottom() + 10 * m.u}, f.xt.labels[i], tick_style);
+    if (!f.xt.labels[i].empty())
+      p.text_clear_of({std::floor(x) + 0.5f * lw, a.bottom() + 10 * m.u}, f.xt.labels[i],
+                      tick_style, taken);
   }
   for (double v : f.yt.minor)
     horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x - 3 * m.u, a.x, lw, kAxisInk);
   for (std::size_t i = 0; i < f.yt.major.size(); ++i) {
     const float y = layout.to_pixels(layout.x.min, f.yt.major[i]).y();
     horizontal_line(p, y, a.x - 6 * m.u, a.x, lw, kAxisInk);
-    p.text({a.x - 10 * m.u, std::floor(y) + 0.5f * lw}, f.yt.labels[i],
-           {m.tick, kAxisInk, HAlign::right, VAlign::middle});
+    if (!f.yt.labels[i].empty())
+      p.text_clear_of({a.x - 10 * m.u, std::floor(y) + 0.5f * lw}, f.yt.labels[i],
+                      {m.tick, kAxisInk, HAlign::right, VAlign::middle}, taken);
   }
 }
 
 // Title and axis labels.
-void draw_labels(Painter& p, const PlotSpec& spec, const PlotFrame& f, int height) {
+void draw_labels(Painter& p, const PlotSpec& spec, const PlotFrame& f, int height,
+                 std::vector<Rect>& taken) {
   const Rect& a = f.layout.area;
   const Metrics& m = f.m;
   const float centre_x = a.x + 0.5f * a.width;
   if (!spec.title.empty())
-    p.text({centre_x, 18 * m.u}, spec.title, {m.title, kAxisInk, HAlign::center, VAlign::top});
+    p.text_clear_of({centre_x, 18 * m.u}, spec.title,
+                    {m.title, kAxisInk, HAlign::center, VAlign::top}, taken);
   if (!spec.x_label.empty())
-    p.text({centre_x, static_cast<float>(height) - 14 * m.u}, spec.x_label,
-           {m.label, kAxisInk, HAlign::center, VAlign::bottom});
+    p.text_clear_of({centre_x, static_cast<float>(height) - 14 * m.u}, spec.x_label,
+                    {m.label, kAxisInk, HAlign::center, VAlign::bottom}, taken);
   if (!spec.y_label.empty())
-    p.text({16 * m.u, a.y + 0.5f * a.height}, spec.y_label,
-           {m.label, kAxisInk, HAlign::center, VAlign::top, true});
+    p.text_clear_of({16 * m.u, a.y + 0.5f * a.height}, spec.y_label,
+                    {m.label, kAxisInk, HAlign::center, VAlign::top, true}, taken);
 }
 
 }  // namespace
@@ -304,7 +406,8 @@ PlotLayout layout_plot(const PlotSpec& spec, int width, int height, Font& font) 
                        (spec.x_label.empty() ? 0 : line_height(font, m.label)) + 14 * m.u;
   const float area_height = static_cast<float>(height) - top - bottom;
   float widest = 0;
-  for (const std::string& label : axis_ticks(layout.y, spec.log_y, area_height, 70 * m.u).labels)
+  for (const std::string& label :
+       axis_ticks(layout.y, spec.log_y, area_height, 70 * m.u, font, m.tick, false).labels)
     widest = std::max(widest, font.width(label, m.tick));
   const float left = 16 * m.u + (spec.y_label.empty() ? 0 : line_height(font, m.label) + 10 * m.u) +
                      widest + 10 * m.u;
@@ -314,20 +417,28 @@ PlotLayout layout_plot(const PlotSpec& spec, int width, int height, Font& font) 
   layout.area = {std::round(left), std::round(top),
                  std::max(0.0f, std::round(right) - std::round(left)),
                  std::max(0.0f, std::round(top + area_height) - std::round(top))};
+  const std::vector<LegendEntry> entries = legend_entries(spec);
+  if (!entries.empty())
+    layout.legend = place_legend(spec, layout, legend_size(entries, m, font), m);
   return layout;
 }
 
 void draw_plot(Painter& p, const PlotSpec& spec, const PlotLayout& layout, int height) {
   const Metrics m(height);
-  const PlotFrame f{layout, m, std::max(1.0f, std::round(m.u)),
-                    axis_ticks(layout.x, false, layout.area.width, 110 * m.u),
-                    axis_ticks(layout.y, layout.log_y, layout.area.height, 70 * m.u)};
+  const PlotFrame f{
+      layout, m, std::max(1.0f, std::round(m.u)),
+      axis_ticks(layout.x, false, layout.area.width, 110 * m.u, p.font(), m.tick, true),
+      axis_ticks(layout.y, layout.log_y, layout.area.height, 70 * m.u, p.font(), m.tick, false)};
   p.set_clip(layout.area);
   draw_phases_and_grid(p, spec, f);
   draw_series(p, spec, f);
   p.set_clip(std::nullopt);
-  draw_axes(p, f);
-  draw_labels(p, spec, f, height);
+  // Text where it overlaps no other, by priority: the legend, the title and axis labels, the
+  // ticks' labels.
+  std::vector<Rect> taken;
+  if (layout.legend) taken.push_back(*layout.legend);
+  draw_labels(p, spec, f, height, taken);
+  draw_axes(p, f, taken);
   draw_legend(p, spec, layout, m);
 }
 

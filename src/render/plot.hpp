@@ -56,6 +56,7 @@ struct PlotLayout {
   Rect area;  // pixels
   AxisRange x, y;
   bool log_y = false;
+  std::optional<Rect> legend;  // the legend's box, pixels; none without entries
   Vec2 to_pixels(double x, double y) const;
 };
 // Throws std::invalid_argument for a series with x and y of different lengths or a plot

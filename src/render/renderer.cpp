@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/gl.hpp"
 #include "render/shader_sources.hpp"
@@ -70,9 +71,10 @@ void check_complete(const GlFunctions& gl, const char* what) {
 struct Renderer::GlObjects {
   GLuint msaa_fbo = 0, resolve_fbo = 0;
   GLuint renderbuffers[3] = {};  // MSAA colour, MSAA stencil, resolved colour
-  GLuint program = 0, vao = 0, vbo = 0, atlas = 0;
+  GLuint program = 0, vao = 0, vbo = 0;
+  std::vector<GLuint> atlas;                  // a texture per Font atlas page
+  std::vector<std::uint64_t> atlas_revision;  // Font::page_revision() of each uploaded page
   GLint viewport_uniform = -1, hard_edges_uniform = -1;
-  std::uint64_t atlas_revision = 0;  // Font::revision() of the uploaded atlas
 };
 
 Renderer::Renderer(int width, int height, GlBackend backend)
@@ -87,7 +89,7 @@ Renderer::Renderer(int width, int height, GlBackend backend)
                              std::to_string(height) + " is out of range");
   create_framebuffers();
   create_painter_program();
-  create_atlas();
+  gl_pixel_store();
 }
 
 // Framebuffers: the multisampled target and its resolve.
@@ -140,27 +142,34 @@ void Renderer::create_painter_program() {
   }
 }
 
-// The glyph atlas: one 8-bit channel, uploaded when the font has added glyphs.
-void Renderer::create_atlas() {
+// Rows of bytes, unpadded, in and out.
+void Renderer::gl_pixel_store() {
+  const GlFunctions& gl = context_.functions();
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+}
+
+// A glyph atlas page's texture: one 8-bit channel, uploaded when the font has added glyphs.
+void Renderer::create_atlas_page() {
   const GlFunctions& gl = context_.functions();
   GlObjects& o = *objects_;
-  gl.glGenTextures(1, &o.atlas);
-  gl.glBindTexture(GL_TEXTURE_2D, o.atlas);
+  o.atlas.push_back(0);
+  o.atlas_revision.push_back(0);
+  gl.glGenTextures(1, &o.atlas.back());
+  gl.glBindTexture(GL_TEXTURE_2D, o.atlas.back());
   gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, Font::kAtlasSize, Font::kAtlasSize, 0, GL_RED,
                   GL_UNSIGNED_BYTE, nullptr);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
 }
 
 Renderer::~Renderer() {
   context_.make_current();
   const GlFunctions& gl = context_.functions();
   GlObjects& o = *objects_;
-  gl.glDeleteTextures(1, &o.atlas);
+  gl.glDeleteTextures(static_cast<GLsizei>(o.atlas.size()), o.atlas.data());
   gl.glDeleteBuffers(1, &o.vbo);
   gl.glDeleteVertexArrays(1, &o.vao);
   gl.glDeleteProgram(o.program);
@@ -198,11 +207,13 @@ void Renderer::upload_recording() {
   gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
                   vertices.data(), GL_STREAM_DRAW);
   gl.glActiveTexture(GL_TEXTURE0);
-  gl.glBindTexture(GL_TEXTURE_2D, o.atlas);
-  if (o.atlas_revision != font_.revision()) {
+  while (o.atlas.size() < font_.pages()) create_atlas_page();
+  for (std::size_t k = 0; k < font_.pages(); ++k) {
+    if (o.atlas_revision[k] == font_.page_revision(k)) continue;
+    gl.glBindTexture(GL_TEXTURE_2D, o.atlas[k]);
     gl.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, Font::kAtlasSize, Font::kAtlasSize, GL_RED,
-                       GL_UNSIGNED_BYTE, font_.atlas().data());
-    o.atlas_revision = font_.revision();
+                       GL_UNSIGNED_BYTE, font_.atlas_page(k).data());
+    o.atlas_revision[k] = font_.page_revision(k);
   }
 }
 
@@ -218,6 +229,7 @@ void Renderer::draw_batches() {
   for (const Batch& batch : painter_.batches()) {
     if (batch.count == 0) continue;
     set_batch_state(batch);
+    gl.glBindTexture(GL_TEXTURE_2D, o.atlas[static_cast<std::size_t>(batch.atlas_page)]);
     gl.glUniform1i(o.hard_edges_uniform, batch.single_coverage ? 1 : 0);
     gl.glDrawArrays(GL_TRIANGLES, static_cast<GLint>(batch.first),
                     static_cast<GLsizei>(batch.count));

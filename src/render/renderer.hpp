@@ -1,6 +1,6 @@
 // A headless drawing surface of fixed size: an OpenGL context, a 4× MSAA framebuffer, the
-// painter's shader and the glyph atlas texture. Record with painter(), then render() draws the
-// recording, resolves the samples and reads the image back, top row first.
+// painter's shader and a texture per glyph atlas page. Record with painter(), then render() draws
+// the recording, resolves the samples and reads the image back, top row first.
 #pragma once
 
 #include <memory>
@@ -41,7 +41,8 @@ class Renderer {
   // The constructor's steps and render()'s (renderer.cpp).
   void create_framebuffers();
   void create_painter_program();
-  void create_atlas();
+  void gl_pixel_store();
+  void create_atlas_page();
   void upload_recording();
   void draw_batches();
   void set_batch_state(const Batch& batch);

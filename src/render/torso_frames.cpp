@@ -25,7 +25,7 @@ constexpr std::size_t kInsetPoints = 400;  // the whole path in the corner, deci
 
 // The camera centred on the CoM c: the gait frames' Camera with c at the image's centre.
 Camera centred_camera(const Vector2& c, int width, int height) {
-  return {c.x(), 0.5 * height, height / 3.0, width, c.y()};
+  return {c.x(), 0.5 * height, height / 3.0, width, c.y(), 0.5 * width};
 }
 
 Vector2 com_of(const model::Torso& torso, const Vector3& q) {

@@ -43,6 +43,13 @@ struct Stance {
   model::VectorQ q_begin;         // the pose at touchdown
 };
 
+// The frames a trajectory is read for, at t_origin + k / fps (k = 0, 1, …; t_origin the first
+// row's t when not given): only the rows that those times fall between are held.
+struct FrameTimes {
+  double fps = 30;
+  std::optional<double> t_origin;
+};
+
 class Trajectory {
  public:
   // From a table with at least the columns t and q (fx1, fy1, n1, fx2, fy2, n2 and phase
@@ -50,7 +57,13 @@ class Trajectory {
   // in biped9 compare's CSV). Throws InputError (the table's messages) for a missing column, a
   // t that does not increase, or an unknown phase.
   static Trajectory from_table(const io::CsvTable& table, const std::string& suffix = "");
-  static Trajectory read(const std::string& file, const std::string& suffix = "");
+  // From a file, read as a stream: only the columns above are parsed, and with `frames` only
+  // the rows each frame time lies between (t_i ≤ t < t_{i+1}) and the first and last are held,
+  // so that at() gives at those times what the whole trajectory gives; stances() and
+  // has_push() still see every row.
+  static Trajectory read(const std::string& file, const std::string& suffix = "",
+                         const std::optional<FrameTimes>& frames = std::nullopt);
+  std::size_t rows() const { return t_.size(); }  // the rows held
 
   double t_begin() const { return t_.front(); }
   double t_end() const { return t_.back(); }
@@ -60,16 +73,22 @@ class Trajectory {
   // before t (a push starts and stops between rows: interpolated, it would ramp).
   TrajectoryPoint at(double t) const;
   // Whether a push acts at some row (a nonzero push).
-  bool has_push() const;
+  bool has_push() const { return has_push_; }
   // The stances of both legs (empty without a phase column), in order of touchdown.
-  std::vector<Stance> stances() const;
+  const std::vector<Stance>& stances() const { return stances_; }
 
  private:
+  struct Row;
+  void hold(const Row& row);  // appends the row to the vectors
+  void see(const Row& row);   // adds the row to the stances and the push flag
   std::vector<double> t_;
   std::vector<model::VectorQ> q_;
   std::vector<Phase> phase_;                   // empty without a phase column
   std::vector<std::array<Wrench, 2>> wrench_;  // empty without the force columns
   std::vector<model::Vector2> push_;           // empty without the push columns
+  std::vector<Stance> stances_;
+  std::array<std::size_t, 2> open_ = {0, 0};  // 1 + index in stances_ of each leg's, 0: none
+  bool has_push_ = false;
 };
 
 }  // namespace biped9::render

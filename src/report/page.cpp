@@ -317,7 +317,7 @@ std::string scenario_html(const ScenarioReport& s) {
     const Box2dSection& b = *s.box2d;
     out +=
         "<h3>Box2D comparison</h3>\n<p class=\"meta\">The same initial state in the Box2D "
-        "ragdoll (src/ragdoll): drawn translucent over the model. Data: <a href=\"" +
+        "ragdoll (src/ragdoll): drawn behind the model in violet. Data: <a href=\"" +
         esc(b.csv) + "\">" + esc(b.csv) + "</a></p>\n";
     if (b.player) out += animation_html(*b.player, s.name + " with the Box2D ragdoll (WebP)");
     out += "<ul class=\"meta\">";

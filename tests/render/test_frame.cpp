@@ -1,7 +1,7 @@
 // Frames: the figure lands where the model's kinematics puts it. Each link's colour is at the
 // midpoint of its joints (projected with the frame's camera), each joint marker at its joint,
-// the background elsewhere; a translucent ghost blends each pixel once, even where its links
-// overlap; the same input renders the same pixels.
+// the background elsewhere; the ghost, behind the figure, shows its legend's colour and leaves
+// the figure's; the same input renders the same pixels.
 #include <gtest/gtest.h>
 
 #include "model/kinematics.hpp"
@@ -25,12 +25,15 @@ model::VectorQ pose() {
   return q;
 }
 
-render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {},
-                          std::optional<model::Vector2> push = {}, bool legend_push = false) {
-  const model::Robot robot = model::Robot::table2();
-  render::Renderer renderer(kFrameWidth, kFrameHeight);
+const model::Robot& table2() {
+  static const model::Robot robot = model::Robot::table2();
+  return robot;
+}
+
+render::FrameInput input_of(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {},
+                            std::optional<model::Vector2> push = {}, bool legend_push = false) {
   render::FrameInput in;
-  in.robot = &robot;
+  in.robot = &table2();
   in.point.q = q;
   in.point.push = push;
   in.legend_push = legend_push;
@@ -38,6 +41,27 @@ render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ>
     in.ghost = render::TrajectoryPoint{};
     in.ghost->q = *ghost;
   }
+  return in;
+}
+
+render::Font& font() {
+  static render::Font f(render::Font::default_path());
+  return f;
+}
+
+// draw_frame's layout and camera for `in`.
+render::FrameLayout layout_of(const render::FrameInput& in, int width = kFrameWidth,
+                              int height = kFrameHeight) {
+  return render::frame_layout(font(), width, height, in);
+}
+render::Camera camera_of(const render::FrameInput& in) {
+  return render::frame_camera(layout_of(in), in);
+}
+
+render::Image render_pose(const model::VectorQ& q, std::optional<model::VectorQ> ghost = {},
+                          std::optional<model::Vector2> push = {}, bool legend_push = false) {
+  render::Renderer renderer(kFrameWidth, kFrameHeight);
+  const render::FrameInput in = input_of(q, ghost, push, legend_push);
   render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);
   render::Image image;
   renderer.render(render::kFrameBackground, image);
@@ -51,19 +75,30 @@ model::Data kinematics(const model::VectorQ& q) {
   return d;
 }
 
-TEST(Frame, CameraFollowsTheHipAtAFixedScale) {
-  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, 2.5);
-  EXPECT_EQ(cam.to_pixels({2.5, 0}), render::Vec2(640, static_cast<float>(0.82 * 720)));
-  const render::Vec2 d = cam.to_pixels({3.5, 1.0}) - cam.to_pixels({2.5, 0});
-  EXPECT_FLOAT_EQ(d.x(), 720 / 2.2);
-  EXPECT_FLOAT_EQ(d.y(), -720 / 2.2);  // up in the world is up in the image (row 0 on top)
+// A standing pose at 1280×720: the hip at the viewport's centre column, the floor at 82 % of
+// its height, at the reference scale 720 / 2.2 px/m (the figure fits it).
+TEST(Frame, CameraCentresTheHipAtTheReferenceScale) {
+  model::VectorQ q = pose();
+  q(0) = 2.5;
+  const render::FrameInput in = input_of(q);
+  const render::FrameLayout layout = layout_of(in);
+  const render::Camera cam = camera_of(in);
+  EXPECT_DOUBLE_EQ(cam.pixels_per_m, 720 / 2.2);
+  EXPECT_DOUBLE_EQ(layout.pixels_per_m, 720 / 2.2);
+  const render::Rect& vp = layout.viewport;
+  const render::Vec2 floor = cam.to_pixels({2.5, 0});
+  EXPECT_FLOAT_EQ(floor.x(), vp.x + 0.5f * vp.width);
+  EXPECT_NEAR(floor.y(), vp.y + 0.82 * vp.height, 1e-3);
+  const render::Vec2 d = cam.to_pixels({3.5, 1.0}) - floor;
+  EXPECT_NEAR(d.x(), 720 / 2.2, 1e-3);
+  EXPECT_NEAR(d.y(), -720 / 2.2, 1e-3);  // up in the world is up in the image (row 0 on top)
 }
 
 TEST(Frame, LinksAndJointsAreWhereTheModelPutsThem) {
   const model::VectorQ q = pose();
   const render::Image image = render_pose(q);
   const model::Data d = kinematics(q);
-  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
+  const render::Camera cam = camera_of(input_of(q));
 
   for (int leg = 0; leg < 2; ++leg) {
     const auto& j = d.leg[leg].r_joint;  // hip, knee, ankle, toe
@@ -86,36 +121,56 @@ TEST(Frame, LinksAndJointsAreWhereTheModelPutsThem) {
     EXPECT_EQ(pixel_at(image, cam.to_pixels({q(0) + dx, 0.8})), rgb_of(render::kFrameBackground));
 }
 
-TEST(Frame, GhostIsTranslucentAndCoversEachPixelOnce) {
-  // The ghost alone over the background: its pose 1 m ahead of the main figure.
+TEST(Frame, GhostShowsItsLegendColourAndLeavesTheFigures) {
+  // The ghost 1 m ahead of the main figure: its links in its own colour.
   const model::VectorQ q = pose();
-  model::VectorQ ghost = q;
-  ghost(0) += 1.0;
-  const render::Image image = render_pose(q, ghost);
-  const model::Data d = kinematics(ghost);
-  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
-
-  const std::array<double, 3> once = test::blend(render::kGhostColor, render::kFrameBackground);
-  const auto& j = d.leg[0].r_joint;
-  const test::Rgb thigh = pixel_at(image, cam.to_pixels(0.5 * (j[0] + j[1])));
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(thigh[c], once[c], 1.0) << "channel " << c;
-  // The knee, where thigh and shank overlap, and the hip, where five links meet: the same.
-  EXPECT_EQ(pixel_at(image, cam.to_pixels(j[1])), thigh);
-  EXPECT_EQ(pixel_at(image, cam.to_pixels(j[0])), thigh);
+  model::VectorQ ahead = q;
+  ahead(0) += 1.0;
+  const render::Image image = render_pose(q, ahead);
+  const render::Camera cam = camera_of(input_of(q, ahead));
+  const model::Data ahead_data = kinematics(ahead);
+  const auto& j = ahead_data.leg[0].r_joint;
+  const test::Rgb ghost = rgb_of(render::kGhostLinkColor);
+  EXPECT_EQ(pixel_at(image, cam.to_pixels(0.5 * (j[0] + j[1]))), ghost);  // thigh
+  EXPECT_EQ(pixel_at(image, cam.to_pixels(j[1])), ghost);  // the knee, where two links meet
+  // The ghost on the figure itself: every link keeps the figure's colour.
+  const render::Image same = render_pose(q, q);
+  const model::Data data = kinematics(q);
+  const auto& m = data.leg;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(pixel_at(same, cam.to_pixels(0.5 * (m[leg].r_joint[k] + m[leg].r_joint[k + 1]))),
+                rgb_of(render::kLegColors[leg]))
+          << "leg " << leg + 1 << " link " << k;
+  // The legend's swatches (rows 28 px apart from 40 px: leg 1, leg 2, centre of mass, ghost)
+  // in the colours drawn.
+  const render::FrameLayout layout = layout_of(input_of(q, ahead));
+  const float x = layout.legend_box.x + 15;
+  EXPECT_EQ(pixel_at(image, {x, 40}), rgb_of(render::kLegColors[0]));
+  EXPECT_EQ(pixel_at(image, {x, 40 + 28}), rgb_of(render::kLegColors[1]));
+  EXPECT_EQ(pixel_at(image, {x, 40 + 3 * 28}), ghost);
+  // Distinct from every colour of the figure and the ground.
+  for (const render::Color c :
+       {render::kLegColors[0], render::kLegColors[1], render::kTorsoColor, render::kJointColor,
+        render::kGroundFill, render::kGroundLine, render::kFrameBackground, render::kInkColor})
+    EXPECT_NE(rgb_of(c), ghost);
 }
 
 // A diverged run's state, the hip 1e40 m up and far along: drawn in bounded time (the ground's
-// ticks and the CoM's plumb line are counted, not stepped to where float steps stall), with no
-// figure and no plumb line in the sky above the ground.
-TEST(Frame, FarAwayPoseOfADivergedRunDrawsOnlyTheGround) {
+// ticks and the CoM's plumb line are counted or cut at the image, not stepped to where float
+// steps stall), the camera still on the figure and the ground out of view.
+TEST(Frame, FarAwayPoseOfADivergedRunIsFramed) {
   model::VectorQ q = pose();
   q(0) = -4.6e39;
   q(1) = 1.7e40;
   const render::Image image = render_pose(q);
-  const float ground =
-      static_cast<float>(render::follow_camera(kFrameWidth, kFrameHeight, q(0)).ground_row);
-  for (const float y : {0.25f * ground, 0.5f * ground, ground - 20})
-    EXPECT_EQ(pixel_at(image, {0.5f * kFrameWidth, y}), rgb_of(render::kFrameBackground)) << y;
+  const render::FrameInput in = input_of(q);
+  const render::Camera cam = camera_of(in);
+  const render::Rect vp = layout_of(in).viewport;
+  const render::Vec2 hip = cam.to_pixels(kinematics(q).leg[0].r_joint[0]);
+  EXPECT_TRUE(hip.x() >= vp.x && hip.x() <= vp.right() && hip.y() >= vp.y &&
+              hip.y() <= vp.bottom());
+  EXPECT_EQ(pixel_at(image, {5, kFrameHeight - 5.0f}), rgb_of(render::kFrameBackground));
 }
 
 // A push on the torso's CoM: an arrow of kPushScale per body weight ending at the CoM, in
@@ -125,7 +180,7 @@ TEST(Frame, PushIsAnArrowEndingAtTheTorsosCentreOfMass) {
   const model::Robot robot = model::Robot::table2();
   const model::Vector2 f(120, -40);  // N: forward and down, the arrow comes from behind above
   const model::Vector2 tail = kinematics(q).torso_cm - (render::kPushScale / robot.weight()) * f;
-  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0));
+  const render::Camera cam = camera_of(input_of(q, {}, f));
   const test::Rgb push = rgb_of(render::kPushColor), background = rgb_of(render::kFrameBackground);
   const model::Vector2 cm = kinematics(q).torso_cm;
   const std::array<model::Vector2, 3> along = {0.75 * tail + 0.25 * cm, 0.5 * (tail + cm),
@@ -194,14 +249,13 @@ TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
   const sim::Ground stair({model::Vector2(-2, 0), model::Vector2(0.5, 0), model::Vector2(0.5, 0.3),
                            model::Vector2(3, 0.3)});
   const model::VectorQ q = pose();  // hip at x = 0.3
-  const render::Camera cam = render::follow_camera(kFrameWidth, kFrameHeight, q(0), stair);
-  EXPECT_NEAR(cam.base_y, 0.3 * (1.3 - 0.5) / 2.0, 1e-15);  // 0.8 m of the 2 m at 0.3 m
-  const model::Robot robot = model::Robot::table2();
-  render::Renderer renderer(kFrameWidth, kFrameHeight);
-  render::FrameInput in;
-  in.robot = &robot;
+  render::FrameInput in = input_of(q);
   in.ground = &stair;
-  in.point.q = q;
+  const render::Camera cam = camera_of(in);
+  const render::Rect vp = layout_of(in).viewport;
+  // 0.8 m of the 2 m at 0.3 m: the mean height at 82 % of the viewport.
+  EXPECT_NEAR(cam.to_pixels({0, 0.3 * (1.3 - 0.5) / 2.0}).y(), vp.y + 0.82 * vp.height, 1e-3);
+  render::Renderer renderer(kFrameWidth, kFrameHeight);
   render::draw_frame(renderer.painter(), kFrameWidth, kFrameHeight, in);
   render::Image image;
   renderer.render(render::kFrameBackground, image);
@@ -212,8 +266,8 @@ TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
   EXPECT_EQ(pixel_at(image, cam.to_pixels({1.2, 0.35})), rgb_of(render::kFrameBackground));
   EXPECT_EQ(pixel_at(image, cam.to_pixels({-1.3, 0.05})), rgb_of(render::kFrameBackground));
   EXPECT_EQ(pixel_at(image, cam.to_pixels({-1.3, -0.05})), rgb_of(render::kGroundFill));
-  // The flat floor's camera is the one without a ground.
-  EXPECT_EQ(render::follow_camera(kFrameWidth, kFrameHeight, q(0), sim::Ground()).base_y, 0.0);
+  // The flat floor's camera is the one without a ground: y = 0 at 82 %.
+  EXPECT_NEAR(camera_of(input_of(q)).to_pixels({0, 0}).y(), vp.y + 0.82 * vp.height, 1e-3);
 }
 
 }  // namespace

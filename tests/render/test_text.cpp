@@ -20,10 +20,15 @@ TEST(Text, DecodesUtf8) {
 
 // Renders "H" at the pen (100, 100), black on white, and checks every pixel of the image
 // against the glyph's bitmap mapped by `texel_of` (pixel → bitmap column, row).
+// With `fill_pages`, glyphs 300 px high are rasterized first until the atlas has started its
+// third page, so that "H" lands there.
 template <class Map>
-void expect_glyph(bool vertical, Map texel_of) {
+void expect_glyph(bool vertical, Map texel_of, bool fill_pages = false) {
   render::Renderer renderer(200, 200);
   const int size = 40;
+  for (char32_t c = U'A'; fill_pages && renderer.font().pages() < 3; ++c)
+    renderer.font().glyph(c, 300);
+  if (fill_pages) renderer.font().glyph(U'.', 300);  // the renderer uploads page 0 and 1 again
   renderer.painter().text({100, 100}, "H",
                           {size, render::Color::rgb8(0, 0, 0), render::HAlign::left,
                            render::VAlign::baseline, vertical});
@@ -32,6 +37,7 @@ void expect_glyph(bool vertical, Map texel_of) {
 
   render::Font& font = renderer.font();
   const render::Glyph& g = font.glyph(U'H', size);
+  EXPECT_EQ(g.page, fill_pages ? 2 : 0);
   ASSERT_GT(g.width, 10);
   ASSERT_GT(g.height, 20);
   int inked = 0;
@@ -41,7 +47,8 @@ void expect_glyph(bool vertical, Map texel_of) {
       int expected = 255;
       if (col >= 0 && col < g.width && row >= 0 && row < g.height)
         expected =
-            255 - font.atlas()[(g.atlas_y + row) * render::Font::kAtlasSize + g.atlas_x + col];
+            255 - font.atlas_page(static_cast<std::size_t>(
+                      g.page))[(g.atlas_y + row) * render::Font::kAtlasSize + g.atlas_x + col];
       const int value = image.at(x, y)[0];
       ASSERT_NEAR(value, expected, 1) << "pixel " << x << ", " << y;
       inked += value < 128;
@@ -53,6 +60,35 @@ TEST(Text, GlyphIsItsBitmapAtThePen) {
   expect_glyph(false, [](const render::Glyph& g, int x, int y) {
     return std::array<int, 2>{x - (100 + g.left), y - (100 - g.top)};
   });
+}
+
+// The atlas never fills: a glyph on a later page renders as its bitmap just the same.
+TEST(Text, GlyphOnALaterAtlasPageIsItsBitmapAtThePen) {
+  expect_glyph(
+      false,
+      [](const render::Glyph& g, int x, int y) {
+        return std::array<int, 2>{x - (100 + g.left), y - (100 - g.top)};
+      },
+      true);
+}
+
+// Text at the largest size the renderer allows (8192 pixels high): every frame and plot text
+// is rasterized without the atlas filling, each glyph inside its page.
+TEST(Text, LargestImageSizeNeedsNoMoreThanTheAtlasHolds) {
+  render::Font font(render::Font::default_path());
+  render::Painter painter(font);
+  for (const char* text : {"t = 0123456789.000 s", "single support 1", "double support", "flight",
+                           "leg 1 leg 2 centre of mass contact force push on the torso",
+                           "Fig. 8a: toe forces (N) \u2212\u00d710\u2070\u00b9\u00b2\u00b3"})
+    for (const int size : {342, 273, 228, 205, 194, 182, 171, 160})
+      painter.text({0, 0}, text, {size, render::Color{}});
+  EXPECT_GT(font.pages(), 1u);
+  for (const char32_t c : render::decode_utf8("t=0123456789.singlesupportdoubleflightFig")) {
+    const render::Glyph& g = font.glyph(c, 342);
+    EXPECT_LE(g.atlas_x + g.width, render::Font::kAtlasSize);
+    EXPECT_LE(g.atlas_y + g.height, render::Font::kAtlasSize);
+    EXPECT_LT(static_cast<std::size_t>(g.page), font.pages());
+  }
 }
 
 TEST(Text, VerticalGlyphIsItsBitmapTurnedAQuarter) {

@@ -2,13 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "model/robot.hpp"
 #include "render/figure.hpp"
+#include "render/plot.hpp"
 #include "report/figures.hpp"
+#include "report/report.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
 
@@ -54,6 +57,39 @@ TEST(Figures, PathPlotsShowTheGroundUnderTheFeet) {
   ASSERT_TRUE(paths.y_range.has_value());
   const std::vector<double>& y = paths.series.front().y;
   EXPECT_EQ(paths.y_range->min, *std::min_element(y.begin(), y.end()) - 0.05);
+}
+
+// Every figure of the gait scenarios' sections, at the report's plot size: no point of any
+// series, nor any point along a segment between two (eight per segment), lies under the
+// legend's box grown by the line's half width.
+TEST(Figures, LegendsCoverNoData) {
+  const model::Robot robot = model::Robot::table2();
+  render::Font font(render::Font::default_path());
+  for (const char* name : {"step", "walk", "jump", "run", "flight"}) {
+    const std::vector<FigureSpec> figures =
+        scenario_figures(sim::run_scenario(sim::find_scenario(name), robot), robot);
+    for (const FigureSpec& f : figures) {
+      const render::PlotLayout layout = render::layout_plot(f.plot, kPlotWidth, kPlotHeight, font);
+      ASSERT_TRUE(layout.legend) << name << " " << f.slug;
+      const float reach = 1.25f * kPlotHeight / 720.0f;
+      const render::Rect& b = *layout.legend;
+      const auto under = [&](const render::Vec2& q) {
+        return q.x() >= b.x - reach && q.x() <= b.right() + reach && q.y() >= b.y - reach &&
+               q.y() <= b.bottom() + reach;
+      };
+      for (const render::Series& s : f.plot.series)
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+          if (!std::isfinite(s.y[i]) || (f.plot.log_y && s.y[i] <= 0)) continue;
+          const render::Vec2 q = layout.to_pixels(s.x[i], s.y[i]);
+          ASSERT_FALSE(under(q)) << name << " " << f.slug << " " << s.name << " row " << i;
+          if (i == 0 || !std::isfinite(s.y[i - 1]) || (f.plot.log_y && s.y[i - 1] <= 0)) continue;
+          const render::Vec2 p = layout.to_pixels(s.x[i - 1], s.y[i - 1]);
+          for (int k = 1; k < 8; ++k)
+            ASSERT_FALSE(under(p + (q - p) * (k / 8.0f)))
+                << name << " " << f.slug << " " << s.name << " segment " << i;
+        }
+    }
+  }
 }
 
 }  // namespace
