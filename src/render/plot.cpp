@@ -9,6 +9,7 @@
 #include "render/plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -286,16 +287,53 @@ void draw_phases_and_grid(Painter& p, const PlotSpec& spec, const PlotFrame& f) 
     horizontal_line(p, layout.to_pixels(layout.x.min, v).y(), a.x, a.right(), f.lw, kGrid);
 }
 
+// The series' pixels as polylines, one per run of drawable points, decimated per pixel column
+// (M4, Jugel et al. 2014): of consecutive points in one column only the first, the lowest, the
+// highest and the last are kept, in their order, so that a line of a million points costs a few
+// per column and covers the same pixels' extent.
+std::vector<std::vector<Vec2>> decimated_runs(const Series& s, const PlotLayout& layout,
+                                              bool log_y) {
+  std::vector<std::vector<Vec2>> runs;
+  std::vector<Vec2> column;  // the current column's points, in order
+  const auto flush = [&] {
+    if (column.empty()) return;
+    const auto [low, high] = std::minmax_element(
+        column.begin(), column.end(), [](const Vec2& a, const Vec2& b) { return a.y() < b.y(); });
+    std::array<std::size_t, 4> keep = {0, static_cast<std::size_t>(low - column.begin()),
+                                       static_cast<std::size_t>(high - column.begin()),
+                                       column.size() - 1};
+    std::sort(keep.begin(), keep.end());
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (i == 0 || keep[i] != keep[i - 1]) runs.back().push_back(column[keep[i]]);
+    column.clear();
+  };
+  bool in_run = false;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (!drawable(s.x[i], s.y[i], log_y)) {
+      flush();
+      in_run = false;
+      continue;
+    }
+    const Vec2 q = layout.to_pixels(s.x[i], s.y[i]);
+    if (!in_run)
+      runs.emplace_back();
+    else if (std::floor(q.x()) != std::floor(column.back().x()))
+      flush();
+    column.push_back(q);
+    in_run = true;
+  }
+  flush();
+  return runs;
+}
+
 // The series: each a single-coverage group, so that its joints do not darken.
 void draw_series(Painter& p, const PlotSpec& spec, const PlotFrame& f) {
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
-    const Series& s = spec.series[k];
     const Color color = series_color(spec, k);
     p.begin_single_coverage();
-    for (std::size_t i = 1; i < s.x.size(); ++i)
-      if (drawable(s.x[i - 1], s.y[i - 1], spec.log_y) && drawable(s.x[i], s.y[i], spec.log_y))
-        p.segment(f.layout.to_pixels(s.x[i - 1], s.y[i - 1]), f.layout.to_pixels(s.x[i], s.y[i]),
-                  2.5f * f.m.u, color);
+    for (const std::vector<Vec2>& run : decimated_runs(spec.series[k], f.layout, spec.log_y))
+      for (std::size_t i = 1; i < run.size(); ++i)
+        p.segment(run[i - 1], run[i], 2.5f * f.m.u, color);
     p.end_single_coverage();
   }
 }

@@ -125,6 +125,17 @@ class FrameClock {
 Trajectory Trajectory::read(const std::string& file, const std::string& suffix,
                             const std::optional<FrameTimes>& frames) {
   io::CsvReader reader(file);
+  return from_reader(reader, suffix, frames);
+}
+
+Trajectory Trajectory::parse(const std::string& text, const std::string& name,
+                             const std::string& suffix, const std::optional<FrameTimes>& frames) {
+  io::CsvReader reader(text, name);
+  return from_reader(reader, suffix, frames);
+}
+
+Trajectory Trajectory::from_reader(io::CsvReader& reader, const std::string& suffix,
+                                   const std::optional<FrameTimes>& frames) {
   const ColumnIndex c = column_index(reader, suffix);
   Trajectory out;
   FrameClock clock(frames);

@@ -63,6 +63,10 @@ class Trajectory {
   // has_push() still see every row.
   static Trajectory read(const std::string& file, const std::string& suffix = "",
                          const std::optional<FrameTimes>& frames = std::nullopt);
+  // The same from the CSV's text, named `name` in messages.
+  static Trajectory parse(const std::string& text, const std::string& name,
+                          const std::string& suffix = "",
+                          const std::optional<FrameTimes>& frames = std::nullopt);
   std::size_t rows() const { return t_.size(); }  // the rows held
 
   double t_begin() const { return t_.front(); }
@@ -79,6 +83,8 @@ class Trajectory {
 
  private:
   struct Row;
+  static Trajectory from_reader(io::CsvReader& reader, const std::string& suffix,
+                                const std::optional<FrameTimes>& frames);
   void hold(const Row& row);  // appends the row to the vectors
   void see(const Row& row);   // adds the row to the stances and the push flag
   std::vector<double> t_;

@@ -257,10 +257,12 @@ struct Worker {
     return text;
   }
 
+  // The rows the frames (from `t_origin`, else its first row) fall between.
   render::Trajectory read_trajectory(const std::string& csv, const std::string& file,
-                                     Clocks& clocks) {
-    return timed(clocks.frames,
-                 [&] { return render::Trajectory::from_table(io::CsvTable::parse(csv, file)); });
+                                     Clocks& clocks, std::optional<double> t_origin = {}) {
+    return timed(clocks.frames, [&] {
+      return render::Trajectory::parse(csv, file, "", render::FrameTimes{options.fps, t_origin});
+    });
   }
 
   // The frames of `name` (frames/NAME/) and the same frames as one WebP (animations/NAME.webp).
@@ -318,7 +320,8 @@ struct Worker {
     const std::string ghost_csv = write_csv(b.csv, ragdoll_csv_text(run.comparison), clocks);
     if (!run.not_applicable.empty()) return b;  // no rows to draw
     if (trajectory) {
-      const render::Trajectory ghost = read_trajectory(ghost_csv, b.csv, clocks);
+      const render::Trajectory ghost =
+          read_trajectory(ghost_csv, b.csv, clocks, trajectory->t_begin());
       animation.ghost_label = "Box2D ragdoll";
       b.player = animate(name + "_box2d", *trajectory, &ghost, animation, pipeline);
     }

@@ -5,6 +5,7 @@
 // for a range as narrow as 1e6 + k · 1e-7.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -181,6 +182,44 @@ TEST(Layout, TickLabelsOfANarrowRangeNeverOverprint) {
     for (const render::Rect& r : painter.text_boxes()) below += r.y > layout.area.bottom();
     EXPECT_GE(below, 1u) << what;
   }
+}
+
+// A million points across 1280 pixels: a few vertices per pixel column (the first, lowest,
+// highest and last point of each), not per point; every column's lowest and highest point is a
+// vertex of the line drawn.
+TEST(Layout, DenseSeriesCostsPerPixelColumnNotPerPoint) {
+  render::PlotSpec spec;
+  std::vector<double> x, y;
+  for (int i = 0; i < 1'000'000; ++i) {
+    x.push_back(1e-5 * i);
+    y.push_back(std::sin(0.37 * i) + 0.1 * std::sin(1e-4 * i));
+  }
+  spec.series.push_back({"dense", x, y, std::nullopt});
+  render::Painter painter(font());
+  const render::PlotLayout layout = render::layout_plot(spec, 1280, 720, font());
+  render::draw_plot(painter, spec, layout, 720);
+  const std::size_t columns = static_cast<std::size_t>(layout.area.width) + 1;
+  EXPECT_LT(painter.vertices().size(), 6 * 4 * columns + 20000);
+  // The extremes of column 100 (x = area.x + 100 … + 101 px) among the segments' endpoints.
+  float low = 1e9f, high = -1e9f;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const render::Vec2 q = layout.to_pixels(x[i], y[i]);
+    if (std::floor(q.x()) != std::floor(layout.area.x) + 100) continue;
+    low = std::min(low, q.y());
+    high = std::max(high, q.y());
+  }
+  bool has_low = false, has_high = false;
+  for (const render::Vertex& v : painter.vertices())
+    if (v.kind == static_cast<float>(render::kCapsule))
+      for (int e = 0; e < 2; ++e) {
+        has_low = has_low ||
+                  (v.shape[2 * e] >= std::floor(layout.area.x) + 100 &&
+                   v.shape[2 * e] < std::floor(layout.area.x) + 101 && v.shape[2 * e + 1] == low);
+        has_high = has_high ||
+                   (v.shape[2 * e] >= std::floor(layout.area.x) + 100 &&
+                    v.shape[2 * e] < std::floor(layout.area.x) + 101 && v.shape[2 * e + 1] == high);
+      }
+  EXPECT_TRUE(has_low && has_high);
 }
 
 // The largest image draws: no glyph atlas fills, whatever the frame and the plot ask.
