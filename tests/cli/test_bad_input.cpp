@@ -225,8 +225,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"RenderCsvFolder", "render --csv @dir --out @dir/frames",
                 "@dir: is a folder, not a file"},
         BadCall{"RenderCsvEmpty", "render --csv @case --out @dir/frames", "@case: is empty", ""},
+        // The columns are there (render checks them first, reading the file as a stream).
         BadCall{"RenderCsvTruncated", "render --csv @case --out @dir/frames",
-                "@case: line 3: 1 cells, the header has 2", "t,x\n0,1\n0.1"},
+                "@case: line 3: 1 cells, the header has 11",
+                "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,flight,0,1,0,0,0,0,0,0,0\n0.1"},
         BadCall{"RenderCsvNonFinite", "render --csv @case --out @dir/frames",
                 "@case: line 2: column 'x': 'nan' is not a finite number",
                 "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6\n0,flight,nan,1,0,0,0,0,0,0,0\n"},
