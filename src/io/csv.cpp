@@ -113,7 +113,8 @@ std::optional<double> finite_number(std::string_view s) {
   return x;
 }
 
-CsvReader::CsvReader(const std::string& file) : name_(file), source_(std::make_unique<CsvSource>()) {
+CsvReader::CsvReader(const std::string& file)
+    : name_(file), source_(std::make_unique<CsvSource>()) {
   if (std::filesystem::is_directory(file)) throw InputError(file + ": is a folder, not a file");
   source_->file = file;
   source_->gz.reset(gzopen(file.c_str(), "rb"));
