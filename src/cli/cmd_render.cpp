@@ -1,8 +1,8 @@
 // biped9 render: a trajectory CSV as PNG frames DIR/frame_00000.png, … (--format png) or one
 // animated WebP (--format webp; the default for an --out ending in .webp) at a fixed frame rate,
-// optionally with a second trajectory (the Box2D ragdoll's, say) drawn translucent over it. The
-// frames' folder is replaced whole (io::OutputFolder: only an empty folder or render's own).
-// Ctrl-C and SIGTERM stop it, nothing written.
+// optionally with a second trajectory (the Box2D ragdoll's, say) drawn behind it. The frames'
+// folder is replaced whole (io::OutputFolder: only an empty folder or render's own). Ctrl-C and
+// SIGTERM stop it, nothing written.
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -39,7 +39,7 @@ po::options_description render_options() {
       ("frames per second of trajectory time, above 0, at most " + format_number(kMaxFps) +
        ", and at most " + format_number(kMaxFrames) + " frames in all")
           .c_str())("ghost", path_value()->value_name("CSV"),
-                    "second trajectory drawn translucent over the first")(
+                    "second trajectory drawn behind the first, in its own colour")(
       "ghost-suffix", po::value<std::string>()->default_value("")->value_name("S"),
       "the ghost's q columns are x<S>, y<S>, …, q6<S> (_b2d: the ragdoll of biped9 compare)")(
       "scenario", po::value<std::string>()->value_name("NAME|FILE"),
@@ -83,20 +83,29 @@ RenderTarget render_target(const po::variables_map& vm) {
 }
 
 // --ghost with its suffix, named in the legend by its file's stem and the suffix.
+// Its rows around the main trajectory's frame times only (from `t_origin`).
 std::optional<render::Trajectory> ghost_from(const po::variables_map& vm,
-                                             render::AnimationOptions& animation) {
+                                             render::AnimationOptions& animation, double t_origin) {
   if (!vm.count("ghost")) return std::nullopt;
   const std::string file = vm["ghost"].as<std::string>();
   const std::string suffix = vm["ghost-suffix"].as<std::string>();
   animation.ghost_label = std::filesystem::path(file).stem().string() + suffix;
-  return render::Trajectory::read(file, suffix);
+  return render::Trajectory::read(file, suffix, render::FrameTimes{animation.fps, t_origin});
 }
 
 // The files render reads: --csv, --ghost, --robot and a --scenario file.
+std::vector<PathOption> render_inputs(const po::variables_map& vm) {
+  std::vector<PathOption> inputs = {{"--csv", vm["csv"].as<std::string>()}};
+  if (vm.count("scenario")) add_scenario_input(inputs, vm["scenario"].as<std::string>());
+  for (const char* option : {"ghost", "robot"})
+    if (vm.count(option))
+      inputs.push_back({std::string("--") + option, vm[option].as<std::string>()});
+  return inputs;
+}
+
 std::vector<std::filesystem::path> input_files(const po::variables_map& vm) {
   std::vector<std::filesystem::path> files;
-  for (const char* option : {"csv", "ghost", "robot", "scenario"})
-    if (vm.count(option)) files.push_back(vm[option].as<std::string>());
+  for (const PathOption& in : render_inputs(vm)) files.push_back(in.path);
   return files;
 }
 
@@ -116,12 +125,7 @@ void check_frame_count(const std::string& file, const render::Trajectory& main, 
 
 // --out against the files render reads.
 void check_outputs(const po::variables_map& vm) {
-  std::vector<PathOption> inputs = {{"--csv", vm["csv"].as<std::string>()}};
-  if (vm.count("scenario")) add_scenario_input(inputs, vm["scenario"].as<std::string>());
-  for (const char* option : {"ghost", "robot"})
-    if (vm.count(option))
-      inputs.push_back({std::string("--") + option, vm[option].as<std::string>()});
-  check_output_paths({{"--out", vm["out"].as<std::string>()}}, inputs);
+  check_output_paths({{"--out", vm["out"].as<std::string>()}}, render_inputs(vm));
 }
 
 }  // namespace
@@ -140,9 +144,11 @@ int run_render(const std::vector<std::string>& args) {
     target.animation.ground = sim::find_scenario(scenario).ground;
   }
   const std::string file = vm["csv"].as<std::string>();
-  const render::Trajectory main = render::Trajectory::read(file);
+  // The rows around the frames' times only: memory by the frames, not the file's length.
+  const render::Trajectory main =
+      render::Trajectory::read(file, "", render::FrameTimes{target.animation.fps, std::nullopt});
   check_frame_count(file, main, target.animation.fps);
-  const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation);
+  const std::optional<render::Trajectory> ghost = ghost_from(vm, target.animation, main.t_begin());
   std::optional<io::OutputFolder> folder;
   if (!target.output.frames_dir.empty()) {
     folder.emplace(target.out, io::OutputKind::frames, "out", input_files(vm));
