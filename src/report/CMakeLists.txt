@@ -11,7 +11,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/versi
 
 add_library(biped9_report STATIC
   check_format.cpp identities.cpp box2d.cpp figures.cpp png_read.cpp image_diff.cpp
-  baseline.cpp outputs.cpp page.cpp page_assets.cpp report_dir.cpp gzip.cpp report.cpp)
+  baseline.cpp outputs.cpp page.cpp page_assets.cpp report_dir.cpp gzip.cpp report.cpp scenario_about.cpp)
 # report/version.hpp is public: the sweep's outputs carry the same version and commit.
 target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -237,59 +237,8 @@ std::string baseline_html(const BaselineComparison& b) {
          "</section>\n";
 }
 
-// What a scenario of this kind is: which of its settings are the paper's and which biped9's
-// own (the built-in scenario's values in parentheses), and what drives the robot.
-std::string about_html(const std::string& kind) {
-  const std::string controller =
-      " Controller: the plan's Cartesian outputs (hip x and y, torso angle, swing ankle x, y and "
-      "foot pitch) tracked by inverse dynamics of (49), with PD feedback (ω_n = 20 rad/s, "
-      "critically damped) on the Cartesian errors, solved with the contact constraints; inverse "
-      "kinematics only builds the initial state and checks, before the run, that the legs reach "
-      "the plan. (The paper's step tracks joint trajectories obtained by inverse kinematics.)";
-  std::string text;
-  if (kind == "torso")
-    text =
-        "Sec. IV-A. Paper: the free torso of Table I (58 kg, 4.20 kg m²), q0 = (20 m, 20 m, 45°), "
-        "ν0 = (0.2 m/s, 2 m/s, 0.001 rad/s) (the printed ν0 read with decimal commas), F = 0, "
-        "Σ_v at the torso's CoM. biped9's own: the duration (5 s), the integrator and, in "
-        "torso-offset, the CoM offset r_c/v = (0, 0.21) m. No controller: F = 0.";
-  else if (kind == "flight")
-    text =
-        "Paper: the flight model (41) with F_c = 0 and the robot of Table II. biped9's own: the "
-        "whole scenario (q0, q̇0, 1 s); the paper simulates no flight of the 9-DOF robot. No "
-        "controller: zero torques, the ground ignored.";
-  else if (kind == "step")
-    text =
-        "Sec. IV-B. Paper: one single-support step of the robot of Table II, its length (50 cm). "
-        "biped9's own: the step's duration (0.7 s), the hip height (1.05 m), the swing clearance "
-        "(0.05 m), the touchdown speed (0.05 m/s), the start speed (the hip's inverted-pendulum "
-        "speed) and the friction coefficient μ (0.8)." +
-        controller;
-  else if (kind == "walk")
-    text =
-        "Paper: the step length (50 cm) and the robot of Table II. biped9's own: the walk itself "
-        "(6 steps, alternating legs, with double support and plastic impacts; the paper "
-        "simulates one step), the hip height (1.0 m), the single- and double-support times (0.6 "
-        "s, 0.2 s), the stop and settle times (0.4 s, 0.3 s), the swing clearance (0.05 m), the "
-        "touchdown speed (0.05 m/s), the start speed and μ (0.8)." +
-        controller;
-  else if (kind == "run")
-    text =
-        "Paper: the robot of Table II. biped9's own: the whole run (8 strides at 1.55 m/s of "
-        "0.16 s single support and 0.1 s flight, 4 more slowing to 0.4 m/s, landing on both "
-        "feet and standing; hip height 1.0 m, tuck, μ = 0.8); the paper has no run." +
-        controller +
-        " In each stance the CoM's x stands in for the hip's and the torso is held upright "
-        "until the foot unloads; the legs scissor so that the flight's angular momentum about "
-        "the CoM is what the legs need and the torso does not pitch.";
-  else if (kind == "jump")
-    text =
-        "Paper: the robot of Table II. biped9's own: the whole jump (stand, crouch and take-off "
-        "heights 1.05, 0.85, 1.03 m, take-off speed 1.2 m/s, the crouch, push, tuck and landing "
-        "times, μ = 0.8); the paper has no jump." +
-        controller +
-        " In the jump the CoM's x stands in for the hip's, the push brings the angular momentum "
-        "about the CoM to zero, and in flight the feet follow the CoM's parabola into the tuck.";
+// What the scenario is (its settings, the paper's and its own, and what drives the robot).
+std::string about_html(const std::string& text) {
   return text.empty() ? std::string() : "<p class=\"about\">" + esc(text) + "</p>\n";
 }
 
@@ -301,7 +250,7 @@ std::string scenario_html(const ScenarioReport& s) {
   out += "<p class=\"meta\">" + esc(s.kind) + " · " + esc(s.source) + " · " + fixed(s.duration, 3) +
          " s simulated · " + counts_text(c) + " · data: <a href=\"" + esc(s.csv) + "\">" +
          esc(s.csv) + "</a></p>\n";
-  out += about_html(s.kind);
+  out += about_html(s.about);
   if (!s.failure.empty())
     out += "<p class=\"failure-note\">The simulation stopped early: " + esc(s.failure) + "</p>\n";
   if (s.player) out += player_html(*s.player, s.name + " animation");

@@ -33,6 +33,7 @@
 #include "report/outputs.hpp"
 #include "report/page.hpp"
 #include "report/report_dir.hpp"
+#include "report/scenario_about.hpp"
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
@@ -191,6 +192,7 @@ struct Worker {
     r.name = s.name;
     r.kind = sim::kind_info(s.kind).name;
     r.source = job.source;
+    r.about = scenario_about(s);
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
     clocks.simulation += runs.simulation_seconds;

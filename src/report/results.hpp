@@ -45,6 +45,7 @@ struct ScenarioReport {
   std::string name;     // also the file name part
   std::string kind;     // torso, flight, step, walk, jump
   std::string source;   // "built-in" or the scenario file
+  std::string about;    // what the scenario is, from its values (scenario_about.hpp)
   double duration = 0;  // s, simulated
   std::vector<ReportCheck> checks;
   std::string failure;      // the simulator's, empty when the run completed

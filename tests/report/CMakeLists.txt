@@ -1,6 +1,6 @@
 add_executable(biped9_report_tests test_identities.cpp test_outputs.cpp test_image_diff.cpp
                                    test_png_read.cpp test_report_dir.cpp test_box2d.cpp test_shared_renderer.cpp
-                                   test_figures.cpp)
+                                   test_figures.cpp test_scenario_about.cpp)
 target_include_directories(biped9_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_tests PRIVATE BIPED9_ASSETS="${BIPED9_ASSETS_DIR}")
 target_link_libraries(biped9_report_tests PRIVATE biped9_report GTest::gtest_main biped9_warnings)

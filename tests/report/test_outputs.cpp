@@ -4,6 +4,8 @@
 
 #include "report/outputs.hpp"
 #include "report/page.hpp"
+#include "report/scenario_about.hpp"
+#include "sim/scenario.hpp"
 
 namespace biped9::report {
 namespace {
@@ -18,12 +20,14 @@ ReportData sample_report() {
   ScenarioReport a;
   a.name = "walk";
   a.kind = "walk";
+  a.about = scenario_about(sim::find_scenario("walk"));
   a.checks = {{kPhysicsGroup, {"friction <cone> & \"mu\"", 3.5, 0.001, false, "N", "t = 1 s"}},
               {kPhysicsGroup, {"steps", 6, 6, true, "steps", ""}},
               {kBox2dGroup, {"force RMS", 0, 44, false, "N", "no sample", false}}};
   ScenarioReport b;
   b.name = "torso";
   b.kind = "torso";
+  b.about = scenario_about(sim::find_scenario("torso"));
   b.checks = {{kPhysicsGroup, {"gap", 1e-13, 1e-9, false, "m", ""}}};
   r.scenarios = {a, b};
   return r;
@@ -158,7 +162,7 @@ TEST(Outputs, PageSaysWhichSettingsAreThePapersAndWhatTheControllerDoes) {
   const std::size_t walk = html.find("id=\"s-walk\""), torso = html.find("id=\"s-torso\"");
   ASSERT_NE(walk, std::string::npos);
   ASSERT_NE(torso, std::string::npos);
-  const std::size_t walk_about = html.find("Paper: the step length (50 cm)", walk);
+  const std::size_t walk_about = html.find("Paper: a step of 50 cm", walk);
   EXPECT_LT(walk_about, torso);
   EXPECT_LT(html.find("biped9&#39;s own: the walk itself", walk), torso);
   EXPECT_LT(html.find("tracked by inverse dynamics", walk), torso);
