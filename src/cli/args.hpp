@@ -19,7 +19,7 @@ namespace po = boost::program_options;
 // A subcommand: its name, one line for the command list, and its entry point.
 struct Command {
   const char* name;
-  const char* summary;
+  std::string summary;
   std::function<int(const std::vector<std::string>& args)> run;
 };
 

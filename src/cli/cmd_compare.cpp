@@ -33,7 +33,7 @@ constexpr int kMaxSubsteps = 1000, kMaxIterations = 10000;
 int bounded_count(const po::variables_map& vm, const std::string& option, int max) {
   const int n = vm[option].as<int>();
   if (n < 1 || n > max)
-    throw InputError("--" + option + ": must be between 1 and " + std::to_string(max) + ", got " +
+    throw InputError("--" + option + ": must be from 1 to " + std::to_string(max) + ", got " +
                      std::to_string(n));
   return n;
 }
@@ -320,7 +320,7 @@ ComparedScenario compared_scenario(const po::variables_map& vm) {
   if (vm.count("duration")) {
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration >= kMinDuration && s.duration <= kMaxDuration))
-      throw InputError("--duration: must be between " + format_number(kMinDuration) + " and " +
+      throw InputError("--duration: must be from " + format_number(kMinDuration) + " to " +
                        format_number(kMaxDuration) + " s, got " + vm["duration"].as<std::string>());
   }
   for (const char* opt : {"q0", "qd0"})

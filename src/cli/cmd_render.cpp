@@ -58,7 +58,8 @@ RenderTarget render_target(const po::variables_map& vm) {
   t.animation.height = size.height;
   t.animation.fps = parse_number("fps", vm["fps"].as<std::string>());
   if (!(t.animation.fps > 0 && t.animation.fps <= kMaxFps))
-    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
+    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps) + ", got " +
+                     format_number(t.animation.fps));
   const std::string format = vm["format"].as<std::string>();
   if (format != "png" && format != "webp")
     throw InputError("--format: '" + format + "' is neither png nor webp");
@@ -118,8 +119,9 @@ int run_render(const std::vector<std::string>& args) {
   return guarded("render", [&] {
     const std::size_t frames = render::render_animation(robot, main, ghost ? &*ghost : nullptr,
                                                         target.animation, target.output);
-    std::cout << "wrote " << frames << " frames (" << target.animation.width << "x"
-              << target.animation.height << ") to " << target.out << "\n";
+    std::cout << "wrote " << frames << (frames == 1 ? " frame (" : " frames (")
+              << target.animation.width << "x" << target.animation.height << ") to " << target.out
+              << "\n";
     return 0;
   });
 }

@@ -44,6 +44,8 @@ po::options_description simulate_options() {
       ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
        " to 1 (default 0.001)")
           .c_str())("csv", path_value()->value_name("FILE"), "CSV output (default: stdout)")(
+      "quiet", po::bool_switch(),
+      "no transition log on stderr (failures and failed checks are still reported)")(
       "print-phases", po::bool_switch(),
       ("gaits (" + sim::kind_names(sim::Kinds::gaits) +
        "): print the scenario as a gait file (kind gait: its phases, settings, ground and "
@@ -59,13 +61,14 @@ void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
       throw InputError("--duration: must be above 0 and at most " +
-                       format_number(sim::kMaxDuration) + " s");
+                       format_number(sim::kMaxDuration) + " s, got " + format_number(s.duration));
     check_plan_duration(s, robot, s.duration);
   }
   if (vm.count("output-dt")) {
     s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
     if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
-      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) + " to 1 s");
+      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) +
+                       " to 1 s, got " + format_number(s.settings.output_dt));
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;
@@ -75,13 +78,13 @@ void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::
   }
 }
 
-// The run's CSV (to --csv or stdout) and its transition log (stderr).
+// The run's CSV (to --csv or stdout) and, unless --quiet, its transition log (stderr).
 void write_run(const po::variables_map& vm, const sim::ScenarioRun& run) {
   if (vm.count("csv"))
     sim::write_csv(run, vm["csv"].as<std::string>());
   else
     std::cout << sim::csv_text(run);
-  std::cerr << sim::transition_log(run.sim);
+  if (!vm["quiet"].as<bool>()) std::cerr << sim::transition_log(run.sim);
 }
 
 // 1 for a run that stopped early or that completed but fails a physics check (one line each on
@@ -112,7 +115,7 @@ int run_simulate(const std::vector<std::string>& args) {
   const model::Robot robot = robot_from(vm);
   apply_options(vm, robot, s);
   if (vm["print-phases"].as<bool>()) return print_phases(s, robot, vm);
-  if (isatty(STDERR_FILENO))
+  if (!vm["quiet"].as<bool>() && isatty(STDERR_FILENO))
     s.settings.progress = [](double t, double t_end) {
       std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
     };

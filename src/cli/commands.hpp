@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "sim/scenario_kind.hpp"
 
 namespace biped9::cli {
 
@@ -19,8 +20,9 @@ int run_merge(const std::vector<std::string>& args);
 inline std::vector<Command> all_commands() {
   return {
       {"report",
-       "the main job: every scenario simulated, checked, compared with Box2D and drawn, "
-       "as an HTML report with summary.json and junit.xml",
+       "the main job: every built-in scenario (" + sim::builtin_names() +
+           ") simulated, checked, compared with Box2D and drawn, as an HTML report with WebP "
+           "animations, summary.json and junit.xml",
        run_report},
       {"sweep",
        "a gait over many variants of its scenario and robot (a sweep file), on this machine or "
@@ -29,10 +31,14 @@ inline std::vector<Command> all_commands() {
       {"merge", "merge the shards' folders of one sweep into the folder the whole sweep gives",
        run_merge},
       {"model", "print the model's terms (H, C q̇, g, J_c, …) at one state as JSON", run_model},
-      {"simulate", "run a scenario (flight, step, walk, jump, torso) and write its CSV",
+      {"simulate",
+       "run a scenario (" + sim::builtin_names() + ", or a scenario file of kind " +
+           sim::kind_names() + ") and write its CSV",
        run_simulate},
       {"compare", "run the model and the Box2D ragdoll side by side and compare them", run_compare},
-      {"render", "draw a trajectory CSV as PNG frames (stick figure, forces, phases)", run_render},
+      {"render",
+       "draw a trajectory CSV as PNG frames or an animated WebP (stick figure, forces, phases)",
+       run_render},
       {"plot", "plot CSV columns into a PNG (ticks, legend, phases, log scale)", run_plot},
   };
 }

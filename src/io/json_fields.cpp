@@ -151,7 +151,7 @@ int JsonFields::count(const std::string& key, int min, int max) const {
   // Out of range before a fraction: 1e12 is a whole number too large, not a fraction.
   if (!v.is_number()) fail(key, "must be an integer");
   if (const double x = v.get<double>(); x < min || x > max)
-    fail(key, "must be between " + std::to_string(min) + " and " + std::to_string(max) + " (got " +
+    fail(key, "must be from " + std::to_string(min) + " to " + std::to_string(max) + " (got " +
                   v.dump() + ")");
   if (!v.is_number_integer()) fail(key, "must be an integer");
   return int(v.get<long long>());

@@ -3,7 +3,7 @@
 # objects of their own target, the code the fuzzers explore (tests/fuzz), which carries their
 # coverage counters with BIPED9_FUZZ.
 add_library(biped9_sim_input OBJECT
-  robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp gait.cpp gait_phases.cpp ik.cpp
+  robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp gait.cpp gait_phases.cpp gait_coherence.cpp ik.cpp
   reference.cpp ground.cpp)
 add_library(biped9_sim STATIC
   csv_schema.cpp flight_drift.cpp phase.cpp controller.cpp impact.cpp hybrid_system.cpp

@@ -59,8 +59,9 @@ double com_height(const model::Robot& robot, double hip_height) {
     const auto q_m = leg_ik(robot, j, Vector2(0, hip_height), 0.0, {Vector2::Zero(), 0.0});
     if (!q_m)
       throw UnreachablePlan("leg " + std::to_string(j + 1) +
-                            " cannot reach the ground from a hip height of " + fmt(hip_height) +
-                            " m");
+                                " cannot reach the ground from a hip height of " + fmt(hip_height) +
+                                " m",
+                            -1, ReachPart::hip_height);
     q.segment<3>(model::leg_offset(j)) = *q_m;
   }
   model::Data d;
@@ -70,9 +71,10 @@ double com_height(const model::Robot& robot, double hip_height) {
 
 namespace {
 // The joint angles of both legs at local time τ of a phase (held feet at their planned poses,
-// the swing foot on its reference); empty with a reason when a leg cannot reach.
+// the swing foot on its reference); empty with a reason (and in PART what is out of reach) when
+// a leg cannot reach.
 std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double tau,
-                       model::VectorQ& q) {
+                       model::VectorQ& q, ReachPart* part = nullptr) {
   const Vector2 hip(ph.hip_x(tau).p, ph.hip_y(tau).p);
   const double psi = ph.psi(tau).p;
   if (!hip.allFinite() || !std::isfinite(psi))
@@ -88,6 +90,10 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
     }
     const auto q_m = leg_ik(robot, j, hip, psi, pose);
     if (!q_m) {
+      if (part)
+        *part = held.held(j) ? ReachPart::held_foot
+                : tau > 0    ? ReachPart::swing_end
+                             : ReachPart::swing_start;
       const double reach =
           std::sqrt(std::pow(robot.legs[j][0].length, 2) + std::pow(robot.legs[j][1].length, 2) +
                     2 * robot.legs[j][0].length * robot.legs[j][1].length * std::cos(0.05));
@@ -109,10 +115,11 @@ void check_reach(const model::Robot& robot, const GaitPlan& plan) {
       const int n = std::max(1, int(std::ceil(ph.duration / 0.005)));
       for (int i = 0; i <= n; ++i) {
         model::VectorQ q;
-        const std::string why = leg_angles(robot, ph, ph.duration * i / n, q);
+        ReachPart part = ReachPart::none;
+        const std::string why = leg_angles(robot, ph, ph.duration * i / n, q, &part);
         if (!why.empty())
           throw UnreachablePlan(why + " (" + fmt(t0 + ph.duration * i / n) + " s into the plan)",
-                                int(&ph - plan.phases.data()));
+                                int(&ph - plan.phases.data()), part);
       }
     }
     t0 += ph.duration;
@@ -391,8 +398,8 @@ GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
                     const Ground& ground) {
   require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
-  require(p.stop_strides >= 0 && p.stop_strides <= 1000, name, "stop_strides", p.stop_strides,
-          "must be 0 to 1000");
+  require(p.stop_strides >= 1 && p.stop_strides <= 1000, name, "stop_strides", p.stop_strides,
+          "must be 1 to 1000: the run slows to stop_speed before it lands on both feet");
   for (const auto& [field, v] : {std::pair{"speed", p.speed},
                                  {"stop_speed", p.stop_speed},
                                  {"hip_height", p.hip_height},
@@ -407,7 +414,7 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
   // The CoM's speed at the end of stance k (through flight k): `speed` over the running
   // strides, then falling evenly to stop_speed; before the first, `speed`.
   const auto speed = [&](int k) {
-    if (k < p.strides || p.stop_strides == 0) return p.speed;
+    if (k < p.strides) return p.speed;
     const int slowed = std::min(k - p.strides + 1, p.stop_strides);
     return p.speed + (p.stop_speed - p.speed) * slowed / p.stop_strides;
   };
@@ -441,7 +448,9 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
     PhaseSpec st;
     st.support = single_on(stance);
     st.duration = Ts;
-    st.toes = {ankle_at(k) + F, ankle_at(k) + F};
+    // The swing foot in the air, where it last stood (the first stands over the stance foot).
+    st.toes[stance] = ankle_at(k) + F;
+    st.toes[swing] = ankle_at(k > 0 ? k - 1 : k) + F;
     st.com_x = std::array{com[k], com[k] + d(k)};
     st.com_vx = std::array{speed(k - 1), v};
     st.hip_y = std::array{hip_y(k), hip_y(k)};

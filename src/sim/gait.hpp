@@ -156,12 +156,18 @@ struct RunParams {
          tuck = 0.15, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05, mu = 0.8;
 };
 
+// What of a phase is out of reach: the pendulum's height, a held foot, or a swing foot at the
+// start of its path or on its way to the end (none: the torso's references are not finite).
+enum class ReachPart { none, hip_height, held_foot, swing_start, swing_end };
+
 // A plan whose references the legs cannot reach, or that are not finite: what fails, and when.
 // plan_of (scenario.hpp) names the fields that make it so.
 struct UnreachablePlan : std::runtime_error {
-  explicit UnreachablePlan(const std::string& what, int phase_index = -1)
-      : std::runtime_error(what), phase(phase_index) {}
+  explicit UnreachablePlan(const std::string& what, int phase_index = -1,
+                           ReachPart reach_part = ReachPart::none)
+      : std::runtime_error(what), phase(phase_index), part(reach_part) {}
   int phase;  // the index of the phase that is out of reach, -1: none in particular
+  ReachPart part;
 };
 
 // The phases of the step, walk and jump (compiled by compile_gait, gait_phases.hpp). Throw

@@ -10,6 +10,9 @@
 namespace biped9::sim::build {
 
 std::string fmt(double x);
+// Throws InputError("WHERE: phases[i].field: (support) why"); field "" names the phase alone.
+[[noreturn]] void phase_failure(const std::string& where, const std::vector<PhaseSpec>& phases,
+                                std::size_t i, const std::string& field, const std::string& why);
 double foot_length(const model::Robot& r, int leg);
 // A foot lying on the ground under its toe at x = toe_x (flat on that segment).
 FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x);

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "io/json_fields.hpp"
+#include "sim/gait_build.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
@@ -12,6 +13,10 @@ namespace {
 
 using io::JsonFields;
 using nlohmann::ordered_json;
+
+// A phase lasts at least the integrator's smallest step, s: a shorter one would end inside the
+// first step of its own integration.
+constexpr double kMinPhaseDuration = kMinStepDt;
 
 // The keys of a phase on each support ("support" and "duration" for all).
 std::vector<std::string> keys_of(Phase support) {
@@ -73,8 +78,10 @@ PhaseSpec read_phase(const JsonFields& p) {
   const std::optional<Phase> parsed = parse_support(support);
   if (!parsed) p.fail("support", "\"" + support + "\": expected one of leg1, leg2, both, none");
   ph.support = *parsed;
-  ph.duration = p.in_range("duration", 0.0, kMaxDuration);
-  if (!(ph.duration > 0)) p.fail("duration", "must be above 0");
+  ph.duration = p.number("duration");
+  if (!(ph.duration >= kMinPhaseDuration && ph.duration <= kMaxDuration))
+    p.fail("duration", "(" + support + ") must be from " + build::fmt(kMinPhaseDuration) + " to " +
+                           build::fmt(kMaxDuration) + " s (got " + build::fmt(ph.duration) + ")");
   // Keys of another support, refused by name.
   const std::vector<std::string> own = keys_of(ph.support);
   for (const Phase other : {Phase::single1, Phase::single2, Phase::double_support, Phase::flight})

@@ -21,13 +21,6 @@ using namespace build;
 
 constexpr std::array<const char*, 4> kSupportNames = {"none", "leg1", "leg2", "both"};
 
-int stance_leg(Phase p) {
-  return p == Phase::single1 ? 0 : 1;
-}
-bool single(Phase p) {
-  return p == Phase::single1 || p == Phase::single2;
-}
-
 // The hip's planned x and y at a phase's entry or end.
 struct HipState {
   Ref x, y;
@@ -55,6 +48,7 @@ class Compiler {
     plan.running_strides = spec_.running_strides;
     plan.ground = ground_;
     require_sequence();
+    require_coherent(spec_, where_);
     HipState end{};
     for (std::size_t i = 0; i < spec_.phases.size(); ++i) {
       try {
@@ -62,7 +56,7 @@ class Compiler {
         end = end_of(i, plan.phases.back(), end);
       } catch (const UnreachablePlan& e) {  // a pendulum's height out of reach
         if (e.phase >= 0) throw;
-        throw UnreachablePlan(e.what(), int(i));
+        throw UnreachablePlan(e.what(), int(i), e.part);
       }
     }
     finish(robot_, plan);
@@ -71,8 +65,7 @@ class Compiler {
 
  private:
   [[noreturn]] void fail(std::size_t i, const std::string& field, const std::string& why) const {
-    throw InputError(where_ + ": phases[" + std::to_string(i) + "]" +
-                     (field.empty() ? "" : "." + field) + ": " + why);
+    phase_failure(where_, spec_.phases, i, field, why);
   }
 
   // Which supports may follow which: a single support's swing foot lands into double support,
@@ -178,7 +171,6 @@ class Compiler {
     ph.feet[swing] = s.swing_from ? FootPose{Vector2((*s.swing_from)[0], (*s.swing_from)[1]), 0.0}
                                   : foot_on_ground(robot_, ground_, swing, s.toes[swing]);
     if (before_flight(i)) return stance_before_flight(i, ph);
-    if (!s.swing_to) fail(i, "swing_to", "required in single support: where the swing toe lands");
     if (!(s.touchdown_speed > 0))
       fail(i, "touchdown_speed", "required in single support: the swing toe's landing speed");
     ph.swing[swing] = swing_path(robot_, swing, s.duration, ph.feet[swing],
@@ -272,7 +264,6 @@ class Compiler {
     ph.swing[stance] = swing_path(robot_, stance, s.duration, last.feet[stance], last.feet[stance],
                                   s.clearance, s.touchdown_speed);
     if (!s.lands.held(swing)) return;
-    if (!s.swing_to) fail(i, "swing_to", "required when the swing foot lands: its toe's x");
     ph.swing[swing] =
         swing_path(robot_, swing, s.duration, last.swing[swing].to,
                    foot_on_ground(robot_, ground_, swing, *s.swing_to), 0.0, s.touchdown_speed);
@@ -311,6 +302,17 @@ class Compiler {
 };
 
 }  // namespace
+
+namespace build {
+
+void phase_failure(const std::string& where, const std::vector<PhaseSpec>& phases, std::size_t i,
+                   const std::string& field, const std::string& why) {
+  throw InputError(where + ": phases[" + std::to_string(i) + "]" +
+                   (field.empty() ? "" : "." + field) + ": (" + support_name(phases[i].support) +
+                   ") " + why);
+}
+
+}  // namespace build
 
 GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const Ground& ground,
                       const std::string& where) {

@@ -103,6 +103,11 @@ struct GaitSpec {
 GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const Ground& ground,
                       const std::string& where);
 
+// Refuses (InputError "WHERE: phases[i].field: (support) reason") phases that contradict one
+// another: toes not where the phases before leave the feet, a flight that does not land on the
+// support after it, a key stated where nothing reads it (gait_coherence.cpp lists them).
+void require_coherent(const GaitSpec& spec, const std::string& where);
+
 // "leg1", "leg2", "both", "none" for single1, single2, double, flight, and back.
 const char* support_name(Phase support);
 std::optional<Phase> parse_support(const std::string& name);

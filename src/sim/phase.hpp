@@ -19,6 +19,13 @@ Phase phase_of(model::Contacts contacts);
 inline Phase single_on(int leg) {
   return leg == 0 ? Phase::single1 : Phase::single2;
 }
+inline bool single(Phase p) {
+  return p == Phase::single1 || p == Phase::single2;
+}
+// The leg a single support stands on (0 or 1).
+inline int stance_leg(Phase p) {
+  return p == Phase::single1 ? 0 : 1;
+}
 // Whether leg (0 or 1) touches the ground in `phase`.
 inline bool in_contact(Phase phase, int leg) {
   const model::Contacts c = contacts_of(phase);

@@ -81,10 +81,11 @@ void read_params(const JsonFields& f, const std::vector<GaitField>& params) {
     if (f.has(p.key)) *p.value = p.zero_ok ? f.non_negative(p.key) : f.positive(p.key);
 }
 
+// Above 0 and at most MAX, one message for either end (as the options' ranges read).
 double positive_at_most(const JsonFields& f, const char* key, double max) {
-  const double x = f.positive(key);
-  if (x > max)
-    f.fail(key, "must be at most " + nlohmann::json(max).dump() + " (got " +
+  const double x = f.number(key);
+  if (!(x > 0.0 && x <= max))
+    f.fail(key, "must be above 0 and at most " + nlohmann::json(max).dump() + " (got " +
                     nlohmann::json(x).dump() + ")");
   return x;
 }
@@ -261,16 +262,43 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
   return "the default plan";
 }
 
+// A gait file's field out of reach: the phase's (and its support), by what the leg cannot reach
+// (on the way to the swing's end: swing_to, or swing_via before a flight; its start:
+// swing_from, or its toe).
+std::string unreachable_field(const GaitSpec& spec, const UnreachablePlan& e) {
+  if (e.phase < 0) return "phases:";
+  const PhaseSpec& p = spec.phases[std::size_t(e.phase)];
+  const char* field = nullptr;
+  switch (e.part) {
+    case ReachPart::none:
+      break;
+    case ReachPart::hip_height:
+      field = "hip_height";
+      break;
+    case ReachPart::held_foot:
+      field = "toes";
+      break;
+    case ReachPart::swing_start:
+      field = p.swing_from ? "swing_from" : "toes";
+      break;
+    case ReachPart::swing_end:
+      field = p.swing_via ? "swing_via" : "swing_to";
+      break;
+  }
+  return "phases[" + std::to_string(e.phase) + "]" + (field ? std::string(".") + field : "") +
+         ": (" + support_name(p.support) + ")";
+}
+
 // The plan, its duration not checked; an unreachable one refused with the fields to blame.
 GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
   try {
     return plan_kind(s, robot, where);
   } catch (const UnreachablePlan& e) {
-    // A gait file's phases are its fields: the phase out of reach is to blame.
-    const std::string blame = s.kind != ScenarioKind::gait ? unreachable_because(s, robot, where)
-                              : e.phase >= 0 ? "phases[" + std::to_string(e.phase) + "]"
-                                             : "phases";
-    throw InputError(where + ": " + blame + ": the plan is unreachable: " + e.what());
+    // A gait file's phases are its fields: the phase's field out of reach is to blame.
+    const std::string blame = s.kind != ScenarioKind::gait
+                                  ? unreachable_because(s, robot, where) + ":"
+                                  : unreachable_field(s.gait, e);
+    throw InputError(where + ": " + blame + " the plan is unreachable: " + e.what());
   }
 }
 
@@ -281,9 +309,9 @@ GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
   GaitPlan plan = gait_plan(s, robot, where);
   const double length = plan_length(plan);
   char text[128];
-  if (s.duration == 0.0 && length > kMaxDuration) {
+  if (s.duration == 0.0 && longer_than_plan(length, kMaxDuration)) {
     std::snprintf(text, sizeof text,
-                  ": the plan lasts %g s, more than %g s (set a shorter duration)", length,
+                  ": the plan lasts %.12g s, more than %g s (set a shorter duration)", length,
                   kMaxDuration);
     throw InputError(where + text);
   }

@@ -84,7 +84,7 @@ std::vector<GaitField> run_fields(Scenario& s) {
           {"mu", &s.run.mu, true}};
 }
 std::vector<CountField> run_counts(Scenario& s) {
-  return {{"strides", &s.run.strides, 1, 1000}, {"stop_strides", &s.run.stop_strides, 0, 1000}};
+  return {{"strides", &s.run.strides, 1, 1000}, {"stop_strides", &s.run.stop_strides, 1, 1000}};
 }
 
 // gait: the file's phases (gait_file.hpp) and what its checks compare with.

@@ -1,7 +1,7 @@
 find_package(PNG REQUIRED)
 add_executable(biped9_cli_tests test_cmd_model.cpp test_cmd_simulate.cpp test_cmd_compare.cpp test_cmd_render.cpp
                                 test_reproducible.cpp test_cmd_report.cpp test_bad_input.cpp
-                                test_help.cpp test_cmd_sweep.cpp)
+                                test_help.cpp test_cmd_sweep.cpp test_gait_contradictions.cpp)
 target_include_directories(biped9_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # junit.xml is validated with xmllint against this schema when it is given (the tests are
 # skipped otherwise): junit-10.xsd of Jenkins' xUnit plugin, github.com/jenkinsci/xunit-plugin,

@@ -509,7 +509,7 @@ TEST(Sweep, RobotAndSamplesAreNamedInPlainWords) {
       {R"("robot": "")", "robot: is empty, not a file name"},
       {R"("robot": "sub")", "robot: 'sub' is not a readable file"},
       {R"("samples": 1e12, "vary": {"scenario.mu": {"uniform": [0.5, 0.8]}})",
-       "samples: must be between 1 and 10000000 (got 1000000000000.0)"}};
+       "samples: must be from 1 to 10000000 (got 1000000000000.0)"}};
   for (const auto& [fields, message] : cases) {
     const std::string s =
         d.file("s.json", std::string(R"({"name": "p", "scenario": "step", )") + fields +

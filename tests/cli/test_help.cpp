@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
 
 namespace biped9 {
 namespace {
@@ -70,12 +71,13 @@ INSTANTIATE_TEST_SUITE_P(
             {"image width, pixels, 1 to 8192", "image height, pixels, 1 to 8192", "--out FILE.png"},
             "--csv x.csv --columns q1 --out p.png --height 8193",
             "--height: '8193' is not a whole number from 1 to 8192"},
-        HelpCase{"Simulate",
-                 "simulate",
-                 {"simulated time, s: above 0, at most 100 (gaits: at most the plan's length",
-                  "time between CSV rows, s, from 0.0001 to 1"},
-                 "--scenario flight --duration 100.5",
-                 "--duration: must be above 0 and at most 100 s"},
+        HelpCase{
+            "Simulate",
+            "simulate",
+            {"simulated time, s: above 0, at most 100 (gaits: at most the plan's length",
+             "time between CSV rows, s, from 0.0001 to 1", "--quiet no transition log on stderr"},
+            "--scenario flight --duration 100.5",
+            "--duration: must be above 0 and at most 100 s, got 100.5"},
         HelpCase{"Compare",
                  "compare",
                  {"usage: biped9 compare --scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] ",
@@ -83,8 +85,79 @@ INSTANTIATE_TEST_SUITE_P(
                   "Box2D velocity iterations, 1 to 10000", "Box2D position iterations, 1 to 10000",
                   "settles (2 ms), 1 to 10000"},
                  "--scenario flight --substeps 1001",
-                 "--substeps: must be between 1 and 1000, got 1001"}),
+                 "--substeps: must be from 1 to 1000, got 1001"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// The command list names every built-in scenario and kind, and the WebP outputs.
+TEST(TopLevelHelp, ListsTheScenariosKindsAndFormats) {
+  const auto help = run_command(kExe + " --help");
+  ASSERT_EQ(help.status, 0);
+  for (const char* line :
+       {"  report      the main job: every built-in scenario (torso, torso-offset, flight, step, "
+        "walk, jump, run, slope, stairs) simulated, checked, compared with Box2D and drawn, as an "
+        "HTML report with WebP animations, summary.json and junit.xml\n",
+        "  simulate    run a scenario (torso, torso-offset, flight, step, walk, jump, run, slope, "
+        "stairs, or a scenario file of kind torso, flight, step, walk, jump, run, gait) and write "
+        "its CSV\n",
+        "  render      draw a trajectory CSV as PNG frames or an animated WebP (stick figure, "
+        "forces, phases)\n"})
+    EXPECT_NE(help.out.find(line), std::string::npos) << line << help.out;
+}
+
+// A range is stated whole whichever end a value is past, with the value: zero and a negative
+// duration read alike, in an option as in a file's field and a gait file's phase.
+TEST(Messages, RangesReadAlikeAtEitherEnd) {
+  test::TempDir dir;
+  // simulate on a file NAME holding TEXT, refused with "biped9: FILE: MESSAGE".
+  const auto file = [&](const std::string& name, const std::string& text,
+                        const std::string& message) {
+    return std::pair{"simulate --scenario " + dir.file(name, text),
+                     "biped9: " + (dir.path() / name).string() + ": " + message + "\n"};
+  };
+  const auto phase = [](const char* duration) {
+    return std::string(R"({"kind": "gait", "phases": [{"support": "both", "duration": )") +
+           duration + R"(, "toes": [0, 0], "com_x": [0, 0]}]})";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"simulate --scenario flight --duration -1",
+       "biped9: --duration: must be above 0 and at most 100 s, got -1\n"},
+      {"simulate --scenario flight --duration 0",
+       "biped9: --duration: must be above 0 and at most 100 s, got 0\n"},
+      file("d.json", R"({"kind": "step", "duration": -1})",
+           "duration: must be above 0 and at most 100.0 (got -1.0)"),
+      file("z.json", R"({"kind": "step", "duration": 0})",
+           "duration: must be above 0 and at most 100.0 (got 0.0)"),
+      file("p.json", phase("-1"),
+           "phases[0].duration: (both) must be from 1e-06 to 100 s (got -1)"),
+      file("q.json", phase("0"), "phases[0].duration: (both) must be from 1e-06 to 100 s (got 0)"),
+      {"compare --scenario flight --duration 0",
+       "biped9: --duration: must be from 0.001 to 100 s, got 0\n"},
+      file("r.json", R"({"kind": "run", "stop_strides": 0})",
+           "stop_strides: must be from 1 to 1000 (got 0)"),
+  };
+  for (const auto& [args, line] : cases) {
+    const auto r = run_command(kExe + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.err, line) << args;
+  }
+}
+
+// simulate --quiet: the CSV, no transition log; one frame is "1 frame".
+TEST(Messages, QuietSimulateAndOneFrame) {
+  test::TempDir dir;
+  const auto loud = run_command(kExe + " simulate --scenario step");
+  const auto quiet = run_command(kExe + " simulate --quiet --scenario step");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_NE(loud.err.find("touchdown of foot 2"), std::string::npos) << loud.err;
+  EXPECT_TRUE(quiet.out == loud.out);
+  const std::string csv = dir.file("step.csv", quiet.out);
+  const std::string out = (dir.path() / "frames").string();
+  const auto one = run_command(kExe + " render --csv " + csv + " --out " + out +
+                               " --fps 1 --width 64 --height 48");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, "wrote 1 frame (64x48) to " + out + "\n");
+}
 
 }  // namespace
 }  // namespace biped9

@@ -40,7 +40,7 @@ TEST(JsonFields, FieldsAreCheckedByPath) {
   EXPECT_EQ(f.in_range("n", 0, 3.5), 3.5);
   EXPECT_EQ(test::input_error_of([&] { f.count("k", 0, 9); }), "f.json: k: must be an integer");
   EXPECT_EQ(test::input_error_of([&] { f.count("k", 0, 2); }),
-            "f.json: k: must be between 0 and 2 (got 2.5)");  // out of range before a fraction
+            "f.json: k: must be from 0 to 2 (got 2.5)");  // out of range before a fraction
   EXPECT_EQ(test::input_error_of([&] { f.text("s"); }), "f.json: s: must be a string");
   EXPECT_EQ(test::input_error_of([&] { f.vector("v", 3); }),
             "f.json: v: must be an array of 3 numbers");

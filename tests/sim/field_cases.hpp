@@ -101,8 +101,8 @@ inline std::vector<FieldCase> field_cases(const nlohmann::json& good,
         add("Fraction", f.lo + 0.5, "must be an integer");
         add("String", "1", "must be an integer");
         const auto range = [&](double n) {
-          return "must be between " + std::to_string(int(f.lo)) + " and " +
-                 std::to_string(int(f.hi)) + " (got " + std::to_string(int(n)) + ")";
+          return "must be from " + std::to_string(int(f.lo)) + " to " + std::to_string(int(f.hi)) +
+                 " (got " + std::to_string(int(n)) + ")";
         };
         add("Below", int(f.lo) - 1, range(f.lo - 1));
         add("Above", int(f.hi) + 1, range(f.hi + 1));
@@ -116,9 +116,14 @@ inline std::vector<FieldCase> field_cases(const nlohmann::json& good,
     add("Null", nullptr, "must be a number");
     add("Overflow", kOverflow, "malformed JSON: number overflow");
     switch (f.rule) {
-      case Rule::positive_max:
-        add("Above", 10 * f.hi, "must be at most " + show(f.hi) + " (got " + show(10 * f.hi) + ")");
-        [[fallthrough]];
+      case Rule::positive_max: {
+        // One range for either end: zero, negative and too large read alike.
+        const std::string range = "must be above 0 and at most " + show(f.hi) + " (got ";
+        add("Above", 10 * f.hi, range + show(10 * f.hi) + ")");
+        add("Zero", 0.0, range + "0.0)");
+        add("Negative", -1.0, range + "-1.0)");
+        break;
+      }
       case Rule::positive:
         add("Zero", 0.0, "must be positive (got 0.0)");
         add("Negative", -1.0, "must be positive (got -1.0)");

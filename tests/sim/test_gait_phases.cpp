@@ -85,7 +85,9 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
       {gait(R"({"support": "legs", "duration": 1})"),
        "g.json: phases[0].support: \"legs\": expected one of leg1, leg2, both, none"},
       {gait(kStep + R"(, {"support": "both", "duration": -1, "toes": [0, 0.5]})"),
-       "g.json: phases[1].duration: must be from 0.0 to 100.0 (got -1.0)"},
+       "g.json: phases[1].duration: (both) must be from 1e-06 to 100 s (got -1)"},
+      {gait(kStep + R"(, {"support": "both", "duration": 0, "toes": [0, 0.5]})"),
+       "g.json: phases[1].duration: (both) must be from 1e-06 to 100 s (got 0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "tuck": 1})"),
        "g.json: phases[1].tuck: does not apply to a phase on support both"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5],
@@ -95,16 +97,19 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
                           "tuck_speed": 200})"),
        "g.json: phases[1].tuck_speed: must be from -100.0 to 100.0 (got 200.0)"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5]})"),
-       "g.json: phases[1].com_x: a double support needs com_x, rest_x or com_rest, unless it "
+       "g.json: phases[1].com_x: (both) a double support needs com_x, rest_x or com_rest, unless "
+       "it "
        "leads into a single support with hip_travel"},
       {gait(kStep + R"(, {"support": "leg2", "duration": 0.5, "toes": [0, 0.5]})"),
-       "g.json: phases[1].support: leg2 after leg1: a single support ends when its swing foot "
+       "g.json: phases[1].support: (leg2) leg2 after leg1: a single support ends when its swing "
+       "foot "
        "lands, in double support (both)"},
       {gait(R"({"support": "none", "duration": 0.3, "tuck": 0.1, "tuck_time": 0.1})"),
-       "g.json: phases[0].support: a gait starts on the ground (leg1, leg2 or both), not in "
+       "g.json: phases[0].support: (none) a gait starts on the ground (leg1, leg2 or both), not in "
        "flight"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "rest_x": 0.3})"),
-       "g.json: phases[1].rest_time: required with rest_x: above 0, at most the phase's duration"},
+       "g.json: phases[1].rest_time: (both) required with rest_x: above 0, at most the phase's "
+       "duration"},
       {gait(kStep + R"(, {"support": "both", "duration": 0.5, "toes": [0, 0.5], "rest_x": 0.3,
                           "com_x": [0, 0]})"),
        "g.json: phases[1].rest_x: not with com_x: one hip x target"},
@@ -112,18 +117,50 @@ TEST(GaitFile, BadPhasesAreRefusedByName) {
        "g.json: phases[1].rest_y: goes with com_rest, which this phase does not set"},
       {gait(R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.5], "hip_height": 1.05,
                 "hip_travel": 0.5, "clearance": 0.05, "touchdown_speed": 0.05})"),
-       "g.json: phases[0].swing_to: required in single support: where the swing toe lands"},
+       "g.json: phases[0].swing_to: (leg1) required in single support: where the swing toe lands"},
       {gait(R"({"support": "leg1", "duration": 0.7, "toes": [0, 2000], "hip_height": 1.05,
                 "hip_travel": 0.5, "swing_to": 0.5, "touchdown_speed": 0.05})"),
        "g.json: phases[0].toes: each value must be within ±1000.0 (got 2000.0)"},
       {R"({"kind": "gait", "phases": []})", "g.json: phases: must hold at least one phase"},
   };
   for (const auto& [text, message] : cases) EXPECT_EQ(refusal(text), message) << text;
-  // Out of the legs' reach: the phase named.
+  // Out of the legs' reach: the phase and the field named, the swing's start its toe, its way
+  // to the end swing_to.
   const std::string far = R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.9],
       "hip_height": 1.05, "hip_travel": 0.5, "swing_to": 0.9, "touchdown_speed": 0.05})";
-  EXPECT_EQ(refusal(gait(far)).rfind("g.json: phases[0]: the plan is unreachable: at t = ", 0), 0u)
+  EXPECT_EQ(refusal(gait(far)).rfind(
+                "g.json: phases[0].toes: (leg1) the plan is unreachable: at t = 0 s", 0),
+            0u)
       << refusal(gait(far));
+  const std::string beyond = R"({"support": "leg1", "duration": 0.7, "toes": [0, -0.5],
+      "hip_height": 1.05, "hip_travel": 0.5, "swing_to": 2.5, "touchdown_speed": 0.05})";
+  EXPECT_EQ(refusal(gait(beyond))
+                .rfind("g.json: phases[0].swing_to: (leg1) the plan is unreachable: "
+                       "at t = ",
+                       0),
+            0u)
+      << refusal(gait(beyond));
+}
+
+// A plan of at most 100 s (its phases' sum within rounding of it) is accepted; a longer one is
+// refused with its length, more than 100 s.
+TEST(GaitFile, APlanOfOneHundredSecondsIsAcceptedALongerOneRefused) {
+  const auto stand = [](double t) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  R"({"support": "both", "duration": %.17g, "toes": [0.15, 0.15], "com_x": [0, 0],
+                      "hip_y": [1, 1]})",
+                  t);
+    return std::string(text);
+  };
+  // Six phases of 2.22 s and one of 86.68 s sum to 100.00000000000001 s in doubles.
+  std::string phases = stand(2.22);
+  double sum = 2.22;
+  for (int k = 0; k < 5; ++k, sum += 2.22) phases += ", " + stand(2.22);
+  ASSERT_GT(sum + 86.68, 100.0);
+  EXPECT_EQ(refusal(gait(phases + ", " + stand(86.68))), "");
+  EXPECT_EQ(refusal(gait(stand(50) + ", " + stand(50.5))),
+            "g.json: the plan lasts 100.5 s, more than 100 s (set a shorter duration)");
 }
 
 // assets/scenarios/mixed.json: walks 2 steps, runs 4 strides (the run's scissor, at 0.5 m/s),

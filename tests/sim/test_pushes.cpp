@@ -45,7 +45,7 @@ TEST(Pushes, AreReadFromAGaitScenarioAndRefusedByName) {
   EXPECT_EQ(s.settings.pushes[0].force, model::Vector2(50, -5));
   const std::pair<const char*, const char*> bad[] = {
       {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 0, "force": [1, 0]}]})",
-       "w.json: pushes[0].duration: must be positive"},
+       "w.json: pushes[0].duration: must be above 0 and at most 100.0 (got 0.0)"},
       {R"({"kind": "walk", "pushes": [{"t": -1, "duration": 1, "force": [1, 0]}]})",
        "w.json: pushes[0].t: must be from 0.0 to 100.0"},
       {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 1, "force": [1]}]})",

@@ -56,7 +56,7 @@ std::vector<test::Field> scenario_fields(const std::string& kind) {
     add(Rule::non_negative, {"settle", "clearance", "mu"});
   } else if (kind == "run") {
     f.push_back({"strides", Rule::count, false, 1, 1000});
-    f.push_back({"stop_strides", Rule::count, false, 0, 1000});
+    f.push_back({"stop_strides", Rule::count, false, 1, 1000});
     add(Rule::positive, {"speed", "stop_speed", "hip_height", "stance_time", "flight_time", "stop",
                          "touchdown_speed"});
     add(Rule::non_negative, {"tuck", "settle", "clearance", "mu"});
