@@ -105,10 +105,18 @@ class Compiler {
     return single(next) ? PhaseEnd::release : PhaseEnd::time;
   }
 
+  // Phase I's pendulum; a height out of reach is phase I's (also when a double support before
+  // it asks).
   Pendulum pendulum(std::size_t i) const {
     const PhaseSpec& s = spec_.phases[i];
     const int stance = stance_leg(s.support);
-    const double w = std::sqrt(robot_.gravity / com_height(robot_, s.hip_height));
+    double z_c = 0.0;
+    try {
+      z_c = com_height(robot_, s.hip_height);
+    } catch (const UnreachablePlan& e) {
+      throw UnreachablePlan(e.what(), int(i), e.part);
+    }
+    const double w = std::sqrt(robot_.gravity / z_c);
     return {w, s.toes[stance] - 0.5 * foot_length(robot_, stance), *s.hip_travel,
             0.5 * w / std::tanh(0.5 * w * s.duration)};
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 
@@ -38,17 +39,30 @@ void vary_numbers(nlohmann::ordered_json& j, Factor factor) {
 
 // A variant of the gait file that `biped9 simulate --scenario BASE --print-phases` writes: every
 // number of its phases varied, read back from its text with the run (so the reader's ranges and
-// the compiler's rules meet it).
+// the compiler's rules meet it); a foothold (a toe x in toes or swing_to) is drawn once for all
+// the phases that name it, so that the phases still agree on where the feet stand.
 inline Variant make_phase_variant(const std::string& base, Spread spread, int index,
                                   std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   nlohmann::ordered_json file =
       sim::gait_file_json(sim::find_scenario(base), model::Robot::table2());
-  vary_numbers(file["phases"], [&](double x) {
+  const auto factor = [&](double x) {
     if (spread == Spread::near) return x * (1.0 + 0.2 * (2.0 * unit(rng) - 1.0));
     if (unit(rng) < 0.1) return 0.0;
     return x * std::exp(std::log(4.0) * (2.0 * unit(rng) - 1.0));
-  });
+  };
+  std::map<double, double> footholds;
+  const auto foothold = [&](double x) {
+    if (!footholds.contains(x)) footholds[x] = factor(x);
+    return footholds[x];
+  };
+  for (auto& phase : file["phases"])
+    for (auto& [key, value] : phase.items()) {
+      if (key == "toes" || key == "swing_to")
+        vary_numbers(value, foothold);
+      else
+        vary_numbers(value, factor);
+    }
   Variant v{sim::Scenario{}, model::Robot::table2(),
             "gait-" + base + " variant " + std::to_string(index), ""};
   v.scenario.source = "gait-" + base + "-variant-" + std::to_string(index) + ".json";
