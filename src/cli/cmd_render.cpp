@@ -63,7 +63,8 @@ RenderTarget render_target(const po::variables_map& vm) {
   t.animation.height = size.height;
   t.animation.fps = parse_number("fps", vm["fps"].as<std::string>());
   if (!(t.animation.fps > 0 && t.animation.fps <= kMaxFps))
-    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps));
+    throw InputError("--fps: must be above 0 and at most " + format_number(kMaxFps) + ", got " +
+                     format_number(t.animation.fps));
   t.out = vm["out"].as<std::string>();
   const bool webp_name = std::filesystem::path(t.out).extension() == ".webp";
   const std::string format =

@@ -47,6 +47,8 @@ po::options_description simulate_options() {
       ("time between CSV rows, s, from " + format_number(sim::kMinOutputDt) +
        " to 1 (default 0.001)")
           .c_str())("csv", path_value()->value_name("FILE"), "CSV output (default: stdout)")(
+      "quiet", po::bool_switch(),
+      "no transition log on stderr (failures and failed checks are still reported)")(
       "print-phases", po::bool_switch(),
       ("gaits (" + sim::kind_names(sim::Kinds::gaits) +
        "): print the scenario as a gait file (kind gait: its phases, settings, ground and "
@@ -62,13 +64,14 @@ void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::
     s.duration = parse_number("duration", vm["duration"].as<std::string>());
     if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
       throw InputError("--duration: must be above 0 and at most " +
-                       format_number(sim::kMaxDuration) + " s");
+                       format_number(sim::kMaxDuration) + " s, got " + format_number(s.duration));
     check_plan_duration(s, robot, s.duration);
   }
   if (vm.count("output-dt")) {
     s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
     if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
-      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) + " to 1 s");
+      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) +
+                       " to 1 s, got " + format_number(s.settings.output_dt));
   }
   for (const char* opt : {"q0", "qd0"}) {
     if (!vm.count(opt)) continue;
@@ -78,8 +81,8 @@ void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::
   }
 }
 
-// The run's CSV (to --csv or stdout) and its transition log (stderr). Interrupted while it
-// streams to stdout, the rows already there stay (Cancelled is thrown with that said).
+// The run's CSV (to --csv or stdout) and, unless --quiet, its transition log (stderr). Interrupted
+// while it streams to stdout, the rows already there stay (Cancelled is thrown with that said).
 void write_run(const po::variables_map& vm, const sim::ScenarioRun& run,
                const std::atomic<bool>* cancel) {
   if (vm.count("csv")) {
@@ -92,7 +95,7 @@ void write_run(const po::variables_map& vm, const sim::ScenarioRun& run,
       throw Cancelled("the CSV on stdout ends early");
     }
   }
-  std::cerr << sim::transition_log(run.sim);
+  if (!vm["quiet"].as<bool>()) std::cerr << sim::transition_log(run.sim);
 }
 
 // --csv may be neither the scenario file nor the robot file.
@@ -133,7 +136,7 @@ int run_simulate(const std::vector<std::string>& args) {
   const model::Robot robot = robot_from(vm);
   apply_options(vm, robot, s);
   if (vm["print-phases"].as<bool>()) return print_phases(s, robot, vm);
-  if (isatty(STDERR_FILENO))
+  if (!vm["quiet"].as<bool>() && isatty(STDERR_FILENO))
     s.settings.progress = [](double t, double t_end) {
       std::fprintf(stderr, "\rsimulating %.1f / %.1f s", t, t_end);
     };

@@ -35,6 +35,7 @@
 #include "report/identities.hpp"
 #include "report/outputs.hpp"
 #include "report/page.hpp"
+#include "report/scenario_about.hpp"
 #include "report/version.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/checks.hpp"
@@ -216,6 +217,7 @@ struct Worker {
     r.kind = sim::kind_info(s.kind).name;
     r.source = job.source;
     r.inputs = job.inputs;
+    r.about = scenario_about(s);
     stage(s.name + ": simulating" + (compared_with_box2d(s) ? ", Box2D" : ""));
     const ScenarioRuns runs = run_with_box2d(s, plan.robot);
     clocks.simulation += runs.simulation_seconds;
