@@ -440,12 +440,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"PlotWithoutFont", "plot --csv @csv --columns q1 --out @dir/old.png",
                 "biped9: error: BIPED9_FONT=@nodir/font.ttf: no such font file", nullptr, 3,
                 "BIPED9_FONT=@nodir/font.ttf"},
-        BadCall{"RenderWithoutOpenGl4", "render --csv @csv --out @dir/frames",
+        BadCall{"RenderWithoutOpenGl4", "render --csv @csv --out @dir/new-frames",
                 "biped9: render: @gl: cannot create an OpenGL 4.0 core-profile context; nothing "
                 "written",
                 nullptr, 3, "MESA_GL_VERSION_OVERRIDE=2.1"},
         BadCall{"ReportWithoutOpenGl4",
-                "report --scenario torso --out @dir/r --width 64 --height 64",
+                "report --scenario torso --out @dir/new-report --width 64 --height 64",
                 "biped9: report: @gl: cannot create an OpenGL 4.0 core-profile context; "
                 "nothing written",
                 nullptr, 3, "MESA_GL_VERSION_OVERRIDE=2.1"}),

@@ -118,10 +118,13 @@ std::pair<std::vector<Check>, std::vector<Check>> stated_and_hidden(const Scenar
 // Jumps pushed in their flight (0.944-1.219 s) by random pushes, some straddling its start or
 // end, up to 20 N: the flight's linear and angular momentum keep their laws to 1e-8 with the
 // pushes counted; hidden from the checks, the same samples are off gravity's line by the pushes'
-// impulse over the flight's samples (to 1e-8) and the angular momentum's drift fails.
+// impulse over the flight's samples (to 1e-8) and the angular momentum's drift fails. A push
+// that tilts the landing so that one foot lands first (heel first, the foot's touchdown) fails
+// the plan's double support by name; its flight is checked all the same.
 TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int one_foot_landings = 0;
   for (int i = 0; i < 6; ++i) {
     Scenario s = find_scenario("jump");
     // The nudge first (0.01 N s), then random ones.
@@ -130,8 +133,12 @@ TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
                                  model::Vector2(40 * unit(rng) - 20, 40 * unit(rng) - 20)};
     s.settings.pushes = {p};
     const auto [stated, hidden] = stated_and_hidden(s);
-    ASSERT_TRUE(check_named(stated, "run completed").pass())
-        << check_named(stated, "run completed").detail;
+    if (!check_named(stated, "run completed").pass()) {
+      EXPECT_NE(check_named(stated, "run completed").detail.find("left the robot in single"),
+                std::string::npos)
+          << check_named(stated, "run completed").detail;
+      ++one_foot_landings;
+    }
     for (const char* name : {kLinear.c_str(), kAngular.c_str()}) {
       EXPECT_TRUE(check_named(stated, name).pass())
           << i << ": " << failure_message(check_named(stated, name));
@@ -151,6 +158,7 @@ TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
         check_named(stated, kAngular).value, check_named(hidden, kLinear).value,
         check_named(hidden, kAngular).value);
   }
+  EXPECT_EQ(one_foot_landings, 1);
 }
 
 // The run pushed in its flights: the CoM off its parabola counts the pushes' displacement; hidden,
