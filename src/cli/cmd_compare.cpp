@@ -71,7 +71,7 @@ void write_csv(const ragdoll::Comparison& c, io::CsvWriter& csv) {
   }
 }
 
-// What a metric's threshold means (README "Box2D comparison").
+// What a metric's threshold means (docs/box2d.md).
 const char* threshold_basis(const std::string& metric) {
   if (metric == "com_position_max")
     return "1 mm: the CoM agreement required of the 1 s flight, kept in closed loop, where both "
@@ -120,7 +120,7 @@ std::string flight_angle_note(const ragdoll::Metric& m, const ragdoll::Compariso
   return text;
 }
 
-// Why a metric fails, from what the investigation of Box2D 2.4 found (README "Box2D comparison").
+// Why a metric fails, from what the investigation of Box2D 2.4 found (docs/box2d.md).
 std::string failure_note(const ragdoll::Metric& m, const ragdoll::Comparison& c, bool closed_loop) {
   if (!closed_loop && m.name == "com_position_max") return flight_com_note(m, c);
   if (!closed_loop && m.name == "angle_max") return flight_angle_note(m, c);

@@ -15,7 +15,7 @@
 // switch instead is negligible for the ragdoll: h / 2 (25 µs at the default h) is a fraction of
 // the 0.2–1 ms over which Box2D's sequential impulses spread a touchdown anyway, the weld is made
 // at the foot's pose at the boundary, and the controller keeps the model's phase clock (it is
-// told s.t itself, README "Box2D comparison").
+// told s.t itself, docs/box2d.md).
 #pragma once
 
 #include <memory>

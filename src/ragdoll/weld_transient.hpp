@@ -1,7 +1,7 @@
 // What a new weld does in its first Box2D steps. The sequential-impulse solver (Gauss–Seidel
 // over the joints, warm started from the last step) cannot stop the chain foot → shank → thigh →
 // torso in one step, so the touchdown's impact impulse is spread over a few steps, overshooting
-// and settling (README "Box2D comparison"). Watched over kWeldWindow after the weld is made, cut
+// and settling (docs/box2d.md). Watched over kWeldWindow after the weld is made, cut
 // short by the next switch or the end of the run. Normal force f_y only, SI units.
 #pragma once
 

@@ -1,5 +1,5 @@
 // gzip files (RFC 1952) through zlib: the report's CSV files, which shrink to about 43 % of
-// their size at zlib level 1 (README "biped9 report", Speed).
+// their size at zlib level 1 (docs/report.md, Speed).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // biped9 report: every scenario simulated, checked, compared with the Box2D ragdoll, drawn and
-// plotted, written as a self-contained folder (README "biped9 report"): index.html,
+// plotted, written as a self-contained folder (docs/report.md): index.html,
 // summary.json, junit.xml, summary.md, data/*.csv, frames/<scenario>/*.png,
 // animations/<scenario>.webp, plots/*.png.
 #pragma once

@@ -23,7 +23,7 @@ struct Figure {
 };
 
 // The players' frames: lossless WebP stills, the same pixels as PNGs at about half their size,
-// each also a frame of the scenario's animated WebP, so encoded once (README "biped9 report",
+// each also a frame of the scenario's animated WebP, so encoded once (docs/report.md,
 // Speed).
 inline constexpr render::StillFormat kFrameFormat = render::StillFormat::webp;
 

@@ -1,6 +1,6 @@
 // The columns of biped9's CSV files, one table for every writer (sim::write_csv, biped9
 // compare, the report's Box2D side), every reader (render::Trajectory) and the axis labels of
-// biped9 plot. A file's header is groups of these in a fixed order (README "biped9 simulate",
+// biped9 plot. A file's header is groups of these in a fixed order (docs/simulator.md,
 // "biped9 compare", "biped9 report"); biped9 compare's ragdoll columns carry the suffix _b2d.
 #pragma once
 

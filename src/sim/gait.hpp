@@ -33,8 +33,8 @@ enum class PhaseEnd {
 // quintics between the poses (made once with the phase), under the clearance bump. A path that
 // lands (touchdown_speed > 0) lands heel first: the ankle comes to rest on the ground at the
 // phase's end while the foot turns flat about it, its toe meeting the ground at
-// `touchdown_speed` (m/s), so the impact stops only the foot's own rotation (README "Impacts").
-// Else it ends at `to` moving at `to_velocity` (the ankle's, m/s, Σ0).
+// `touchdown_speed` (m/s), so the impact stops only the foot's own rotation (docs/simulator.md
+// "Impacts"). Else it ends at `to` moving at `to_velocity` (the ankle's, m/s, Σ0).
 struct SwingPath {
   FootPose from, to;
   model::Vector2 to_velocity = model::Vector2::Zero();

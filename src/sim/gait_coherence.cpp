@@ -1,4 +1,4 @@
-// A gait's phases agree with one another (README "Gait files"), checked before compiling:
+// A gait's phases agree with one another (docs/files.md "Gait files"), checked before compiling:
 // - footholds: each phase's `toes` are where the phases before it leave the feet (a single
 //   support's stance foot where it stands, its swing foot on swing_to; a flight's landing feet
 //   on swing_to or back on their foothold, moved by the CoM's ballistic travel v T when nothing

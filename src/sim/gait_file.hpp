@@ -1,4 +1,4 @@
-// Gait files (README "Gait files"): the "phases" of a scenario of kind gait read into a
+// Gait files (docs/files.md "Gait files"): the "phases" of a scenario of kind gait read into a
 // GaitSpec (gait_phases.hpp), and any gait scenario written as such a file.
 #pragma once
 

@@ -1,6 +1,6 @@
-// Gaits as data (README "Gait files"): a gait is a sequence of phases, each with its support,
-// duration and targets, which compile_gait turns into the GaitPlan the controller follows. The
-// built-in kinds (step, walk, jump) are generators of such sequences (gait.hpp).
+// Gaits as data (docs/files.md "Gait files"): a gait is a sequence of phases, each with its
+// support, duration and targets, which compile_gait turns into the GaitPlan the controller follows.
+// The built-in kinds (step, walk, jump) are generators of such sequences (gait.hpp).
 //
 // What each phase's targets mean (Σ0, SI units; F the foot's length, g gravity):
 // - toes: each foot's toe x at entry; a foot on the ground lies flat on the segment under it.

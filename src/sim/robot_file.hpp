@@ -1,4 +1,4 @@
-// Robot parameter files (assets/robots/*.json), the format of README "Robot files".
+// Robot parameter files (assets/robots/*.json), the format of docs/files.md "Robot files".
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Running a scenario and writing its CSV (README "biped9 simulate").
+// Running a scenario and writing its CSV (docs/simulator.md).
 #pragma once
 
 #include <atomic>

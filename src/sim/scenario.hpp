@@ -1,5 +1,5 @@
 // Scenarios: built in by name (scenario_kind.hpp's table of built-ins) or loaded from a JSON
-// file (assets/scenarios/*.json, README "Scenario files").
+// file (assets/scenarios/*.json, docs/files.md "Scenario files").
 #pragma once
 
 #include <string>

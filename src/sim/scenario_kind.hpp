@@ -1,4 +1,4 @@
-// The one table of scenario kinds (README "Scenario files"): per kind its name, how it is
+// The one table of scenario kinds (docs/files.md "Scenario files"): per kind its name, how it is
 // simulated, its file fields, its plan, its checks, whether Box2D compares it and its report
 // section; and the table of built-in scenarios, each a kind with its own settings. Every layer
 // asks these tables instead of naming kinds: adding a gait touches them and its data only.

@@ -23,7 +23,7 @@
 
 namespace biped9::sim {
 
-// A push (README "Scenario files", `pushes`): FORCE (N, Σ0) on the torso's CoM from t to
+// A push (docs/files.md "Scenario files", `pushes`): FORCE (N, Σ0) on the torso's CoM from t to
 // t + duration (s), entering the dynamics as the generalized force J_cm^T f with
 // J_cm = [I₂, ẑ × R(ψ_v) r_cv, 0] the Jacobian of the torso's CoM (p_cm = (x, y) + R(ψ_v) r_cv).
 struct Push {

@@ -1,4 +1,4 @@
-// A sweep file (README "biped9 sweep"): a base scenario and robot, the fields varied and how,
+// A sweep file (docs/sweep.md): a base scenario and robot, the fields varied and how,
 // and the variants it stands for. Variant ID's values depend only on the file and ID:
 //   grid fields (values, linspace): g = ID / samples, decomposed in mixed radix over the grid
 //     fields in path order, the last fastest; linspace [a, b, n]: a + (b − a) k / (n − 1);

@@ -1,4 +1,4 @@
-// biped9 sweep and biped9 merge (README "biped9 sweep"): a sweep file's variants (or one shard
+// biped9 sweep and biped9 merge (docs/sweep.md): a sweep file's variants (or one shard
 // of them) run on JOBS threads into a folder written whole or not at all (io::OutputFolder):
 // runs.csv streamed in id order as the variants finish (at most a window of rows held), the
 // files of the variants that did not pass (or of all, on request: a variant is defined by the

@@ -1,7 +1,7 @@
 // Gait files printed by `simulate --print-phases`, each built-in gait's, run to the built-in's
 // bytes unedited; edited to a contradiction (generated: each phase, each class that applies to
 // it), each is refused with exit status 2 and one line naming the phase, its support and the
-// field (README "Gait files").
+// field (docs/files.md "Gait files").
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

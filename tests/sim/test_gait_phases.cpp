@@ -1,5 +1,6 @@
 // Gaits as data: the built-in gaits as phase files run to the same bytes; a phase file's fields
-// are read with their ranges and its sequence compiled or refused by name (README "Gait files").
+// are read with their ranges and its sequence compiled or refused by name (docs/files.md "Gait
+// files").
 #include <gtest/gtest.h>
 
 #include <cmath>

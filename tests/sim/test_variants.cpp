@@ -8,12 +8,11 @@
 //   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
 // - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
 // gait-walk and gait-jump vary every number of the phases of the walk's and the jump's gait files
-// (make_phase_variant). The counts are printed (README "Generality"; BIPED9_VARIANTS_VERBOSE=1
-// prints each cause).
-// BIPED9_VARIANTS_SAMPLE=K runs a sample of each population: its first K variants whose plan
-// lasts at most kSampledPlan (or that the planner refuses), each the same variant as in a full
-// run (the sanitized stage of CI runs a sample: ASan is ~20 times slower, and the wide walks of
-// hundreds of steps repeat the same code for minutes).
+// (make_phase_variant). The counts are printed (docs/files.md "Generality";
+// BIPED9_VARIANTS_VERBOSE=1 prints each cause). BIPED9_VARIANTS_SAMPLE=K runs a sample of each
+// population: its first K variants whose plan lasts at most kSampledPlan (or that the planner
+// refuses), each the same variant as in a full run (the sanitized stage of CI runs a sample: ASan
+// is ~20 times slower, and the wide walks of hundreds of steps repeat the same code for minutes).
 #include <gtest/gtest.h>
 
 #include <algorithm>
