@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/json_arrays.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
@@ -246,7 +247,8 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
 // The CSV and the JSON (stdout without --json), both under temporary names until both are
 // written. Exit status: 0 when everything passed, else 1.
 int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std::string& json,
-           bool pass) {
+           bool pass, const std::atomic<bool>* cancel) {
+  stop_if_cancelled(cancel);
   std::unique_ptr<io::CsvWriter> csv;
   if (vm.count("csv")) {
     csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), sim::compare_columns());
@@ -379,7 +381,8 @@ ragdoll::RagdollSettings ragdoll_settings(const po::variables_map& vm) {
 // A gait in closed loop on both sides; when the model's run gives nothing to compare, the
 // outputs say why, every metric not applicable.
 int compare_gait(const po::variables_map& vm, const model::Robot& robot, sim::Scenario file,
-                 double duration, const ragdoll::RagdollSettings& settings) {
+                 double duration, const ragdoll::RagdollSettings& settings,
+                 const std::atomic<bool>* cancel) {
   file.duration = duration;
   const ragdoll::GaitComparison g = ragdoll::gait_comparison(robot, file);
   if (!g.comparable()) {
@@ -387,7 +390,7 @@ int compare_gait(const po::variables_map& vm, const model::Robot& robot, sim::Sc
     none.metrics = ragdoll::comparison_metrics({}, ragdoll::default_thresholds(robot));
     nlohmann::ordered_json out = {
         {"scenario", file.name}, {"model", {{"failure", g.run.failure}}}, {"pass", false}};
-    const int status = finish(vm, none, out.dump(2) + "\n", false);
+    const int status = finish(vm, none, out.dump(2) + "\n", false, cancel);
     print_failures(file.name, none, g.run.failure);
     return status;
   }
@@ -397,7 +400,7 @@ int compare_gait(const po::variables_map& vm, const model::Robot& robot, sim::Sc
   if (!g.run.failure.empty()) out["model"]["failure"] = g.run.failure;
   const bool pass = c.pass() && g.run.failure.empty();
   out["pass"] = pass;
-  const int status = finish(vm, c, out.dump(2) + "\n", pass);
+  const int status = finish(vm, c, out.dump(2) + "\n", pass, cancel);
   print_failures(g.setup.scenario, c, g.run.failure);
   return status;
 }
@@ -426,7 +429,7 @@ InitialState initial_state(const po::variables_map& vm, const model::Robot& robo
 // A flight or a standing robot, its torques and contacts scheduled.
 int compare_scheduled(const po::variables_map& vm, const model::Robot& robot,
                       const ComparedScenario& s, const InitialState& x0,
-                      const ragdoll::RagdollSettings& settings) {
+                      const ragdoll::RagdollSettings& settings, const std::atomic<bool>* cancel) {
   const ragdoll::ScheduledComparison scenario =
       s.flight ? ragdoll::flight_comparison(robot, x0.q0, x0.qd0, s.duration)
                : ragdoll::standing_comparison(robot, x0.q0, x0.qd0, s.duration);
@@ -435,7 +438,7 @@ int compare_scheduled(const po::variables_map& vm, const model::Robot& robot,
   const ragdoll::Comparison c = ragdoll::run_comparison(robot, scenario.setup, model, settings);
   const std::string json =
       report(scenario.setup, settings, c, model.integrator(), false).dump(2) + "\n";
-  const int status = finish(vm, c, json, c.pass());
+  const int status = finish(vm, c, json, c.pass(), cancel);
   print_failures(scenario.setup.scenario, c, "");
   return status;
 }
@@ -466,13 +469,16 @@ int run_compare(const std::vector<std::string>& args) {
   check_outputs(vm);
   const ComparedScenario s = compared_scenario(vm);
   const model::Robot robot = compared_robot(vm);
-  if (s.gait) {
-    const ragdoll::RagdollSettings settings = ragdoll_settings(vm);
-    if (vm.count("duration")) check_plan_duration(s.file, robot, s.duration);
-    return compare_gait(vm, robot, s.file, s.duration, settings);
-  }
-  const InitialState x0 = initial_state(vm, robot, s);
-  return compare_scheduled(vm, robot, s, x0, ragdoll_settings(vm));
+  const ragdoll::RagdollSettings settings = ragdoll_settings(vm);
+  if (s.gait && vm.count("duration")) check_plan_duration(s.file, robot, s.duration);
+  const std::optional<InitialState> x0 =
+      s.gait ? std::nullopt : std::optional(initial_state(vm, robot, s));
+  // Ctrl-C and SIGTERM: the runs finish, then nothing is written (exit 130).
+  const Interrupt interrupt;
+  return guarded("compare", [&] {
+    return s.gait ? compare_gait(vm, robot, s.file, s.duration, settings, interrupt.flag())
+                  : compare_scheduled(vm, robot, s, *x0, settings, interrupt.flag());
+  });
 }
 
 }  // namespace biped9::cli

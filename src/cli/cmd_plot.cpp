@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/image_options.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/output_paths.hpp"
 #include "render/plot.hpp"
 #include "sim/csv_schema.hpp"
@@ -72,6 +73,7 @@ int run_plot(const std::vector<std::string>& args) {
   // Only the columns plotted, t (its order checked) and the phase.
   std::vector<std::string> keep = columns;
   keep.insert(keep.end(), {x_column, "t", "phase"});
+  const Interrupt interrupt;  // Ctrl-C and SIGTERM: nothing written (exit 130)
   const io::CsvTable table = io::CsvTable::read(file, keep);
 
   render::PlotSpec spec;
@@ -91,10 +93,13 @@ int run_plot(const std::vector<std::string>& args) {
   if (x_column == "t" && table.has("phase"))
     spec.phases = render::phase_spans(x, render::read_phases(table));
 
-  render::Renderer renderer(size.width, size.height);
-  render::write_plot(renderer, spec, out);
-  std::cout << "wrote " << out << "\n";
-  return 0;
+  return guarded("plot", [&] {
+    stop_if_cancelled(interrupt.flag());
+    render::Renderer renderer(size.width, size.height);
+    render::write_plot(renderer, spec, out);
+    std::cout << "wrote " << out << "\n";
+    return 0;
+  });
 }
 
 }  // namespace biped9::cli

@@ -5,13 +5,16 @@
 // previous output and everything beside it as they were; two processes writing one folder at
 // once, both exit 0 and the folder holds one whole output, the same bytes as a run alone. And
 // simulate, whose --csv may not be its own scenario or robot file however it is named, and
-// which, interrupted while it writes, leaves the previous file and no part.
+// which, interrupted while it writes, leaves the previous file and no part; compare and plot,
+// interrupted, write nothing.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <thread>
 
 #include "cli_support.hpp"
 #include "support/background_command.hpp"
@@ -217,6 +220,41 @@ TEST(FileOutputs, AnInterruptedSimulateLeavesThePreviousFileAndNoPart) {
     EXPECT_EQ(test::exit_status(pid), 130);
     EXPECT_EQ(slurp(err), "biped9: simulate: interrupted; nothing written\n");
     fs::remove(err);
+    EXPECT_EQ(tree(d.path()), before) << signal;
+  }
+}
+
+// compare and plot interrupted (SIGINT, SIGTERM) before they write: exit 130, one line, no file.
+// compare's 100 s flight takes seconds, far more than the wait; plot reads its CSV from a FIFO
+// that the test fills only after the signal.
+TEST(FileOutputs, AnInterruptedCompareOrPlotWritesNothing) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    test::TempDir d;
+    const auto before = tree(d.path());
+    const fs::path err = d.path().parent_path() / (d.path().filename().string() + ".err");
+    const pid_t compare = test::start_command(
+        kExe + " compare --scenario flight --duration 100 --csv " + (d.path() / "c.csv").string() +
+            " --json " + (d.path() / "c.json").string(),
+        err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ::kill(compare, signal);
+    EXPECT_EQ(test::exit_status(compare), 130);
+    EXPECT_EQ(slurp(err), "biped9: compare: interrupted; nothing written\n");
+    EXPECT_EQ(tree(d.path()), before) << signal;
+
+    const fs::path fifo = d.path() / "in.csv";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const pid_t plot =
+        test::start_command(kExe + " plot --csv " + fifo.string() + " --columns y --out " +
+                                (d.path() / "p.png").string(),
+                            err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // plot waits in the FIFO
+    ::kill(plot, signal);
+    std::ofstream(fifo) << "t,y\n0,1\n1,2\n";
+    EXPECT_EQ(test::exit_status(plot), 130);
+    EXPECT_EQ(slurp(err), "biped9: plot: interrupted; nothing written\n");
+    fs::remove(err);
+    fs::remove(fifo);
     EXPECT_EQ(tree(d.path()), before) << signal;
   }
 }
