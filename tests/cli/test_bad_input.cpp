@@ -438,8 +438,8 @@ INSTANTIATE_TEST_SUITE_P(
     EnvironmentFailure, BadInput,
     ::testing::Values(
         BadCall{"PlotWithoutFont", "plot --csv @csv --columns q1 --out @dir/old.png",
-                "biped9: error: BIPED9_FONT=@nodir/font.ttf: no such font file", nullptr, 3,
-                "BIPED9_FONT=@nodir/font.ttf"},
+                "biped9: plot: BIPED9_FONT=@nodir/font.ttf: no such font file; nothing written",
+                nullptr, 3, "BIPED9_FONT=@nodir/font.ttf"},
         BadCall{"RenderWithoutOpenGl4", "render --csv @csv --out @dir/new-frames",
                 "biped9: render: @gl: cannot create an OpenGL 4.0 core-profile context; nothing "
                 "written",
