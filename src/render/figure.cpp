@@ -125,7 +125,7 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground,
     const bool metre = std::fmod(k, 2.0) == 0;
     p.rect({top.x() - 0.75f * u, top.y(), 1.5f * u, (metre ? 14 : 9) * u}, kGroundLine);
     const std::string text = format_tick(x, 0.5) + " m";
-    p.text_clear_of({top + Vec2(0, 8 * u + 10 * ut)}, text, label, taken, layout.image);
+    p.text_clear_of(Vec2(top + Vec2(0, 8 * u + 10 * ut)), text, label, taken, layout.image);
   }
   for (std::size_t i = 1; i < profile.size(); ++i) {
     const Vec2 a = profile[i - 1], b = profile[i];
@@ -158,8 +158,8 @@ void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const
                         VAlign::middle};
   TextStyle before = style;  // the other side of the tip when the first is taken
   before.h = HAlign::right;
-  if (!p.text_clear_of({to + Vec2(10 * u, 0)}, magnitude, style, taken, layout.image))
-    p.text_clear_of({to - Vec2(10 * u, 0)}, magnitude, before, taken, layout.image);
+  if (!p.text_clear_of(Vec2(to + Vec2(10 * u, 0)), magnitude, style, taken, layout.image))
+    p.text_clear_of(Vec2(to - Vec2(10 * u, 0)), magnitude, before, taken, layout.image);
 }
 
 // The push on the torso's CoM: an arrow ending there, its magnitude beside its tail.
