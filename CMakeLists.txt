@@ -52,7 +52,6 @@ endif()
 set(BIPED9_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
 
 add_subdirectory(src/model)
-add_subdirectory(src/control)
 add_subdirectory(src/io)
 add_subdirectory(src/sim)
 add_subdirectory(src/ragdoll)

@@ -64,7 +64,6 @@ set(BIPED9_TESTS_OPTIMIZATION ${tests_optimization} CACHE STRING
     "Optimization of the tests' own code (empty: the build type's)")
 add_compile_options(${BIPED9_TESTS_OPTIMIZATION})
 add_subdirectory(model)
-add_subdirectory(control)
 add_subdirectory(io)
 add_subdirectory(sim)
 add_subdirectory(ragdoll)

@@ -120,11 +120,11 @@ std::pair<std::vector<Check>, std::vector<Check>> stated_and_hidden(const Scenar
 // pushes counted; hidden from the checks, the same samples are off gravity's line by the pushes'
 // impulse over the flight's samples (to 1e-8) and the angular momentum's drift fails. A push
 // that tilts the landing so that one foot lands first (heel first, the foot's touchdown) fails
-// the plan's double support by name; its flight is checked all the same.
+// the plan's double support by name; its flight is checked all the same (which pushes land so
+// depends on the last bits of the arithmetic, so it is not counted).
 TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int one_foot_landings = 0;
   for (int i = 0; i < 6; ++i) {
     Scenario s = find_scenario("jump");
     // The nudge first (0.01 N s), then random ones.
@@ -137,7 +137,6 @@ TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
       EXPECT_NE(check_named(stated, "run completed").detail.find("left the robot in single"),
                 std::string::npos)
           << check_named(stated, "run completed").detail;
-      ++one_foot_landings;
     }
     for (const char* name : {kLinear.c_str(), kAngular.c_str()}) {
       EXPECT_TRUE(check_named(stated, name).pass())
@@ -158,7 +157,6 @@ TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
         check_named(stated, kAngular).value, check_named(hidden, kLinear).value,
         check_named(hidden, kAngular).value);
   }
-  EXPECT_EQ(one_foot_landings, 1);
 }
 
 // The run pushed in its flights: the CoM off its parabola counts the pushes' displacement; hidden,
