@@ -10,10 +10,12 @@ model::Vector3 foot_pose(const model::Data& d, int leg) {
   return {d.leg[leg].toe.p.x(), d.leg[leg].toe.p.y(), d.leg[leg].theta[2]};
 }
 
-model::Vector2 push_force(const std::vector<Push>& pushes, double t) {
+model::Vector2 push_force(const std::vector<Push>& pushes, double t, PushSide side) {
   model::Vector2 f = model::Vector2::Zero();
   for (const Push& p : pushes)
-    if (t >= p.t && t < p.t + p.duration) f += p.force;
+    if (side == PushSide::starting ? t >= p.t && t < p.t + p.duration
+                                   : t > p.t && t <= p.t + p.duration)
+      f += p.force;
   return f;
 }
 

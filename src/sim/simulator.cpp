@@ -153,7 +153,7 @@ class HybridRun {
   void liftoff(const Event& ev, const Eval& e, Transition& tr, model::Contacts& after) const;
   std::optional<std::string> change_phase(const std::optional<Event>& ev, State x, Eval e);
 
-  void emit_until(double t_hi);
+  void emit_until(double t_hi, PushSide at_t_hi);
   SimResult& fail(double t, const std::string& why);
   SimResult& stop_at_sole_contact(const Event& ev);
   bool lands_flat(double t, int leg) const;
@@ -178,11 +178,14 @@ void HybridRun::set_anchors(const model::Data& d, model::Contacts feet) {
     if (feet.held(j)) sys_.anchor[j] = foot_pose(d, j);
 }
 
-void HybridRun::emit_until(double t_hi) {
+void HybridRun::emit_until(double t_hi, PushSide at_t_hi) {
   for (double ts; (ts = next_sample_ * s_.output_dt) <= t_hi + 1e-12 && ts <= t_end_ + 1e-12;
        ++next_sample_) {
-    Eval es;  // a row at an edge carries the force from there on (push_force's interval)
-    sys_.eval(ts, stepper_.state_at(ts), push_force(s_.pushes, ts), es);
+    // A row at a push's edge carries the force from there on, but at t_hi where a phase ends
+    // the force of the interval ending with the phase, whose contacts the row has.
+    const PushSide side = ts >= t_hi - 1e-12 ? at_t_hi : PushSide::starting;
+    Eval es;
+    sys_.eval(ts, stepper_.state_at(ts), push_force(s_.pushes, ts, side), es);
     result_.samples.push_back(sys_.sample(ts, es));
   }
 }
@@ -264,12 +267,12 @@ std::optional<std::string> HybridRun::advance(double t_stop, Eval& e1) {
   result_.steps = stepper_.steps();
   result_.smallest_step = stepper_.smallest_step();
   if (const std::string why = stepper_.gave_up(); !why.empty()) {
-    emit_until(t0);
+    emit_until(t0, PushSide::starting);
     return why;
   }
   for (double v : stepper_.state())
     if (!(std::abs(v) <= s_.state_limit)) {
-      emit_until(t0);
+      emit_until(t0, PushSide::starting);
       if (!std::isfinite(v)) return "the state is not finite (diverged)";
       std::ostringstream why;
       why << "the state diverged (a coordinate or velocity beyond " << s_.state_limit << ")";
@@ -446,14 +449,15 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
     if (ev && ev->t > t_end_) ev.reset();
     if (ev) {
       t_ = ev->t;
-      emit_until(t_);
+      emit_until(t_, PushSide::ending);
       if (ev->kind == Event::Kind::sole_contact) return stop_at_sole_contact(*ev);
       const State x = stepper_.step_to(t_);
       Eval e;
       sys_.eval(t_, x, e);
       if (auto why = change_phase(ev, x, e)) return fail(t_, *why);
     } else {
-      emit_until(std::min(t_, t_end_));
+      const bool ends_phase = ctl_ && t_ >= deadline && t_ < t_end_;
+      emit_until(std::min(t_, t_end_), ends_phase ? PushSide::ending : PushSide::starting);
       if (t_ > t_end_) break;  // cut inside this step
       if (auto why = check_step(e1)) return fail(t_, *why);
       if (s_.progress && t_ >= next_progress_) {

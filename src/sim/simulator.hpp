@@ -30,8 +30,12 @@ struct Push {
   double t = 0, duration = 0;
   model::Vector2 force = model::Vector2::Zero();
 };
-// The sum of the pushes acting at t (t ≤ time < t + duration), N.
-model::Vector2 push_force(const std::vector<Push>& pushes, double t);
+// Which interval a time at a push's edge belongs to: the one starting there, or the one ending
+// there (a row at a phase's end, which carries the ending phase's contacts).
+enum class PushSide { starting, ending };
+// The sum of the pushes acting at t (t_p ≤ t < t_p + d_p; ending: t_p < t ≤ t_p + d_p), N.
+model::Vector2 push_force(const std::vector<Push>& pushes, double t,
+                          PushSide side = PushSide::starting);
 // The times, increasing, at which push_force jumps (a start or an end that changes the sum; a
 // push of zero force has none): each is a step boundary of the simulator, the force over a step
 // being constant, that of its interval.

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -160,6 +162,20 @@ void expect_refused(const FieldCase& c, Load&& load) {
     const std::string expected = file + ": " + c.message, what = e.what();
     EXPECT_EQ(what.substr(0, expected.size()), expected);
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+// LOAD(text) on each case's text must throw InputError holding its message.
+template <class Load>
+void expect_texts_refused(std::initializer_list<std::pair<const char*, const char*>> cases,
+                          Load&& load) {
+  for (const auto& [text, message] : cases) {
+    try {
+      load(text);
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 

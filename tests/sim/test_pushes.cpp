@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "field_cases.hpp"
 #include "io/input_error.hpp"
 #include "scenario_runs.hpp"
 #include "sim/checks.hpp"
@@ -59,26 +60,19 @@ TEST(Pushes, AreReadFromAGaitScenarioAndRefusedByName) {
       R"({"kind": "walk", "pushes": [{"t": 1, "duration": 0.1, "force": [50, -5]}]})", "w.json");
   ASSERT_EQ(s.settings.pushes.size(), 1u);
   EXPECT_EQ(s.settings.pushes[0].force, model::Vector2(50, -5));
-  const std::pair<const char*, const char*> bad[] = {
-      {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 0, "force": [1, 0]}]})",
-       "w.json: pushes[0].duration: must be above 0 and at most 100.0 (got 0.0)"},
-      {R"({"kind": "walk", "pushes": [{"t": -1, "duration": 1, "force": [1, 0]}]})",
-       "w.json: pushes[0].t: must be from 0.0 to 100.0"},
-      {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 1, "force": [1]}]})",
-       "w.json: pushes[0].force: must be an array of 2 numbers"},
-      {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 1, "force": [1, 0], "at": 2}]})",
-       "w.json: pushes[0].at: unknown key"},
-      {R"({"kind": "walk", "pushes": {"t": 1}})",
-       "w.json: pushes: must be an array of at most 100"},
-      {R"({"kind": "flight", "pushes": []})", "w.json: pushes: unknown key"}};
-  for (const auto& [text, message] : bad) {
-    try {
-      load_scenario_text(text, "w.json");
-      ADD_FAILURE() << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
-  }
+  test::expect_texts_refused(
+      {{R"({"kind": "walk", "pushes": [{"t": 1, "duration": 0, "force": [1, 0]}]})",
+        "w.json: pushes[0].duration: must be above 0 and at most 100.0 (got 0.0)"},
+       {R"({"kind": "walk", "pushes": [{"t": -1, "duration": 1, "force": [1, 0]}]})",
+        "w.json: pushes[0].t: must be from 0.0 to 100.0"},
+       {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 1, "force": [1]}]})",
+        "w.json: pushes[0].force: must be an array of 2 numbers"},
+       {R"({"kind": "walk", "pushes": [{"t": 1, "duration": 1, "force": [1, 0], "at": 2}]})",
+        "w.json: pushes[0].at: unknown key"},
+       {R"({"kind": "walk", "pushes": {"t": 1}})",
+        "w.json: pushes: must be an array of at most 100"},
+       {R"({"kind": "flight", "pushes": []})", "w.json: pushes: unknown key"}},
+      [](const char* text) { load_scenario_text(text, "w.json"); });
 }
 
 // A step pushed forward lands its swing foot's heel first, its toe a little above the ground:
@@ -230,6 +224,29 @@ TEST(Pushes, EdgesAreStepBoundaries) {
         J.norm(), r.steps, free.steps, r.smallest_step, free.smallest_step, (dv - J / M).norm(),
         (J / M).norm());
   }
+}
+
+// A row at a phase's end carries that phase's contacts, and so the force of the push interval
+// ending there: the walk's first release is at 0.8 s, and a push from then on is in the row after
+// (0.801 s), felt by the single support, not in the double support's last row with its foot
+// at zero load; every other row carries the force from its time on.
+TEST(Pushes, AtAPhasesEndBelongToThePhaseAfter) {
+  Scenario s = find_scenario("walk");
+  const model::Vector2 f(-60.0, 0.0);
+  s.settings.pushes = {{0.8, 0.1, f}, {1.0, 0.05, f}};
+  const ScenarioRun run = run_scenario(s, test::table2());
+  const auto row = [&](double t) {
+    for (const Sample& x : run.sim.samples)
+      if (std::abs(x.t - t) < 1e-9) return x;
+    ADD_FAILURE() << t;
+    return run.sim.samples.front();
+  };
+  EXPECT_EQ(row(0.8).phase, Phase::double_support);
+  EXPECT_EQ(row(0.8).push, model::Vector2::Zero());
+  EXPECT_EQ(row(0.801).push, f);
+  EXPECT_EQ(row(0.9).push, model::Vector2::Zero());
+  EXPECT_EQ(row(1.0).push, f);  // a push starting inside a phase: from its row on
+  EXPECT_TRUE(find_check(physics_checks(run, test::table2()), "normal_force")->pass());
 }
 
 // Pushes whose sum is zero (a zero force; a force and its opposite) and pushes that sum to the same
