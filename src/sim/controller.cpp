@@ -57,6 +57,19 @@ struct PdLaw {
   }
 };
 
+// The capture point's gain k over the pendulum's rate ω (Balance::capture_point): the hip's
+// error e = x − x_ref on its pendulum ẍ = ω² (x − p) has the divergent component ξ = e + ė/ω,
+// and ë = −k ω e − (ω + k) ė (the centre of pressure moved by (1 + k/ω) ξ from the plan's) makes
+// ξ̇ = −k ξ, the other mode decaying as e^{−ω τ}. k = 2ω: a push's ξ halves in 0.11 s on Table
+// II's walk (ω = 3.1 rad/s), well within a step; at k = ω the ξ left at a touchdown takes the
+// double support's centre of pressure off the feet (a 6 N s push back in mid-step).
+constexpr double kCaptureGain = 2.0;
+
+PdLaw capture_law(double omega) {
+  const double k = kCaptureGain * omega;
+  return {k * omega, omega + k};
+}
+
 // A toe in flight: the CoM's parabola c(τ) = c0 + ċ0 τ − ½ g τ² ĵ plus the toe's offset from
 // it (x, y) and its angle.
 std::array<Ref, 3> flight_toe_reference(const std::array<Quintic, 3>& offset, const Vector2& com0,
@@ -85,11 +98,13 @@ std::array<Ref, 3> swing_toe_reference(const SwingPath& path, double duration, d
 }
 
 // The torso's PD targets q̈_t = ÿ_t* (hip x, y and torso angle) into rhs; returns the hip's
-// tracking error, m.
-double torso_targets(const PdLaw& pd, const std::array<Ref, 3>& hip, const model::Data& d,
-                     model::VectorQ& rhs) {
-  for (int i = 0; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
-  return Vector2(hip[0].p - d.q(0), hip[1].p - d.q(1)).norm();
+// tracking error, m: of its x and y, or of y alone where the capture point holds x.
+double torso_targets(const GaitPhase& ph, const PdLaw& pd, const std::array<Ref, 3>& hip,
+                     const model::Data& d, model::VectorQ& rhs) {
+  const bool balanced = ph.balance == Balance::capture_point;
+  rhs(0) = (balanced ? capture_law(ph.omega) : pd)(hip[0], d.q(0), d.qd(0));
+  for (int i = 1; i < 3; ++i) rhs(i) = pd(hip[i], d.q(i), d.qd(i));
+  return Vector2(balanced ? 0.0 : hip[0].p - d.q(0), hip[1].p - d.q(1)).norm();
 }
 
 // The torso's rows: in flight the dynamics' own (nothing acts on them), else the hip's (or the
@@ -104,7 +119,7 @@ double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& p
     return 0.0;
   }
   A.topLeftCorner<3, 3>().setIdentity();
-  double e_track = torso_targets(pd, hip, d, rhs);
+  double e_track = torso_targets(ph, pd, hip, d, rhs);
   if (ph.com_x) {
     const CoMJacobian c = com_jacobian(robot, d);
     A.row(0) = c.J.row(0);
@@ -144,33 +159,61 @@ double foot_rows(const GaitPhase& ph, const PdLaw& pd,
   return e_track;
 }
 
-// Each foot's share σ_j of the total force f = w_xy, from the ZMP between the mid-feet; a foot
-// being released capped, over the second half of the phase, by a smooth step down to zero.
+// Each foot's sole along x, [min, max] of its ankle's and toe's x.
+std::array<std::array<double, 2>, 2> soles_x(const model::Data& d) {
+  std::array<std::array<double, 2>, 2> sole;
+  for (int j = 0; j < 2; ++j)
+    sole[j] = {std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x()),
+               std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x())};
+  return sole;
+}
+
+// The line y = y_g through the toes' mean height, on which the ZMP is taken.
+double toe_line(const model::Data& d) {
+  return 0.5 * (d.leg[0].toe.p.y() + d.leg[1].toe.p.y());
+}
+
+// The ZMP's x of the ground wrench w (the torso's rows: force f, moment m about the hip) on the
+// toe line: the moment about the hip of f at (p, y_g) is (p − x_v) f_y − (y_g − y_v) f_x = m.
+double zmp_x(const model::Data& d, const model::VectorQ& w) {
+  return std::abs(w(1)) > 0 ? d.q(0) + (w(2) + (toe_line(d) - d.q(1)) * w(0)) / w(1) : 0.0;
+}
+
+// The largest share of the load each foot may carry: a foot being released capped, over the
+// second half of the phase, by a smooth step down to zero.
+std::array<double, 2> share_caps(const GaitPhase& ph, double tau) {
+  const double cap = 1.0 - smooth_step(tau - 0.5 * ph.duration, 0.5 * ph.duration);
+  return {ph.release.held(0) ? cap : 1.0, ph.release.held(1) ? cap : 1.0};
+}
+
+// Each foot's share σ_j of the total force f = w_xy, from the ZMP between the mid-feet, within
+// its cap.
 std::array<double, 2> load_shares(const model::Data& d, const model::VectorQ& w,
                                   const GaitPhase& ph, double tau) {
-  const Vector2 f = w.head<2>();
-  double lo[2], hi[2];
-  for (int j = 0; j < 2; ++j) {
-    lo[j] = std::min(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
-    hi[j] = std::max(d.leg[j].r_joint[2].x(), d.leg[j].toe.p.x());
-  }
-  // ZMP on the line y = y_g through the toes' mean height: the moment about the hip of f at
-  // (p, y_g) is (p − x_v) f_y − (y_g − y_v) f_x = m.
-  const double y_g = 0.5 * (d.leg[0].toe.p.y() + d.leg[1].toe.p.y());
-  const double zmp = std::abs(f.y()) > 0 ? d.q(0) + (w(2) + (y_g - d.q(1)) * f.x()) / f.y() : 0.0;
-  const double mid[2] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+  const auto sole = soles_x(d);
+  const double mid[2] = {0.5 * (sole[0][0] + sole[0][1]), 0.5 * (sole[1][0] + sole[1][1])};
   std::array<double, 2> share = {0.5, 0.5};
   if (std::abs(mid[0] - mid[1]) > kSideBySide) {
-    share[0] = std::clamp((zmp - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
+    share[0] = std::clamp((zmp_x(d, w) - mid[1]) / (mid[0] - mid[1]), 0.0, 1.0);
     share[1] = 1.0 - share[0];
   }
-  const double cap = 1.0 - smooth_step(tau - 0.5 * ph.duration, 0.5 * ph.duration);
+  const std::array<double, 2> cap = share_caps(ph, tau);
   for (int j = 0; j < 2; ++j)
-    if (ph.release.held(j) && share[j] > cap) {
-      share[1 - j] += share[j] - cap;
-      share[j] = cap;
+    if (share[j] > cap[j]) {
+      share[1 - j] += share[j] - cap[j];
+      share[j] = cap[j];
     }
   return share;
+}
+
+// The ZMPs the feet can hold: Σ σ_j p_j with each p_j on its sole and the shares σ_0 + σ_1 = 1
+// within their caps, [z_lo, z_hi] (σ_0 at an end of its range).
+std::array<double, 2> zmp_range(const model::Data& d, const GaitPhase& ph, double tau) {
+  const auto sole = soles_x(d);
+  const std::array<double, 2> cap = share_caps(ph, tau);
+  const double s_lo = std::max(0.0, 1.0 - cap[1]), s_hi = std::min(1.0, cap[0]);
+  const auto at = [&](double s, int end) { return s * sole[0][end] + (1 - s) * sole[1][end]; };
+  return {std::min(at(s_lo, 0), at(s_hi, 0)), std::max(at(s_lo, 1), at(s_hi, 1))};
 }
 
 // Per foot, in the frame of the ground surface its sole lies on (Ground::support): force f_j,
@@ -309,7 +352,7 @@ void GaitController::restart_from_state(const model::Data& d) {
   }
   // A run's stance: the CoM's x on the plan by the time the foot unloads, not accelerating
   // then (so that the horizontal force vanishes with the normal force).
-  const double T_x = ph.cop_limited ? ph.zero_L_by : T;
+  const double T_x = ph.zero_L_by > 0 ? ph.zero_L_by : T;
   const Ref x_end = ph.hip_x(T_x);
   ph.hip_x = Quintic(T_x, {x(0), x(1), 0}, {x_end.p, x_end.v, 0});
   ph.hip_y = Quintic(T, {d.q(1), d.qd(1), 0}, ph.hip_y(T));
@@ -417,17 +460,20 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   const std::array<Ref, 3>& hip = ref.hip;
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
   const double e_feet = foot_rows(ph, pd, ref.toe, d, gamma, rhs);
-  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited) {
+  const bool balanced_double =
+      ph.phase == Phase::double_support && ph.balance == Balance::capture_point;
+  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited || balanced_double) {
     // The task matrix, solved whole: the torso's rows and J_c.
     model::MatrixQ A;
     A.topRightCorner<3, 6>().setZero();
     out.e_track = torso_rows(robot_, ph, pd, hip, d, A, rhs);
     A.bottomRows<6>() = d.Jc;
-    if (ph.phase != Phase::flight && ph.cop_limited) blend_zero_L(d, tau, A, rhs);
+    if (ph.phase != Phase::flight && ph.zero_L_by > 0) blend_zero_L(d, tau, A, rhs);
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
+    if (balanced_double) limit_zmp(d, tau, A, rhs, out.qdd);
   } else {
-    out.e_track = torso_targets(pd, hip, d, rhs);
+    out.e_track = torso_targets(ph, pd, hip, d, rhs);
     out.qdd = solve_by_leg(d, rhs);
   }
   out.e_track = std::max(out.e_track, e_feet);
@@ -463,6 +509,23 @@ void GaitController::blend_zero_L(const model::Data& d, double tau, model::Matri
   const double I = m.A_L(2);
   A.row(2) = (1.0 - w) * A.row(2) + (w / I) * m.A_L;
   rhs(2) = (1.0 - w) * rhs(2) - (w / I) * m.bias;
+}
+
+// Double support on a capture-point pendulum: where the ZMP of q̈ is out of the feet's reach
+// (zmp_range), q̈ again with it held at the nearer end instead of the hip's x row: the torso's
+// rows of H q̈ + b, (f_x, f_y, m), meet m − (z − x_v) f_y + (y_g − y_v) f_x = 0.
+void GaitController::limit_zmp(const model::Data& d, double tau, model::MatrixQ& A,
+                               model::VectorQ& rhs, model::VectorQ& qdd) const {
+  const model::VectorQ w = model::inverse_dynamics(d, qdd);
+  if (!(w(1) > 0)) return;
+  const double z = zmp_x(d, w);
+  const auto [z_lo, z_hi] = zmp_range(d, phase(), tau);
+  if (z >= z_lo && z <= z_hi) return;
+  const double arm_x = std::clamp(z, z_lo, z_hi) - d.q(0), arm_y = toe_line(d) - d.q(1);
+  const model::VectorQ b = d.C_qd + d.g;
+  A.row(0) = d.H.row(2) - arm_x * d.H.row(1) + arm_y * d.H.row(0);
+  rhs(0) = -(b(2) - arm_x * b(1) + arm_y * b(0));
+  qdd = A.partialPivLu().solve(rhs);
 }
 
 // The stance wrench of q̈; if its centre of pressure is off the supported sole, q̈ again with

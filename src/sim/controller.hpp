@@ -69,6 +69,8 @@ class GaitController {
   const References& references(double tau) const;
   void restart_from_state(const model::Data& d);
   void blend_zero_L(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs) const;
+  void limit_zmp(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs,
+                 model::VectorQ& qdd) const;
   void limit_cop(const model::Data& d, model::MatrixQ& A, model::VectorQ& rhs,
                  model::VectorQ& qdd) const;
   void distribute_double_support(const model::Data& d, double tau, const model::VectorQ& qdd,

@@ -320,6 +320,7 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
   GaitSpec spec;
   spec.mu = p.mu;
   spec.hip_advance = p.steps * L;
+  spec.balance = p.balance;
   for (int s = 0; s < p.steps; ++s) {
     const int stance = s % 2;
     PhaseSpec ss;

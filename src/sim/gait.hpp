@@ -51,6 +51,9 @@ struct GaitPhase {
   // Torso references in local time τ = t − t_entry; with com_x, hip_x is the CoM's x instead.
   HipX hip_x;
   bool com_x = false;
+  // On a pendulum of rate omega (rad/s), how hip_x is held (Balance, gait_phases.hpp).
+  Balance balance = Balance::playback;
+  double omega = 0.0;
   // Instead of the torso angle, drive the angular momentum about the CoM to zero (so that a
   // flight that follows does not spin).
   bool regulate_L = false;
@@ -74,9 +77,10 @@ struct GaitPhase {
   // the plan's (p, v, a) at `duration`: hip x (the CoM's with com_x), y, the torso angle and
   // each swing path.
   bool from_state = false;
-  // Single support: the CoM's x (com_x) tracked while the centre of pressure that takes stays on
-  // the supported sole, else the centre of pressure held at the sole's nearer end instead (the
-  // row n = s f_n for the CoM's), so that it never leaves the foot, down to lift-off. From
+  // Single support: the CoM's x (com_x; the hip's on a capture-point pendulum) tracked while the
+  // centre of pressure that takes stays on the supported sole, else the centre of pressure held
+  // at the sole's nearer end instead (the row n = s f_n for the CoM's), so that it never leaves
+  // the foot, down to lift-off. Where zero_L_by > 0 (a run's stance), from
   // `zero_L_from` to `zero_L_by` (s) the torso angle's row blends into L̇ = 0 (angular momentum
   // about the CoM held), so that the foot unloads with no moment about the CoM: late, zero_L_by
   // being when the hip's planned ÿ first reaches −g (the foot unloads), so that the torso is
@@ -133,6 +137,7 @@ struct StepParams {
 };
 struct WalkParams {
   int steps = 6;
+  Balance balance = Balance::capture_point;
   double step_length = 0.5, hip_height = 1.0, single_support = 0.6, double_support = 0.2,
          stop = 0.4, settle = 0.3, clearance = 0.05, touchdown_speed = 0.05, mu = 0.8;
 };

@@ -204,6 +204,7 @@ ordered_json gait_file_json(const Scenario& s, const model::Robot& robot) {
   j["mu"] = spec.mu;
   j["hip_advance"] = spec.hip_advance;
   j["stand_height"] = spec.stand_height;
+  j["balance"] = balance_name(spec.balance);
   ordered_json phases = ordered_json::array();
   for (const PhaseSpec& ph : spec.phases) phases.push_back(phase_json(ph));
   j["phases"] = phases;

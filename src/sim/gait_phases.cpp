@@ -20,6 +20,15 @@ using model::Vector2;
 using namespace build;
 
 constexpr std::array<const char*, 4> kSupportNames = {"none", "leg1", "leg2", "both"};
+constexpr std::array<const char*, 2> kBalanceNames = {"playback", "capture_point"};
+
+// The enumerator E named NAME in NAMES (indexed by E's values).
+template <typename E, std::size_t N>
+std::optional<E> parse_name(const std::array<const char*, N>& names, const std::string& name) {
+  for (std::size_t k = 0; k < N; ++k)
+    if (name == names[k]) return static_cast<E>(k);
+  return std::nullopt;
+}
 
 // The hip's planned x and y at a phase's entry or end.
 struct HipState {
@@ -169,6 +178,8 @@ class Compiler {
       fail(i, "hip_height", "required with hip_travel: the pendulum's height");
     if (s.hip_travel) {
       ph.hip_x = lipm(pendulum(i), s.duration);
+      on_pendulum(pendulum(i), ph);
+      ph.cop_limited = ph.balance == Balance::capture_point;
     } else if (s.com_x) {
       ph.hip_x = com_quintic(s);
       ph.com_x = true;
@@ -209,6 +220,12 @@ class Compiler {
     return q.duration();
   }
 
+  // The hip's x held on pendulum P as the gait's balance says.
+  void on_pendulum(const Pendulum& p, GaitPhase& ph) const {
+    ph.balance = spec_.balance;
+    ph.omega = p.w;
+  }
+
   static Lipm lipm(const Pendulum& p, double T) {
     const double v_mid = 0.5 * p.d * p.w / std::sinh(0.5 * p.w * T);
     return Lipm(p.w, p.mid, p.mid - 0.5 * p.d, v_mid * std::cosh(0.5 * p.w * T));
@@ -244,6 +261,7 @@ class Compiler {
       // Into the pendulum from where the last phase left the hip: planned, after a pendulum or
       // a rest at a planned x; else from the state at entry.
       ph.hip_x = Quintic(s.duration, before.x, pendulum(i + 1).entry());
+      on_pendulum(pendulum(i + 1), ph);
       const PhaseSpec& last = spec_.phases[i - 1];
       ph.from_state = !is_pendulum(i - 1) && !last.rest_x;
     } else {
@@ -333,9 +351,15 @@ const char* support_name(Phase support) {
 }
 
 std::optional<Phase> parse_support(const std::string& name) {
-  for (std::size_t k = 0; k < kSupportNames.size(); ++k)
-    if (name == kSupportNames[k]) return static_cast<Phase>(k);
-  return std::nullopt;
+  return parse_name<Phase>(kSupportNames, name);
+}
+
+const char* balance_name(Balance balance) {
+  return kBalanceNames[static_cast<int>(balance)];
+}
+
+std::optional<Balance> parse_balance(const std::string& name) {
+  return parse_name<Balance>(kBalanceNames, name);
 }
 
 }  // namespace biped9::sim

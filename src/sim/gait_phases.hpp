@@ -65,6 +65,13 @@ struct GaitPlan;
 // How the CoM comes to rest in a double support that starts from the state at entry.
 enum class ComRest { feet, capture_point };
 
+// How the hip's x is held on its pendulum (a single support's hip_travel and the double support
+// leading into one): played back, its error driven to zero at the tracking bandwidth whatever
+// centre of pressure that takes; or balanced on its capture point, the error's divergent
+// component ξ = e + ė/ω driven to zero at kCaptureGain ω with the centre of pressure held on
+// the sole (controller.cpp).
+enum class Balance { playback, capture_point };
+
 struct PhaseSpec {
   Phase support = Phase::double_support;
   double duration = 0.0;                               // s
@@ -96,6 +103,7 @@ struct GaitSpec {
   // at full speed (0: not a run), and the CoM's mean speed over those, m/s.
   int strides = 0, running_strides = 0;
   double running_speed = 0.0;
+  Balance balance = Balance::playback;  // the pendulums' (file key "balance")
 };
 
 // The plan of SPEC on GROUND. Throws InputError("WHERE: phases[i].field: reason") for targets
@@ -108,6 +116,10 @@ GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const Gro
 // another: toes not where the phases before leave the feet, a flight that does not land on the
 // support after it, a key stated where nothing reads it (gait_coherence.cpp lists them).
 void require_coherent(const GaitSpec& spec, const std::string& where);
+
+// "playback", "capture_point" and back.
+const char* balance_name(Balance balance);
+std::optional<Balance> parse_balance(const std::string& name);
 
 // "leg1", "leg2", "both", "none" for single1, single2, double, flight, and back.
 const char* support_name(Phase support);

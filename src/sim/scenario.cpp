@@ -165,6 +165,18 @@ Scenario find_scenario(const std::string& name_or_file) {
 
 namespace {
 
+// The pendulums' balance of a walk or a gait file (gait_phases.hpp: Balance), "balance".
+void read_balance(const JsonFields& f, Scenario& s) {
+  Balance* balance = s.kind == ScenarioKind::walk   ? &s.walk.balance
+                     : s.kind == ScenarioKind::gait ? &s.gait.balance
+                                                    : nullptr;
+  if (balance == nullptr || !f.has("balance")) return;
+  const std::string name = f.text("balance");
+  const std::optional<Balance> parsed = parse_balance(name);
+  if (!parsed) f.fail("balance", "\"" + name + "\": expected one of playback, capture_point");
+  *balance = *parsed;
+}
+
 Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
   const KindInfo& kind = kind_of(f);
@@ -183,6 +195,7 @@ Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
     if (f.has(c.key)) *c.value = f.count(c.key, c.min, c.max);
   read_params(f, gait_fields(s));
   if (kind.gait()) s.settings.pushes = read_pushes(f);
+  read_balance(f, s);
   f.reject_unknown();
   return s;
 }

@@ -391,8 +391,9 @@ TEST(Failures, DivergedFlightFailsRunCompleted) {
 // Runs whose adaptive steps shrink without end had run for hours: a foot of 1e8 kg in flight
 // and a torso spinning at 1e5 rad/s, whose steps stay small, stop once the integrator's budget
 // of steps is spent (a step that no longer advances t: test_integrator's jump inside a step).
-// A push of 1e11 N starts at a step boundary, and the controller's first answer to it saturates.
-// Each by name, with its "run completed" check failed.
+// A push of 1e11 N starts at a step boundary, and the played-back controller's first answer to
+// it saturates (balanced on the capture point, its answer is softer: the state diverges). Each
+// by name, with its "run completed" check failed.
 TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
   const std::string spent =
       "the integrator took more than 20000 steps (integrator.max_steps), the last ";
@@ -416,6 +417,7 @@ TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
   expect_gave_up(spun, test::table2(), spent);
   Scenario pushed = find_scenario("walk");
   pushed.settings.pushes = {{1.0, 0.1, model::Vector2(1e11, 0.0)}};
+  pushed.walk.balance = Balance::playback;
   expect_gave_up(pushed, test::table2(), saturated);
 }
 
