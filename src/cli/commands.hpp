@@ -16,6 +16,7 @@ int run_compare(const std::vector<std::string>& args);
 int run_report(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
 int run_merge(const std::vector<std::string>& args);
+int run_push_recovery(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
@@ -36,6 +37,10 @@ inline std::vector<Command> all_commands() {
            sim::kind_names() + ") and write its CSV",
        run_simulate},
       {"compare", "run the model and the Box2D ragdoll side by side and compare them", run_compare},
+      {"push-recovery",
+       "the largest push a gait recovers from, forward and backward, at moments of its cycle "
+       "(bisection)",
+       run_push_recovery},
       {"render",
        "draw a trajectory CSV as PNG frames or an animated WebP (stick figure, forces, phases)",
        run_render},

@@ -16,8 +16,10 @@ namespace {
 void print_usage(const std::vector<biped9::cli::Command>& commands) {
   std::cout << "usage: biped9 <command> [options]   (biped9 <command> --help for its options)\n\n"
                "commands:\n";
+  std::size_t width = 0;  // the longest name's, and two spaces
+  for (const auto& c : commands) width = std::max(width, std::string(c.name).size() + 2);
   for (const auto& c : commands)
-    std::cout << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary
+    std::cout << "  " << c.name << std::string(width - std::string(c.name).size(), ' ') << c.summary
               << "\n";
   std::cout << "\nexit status: 0 success, 1 a check or a run failed, 2 bad input (one line on "
                "stderr, nothing written), 3 an environment or internal failure (no OpenGL, say)\n";

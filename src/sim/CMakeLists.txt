@@ -6,7 +6,7 @@ add_library(biped9_sim_input OBJECT
   robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp gait.cpp gait_phases.cpp gait_coherence.cpp ik.cpp
   reference.cpp ground.cpp)
 add_library(biped9_sim STATIC
-  csv_schema.cpp flight_drift.cpp push_loads.cpp phase.cpp controller.cpp impact.cpp
+  csv_schema.cpp flight_drift.cpp push_loads.cpp push_recovery.cpp phase.cpp controller.cpp impact.cpp
   hybrid_system.cpp simulator.cpp torso_sim.cpp run.cpp checks.cpp)
 biped9_fuzz_coverage(biped9_sim_input)
 foreach(target biped9_sim_input biped9_sim)

@@ -93,13 +93,15 @@ TEST(TopLevelHelp, ListsTheScenariosKindsAndFormats) {
   const auto help = run_command(kExe + " --help");
   ASSERT_EQ(help.status, 0);
   for (const char* line :
-       {"  report      the main job: every built-in scenario (torso, torso-offset, flight, step, "
+       {"  report         the main job: every built-in scenario (torso, torso-offset, flight, "
+        "step, "
         "walk, jump, run, slope, stairs) simulated, checked, compared with Box2D and drawn, as an "
         "HTML report with WebP animations, summary.json and junit.xml\n",
-        "  simulate    run a scenario (torso, torso-offset, flight, step, walk, jump, run, slope, "
+        "  simulate       run a scenario (torso, torso-offset, flight, step, walk, jump, run, "
+        "slope, "
         "stairs, or a scenario file of kind torso, flight, step, walk, jump, run, gait) and write "
         "its CSV\n",
-        "  render      draw a trajectory CSV as PNG frames or an animated WebP (stick figure, "
+        "  render         draw a trajectory CSV as PNG frames or an animated WebP (stick figure, "
         "forces, phases)\n"})
     EXPECT_NE(help.out.find(line), std::string::npos) << line << help.out;
 }
