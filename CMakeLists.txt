@@ -44,11 +44,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE BIPED9_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BIPED9_GIT_COMMIT)
-  set(BIPED9_GIT_COMMIT unknown)
-endif()
 set(BIPED9_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
 
 add_subdirectory(src/model)

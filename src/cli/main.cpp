@@ -1,4 +1,5 @@
 // biped9: the command line. One subcommand per task; each parses its own options.
+// `biped9 --version` prints the version and the git commit built.
 // Exit statuses: 0 success, 1 a check or a run failed, 2 bad input (InputError), 3 an
 // environment or internal failure (any other exception: no OpenGL, a font missing, …).
 #include <algorithm>
@@ -10,11 +11,22 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "render/gl_context.hpp"
+#include "report/version.hpp"
 
 namespace {
 
+// "biped9 VERSION (commit HASH)"; a build from a source tree outside git says so.
+void print_version() {
+  const std::string commit = biped9::report::kGitCommit;
+  std::cout << "biped9 " << biped9::report::kVersion << " ("
+            << (commit == "unknown" ? "commit unknown: built from a source tree outside git"
+                                    : "commit " + commit)
+            << ")\n";
+}
+
 void print_usage(const std::vector<biped9::cli::Command>& commands) {
-  std::cout << "usage: biped9 <command> [options]   (biped9 <command> --help for its options)\n\n"
+  std::cout << "usage: biped9 <command> [options]   (biped9 <command> --help for its options)\n"
+               "       biped9 --version\n\n"
                "commands:\n";
   for (const auto& c : commands)
     std::cout << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary
@@ -44,6 +56,10 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   if (name == "--help" || name == "-h") {
     print_usage(commands);
+    return 0;
+  }
+  if (name == "--version") {
+    print_version();
     return 0;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);

@@ -81,3 +81,7 @@ add_test(NAME sweep_slurm
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/schedulers/slurm.sh $<TARGET_FILE:biped9>
                  ${PROJECT_SOURCE_DIR}/tests/schedulers/steps.json)
 set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# biped9 --version against the source tree's commit; a tree outside git gives "unknown".
+add_test(NAME version COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/version.sh $<TARGET_FILE:biped9>
+                              ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
