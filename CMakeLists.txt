@@ -45,6 +45,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 set(BIPED9_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+include(GNUInstallDirs)
 
 add_subdirectory(src/model)
 add_subdirectory(src/io)
@@ -72,6 +73,26 @@ if(BIPED9_SANITIZE)
     endif()
   endforeach()
 endif()
+
+# cmake --install: the executable (src/cli) and the shipped robot, scenario and sweep files, under
+# share/biped9 for users to run and copy (the executable needs none of them: the built-in robot and
+# scenarios are compiled in). CPack's DEB generator packs the same tree (cpack -G DEB in build/).
+install(DIRECTORY assets/robots assets/scenarios assets/sweeps
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/biped9)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME biped9)
+set(CPACK_PACKAGE_CONTACT "biped9 maintainers <biped9@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "dynamics of a 9-DOF planar biped: model, hybrid simulator, Box2D comparison, report")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries linked are found by dpkg-shlibdeps; what is opened at run time is named:
+# the font (render/font.cpp) and Mesa's EGL vendor library and llvmpipe driver.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libegl-mesa0, libgl1-mesa-dri")
+include(CPack)
 
 if(BIPED9_BUILD_TESTS)
   enable_testing()

@@ -14,7 +14,8 @@ packages=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   # parallel and the Slurm daemons: the sweep's scheduler tests (tests/schedulers).
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
+  # file: CPack's DEB generator (tests/package).
+  packages+=(file chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
     slurmctld slurmd slurm-client munge)
 fi
 

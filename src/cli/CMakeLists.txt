@@ -4,3 +4,4 @@ add_executable(biped9 main.cpp args.cpp robot_option.cpp scenario_option.cpp out
 target_include_directories(biped9 PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(biped9 PRIVATE biped9_sim biped9_ragdoll biped9_render biped9_report biped9_sweep
                       Boost::program_options biped9_warnings)
+install(TARGETS biped9 RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
