@@ -49,6 +49,7 @@ include(GNUInstallDirs)
 
 add_subdirectory(src/model)
 add_subdirectory(src/io)
+add_subdirectory(src/formats)
 add_subdirectory(src/sim)
 add_subdirectory(src/ragdoll)
 add_subdirectory(src/render)

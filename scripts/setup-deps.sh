@@ -7,6 +7,9 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
+  # The exported robot files read by their own tools in the tests: MuJoCo (the MJCF), urdfdom's
+  # check_urdf (the URDF).
+  libmujoco-dev liburdfdom-tools
   libbox2d-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.

@@ -65,6 +65,7 @@ set(BIPED9_TESTS_OPTIMIZATION ${tests_optimization} CACHE STRING
 add_compile_options(${BIPED9_TESTS_OPTIMIZATION})
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(formats)
 add_subdirectory(sim)
 add_subdirectory(ragdoll)
 add_subdirectory(render)

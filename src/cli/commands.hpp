@@ -16,6 +16,7 @@ int run_compare(const std::vector<std::string>& args);
 int run_report(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
 int run_merge(const std::vector<std::string>& args);
+int run_export(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
@@ -40,6 +41,7 @@ inline std::vector<Command> all_commands() {
        "draw a trajectory CSV as PNG frames or an animated WebP (stick figure, forces, phases)",
        run_render},
       {"plot", "plot CSV columns into a PNG (ticks, legend, phases, log scale)", run_plot},
+      {"export", "write the robot as an MJCF (MuJoCo) or a URDF file", run_export},
   };
 }
 

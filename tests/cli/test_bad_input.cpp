@@ -129,6 +129,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"ReportOutIsItsRobot", "report --scenario flight --robot @case --out @case",
                 "--out: names @case, which --robot reads", "{}"},
         BadCall{"OptionForACommand", "--q 0", "unknown command '--q'"},
+        // export: --format, --robot, --out
+        BadCall{"ExportBadFormat", "export --format obj --out @dir/robot.xml",
+                "--format: must be mjcf or urdf, got 'obj'"},
+        BadCall{"ExportNoOut", "export --format mjcf", "'--out'"},
+        BadCall{"ExportOutIsItsRobot", "export --format urdf --robot @case --out @dir/./case.json",
+                "--out: names @dir/./case.json, which --robot reads", "{}"},
+        BadCall{"ExportBadRobot", "export --format mjcf --robot @case --out @dir/robot.xml",
+                "@case: torso.com: must be an array of 2 numbers", kBadRobot},
+        BadCall{"ExportOutInNoFolder", "export --format urdf --out @nodir/robot.urdf",
+                "@nodir/robot.urdf: cannot be written"},
         // model: --q, --qd, --robot
         BadCall{"ModelQOverflow", "model --q 0,1e999,0,0,0,0,0,0,0",
                 "--q: '1e999' is out of range"},
