@@ -10,6 +10,8 @@ packages=(
   # The exported robot files read by their own tools in the tests: MuJoCo (the MJCF), urdfdom's
   # check_urdf (the URDF).
   libmujoco-dev liburdfdom-tools
+  # Robots in MJCF (read with tinyxml2) and URDF (urdfdom).
+  libtinyxml2-dev liburdfdom-dev
   libbox2d-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.

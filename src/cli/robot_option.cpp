@@ -6,7 +6,8 @@ namespace biped9::cli {
 
 void add_robot_option(po::options_description& options) {
   options.add_options()("robot", path_value()->value_name("FILE"),
-                        "robot parameter file (JSON, see README); default: Table II");
+                        "robot file: JSON, a URDF (.urdf) or an MJCF (.xml, .mjcf), see "
+                        "docs/files.md; default: Table II");
 }
 
 model::Robot robot_from(const po::variables_map& vm) {

@@ -22,6 +22,7 @@ std::string numbered(const char* stem, int n) {
 BodyTree body_tree(const model::Robot& robot) {
   BodyTree tree;
   tree.gravity = robot.gravity;
+  tree.torso_length = robot.torso.length;
   const model::Torso& t = robot.torso;
   tree.bodies.push_back({"torso", "psi", -1, model::Vector2::Zero(), t.r_cv,
                          model::Vector2(0.0, t.length), t.mass, t.inertia});

@@ -19,7 +19,7 @@ struct TreeBody {
   int parent;               // index in BodyTree::bodies; −1 for the torso (the planar root)
   model::Vector2 joint_at;  // the joint (the body's origin) in the parent's frame, m
   model::Vector2 com;       // the CoM in the body's frame, m
-  model::Vector2 tip;       // the distal end in the body's frame (torso: its top; foot: the toe), m
+  model::Vector2 tip;       // the distal end in its frame (torso: its top; foot: the toe), m; drawn
   double mass;              // kg
   double inertia;           // about the CoM, around z, kg·m²
 };
@@ -31,11 +31,13 @@ struct TreeSite {
 };
 
 struct BodyTree {
-  std::vector<TreeBody> bodies;  // torso, then leg 1's chain, then leg 2's: the order of q
+  std::vector<TreeBody> bodies;  // the torso first, every body after its parent
   std::vector<TreeSite> toes;
-  double gravity;  // m/s², along −y of Σ0
+  double gravity;       // m/s², along −y of Σ0
+  double torso_length;  // L_h, m (it only sets the torso drawn)
 };
 
+// The robot's tree: the torso, then leg 1's chain, then leg 2's (the order of q).
 BodyTree body_tree(const model::Robot& robot);
 
 // The shortest decimal text that reads back as X exactly (std::to_chars), for the files' numbers.

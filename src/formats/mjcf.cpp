@@ -38,6 +38,11 @@ std::string mjcf_of(const model::Robot& robot) {
       "  <option gravity=\"0 " +
       number_text(-tree.gravity) +
       " 0\"/>\n"
+      "  <custom>\n"
+      "    <numeric name=\"torso_length\" data=\"" +
+      number_text(tree.torso_length) +
+      "\"/>\n"
+      "  </custom>\n"
       "  <default>\n"
       "    <geom type=\"capsule\" size=\"0.02\" contype=\"0\" conaffinity=\"0\"/>\n"
       "  </default>\n"

@@ -39,8 +39,7 @@ std::string urdf_of(const model::Robot& robot) {
       "<!-- biped9's robot as URDF (docs/files.md \"MJCF and URDF\"): joints x, y, psi, q1..q6 in "
       "the order of q, SI units -->\n"
       "<robot name=\"biped9\">\n  <biped9 gravity=\"" +
-      number_text(tree.gravity) + "\" torso_length=\"" + number_text(tree.bodies[0].tip.y()) +
-      "\"/>\n";
+      number_text(tree.gravity) + "\" torso_length=\"" + number_text(tree.torso_length) + "\"/>\n";
   const std::string limit = std::string("    <limit ") + kUnbounded + "/>\n";
   append_link(out, "base");
   append_link(out, "x_slider");

@@ -12,7 +12,7 @@ biped9_fuzz_coverage(biped9_sim_input)
 foreach(target biped9_sim_input biped9_sim)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src
                              PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(${target} PUBLIC biped9_model biped9_io nlohmann_json::nlohmann_json
+  target_link_libraries(${target} PUBLIC biped9_model biped9_io biped9_formats nlohmann_json::nlohmann_json
                         Boost::headers PRIVATE biped9_warnings)
 endforeach()
 target_link_libraries(biped9_sim PRIVATE biped9_sim_input)

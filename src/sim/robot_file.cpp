@@ -1,5 +1,9 @@
 #include "sim/robot_file.hpp"
 
+#include <filesystem>
+
+#include "formats/mjcf_read.hpp"
+#include "formats/urdf_read.hpp"
 #include "io/json_fields.hpp"
 
 namespace biped9::sim {
@@ -38,6 +42,9 @@ model::Robot robot_of(const nlohmann::json& j, const std::string& file) {
 }  // namespace
 
 model::Robot load_robot(const std::string& file) {
+  const std::string extension = std::filesystem::path(file).extension().string();
+  if (extension == ".urdf") return formats::load_urdf(file);
+  if (extension == ".xml" || extension == ".mjcf") return formats::load_mjcf(file);
   return robot_of(io::JsonFields::parse_file(file), file);
 }
 

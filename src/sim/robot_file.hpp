@@ -1,4 +1,5 @@
-// Robot parameter files (assets/robots/*.json), the format of docs/files.md "Robot files".
+// Robot parameter files (assets/robots/*.json), the format of docs/files.md "Robot files", and
+// robots in MJCF or URDF (src/formats).
 #pragma once
 
 #include <string>
@@ -11,7 +12,9 @@
 
 namespace biped9::sim {
 
-// Loads and validates FILE; throws InputError naming the file, the field and the reason.
+// Loads and validates FILE, by its extension a URDF (.urdf), an MJCF (.xml, .mjcf: MuJoCo's)
+// or else a JSON robot file (src/formats; docs/files.md); throws InputError naming the file,
+// the field or element and the reason.
 model::Robot load_robot(const std::string& file);
 // The same for the text of a robot file; NAME stands for the file in messages.
 model::Robot load_robot_text(const std::string& text, const std::string& name);

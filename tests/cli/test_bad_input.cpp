@@ -137,6 +137,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "--out: names @dir/./case.json, which --robot reads", "{}"},
         BadCall{"ExportBadRobot", "export --format mjcf --robot @case --out @dir/robot.xml",
                 "@case: torso.com: must be an array of 2 numbers", kBadRobot},
+        BadCall{"ModelRobotUrdfMissing", "model --q 0,1,0,0,0,0,0,0,0 --robot @dir/none.urdf",
+                "@dir/none.urdf: cannot be read"},
+        BadCall{"SimulateRobotMjcfMissing", "simulate --scenario walk --robot @dir/none.xml",
+                "@dir/none.xml: cannot be read"},
         BadCall{"ExportOutInNoFolder", "export --format urdf --out @nodir/robot.urdf",
                 "@nodir/robot.urdf: cannot be written"},
         // model: --q, --qd, --robot

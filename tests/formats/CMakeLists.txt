@@ -1,10 +1,11 @@
 # The exported files read by their own tools: the MJCF by MuJoCo (libmujoco-dev), against
-# biped9's terms; the URDF by urdfdom's check_urdf (liburdfdom-tools), in tests/cli.
+# biped9's terms; the URDF by urdfdom's check_urdf (liburdfdom-tools). The files read back
+# (test_read.cpp), and runs with them as --robot byte for byte (round_trip.sh).
 # Found by hand: Debian 12's mujocoConfig.cmake names qhull's headers, which libmujoco-dev does
 # not depend on, and CMake refuses the imported target without them.
 find_library(BIPED9_MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(BIPED9_MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
-add_executable(biped9_formats_tests test_mjcf_mujoco.cpp)
+add_executable(biped9_formats_tests test_mjcf_mujoco.cpp test_read.cpp)
 target_include_directories(biped9_formats_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(biped9_formats_tests SYSTEM PRIVATE ${BIPED9_MUJOCO_INCLUDE})
 target_link_libraries(biped9_formats_tests PRIVATE biped9_formats ${BIPED9_MUJOCO_LIBRARY}
@@ -13,3 +14,8 @@ biped9_add_test_suites(biped9_formats_tests)
 add_test(NAME export_check_urdf
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_urdf.sh $<TARGET_FILE:biped9>
                  ${PROJECT_SOURCE_DIR}/assets/robots/table2.json)
+# JSON → export → --robot: the same bytes of every run.
+add_test(NAME export_round_trip
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/round_trip.sh $<TARGET_FILE:biped9>
+                 ${PROJECT_SOURCE_DIR}/assets/robots/table2.json)
+set_tests_properties(export_round_trip PROPERTIES TIMEOUT 300)

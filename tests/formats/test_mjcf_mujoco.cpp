@@ -16,6 +16,7 @@
 #include "model/terms.hpp"
 #include "support/random_state.hpp"
 #include "support/temp_dir.hpp"
+#include "support/varied_robot.hpp"
 
 namespace biped9 {
 namespace {
@@ -26,24 +27,6 @@ namespace {
 constexpr double kTermsTol = 1e-10;  // kg, kg·m, kg·m² (H); N, N·m (C q̇ + g)
 // The toe sites' world positions: ~1 m of kinematics in double precision.
 constexpr double kToeTol = 1e-12;  // m
-
-model::Robot varied_robot(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.7, 1.3);
-  model::Robot r = model::Robot::table2();
-  r.gravity *= u(rng);
-  r.torso.mass *= u(rng);
-  r.torso.inertia *= u(rng);
-  r.torso.length *= u(rng);
-  r.torso.r_cv = model::Vector2(0.05 * (u(rng) - 1.0) * 10, 0.21 * u(rng));
-  for (auto& leg : r.legs)
-    for (model::Link& link : leg) {
-      link.length *= u(rng);
-      link.mass *= u(rng);
-      link.inertia *= u(rng);
-      link.com_fraction = 0.5 * u(rng);
-    }
-  return r;
-}
 
 struct MujocoModel {
   std::unique_ptr<mjModel, decltype(&mj_deleteModel)> model{nullptr, mj_deleteModel};
@@ -102,7 +85,7 @@ TEST(MjcfMujoco, Table2HasBiped9sInertiaAndBiasForces) {
 
 TEST(MjcfMujoco, VariedRobotsHaveBiped9sInertiaAndBiasForces) {
   std::mt19937 rng(31);
-  for (int robot = 0; robot < 5; ++robot) expect_mujoco_terms(varied_robot(rng), rng);
+  for (int robot = 0; robot < 5; ++robot) expect_mujoco_terms(test::varied_robot(rng), rng);
 }
 
 }  // namespace
