@@ -84,4 +84,5 @@ set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # biped9 --version against the source tree's commit; a tree outside git gives "unknown".
 add_test(NAME version COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/version.sh $<TARGET_FILE:biped9>
-                              ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+                              ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
+                              ${CMAKE_BINARY_DIR}/src/report/generated/report/version.hpp)

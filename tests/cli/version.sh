@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# biped9 --version: the built executable prints the project's version and the source tree's
-# HEAD commit; version.cmake, run on a source tree outside git (a tarball) or on a folder inside
-# another repository, writes "unknown" and the executable then says it was built outside git.
-# usage: version.sh BIPED9 SOURCE_DIR VERSION
+# biped9 --version: the built executable prints the project's version and the commit of the
+# header it was built with (HEADER, report/version.hpp); version.cmake writes there the source
+# tree's HEAD commit, and "unknown" for a source tree outside git (a tarball) or a folder inside
+# another repository. (The executable against HEAD itself would fail after a commit not built.)
+# usage: version.sh BIPED9 SOURCE_DIR VERSION HEADER
 set -euo pipefail
-exe=$1 source=$2 version=$3
+exe=$1 source=$2 version=$3 header=$4
 fail() { echo "version.sh: $*" >&2; exit 1; }
 
-commit=$(git -C "$source" rev-parse --short=12 HEAD)
+commit=$(sed -n 's/.*kGitCommit = "\([0-9a-f]*\)";/\1/p' "$header")
+[[ $commit =~ ^[0-9a-f]{12}$ ]] || fail "no commit in $header"
 out=$("$exe" --version)
 [[ $out == "biped9 $version (commit $commit)" ]] || fail "got '$out', want commit $commit"
+commit=$(git -C "$source" rev-parse --short=12 HEAD)
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
