@@ -90,9 +90,16 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The shared libraries linked are found by dpkg-shlibdeps; what is opened at run time is named:
-# the font (render/font.cpp) and Mesa's EGL vendor library and llvmpipe driver.
+# the font (render/font.cpp), Mesa's llvmpipe driver, and per OpenGL backend built libOSMesa
+# (opened by its SONAME, render/gl_context.cpp) or Mesa's EGL vendor library.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libgl1-mesa-dri")
+if(osmesa IN_LIST BIPED9_GL_BACKENDS)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libosmesa6")
+endif()
+if(egl IN_LIST BIPED9_GL_BACKENDS)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libegl-mesa0")
+endif()
 include(CPack)
 
 if(BIPED9_BUILD_TESTS)
