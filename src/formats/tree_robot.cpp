@@ -126,6 +126,10 @@ model::Robot robot_of_tree(const BodyTree& tree, const std::string& file, const 
     if (count != 1)
       throw InputError(file + ": " + (count ? "two toes named " : "no toe named ") + name);
   }
+  if (torso.joint_at != model::Vector2::Zero())
+    r.fail(torso.name,
+           "must be at the world's origin (the planar root's slides are x_v, y_v), got " +
+               point_text(torso.joint_at));
   model::Robot robot;
   if (!(tree.gravity > 0))
     throw InputError(file + ": gravity must point along -y, got " + number_text(-tree.gravity) +

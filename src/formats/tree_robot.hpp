@@ -3,10 +3,10 @@
 // what is their format's own (the planar root, hinges about +z, unrotated frames in the plane)
 // and give the bodies in any order with the toes by name; here: the torso has exactly two
 // children, each the first of a chain of three bodies, the last carrying a toe; leg j is the
-// chain of the toe named toej. Each hip is at the torso's origin; a thigh's and a shank's next
-// joint, and its CoM, on −y of its frame, a foot's toe and CoM on +x (a link's axis, as
-// body_tree writes them): a length is the distance to the next joint, com_fraction the CoM's
-// along it. Masses, moments of inertia, lengths and gravity are positive.
+// chain of the toe named toej. The torso is at the world's origin, each hip at the torso's; a
+// thigh's and a shank's next joint, and its CoM, on −y of its frame, a foot's toe and CoM on +x (a
+// link's axis, as body_tree writes them): a length is the distance to the next joint, com_fraction
+// the CoM's along it. Masses, moments of inertia, lengths and gravity are positive.
 #pragma once
 
 #include <string>

@@ -137,6 +137,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "<body 'foot2'>: euler: biped9's body frames are not rotated"},
         Refusal{"GravityAlongZ", R"(<option gravity="0 -9.81 0"/>)",
                 R"(<option gravity="0 0 -9.81"/>)", "<option gravity>: must point along -y"},
+        Refusal{"TorsoAway", R"(<body name="torso" pos="0 0 0">)",
+                R"(<body name="torso" pos="0 1 0">)",
+                "body 'torso': must be at the world's origin (the planar root's slides are x_v, "
+                "y_v), got (0, 1)"},
         Refusal{"NoToe", R"(<site name="toe2" pos="0.3 0 0"/>)", "", "no toe named toe2"},
         Refusal{"OutOfThePlane", R"(<body name="thigh2" pos="0 0 0">)",
                 R"(<body name="thigh2" pos="0 0 0.1">)",
