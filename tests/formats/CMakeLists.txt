@@ -14,8 +14,11 @@ biped9_add_test_suites(biped9_formats_tests)
 add_test(NAME export_check_urdf
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_urdf.sh $<TARGET_FILE:biped9>
                  ${PROJECT_SOURCE_DIR}/assets/robots/table2.json)
-# JSON → export → --robot: the same bytes of every run.
-add_test(NAME export_round_trip
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/round_trip.sh $<TARGET_FILE:biped9>
-                 ${PROJECT_SOURCE_DIR}/assets/robots/table2.json)
-set_tests_properties(export_round_trip PROPERTIES TIMEOUT 300)
+# JSON → export → --robot: the same bytes of every run. Release builds only: sanitized, its 48
+# runs took 82 s of wall time, and the readers it goes through run sanitized in test_read.cpp.
+if(NOT BIPED9_SANITIZE)
+  add_test(NAME export_round_trip
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/round_trip.sh $<TARGET_FILE:biped9>
+                   ${PROJECT_SOURCE_DIR}/assets/robots/table2.json)
+  set_tests_properties(export_round_trip PROPERTIES TIMEOUT 300)
+endif()
