@@ -7,6 +7,11 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
+  # The exported robot files read by their own tools in the tests: MuJoCo (the MJCF), urdfdom's
+  # check_urdf (the URDF).
+  libmujoco-dev liburdfdom-tools
+  # Robots in MJCF (read with tinyxml2) and URDF (urdfdom).
+  libtinyxml2-dev liburdfdom-dev
   libbox2d-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.
@@ -14,7 +19,8 @@ packages=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   # parallel and the Slurm daemons: the sweep's scheduler tests (tests/schedulers).
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
+  # file: CPack's DEB generator (tests/package).
+  packages+=(file chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
     slurmctld slurmd slurm-client munge)
 fi
 

@@ -17,6 +17,7 @@ int run_report(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
 int run_merge(const std::vector<std::string>& args);
 int run_push_recovery(const std::vector<std::string>& args);
+int run_export(const std::vector<std::string>& args);
 
 inline std::vector<Command> all_commands() {
   return {
@@ -45,6 +46,7 @@ inline std::vector<Command> all_commands() {
        "draw a trajectory CSV as PNG frames or an animated WebP (stick figure, forces, phases)",
        run_render},
       {"plot", "plot CSV columns into a PNG (ticks, legend, phases, log scale)", run_plot},
+      {"export", "write the robot as an MJCF (MuJoCo) or a URDF file", run_export},
   };
 }
 
