@@ -72,7 +72,7 @@ po::options_description report_options(const ImageSizeLimits& limits) {
                     "the report's folder (replaced whole once the new report is complete)")(
       "baseline", path_value()->value_name("DIR"),
       "an earlier report to compare with: check deltas, changed frames and plots")(
-      "fps", po::value<std::string>()->default_value("30")->value_name("F"),
+      "fps", po::value<std::string>()->default_value(format_number(defaults.fps))->value_name("F"),
       ("frames per second of simulated time, above 0, at most " + format_number(report::kMaxFps))
           .c_str())(
       "quiet", po::bool_switch(),

@@ -34,7 +34,10 @@ ordered_json check_json(const ReportCheck& c) {
 }
 
 ordered_json player_json(const Player& p) {
-  return {{"dir", p.dir}, {"frames", p.frames}, {"fps", p.fps}, {"animation", p.animation}};
+  return {{"dir", p.dir},
+          {"frames", p.frames},
+          {"fps", p.fps},
+          {"ghost", p.ghost.empty() ? ordered_json(nullptr) : ordered_json(p.ghost)}};
 }
 
 ordered_json figures_json(const std::vector<Figure>& figures) {
@@ -51,7 +54,6 @@ ordered_json scenario_json(const ScenarioReport& s) {
   if (s.player) files["frames"] = player_json(*s.player);
   if (s.box2d) {
     files["box2d_csv"] = s.box2d->csv;
-    if (s.box2d->player) files["box2d_frames"] = player_json(*s.box2d->player);
     files["box2d_plots"] = figures_json(s.box2d->figures);
   }
   return {{"name", s.name},

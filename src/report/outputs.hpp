@@ -16,8 +16,8 @@ namespace biped9::report {
 // {"biped9": {version, commit}, date, verdict, checks: {total, passed, failed, not_applicable},
 //  robot, frames: {width, height, fps}, scenarios: [{name, kind, source, duration, verdict,
 //  checks: {...counts}, failure, results: [{group, name, value, threshold, comparison ("<=" or
-//  ">="), unit, verdict, detail}], files: {csv, frames, frame_count, plots, box2d_csv, …}}],
-//  baseline: {dir, version, commit, date, changed_images, …} when compared}.
+//  ">="), unit, verdict, detail}], files: {csv, frames: {dir, frames, fps, ghost}, plots,
+//  box2d_csv, …}}], baseline: {dir, version, commit, date, changed_images, …} when compared}.
 nlohmann::ordered_json summary_json(const ReportData& report);
 
 std::string junit_xml(const ReportData& report);

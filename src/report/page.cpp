@@ -73,15 +73,6 @@ std::string player_html(const Player& p, const std::string& label) {
   return out;
 }
 
-// The player's frames as one animated WebP (looping), linked to its file.
-std::string animation_html(const Player& p, const std::string& label) {
-  return "<figure class=\"animation\"><a href=\"" + esc(p.animation) + "\"><img src=\"" +
-         esc(p.animation) + "\" width=\"" + std::to_string(p.width) + "\" height=\"" +
-         std::to_string(p.height) + "\" alt=\"" + esc(label) + "\"></a><figcaption>" +
-         esc(p.animation) + ": the " + std::to_string(p.frames) +
-         " frames of the player below as one animated WebP, looping</figcaption></figure>\n";
-}
-
 std::string figures_html(const std::vector<Figure>& figures) {
   std::string out = "<div class=\"figures\">\n";
   for (const Figure& f : figures)
@@ -264,14 +255,16 @@ std::string scenario_html(const ScenarioReport& s) {
   const CheckCounts c = count_checks(s.checks);
   std::string out = "<section class=\"scenario\" id=\"" + esc(anchor(s.name)) + "\">\n<h2>" +
                     esc(s.name) + " " + badge(c.failed ? "fail" : "pass") + "</h2>\n";
-  if (s.player) out += animation_html(*s.player, s.name + " animation (WebP)");
   out += "<p class=\"meta\">" + esc(s.kind) + " · " + esc(s.source) + " · " + fixed(s.duration, 3) +
          " s simulated · " + counts_text(c) + " · data: <a href=\"" + esc(s.csv) + "\">" +
          esc(s.csv) + "</a></p>\n";
   out += about_html(s.about);
   if (!s.failure.empty())
     out += "<p class=\"failure-note\">The simulation stopped early: " + esc(s.failure) + "</p>\n";
-  if (s.player) out += player_html(*s.player, s.name + " animation");
+  if (s.player)
+    out += player_html(
+        *s.player,
+        s.name + " animation" + (s.player->ghost.empty() ? "" : ", with the " + s.player->ghost));
   if (!s.figures.empty()) out += "<h3>Plots</h3>\n" + figures_html(s.figures);
   std::vector<ReportCheck> own;
   std::copy_if(s.checks.begin(), s.checks.end(), std::back_inserter(own),
@@ -284,13 +277,14 @@ std::string scenario_html(const ScenarioReport& s) {
     const Box2dSection& b = *s.box2d;
     out +=
         "<h3>Box2D comparison</h3>\n<p class=\"meta\">The same initial state in the Box2D "
-        "ragdoll (src/ragdoll): drawn behind the model in violet. Data: <a href=\"" +
-        esc(b.csv) + "\">" + esc(b.csv) + "</a></p>\n";
-    if (b.player) out += animation_html(*b.player, s.name + " with the Box2D ragdoll (WebP)");
+        "ragdoll (src/ragdoll)" +
+        std::string(s.player && !s.player->ghost.empty()
+                        ? ": drawn behind the model in violet in the frames above"
+                        : "") +
+        ". Data: <a href=\"" + esc(b.csv) + "\">" + esc(b.csv) + "</a></p>\n";
     out += "<ul class=\"meta\">";
     for (const std::string& line : b.settings) out += "<li>" + esc(line) + "</li>";
     out += "</ul>\n" + checks_table(b.checks, false);
-    if (b.player) out += player_html(*b.player, s.name + " with the Box2D ragdoll");
     out += figures_html(b.figures);
   }
   return out + "</section>\n";
@@ -319,7 +313,7 @@ std::string index_html(const ReportData& r) {
   for (const ScenarioReport* s : order) out += scenario_html(*s);
   out += "</main>\n<footer>biped9 " + esc(r.version) + " (" + esc(r.commit) +
          ") · <code>biped9 report</code> · this folder is self-contained: index.html, "
-         "summary.json, junit.xml, summary.md, data/, frames/, animations/, "
+         "summary.json, junit.xml, summary.md, data/, frames/, "
          "plots/</footer>\n<script>" +
          std::string(kPageJs) + "</script>\n</body>\n</html>\n";
   return out;

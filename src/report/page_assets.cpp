@@ -46,8 +46,6 @@ dl.params dd { margin: 0; }
 .figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 14px; }
 figure { margin: 0; border: 1px solid #eceff2; border-radius: 8px; padding: 6px; background: #fff; }
 figure img { width: 100%; height: auto; display: block; }
-figure.animation { display: table; margin-bottom: 10px; }
-figure.animation img { width: auto; max-width: 100%; }
 figcaption { font-size: 13px; color: var(--muted); padding: 4px 2px 0; }
 pre.log { background: #f6f8fa; border: 1px solid #eceff2; border-radius: 6px; padding: 10px;
   font-size: 12.5px; overflow-x: auto; max-height: 320px; }

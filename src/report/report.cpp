@@ -1,6 +1,6 @@
 // The report's pipeline. Inputs are validated in full before anything runs (a gait's plan is
 // built once to find unreachable references). Scenarios run on two worker threads, costliest
-// first (cost ≈ simulated time, times three with frames of a Box2D ghost); each worker owns its
+// first (cost ≈ simulated time, times two with a Box2D comparison); each worker owns its
 // OpenGL contexts (a renderer for frames and one for plots, kept from scenario to scenario). The
 // outputs are then written from one ReportData, so index.html, summary.json, junit.xml and
 // summary.md cannot disagree.
@@ -25,9 +25,9 @@
 #include "io/output_folder.hpp"
 #include "render/animation.hpp"
 #include "render/plot.hpp"
-#include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "render/torso_frames.hpp"
+#include "render/webp.hpp"
 #include "report/baseline.hpp"
 #include "report/box2d.hpp"
 #include "report/figures.hpp"
@@ -125,7 +125,7 @@ Plan validate(const ReportOptions& o) {
       const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
       if (duration == 0) duration = sim::plan_length(gait);
     }
-    job.cost = duration * (compared_with_box2d(job.scenario) ? 3.0 : 1.0);
+    job.cost = duration * (compared_with_box2d(job.scenario) ? 2.0 : 1.0);
     plan.jobs.push_back(std::move(job));
   }
   if (!o.baseline.empty()) plan.baseline = load_baseline(o.baseline);
@@ -139,9 +139,8 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out.flush()) throw std::runtime_error(path.string() + ": cannot be written");
 }
 
-// A CSV file's text, gzipped.
-void write_gzip(const fs::path& path, const std::string& text) {
-  const std::vector<std::uint8_t> bytes = gzip(text);
+// A file's bytes (a gzipped CSV, a plot's WebP).
+void write_bytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
@@ -227,24 +226,24 @@ struct Worker {
     r.csv = "data/" + s.name + ".csv.gz";
     const std::string csv = write_csv(r.csv, sim::csv_text(runs.run), clocks);
 
+    std::optional<std::string> ghost_csv;  // the ragdoll's CSV text, when it was compared
+    if (runs.box2d) {
+      r.box2d = box2d_section(s.name, *runs.box2d, clocks);
+      ghost_csv = write_csv(r.box2d->csv, ragdoll_csv_text(runs.box2d->comparison), clocks);
+      if (!runs.box2d->not_applicable.empty()) ghost_csv.reset();  // no rows to draw
+      r.checks.insert(r.checks.end(), r.box2d->checks.begin(), r.box2d->checks.end());
+    }
+
     stage(s.name + ": frames");
     render::AnimationOptions animation{options.width, options.height, options.fps, "", s.ground};
     render::AnimationTimes pipeline;  // into clocks.frames and clocks.encoding at the end
-    std::optional<render::Trajectory> trajectory;
-    if (sim::kind_info(s.kind).simulation == sim::Simulation::torso) {
+    if (sim::kind_info(s.kind).simulation == sim::Simulation::torso)
       r.player = torso_player(s, runs.run, animation, pipeline);
-    } else if (!runs.run.sim.samples.empty()) {
-      trajectory = read_trajectory(csv, r.csv, clocks);
-      r.player = animate(s.name, *trajectory, nullptr, animation, pipeline);
-    }
+    else if (!runs.run.sim.samples.empty())
+      r.player = gait_player(s.name, csv, r, ghost_csv, animation, pipeline, clocks);
     stage(s.name + ": plots");
     r.figures = plots(s.name, scenario_figures(runs.run, plan.robot), clocks);
-    if (runs.box2d) {
-      stage(s.name + ": Box2D frames");
-      r.box2d = box2d_section(s.name, *runs.box2d, trajectory ? &*trajectory : nullptr, animation,
-                              pipeline, clocks);
-      r.checks.insert(r.checks.end(), r.box2d->checks.begin(), r.box2d->checks.end());
-    }
+    if (ghost_csv) r.box2d->figures = plots(s.name, box2d_figures(runs.box2d->comparison), clocks);
     clocks.frames += pipeline.render_seconds;
     clocks.encoding += pipeline.encode_seconds;
     return r;
@@ -280,7 +279,7 @@ struct Worker {
 
   // TEXT gzipped into FILE (relative to the report); TEXT is returned.
   std::string write_csv(const std::string& file, std::string text, Clocks& clocks) {
-    timed(clocks.encoding, [&] { write_gzip(root / file, text); });
+    timed(clocks.encoding, [&] { write_bytes(root / file, gzip(text)); });
     return text;
   }
 
@@ -292,13 +291,12 @@ struct Worker {
     });
   }
 
-  // The frames of `name` (frames/NAME/) and the same frames as one WebP (animations/NAME.webp).
+  // The frames of `name`: frames/NAME/, drawn and stored once.
   Player player(const std::string& name) const {
-    return {"frames/" + name, "animations/" + name + ".webp", 0, options.fps, options.width,
-            options.height};
+    return {"frames/" + name, "", 0, options.fps, options.width, options.height};
   }
   render::AnimationOutput output_of(const Player& p) const {
-    return {(root / p.dir).string(), (root / p.animation).string(), kFrameFormat};
+    return {(root / p.dir).string(), "", kFrameFormat};
   }
 
   Player torso_player(const sim::Scenario& s, const sim::ScenarioRun& run,
@@ -309,50 +307,51 @@ struct Worker {
     return p;
   }
 
-  // The robot's frames, with `ghost` drawn behind it when given, on the worker's frame renderer.
-  Player animate(const std::string& name, const render::Trajectory& main,
-                 const render::Trajectory* ghost, const render::AnimationOptions& animation,
-                 render::AnimationTimes& pipeline) {
+  // The robot's frames from its CSV text `csv` (the report's file r.csv), with the ragdoll's
+  // (`ghost_csv`, when given) drawn behind it at the same times, on the worker's frame renderer.
+  Player gait_player(const std::string& name, const std::string& csv, const ScenarioReport& r,
+                     const std::optional<std::string>& ghost_csv,
+                     render::AnimationOptions animation, render::AnimationTimes& pipeline,
+                     Clocks& clocks) {
+    const render::Trajectory main = read_trajectory(csv, r.csv, clocks);
+    std::optional<render::Trajectory> ghost;
     Player p = player(name);
-    p.frames = render::render_animation(frame_renderer(), plan.robot, main, ghost, animation,
-                                        output_of(p), &pipeline);
+    if (ghost_csv) {
+      ghost = read_trajectory(*ghost_csv, r.box2d->csv, clocks, main.t_begin());
+      p.ghost = animation.ghost_label = "Box2D ragdoll";
+    }
+    p.frames =
+        render::render_animation(frame_renderer(), plan.robot, main, ghost ? &*ghost : nullptr,
+                                 animation, output_of(p), &pipeline);
     return p;
   }
 
-  // Each plot rendered on the worker's plot renderer and written as a PNG.
+  // Each plot rendered on the worker's plot renderer and written as a lossless WebP (the same
+  // pixels as a PNG, a quarter of its bytes: docs/report.md, Speed).
   std::vector<Figure> plots(const std::string& name, const std::vector<FigureSpec>& specs,
                             Clocks& clocks) {
     if (!plots_) timed(clocks.plots, [&] { plots_.emplace(kPlotWidth, kPlotHeight); });
     std::vector<Figure> out;
     render::Image image;
+    std::vector<std::uint8_t> webp;
     for (const FigureSpec& f : specs) {
-      const std::string file = "plots/" + name + "_" + f.slug + ".png";
+      const std::string file = "plots/" + name + "_" + f.slug + ".webp";
       timed(clocks.plots, [&] { render::render_plot(*plots_, f.plot, image); });
-      timed(clocks.encoding, [&] { render::write_png(image, (root / file).string()); });
+      timed(clocks.encoding, [&] {
+        render::encode_webp(image, webp);
+        write_bytes(root / file, webp);
+      });
       out.push_back({file, f.plot.title, f.caption});
     }
     return out;
   }
 
-  // The Box2D side: its checks, CSV, the frames with the ragdoll as a ghost over `trajectory`
-  // (when the robot's frames were drawn) and its figures, when it was compared.
-  Box2dSection box2d_section(const std::string& name, const Box2dRun& run,
-                             const render::Trajectory* trajectory,
-                             render::AnimationOptions animation, render::AnimationTimes& pipeline,
-                             Clocks& clocks) {
+  // The Box2D side's settings and checks, and its CSV's name (written by run()).
+  Box2dSection box2d_section(const std::string& name, const Box2dRun& run, Clocks& clocks) {
     Box2dSection b;
     b.settings = run.settings;
     b.checks = timed(clocks.box2d, [&] { return box2d_checks(run); });
     b.csv = "data/" + name + "_box2d.csv.gz";
-    const std::string ghost_csv = write_csv(b.csv, ragdoll_csv_text(run.comparison), clocks);
-    if (!run.not_applicable.empty()) return b;  // no rows to draw
-    if (trajectory) {
-      const render::Trajectory ghost =
-          read_trajectory(ghost_csv, b.csv, clocks, trajectory->t_begin());
-      animation.ghost_label = "Box2D ragdoll";
-      b.player = animate(name + "_box2d", *trajectory, &ghost, animation, pipeline);
-    }
-    b.figures = plots(name, box2d_figures(run.comparison), clocks);
     return b;
   }
 };
@@ -463,8 +462,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   const Plan plan = validate(options);
   io::OutputFolder dir(options.out, io::OutputKind::report, "out", input_files(options));
   const fs::path& root = dir.temp();
-  for (const char* sub : {"data", "frames", "animations", "plots"})
-    fs::create_directory(root / sub);
+  for (const char* sub : {"data", "frames", "plots"}) fs::create_directory(root / sub);
 
   ReportData data = report_header(plan, options);
   std::vector<StageTimes> times;

@@ -1,7 +1,6 @@
 // biped9 report: every scenario simulated, checked, compared with the Box2D ragdoll, drawn and
 // plotted, written as a self-contained folder (docs/report.md): index.html,
-// summary.json, junit.xml, summary.md, data/*.csv, frames/<scenario>/*.png,
-// animations/<scenario>.webp, plots/*.png.
+// summary.json, junit.xml, summary.md, data/*.csv.gz, frames/<scenario>/*.webp, plots/*.webp.
 #pragma once
 
 #include <array>
@@ -18,9 +17,11 @@ struct ReportOptions {
   std::vector<std::string> scenarios;  // built-in names or files; empty: every built-in one
   std::string robot;                   // robot file; empty: Table II
   std::string out = "reports/default";
-  std::string baseline;                       // an earlier report's folder; empty: none
-  int width = 640, height = 360;              // frames, pixels
-  double fps = 30;                            // frames per second of simulated time
+  std::string baseline;           // an earlier report's folder; empty: none
+  int width = 640, height = 360;  // frames, pixels
+  // Frames per second of simulated time: at 20, each frame is a sample of the report's runs
+  // (1 ms apart), none interpolated.
+  double fps = 20;
   bool progress = false;                      // a status line on stderr while it runs
   const std::atomic<bool>* cancel = nullptr;  // set (by a signal handler, say) to stop early
 };

@@ -18,18 +18,17 @@
 namespace biped9::report {
 
 struct Figure {
-  std::string file;  // plots/<scenario>_<slug>.png
+  std::string file;  // plots/<scenario>_<slug>.webp
   std::string title, caption;
 };
 
 // The players' frames: lossless WebP stills, the same pixels as PNGs at about half their size,
-// each also a frame of the scenario's animated WebP, so encoded once (docs/report.md,
-// Speed).
+// each drawn and encoded once (docs/report.md, Speed).
 inline constexpr render::StillFormat kFrameFormat = render::StillFormat::webp;
 
 struct Player {
-  std::string dir;        // frames/<scenario>: frame_00000.webp …
-  std::string animation;  // animations/<scenario>.webp: the same frames, one animated WebP
+  std::string dir;    // frames/<scenario>: frame_00000.webp …
+  std::string ghost;  // what the frames draw behind the model ("Box2D ragdoll"); "": nothing
   std::size_t frames = 0;
   double fps = 0;
   int width = 0, height = 0;  // pixels
@@ -38,7 +37,6 @@ struct Player {
 struct Box2dSection {
   std::vector<std::string> settings;  // lines
   std::vector<ReportCheck> checks;    // also in the scenario's checks
-  std::optional<Player> player;       // the ragdoll as a ghost over the model
   std::vector<Figure> figures;
   std::string csv;  // data/<scenario>_box2d.csv
 };
@@ -50,9 +48,9 @@ struct ScenarioReport {
   std::string about;    // what the scenario is, from its values (scenario_about.hpp)
   double duration = 0;  // s, simulated
   std::vector<ReportCheck> checks;
-  std::string failure;      // the simulator's, empty when the run completed
-  std::string transitions;  // one line per phase transition
-  std::optional<Player> player;
+  std::string failure;           // the simulator's, empty when the run completed
+  std::string transitions;       // one line per phase transition
+  std::optional<Player> player;  // with the Box2D ragdoll's ghost where it was compared
   std::vector<Figure> figures;
   std::string csv;  // data/<scenario>.csv
   std::optional<Box2dSection> box2d;

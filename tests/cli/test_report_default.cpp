@@ -2,8 +2,8 @@
 // report_default: `biped9 report --out BIPED9_DEFAULT_REPORT` with small frames): summary.json
 // and junit.xml agree and every check passes; every file it links exists; and in a real
 // browser (headless Chromium) the page loads without console errors, every image decodes and
-// the player advances frames; every player's frames are also one animated WebP. A screenshot is
-// kept next to the report.
+// the player advances frames; each frame is drawn and stored once. A screenshot is kept next to
+// the report.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,57 +100,60 @@ TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
     const std::string first = test::slurp(dir / "frame_00000.webp");
     EXPECT_EQ(first.substr(0, 4), "RIFF");
     EXPECT_EQ(first.substr(8, 8), "WEBPVP8L");  // lossless
-    for (const auto& p : files["plots"])
-      EXPECT_EQ(test::slurp(kReport / p.get<std::string>()).substr(0, 4), "\x89PNG") << p;
+    for (const char* key : {"plots", "box2d_plots"}) {
+      if (!files.contains(key)) continue;
+      for (const auto& p : files[key]) {
+        const std::string plot = test::slurp(kReport / p.get<std::string>());
+        EXPECT_EQ(plot.substr(0, 4), "RIFF") << p;
+        EXPECT_EQ(plot.substr(8, 8), "WEBPVP8L") << p;  // lossless
+      }
+    }
   }
   const std::string html = test::slurp(kReport / "index.html");
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
 }
 
-// Every player's frames are also one animated WebP, animations/NAME.webp (NAME_box2d.webp with
-// the ragdoll's ghost): the same pixels as its stills, frame by frame, 1000 / fps ms each,
-// looping; index.html shows it above the player.
-TEST(DefaultReport, EachPlayerHasItsFramesAsOneAnimatedWebp) {
+// Each frame is drawn and stored once: one player per scenario, its frames those of every
+// 1 / fps of its run (one file each in frames/NAME/, nothing else under frames/, no other copy),
+// the Box2D ragdoll drawn in them as a ghost where it was compared; index.html shows each
+// player once.
+TEST(DefaultReport, EachScenarioHasOnePlayerWithTheGhostWhereCompared) {
   const nlohmann::json summary = test::read_summary(kReport);
   const std::string html = test::slurp(kReport / "index.html");
   const double fps = summary["frames"]["fps"];
-  std::size_t animations = 0;
+  std::size_t players = 0, frames = 0;
   for (const auto& s : summary["scenarios"]) {
-    for (const char* key : {"frames", "box2d_frames"}) {
-      if (!s["files"].contains(key)) continue;
-      const auto& player = s["files"][key];
-      const std::string dir = player["dir"], file = player["animation"];
-      EXPECT_EQ(file, "animations/" + dir.substr(dir.find('/') + 1) + ".webp");
-      const std::size_t n = player["frames"];
-      ASSERT_EQ(std::distance(fs::directory_iterator(kReport / dir), fs::directory_iterator()), n);
-      const test::WebpAnimation webp = test::read_webp(test::slurp(kReport / file));
-      ASSERT_TRUE(webp.ok) << file;
-      EXPECT_EQ(webp.loop_count, 0u) << file;
-      ASSERT_EQ(webp.frames.size(), n) << file;
-      EXPECT_EQ(webp.end_ms.back(), std::lround(1000.0 * n / fps)) << file;
-      for (std::size_t k = 0; k < n; ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05zu.webp", k);
-        const std::vector<std::uint8_t> still =
-            test::read_webp_still(test::slurp(kReport / dir / name));
-        ASSERT_EQ(still.size(), std::size_t{4} * webp.width * webp.height)
-            << file << " frame " << k;
-        EXPECT_TRUE(webp.frames[k] == still) << file << " frame " << k;
-      }
-      // Shown as an image, linked, before the player of the same frames.
-      const std::size_t img = html.find("<img src=\"" + file + "\"");
-      EXPECT_NE(img, std::string::npos) << file;
-      EXPECT_NE(html.find("<a href=\"" + file + "\">"), std::string::npos) << file;
-      EXPECT_LT(img, html.find("data-dir=\"" + dir + "\"")) << file;
-      ++animations;
-    }
+    const auto& files = s["files"];
+    ASSERT_TRUE(files.contains("frames")) << s["name"];
+    EXPECT_FALSE(files.contains("box2d_frames")) << s["name"];
+    const auto& player = files["frames"];
+    EXPECT_FALSE(player.contains("animation")) << s["name"];
+    const std::string dir = player["dir"];
+    EXPECT_EQ(dir, "frames/" + s["name"].get<std::string>());
+    const std::size_t n = player["frames"];
+    EXPECT_EQ(n, static_cast<std::size_t>(std::floor(s["duration"].get<double>() * fps + 1e-9)) + 1)
+        << s["name"];
+    EXPECT_EQ(std::distance(fs::directory_iterator(kReport / dir), fs::directory_iterator()), n);
+    if (s["kind"] == "torso")
+      EXPECT_TRUE(player["ghost"].is_null()) << s["name"];
+    else
+      EXPECT_EQ(player["ghost"], "Box2D ragdoll") << s["name"];
+    EXPECT_NE(html.find("data-dir=\"" + dir + "\""), std::string::npos) << dir;
+    ++players;
+    frames += n;
   }
-  // The 9 scenarios' players and the Box2D ghosts of flight, step, walk, jump, run, slope and
-  // stairs.
-  EXPECT_EQ(animations, 16u);
-  EXPECT_EQ(std::distance(fs::directory_iterator(kReport / "animations"), fs::directory_iterator()),
-            16);
+  EXPECT_EQ(players, sim::builtin_scenarios().size());
+  std::size_t stored = 0;
+  for (const auto& f : fs::recursive_directory_iterator(kReport / "frames"))
+    stored += f.is_regular_file() && f.path().extension() == ".webp";
+  EXPECT_EQ(stored, frames);
+  EXPECT_FALSE(fs::exists(kReport / "animations"));
+  std::size_t shown = 0;
+  for (std::size_t at = html.find("<div class=\"player\""); at != std::string::npos;
+       at = html.find("<div class=\"player\"", at + 1))
+    ++shown;
+  EXPECT_EQ(shown, players);
 }
 
 // Chromium's flags for this machine: no sandbox, no GPU, no network services, a fresh profile.
