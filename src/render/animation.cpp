@@ -2,9 +2,8 @@
 // encodes and writes. Images circulate through a fixed pool of three buffers: the renderer
 // takes a free one (waiting while all are in use), fills it and queues it; the encoder takes
 // queued images in order, writes each as a still (PNG or WebP) and/or adds it to the animated
-// WebP (the WebP still itself where there is one, else through WebPAnimEncoder), and returns
-// them to the pool. An error on either side stops both; the files written so far, under their
-// temporary names, are then removed.
+// WebP (through WebPAnimEncoder), and returns them to the pool. An error on either side stops both;
+// the files written so far, under their temporary names, are then removed.
 #include "render/animation.hpp"
 
 #include <array>
@@ -112,10 +111,7 @@ struct AnimationWriter::Pipeline {
         encode_png(image, still);
       io::write_part(files.still_path(k), still);
     }
-    if (files.webp() && files.stills() && files.still_format() == StillFormat::webp) {
-      if (!webp_of_stills) webp_of_stills.emplace(image.width, image.height, fps);
-      webp_of_stills->add(still);
-    } else if (files.webp()) {
+    if (files.webp()) {
       if (!webp) webp.emplace(image.width, image.height, fps);
       webp->add(image);
     }
@@ -158,9 +154,7 @@ struct AnimationWriter::Pipeline {
   AnimationTimes times;  // render_seconds on the caller's thread, encode_seconds on the encoder's
   std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now();
   double waited_seconds = 0;  // the caller's, in acquire() for a free image
-  // The animation, created with the first frame on the encoder's thread: of the WebP stills
-  // when they are written, else encoded frame by frame.
-  std::optional<WebpStillsAnimation> webp_of_stills;
+  // The animation, created with the first frame on the encoder's thread.
   std::optional<WebpAnimation> webp;
   std::size_t submitted = 0;
   std::array<Image, 3> pool;  // one rendering, one queued, one encoding
@@ -206,9 +200,9 @@ std::size_t AnimationWriter::finish() {
   p.stop();
   if (p.error) std::rethrow_exception(std::exchange(p.error, nullptr));
   if (p.files.webp()) {
-    if (!p.webp && !p.webp_of_stills) throw std::runtime_error("an animation needs a frame");
+    if (!p.webp) throw std::runtime_error("an animation needs a frame");
     const auto start = std::chrono::steady_clock::now();
-    io::write_part(p.files.webp_path(), p.webp ? p.webp->finish() : p.webp_of_stills->finish());
+    io::write_part(p.files.webp_path(), p.webp->finish());
     p.times.encode_seconds += Pipeline::seconds_since(start);
   }
   p.files.commit();

@@ -6,7 +6,6 @@
 // encoder's default for lossless (no key frames inserted, frames as changed rectangles) stays.
 #include "render/webp.hpp"
 
-#include <webp/decode.h>
 #include <webp/encode.h>
 #include <webp/mux.h>
 
@@ -107,72 +106,6 @@ std::vector<std::uint8_t> WebpAnimation::finish() {
                           nullptr) ||
       !WebPAnimEncoderAssemble(s.encoder, &data))
     s.fail("cannot assemble the animation");
-  std::vector<std::uint8_t> out(data.bytes, data.bytes + data.size);
-  WebPDataClear(&data);
-  return out;
-}
-
-struct WebpStillsAnimation::State {
-  WebPMux* mux = nullptr;
-  int width = 0, height = 0;
-  double fps = 0;
-  std::size_t frames = 0;
-  std::vector<std::uint8_t> pending;  // the last still, added once its duration is known
-
-  ~State() { WebPMuxDelete(mux); }
-  void check(WebPMuxError error, const std::string& what) const {
-    if (error != WEBP_MUX_OK)
-      throw std::runtime_error("libwebp: cannot " + what + " (WebPMux error " +
-                               std::to_string(static_cast<int>(error)) + ")");
-  }
-  // Pushes `pending` as frame `frames`, shown until the next one's timestamp.
-  void push_pending() {
-    WebPMuxFrameInfo frame{};
-    frame.bitstream = {pending.data(), pending.size()};
-    frame.duration =
-        static_cast<int>(frame_timestamp_ms(frames, fps) - frame_timestamp_ms(frames - 1, fps));
-    frame.id = WEBP_CHUNK_ANMF;
-    frame.dispose_method = WEBP_MUX_DISPOSE_NONE;
-    frame.blend_method = WEBP_MUX_NO_BLEND;
-    check(WebPMuxPushFrame(mux, &frame, 1), "add frame " + std::to_string(frames - 1));
-  }
-};
-
-WebpStillsAnimation::WebpStillsAnimation(int width, int height, double fps) : state_(new State) {
-  State& s = *state_;
-  s.width = width;
-  s.height = height;
-  s.fps = fps;
-  s.mux = WebPMuxNew();
-  if (!s.mux) throw std::runtime_error("libwebp: cannot create a muxer");
-  WebPMuxAnimParams params;
-  params.bgcolor = 0xffffffff;  // WebPAnimEncoder's default: opaque white
-  params.loop_count = 0;        // forever
-  s.check(WebPMuxSetAnimationParams(s.mux, &params), "set the animation's parameters");
-  s.check(WebPMuxSetCanvasSize(s.mux, width, height), "set the canvas size");
-}
-
-WebpStillsAnimation::~WebpStillsAnimation() = default;
-
-void WebpStillsAnimation::add(const std::vector<std::uint8_t>& still) {
-  State& s = *state_;
-  int width = 0, height = 0;
-  if (!WebPGetInfo(still.data(), still.size(), &width, &height) || width != s.width ||
-      height != s.height)
-    throw std::runtime_error("libwebp: frame " + std::to_string(s.frames) +
-                             " is not a WebP still of the animation's size");
-  if (s.frames > 0) s.push_pending();
-  s.pending = still;
-  ++s.frames;
-}
-
-std::vector<std::uint8_t> WebpStillsAnimation::finish() {
-  State& s = *state_;
-  if (s.frames == 0) throw std::runtime_error("libwebp: an animation needs a frame");
-  s.push_pending();
-  WebPData data;
-  WebPDataInit(&data);
-  s.check(WebPMuxAssemble(s.mux, &data), "assemble the animation");
   std::vector<std::uint8_t> out(data.bytes, data.bytes + data.size);
   WebPDataClear(&data);
   return out;

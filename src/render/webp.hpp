@@ -1,7 +1,6 @@
-// Lossless WebP through libwebp: stills (WebPEncode) and looping animations, either through
+// Lossless WebP through libwebp: stills (WebPEncode) and looping animations through
 // WebPAnimEncoder (libwebpmux), whose frames are encoded as they are added (only the encoded
-// bytes are kept), or assembled by WebPMux from stills already encoded. All at the same lossless
-// settings, the pixels exactly as given.
+// bytes are kept). Both at the same lossless settings, the pixels exactly as given.
 #pragma once
 
 #include <cstddef>
@@ -38,29 +37,6 @@ class WebpAnimation {
   // Throws std::runtime_error naming libwebp's error.
   void add(const Image& frame);
   // The file: every frame added, then the last one's duration; call once, after the last add.
-  std::vector<std::uint8_t> finish();
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
-
-// An animation of stills from encode_webp, each a whole frame: nothing is encoded twice where
-// the stills are written anyway, for 1.4–1.7 times WebpAnimation's bytes (README "biped9
-// report", Speed). The same timing and looping as WebpAnimation.
-class WebpStillsAnimation {
- public:
-  // width × height pixels, `fps` as for WebpAnimation. Throws std::runtime_error if libwebp
-  // cannot start.
-  WebpStillsAnimation(int width, int height, double fps);
-  ~WebpStillsAnimation();
-  WebpStillsAnimation(const WebpStillsAnimation&) = delete;
-  WebpStillsAnimation& operator=(const WebpStillsAnimation&) = delete;
-
-  // Appends `still` (a WebP file of the animation's size from encode_webp; copied) as the next
-  // frame. Throws std::runtime_error naming libwebp's error.
-  void add(const std::vector<std::uint8_t>& still);
-  // The file; call once, after the last add.
   std::vector<std::uint8_t> finish();
 
  private:

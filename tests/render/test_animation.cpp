@@ -213,59 +213,33 @@ TEST(Webp, StillIsLossless) {
   }
 }
 
-// WebP stills and the animation assembled from them (no second encoding): each still is the
-// rendered frame exactly, as the PNG of the same frame is; the animation holds the stills'
-// pixels frame by frame with WebpAnimation's timing, a repeated frame kept as its own frame;
-// the same input gives the same bytes.
-TEST(Animation, WebpStillsAndTheirAnimationHoldTheFramesExactly) {
+// WebP stills: each is the rendered frame exactly, as the PNG of the same frame is; the same
+// input gives the same bytes.
+TEST(Animation, WebpStillsHoldTheFramesExactly) {
   test::TempDir dir;
   const render::Trajectory walk = synthetic_walk(dir, 0.001);
   const model::Robot robot = model::Robot::table2();
   const render::AnimationOptions options = options_of(320, 180, 30);
-  const fs::path pngs = dir.path() / "pngs", stills = dir.path() / "stills";
-  const std::string file = (dir.path() / "walk.webp").string();
+  const fs::path pngs = dir.path() / "pngs", stills = dir.path() / "stills",
+                 again = dir.path() / "again";
   ASSERT_EQ(render::render_animation(robot, walk, &walk, options, {pngs.string(), ""}), 10u);
   render::AnimationTimes times;
   ASSERT_EQ(render::render_animation(robot, walk, &walk, options,
-                                     {stills.string(), file, render::StillFormat::webp}, &times),
+                                     {stills.string(), "", render::StillFormat::webp}, &times),
             10u);
   EXPECT_GT(times.render_seconds, 0.0);
   EXPECT_GT(times.encode_seconds, 0.0);
-  const auto webp = test::read_webp(test::slurp(file));
-  ASSERT_TRUE(webp.ok);
-  EXPECT_EQ(webp.width, 320);
-  EXPECT_EQ(webp.loop_count, 0u);
-  ASSERT_EQ(webp.frames.size(), 10u);
+  render::render_animation(robot, walk, &walk, options,
+                           {again.string(), "", render::StillFormat::webp});
   for (std::size_t k = 0; k < 10; ++k) {
-    const std::string still =
-        test::slurp(stills / render::frame_name(k, render::StillFormat::webp));
+    const std::string name = render::frame_name(k, render::StillFormat::webp);
+    const std::string still = test::slurp(stills / name);
     const std::vector<std::uint8_t> png =
         test::opaque_rgba(test::read_png((pngs / render::frame_name(k)).string()));
     ASSERT_EQ(png.size(), 320u * 180 * 4);
     EXPECT_TRUE(test::read_webp_still(still) == png) << "frame " << k;
-    EXPECT_TRUE(webp.frames[k] == png) << "frame " << k;
+    EXPECT_EQ(test::slurp(again / name), still) << "frame " << k;
   }
-  EXPECT_EQ(webp.end_ms, (std::vector<int>{33, 67, 100, 133, 167, 200, 233, 267, 300, 333}));
-  const std::string again = (dir.path() / "again.webp").string();
-  render::render_animation(robot, walk, &walk, options,
-                           {(dir.path() / "again").string(), again, render::StillFormat::webp});
-  EXPECT_EQ(test::slurp(again), test::slurp(file));
-
-  // Assembled directly: a repeated still stays a frame of its own; a still of another size is
-  // refused.
-  const std::vector<render::Image> noise = noise_images(2, 37, 23);
-  std::vector<std::uint8_t> a, b;
-  render::encode_webp(noise[0], a);
-  render::encode_webp(noise[1], b);
-  render::WebpStillsAnimation animation(37, 23, 30);
-  for (const auto* still : {&a, &b, &b}) animation.add(*still);
-  const std::vector<std::uint8_t> bytes = animation.finish();
-  const auto repeated = test::read_webp(std::string(bytes.begin(), bytes.end()));
-  ASSERT_EQ(repeated.frames.size(), 3u);
-  EXPECT_EQ(repeated.frames[2], test::opaque_rgba(noise[1]));
-  EXPECT_EQ(repeated.end_ms, (std::vector<int>{33, 67, 100}));
-  render::WebpStillsAnimation other(36, 23, 30);
-  EXPECT_THROW(other.add(a), std::runtime_error);
 }
 
 TEST(Animation, FailedWebpRunLeavesNothing) {
