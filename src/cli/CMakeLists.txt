@@ -1,4 +1,4 @@
-add_executable(biped9 main.cpp args.cpp robot_option.cpp scenario_option.cpp output_paths.cpp cmd_model.cpp cmd_simulate.cpp
+add_executable(biped9 main.cpp args.cpp robot_option.cpp output_paths.cpp cmd_model.cpp cmd_simulate.cpp
                cmd_compare.cpp image_options.cpp cmd_render.cpp cmd_plot.cpp cmd_report.cpp
                interrupt.cpp output_paths.cpp cmd_sweep.cpp)
 target_include_directories(biped9 PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -14,13 +14,13 @@
 #include "cli/json_arrays.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "io/csv.hpp"
 #include "io/part_file.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "sim/csv_schema.hpp"
 #include "sim/phase.hpp"
+#include "sim/run_options.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::cli {
@@ -470,7 +470,7 @@ int run_compare(const std::vector<std::string>& args) {
   const ComparedScenario s = compared_scenario(vm);
   const model::Robot robot = compared_robot(vm);
   const ragdoll::RagdollSettings settings = ragdoll_settings(vm);
-  if (s.gait && vm.count("duration")) check_plan_duration(s.file, robot, s.duration);
+  if (s.gait && vm.count("duration")) sim::check_plan_duration(s.file, robot, s.duration);
   const std::optional<InitialState> x0 =
       s.gait ? std::nullopt : std::optional(initial_state(vm, robot, s));
   // Ctrl-C and SIGTERM: the runs finish, then nothing is written (exit 130).

@@ -12,9 +12,9 @@
 #include "cli/interrupt.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "io/output_folder.hpp"
 #include "render/animation.hpp"
+#include "sim/run_options.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -141,7 +141,7 @@ int run_render(const std::vector<std::string>& args) {
   const model::Robot robot = robot_from(vm);
   if (vm.count("scenario")) {
     const std::string scenario = vm["scenario"].as<std::string>();
-    check_scenario_option(scenario);
+    sim::check_scenario_option(scenario);
     target.animation.ground = sim::find_scenario(scenario).ground;
   }
   const std::string file = vm["csv"].as<std::string>();

@@ -13,8 +13,8 @@
 #include "cli/interrupt.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "report/report.hpp"
+#include "sim/run_options.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -89,7 +89,7 @@ report::ReportOptions report_options_from(const po::variables_map& vm,
                                           const ImageSizeLimits& limits) {
   report::ReportOptions o;
   if (vm.count("scenario")) o.scenarios = vm["scenario"].as<std::vector<std::string>>();
-  for (const std::string& n : o.scenarios) check_scenario_option(n);
+  for (const std::string& n : o.scenarios) sim::check_scenario_option(n);
   if (vm.count("robot")) o.robot = vm["robot"].as<std::string>();
   o.out = vm["out"].as<std::string>();
   if (vm.count("baseline")) o.baseline = vm["baseline"].as<std::string>();

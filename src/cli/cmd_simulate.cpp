@@ -9,10 +9,10 @@
 #include "cli/interrupt.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "sim/checks.hpp"
 #include "sim/gait_file.hpp"
 #include "sim/run.hpp"
+#include "sim/run_options.hpp"
 
 namespace biped9::cli {
 namespace {
@@ -58,27 +58,15 @@ po::options_description simulate_options() {
   return options;
 }
 
-// --duration, --output-dt, --q0 and --qd0 applied to the scenario, each checked.
-void apply_options(const po::variables_map& vm, const model::Robot& robot, sim::Scenario& s) {
-  if (vm.count("duration")) {
-    s.duration = parse_number("duration", vm["duration"].as<std::string>());
-    if (!(s.duration > 0 && s.duration <= sim::kMaxDuration))
-      throw InputError("--duration: must be above 0 and at most " +
-                       format_number(sim::kMaxDuration) + " s, got " + format_number(s.duration));
-    check_plan_duration(s, robot, s.duration);
-  }
-  if (vm.count("output-dt")) {
-    s.settings.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
-    if (!(s.settings.output_dt >= sim::kMinOutputDt && s.settings.output_dt <= 1.0))
-      throw InputError("--output-dt: must be from " + format_number(sim::kMinOutputDt) +
-                       " to 1 s, got " + format_number(s.settings.output_dt));
-  }
-  for (const char* opt : {"q0", "qd0"}) {
-    if (!vm.count(opt)) continue;
-    if (sim::kind_info(s.kind).simulation != sim::Simulation::flight)
-      throw InputError(std::string("--") + opt + ": applies to the flight scenario only");
-    (opt[1] == '0' ? s.q0 : s.qd0) = parse_vector(opt, vm[opt].as<std::string>(), model::kNq);
-  }
+// --duration, --output-dt, --q0 and --qd0 as given, parsed (applied by sim::apply_run_options).
+sim::RunOptions run_options(const po::variables_map& vm) {
+  sim::RunOptions o;
+  if (vm.count("duration")) o.duration = parse_number("duration", vm["duration"].as<std::string>());
+  if (vm.count("output-dt"))
+    o.output_dt = parse_number("output-dt", vm["output-dt"].as<std::string>());
+  if (vm.count("q0")) o.q0 = parse_vector("q0", vm["q0"].as<std::string>(), model::kNq);
+  if (vm.count("qd0")) o.qd0 = parse_vector("qd0", vm["qd0"].as<std::string>(), model::kNq);
+  return o;
 }
 
 // The run's CSV (to --csv or stdout) and, unless --quiet, its transition log (stderr). Interrupted
@@ -130,11 +118,11 @@ int run_simulate(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_options("simulate", "--scenario NAME|FILE [options]", simulate_options(), args, vm))
     return 0;
-  check_scenario_option(vm["scenario"].as<std::string>());
+  sim::check_scenario_option(vm["scenario"].as<std::string>());
   check_csv_option(vm);
   sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
   const model::Robot robot = robot_from(vm);
-  apply_options(vm, robot, s);
+  sim::apply_run_options(run_options(vm), robot, s);
   if (vm["print-phases"].as<bool>()) return print_phases(s, robot, vm);
   if (!vm["quiet"].as<bool>() && isatty(STDERR_FILENO))
     s.settings.progress = [](double t, double t_end) {

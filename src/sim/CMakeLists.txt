@@ -7,7 +7,7 @@ add_library(biped9_sim_input OBJECT
   reference.cpp ground.cpp)
 add_library(biped9_sim STATIC
   csv_schema.cpp flight_drift.cpp push_loads.cpp phase.cpp controller.cpp impact.cpp
-  hybrid_system.cpp simulator.cpp torso_sim.cpp run.cpp checks.cpp)
+  hybrid_system.cpp simulator.cpp torso_sim.cpp run.cpp run_options.cpp checks.cpp)
 biped9_fuzz_coverage(biped9_sim_input)
 foreach(target biped9_sim_input biped9_sim)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src

@@ -36,46 +36,47 @@ std::vector<std::string> csv_columns(const ScenarioRun& run) {
                                                                       : run_columns();
 }
 
+void for_each_csv_row(const ScenarioRun& run, const CsvRowVisitor& row) {
+  std::vector<double> v;
+  if (kind_info(run.scenario.kind).simulation == Simulation::torso) {
+    for (const TorsoSample& s : run.torso) {
+      v = {s.t, s.q_k(0), s.q_k(1), s.q_k(2), s.q_l(0), s.q_l(1), s.q_l(2), s.e_p};
+      row(v, nullptr);
+    }
+    return;
+  }
+  for (const Sample& s : run.sim.samples) {
+    v.assign({s.t});
+    v.insert(v.end(), s.q.begin(), s.q.end());
+    v.insert(v.end(), s.qd.begin(), s.qd.end());
+    v.insert(v.end(), s.tau.begin(), s.tau.end());
+    v.insert(v.end(), s.F_c.begin(), s.F_c.end());
+    v.insert(v.end(), {s.e.com.x(), s.e.com.y(), s.e.com_velocity.x(), s.e.com_velocity.y(),
+                       s.e.kinetic, s.e.potential, s.e.angular_momentum, s.hip_ref(0), s.hip_ref(1),
+                       s.hip_ref(2), s.e_track, s.drift});
+    for (int j = 0; j < 2; ++j) v.insert(v.end(), {s.ankle[j].x(), s.ankle[j].y()});
+    for (int j = 0; j < 2; ++j) v.insert(v.end(), {s.toe[j].x(), s.toe[j].y()});
+    v.insert(v.end(), {s.push.x(), s.push.y()});
+    row(v, phase_name(s.phase));
+  }
+}
+
 namespace {
 
 // Calls row(line) for each data row of the run's CSV (no newline).
 template <class F>
 void for_each_row(const ScenarioRun& run, F&& row) {
   std::string line;
-  const auto num = [&](double x) {
-    line += ',';
-    io::append_number(line, x);
-  };
-  if (kind_info(run.scenario.kind).simulation == Simulation::torso) {
-    for (const TorsoSample& s : run.torso) {
-      line.clear();
-      io::append_number(line, s.t);
-      for (int i = 0; i < 3; ++i) num(s.q_k(i));
-      for (int i = 0; i < 3; ++i) num(s.q_l(i));
-      num(s.e_p);
-      row(line);
-    }
-    return;
-  }
-  for (const Sample& s : run.sim.samples) {
+  for_each_csv_row(run, [&](std::span<const double> values, const char* phase) {
     line.clear();
-    io::append_number(line, s.t);
-    line += ',';
-    line += phase_name(s.phase);
-    for (int i = 0; i < model::kNq; ++i) num(s.q(i));
-    for (int i = 0; i < model::kNq; ++i) num(s.qd(i));
-    for (int i = 0; i < 6; ++i) num(s.tau(i));
-    for (int i = 0; i < model::kNc; ++i) num(s.F_c(i));
-    for (double x : {s.e.com.x(), s.e.com.y(), s.e.com_velocity.x(), s.e.com_velocity.y(),
-                     s.e.kinetic, s.e.potential, s.e.angular_momentum, s.hip_ref(0), s.hip_ref(1),
-                     s.hip_ref(2), s.e_track, s.drift})
-      num(x);
-    for (int j = 0; j < 2; ++j) num(s.ankle[j].x()), num(s.ankle[j].y());
-    for (int j = 0; j < 2; ++j) num(s.toe[j].x()), num(s.toe[j].y());
-    num(s.push.x());
-    num(s.push.y());
+    io::append_number(line, values[0]);
+    if (phase) line += std::string(",") + phase;
+    for (double x : values.subspan(1)) {
+      line += ',';
+      io::append_number(line, x);
+    }
     row(line);
-  }
+  });
 }
 
 }  // namespace
