@@ -44,6 +44,30 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 
+# The Python module (src/python), built wherever pybind11, Python's headers and NumPy are found:
+# Debian's /usr/bin/python3 by default (whose packages python3-dev, pybind11-dev and
+# python3-numpy these are), not another python3 that comes first on PATH. Its libraries are
+# linked into a shared object, so everything is compiled position-independent, without semantic
+# interposition (the code the executable gets is then that of -fPIE). Sanitized builds leave it
+# out: Python itself would have to load the sanitizers' runtime first.
+option(BIPED9_PYTHON "Build the Python module when pybind11, Python and NumPy are found" ON)
+if(BIPED9_PYTHON AND NOT BIPED9_SANITIZE)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(BIPED9_WITH_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "biped9: no Python module (needs python3-dev, python3-numpy, pybind11-dev)")
+  endif()
+endif()
+
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE BIPED9_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT BIPED9_GIT_COMMIT)
@@ -59,6 +83,9 @@ add_subdirectory(src/render)
 add_subdirectory(src/report)
 add_subdirectory(src/sweep)
 add_subdirectory(src/cli)
+if(BIPED9_WITH_PYTHON)
+  add_subdirectory(src/python)
+endif()
 # Sanitized, the code the tests spend their time in (model, sim, ragdoll) is compiled to run fast,
 # the rest to compile fast. Eigen's small-matrix functions are EIGEN_STRONG_INLINE, plain `inline`
 # for clang: once ASan has instrumented them most stay calls, each with its own checked

@@ -11,10 +11,13 @@ packages=(
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  # The Python module (src/python), for Debian's python3.
+  python3-dev python3-numpy pybind11-dev
 )
 if [[ "${1:-}" == "--test" ]]; then
   # parallel and the Slurm daemons: the sweep's scheduler tests (tests/schedulers).
-  packages+=(chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
+  # python3-pytest: the Python module's tests (tests/python).
+  packages+=(python3-pytest chromium clang libclang-rt-14-dev clang-format libxml2-utils parallel
     slurmctld slurmd slurm-client munge)
 fi
 
