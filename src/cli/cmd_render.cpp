@@ -19,10 +19,8 @@
 namespace biped9::cli {
 namespace {
 
-// More frames than the simulator's 1 ms rows would repeat them.
-constexpr double kMaxFps = 1000;
-// Five-digit frame names (frame_99999.png) and about 2 GB of 1280×720 PNGs.
-constexpr double kMaxFrames = 100000;
+using render::kMaxFps;
+using render::kMaxFrames;
 
 po::options_description render_options() {
   po::options_description options("options");

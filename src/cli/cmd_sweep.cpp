@@ -20,7 +20,6 @@
 namespace biped9::cli {
 namespace {
 
-constexpr unsigned kMaxJobs = 1024;
 constexpr std::size_t kMaxShards = 1'000'000;
 
 // A whole number from MIN to MAX, or InputError naming WHAT.
@@ -134,7 +133,7 @@ int run_sweep(const std::vector<std::string>& args) {
                         "the sweep's folder (replaced whole once complete); default "
                         "sweeps/NAME, a shard's sweeps/NAME.shard-K-of-N")(
       "jobs", po::value<std::string>()->value_name("N"),
-      ("variants run at once, 1 to " + std::to_string(kMaxJobs) +
+      ("variants run at once, 1 to " + std::to_string(sweep::kMaxJobs) +
        "; default the number of cores (" + std::to_string(cores) + ")")
           .c_str())(
       "shard", po::value<std::string>()->value_name("K/N"),
@@ -168,7 +167,7 @@ int run_sweep(const std::vector<std::string>& args) {
   if (vm.count("variant")) return write_variant(vm, o, interrupt);
   o.folders = variant_folders(vm);
   o.jobs = vm.count("jobs")
-               ? unsigned(whole_number("--jobs", vm["jobs"].as<std::string>(), 1, kMaxJobs))
+               ? unsigned(whole_number("--jobs", vm["jobs"].as<std::string>(), 1, sweep::kMaxJobs))
                : cores;
   std::tie(o.shard_index, o.shard_count) = shard_from(vm);
   o.box2d = vm["box2d"].as<bool>();

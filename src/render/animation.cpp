@@ -242,6 +242,17 @@ void require_frame_size(const Renderer& renderer, const AnimationOptions& option
                                 std::to_string(options.height));
 }
 
+void render_frame(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
+                  const Trajectory* ghost, const std::vector<Footprint>& prints,
+                  const AnimationOptions& options, double t, Image& image) {
+  require_frame_size(renderer, options);
+  FrameInput input{&robot, main.at(t), &prints, std::nullopt, options.ghost_label, &options.ground};
+  input.legend_push = main.has_push();
+  if (ghost) input.ghost = ghost->at(input.point.t);
+  draw_frame(renderer.painter(), options.width, options.height, input);
+  renderer.render(kFrameBackground, image);
+}
+
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times) {
@@ -256,21 +267,12 @@ std::size_t render_animation(Renderer& renderer, const model::Robot& robot, cons
   AnimationWriter writer(output, options.fps);
   const std::vector<Footprint> prints = footprints(robot, main);
   const std::size_t n = frame_count(main.t_end() - main.t_begin(), options.fps);
-  const bool has_push = main.has_push();
   for (std::size_t k = 0; k < n; ++k) {
     stop_if_cancelled(options.cancel);
     Image* image = writer.acquire();
     if (!image) break;
-    FrameInput input{&robot,
-                     main.at(main.t_begin() + static_cast<double>(k) / options.fps),
-                     &prints,
-                     std::nullopt,
-                     options.ghost_label,
-                     &options.ground};
-    input.legend_push = has_push;
-    if (ghost) input.ghost = ghost->at(input.point.t);
-    draw_frame(renderer.painter(), options.width, options.height, input);
-    renderer.render(kFrameBackground, *image);
+    render_frame(renderer, robot, main, ghost, prints, options,
+                 main.t_begin() + static_cast<double>(k) / options.fps, *image);
     writer.submit(image);
   }
   stop_if_cancelled(options.cancel);

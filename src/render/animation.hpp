@@ -6,14 +6,21 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/robot.hpp"
+#include "render/figure.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "render/trajectory.hpp"
 #include "sim/ground.hpp"
 
 namespace biped9::render {
+
+// More frames than the simulator's 1 ms rows would repeat them.
+inline constexpr double kMaxFps = 1000;
+// Five-digit frame names (frame_99999.png) and about 2 GB of 1280×720 PNGs.
+inline constexpr double kMaxFrames = 100000;
 
 struct AnimationOptions {
   int width = 1280, height = 720;  // pixels
@@ -87,6 +94,12 @@ class AnimationWriter {
 std::size_t render_animation(const model::Robot& robot, const Trajectory& main,
                              const Trajectory* ghost, const AnimationOptions& options,
                              const AnimationOutput& output, AnimationTimes* times = nullptr);
+// The frame of `main` (and `ghost`) at time T (s) into IMAGE, as render_animation draws it on
+// `renderer` (options.width × options.height, require_frame_size), PRINTS being
+// footprints(robot, main).
+void render_frame(Renderer& renderer, const model::Robot& robot, const Trajectory& main,
+                  const Trajectory* ghost, const std::vector<Footprint>& prints,
+                  const AnimationOptions& options, double t, Image& image);
 // The same on `renderer`, which must be options.width × options.height (else
 // std::invalid_argument, require_frame_size), so that a caller drawing several animations makes
 // one renderer.

@@ -17,6 +17,8 @@
 
 namespace biped9::sweep {
 
+constexpr unsigned kMaxJobs = 1024;  // threads at once
+
 struct SweepOptions {
   std::string file;   // the sweep file
   std::string out;    // the folder; empty: sweeps/NAME (a shard: sweeps/NAME.shard-K-of-N)
