@@ -129,3 +129,28 @@ class Run:
 def simulate(scenario: Union[str, os.PathLike[str], Mapping[str, Any]], robot: Robot | None = None,
              *, duration: float = ..., output_dt: float = ..., q0: Vector = ...,
              qd0: Vector = ...) -> Run: ...
+
+class Sweep:
+    @property
+    def folder(self) -> str: ...
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        """runs.csv's rows: id (int), the varied fields (float), verdict, check, cause (str),
+        the margins and Box2D metrics (float, None where not measured)."""
+    @property
+    def passed(self) -> int: ...
+    @property
+    def failed(self) -> int: ...
+    @property
+    def refused(self) -> int: ...
+
+def sweep(file: PathLike, out: PathLike | None = None, jobs: int | None = None,
+          box2d: bool = False, all_variant_files: bool = False) -> Sweep: ...
+
+def render_frame(run: Run, t: float | None = None, width: int = 640,
+                 height: int = 360) -> npt.NDArray[np.uint8]:
+    """height × width × 3, RGB, rows from the top."""
+
+def render(run: Run, out: PathLike, width: int = 1280, height: int = 720,
+           fps: float = 30) -> int:
+    """An animated WebP (OUT ends in .webp); the number of frames."""

@@ -2,31 +2,24 @@
 // run as biped9 simulate runs it (sim::run_scenario, the options by sim::apply_run_options), and
 // checked (sim::physics_checks). The run's columns are the CSV's numbers (sim::for_each_csv_row),
 // one NumPy block of shape (columns, rows) whose rows the dict's arrays view. The simulation runs
-// without the GIL; Python's signal handlers are run about every 0.1 s of simulated time, and one
-// that raises (Ctrl-C: KeyboardInterrupt) cancels the run and its exception propagates.
+// without the GIL and stops at Ctrl-C (python/interrupt.hpp).
+#include <algorithm>
 #include <optional>
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "io/cancelled.hpp"
 #include "io/input_error.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
-#include "sim/checks.hpp"
+#include "python/interrupt.hpp"
+#include "python/run.hpp"
 #include "sim/phase.hpp"
-#include "sim/run.hpp"
 #include "sim/run_options.hpp"
 
 namespace biped9::python {
 namespace {
-
-struct Run {
-  sim::ScenarioRun run;
-  std::vector<sim::Check> checks;
-  py::dict columns;
-};
 
 sim::Scenario scenario_arg(const py::handle& scenario) {
   if (py::isinstance<py::dict>(scenario))
@@ -95,33 +88,17 @@ py::dict transition_dict(const sim::Transition& t) {
   return d;
 }
 
-// The scenario run with the GIL released; a Python exception raised by a signal handler
-// meanwhile (KeyboardInterrupt) is raised instead of returning.
-sim::ScenarioRun run_interruptibly(sim::Scenario s, const model::Robot& robot) {
-  std::atomic<bool> cancel = false;
-  s.settings.cancel = &cancel;
-  s.settings.progress = [&cancel](double, double) {
-    const py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) cancel = true;
-  };
-  std::optional<sim::ScenarioRun> run;
-  {
-    const py::gil_scoped_release no_gil;
-    try {
-      run = sim::run_scenario(s, robot);
-    } catch (const Cancelled&) {
-    }
-  }
-  if (cancel) throw py::error_already_set();
-  return std::move(*run);
-}
-
 Run simulate(const py::handle& scenario, const py::handle& robot_arg, const py::kwargs& options) {
   const model::Robot robot =
       robot_arg.is_none() ? model::Robot::table2() : robot_arg.cast<model::Robot>();
   sim::Scenario s = scenario_arg(scenario);
   sim::apply_run_options(run_options(options), robot, s);
-  Run r{run_interruptibly(std::move(s), robot), {}, {}};
+  SignalPoll poll;
+  s.settings.cancel = poll.flag();
+  s.settings.progress = [&poll](double, double) { poll(); };
+  Run r{run_without_gil(poll, [&] { return sim::run_scenario(s, robot); }), robot, {}, {}};
+  r.run.scenario.settings.progress = nullptr;  // neither outlives this call
+  r.run.scenario.settings.cancel = nullptr;
   r.checks = sim::physics_checks(r.run, robot);
   r.columns = columns_of(r.run);
   return r;
