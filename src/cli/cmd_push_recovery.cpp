@@ -10,8 +10,8 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "sim/push_recovery.hpp"
+#include "sim/run_options.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::cli {
@@ -60,7 +60,7 @@ int run_push_recovery(const std::vector<std::string>& args) {
   if (!parse_options("push-recovery", "--scenario NAME|FILE [options]", push_recovery_options(),
                      args, vm))
     return 0;
-  check_scenario_option(vm["scenario"].as<std::string>());
+  sim::check_scenario_option(vm["scenario"].as<std::string>());
   sim::Scenario s = sim::find_scenario(vm["scenario"].as<std::string>());
   if (!sim::kind_info(s.kind).gait())
     throw InputError("--scenario: push-recovery takes a gait (" +

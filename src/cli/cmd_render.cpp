@@ -12,17 +12,15 @@
 #include "cli/interrupt.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/robot_option.hpp"
-#include "cli/scenario_option.hpp"
 #include "io/output_folder.hpp"
 #include "render/animation.hpp"
+#include "sim/run_options.hpp"
 
 namespace biped9::cli {
 namespace {
 
-// More frames than the simulator's 1 ms rows would repeat them.
-constexpr double kMaxFps = 1000;
-// Five-digit frame names (frame_99999.png) and about 2 GB of 1280×720 PNGs.
-constexpr double kMaxFrames = 100000;
+using render::kMaxFps;
+using render::kMaxFrames;
 
 po::options_description render_options() {
   po::options_description options("options");
@@ -141,7 +139,7 @@ int run_render(const std::vector<std::string>& args) {
   const model::Robot robot = robot_from(vm);
   if (vm.count("scenario")) {
     const std::string scenario = vm["scenario"].as<std::string>();
-    check_scenario_option(scenario);
+    sim::check_scenario_option(scenario);
     target.animation.ground = sim::find_scenario(scenario).ground;
   }
   const std::string file = vm["csv"].as<std::string>();
