@@ -266,8 +266,10 @@ std::array<double, 2> centres_of_pressure(const SupportWrenches& sw, double fy_a
     // s_2 = (R − s_1 f_n1) / f_n2 on foot 2's sole bounds s_1 too.
     double a = (R - sw.s_hi[1] * fn[1]) / fn[0], bnd = (R - sw.s_lo[1] * fn[1]) / fn[0];
     if (a > bnd) std::swap(a, bnd);
+    // Where the two ranges do not meet (by rounding, at a ZMP held at the feet's reach), s_1 at
+    // the end of its sole nearer foot 2's range.
     const double p1_lo = std::max(sw.s_lo[0], a), p1_hi = std::min(sw.s_hi[0], bnd);
-    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : std::clamp(p1, sw.s_lo[0], sw.s_hi[0]);
+    p1 = p1_lo <= p1_hi ? std::clamp(p1, p1_lo, p1_hi) : a > sw.s_hi[0] ? sw.s_hi[0] : sw.s_lo[0];
     p[0] = p1;
     p[1] = (R - p1 * fn[0]) / fn[1];
   }
