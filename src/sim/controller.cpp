@@ -303,6 +303,7 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
   refs_ = References{};
   const GaitPhase& ph = phase();
   if (ph.from_state) restart_from_state(d);
+  if (ph.hip_x_restart > 0) restart_hip_x(d);
   if (ph.hip_from_state) {
     double x_rest = 0.25 * (d.leg[0].r_joint[2].x() + d.leg[0].toe.p.x() + d.leg[1].r_joint[2].x() +
                             d.leg[1].toe.p.x());
@@ -340,6 +341,14 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
           Quintic(T, {d.leg[j].theta[2], d.leg[j].omega[2], 0}, {std::numbers::pi / 2 + b, 0, 0})};
     }
   }
+}
+
+// The hip's x from the actual state and the plan's acceleration at entry to the plan's end at
+// hip_x_restart.
+void GaitController::restart_hip_x(const model::Data& d) {
+  GaitPhase& ph = plan_.phases[index_];
+  const double T = ph.hip_x_restart;
+  ph.hip_x = Quintic(T, {d.q(0), d.qd(0), ph.hip_x(0).a}, ph.hip_x(T));
 }
 
 // From the actual state: the hip's (or CoM's) x, y and the torso angle, and each swing path,

@@ -68,6 +68,7 @@ class GaitController {
   // and a step's end and the next step's start, read them again from refs_ (reset by enter).
   const References& references(double tau) const;
   void restart_from_state(const model::Data& d);
+  void restart_hip_x(const model::Data& d);
   void blend_zero_L(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs) const;
   void limit_zmp(const model::Data& d, double tau, model::MatrixQ& A, model::VectorQ& rhs,
                  model::VectorQ& qdd) const;

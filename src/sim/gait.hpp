@@ -77,6 +77,10 @@ struct GaitPhase {
   // the plan's (p, v, a) at `duration`: hip x (the CoM's with com_x), y, the torso angle and
   // each swing path.
   bool from_state = false;
+  // After a pendulum balanced on its capture point (the walk's stop), the hip's x alone restarts
+  // from the state at entry: a quintic from (x, ẋ) and the plan's ẍ there to hip_x's planned
+  // end at hip_x_restart (s; 0: no restart).
+  double hip_x_restart = 0.0;
   // Single support: the CoM's x (com_x; the hip's on a capture-point pendulum) tracked while the
   // centre of pressure that takes stays on the supported sole, else the centre of pressure held
   // at the sole's nearer end instead (the row n = s f_n for the CoM's), so that it never leaves

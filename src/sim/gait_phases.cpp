@@ -248,6 +248,8 @@ class Compiler {
       if (!(s.rest_time > 0 && s.rest_time <= s.duration))
         fail(i, "rest_time", "required with rest_x: above 0, at most the phase's duration");
       ph.hip_x = Quintic(s.rest_time, before.x, {*s.rest_x, 0, 0});
+      if (is_pendulum(i - 1) && spec_.balance == Balance::capture_point)
+        ph.hip_x_restart = s.rest_time;
     } else if (s.com_rest) {
       if (!(s.rest_time > 0 && s.rest_time <= s.duration))
         fail(i, "rest_time", "required with com_rest: above 0, at most the phase's duration");

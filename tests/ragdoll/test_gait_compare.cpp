@@ -79,13 +79,14 @@ TEST(SimReplay, HandsOverTransitionsAsTheSimulatorWroteTheSamples) {
 
 // The ragdoll's controller, fed the model's own states and the transitions by the same rule,
 // computes the simulator's torques: only the model's drift correction γ (of its ~1e-12 m drift)
-// separates the two.
+// separates the two. The stop, which restarts the hip's x from its state at entry, is entered
+// here from the sample after the switch (up to 1 ms late) and is left out.
 TEST(GaitControl, OnTheModelsStatesGivesTheSimulatorsTorques) {
   const GaitComparison g = gait_comparison(kRobot, sim::find_scenario("walk"));
   ASSERT_TRUE(g.run.failure.empty()) << g.run.failure;
   GaitControl control(kRobot, g.plan);
   control.start(g.run.samples[0].q, g.run.samples[0].qd);
-  std::size_t next = 0, entered = 0;
+  std::size_t next = 0, entered = 0, index = 0;
   double worst = 0.0;
   for (const sim::Sample& s : g.run.samples) {
     for (; next < g.run.transitions.size() && g.run.transitions[next].t + 1e-12 < s.t; ++next) {
@@ -93,7 +94,9 @@ TEST(GaitControl, OnTheModelsStatesGivesTheSimulatorsTorques) {
       control.on_switch({tr.t, sim::contacts_of(tr.to), tr.plan_index, tr.impact, tr.impulse}, s.q,
                         s.qd);
       entered += tr.plan_index >= 0 ? 1 : 0;
+      if (tr.plan_index >= 0) index = std::size_t(tr.plan_index);
     }
+    if (g.plan.phases[index].hip_x_restart > 0) continue;
     worst = std::max(worst, (control.torques(s.t, s.q, s.qd) - s.tau).cwiseAbs().maxCoeff());
   }
   EXPECT_EQ(entered, g.plan.phases.size() - 1);

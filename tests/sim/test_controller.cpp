@@ -120,7 +120,7 @@ model::Data state_on_plan(const GaitPhase& ph, double tau) {
 }
 
 // The phases of the walk and the step whose references are the plan's own (not restarted from
-// the state at entry).
+// the state at entry, wholly or the hip's x).
 std::vector<std::pair<std::string, std::size_t>> planned_phases() {
   std::vector<std::pair<std::string, std::size_t>> out;
   for (const char* name : {"step", "walk"}) {
@@ -128,7 +128,7 @@ std::vector<std::pair<std::string, std::size_t>> planned_phases() {
     for (std::size_t i = 0; i < plan.phases.size(); ++i) {
       const GaitPhase& ph = plan.phases[i];
       if (ph.phase != Phase::flight && !ph.from_state && !ph.hip_from_state && !ph.com_x &&
-          !ph.regulate_L)
+          !ph.regulate_L && ph.hip_x_restart == 0)
         out.emplace_back(name, i);
     }
   }
@@ -227,7 +227,7 @@ TEST(Controller, DoubleSupportLoadsBothSolesWithinTheirFeet) {
   int both_loaded = 0;
   for (std::size_t index = 0; index < plan.phases.size(); ++index) {
     const GaitPhase& ph = plan.phases[index];
-    if (ph.phase != Phase::double_support || ph.hip_from_state) continue;
+    if (ph.phase != Phase::double_support || ph.hip_from_state || ph.hip_x_restart > 0) continue;
     SCOPED_TRACE("phase " + std::to_string(index));
     GaitController ctl(ctl_robot(), plan);
     const double tau = 0.25 * ph.duration;  // before a released foot is unloaded (from T/2)
@@ -250,8 +250,7 @@ TEST(Controller, DoubleSupportLoadsBothSolesWithinTheirFeet) {
     EXPECT_LT(equation_of_motion_residual(d, out), 1e-13);
     both_loaded += loaded == 2;
   }
-  // Between steps the ZMP lies between the feet; at the stop it is still ahead of the rear foot's
-  // middle, which carries nothing.
+  // Between steps the ZMP lies between the feet (the stop restarts the hip's x from the state).
   EXPECT_EQ(both_loaded, 5);
 }
 
