@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <sstream>
 
@@ -222,9 +223,30 @@ std::string number(double x) {
   return s.str();
 }
 
+// A field whose value makes the plan unreachable while its default does not: the end of the
+// reachable range from the default towards the value, by bisection to kReachResolution of the
+// span, printed to 4 significant digits rounded towards the default (so that, the plan being
+// reachable on one side of a single threshold, the printed value is reachable).
+constexpr double kReachResolution = 1e-3;
+std::string reach_limit(double* field, double value, double base,
+                        const std::function<bool()>& reachable) {
+  double lo = base, hi = value;
+  while (std::abs(hi - lo) > kReachResolution * std::abs(value - base)) {
+    *field = 0.5 * (lo + hi);
+    (reachable() ? lo : hi) = *field;
+  }
+  *field = value;
+  if (lo == 0.0) return value > base ? "at most 0" : "at least 0";
+  const double scale = std::pow(10.0, std::floor(std::log10(std::abs(lo))) - 3);
+  const double shown =
+      value > base ? std::floor(lo / scale) * scale : std::ceil(lo / scale) * scale;
+  return std::string(value > base ? "at most " : "at least ") + number(shown);
+}
+
 // The fields of an unreachable plan that make it so: of the scenario's fields and the robot's
 // that differ from their defaults, those that alone, set back to the default, make the plan
-// reachable; if none does alone, all of them together.
+// reachable (with the value the legs reach at most, or at least); if none does alone, all of
+// them together.
 std::string unreachable_because(const Scenario& s, const model::Robot& robot,
                                 const std::string& where) {
   struct Changed {
@@ -265,7 +287,8 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
     const double value = *c.field;
     *c.field = c.default_value;
     if (reachable())
-      alone += (alone.empty() ? "" : "; ") + c.name + " = " + c.value + " (reachable with " +
+      alone += (alone.empty() ? "" : "; ") + c.name + " = " + c.value + " (" +
+               reach_limit(c.field, value, c.default_value, reachable) + "; reachable with " +
                c.base + ")";
     *c.field = value;
     together += (together.empty() ? "" : ", ") + c.name + " = " + c.value;

@@ -123,8 +123,8 @@ TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
   const auto r = run_command(kExe + " simulate --scenario " + f);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_NE(r.err.find("step_length = 1.2 (reachable with 0.5): the plan is unreachable: at t = 0 "
-                       "s of phase single1, leg 2's ankle is"),
+  EXPECT_NE(r.err.find("step_length = 1.2 (at most 0.5799; reachable with 0.5): the plan is "
+                       "unreachable: at t = 0 s of phase single1, leg 2's ankle is"),
             std::string::npos)
       << r.err;
 }

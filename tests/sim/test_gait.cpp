@@ -278,19 +278,34 @@ std::string refusal(const Scenario& s, const model::Robot& robot = table2()) {
 TEST(Plans, UnreachableTargetsAreRefusedBeforeTheRun) {
   Scenario s = find_scenario("step");
   s.step.step_length = 1.2;
-  EXPECT_EQ(refusal(s).rfind("step: step_length = 1.2 (reachable with 0.5): the plan is "
-                             "unreachable: at t = 0 s of phase single1, leg 2's ankle is",
-                             0),
-            0u)
+  EXPECT_EQ(
+      refusal(s).rfind("step: step_length = 1.2 (at most 0.5799; reachable with 0.5): the plan is "
+                       "unreachable: at t = 0 s of phase single1, leg 2's ankle is",
+                       0),
+      0u)
       << refusal(s);
   s = find_scenario("walk");
   s.walk.hip_height = 1.3;
   EXPECT_EQ(
-      refusal(s).rfind("walk: hip_height = 1.3 (reachable with 1): the plan is "
+      refusal(s).rfind("walk: hip_height = 1.3 (at most 1.048; reachable with 1): the plan is "
                        "unreachable: leg 1 cannot reach the ground from a hip height of 1.3 m",
                        0),
       0u)
       << refusal(s);
+}
+
+// The limit a refusal names is the edge of reach: the walk's steps at most 0.623 m (Table II, hip
+// 1.0 m), that step reachable and one a millimetre longer not (beyond the bisection's 4.5e-4 m
+// and the rounding of the 4 digits shown).
+TEST(Plans, ARefusalsLimitIsTheEdgeOfReach) {
+  Scenario s = find_scenario("walk");
+  s.walk.step_length = 0.95;
+  EXPECT_EQ(refusal(s).rfind("walk: step_length = 0.95 (at most 0.623; reachable with 0.5)", 0), 0u)
+      << refusal(s);
+  s.walk.step_length = 0.623;
+  EXPECT_EQ(refusal(s), "");
+  s.walk.step_length = 0.624;
+  EXPECT_NE(refusal(s), "");
 }
 
 // The refusal names the fields that make the plan unreachable, not the ones left alone.
@@ -298,14 +313,17 @@ TEST(Plans, UnreachablePlansNameTheFieldsThatMakeThemSo) {
   Scenario s = find_scenario("step");
   s.step.duration = 3.0;
   s.step.clearance = 0.06;  // changed, but not the cause
-  EXPECT_EQ(
-      refusal(s).rfind("step: step_time = 3 (reachable with 0.7): the plan is unreachable", 0), 0u)
+  EXPECT_EQ(refusal(s).rfind("step: step_time = 3 (at most 1.845; reachable with 0.7): the plan is "
+                             "unreachable",
+                             0),
+            0u)
       << refusal(s);
 
   model::Robot heavy = table2();
   heavy.gravity = 100;
   EXPECT_EQ(refusal(find_scenario("step"), heavy)
-                .rfind("step: the robot's gravity = 100 (reachable with Table II's 9.81): the "
+                .rfind("step: the robot's gravity = 100 (at most 61.77; reachable with Table II's "
+                       "9.81): the "
                        "plan is unreachable",
                        0),
             0u)
@@ -322,8 +340,9 @@ TEST(Plans, UnreachablePlansNameTheFieldsThatMakeThemSo) {
   s.step.step_length = 0.55;
   ASSERT_EQ(refusal(s), "");
   s.step.hip_height = 1.06;
-  EXPECT_EQ(refusal(s).rfind("step: step_length = 0.55 (reachable with 0.5); hip_height = 1.06 "
-                             "(reachable with 1.05): the plan is unreachable",
+  EXPECT_EQ(refusal(s).rfind("step: step_length = 0.55 (at most 0.5467; reachable with 0.5); "
+                             "hip_height = 1.06 (at most 1.059; reachable with 1.05): the plan is "
+                             "unreachable",
                              0),
             0u)
       << refusal(s);
