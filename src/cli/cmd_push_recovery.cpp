@@ -72,13 +72,13 @@ int run_push_recovery(const std::vector<std::string>& args) {
   const Interrupt interrupt;
   s.settings.cancel = interrupt.flag();
   return guarded("push-recovery", [&] {
-    const std::vector<sim::PushMoment> moments =
-        sim::push_moments(sim::plan_of(s, robot), duration);
+    const sim::ScenarioRun unpushed = sim::run_scenario(s, robot);
+    const std::vector<sim::PushMoment> moments = sim::push_moments(*unpushed.plan, duration);
     std::vector<std::future<sim::PushRecovery>> jobs;
     for (const sim::PushMoment& m : moments)
       for (const sim::PushDirection d : {sim::PushDirection::forward, sim::PushDirection::backward})
         jobs.push_back(std::async(std::launch::async, [&, m, d] {
-          return sim::largest_push(s, robot, m, d, impulse_max, resolution);
+          return sim::largest_push(unpushed, robot, m, d, impulse_max, resolution);
         }));
     std::vector<sim::PushRecovery> rows;
     for (auto& job : jobs) rows.push_back(job.get());

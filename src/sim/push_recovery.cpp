@@ -63,11 +63,11 @@ std::vector<PushMoment> push_moments(const GaitPlan& plan, double duration) {
   return out;
 }
 
-PushRecovery largest_push(const Scenario& scenario, const model::Robot& robot,
+PushRecovery largest_push(const ScenarioRun& unpushed, const model::Robot& robot,
                           const PushMoment& moment, PushDirection direction, double impulse_max,
                           double resolution) {
   PushRecovery r{moment, direction, 0.0, 0.0, 0.0, 0.0, ""};
-  const ScenarioRun unpushed = run_scenario(scenario, robot);
+  const Scenario& scenario = unpushed.scenario;
   r.limit = failed_check(unpushed, robot);
   if (r.limit.empty()) {
     double lo = 0.0, hi = impulse_max;

@@ -36,9 +36,9 @@ struct PushRecovery {
 // single support: the start and middle of each of its first double support and first flight.
 std::vector<PushMoment> push_moments(const GaitPlan& plan, double duration);
 
-// The largest push of MOMENT in DIRECTION that SCENARIO on ROBOT recovers from, to RESOLUTION
-// (N s) on [0, impulse_max] N s.
-PushRecovery largest_push(const Scenario& scenario, const model::Robot& robot,
+// The largest push of MOMENT in DIRECTION that the scenario of UNPUSHED (its run on ROBOT, shared
+// by every moment and direction) recovers from, to RESOLUTION (N s) on [0, impulse_max] N s.
+PushRecovery largest_push(const ScenarioRun& unpushed, const model::Robot& robot,
                           const PushMoment& moment, PushDirection direction, double impulse_max,
                           double resolution);
 

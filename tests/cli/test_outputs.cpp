@@ -38,6 +38,19 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
   return files;
 }
 
+// Beside the call's folder D (so that it is not in D's tree): where a started command's stderr
+// goes.
+fs::path err_file(const test::TempDir& d) {
+  return d.path().parent_path() / (d.path().filename().string() + ".err");
+}
+
+// COMMAND (started as PID, its stderr in ERR) sent SIGNAL: exit 130 and its one line.
+void expect_interrupted(pid_t pid, int signal, const fs::path& err, const std::string& command) {
+  ::kill(pid, signal);
+  EXPECT_EQ(test::exit_status(pid), 130) << command << " " << signal;
+  EXPECT_EQ(slurp(err), "biped9: " + command + ": interrupted; nothing written\n");
+}
+
 // A command that writes a folder: its arguments, given the folder that holds its inputs and
 // --out, and its inputs (made in that folder by make_inputs).
 struct FolderCommand {
@@ -160,13 +173,11 @@ TEST(FolderOutputs, AnInterruptedReportLeavesThePreviousOneAsItWas) {
     const fs::path out = d.path() / "r";
     ASSERT_EQ(run_command(kExe + " " + folder_commands()[0].args(d.path() / "in", out)).status, 0);
     const auto before = tree(d.path());
-    const fs::path err = d.path().parent_path() / (d.path().filename().string() + ".err");
+    const fs::path err = err_file(d);
     const pid_t pid =
         test::start_command(kExe + " report --quiet --scenario walk --out " + out.string(), err);
     ASSERT_TRUE(test::appears_in(d.path(), ".r.tmp-", "frames"));
-    ::kill(pid, signal);
-    EXPECT_EQ(test::exit_status(pid), 130);
-    EXPECT_EQ(slurp(err), "biped9: report: interrupted; nothing written\n");
+    expect_interrupted(pid, signal, err, "report");
     fs::remove(err);
     EXPECT_EQ(tree(d.path()), before) << signal;
   }
@@ -210,15 +221,13 @@ TEST(FileOutputs, AnInterruptedSimulateLeavesThePreviousFileAndNoPart) {
     d.file("long.json", R"({"kind": "walk", "steps": 60})");
     d.file("s.csv", "previous");
     const auto before = tree(d.path());
-    const fs::path err = d.path().parent_path() / (d.path().filename().string() + ".err");
+    const fs::path err = err_file(d);
     const pid_t pid =
         test::start_command(kExe + " simulate --scenario " + (d.path() / "long.json").string() +
                                 " --csv " + (d.path() / "s.csv").string() + " --output-dt 1e-4",
                             err);
     ASSERT_TRUE(test::appears(d.path() / "s.csv.part"));
-    ::kill(pid, signal);
-    EXPECT_EQ(test::exit_status(pid), 130);
-    EXPECT_EQ(slurp(err), "biped9: simulate: interrupted; nothing written\n");
+    expect_interrupted(pid, signal, err, "simulate");
     fs::remove(err);
     EXPECT_EQ(tree(d.path()), before) << signal;
   }
@@ -231,15 +240,13 @@ TEST(FileOutputs, AnInterruptedCompareOrPlotWritesNothing) {
   for (const int signal : {SIGINT, SIGTERM}) {
     test::TempDir d;
     const auto before = tree(d.path());
-    const fs::path err = d.path().parent_path() / (d.path().filename().string() + ".err");
+    const fs::path err = err_file(d);
     const pid_t compare = test::start_command(
         kExe + " compare --scenario flight --duration 100 --csv " + (d.path() / "c.csv").string() +
             " --json " + (d.path() / "c.json").string(),
         err);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    ::kill(compare, signal);
-    EXPECT_EQ(test::exit_status(compare), 130);
-    EXPECT_EQ(slurp(err), "biped9: compare: interrupted; nothing written\n");
+    expect_interrupted(compare, signal, err, "compare");
     EXPECT_EQ(tree(d.path()), before) << signal;
 
     const fs::path fifo = d.path() / "in.csv";

@@ -41,7 +41,8 @@ TEST(PushRecovery, TheBracketRecoversBelowAndFailsAbove) {
   const model::Robot& robot = test::table2();
   const PushMoment m = push_moments(plan_of(walk, robot), 0.1).front();
   constexpr double kResolution = 1.0;  // N s
-  const PushRecovery r = largest_push(walk, robot, m, PushDirection::forward, 60.0, kResolution);
+  const PushRecovery r =
+      largest_push(test::scenario_run("walk"), robot, m, PushDirection::forward, 60.0, kResolution);
   std::printf("walk pushed forward at %.1f s: recovers %.2f N s, fails at %.2f N s (%s)\n", m.t,
               r.impulse, r.failed_at, r.limit.c_str());
   ASSERT_GT(r.impulse, 0.0);
