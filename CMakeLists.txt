@@ -74,6 +74,7 @@ include(GNUInstallDirs)
 add_subdirectory(src/model)
 add_subdirectory(src/io)
 add_subdirectory(src/formats)
+add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/ragdoll)
 add_subdirectory(src/render)
@@ -93,7 +94,7 @@ endif()
 # instead of 16. And since UBSan's checks are inserted before clang inlines, the same code has a
 # higher inline threshold (the sanitized walk 1.5 times faster).
 if(BIPED9_SANITIZE)
-  foreach(hot biped9_model biped9_sim_input biped9_sim biped9_ragdoll)
+  foreach(hot biped9_model biped9_control_plan biped9_control biped9_sim_input biped9_sim biped9_ragdoll)
     target_compile_definitions(${hot}
                                PRIVATE "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
     if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

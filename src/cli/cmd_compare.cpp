@@ -16,10 +16,10 @@
 #include "cli/robot_option.hpp"
 #include "io/csv.hpp"
 #include "io/part_file.hpp"
+#include "model/phase.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "sim/csv_schema.hpp"
-#include "sim/phase.hpp"
 #include "sim/run_options.hpp"
 #include "sim/scenario.hpp"
 
@@ -65,7 +65,7 @@ void write_csv(const ragdoll::Comparison& c, io::CsvWriter& csv) {
     append_cells(line, r.com_ragdoll);
     append_cells(line, r.model.F_c);
     append_cells(line, r.ragdoll.F_c);
-    line += std::string(sim::phase_name(sim::phase_of(r.model.contacts))) + ",";
+    line += std::string(model::phase_name(model::phase_of(r.model.contacts))) + ",";
     io::append_number(line, r.drift);
     line += r.wrench_before_switch ? ",1" : ",0";
     csv.write_line(line);
@@ -198,7 +198,7 @@ nlohmann::ordered_json switches_json(const ragdoll::Comparison& c) {
     const ragdoll::ContactSwitch& s = c.switches[i];
     switches.push_back({{"t", s.t},
                         {"applied_at", c.applied_at[i]},
-                        {"phase", sim::phase_name(sim::phase_of(s.contacts))},
+                        {"phase", model::phase_name(model::phase_of(s.contacts))},
                         {"plan_index", s.plan_index},
                         {"impact", s.impact}});
   }
@@ -234,7 +234,7 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   out["ragdoll"] = ragdoll_json(settings, c);
   if (closed_loop)
     out["controller"] =
-        "sim::GaitController of the same plan on each side, evaluated on that side's own state "
+        "GaitController of the same plan on each side, evaluated on that side's own state "
         "(the ragdoll's before every Box2D step, drift correction gamma = 0: its welds hold the "
         "feet); the ragdoll's welds and plan phase switch at the model's transition times";
   out["metrics"] = metrics_json(c, closed_loop);

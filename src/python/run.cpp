@@ -11,11 +11,11 @@
 #include <pybind11/stl.h>
 
 #include "io/input_error.hpp"
+#include "model/phase.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
 #include "python/interrupt.hpp"
 #include "python/run.hpp"
-#include "sim/phase.hpp"
 #include "sim/run_options.hpp"
 
 namespace biped9::python {
@@ -81,7 +81,7 @@ py::dict check_dict(const sim::Check& c) {
 
 py::dict transition_dict(const sim::Transition& t) {
   py::dict d;
-  d["t"] = t.t, d["from"] = sim::phase_name(t.from), d["to"] = sim::phase_name(t.to);
+  d["t"] = t.t, d["from"] = model::phase_name(t.from), d["to"] = model::phase_name(t.to);
   d["cause"] = t.cause, d["plan_index"] = t.plan_index, d["impact"] = t.impact;
   d["kinetic_before"] = t.kinetic_before, d["kinetic_after"] = t.kinetic_after;
   d["residual"] = t.residual, d["impulse"] = t.impulse;

@@ -53,7 +53,7 @@ struct ComparisonSetup {
   double sample_dt() const { return 1.0 / sample_rate; }
   std::shared_ptr<RagdollController> controller;  // the ragdoll's torques
   Thresholds thresholds;
-  sim::Ground ground;  // the ragdoll's ground (the scenario's; flat by default)
+  model::Ground ground;  // the ragdoll's ground (the scenario's; flat by default)
   // On the ragdoll's torso CoM, as their mean force over each Box2D step (the model side has
   // them in its own dynamics).
   std::vector<sim::Push> pushes;

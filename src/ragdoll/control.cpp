@@ -1,5 +1,5 @@
 // The gait controller on the ragdoll's state: at every Box2D step the terms of (41) at the
-// ragdoll's (q, q̇), then the computed torque of sim/controller.hpp with γ = 0. At a touchdown
+// ragdoll's (q, q̇), then the computed torque of control/controller.hpp with γ = 0. At a touchdown
 // the model enters the next plan phase with its post-impact velocity; the ragdoll's weld makes
 // its impact during the next Box2D step, so the controller enters with the velocity that the
 // plastic impact of the ragdoll's own state gives (sim/impact.hpp), the one its weld tends to.
@@ -10,7 +10,7 @@
 
 namespace biped9::ragdoll {
 
-GaitControl::GaitControl(const model::Robot& robot, const sim::GaitPlan& plan)
+GaitControl::GaitControl(const model::Robot& robot, const control::GaitPlan& plan)
     : robot_(robot), plan_(plan) {}
 
 void GaitControl::start(const VectorQ& q, const VectorQ& qd) {

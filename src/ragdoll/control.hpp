@@ -6,8 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "control/controller.hpp"
 #include "ragdoll/model_side.hpp"
-#include "sim/controller.hpp"
 
 namespace biped9::ragdoll {
 
@@ -40,7 +40,7 @@ class TorqueLaw : public RagdollController {
 // comparison": the weld itself holds the foot).
 class GaitControl : public RagdollController {
  public:
-  GaitControl(const model::Robot& robot, const sim::GaitPlan& plan);
+  GaitControl(const model::Robot& robot, const control::GaitPlan& plan);
   GaitControl(const GaitControl&) = delete;  // the controller refers to robot_
   GaitControl& operator=(const GaitControl&) = delete;
   void start(const VectorQ& q, const VectorQ& qd) override;
@@ -49,8 +49,8 @@ class GaitControl : public RagdollController {
 
  private:
   model::Robot robot_;
-  sim::GaitPlan plan_;
-  std::optional<sim::GaitController> controller_;
+  control::GaitPlan plan_;
+  std::optional<control::GaitController> controller_;
   model::Data data_;
 };
 

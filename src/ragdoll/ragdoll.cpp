@@ -93,8 +93,8 @@ namespace {
 
 // The chain's vertices: the profile's points between its horizontal extensions, in Box2D's
 // world (float, from the origin), consecutive duplicates dropped (Box2D refuses them).
-std::vector<b2Vec2> chain_vertices(const sim::Ground& ground) {
-  const double reach = 0.1 * sim::kGroundReach;
+std::vector<b2Vec2> chain_vertices(const model::Ground& ground) {
+  const double reach = 0.1 * model::kGroundReach;
   if (ground.points().empty()) return {b2Vec2(float(-reach), 0.0f), b2Vec2(float(reach), 0.0f)};
   std::vector<model::Vector2> points = ground.points();
   points.insert(points.begin(), {std::min(-reach, points.front().x() - 1.0), points.front().y()});
@@ -110,7 +110,8 @@ std::vector<b2Vec2> chain_vertices(const sim::Ground& ground) {
 
 }  // namespace
 
-Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations, const sim::Ground& ground)
+Ragdoll::Ragdoll(const model::Robot& robot, SolverIterations iterations,
+                 const model::Ground& ground)
     : robot_(robot), layout_(body_layout(robot)), iterations_(iterations) {
   if (const auto bad = float32_unrepresentable(robot))
     throw std::invalid_argument("Ragdoll: " + bad->field + ": " + bad->reason);

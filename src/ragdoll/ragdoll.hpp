@@ -26,8 +26,8 @@
 #include <string>
 
 #include "model/dynamics.hpp"
+#include "model/ground.hpp"
 #include "ragdoll/body_map.hpp"
-#include "sim/ground.hpp"
 
 class b2World;
 class b2Body;
@@ -96,7 +96,7 @@ class Ragdoll {
   // kGroundReach / 10 beyond its ends; the flat floor from −kGroundReach / 10 to +…): the welds
   // hold the feet on it, and nothing collides with it (the bodies have no fixtures).
   Ragdoll(const model::Robot& robot, SolverIterations iterations,
-          const sim::Ground& ground = sim::Ground());
+          const model::Ground& ground = model::Ground());
   ~Ragdoll();
   Ragdoll(const Ragdoll&) = delete;
   Ragdoll& operator=(const Ragdoll&) = delete;

@@ -39,7 +39,7 @@ ScheduledComparison flight_comparison(const model::Robot& robot, const VectorQ& 
            1000.0,
            std::make_shared<TorqueLaw>(zero),
            default_thresholds(robot),
-           sim::Ground(),
+           model::Ground(),
            {}},
           zero,
           [](double) { return Contacts{}; }};
@@ -92,7 +92,7 @@ ScheduledComparison standing_comparison(const model::Robot& robot, const VectorQ
            1000.0,
            std::make_shared<TorqueLaw>(hold),
            default_thresholds(robot),
-           sim::Ground(),
+           model::Ground(),
            {}},
           hold,
           [](double) {

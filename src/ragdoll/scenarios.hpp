@@ -45,7 +45,7 @@ ScheduledComparison standing_comparison(const model::Robot& robot, const VectorQ
 // A run that stops before its second sample has nothing to compare: setup is then empty.
 struct GaitComparison {
   sim::SimSettings settings;
-  sim::GaitPlan plan;
+  control::GaitPlan plan;
   sim::SimResult run;
   ComparisonSetup setup;
   bool comparable() const { return run.samples.size() >= 2; }

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "sim/phase.hpp"
+#include "model/phase.hpp"
 
 namespace biped9::ragdoll {
 
@@ -32,7 +32,7 @@ SimReplay::SimReplay(const sim::SimResult& result, double sample_dt, std::string
 
 SideSample SimReplay::sample(std::size_t i) const {
   const sim::Sample& s = result_.samples[i];
-  return {s.q, s.qd, s.F_c, sim::contacts_of(s.phase)};
+  return {s.q, s.qd, s.F_c, model::contacts_of(s.phase)};
 }
 
 SideSample SimReplay::start() {
@@ -54,7 +54,7 @@ Interval SimReplay::advance(double t) {
   for (; transition_ < result_.transitions.size(); ++transition_) {
     const sim::Transition& tr = result_.transitions[transition_];
     if (!(tr.t + 1e-12 < t_end)) break;
-    out.switches.push_back({tr.t, sim::contacts_of(tr.to), tr.plan_index, tr.impact, tr.impulse});
+    out.switches.push_back({tr.t, model::contacts_of(tr.to), tr.plan_index, tr.impact, tr.impulse});
   }
   last_ = i;
   return out;

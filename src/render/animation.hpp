@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "model/ground.hpp"
 #include "model/robot.hpp"
 #include "render/figure.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "render/trajectory.hpp"
-#include "sim/ground.hpp"
 
 namespace biped9::render {
 
@@ -26,7 +26,7 @@ struct AnimationOptions {
   int width = 1280, height = 720;  // pixels
   double fps = 30;                 // frames per second of trajectory time
   std::string ghost_label = "ghost";
-  sim::Ground ground;  // what the robot walks on (the scenario's), drawn in every frame
+  model::Ground ground;  // what the robot walks on (the scenario's), drawn in every frame
   const std::atomic<bool>* cancel = nullptr;  // set (by a signal handler, say) to stop early
 };
 

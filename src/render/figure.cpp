@@ -79,13 +79,13 @@ void draw_com_symbol(Painter& p, Vec2 at, float radius, float u) {
 }
 
 // The profile's corners from the image's left edge to its right, Σ0.
-std::vector<model::Vector2> visible_profile(const Camera& cam, const sim::Ground& ground) {
+std::vector<model::Vector2> visible_profile(const Camera& cam, const model::Ground& ground) {
   return ground.profile(cam.left_x(), cam.right_x());
 }
 
 // The ground filled below its profile: a background fill below the lowest visible corner, the
 // rest as the trapezoids between the profile and that row; the profile drawn as a line.
-void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground,
+void draw_ground(Painter& p, const Camera& cam, const model::Ground& ground,
                  const FrameLayout& layout, std::vector<Rect>& taken) {
   const int height = static_cast<int>(layout.image.height);
   const float u = layout.u, ut = layout.text_u;
@@ -137,12 +137,12 @@ void draw_ground(Painter& p, const Camera& cam, const sim::Ground& ground,
 }
 
 // The toe wrench at its centre of pressure toe + (n / f_n) t on the ground under the toe.
-void draw_wrench(Painter& p, const Camera& cam, const sim::Ground& ground, const Pose& pose,
+void draw_wrench(Painter& p, const Camera& cam, const model::Ground& ground, const Pose& pose,
                  int leg, const Wrench& w, double weight, const FrameLayout& layout,
                  std::vector<Rect>& taken) {
   const float u = layout.u;
   const model::Vector2 toe = pose.legs[leg][3], f(w.fx, w.fy);
-  const sim::GroundSegment seg = ground.segment_under(toe.x());
+  const model::GroundSegment seg = ground.segment_under(toe.x());
   const double fn = seg.normal().dot(f);
   if (!(fn > 0)) return;  // no centre of pressure without a normal force
   const model::Vector2 cop(toe.x() + (w.n / fn) * seg.tangent().x(),
@@ -330,7 +330,7 @@ FrameLayout frame_layout(Font& font, int width, int height, const FrameInput& in
 }
 
 Camera frame_camera(const FrameLayout& layout, int width, const std::vector<model::Vector2>& points,
-                    double hip_x, const sim::Ground& ground) {
+                    double hip_x, const model::Ground& ground) {
   const Rect& vp = layout.viewport;
   const double margin = std::min(kFrameMargin * layout.u, 0.25f * std::min(vp.width, vp.height));
   double x_reach = 0, y_min = points.front().y(), y_max = y_min;  // m
@@ -361,7 +361,7 @@ std::vector<Footprint> footprints(const model::Robot& robot, const Trajectory& t
 }
 
 Camera frame_camera(const FrameLayout& layout, const FrameInput& in) {
-  static const sim::Ground flat;
+  static const model::Ground flat;
   return frame_camera(layout, static_cast<int>(layout.image.width),
                       figure_points(*in.robot, in.point.q), pose_of(*in.robot, in.point.q).hip.x(),
                       in.ground ? *in.ground : flat);
@@ -370,8 +370,8 @@ Camera frame_camera(const FrameLayout& layout, const FrameInput& in) {
 void draw_frame(Painter& p, int width, int height, const FrameInput& in) {
   const FrameLayout layout = frame_layout(p.font(), width, height, in);
   const float u = layout.u;
-  static const sim::Ground flat;
-  const sim::Ground& ground = in.ground ? *in.ground : flat;
+  static const model::Ground flat;
+  const model::Ground& ground = in.ground ? *in.ground : flat;
   const Pose pose = pose_of(*in.robot, in.point.q);
   const Camera cam = frame_camera(layout, in);
   std::vector<Rect> taken = {layout.header_box, layout.legend_box};  // text goes around these

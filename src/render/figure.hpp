@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "model/ground.hpp"
 #include "model/robot.hpp"
 #include "render/color.hpp"
 #include "render/painter.hpp"
 #include "render/trajectory.hpp"
-#include "sim/ground.hpp"
 
 namespace biped9::render {
 
@@ -67,9 +67,9 @@ struct FrameInput {
   const model::Robot* robot = nullptr;
   TrajectoryPoint point;  // the trajectory at the frame's time: the robot drawn and its forces
   const std::vector<Footprint>* footprints = nullptr;  // drawn when t ≥ their touchdown
-  std::optional<TrajectoryPoint> ghost;  // a second trajectory, drawn behind the figure
-  std::string ghost_label;               // its name in the legend
-  const sim::Ground* ground = nullptr;   // drawn filled; nullptr: the flat floor
+  std::optional<TrajectoryPoint> ghost;   // a second trajectory, drawn behind the figure
+  std::string ghost_label;                // its name in the legend
+  const model::Ground* ground = nullptr;  // drawn filled; nullptr: the flat floor
   // A push acts somewhere in the animation: the legend is laid out with its entry in every
   // frame (its row last, drawn while the push acts), so that it does not move when one starts.
   bool legend_push = false;
@@ -103,7 +103,7 @@ FrameLayout frame_layout(Font& font, int width, int height, const FrameInput& in
 // fits.
 inline constexpr float kFrameMargin = 16;  // reference pixels: half the torso's width and more
 Camera frame_camera(const FrameLayout& layout, int width, const std::vector<model::Vector2>& points,
-                    double hip_x, const sim::Ground& ground = {});
+                    double hip_x, const model::Ground& ground = {});
 // The same for the input's figure and ground: draw_frame's camera.
 Camera frame_camera(const FrameLayout& layout, const FrameInput& input);
 

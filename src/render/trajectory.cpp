@@ -19,7 +19,7 @@ std::vector<Phase> read_phases(const io::CsvTable& table) {
   std::vector<Phase> out;
   const std::vector<std::string> text = table.text(sim::kPhaseColumn.name);
   for (std::size_t i = 0; i < text.size(); ++i) {
-    const std::optional<Phase> phase = sim::parse_phase(text[i]);
+    const std::optional<Phase> phase = model::parse_phase(text[i]);
     if (!phase)
       table.fail(i, sim::kPhaseColumn.name,
                  "'" + text[i] + "' is not flight, single1, single2 or double");
@@ -88,7 +88,7 @@ ColumnIndex column_index(const io::CsvReader& r, const std::string& suffix) {
 
 std::optional<Phase> phase_of(const io::CsvReader& r, std::size_t k) {
   const std::string text(r.cell(k));
-  const std::optional<Phase> phase = sim::parse_phase(text);
+  const std::optional<Phase> phase = model::parse_phase(text);
   if (!phase) r.fail(k, "'" + text + "' is not flight, single1, single2 or double");
   return phase;
 }

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "io/csv.hpp"
+#include "model/phase.hpp"
 #include "model/robot.hpp"
-#include "sim/phase.hpp"
 
 namespace biped9::render {
 
-using sim::Phase;
+using model::Phase;
 // The table's phase column; throws InputError naming the file, the line and the text for a
 // cell that is not a phase.
 std::vector<Phase> read_phases(const io::CsvTable& table);

@@ -7,12 +7,12 @@
 #include <cstdio>
 
 #include "io/csv.hpp"
+#include "model/phase.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
 #include "ragdoll/weld_transient.hpp"
 #include "report/wall_clock.hpp"
 #include "sim/csv_schema.hpp"
-#include "sim/phase.hpp"
 
 namespace biped9::report {
 namespace {
@@ -148,7 +148,7 @@ std::string ragdoll_csv_text(const ragdoll::Comparison& c) {
   for (const ragdoll::Row& r : c.rows) {
     io::append_number(out, r.t);
     out += ',';
-    out += sim::phase_name(sim::phase_of(r.model.contacts));
+    out += model::phase_name(model::phase_of(r.model.contacts));
     out += ',';
     for (int i = 0; i < model::kNq; ++i) io::append_number(out, r.ragdoll.q(i)), out += ',';
     for (int i = 0; i < model::kNc; ++i) io::append_number(out, r.ragdoll.F_c(i)), out += ',';

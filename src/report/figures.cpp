@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/phase.hpp"
 #include "render/figure.hpp"
 #include "sim/flight_drift.hpp"
-#include "sim/phase.hpp"
 
 namespace biped9::report {
 namespace {
@@ -30,7 +30,7 @@ std::vector<double> times(const std::vector<Sample>& v) {
 }
 
 std::vector<render::PhaseSpan> spans(const std::vector<Sample>& v) {
-  std::vector<sim::Phase> phases;
+  std::vector<model::Phase> phases;
   for (const Sample& s : v) phases.push_back(s.phase);
   return render::phase_spans(times(v), phases);
 }
@@ -213,7 +213,7 @@ void add_ankle_paths(PlotSpec& p, const std::vector<Sample>& v) {
 
 // The ground's surface under the x extent of the plot's series, as the frames draw it; the
 // plot's lowest y.
-double add_ground(PlotSpec& p, const sim::Ground& ground) {
+double add_ground(PlotSpec& p, const model::Ground& ground) {
   double x0 = INFINITY, x1 = -INFINITY;
   for (const Series& s : p.series)
     for (double x : s.x) x0 = std::min(x0, x), x1 = std::max(x1, x);
@@ -229,7 +229,7 @@ double add_ground(PlotSpec& p, const sim::Ground& ground) {
 }
 
 // Fig. 6: the hip's and ankles' paths over the ground.
-void path_figures(Builder& b, const std::vector<Sample>& v, const sim::Ground& ground) {
+void path_figures(Builder& b, const std::vector<Sample>& v, const model::Ground& ground) {
   PlotSpec paths;
   paths.title = "Fig. 6a: hip and ankle paths";
   paths.x_label = "x (m)";
@@ -343,12 +343,12 @@ std::vector<FigureSpec> box2d_figures(const ragdoll::Comparison& c) {
   Builder b;
   if (c.rows.empty()) return {};
   std::vector<double> t, com, angle;
-  std::vector<sim::Phase> phases;
+  std::vector<model::Phase> phases;
   for (const ragdoll::Row& r : c.rows) {
     t.push_back(r.t);
     com.push_back((r.com_model - r.com_ragdoll).norm());
     angle.push_back((r.model.q.tail<7>() - r.ragdoll.q.tail<7>()).cwiseAbs().maxCoeff());
-    phases.push_back(sim::phase_of(r.model.contacts));
+    phases.push_back(model::phase_of(r.model.contacts));
   }
   PlotSpec d;
   d.title = "Box2D vs model: differences";

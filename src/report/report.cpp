@@ -122,8 +122,9 @@ Plan validate(const ReportOptions& o) {
             " and this one): the report's files need distinct names");
     double duration = job.scenario.duration;
     if (sim::kind_info(job.scenario.kind).gait()) {
-      const sim::GaitPlan gait = sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
-      if (duration == 0) duration = sim::plan_length(gait);
+      const control::GaitPlan gait =
+          sim::plan_of(job.scenario, plan.robot);  // throws if unreachable
+      if (duration == 0) duration = control::plan_length(gait);
     }
     job.cost = duration * (compared_with_box2d(job.scenario) ? 2.0 : 1.0);
     plan.jobs.push_back(std::move(job));

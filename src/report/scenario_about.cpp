@@ -60,7 +60,7 @@ std::string flight(const sim::Scenario& s) {
 }
 
 std::string step(const sim::Scenario& s) {
-  const sim::StepParams& p = s.step;
+  const control::StepParams& p = s.step;
   return "Sec. IV-B. Paper: one single-support step of the robot of Table II, 50 cm long (this "
          "scenario: " +
          num(p.step_length) + " m). biped9's own: the step's duration (" + num(p.duration) +
@@ -72,7 +72,7 @@ std::string step(const sim::Scenario& s) {
 }
 
 std::string walk(const sim::Scenario& s) {
-  const sim::WalkParams& p = s.walk;
+  const control::WalkParams& p = s.walk;
   return "Paper: a step of 50 cm (this scenario: " + num(p.step_length) +
          " m) and the robot of Table II. biped9's own: the walk itself (" +
          std::to_string(p.steps) +
@@ -87,7 +87,7 @@ std::string walk(const sim::Scenario& s) {
 }
 
 std::string run(const sim::Scenario& s) {
-  const sim::RunParams& p = s.run;
+  const control::RunParams& p = s.run;
   return "Paper: the robot of Table II. biped9's own: the whole run (" + std::to_string(p.strides) +
          " strides at " + num(p.speed) + " m/s of " + num(p.stance_time) +
          " s single support and " + num(p.flight_time) + " s flight, " +
@@ -103,7 +103,7 @@ std::string run(const sim::Scenario& s) {
 }
 
 std::string jump(const sim::Scenario& s) {
-  const sim::JumpParams& p = s.jump;
+  const control::JumpParams& p = s.jump;
   return "Paper: the robot of Table II. biped9's own: the whole jump (stand, crouch and take-off "
          "heights " +
          num(p.stand_height) + ", " + num(p.crouch_height) + ", " + num(p.takeoff_height) +
@@ -119,7 +119,7 @@ std::string jump(const sim::Scenario& s) {
 
 std::string gait(const sim::Scenario& s) {
   double length = 0.0;
-  for (const sim::PhaseSpec& p : s.gait.phases) length += p.duration;
+  for (const control::PhaseSpec& p : s.gait.phases) length += p.duration;
   return "Paper: the robot of Table II. biped9's own: the whole gait, a gait file of " +
          std::to_string(s.gait.phases.size()) + " phases planned over " + num(length) + " s, " +
          ground(s) + ", μ = " + num(s.gait.mu) +

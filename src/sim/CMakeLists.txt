@@ -1,18 +1,16 @@
-# The simulation layer: robot and scenario files, integrators, contacts, phases, controller,
-# scenarios and runs. Its inputs (the robot and scenario files) and the gait planner are the
-# objects of their own target, the code the fuzzers explore (tests/fuzz), which carries their
-# coverage counters with BIPED9_FUZZ.
-add_library(biped9_sim_input OBJECT
-  robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp gait.cpp gait_phases.cpp gait_coherence.cpp ik.cpp
-  reference.cpp ground.cpp)
+# The simulation layer: robot, scenario and gait files, integrators, contacts, impacts, scenarios,
+# runs and their checks, above the control layer. Its inputs (the robot, scenario and gait files)
+# are the objects of their own target, the code the fuzzers explore (tests/fuzz), which carries
+# their coverage counters with BIPED9_FUZZ.
+add_library(biped9_sim_input OBJECT robot_file.cpp scenario_kind.cpp scenario.cpp gait_file.cpp)
 add_library(biped9_sim STATIC
-  csv_schema.cpp flight_drift.cpp push_loads.cpp push_recovery.cpp phase.cpp controller.cpp impact.cpp
+  csv_schema.cpp flight_drift.cpp push_loads.cpp push_recovery.cpp impact.cpp
   hybrid_system.cpp simulator.cpp torso_sim.cpp run.cpp run_options.cpp checks.cpp)
 biped9_fuzz_coverage(biped9_sim_input)
 foreach(target biped9_sim_input biped9_sim)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src
                              PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(${target} PUBLIC biped9_model biped9_io biped9_formats nlohmann_json::nlohmann_json
+  target_link_libraries(${target} PUBLIC biped9_control biped9_model biped9_io biped9_formats nlohmann_json::nlohmann_json
                         Boost::headers PRIVATE biped9_warnings)
 endforeach()
 target_link_libraries(biped9_sim PRIVATE biped9_sim_input)

@@ -153,7 +153,7 @@ namespace {
 struct ConeViolation {
   double pull, friction, cop;
 };
-ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
+ConeViolation cone_violation(const model::Ground& ground, const model::Vector3& F,
                              const model::Vector2& heel, const model::Vector2& toe, double mu) {
   const auto [surface, s_lo, s_hi] = ground.support(heel, toe);
   const double ft = surface.tangent().dot(F.head<2>()), fn = surface.normal().dot(F.head<2>());
@@ -164,8 +164,8 @@ ConeViolation cone_violation(const Ground& ground, const model::Vector3& F,
 // (hip advance, steps, flight, back to standing) apply to nothing less. A scenario's duration
 // may cut it short.
 std::string cut_short(const ScenarioRun& run) {
-  const double length = plan_length(*run.plan);
-  if (!cuts_plan(run.scenario.duration, length)) return "";
+  const double length = control::plan_length(*run.plan);
+  if (!control::cuts_plan(run.scenario.duration, length)) return "";
   return "the scenario's duration (" + format_number(run.scenario.duration) +
          " s) ends the run before the plan's end (" + format_number(length) + " s)";
 }
@@ -175,7 +175,8 @@ std::string cut_short(const ScenarioRun& run) {
 // pressure on the foot; the impulse tolerance is the weight acting for kImpulseTime.
 void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Check>& out) {
   bool lands = false;
-  for (const GaitPhase& ph : run.plan->phases) lands = lands || ph.end == PhaseEnd::touchdown;
+  for (const control::GaitPhase& ph : run.plan->phases)
+    lands = lands || ph.end == control::PhaseEnd::touchdown;
   Worst residual, gained, pull, fric, cop;
   int impacts = 0;
   for (const Transition& t : run.sim.transitions) {
@@ -184,7 +185,7 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
     residual.add(t.residual, t.t);
     gained.add(t.kinetic_after - t.kinetic_before, t.t);
     for (int j = 0; j < model::kNlegs; ++j) {
-      if (!contacts_of(t.to).held(j)) continue;
+      if (!model::contacts_of(t.to).held(j)) continue;
       const ConeViolation v =
           cone_violation(run.plan->ground, t.impulse.segment<3>(3 * j), t.heel[j], t.toe[j], mu);
       const char* foot = j == 0 ? ", foot 1" : ", foot 2";
@@ -226,14 +227,15 @@ void impact_checks(const ScenarioRun& run, double W, double mu, std::vector<Chec
 // The plan's phases all ended as planned (each by its kind of end, inside its window); a run
 // cut short by the scenario's duration owes only the phases due to end before the cut.
 void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
-  const GaitPlan& plan = *run.plan;
-  const bool cut = cuts_plan(run.scenario.duration, plan_length(plan));
+  const control::GaitPlan& plan = *run.plan;
+  const bool cut = control::cuts_plan(run.scenario.duration, control::plan_length(plan));
   int owed = 0;
   double planned_end = 0.0;
-  for (const GaitPhase& ph : plan.phases) {
+  for (const control::GaitPhase& ph : plan.phases) {
     planned_end += ph.duration;
-    const bool event = ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff;
-    const double due = planned_end + (event ? phase_window(ph) : 0.0);
+    const bool event =
+        ph.end == control::PhaseEnd::touchdown || ph.end == control::PhaseEnd::liftoff;
+    const double due = planned_end + (event ? control::phase_window(ph) : 0.0);
     if (!cut || due <= run.sim.end_time) ++owed;
   }
   add(out, "phases_ended",
@@ -245,13 +247,13 @@ void plan_check(const ScenarioRun& run, std::vector<Check>& out) {
 
 void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out) {
   const auto& v = run.sim.samples;
-  const GaitPlan& plan = *run.plan;
+  const control::GaitPlan& plan = *run.plan;
   const double W = robot.weight(), mu = plan.mu;
   Worst neg, fric, cop, drift, track;
   double fy_sum = 0, push_fy_sum = 0;  // over single supports: the stance force's and the pushes'
   int fy_n = 0;
   for (const Sample& x : v) {
-    const model::Contacts held = contacts_of(x.phase);
+    const model::Contacts held = model::contacts_of(x.phase);
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!held.held(j)) continue;
       const ConeViolation c =
@@ -286,7 +288,8 @@ void gait_checks(const ScenarioRun& run, const model::Robot& robot, std::vector<
   // upward force, on average only where no flight follows (over a stride with flight it carries
   // weight × stride / stance).
   bool flights = false;
-  for (const GaitPhase& ph : plan.phases) flights = flights || ph.phase == Phase::flight;
+  for (const control::GaitPhase& ph : plan.phases)
+    flights = flights || ph.phase == model::Phase::flight;
   const double load = W - push_fy_sum / fy_n;
   add(out, "mean_normal_force",
       {"mean single-support normal force / (weight - push fy) - 1",
@@ -314,10 +317,10 @@ namespace {
 // Walk: single supports alternate legs, one per step (the first from the start).
 void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
   int steps = 0;
-  Phase last = Phase::flight;
+  model::Phase last = model::Phase::flight;
   bool alternate = true;
-  const auto single = [&](Phase p) {
-    if (p != Phase::single1 && p != Phase::single2) return;
+  const auto single = [&](model::Phase p) {
+    if (p != model::Phase::single1 && p != model::Phase::single2) return;
     alternate = alternate && p != last;
     last = p;
     ++steps;
@@ -333,12 +336,12 @@ void alternating_steps(const ScenarioRun& run, std::vector<Check>& out) {
 // Jump, run: each flight's time against its phase's planned duration, the shortest at least
 // kFlightTimeShortest of it; a plan whose flights never began has a shortest of none (0).
 void flight_times(const ScenarioRun& run, std::vector<Check>& out) {
-  const GaitPlan& plan = *run.plan;
+  const control::GaitPlan& plan = *run.plan;
   double shortest = std::numeric_limits<double>::infinity(), t_up = 0, time = 0, planned = 0;
   const Transition* up = nullptr;
   for (const Transition& t : run.sim.transitions) {
-    if (t.to == Phase::flight && t.plan_index >= 0) up = &t;
-    if (t.from != Phase::flight || !up) continue;
+    if (t.to == model::Phase::flight && t.plan_index >= 0) up = &t;
+    if (t.from != model::Phase::flight || !up) continue;
     const double T = plan.phases[up->plan_index].duration;
     if ((t.t - up->t) / T < shortest) {
       shortest = (t.t - up->t) / T;
@@ -365,12 +368,12 @@ template <class Fn>
 void for_each_flight(const ScenarioRun& run, const model::Robot& robot, Fn fn) {
   const auto& v = run.sim.samples;
   for (std::size_t i = 0; i < v.size();) {
-    if (v[i].phase != Phase::flight) {
+    if (v[i].phase != model::Phase::flight) {
       ++i;
       continue;
     }
     std::size_t n = 1;
-    while (i + n < v.size() && v[i + n].phase == Phase::flight) ++n;
+    while (i + n < v.size() && v[i + n].phase == model::Phase::flight) ++n;
     fn(&v[i], n, push_loads(run.scenario.settings.pushes, robot, &v[i], n));
     i += n;
   }
@@ -410,20 +413,20 @@ void flight_momentum(const ScenarioRun& run, const model::Robot& robot, std::vec
 // before the last landing, and the CoM's mean speed from the start to the touchdown that ends the
 // last running stride is the plan's (kRunSpeedFraction).
 void run_strides(const ScenarioRun& run, std::vector<Check>& out) {
-  const GaitPlan& plan = *run.plan;
+  const control::GaitPlan& plan = *run.plan;
   int strides = 0, doubles = 0;
   bool alternate = true;
-  Phase last = Phase::flight;
+  model::Phase last = model::Phase::flight;
   double running_end = -1;
   for (const Transition& t : run.sim.transitions) {
-    if (t.to == Phase::flight) {
+    if (t.to == model::Phase::flight) {
       alternate = alternate && t.from != last;
       last = t.from;
       ++strides;
-    } else if (t.from == Phase::flight && strides == plan.running_strides) {
+    } else if (t.from == model::Phase::flight && strides == plan.running_strides) {
       running_end = t.t;
     }
-    doubles += t.to == Phase::double_support && strides < plan.strides;
+    doubles += t.to == model::Phase::double_support && strides < plan.strides;
   }
   const std::string cut = cut_short(run);
   add(out, "alternating_strides",

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
+#include "control/gait_build.hpp"
 #include "io/json_fields.hpp"
-#include "sim/gait_build.hpp"
 #include "sim/scenario.hpp"
 
 namespace biped9::sim {
@@ -19,17 +19,17 @@ using nlohmann::ordered_json;
 constexpr double kMinPhaseDuration = kMinStepDt;
 
 // The keys of a phase on each support ("support" and "duration" for all).
-std::vector<std::string> keys_of(Phase support) {
+std::vector<std::string> keys_of(model::Phase support) {
   switch (support) {
-    case Phase::single1:
-    case Phase::single2:
+    case model::Phase::single1:
+    case model::Phase::single2:
       return {"toes",      "hip_height", "hip_travel",  "com_x",         "com_vx",
               "hip_y",     "hip_vy",     "torso_angle", "swing_to",      "touchdown_speed",
               "clearance", "swing_from", "swing_via",   "swing_velocity"};
-    case Phase::double_support:
+    case model::Phase::double_support:
       return {"toes",      "hip_height", "com_x", "com_vx", "rest_x",     "com_rest",
               "rest_time", "rest_y",     "hip_y", "hip_vy", "torso_angle"};
-    case Phase::flight:
+    case model::Phase::flight:
       return {"tuck",     "tuck_time", "tuck_speed",     "lands",
               "swing_to", "clearance", "touchdown_speed"};
   }
@@ -72,19 +72,21 @@ void at_most_one(const JsonFields& p, const std::vector<const char*>& keys) {
       first = k;
 }
 
-PhaseSpec read_phase(const JsonFields& p) {
-  PhaseSpec ph;
+control::PhaseSpec read_phase(const JsonFields& p) {
+  control::PhaseSpec ph;
   const std::string support = p.text("support");
-  const std::optional<Phase> parsed = parse_support(support);
+  const std::optional<model::Phase> parsed = control::parse_support(support);
   if (!parsed) p.fail("support", "\"" + support + "\": expected one of leg1, leg2, both, none");
   ph.support = *parsed;
   ph.duration = p.number("duration");
   if (!(ph.duration >= kMinPhaseDuration && ph.duration <= kMaxDuration))
-    p.fail("duration", "(" + support + ") must be from " + build::fmt(kMinPhaseDuration) + " to " +
-                           build::fmt(kMaxDuration) + " s (got " + build::fmt(ph.duration) + ")");
+    p.fail("duration", "(" + support + ") must be from " + control::build::fmt(kMinPhaseDuration) +
+                           " to " + control::build::fmt(kMaxDuration) + " s (got " +
+                           control::build::fmt(ph.duration) + ")");
   // Keys of another support, refused by name.
   const std::vector<std::string> own = keys_of(ph.support);
-  for (const Phase other : {Phase::single1, Phase::single2, Phase::double_support, Phase::flight})
+  for (const model::Phase other : {model::Phase::single1, model::Phase::single2,
+                                   model::Phase::double_support, model::Phase::flight})
     for (const std::string& k : keys_of(other))
       if (p.has(k) && std::find(own.begin(), own.end(), k) == own.end())
         p.fail(k, "does not apply to a phase on support " + support);
@@ -93,7 +95,7 @@ PhaseSpec read_phase(const JsonFields& p) {
   needs(p, "hip_vy", "hip_y");
   needs(p, "rest_y", "com_rest");
   if (p.has("rest_time") && !p.has("rest_x")) needs(p, "rest_time", "com_rest");
-  if (ph.support != Phase::flight) ph.toes = pair_in(p, "toes", kMaxCoordinate);
+  if (ph.support != model::Phase::flight) ph.toes = pair_in(p, "toes", kMaxCoordinate);
   if (p.has("hip_height")) ph.hip_height = p.positive("hip_height");
   ph.hip_travel = optional_in(p, "hip_travel", -kMaxCoordinate, kMaxCoordinate);
   ph.com_x = optional_pair(p, "com_x", kMaxCoordinate);
@@ -103,7 +105,7 @@ PhaseSpec read_phase(const JsonFields& p) {
     const std::string rest = p.text("com_rest");
     if (rest != "feet" && rest != "capture_point")
       p.fail("com_rest", "\"" + rest + "\": expected one of feet, capture_point");
-    ph.com_rest = rest == "feet" ? ComRest::feet : ComRest::capture_point;
+    ph.com_rest = rest == "feet" ? control::ComRest::feet : control::ComRest::capture_point;
   }
   if (p.has("rest_time")) ph.rest_time = p.positive("rest_time");
   if (p.has("rest_y")) ph.rest_y = p.positive("rest_y");
@@ -120,10 +122,10 @@ PhaseSpec read_phase(const JsonFields& p) {
   needs(p, "swing_velocity", "swing_via");
   if (p.has("lands")) {
     const std::string lands = p.text("lands");
-    const std::optional<Phase> feet = parse_support(lands);
-    if (!feet || *feet == Phase::flight)
+    const std::optional<model::Phase> feet = control::parse_support(lands);
+    if (!feet || *feet == model::Phase::flight)
       p.fail("lands", "\"" + lands + "\": expected one of leg1, leg2, both");
-    ph.lands = contacts_of(*feet);
+    ph.lands = model::contacts_of(*feet);
   }
   if (p.has("tuck")) ph.tuck = p.non_negative("tuck");
   if (p.has("tuck_time")) ph.tuck_time = p.positive("tuck_time");
@@ -136,15 +138,16 @@ ordered_json pair_json(const std::array<double, 2>& v) {
   return ordered_json::array({v[0], v[1]});
 }
 
-ordered_json phase_json(const PhaseSpec& ph) {
-  ordered_json j = {{"support", support_name(ph.support)}, {"duration", ph.duration}};
-  if (ph.support != Phase::flight) j["toes"] = pair_json(ph.toes);
+ordered_json phase_json(const control::PhaseSpec& ph) {
+  ordered_json j = {{"support", control::support_name(ph.support)}, {"duration", ph.duration}};
+  if (ph.support != model::Phase::flight) j["toes"] = pair_json(ph.toes);
   if (ph.hip_height > 0) j["hip_height"] = ph.hip_height;
   if (ph.hip_travel) j["hip_travel"] = *ph.hip_travel;
   if (ph.com_x) j["com_x"] = pair_json(*ph.com_x);
   if (ph.com_vx) j["com_vx"] = pair_json(*ph.com_vx);
   if (ph.rest_x) j["rest_x"] = *ph.rest_x;
-  if (ph.com_rest) j["com_rest"] = *ph.com_rest == ComRest::feet ? "feet" : "capture_point";
+  if (ph.com_rest)
+    j["com_rest"] = *ph.com_rest == control::ComRest::feet ? "feet" : "capture_point";
   if (ph.rest_x || ph.com_rest) j["rest_time"] = ph.rest_time;
   if (ph.com_rest) j["rest_y"] = ph.rest_y;
   if (ph.hip_y) j["hip_y"] = pair_json(*ph.hip_y);
@@ -153,13 +156,13 @@ ordered_json phase_json(const PhaseSpec& ph) {
   if (ph.swing_from) j["swing_from"] = pair_json(*ph.swing_from);
   if (ph.swing_via) j["swing_via"] = pair_json(*ph.swing_via);
   if (ph.swing_velocity) j["swing_velocity"] = pair_json(*ph.swing_velocity);
-  if (ph.lands.count() > 0) j["lands"] = support_name(phase_of(ph.lands));
+  if (ph.lands.count() > 0) j["lands"] = control::support_name(model::phase_of(ph.lands));
   if (ph.swing_to) j["swing_to"] = *ph.swing_to;
   if (ph.swing_to || ph.lands.count() > 0) {
     j["clearance"] = ph.clearance;
     j["touchdown_speed"] = ph.touchdown_speed;
   }
-  if (ph.support == Phase::flight) {
+  if (ph.support == model::Phase::flight) {
     j["tuck"] = ph.tuck;
     j["tuck_time"] = ph.tuck_time;
     if (ph.tuck_speed != 0) j["tuck_speed"] = ph.tuck_speed;
@@ -183,7 +186,7 @@ void read_gait_phases(const JsonFields& f, Scenario& s) {
 }
 
 ordered_json gait_file_json(const Scenario& s, const model::Robot& robot) {
-  const GaitSpec spec = gait_phases(s, robot);
+  const control::GaitSpec spec = gait_phases(s, robot);
   ordered_json j = {{"kind", "gait"}, {"name", s.name}};
   if (s.duration > 0) j["duration"] = s.duration;
   j["output_dt"] = s.settings.output_dt;
@@ -204,9 +207,9 @@ ordered_json gait_file_json(const Scenario& s, const model::Robot& robot) {
   j["mu"] = spec.mu;
   j["hip_advance"] = spec.hip_advance;
   j["stand_height"] = spec.stand_height;
-  j["balance"] = balance_name(spec.balance);
+  j["balance"] = control::balance_name(spec.balance);
   ordered_json phases = ordered_json::array();
-  for (const PhaseSpec& ph : spec.phases) phases.push_back(phase_json(ph));
+  for (const control::PhaseSpec& ph : spec.phases) phases.push_back(phase_json(ph));
   j["phases"] = phases;
   return j;
 }

@@ -49,7 +49,7 @@ void HybridSystem::eval(double t, const State& x, const model::Vector2& force, E
     gamma.segment<3>(3 * j) = 2 * w * rate + w * w * err;
     e.drift = std::max(e.drift, err.head<2>().norm());
   }
-  e.u = ctl_ ? ctl_->control(t, e.d, gamma) : ControlOutput{};
+  e.u = ctl_ ? ctl_->control(t, e.d, gamma) : control::ControlOutput{};
   model::VectorQ tau = model::actuation(e.u.tau);
   // A push f on the torso's CoM: J_cm^T f = (f, (R(ψ_v) r_cv) × f, 0).
   e.push = force;
@@ -70,7 +70,7 @@ void HybridSystem::rhs(const State& x, State& dx, double t) const {
 Sample HybridSystem::sample(double t, const Eval& e) const {
   Sample s;
   s.t = t;
-  s.phase = phase_of(contacts);
+  s.phase = model::phase_of(contacts);
   s.q = e.d.q;
   s.qd = e.d.qd;
   s.tau = e.u.tau;

@@ -20,13 +20,14 @@ class HybridSystem {
   using State = std::array<double, kNx>;
 
   // `controller` may be null: zero torques.
-  HybridSystem(const model::Robot& robot, const SimSettings& settings, GaitController* controller)
+  HybridSystem(const model::Robot& robot, const SimSettings& settings,
+               control::GaitController* controller)
       : robot_(robot), s_(settings), ctl_(controller) {}
 
   // Everything at (t, x): the model's terms, the controller's output, the contact dynamics.
   struct Eval {
     model::Data d;
-    ControlOutput u;
+    control::ControlOutput u;
     model::ContactDynamics fd;
     double drift = 0;  // largest distance of a held toe from its anchor, m
     model::Vector2 push = model::Vector2::Zero();  // the pushes' force on the torso's CoM, N
@@ -46,7 +47,7 @@ class HybridSystem {
  private:
   const model::Robot& robot_;
   const SimSettings& s_;
-  GaitController* ctl_;
+  control::GaitController* ctl_;
   mutable Eval scratch_;
 };
 

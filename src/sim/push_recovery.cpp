@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "control/gait_build.hpp"
 #include "sim/checks.hpp"
-#include "sim/gait_build.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -29,21 +29,21 @@ ScenarioRun pushed_run(Scenario s, const model::Robot& robot, const PushMoment& 
 
 }  // namespace
 
-std::vector<PushMoment> push_moments(const GaitPlan& plan, double duration) {
+std::vector<PushMoment> push_moments(const control::GaitPlan& plan, double duration) {
   std::vector<PushMoment> out;
   const auto add = [&](const std::string& name, double t) { out.push_back({name, t, duration}); };
   double start = 0.0;
   bool single_seen = false, double_seen = false, flight_seen = false;
   for (std::size_t i = 0; i < plan.phases.size(); start += plan.phases[i].duration, ++i) {
-    const GaitPhase& ph = plan.phases[i];
+    const control::GaitPhase& ph = plan.phases[i];
     const double T = ph.duration, mid = start + 0.5 * T;
-    const bool single = ph.phase == Phase::single1 || ph.phase == Phase::single2;
+    const bool single = ph.phase == model::Phase::single1 || ph.phase == model::Phase::single2;
     if (single && i > 0 && !single_seen) {
       single_seen = true;
       add("single support, start", start);
       add("single support, middle", mid);
       add("single support, end", start + T - duration);
-    } else if (ph.phase == Phase::double_support && single_seen && !double_seen) {
+    } else if (ph.phase == model::Phase::double_support && single_seen && !double_seen) {
       double_seen = true;
       add("double support, start", start);
       add("double support, middle", mid);
@@ -52,11 +52,12 @@ std::vector<PushMoment> push_moments(const GaitPlan& plan, double duration) {
   if (single_seen) return out;
   start = 0.0;
   for (std::size_t i = 0; i < plan.phases.size(); start += plan.phases[i].duration, ++i) {
-    const GaitPhase& ph = plan.phases[i];
-    bool& seen = ph.phase == Phase::flight ? flight_seen : double_seen;
-    if (seen || (ph.phase != Phase::flight && ph.phase != Phase::double_support)) continue;
+    const control::GaitPhase& ph = plan.phases[i];
+    bool& seen = ph.phase == model::Phase::flight ? flight_seen : double_seen;
+    if (seen || (ph.phase != model::Phase::flight && ph.phase != model::Phase::double_support))
+      continue;
     seen = true;
-    const std::string what = ph.phase == Phase::flight ? "flight" : "double support";
+    const std::string what = ph.phase == model::Phase::flight ? "flight" : "double support";
     add(what + ", start", start);
     add(what + ", middle", start + 0.5 * ph.duration);
   }
@@ -97,7 +98,7 @@ PushRecovery largest_push(const ScenarioRun& unpushed, const model::Robot& robot
   const double z = com.y() - unpushed.plan->ground.height(com.x());
   r.delta_v = r.impulse / robot.total_mass();
   r.capture_shift_over_foot =
-      r.delta_v / std::sqrt(robot.gravity / z) / build::foot_length(robot, 0);
+      r.delta_v / std::sqrt(robot.gravity / z) / control::build::foot_length(robot, 0);
   return r;
 }
 

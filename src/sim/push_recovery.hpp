@@ -34,7 +34,7 @@ struct PushRecovery {
 // end of the first single support after the plan's first phase and the start and middle of the
 // double support after it (the end: the push's last instant at the phase's end). A plan with no
 // single support: the start and middle of each of its first double support and first flight.
-std::vector<PushMoment> push_moments(const GaitPlan& plan, double duration);
+std::vector<PushMoment> push_moments(const control::GaitPlan& plan, double duration);
 
 // The largest push of MOMENT in DIRECTION that the scenario of UNPUSHED (its run on ROBOT, shared
 // by every moment and direction) recovers from, to RESOLUTION (N s) on [0, impulse_max] N s.

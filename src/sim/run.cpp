@@ -57,7 +57,7 @@ void for_each_csv_row(const ScenarioRun& run, const CsvRowVisitor& row) {
     for (int j = 0; j < 2; ++j) v.insert(v.end(), {s.ankle[j].x(), s.ankle[j].y()});
     for (int j = 0; j < 2; ++j) v.insert(v.end(), {s.toe[j].x(), s.toe[j].y()});
     v.insert(v.end(), {s.push.x(), s.push.y()});
-    row(v, phase_name(s.phase));
+    row(v, model::phase_name(s.phase));
   }
 }
 
@@ -111,8 +111,8 @@ std::string transition_log(const SimResult& result) {
   std::string out;
   char buf[256];
   for (const Transition& t : result.transitions) {
-    std::snprintf(buf, sizeof buf, "t = %.6f s: %s -> %s, %s", t.t, phase_name(t.from),
-                  phase_name(t.to), t.cause.c_str());
+    std::snprintf(buf, sizeof buf, "t = %.6f s: %s -> %s, %s", t.t, model::phase_name(t.from),
+                  model::phase_name(t.to), t.cause.c_str());
     out += buf;
     if (t.impact) {
       std::snprintf(buf, sizeof buf,

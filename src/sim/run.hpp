@@ -16,9 +16,9 @@ namespace biped9::sim {
 
 struct ScenarioRun {
   Scenario scenario;
-  std::optional<GaitPlan> plan;    // gaits
-  std::vector<TorsoSample> torso;  // torso scenarios
-  SimResult sim;                   // the others; a torso run's failure and end_time too
+  std::optional<control::GaitPlan> plan;  // gaits
+  std::vector<TorsoSample> torso;         // torso scenarios
+  SimResult sim;                          // the others; a torso run's failure and end_time too
 };
 
 ScenarioRun run_scenario(const Scenario& scenario, const model::Robot& robot);

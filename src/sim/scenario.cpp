@@ -68,7 +68,7 @@ std::vector<GaitField> gait_fields(Scenario& s) {
   return kind_info(s.kind).fields(s);
 }
 
-GaitSpec gait_phases(const Scenario& s, const model::Robot& robot) {
+control::GaitSpec gait_phases(const Scenario& s, const model::Robot& robot) {
   const KindInfo& kind = kind_info(s.kind);
   const std::string& where = s.source.empty() ? s.name : s.source;
   if (!kind.phases) throw InputError(where + ": not a gait scenario");
@@ -111,8 +111,8 @@ void read_ground(const JsonFields& f, Scenario& s) {
   if (!kind_info(s.kind).gait())
     f.fail("ground", "applies only to gait scenarios (" + kind_names(Kinds::gaits) + ")");
   const std::vector<model::Vector2> points = f.points("ground");
-  if (const std::string why = ground_problem(points); !why.empty()) f.fail("ground", why);
-  s.ground = Ground(points);
+  if (const std::string why = model::ground_problem(points); !why.empty()) f.fail("ground", why);
+  s.ground = model::Ground(points);
 }
 
 // "pushes": [{"t", "duration", "force": [fx, fy]}], each within the longest run.
@@ -168,12 +168,12 @@ namespace {
 
 // The pendulums' balance of a walk or a gait file (gait_phases.hpp: Balance), "balance".
 void read_balance(const JsonFields& f, Scenario& s) {
-  Balance* balance = s.kind == ScenarioKind::walk   ? &s.walk.balance
-                     : s.kind == ScenarioKind::gait ? &s.gait.balance
-                                                    : nullptr;
+  control::Balance* balance = s.kind == ScenarioKind::walk   ? &s.walk.balance
+                              : s.kind == ScenarioKind::gait ? &s.gait.balance
+                                                             : nullptr;
   if (balance == nullptr || !f.has("balance")) return;
   const std::string name = f.text("balance");
-  const std::optional<Balance> parsed = parse_balance(name);
+  const std::optional<control::Balance> parsed = control::parse_balance(name);
   if (!parsed) f.fail("balance", "\"" + name + "\": expected one of playback, capture_point");
   *balance = *parsed;
 }
@@ -213,8 +213,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& name) {
 
 namespace {
 
-GaitPlan plan_kind(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return compile_gait(robot, gait_phases(s, robot), s.ground, where);
+control::GaitPlan plan_kind(const Scenario& s, const model::Robot& robot,
+                            const std::string& where) {
+  return control::compile_gait(robot, gait_phases(s, robot), s.ground, where);
 }
 
 std::string number(double x) {
@@ -278,7 +279,7 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
   std::string alone, together;
   // The ground profile, against the flat floor.
   if (!s.ground.points().empty()) {
-    trial.ground = Ground();
+    trial.ground = model::Ground();
     if (reachable()) alone = "ground (reachable on the flat floor)";
     trial.ground = s.ground;
     together = "ground";
@@ -301,35 +302,36 @@ std::string unreachable_because(const Scenario& s, const model::Robot& robot,
 // A gait file's field out of reach: the phase's (and its support), by what the leg cannot reach
 // (on the way to the swing's end: swing_to, or swing_via before a flight; its start:
 // swing_from, or its toe).
-std::string unreachable_field(const GaitSpec& spec, const UnreachablePlan& e) {
+std::string unreachable_field(const control::GaitSpec& spec, const control::UnreachablePlan& e) {
   if (e.phase < 0) return "phases:";
-  const PhaseSpec& p = spec.phases[std::size_t(e.phase)];
+  const control::PhaseSpec& p = spec.phases[std::size_t(e.phase)];
   const char* field = nullptr;
   switch (e.part) {
-    case ReachPart::none:
+    case control::ReachPart::none:
       break;
-    case ReachPart::hip_height:
+    case control::ReachPart::hip_height:
       field = "hip_height";
       break;
-    case ReachPart::held_foot:
+    case control::ReachPart::held_foot:
       field = "toes";
       break;
-    case ReachPart::swing_start:
+    case control::ReachPart::swing_start:
       field = p.swing_from ? "swing_from" : "toes";
       break;
-    case ReachPart::swing_end:
+    case control::ReachPart::swing_end:
       field = p.swing_via ? "swing_via" : "swing_to";
       break;
   }
   return "phases[" + std::to_string(e.phase) + "]" + (field ? std::string(".") + field : "") +
-         ": (" + support_name(p.support) + ")";
+         ": (" + control::support_name(p.support) + ")";
 }
 
 // The plan, its duration not checked; an unreachable one refused with the fields to blame.
-GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::string& where) {
+control::GaitPlan gait_plan(const Scenario& s, const model::Robot& robot,
+                            const std::string& where) {
   try {
     return plan_kind(s, robot, where);
-  } catch (const UnreachablePlan& e) {
+  } catch (const control::UnreachablePlan& e) {
     // A gait file's phases are its fields: the phase's field out of reach is to blame.
     const std::string blame = s.kind != ScenarioKind::gait
                                   ? unreachable_because(s, robot, where) + ":"
@@ -340,10 +342,10 @@ GaitPlan gait_plan(const Scenario& s, const model::Robot& robot, const std::stri
 
 }  // namespace
 
-GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
+control::GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
   const std::string& where = s.source.empty() ? s.name : s.source;
-  GaitPlan plan = gait_plan(s, robot, where);
-  const double length = plan_length(plan);
+  control::GaitPlan plan = gait_plan(s, robot, where);
+  const double length = control::plan_length(plan);
   char text[128];
   if (s.duration == 0.0 && longer_than_plan(length, kMaxDuration)) {
     std::snprintf(text, sizeof text,
@@ -360,7 +362,7 @@ GaitPlan plan_of(const Scenario& s, const model::Robot& robot) {
 }
 
 double plan_length(const Scenario& s, const model::Robot& robot) {
-  return plan_length(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
+  return control::plan_length(gait_plan(s, robot, s.source.empty() ? s.name : s.source));
 }
 
 }  // namespace biped9::sim

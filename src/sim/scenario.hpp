@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "control/gait.hpp"
+#include "model/ground.hpp"
 #include "model/robot.hpp"
-#include "sim/gait.hpp"
-#include "sim/ground.hpp"
 #include "sim/scenario_kind.hpp"
 #include "sim/simulator.hpp"
 
@@ -30,7 +30,7 @@ struct Scenario {
   ScenarioKind kind = ScenarioKind::flight;
   double duration = 0.0;  // s; 0: the plan's own length (gaits)
   SimSettings settings;
-  Ground ground;  // gaits: the ground profile (file field "ground"), flat y = 0 by default
+  model::Ground ground;  // gaits: the ground profile (file field "ground"), flat y = 0 by default
 
   // torso: Sec. IV-A with Table I.
   model::Torso torso = model::Torso::table1(model::Vector2::Zero());
@@ -38,11 +38,11 @@ struct Scenario {
   // flight: zero torques from (q0, q̇0).
   model::VectorQ q0, qd0;
   // gaits
-  StepParams step;
-  WalkParams walk;
-  JumpParams jump;
-  RunParams run;
-  GaitSpec gait;  // gait: the file's phases
+  control::StepParams step;
+  control::WalkParams walk;
+  control::JumpParams jump;
+  control::RunParams run;
+  control::GaitSpec gait;  // gait: the file's phases
 };
 
 // The numeric fields of a gait scenario by key, pointing into `s` (none for the other kinds;
@@ -64,11 +64,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& name);
 
 // The phases of a gait scenario (its kind's generator, or a gait file's own), which compile_gait
 // turns into its plan; InputError for parameters out of range and for the other kinds.
-GaitSpec gait_phases(const Scenario& s, const model::Robot& robot);
+control::GaitSpec gait_phases(const Scenario& s, const model::Robot& robot);
 // The gait plan of a gait scenario (validated, reachable, at most kMaxDuration
 // long unless the scenario's duration cuts it). A duration longer than the plan is refused
 // ("FILE: duration: 9 s is longer than the plan (5.3 s)").
-GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
+control::GaitPlan plan_of(const Scenario& s, const model::Robot& robot);
 // The planned length of the gait scenario S, s (its duration not applied).
 double plan_length(const Scenario& s, const model::Robot& robot);
 // Whether DURATION runs past a plan of LENGTH (s), beyond the rounding of the phases' sum.

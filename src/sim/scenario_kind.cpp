@@ -94,19 +94,21 @@ std::vector<GaitField> gait_kind_fields(Scenario& s) {
           {"stand_height", &s.gait.stand_height, true}};
 }
 
-GaitSpec step_spec(const Scenario& s, const model::Robot&, const std::string& where) {
-  return step_phases(s.step, where);
+control::GaitSpec step_spec(const Scenario& s, const model::Robot&, const std::string& where) {
+  return control::step_phases(s.step, where);
 }
-GaitSpec walk_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return walk_phases(robot, s.walk, where, s.ground);
+control::GaitSpec walk_spec(const Scenario& s, const model::Robot& robot,
+                            const std::string& where) {
+  return control::walk_phases(robot, s.walk, where, s.ground);
 }
-GaitSpec jump_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return jump_phases(robot, s.jump, where, s.ground);
+control::GaitSpec jump_spec(const Scenario& s, const model::Robot& robot,
+                            const std::string& where) {
+  return control::jump_phases(robot, s.jump, where, s.ground);
 }
-GaitSpec run_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
-  return run_phases(robot, s.run, where, s.ground);
+control::GaitSpec run_spec(const Scenario& s, const model::Robot& robot, const std::string& where) {
+  return control::run_phases(robot, s.run, where, s.ground);
 }
-GaitSpec gait_spec(const Scenario& s, const model::Robot&, const std::string&) {
+control::GaitSpec gait_spec(const Scenario& s, const model::Robot&, const std::string&) {
   return s.gait;
 }
 

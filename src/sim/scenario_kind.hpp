@@ -12,13 +12,15 @@
 namespace biped9::io {
 class JsonFields;
 }
+namespace biped9::control {
+struct GaitSpec;
+}
 
 namespace biped9::sim {
 
 struct Scenario;
 struct ScenarioRun;
 struct Check;
-struct GaitSpec;
 
 enum class ScenarioKind { torso, flight, step, walk, jump, run, gait };
 
@@ -54,7 +56,8 @@ struct KindInfo {
   void (*read)(const io::JsonFields& f, Scenario& s);
   // The gait's phases (gaits; nullptr for the others), which compile_gait turns into its plan;
   // WHERE names the file in messages.
-  GaitSpec (*phases)(const Scenario& s, const model::Robot& robot, const std::string& where);
+  control::GaitSpec (*phases)(const Scenario& s, const model::Robot& robot,
+                              const std::string& where);
   // The kind's physics checks, after "run completed" (checks.hpp).
   void (*checks)(const ScenarioRun& run, const model::Robot& robot, std::vector<Check>& out);
   bool gait() const { return simulation == Simulation::plan; }

@@ -49,15 +49,15 @@ constexpr double kOnGround = 1e-6;
 constexpr double kFlatLanding = 1e-3;
 
 // The height of a foot's contact point, its toe, above the ground under it.
-double toe_height(const Ground& g, const model::Data& d, int leg) {
+double toe_height(const model::Ground& g, const model::Data& d, int leg) {
   return g.clearance(d.leg[leg].toe.p);
 }
 
 // The normal of the ground surface a foot lies on (Ground::support).
-model::Vector2 normal(const Ground& g, const model::Data& d, int leg) {
+model::Vector2 normal(const model::Ground& g, const model::Data& d, int leg) {
   return g.support(d.leg[leg].r_joint[2], d.leg[leg].toe.p).surface.normal();
 }
-std::array<model::Vector2, model::kNlegs> normals(const Ground& g, const model::Data& d) {
+std::array<model::Vector2, model::kNlegs> normals(const model::Ground& g, const model::Data& d) {
   return {normal(g, d, 0), normal(g, d, 1)};
 }
 
@@ -71,7 +71,7 @@ std::string foot(int leg) {
 }
 
 // The lowest point of a free foot behind its toe, the heel or a corner under the sole.
-Ground::SolePoint lowest_behind_toe(const Ground& g, const model::Data& d, int leg) {
+model::Ground::SolePoint lowest_behind_toe(const model::Ground& g, const model::Data& d, int leg) {
   return g.lowest_behind_toe(d.leg[leg].r_joint[2], d.leg[leg].toe.p);
 }
 
@@ -79,14 +79,14 @@ Ground::SolePoint lowest_behind_toe(const Ground& g, const model::Data& d, int l
 // under the ground, or its toe past a riser's foot (an event located in time, as a touchdown
 // is; the model holds a foot by its toe only, and a flat foot's heel and toe meet the ground
 // together).
-std::string sole_contact(const Ground& g, const model::Data& d, int leg) {
-  const Ground::SolePoint p = lowest_behind_toe(g, d, leg);
-  if (toe_height(g, d, leg) < std::min(p.clearance, -kFootBelowGround))
+std::string sole_contact(const model::Ground& g, const model::Data& d, int leg) {
+  const model::Ground::SolePoint p = lowest_behind_toe(g, d, leg);
+  if (toe_height(g, d, leg) < std::min(p.clearance, -model::kFootBelowGround))
     return foot(leg) + "'s toe ran into the riser at x = " + format_number(d.leg[leg].toe.p.x()) +
            " m";
-  if (p.kind == Ground::SolePoint::Kind::heel)
+  if (p.kind == model::Ground::SolePoint::Kind::heel)
     return foot(leg) + "'s heel reached the ground before its toe (the foot's contact point)";
-  if (p.kind == Ground::SolePoint::Kind::riser)
+  if (p.kind == model::Ground::SolePoint::Kind::riser)
     return foot(leg) + " ran into the riser at x = " + format_number(p.x) +
            " m, its sole below the riser's top";
   return foot(leg) + "'s sole reached the ground's corner at x = " + format_number(p.x) +
@@ -95,14 +95,15 @@ std::string sole_contact(const Ground& g, const model::Data& d, int leg) {
 
 // A free foot below the ground between two steps, each end above it (an event the step did
 // not see).
-std::optional<std::string> free_foot_below(const Ground& g, const model::Data& d, int leg) {
-  if (std::min(toe_height(g, d, leg), lowest_behind_toe(g, d, leg).clearance) < -kFootBelowGround)
+std::optional<std::string> free_foot_below(const model::Ground& g, const model::Data& d, int leg) {
+  if (std::min(toe_height(g, d, leg), lowest_behind_toe(g, d, leg).clearance) <
+      -model::kFootBelowGround)
     return foot(leg) + " went below the ground unnoticed";
   return std::nullopt;
 }
 
-const Ground& flat_ground() {
-  static const Ground flat;
+const model::Ground& flat_ground() {
+  static const model::Ground flat;
   return flat;
 }
 
@@ -123,8 +124,8 @@ class HybridRun {
  public:
   // t_end: the end of the run (infinite: the plan's end); t_progress: the end reported to
   // settings.progress.
-  HybridRun(const model::Robot& robot, const SimSettings& settings, GaitController* ctl,
-            Phase phase0, double t_end, double t_progress)
+  HybridRun(const model::Robot& robot, const SimSettings& settings, control::GaitController* ctl,
+            model::Phase phase0, double t_end, double t_progress)
       : robot_(robot),
         s_(settings),
         ctl_(ctl),
@@ -135,7 +136,7 @@ class HybridRun {
         t_end_(t_end),
         t_progress_(t_progress),
         push_edges_(push_edges(settings.pushes)) {
-    sys_.contacts = contacts_of(phase0);
+    sys_.contacts = model::contacts_of(phase0);
   }
 
   SimResult run(const model::VectorQ& q0, const model::VectorQ& qd0);
@@ -161,8 +162,8 @@ class HybridRun {
 
   const model::Robot& robot_;
   const SimSettings& s_;
-  GaitController* ctl_;
-  const Ground& ground_;  // the plan's (flat without a plan, where it is not used)
+  control::GaitController* ctl_;
+  const model::Ground& ground_;  // the plan's (flat without a plan, where it is not used)
   HybridSystem sys_;
   Stepper<HybridSystem::kNx> stepper_;
   double t_end_, t_progress_;
@@ -208,9 +209,10 @@ SimResult& HybridRun::stop_at_sole_contact(const Event& ev) {
 bool HybridRun::lands_flat(double t, int leg) const {
   Eval e;
   sys_.eval(t, stepper_.state_at(t), e);
-  const Ground::SolePoint p = lowest_behind_toe(ground_, e.d, leg);
+  const model::Ground::SolePoint p = lowest_behind_toe(ground_, e.d, leg);
   const double toe = toe_height(ground_, e.d, leg);
-  return p.kind == Ground::SolePoint::Kind::heel && toe >= p.clearance && toe <= kFlatLanding;
+  return p.kind == model::Ground::SolePoint::Kind::heel && toe >= p.clearance &&
+         toe <= kFlatLanding;
 }
 
 SimResult& HybridRun::fail(double t, const std::string& why) {
@@ -237,10 +239,10 @@ void HybridRun::start(const model::VectorQ& q0, const model::VectorQ& qd0) {
 // plan, so that a run cut short is the whole run up to the cut, to the last bit.
 double HybridRun::phase_deadline() const {
   if (!ctl_) return t_end_;
-  const GaitPhase& ph = ctl_->phase();
+  const control::GaitPhase& ph = ctl_->phase();
   const double planned = ctl_->entered_at() + ph.duration;
-  const bool timed = ph.end == PhaseEnd::release || ph.end == PhaseEnd::time;
-  return timed ? planned : planned + phase_window(ph);
+  const bool timed = ph.end == control::PhaseEnd::release || ph.end == control::PhaseEnd::time;
+  return timed ? planned : planned + control::phase_window(ph);
 }
 
 // The first of the pushes' edges after t_ (infinite: none).
@@ -302,7 +304,7 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
         g_at, t0, t_, g0, g1, boost::math::tools::eps_tolerance<double>(50), iters);
     // A toe whose guard jumps below the ground (past a riser's foot) ran into the riser; a
     // heel reaching the ground with the toe just above it is the foot's flat landing.
-    if (kind == Event::Kind::touchdown && g_at(te) < -kFootBelowGround)
+    if (kind == Event::Kind::touchdown && g_at(te) < -model::kFootBelowGround)
       kind = Event::Kind::sole_contact;
     if (kind == Event::Kind::sole_contact && lands_flat(te, j)) kind = Event::Kind::touchdown;
     if (!first || te < first->t) first = Event{kind, j, te, t_before};
@@ -317,7 +319,7 @@ std::optional<Event> HybridRun::locate_event(double t0, const Eval& e1) const {
     locate(Event::Kind::touchdown, j,
            [&, j](const Eval& ev) { return toe_height(ground_, ev.d, j); });
     locate(Event::Kind::sole_contact, j, [&, j](const Eval& ev) {
-      return lowest_behind_toe(ground_, ev.d, j).clearance + kSoleEventDepth;
+      return lowest_behind_toe(ground_, ev.d, j).clearance + model::kSoleEventDepth;
     });
   }
   return first;
@@ -389,45 +391,45 @@ void HybridRun::liftoff(const Event& ev, const Eval& e, Transition& tr,
 // phase); the last phase ends the run.
 std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& ev, State x,
                                                    Eval e) {
-  const GaitPhase& ph = ctl_->phase();
+  const control::GaitPhase& ph = ctl_->phase();
   const bool last = ctl_->index() + 1 >= ctl_->plan().phases.size();
   if (last && (result_.samples.empty() || result_.samples.back().t < t_ - 1e-9))
     result_.samples.push_back(sys_.sample(t_, e));
   Transition tr;
   tr.t = t_;
-  tr.from = phase_of(sys_.contacts);
+  tr.from = model::phase_of(sys_.contacts);
   model::Contacts after = sys_.contacts;
-  PhaseEnd end = ph.end;
+  control::PhaseEnd end = ph.end;
   if (ev && ev->kind == Event::Kind::touchdown) {
-    end = PhaseEnd::touchdown;
+    end = control::PhaseEnd::touchdown;
     touchdown(*ev, x, e, tr, after);
   } else if (ev) {
-    end = PhaseEnd::liftoff;
+    end = control::PhaseEnd::liftoff;
     liftoff(*ev, e, tr, after);
-  } else if (ph.end == PhaseEnd::release) {
+  } else if (ph.end == control::PhaseEnd::release) {
     after = {after.foot1 && !ph.release.foot1, after.foot2 && !ph.release.foot2};
     tr.cause = "released by the controller";
   } else {
     tr.cause = "end of planned phase";
   }
-  tr.to = phase_of(after);
+  tr.to = model::phase_of(after);
 
-  if (end != ph.end) return "unplanned " + tr.cause + " in phase " + phase_name(tr.from);
+  if (end != ph.end) return "unplanned " + tr.cause + " in phase " + model::phase_name(tr.from);
   const double tau = t_ - ctl_->entered_at();
-  if (ev && tau < ph.duration - phase_window(ph))
-    return tr.cause + " " + seconds(tau) + " into phase " + phase_name(tr.from) +
+  if (ev && tau < ph.duration - control::phase_window(ph))
+    return tr.cause + " " + seconds(tau) + " into phase " + model::phase_name(tr.from) +
            ", far from its plan (" + seconds(ph.duration) + ", at least " +
-           seconds(ph.duration - phase_window(ph)) + ")";
+           seconds(ph.duration - control::phase_window(ph)) + ")";
   ++result_.phases_ended;
   if (last) {
     if (tr.impact || tr.to != tr.from) result_.transitions.push_back(tr);
     return std::nullopt;
   }
   tr.plan_index = int(ctl_->index()) + 1;
-  const Phase next = ctl_->plan().phases[ctl_->index() + 1].phase;
+  const model::Phase next = ctl_->plan().phases[ctl_->index() + 1].phase;
   if (tr.to != next)
-    return tr.cause + " left the robot in " + phase_name(tr.to) + ", the plan expects " +
-           phase_name(next);
+    return tr.cause + " left the robot in " + model::phase_name(tr.to) + ", the plan expects " +
+           model::phase_name(next);
   result_.transitions.push_back(tr);
   sys_.contacts = after;
   sys_.eval(t_, x, e);
@@ -466,12 +468,13 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
       }
       e0_ = e1;
       if (!ctl_ || t_ < deadline || t_ >= t_end_) continue;
-      const GaitPhase& ph = ctl_->phase();
-      if (ph.end == PhaseEnd::touchdown || ph.end == PhaseEnd::liftoff)
+      const control::GaitPhase& ph = ctl_->phase();
+      if (ph.end == control::PhaseEnd::touchdown || ph.end == control::PhaseEnd::liftoff)
         return fail(t_, std::string("the planned ") +
-                            (ph.end == PhaseEnd::touchdown ? "touchdown" : "lift-off") +
-                            " ending phase " + phase_name(ph.phase) + " did not happen within " +
-                            seconds(ph.duration + phase_window(ph)) + " (planned after " +
+                            (ph.end == control::PhaseEnd::touchdown ? "touchdown" : "lift-off") +
+                            " ending phase " + model::phase_name(ph.phase) +
+                            " did not happen within " +
+                            seconds(ph.duration + control::phase_window(ph)) + " (planned after " +
                             seconds(ph.duration) + ")");
       if (auto why = change_phase(std::nullopt, stepper_.state(), e1)) return fail(t_, *why);
     }
@@ -486,10 +489,10 @@ SimResult HybridRun::run(const model::VectorQ& q0, const model::VectorQ& qd0) {
 Simulator::Simulator(const model::Robot& robot, const SimSettings& settings)
     : robot_(robot), settings_(settings) {}
 
-SimResult Simulator::run_plan(const GaitPlan& plan, double duration) {
-  GaitController ctl(robot_, plan);
-  const double planned = plan_length(plan);
-  const bool cut = cuts_plan(duration, planned);
+SimResult Simulator::run_plan(const control::GaitPlan& plan, double duration) {
+  control::GaitController ctl(robot_, plan);
+  const double planned = control::plan_length(plan);
+  const bool cut = control::cuts_plan(duration, planned);
   const double t_end = cut ? duration : std::numeric_limits<double>::infinity();
   return HybridRun(robot_, settings_, &ctl, plan.phases.front().phase, t_end,
                    cut ? duration : planned)
@@ -498,7 +501,8 @@ SimResult Simulator::run_plan(const GaitPlan& plan, double duration) {
 
 SimResult Simulator::run_flight(const model::VectorQ& q0, const model::VectorQ& qd0,
                                 double duration) {
-  return HybridRun(robot_, settings_, nullptr, Phase::flight, duration, duration).run(q0, qd0);
+  return HybridRun(robot_, settings_, nullptr, model::Phase::flight, duration, duration)
+      .run(q0, qd0);
 }
 
 }  // namespace biped9::sim

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "model/energy.hpp"
-#include "sim/controller.hpp"
 #include "sim/integrator.hpp"
 
 namespace biped9::sim {
@@ -57,7 +57,7 @@ struct SimSettings {
 // One output sample.
 struct Sample {
   double t;
-  Phase phase;
+  model::Phase phase;
   model::VectorQ q, qd;
   model::Vector6 tau;
   model::VectorC F_c;  // toe wrenches from the KKT system, zero for free feet
@@ -72,7 +72,7 @@ struct Sample {
 // A change of contact phase or of planned phase, with what the impact did when there was one.
 struct Transition {
   double t;
-  Phase from, to;
+  model::Phase from, to;
   std::string cause;
   int plan_index = -1;  // the plan's phase from here on (-1: the run ended)
   bool impact = false;
@@ -99,7 +99,7 @@ class Simulator {
 
   // The plan gives the phases and the initial state; the run lasts until the plan's last phase
   // ends, or `duration` s when that is positive (a cut).
-  SimResult run_plan(const GaitPlan& plan, double duration = 0.0);
+  SimResult run_plan(const control::GaitPlan& plan, double duration = 0.0);
   // Zero torques, the ground ignored.
   SimResult run_flight(const model::VectorQ& q0, const model::VectorQ& qd0, double duration);
 

@@ -13,8 +13,8 @@ using namespace biped9;
 void BM_SimStep(benchmark::State& state) {
   const model::Robot robot = model::Robot::table2();
   const sim::Scenario s = sim::find_scenario("step");
-  const sim::GaitPlan plan = sim::plan_of(s, robot);
-  sim::GaitController ctl(robot, plan);
+  const control::GaitPlan plan = sim::plan_of(s, robot);
+  control::GaitController ctl(robot, plan);
   sim::SimSettings settings;
   sim::HybridSystem sys(robot, settings, &ctl);
   sys.contacts = {true, false};

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "comparison_support.hpp"
+#include "model/phase.hpp"
 #include "ragdoll/scenarios.hpp"
 #include "ragdoll/sim_replay.hpp"
-#include "sim/phase.hpp"
 
 namespace biped9::ragdoll {
 namespace {
@@ -25,7 +25,7 @@ Comparison run_gait(const GaitComparison& g, const RagdollSettings& settings = {
   return run_comparison(kRobot, g.setup, model, settings);
 }
 
-sim::Sample sample_at(double t, sim::Phase phase) {
+sim::Sample sample_at(double t, model::Phase phase) {
   sim::Sample s{};
   s.t = t;
   s.phase = phase;
@@ -38,7 +38,7 @@ sim::Sample sample_at(double t, sim::Phase phase) {
 // A transition 1e-13 s before a sample time: the simulator still wrote that sample in the old
 // phase, so the switch belongs to the next interval; a repeated sample time keeps the first.
 TEST(SimReplay, HandsOverTransitionsAsTheSimulatorWroteTheSamples) {
-  using sim::Phase;
+  using model::Phase;
   sim::SimResult r;
   r.samples = {sample_at(0.0, Phase::single1),         sample_at(1e-3, Phase::single1),
                sample_at(2e-3, Phase::double_support), sample_at(3e-3, Phase::double_support),
@@ -91,8 +91,8 @@ TEST(GaitControl, OnTheModelsStatesGivesTheSimulatorsTorques) {
   for (const sim::Sample& s : g.run.samples) {
     for (; next < g.run.transitions.size() && g.run.transitions[next].t + 1e-12 < s.t; ++next) {
       const sim::Transition& tr = g.run.transitions[next];
-      control.on_switch({tr.t, sim::contacts_of(tr.to), tr.plan_index, tr.impact, tr.impulse}, s.q,
-                        s.qd);
+      control.on_switch({tr.t, model::contacts_of(tr.to), tr.plan_index, tr.impact, tr.impulse},
+                        s.q, s.qd);
       entered += tr.plan_index >= 0 ? 1 : 0;
       if (tr.plan_index >= 0) index = std::size_t(tr.plan_index);
     }

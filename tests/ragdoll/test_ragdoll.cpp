@@ -349,7 +349,7 @@ namespace {
 // float) between two horizontal extensions; the flat floor is a chain along y = 0.
 TEST(Ragdoll, GroundBodyCarriesTheProfileAsAChain) {
   const std::vector<model::Vector2> points = {{0, 0}, {1, 0}, {1, 0.12}, {2, 0.12}, {3, 0.2}};
-  const Ragdoll r(model::Robot::table2(), {}, sim::Ground(points));
+  const Ragdoll r(model::Robot::table2(), {}, model::Ground(points));
   const b2Fixture* f = r.ground_body().GetFixtureList();
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->GetNext(), nullptr);

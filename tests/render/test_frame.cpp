@@ -246,8 +246,8 @@ namespace {
 // over the hip's x ± 1 m; below the upper tread the ground's fill, above the lower tread by
 // the riser the background; the profile's line at the riser's foot and top.
 TEST(Frame, GroundProfileIsFilledAndTheCameraFollowsIt) {
-  const sim::Ground stair({model::Vector2(-2, 0), model::Vector2(0.5, 0), model::Vector2(0.5, 0.3),
-                           model::Vector2(3, 0.3)});
+  const model::Ground stair({model::Vector2(-2, 0), model::Vector2(0.5, 0),
+                             model::Vector2(0.5, 0.3), model::Vector2(3, 0.3)});
   const model::VectorQ q = pose();  // hip at x = 0.3
   render::FrameInput in = input_of(q);
   in.ground = &stair;

@@ -46,7 +46,7 @@ TEST(CsvSchema, StepColumnsHoldTheirQuantities) {
   column_is("toe2_y", [](const Sample& s) { return s.toe[1].y(); });
   column_is("push_fy", [](const Sample& s) { return s.push.y(); });
   const std::vector<std::string> phases = t.text(kPhaseColumn.name);
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(phases[i], phase_name(v[i].phase));
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(phases[i], model::phase_name(v[i].phase));
 }
 
 TEST(CsvSchema, TorsoColumnsHoldTheirQuantities) {

@@ -25,7 +25,7 @@ using test::table2;
 // Every held foot's wrench: f_y > 0, |f_x| ≤ μ f_y, CoP p = toe + n / f_y on the foot.
 void expect_physical_forces(const ScenarioRun& run, double min_fy) {
   for (const Sample& s : run.sim.samples) {
-    const model::Contacts held = contacts_of(s.phase);
+    const model::Contacts held = model::contacts_of(s.phase);
     for (int j = 0; j < 2; ++j) {
       if (!held.held(j)) {
         EXPECT_EQ(s.F_c.segment<3>(3 * j).norm(), 0.0);
@@ -48,7 +48,7 @@ double max_stance_toe_motion(const ScenarioRun& run) {
   model::Vector2 anchor[2] = {model::Vector2::Zero(), model::Vector2::Zero()};
   bool held_before[2] = {false, false};
   for (const Sample& s : run.sim.samples) {
-    const model::Contacts held = contacts_of(s.phase);
+    const model::Contacts held = model::contacts_of(s.phase);
     for (int j = 0; j < 2; ++j) {
       if (held.held(j) && !held_before[j]) anchor[j] = s.toe[j];
       if (held.held(j)) worst = std::max(worst, (s.toe[j] - anchor[j]).norm());
@@ -64,7 +64,7 @@ TEST(Step, SingleSupportOfSecIVB) {
   const auto& v = run.sim.samples;
   double sum = 0;
   for (const Sample& s : v) {
-    EXPECT_EQ(s.phase, Phase::single1);
+    EXPECT_EQ(s.phase, model::Phase::single1);
     sum += s.F_c(1);
   }
   EXPECT_LT(std::abs(sum / v.size() / table2().weight() - 1.0), 0.02);
@@ -77,21 +77,21 @@ TEST(Step, SingleSupportOfSecIVB) {
   // Touchdown located at the instant the reference lands (0.7 s), not at a step boundary.
   ASSERT_EQ(run.sim.transitions.size(), 1u);
   EXPECT_NEAR(run.sim.transitions[0].t, 0.7, 1e-9);
-  EXPECT_EQ(run.sim.transitions[0].to, Phase::double_support);
+  EXPECT_EQ(run.sim.transitions[0].to, model::Phase::double_support);
 }
 
 TEST(Walk, SixAlternatingStepsAdvanceThreeMetres) {
   const ScenarioRun& run = scenario_run("walk");
   ASSERT_EQ(run.sim.failure, "");
-  std::vector<Phase> singles = {run.sim.samples.front().phase};
+  std::vector<model::Phase> singles = {run.sim.samples.front().phase};
   int touchdowns = 0;
   for (const Transition& t : run.sim.transitions) {
-    if (t.to == Phase::single1 || t.to == Phase::single2) singles.push_back(t.to);
+    if (t.to == model::Phase::single1 || t.to == model::Phase::single2) singles.push_back(t.to);
     touchdowns += t.impact;
   }
   ASSERT_EQ(singles.size(), 6u);
   for (std::size_t i = 0; i < singles.size(); ++i)
-    EXPECT_EQ(singles[i], i % 2 ? Phase::single2 : Phase::single1);
+    EXPECT_EQ(singles[i], i % 2 ? model::Phase::single2 : model::Phase::single1);
   EXPECT_EQ(touchdowns, 6);
   expect_physical_forces(run, 1e-3 * table2().weight());
   EXPECT_LT(max_stance_toe_motion(run), 1e-6);
@@ -132,15 +132,15 @@ TEST(Jump, FlightFollowsGravityAndLandsStanding) {
   ASSERT_EQ(run.sim.failure, "");
   double up = -1, down = -1;
   for (const Transition& t : run.sim.transitions) {
-    if (t.to == Phase::flight) up = t.t;
-    if (t.from == Phase::flight) down = t.t;
+    if (t.to == model::Phase::flight) up = t.t;
+    if (t.from == model::Phase::flight) down = t.t;
   }
   ASSERT_GT(up, 0);
   EXPECT_GE(down - up, 0.1);
   const Sample* first = nullptr;
   int n = 0;
   for (const Sample& s : run.sim.samples) {
-    if (s.phase != Phase::flight) continue;
+    if (s.phase != model::Phase::flight) continue;
     if (!first) first = &s;
     ++n;
     const double t = s.t - first->t;
@@ -426,7 +426,7 @@ TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
     ASSERT_FALSE(checks.empty()) << what;
     EXPECT_EQ(checks.front().name, "run completed") << what;
     EXPECT_FALSE(checks.front().pass()) << what;
-    EXPECT_LT(run.sim.end_time, run.plan ? plan_length(*run.plan) : s.duration) << what;
+    EXPECT_LT(run.sim.end_time, run.plan ? control::plan_length(*run.plan) : s.duration) << what;
   };
   model::Robot heavy_foot = test::table2();
   heavy_foot.legs[0][2].mass = 1e8;
@@ -436,7 +436,7 @@ TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
   expect_gave_up(spun, test::table2(), spent);
   Scenario pushed = find_scenario("walk");
   pushed.settings.pushes = {{1.0, 0.1, model::Vector2(1e11, 0.0)}};
-  pushed.walk.balance = Balance::playback;
+  pushed.walk.balance = control::Balance::playback;
   expect_gave_up(pushed, test::table2(), saturated);
 }
 
@@ -444,9 +444,9 @@ TEST(Failures, AnIntegratorThatCannotFollowGivesUpByName) {
 TEST(Plans, JumpCentresEachFootUnderTheHip) {
   model::Robot robot = table2();
   robot.legs[1][2].length = 0.22;
-  const GaitPlan plan = plan_of(find_scenario("jump"), robot);
+  const control::GaitPlan plan = plan_of(find_scenario("jump"), robot);
   for (int j = 0; j < 2; ++j) {
-    const FootPose& f = plan.phases.front().feet[j];
+    const control::FootPose& f = plan.phases.front().feet[j];
     const double toe_x = f.ankle.x() + robot.legs[j][2].length * std::cos(f.pitch);
     EXPECT_NEAR(0.5 * (f.ankle.x() + toe_x), 0.0, 1e-15) << j;
   }
@@ -468,7 +468,7 @@ namespace {
 TEST(Ground, RaisedFloorMovesEachGaitUp) {
   for (const std::string name : {"step", "walk", "jump"}) {
     Scenario s = find_scenario(name);
-    s.ground = Ground({model::Vector2(-1, 0.3), model::Vector2(1, 0.3)});
+    s.ground = model::Ground({model::Vector2(-1, 0.3), model::Vector2(1, 0.3)});
     const ScenarioRun raised = run_scenario(s, table2());
     const ScenarioRun& flat = scenario_run(name);
     ASSERT_EQ(raised.sim.failure, "") << name;
@@ -510,7 +510,7 @@ TEST(Ground, SlopeAndStairsWalksLandOnTheProfile) {
     int landings = 0;
     for (const Transition& t : run.sim.transitions)
       for (int j = 0; j < model::kNlegs && t.impact; ++j)
-        if (contacts_of(t.to).held(j) && !contacts_of(t.from).held(j)) {
+        if (model::contacts_of(t.to).held(j) && !model::contacts_of(t.from).held(j)) {
           EXPECT_LT(std::abs(run.plan->ground.clearance(t.toe[j])), 1e-9) << name << " " << t.t;
           ++landings;
         }
@@ -533,20 +533,20 @@ namespace {
 // impact plastic and pushing; the hip's mean speed over the 8 running strides (up to the
 // touchdown that ends the 8th) at least 1.5 m/s.
 TEST(Run, StridesAlternateSingleSupportAndBallisticFlights) {
-  const RunParams params;
-  const GaitPlan plan = plan_run(table2(), params, "run");
+  const control::RunParams params;
+  const control::GaitPlan plan = control::plan_run(table2(), params, "run");
   const SimResult r = Simulator(table2(), SimSettings{}).run_plan(plan);
   int strides = 0, doubles = 0;
   double last_touchdown = 0, running_end = 0, shortest = 1e9, t_up = -1;
-  Phase last_single = Phase::flight;
+  model::Phase last_single = model::Phase::flight;
   for (const Transition& t : r.transitions) {
-    if (t.to == Phase::flight) {
+    if (t.to == model::Phase::flight) {
       EXPECT_NE(t.from, last_single) << t.t;  // alternating legs
       last_single = t.from;
       ++strides;
       t_up = t.t;
     }
-    if (t.from == Phase::flight) {
+    if (t.from == model::Phase::flight) {
       shortest = std::min(shortest, t.t - t_up);
       last_touchdown = t.t;
       if (strides == params.strides) running_end = t.t;
@@ -554,22 +554,22 @@ TEST(Run, StridesAlternateSingleSupportAndBallisticFlights) {
       EXPECT_LT(t.residual, 1e-10);
       EXPECT_LE(t.kinetic_after, t.kinetic_before);
       for (int j = 0; j < model::kNlegs; ++j)
-        if (contacts_of(t.to).held(j)) {
+        if (model::contacts_of(t.to).held(j)) {
           EXPECT_LT(std::abs(plan.ground.clearance(t.toe[j])), 1e-9) << t.t;
           EXPECT_GT(t.impulse(3 * j + 1), 0.0) << t.t;
         }
     }
-    if (t.to == Phase::double_support && t.t < last_touchdown) ++doubles;
+    if (t.to == model::Phase::double_support && t.t < last_touchdown) ++doubles;
   }
   EXPECT_EQ(strides, params.strides + params.stop_strides);
   EXPECT_EQ(doubles, 0);
   EXPECT_GE(shortest, 0.06);
-  EXPECT_EQ(r.transitions.back().to, Phase::double_support);
+  EXPECT_EQ(r.transitions.back().to, model::Phase::double_support);
   // Ballistic flights, from each flight's first sample.
   double parabola = 0, momentum = 0;
   const Sample* first = nullptr;
   for (const Sample& s : r.samples) {
-    if (s.phase != Phase::flight) {
+    if (s.phase != model::Phase::flight) {
       first = nullptr;
       continue;
     }
@@ -604,14 +604,14 @@ TEST(Run, StridesAlternateSingleSupportAndBallisticFlights) {
 // CoM's horizontal force vanishes with the normal force: every stance wrench inside the
 // friction cone up to the last touchdown.
 TEST(Run, TorsoStaysUprightInFlightAndStancesInsideTheCone) {
-  const GaitPlan plan = plan_run(table2(), RunParams{}, "run");
+  const control::GaitPlan plan = control::plan_run(table2(), control::RunParams{}, "run");
   const SimResult r = Simulator(table2(), SimSettings{}).run_plan(plan);
   // The flights that land on one foot (all but the last), [lift-off, touchdown].
   std::vector<std::pair<double, double>> flights;
   for (const Transition& t : r.transitions) {
-    if (t.to == Phase::flight) flights.push_back({t.t, 1e9});
-    if (t.from == Phase::flight) flights.back().second = t.t;
-    if (t.from == Phase::flight && t.to == Phase::double_support) flights.pop_back();
+    if (t.to == model::Phase::flight) flights.push_back({t.t, 1e9});
+    if (t.from == model::Phase::flight) flights.back().second = t.t;
+    if (t.from == model::Phase::flight && t.to == model::Phase::double_support) flights.pop_back();
   }
   ASSERT_EQ(flights.size(), 11u);
   std::vector<double> pitch(flights.size(), 0.0);
@@ -622,7 +622,7 @@ TEST(Run, TorsoStaysUprightInFlightAndStancesInsideTheCone) {
         pitch[i] = std::max(pitch[i], std::abs(s.q(2)));
     if (s.t > r.transitions.back().t) continue;  // up to the last touchdown
     for (int j = 0; j < model::kNlegs; ++j)
-      if (contacts_of(s.phase).held(j))
+      if (model::contacts_of(s.phase).held(j))
         friction = std::max(friction, std::abs(s.F_c(3 * j)) - plan.mu * s.F_c(3 * j + 1));
   }
   for (std::size_t i = 0; i < flights.size(); ++i) {

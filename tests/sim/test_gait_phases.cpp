@@ -34,32 +34,32 @@ TEST(GaitFile, EachBuiltInGaitAsPhasesRunsToTheSameBytes) {
 // The walk's phases: a single support on each leg in turn with its pendulum, a double support
 // between steps, the last coming to rest; the ends follow from the supports.
 TEST(GaitFile, WalkPhasesAndTheirEnds) {
-  const GaitSpec spec = gait_phases(find_scenario("walk"), table2());
+  const control::GaitSpec spec = gait_phases(find_scenario("walk"), table2());
   ASSERT_EQ(spec.phases.size(), 12u);
-  EXPECT_EQ(spec.phases[0].support, Phase::single1);
-  EXPECT_EQ(spec.phases[2].support, Phase::single2);
-  EXPECT_EQ(spec.phases[1].support, Phase::double_support);
+  EXPECT_EQ(spec.phases[0].support, model::Phase::single1);
+  EXPECT_EQ(spec.phases[2].support, model::Phase::single2);
+  EXPECT_EQ(spec.phases[1].support, model::Phase::double_support);
   EXPECT_EQ(spec.phases[1].toes, (std::array{0.0, 0.5}));
   EXPECT_EQ(*spec.phases[2].swing_to, 1.0);
   EXPECT_EQ(spec.hip_advance, 3.0);
-  const GaitPlan& plan = *scenario_run("walk").plan;
-  EXPECT_EQ(plan.phases[0].end, PhaseEnd::touchdown);
-  EXPECT_EQ(plan.phases[1].end, PhaseEnd::release);
+  const control::GaitPlan& plan = *scenario_run("walk").plan;
+  EXPECT_EQ(plan.phases[0].end, control::PhaseEnd::touchdown);
+  EXPECT_EQ(plan.phases[1].end, control::PhaseEnd::release);
   EXPECT_TRUE(plan.phases[1].release.foot1 && !plan.phases[1].release.foot2);
-  EXPECT_EQ(plan.phases[11].end, PhaseEnd::time);
+  EXPECT_EQ(plan.phases[11].end, control::PhaseEnd::time);
   // The double support joins the pendulums: the hip's x, speed and acceleration continuous
   // (the pendulum's closed form against its evaluation, to rounding).
   for (int i : {0, 2}) {
     const double T = plan.phases[i].duration;
-    const Ref a = plan.phases[i].hip_x(T), b = plan.phases[i + 1].hip_x(0);
+    const control::Ref a = plan.phases[i].hip_x(T), b = plan.phases[i + 1].hip_x(0);
     EXPECT_NEAR(a.p, b.p, 1e-12);
     EXPECT_NEAR(a.v, b.v, 1e-12);
     EXPECT_NEAR(a.a, b.a, 1e-11);
   }
-  const GaitPlan jump = *scenario_run("jump").plan;
-  EXPECT_EQ(jump.phases[1].end, PhaseEnd::liftoff);
+  const control::GaitPlan jump = *scenario_run("jump").plan;
+  EXPECT_EQ(jump.phases[1].end, control::PhaseEnd::liftoff);
   EXPECT_TRUE(jump.phases[1].regulate_L);
-  EXPECT_EQ(jump.phases[2].end, PhaseEnd::touchdown);
+  EXPECT_EQ(jump.phases[2].end, control::PhaseEnd::touchdown);
 }
 
 // The message of a gait file refused, "" when it is not.
@@ -171,16 +171,16 @@ TEST(GaitFile, MixedWalksRunsWalksAndJumps) {
   const Scenario s = find_scenario(std::string(BIPED9_ASSETS) + "/scenarios/mixed.json");
   const ScenarioRun run = run_scenario(s, table2());
   std::string supports;
-  for (const GaitPhase& ph : run.plan->phases) supports += phase_name(ph.phase)[0];
+  for (const control::GaitPhase& ph : run.plan->phases) supports += model::phase_name(ph.phase)[0];
   EXPECT_EQ(supports, "sdsddsfsfsfsfdsdsdddfd");
-  EXPECT_EQ(run.plan->phases[5].end, PhaseEnd::liftoff);  // the first stance
+  EXPECT_EQ(run.plan->phases[5].end, control::PhaseEnd::liftoff);  // the first stance
   EXPECT_TRUE(run.plan->phases[5].from_state && run.plan->phases[5].cop_limited);
   EXPECT_TRUE(run.plan->phases[12].lands.foot1 && run.plan->phases[12].lands.foot2);
   EXPECT_EQ(run.sim.failure, "");
   EXPECT_EQ(run.sim.phases_ended, 22);
   int flights = 0;
   for (const Transition& t : run.sim.transitions) {
-    flights += t.to == Phase::flight;
+    flights += t.to == model::Phase::flight;
     if (!t.impact) continue;
     EXPECT_LT(t.residual, 1e-10) << t.t;
     EXPECT_LE(t.kinetic_after, t.kinetic_before) << t.t;

@@ -48,7 +48,7 @@ TEST(GroundRuns, EveryFlatProfileGivesTheFlatFloorsBytes) {
       Scenario s = find_scenario(name);
       const std::vector<Vector2> points =
           i == 0 ? std::vector<Vector2>{Vector2(0, 0), Vector2(4, 0)} : flat_profile(rng);
-      s.ground = Ground(points);
+      s.ground = model::Ground(points);
       ASSERT_EQ(s.ground.surfaces().size(), 1u) << name << " " << i;
       const ScenarioRun run = run_scenario(s, table2());
       EXPECT_TRUE(csv_text(run) == flat)
@@ -63,11 +63,11 @@ TEST(GroundRuns, EveryFlatProfileGivesTheFlatFloorsBytes) {
 
 // A phase spec moved by (dx, dy): every absolute x and y it states (hip heights are above the
 // ground: they move with it).
-GaitSpec moved(GaitSpec spec, double dx, double dy) {
+control::GaitSpec moved(control::GaitSpec spec, double dx, double dy) {
   const auto move = [&](std::optional<std::array<double, 2>>& v, double d0, double d1) {
     if (v) *v = {(*v)[0] + d0, (*v)[1] + d1};
   };
-  for (PhaseSpec& ph : spec.phases) {
+  for (control::PhaseSpec& ph : spec.phases) {
     ph.toes = {ph.toes[0] + dx, ph.toes[1] + dx};
     if (ph.swing_to) *ph.swing_to += dx;
     if (ph.rest_x) *ph.rest_x += dx;
@@ -88,7 +88,7 @@ Scenario moved(const Scenario& s, double dx, double dy) {
   std::vector<Vector2> points = s.ground.points();
   if (points.empty()) points = {Vector2(-1, 0), Vector2(1, 0)};
   for (Vector2& p : points) p += Vector2(dx, dy);
-  m.ground = Ground(points);
+  m.ground = model::Ground(points);
   return m;
 }
 
@@ -142,7 +142,7 @@ TEST(GroundRuns, TheWorldMovedGivesTheRunMoved) {
 }
 
 // The lowest clearance of any point of a foot (its toe, heel and the sole between) in a row.
-double foot_clearance(const Ground& g, const Sample& x, int j) {
+double foot_clearance(const model::Ground& g, const Sample& x, int j) {
   return std::min(g.clearance(x.toe[j]), g.lowest_behind_toe(x.ankle[j], x.toe[j]).clearance);
 }
 
@@ -169,7 +169,7 @@ Scenario walk_over(std::mt19937_64& rng, int index) {
   s.walk.hip_height = 0.95;
   s.walk.clearance = 0.2;
   s.walk.single_support = 0.8;
-  s.ground = Ground(p);
+  s.ground = model::Ground(p);
   return s;
 }
 
@@ -218,12 +218,12 @@ TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
       continue;
     }
     const double low = lowest_foot_point(run);
-    EXPECT_GE(low, -kFootBelowGround) << s.source << ": " << run.sim.failure;
+    EXPECT_GE(low, -model::kFootBelowGround) << s.source << ": " << run.sim.failure;
     // A heel-first landing: the touchdown at the heel's event.
     for (const Transition& tr : run.sim.transitions)
       for (int j = 0; j < model::kNlegs; ++j)
         if (tr.cause.find("touchdown of foot " + std::to_string(j + 1)) != std::string::npos &&
-            std::abs(run.plan->ground.clearance(tr.heel[j]) + kSoleEventDepth) < 1e-13)
+            std::abs(run.plan->ground.clearance(tr.heel[j]) + model::kSoleEventDepth) < 1e-13)
           ++heel_landings;
     const bool heel =
         run.sim.failure.find("'s heel reached the ground before its toe") != std::string::npos;
@@ -235,10 +235,10 @@ TEST(GroundRuns, NoFootPointIsUnderTheProfileInAnyRow) {
                               foot_clearance(run.plan->ground, last, 1));
     if (heel) {
       ++heels;
-      EXPECT_NEAR(c, -kSoleEventDepth, 1e-13) << s.source << ": " << run.sim.failure;
+      EXPECT_NEAR(c, -model::kSoleEventDepth, 1e-13) << s.source << ": " << run.sim.failure;
     } else {
       ++risers;
-      EXPECT_GE(c, -kFootBelowGround) << s.source << ": " << run.sim.failure;
+      EXPECT_GE(c, -model::kFootBelowGround) << s.source << ": " << run.sim.failure;
     }
   }
   EXPECT_EQ(heels, 0);

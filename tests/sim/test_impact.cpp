@@ -136,7 +136,7 @@ TEST(Impact, WalkTouchdownPullsNoFoot) {
   for (const Transition& t : run.sim.transitions) {
     if (!t.impact) continue;
     ++impacts;
-    const int landing = t.from == Phase::single1 ? 1 : 0;
+    const int landing = t.from == model::Phase::single1 ? 1 : 0;
     EXPECT_NEAR(t.impulse(3 * landing + 1), expected, 1e-5 * expected) << t.t;
     EXPECT_NEAR(t.impulse(3 * landing), 0.0, 1e-5 * expected) << t.t;
     EXPECT_LT(t.impulse.segment<3>(3 * (1 - landing)).norm(), 1e-8) << t.t;

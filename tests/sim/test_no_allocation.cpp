@@ -29,8 +29,8 @@ TEST(SimNoAllocation, CounterSeesOperatorNewAndEigenHeapObjects) {
 void expect_rhs_allocates_nothing(const std::string& scenario) {
   const model::Robot robot = model::Robot::table2();
   const Scenario s = find_scenario(scenario);
-  const GaitPlan plan = plan_of(s, robot);
-  GaitController ctl(robot, plan);
+  const control::GaitPlan plan = plan_of(s, robot);
+  control::GaitController ctl(robot, plan);
   HybridSystem sys(robot, s.settings, &ctl);
   HybridSystem::State x;
   for (int i = 0; i < model::kNq; ++i) {
@@ -40,7 +40,7 @@ void expect_rhs_allocates_nothing(const std::string& scenario) {
   const double t = 0.05, w = s.settings.baumgarte;
   for (std::size_t index = 0; index < plan.phases.size(); ++index) {
     SCOPED_TRACE(scenario + " phase " + std::to_string(index));
-    sys.contacts = contacts_of(plan.phases[index].phase);
+    sys.contacts = model::contacts_of(plan.phases[index].phase);
     HybridSystem::Eval e;
     sys.eval(0.0, x, e);
     for (int j = 0; j < model::kNlegs; ++j)

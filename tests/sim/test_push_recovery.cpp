@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "control/gait_build.hpp"
 #include "scenario_runs.hpp"
 #include "sim/checks.hpp"
-#include "sim/gait_build.hpp"
 #include "sim/push_recovery.hpp"
 #include "sim/scenario.hpp"
 
@@ -17,7 +17,7 @@ namespace biped9::sim {
 namespace {
 
 TEST(PushRecovery, MomentsAreThePlansStartsMiddlesAndEnds) {
-  const GaitPlan plan = plan_of(find_scenario("walk"), test::table2());
+  const control::GaitPlan plan = plan_of(find_scenario("walk"), test::table2());
   const std::vector<PushMoment> m = push_moments(plan, 0.1);
   const double t[] = {0.8, 1.1, 1.3, 1.4, 1.5};
   ASSERT_EQ(m.size(), 5u);
@@ -57,7 +57,7 @@ TEST(PushRecovery, TheBracketRecoversBelowAndFailsAbove) {
   // Δv = J / M; Δξ = Δv / ω over the foot's length, ω = √(g / z) from the CoM's height z in
   // the unpushed run's row at the push's start (flat ground).
   EXPECT_NEAR(r.delta_v, r.impulse / robot.total_mass(), 1e-15);
-  const double w = r.delta_v / (r.capture_shift_over_foot * build::foot_length(robot, 0));
+  const double w = r.delta_v / (r.capture_shift_over_foot * control::build::foot_length(robot, 0));
   for (const Sample& x : test::scenario_run("walk").sim.samples)
     if (std::abs(x.t - m.t) < 1e-9) {
       EXPECT_NEAR(robot.gravity / (w * w), x.e.com.y(), 1e-12);

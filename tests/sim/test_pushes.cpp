@@ -87,7 +87,7 @@ TEST(Pushes, AStepPushedForwardLandsHeelFirstAtTheHeelsEvent) {
   EXPECT_EQ(td.cause.rfind("touchdown of foot 2", 0), 0u) << td.cause;
   EXPECT_GT(td.t, 0.69);
   EXPECT_LT(td.t, 0.7);
-  EXPECT_NEAR(td.heel[1].y(), -kSoleEventDepth, 1e-13);
+  EXPECT_NEAR(td.heel[1].y(), -model::kSoleEventDepth, 1e-13);
   EXPECT_GT(td.toe[1].y(), 0.0);
 }
 
@@ -141,7 +141,7 @@ TEST(Pushes, AFlightsMomentaCountTheStatedPushesAndAHiddenOneFails) {
     const ScenarioRun run = run_scenario(s, test::table2());
     double first = -1, last = 0;
     for (const Sample& x : run.sim.samples)
-      if (x.phase == Phase::flight) first = first < 0 ? x.t : first, last = x.t;
+      if (x.phase == model::Phase::flight) first = first < 0 ? x.t : first, last = x.t;
     const double J = push_impulse(s.settings.pushes, first, last).norm();
     EXPECT_NEAR(check_named(hidden, kLinear).value, J, 1e-8) << i;
     std::printf(
@@ -241,7 +241,7 @@ TEST(Pushes, AtAPhasesEndBelongToThePhaseAfter) {
     ADD_FAILURE() << t;
     return run.sim.samples.front();
   };
-  EXPECT_EQ(row(0.8).phase, Phase::double_support);
+  EXPECT_EQ(row(0.8).phase, model::Phase::double_support);
   EXPECT_EQ(row(0.8).push, model::Vector2::Zero());
   EXPECT_EQ(row(0.801).push, f);
   EXPECT_EQ(row(0.9).push, model::Vector2::Zero());

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "control/gait_phases.hpp"
+#include "control/ik.hpp"
+#include "control/reference.hpp"
+#include "model/ground.hpp"
+#include "model/phase.hpp"
 #include "model/robot.hpp"
-#include "sim/gait_phases.hpp"
-#include "sim/ground.hpp"
-#include "sim/ik.hpp"
-#include "sim/phase.hpp"
-#include "sim/reference.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 // How a planned phase ends.
 enum class PhaseEnd {
@@ -44,7 +44,7 @@ struct SwingPath {
 };
 
 struct GaitPhase {
-  Phase phase = Phase::double_support;
+  model::Phase phase = model::Phase::double_support;
   PhaseEnd end = PhaseEnd::time;
   double duration = 0.0;  // s, planned
 
@@ -119,7 +119,7 @@ struct GaitPlan {
   int strides = 0;           // a run's planned strides (a single support, then a flight)
   int running_strides = 0;   // of them, those at full speed (the rest slow it to a stop)
   double running_speed = 0;  // the CoM's planned mean speed over the running strides, m/s
-  Ground ground;             // what the feet stand on
+  model::Ground ground;      // what the feet stand on
 };
 
 // The plan's length: the sum of its phases' planned durations, s.
@@ -186,15 +186,15 @@ struct UnreachablePlan : std::runtime_error {
 // under the stance feet.
 GaitSpec step_phases(const StepParams& p, const std::string& name);
 GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
-                     const Ground& ground = Ground());
+                     const model::Ground& ground = model::Ground());
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
-                     const Ground& ground = Ground());
+                     const model::Ground& ground = model::Ground());
 // The run's phases (kind run) and its plan; InputError for parameters out of
 // range, UnreachablePlan for references the legs cannot reach.
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
-                    const Ground& ground = Ground());
+                    const model::Ground& ground = model::Ground());
 GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
-                  const Ground& ground = Ground());
+                  const model::Ground& ground = model::Ground());
 
 // The swing foot's reference pose (ankle, pitch) with first and second derivatives at τ.
 struct FootRef {
@@ -203,4 +203,4 @@ struct FootRef {
 };
 FootRef swing_reference(const SwingPath& path, double duration, double tau);
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

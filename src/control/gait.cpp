@@ -13,10 +13,10 @@
 //   relative to the CoM by touchdown, so that the legs' momentum about the CoM stays nearly
 //   constant.
 // The step, walk, jump and run are phase sequences (gait_phases.hpp, which compiles them).
-#include "sim/gait.hpp"
+#include "control/gait.hpp"
 
-#include "sim/gait_build.hpp"
-#include "sim/gait_phases.hpp"
+#include "control/gait_build.hpp"
+#include "control/gait_phases.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -26,7 +26,7 @@
 #include "model/energy.hpp"
 #include "model/terms.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 namespace build {
 
 using model::Vector2;
@@ -42,13 +42,13 @@ double foot_length(const model::Robot& r, int leg) {
   return r.legs[leg][2].length;
 }
 
-FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
+FootPose foot_on_ground(const model::Robot& r, const model::Ground& ground, int leg, double toe_x) {
   const Vector2 toe(toe_x, ground.height(toe_x));
   const FootPose f = foot_with_toe(r.legs[leg][2], toe, ground.surface_under(toe_x).angle());
   // Flat on that surface, the sole must not pass under the profile behind the toe (a concave
   // corner or a riser's edge under the foot).
-  const Ground::SolePoint low = ground.lowest_behind_toe(f.ankle, toe);
-  if (low.clearance < -kFootBelowGround)
+  const model::Ground::SolePoint low = ground.lowest_behind_toe(f.ankle, toe);
+  if (low.clearance < -model::kFootBelowGround)
     throw UnreachablePlan("leg " + std::to_string(leg + 1) +
                           "'s foot with its toe at x = " + fmt(toe_x) + " m lies " +
                           fmt(-low.clearance) + " m below the ground at x = " + fmt(low.x) +
@@ -56,7 +56,7 @@ FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, do
   return f;
 }
 
-double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x) {
+double mid_foot_ground(const model::Robot& r, const model::Ground& ground, int leg, double toe_x) {
   const FootPose f = foot_on_ground(r, ground, leg, toe_x);
   return 0.5 * (f.ankle.y() + toe_of(r.legs[leg][2], f).y());
 }
@@ -87,10 +87,10 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
   const Vector2 hip(ph.hip_x(tau).p, ph.hip_y(tau).p);
   const double psi = ph.psi(tau).p;
   if (!hip.allFinite() || !std::isfinite(psi))
-    return "at t = " + fmt(tau) + " s of phase " + phase_name(ph.phase) +
+    return "at t = " + fmt(tau) + " s of phase " + model::phase_name(ph.phase) +
            ", the torso's references are not finite";
   q.head<3>() << hip, psi;
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
     FootPose pose = ph.feet[j];
     if (!held.held(j)) {
@@ -106,7 +106,7 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
       const double reach =
           std::sqrt(std::pow(robot.legs[j][0].length, 2) + std::pow(robot.legs[j][1].length, 2) +
                     2 * robot.legs[j][0].length * robot.legs[j][1].length * std::cos(0.05));
-      return "at t = " + fmt(tau) + " s of phase " + phase_name(ph.phase) + ", leg " +
+      return "at t = " + fmt(tau) + " s of phase " + model::phase_name(ph.phase) + ", leg " +
              std::to_string(j + 1) + "'s ankle is " + fmt((pose.ankle - hip).norm()) +
              " m from the hip, beyond the leg's reach of " + fmt(reach) +
              " m (knee 0.05 rad from straight)";
@@ -120,7 +120,7 @@ std::string leg_angles(const model::Robot& robot, const GaitPhase& ph, double ta
 void check_reach(const model::Robot& robot, const GaitPlan& plan) {
   double t0 = 0.0;
   for (const GaitPhase& ph : plan.phases) {
-    if (ph.phase != Phase::flight && !ph.hip_from_state) {
+    if (ph.phase != model::Phase::flight && !ph.hip_from_state) {
       const int n = std::max(1, int(std::ceil(ph.duration / 0.005)));
       for (int i = 0; i <= n; ++i) {
         model::VectorQ q;
@@ -143,7 +143,7 @@ model::VectorQ leg_velocities(const model::Robot& robot, const GaitPhase& ph,
   qd.head<3>() = hip_v;
   model::Data d;
   model::compute_terms(robot, q, qd, d);
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
     model::Vector3 foot_v = model::Vector3::Zero();
     if (!held.held(j)) {
@@ -200,7 +200,7 @@ void initial_state(const model::Robot& robot, GaitPlan& plan) {
 
 }  // namespace
 
-GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double hip_height) {
+GaitPhase torso_held(model::Phase phase, PhaseEnd end, double duration, HipX x, double hip_height) {
   GaitPhase ph;
   ph.phase = phase;
   ph.end = end;
@@ -276,7 +276,7 @@ GaitSpec step_phases(const StepParams& p, const std::string& name) {
   const double L = p.step_length;
   // Stance toe at x = 0, the swing toe from L behind it to L ahead; the hip crosses L.
   PhaseSpec ss;
-  ss.support = Phase::single1;
+  ss.support = model::Phase::single1;
   ss.duration = p.duration;
   ss.toes = {0.0, -L};
   ss.swing_to = L;
@@ -292,7 +292,7 @@ GaitSpec step_phases(const StepParams& p, const std::string& name) {
 }
 
 GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
-                     const Ground& ground) {
+                     const model::Ground& ground) {
   require(p.steps >= 1 && p.steps <= 1000, name, "steps", p.steps, "must be 1 to 1000");
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "single_support", p.single_support);
@@ -324,7 +324,7 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
   for (int s = 0; s < p.steps; ++s) {
     const int stance = s % 2;
     PhaseSpec ss;
-    ss.support = single_on(stance);
+    ss.support = model::single_on(stance);
     ss.duration = p.single_support;
     ss.toes[stance] = toe(s);
     ss.toes[1 - stance] = toe(s - 1);
@@ -354,7 +354,7 @@ GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::
 }
 
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
-                     const Ground& ground) {
+                     const model::Ground& ground) {
   require_positive(name, "stand_height", p.stand_height);
   require_positive(name, "crouch_height", p.crouch_height);
   require(p.crouch_height < p.stand_height, name, "crouch_height", p.crouch_height,
@@ -388,7 +388,7 @@ GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::
   push.hip_y = std::array{low, takeoff};
   push.hip_vy = std::array{0.0, p.takeoff_speed};
   PhaseSpec flight;
-  flight.support = Phase::flight;
+  flight.support = model::Phase::flight;
   flight.duration = 2 * p.takeoff_speed / robot.gravity;
   flight.tuck = p.tuck;
   flight.tuck_time = p.tuck_time;
@@ -406,7 +406,7 @@ GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::
 }
 
 GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
-                    const Ground& ground) {
+                    const model::Ground& ground) {
   require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
   require(p.stop_strides >= 1 && p.stop_strides <= 1000, name, "stop_strides", p.stop_strides,
           "must be 1 to 1000: the run slows to stop_speed before it lands on both feet");
@@ -457,7 +457,7 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
     // foot from behind (where the last flight's tuck left it) to one flight's travel behind
     // its next foothold, moving at 2v.
     PhaseSpec st;
-    st.support = single_on(stance);
+    st.support = model::single_on(stance);
     st.duration = Ts;
     // The swing foot in the air, where it last stood (the first stands over the stance foot).
     st.toes[stance] = ankle_at(k) + F;
@@ -478,7 +478,7 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
     // tucks and swings forward to v relative to the CoM (in the last, it lands again where it
     // was).
     PhaseSpec fl;
-    fl.support = Phase::flight;
+    fl.support = model::Phase::flight;
     fl.duration = Tf;
     fl.lands = {swing == 0 || last, swing == 1 || last};
     fl.swing_to = next_ankle + F;
@@ -503,8 +503,8 @@ GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::st
 }
 
 GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,
-                  const Ground& ground) {
+                  const model::Ground& ground) {
   return compile_gait(robot, run_phases(robot, p, name, ground), ground, name);
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

@@ -5,11 +5,11 @@
 #include <array>
 #include <limits>
 
+#include "control/gait.hpp"
 #include "model/data.hpp"
 #include "model/dynamics.hpp"
-#include "sim/gait.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 struct ControlOutput {
   model::Vector6 tau = model::Vector6::Zero();      // joint torques τ1..τ6, N·m
@@ -89,4 +89,4 @@ class GaitController {
   mutable References refs_;
 };
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

@@ -27,7 +27,7 @@
 // centre of pressure s = n / f_n off the supported sole, the row becomes n − s* f_n = 0 with s*
 // the sole's nearer end, linear in q̈: uᵀ (H_t q̈ + b_t) = 0, u = J_c,t⁻¹ (−s* n_x, −s* n_y, 1).
 // Its torso angle's row blends into L̇ = A_L q̈ + bias = 0 towards lift-off.
-#include "sim/controller.hpp"
+#include "control/controller.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +38,7 @@
 
 #include "model/energy.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 using model::Vector2;
 using model::Vector3;
@@ -113,7 +113,7 @@ double torso_targets(const GaitPhase& ph, const PdLaw& pd, const std::array<Ref,
 double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& pd,
                   const std::array<Ref, 3>& hip, const model::Data& d, model::MatrixQ& A,
                   model::VectorQ& rhs) {
-  if (ph.phase == Phase::flight) {
+  if (ph.phase == model::Phase::flight) {
     A.topRows<3>() = d.H.topRows<3>();
     rhs.head<3>() = -(d.C_qd + d.g).head<3>();
     return 0.0;
@@ -140,7 +140,7 @@ double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& p
 double foot_rows(const GaitPhase& ph, const PdLaw& pd,
                  const std::array<std::array<Ref, 3>, model::kNlegs>& toe, const model::Data& d,
                  const model::VectorC& gamma, model::VectorQ& rhs) {
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   double e_track = 0.0;
   for (int j = 0; j < model::kNlegs; ++j) {
     const int r = 3 + 3 * j;
@@ -228,13 +228,13 @@ struct SupportWrenches {
 };
 
 SupportWrenches support_wrenches(const model::Data& d, const model::VectorQ& w,
-                                 const std::array<double, 2>& share, const Ground& ground) {
+                                 const std::array<double, 2>& share, const model::Ground& ground) {
   SupportWrenches sw;
   sw.R = w(2);
   for (int j = 0; j < 2; ++j) {
     const Vector2 toe = d.leg[j].toe.p, r = toe - d.q.head<2>();
     sw.f[j] = share[j] * w.head<2>();
-    const Ground::Support under = ground.support(d.leg[j].r_joint[2], toe);
+    const model::Ground::Support under = ground.support(d.leg[j].r_joint[2], toe);
     sw.fn[j] = under.surface.normal().dot(sw.f[j]);
     sw.s_lo[j] = under.s_lo;
     sw.s_hi[j] = under.s_hi;
@@ -322,7 +322,7 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
                        Quintic(T, {d.q(1), d.qd(1), 0}, {ph.hip_rest_y, 0, 0}),
                        Quintic(T, {d.q(2), d.qd(2), 0}, {0, 0, 0})};
   }
-  if (ph.phase == Phase::flight) {
+  if (ph.phase == model::Phase::flight) {
     // CoM at entry, and the hip's offset from it, to place the tuck relative to the CoM.
     const model::Energetics e = model::compute_energetics(robot_, d);
     com0_ = e.com;
@@ -368,9 +368,9 @@ void GaitController::restart_from_state(const model::Data& d) {
   ph.hip_x = Quintic(T_x, {x(0), x(1), 0}, {x_end.p, x_end.v, 0});
   ph.hip_y = Quintic(T, {d.q(1), d.qd(1), 0}, ph.hip_y(T));
   ph.psi = Quintic(T, {d.q(2), d.qd(2), 0}, ph.psi(T));
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
-    if (held.held(j) || (ph.phase == Phase::flight && !ph.lands.held(j))) continue;
+    if (held.held(j) || (ph.phase == model::Phase::flight && !ph.lands.held(j))) continue;
     SwingPath& s = ph.swing[j];
     const model::LegData& L = d.leg[j];
     const double b = L.theta[2] - std::numbers::pi / 2, L3 = robot_.legs[j][2].length;
@@ -449,11 +449,11 @@ const GaitController::References& GaitController::references(double tau) const {
   else
     refs_.hip = {ph.hip_x(tau), ph.hip_y(tau), ph.psi(tau)};
   // A free toe: in flight on the CoM's parabola (unless it lands), else on its swing path.
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
     if (held.held(j)) continue;
     refs_.toe[j] =
-        ph.phase == Phase::flight && !ph.lands.held(j)
+        ph.phase == model::Phase::flight && !ph.lands.held(j)
             ? flight_toe_reference(toe_flight_[j], com0_, com_v0_, robot_.gravity, tau)
             : swing_toe_reference(ph.swing[j], ph.duration, tau, robot_.legs[j][2].length);
   }
@@ -472,14 +472,15 @@ ControlOutput GaitController::control(double t, const model::Data& d,
   out.hip_ref << hip[0].p, hip[1].p, hip[2].p;
   const double e_feet = foot_rows(ph, pd, ref.toe, d, gamma, rhs);
   const bool balanced_double =
-      ph.phase == Phase::double_support && ph.balance == Balance::capture_point;
-  if (ph.phase == Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited || balanced_double) {
+      ph.phase == model::Phase::double_support && ph.balance == Balance::capture_point;
+  if (ph.phase == model::Phase::flight || ph.com_x || ph.regulate_L || ph.cop_limited ||
+      balanced_double) {
     // The task matrix, solved whole: the torso's rows and J_c.
     model::MatrixQ A;
     A.topRightCorner<3, 6>().setZero();
     out.e_track = torso_rows(robot_, ph, pd, hip, d, A, rhs);
     A.bottomRows<6>() = d.Jc;
-    if (ph.phase != Phase::flight && ph.zero_L_by > 0) blend_zero_L(d, tau, A, rhs);
+    if (ph.phase != model::Phase::flight && ph.zero_L_by > 0) blend_zero_L(d, tau, A, rhs);
     out.qdd = A.partialPivLu().solve(rhs);
     if (ph.cop_limited) limit_cop(d, A, rhs, out.qdd);
     if (balanced_double) limit_zmp(d, tau, A, rhs, out.qdd);
@@ -491,18 +492,18 @@ ControlOutput GaitController::control(double t, const model::Data& d,
 
   out.F_c.setZero();
   switch (ph.phase) {
-    case Phase::single1:
-    case Phase::single2: {
-      const int stance = ph.phase == Phase::single1 ? 0 : 1;
+    case model::Phase::single1:
+    case model::Phase::single2: {
+      const int stance = ph.phase == model::Phase::single1 ? 0 : 1;
       const model::SingleSupportWrench id = model::inverse_dynamics_single(d, stance, out.qdd);
       out.tau = id.tau_m;
       out.F_c.segment<3>(3 * stance) = id.F_c;
       break;
     }
-    case Phase::double_support:
+    case model::Phase::double_support:
       distribute_double_support(d, tau, out.qdd, out);
       break;
-    case Phase::flight:
+    case model::Phase::flight:
       out.tau = model::inverse_dynamics(d, out.qdd).tail<6>();
       break;
   }
@@ -543,7 +544,7 @@ void GaitController::limit_zmp(const model::Data& d, double tau, model::MatrixQ&
 // it held at the sole's nearer end instead of the CoM's x row.
 void GaitController::limit_cop(const model::Data& d, model::MatrixQ& A, model::VectorQ& rhs,
                                model::VectorQ& qdd) const {
-  const int j = phase().phase == Phase::single1 ? 0 : 1;
+  const int j = phase().phase == model::Phase::single1 ? 0 : 1;
   const model::SingleSupportWrench id = model::inverse_dynamics_single(d, j, qdd);
   const auto [surface, s_lo, s_hi] = plan_.ground.support(d.leg[j].r_joint[2], d.leg[j].toe.p);
   const Vector2 n = surface.normal();
@@ -572,4 +573,4 @@ void GaitController::distribute_double_support(const model::Data& d, double tau,
   }
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

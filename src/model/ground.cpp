@@ -2,14 +2,14 @@
 // the horizontal extensions y = y_0 for x ≤ x_0 and y = y_n for x > x_n. The surfaces join
 // the extended profile's segments left to right while every point of a run lies within
 // kCollinear of the chord from its first point to its last (a riser ends a run).
-#include "sim/ground.hpp"
+#include "model/ground.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-namespace biped9::sim {
+namespace biped9::model {
 
 using model::Vector2;
 
@@ -179,4 +179,4 @@ Ground::SolePoint Ground::lowest_behind_toe(const Vector2& heel, const Vector2& 
   return low;
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::model

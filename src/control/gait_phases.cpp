@@ -5,15 +5,15 @@
 // entering at (p − d/2, k d, −ω² d/2) and leaving at (p + d/2, k d, ω² d/2), k = (ω/2) coth(ωT/2).
 // Other hip targets are quintics between (p, v, a) at both ends; the end of a phase is read off
 // the support of the next.
-#include "sim/gait_phases.hpp"
+#include "control/gait_phases.hpp"
 
 #include <cmath>
 
+#include "control/gait.hpp"
+#include "control/gait_build.hpp"
 #include "io/input_error.hpp"
-#include "sim/gait.hpp"
-#include "sim/gait_build.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 namespace {
 
 using model::Vector2;
@@ -44,7 +44,7 @@ struct Pendulum {
 
 class Compiler {
  public:
-  Compiler(const model::Robot& robot, const GaitSpec& spec, const Ground& ground,
+  Compiler(const model::Robot& robot, const GaitSpec& spec, const model::Ground& ground,
            const std::string& where)
       : robot_(robot), spec_(spec), ground_(ground), where_(where) {}
 
@@ -83,17 +83,17 @@ class Compiler {
   void require_sequence() const {
     const auto& ph = spec_.phases;
     if (ph.empty()) throw InputError(where_ + ": phases: must hold at least one phase");
-    if (ph[0].support == Phase::flight)
+    if (ph[0].support == model::Phase::flight)
       fail(0, "support", "a gait starts on the ground (leg1, leg2 or both), not in flight");
     for (std::size_t i = 1; i < ph.size(); ++i) {
-      const Phase from = ph[i - 1].support, to = ph[i].support;
-      if (single(from) && to != Phase::double_support && to != Phase::flight)
+      const model::Phase from = ph[i - 1].support, to = ph[i].support;
+      if (model::single(from) && to != model::Phase::double_support && to != model::Phase::flight)
         fail(i, "support",
              std::string(support_name(to)) + " after " + support_name(from) +
                  ": a single support ends when its swing foot lands, in double support (both)");
-      if (from == Phase::flight && to == Phase::flight)
+      if (from == model::Phase::flight && to == model::Phase::flight)
         fail(i, "support", "none after none: a flight ends when a foot lands");
-      if (to == Phase::flight && ph[i].lands.count() > 0 && !single(from))
+      if (to == model::Phase::flight && ph[i].lands.count() > 0 && !model::single(from))
         fail(i, "lands", "only after a single support (the stance the flight leaves)");
     }
   }
@@ -103,23 +103,23 @@ class Compiler {
   bool restarts_com(std::size_t i) const { return i > 0 && !spec_.phases[i - 1].com_x; }
 
   bool before_flight(std::size_t i) const {
-    return i + 1 < spec_.phases.size() && spec_.phases[i + 1].support == Phase::flight;
+    return i + 1 < spec_.phases.size() && spec_.phases[i + 1].support == model::Phase::flight;
   }
 
   PhaseEnd end_type(std::size_t i) const {
-    const Phase now = spec_.phases[i].support;
-    if (before_flight(i) && now != Phase::flight) return PhaseEnd::liftoff;
-    if (now != Phase::double_support) return PhaseEnd::touchdown;
+    const model::Phase now = spec_.phases[i].support;
+    if (before_flight(i) && now != model::Phase::flight) return PhaseEnd::liftoff;
+    if (now != model::Phase::double_support) return PhaseEnd::touchdown;
     if (i + 1 == spec_.phases.size()) return PhaseEnd::time;
-    const Phase next = spec_.phases[i + 1].support;
-    return single(next) ? PhaseEnd::release : PhaseEnd::time;
+    const model::Phase next = spec_.phases[i + 1].support;
+    return model::single(next) ? PhaseEnd::release : PhaseEnd::time;
   }
 
   // Phase I's pendulum; a height out of reach is phase I's (also when a double support before
   // it asks).
   Pendulum pendulum(std::size_t i) const {
     const PhaseSpec& s = spec_.phases[i];
-    const int stance = stance_leg(s.support);
+    const int stance = model::stance_leg(s.support);
     double z_c = 0.0;
     try {
       z_c = com_height(robot_, s.hip_height);
@@ -131,7 +131,8 @@ class Compiler {
             0.5 * w / std::tanh(0.5 * w * s.duration)};
   }
   bool is_pendulum(std::size_t i) const {
-    return i < spec_.phases.size() && single(spec_.phases[i].support) && spec_.phases[i].hip_travel;
+    return i < spec_.phases.size() && model::single(spec_.phases[i].support) &&
+           spec_.phases[i].hip_travel;
   }
 
   // The CoM's x on com_x (at rest at the ends unless com_vx).
@@ -151,8 +152,8 @@ class Compiler {
     }
     if (i > 0) return Quintic::hold(before.y.p);
     if (s.hip_height <= 0) fail(i, "hip_height", "required: the first phase's hip height");
-    if (single(s.support)) {
-      const int leg = stance_leg(s.support);
+    if (model::single(s.support)) {
+      const int leg = model::stance_leg(s.support);
       return Quintic::hold(s.hip_height + mid_foot_ground(robot_, ground_, leg, s.toes[leg]));
     }
     return Quintic::hold(s.hip_height + 0.5 * (mid_foot_ground(robot_, ground_, 0, s.toes[0]) +
@@ -165,15 +166,15 @@ class Compiler {
     GaitPhase ph = torso_held(s.support, end_type(i), s.duration, Quintic::hold(before.x.p), 0.0);
     ph.psi = Quintic::hold(s.torso_angle);
     ph.hip_y = hip_y(i, before);
-    if (single(s.support)) single_support(i, ph);
-    if (s.support == Phase::double_support) double_support(i, before, ph);
-    if (s.support == Phase::flight) flight(i, before, earlier.back(), ph);
+    if (model::single(s.support)) single_support(i, ph);
+    if (s.support == model::Phase::double_support) double_support(i, before, ph);
+    if (s.support == model::Phase::flight) flight(i, before, earlier.back(), ph);
     return ph;
   }
 
   void single_support(std::size_t i, GaitPhase& ph) const {
     const PhaseSpec& s = spec_.phases[i];
-    const int stance = stance_leg(s.support), swing = 1 - stance;
+    const int stance = model::stance_leg(s.support), swing = 1 - stance;
     if (s.hip_travel && !(s.hip_height > 0))
       fail(i, "hip_height", "required with hip_travel: the pendulum's height");
     if (s.hip_travel) {
@@ -202,7 +203,7 @@ class Compiler {
   // angular momentum held towards lift-off, the swing foot to swing_via.
   void stance_before_flight(std::size_t i, GaitPhase& ph) const {
     const PhaseSpec& s = spec_.phases[i];
-    const int swing = 1 - stance_leg(s.support);
+    const int swing = 1 - model::stance_leg(s.support);
     if (!s.swing_via) fail(i, "swing_via", "required before a flight: the swing ankle at lift-off");
     const std::array<double, 2> v = s.swing_velocity.value_or(std::array{0.0, 0.0});
     ph.swing[swing] = swing_path(robot_, swing, s.duration, ph.feet[swing],
@@ -236,7 +237,7 @@ class Compiler {
     ph.feet = {foot_on_ground(robot_, ground_, 0, s.toes[0]),
                foot_on_ground(robot_, ground_, 1, s.toes[1])};
     if (ph.end == PhaseEnd::release) {
-      const int lifted = 1 - stance_leg(spec_.phases[i + 1].support);
+      const int lifted = 1 - model::stance_leg(spec_.phases[i + 1].support);
       ph.release = {lifted == 0, lifted == 1};
     }
     ph.regulate_L = ph.end == PhaseEnd::liftoff;
@@ -288,7 +289,7 @@ class Compiler {
       fail(i, "touchdown_speed", "required with lands: the landing toe's speed");
     ph.lands = s.lands;
     ph.from_state = true;
-    const int stance = stance_leg(last.phase), swing = 1 - stance;
+    const int stance = model::stance_leg(last.phase), swing = 1 - stance;
     ph.feet[stance] = last.feet[stance];
     ph.swing[stance] = swing_path(robot_, stance, s.duration, last.feet[stance], last.feet[stance],
                                   s.clearance, s.touchdown_speed);
@@ -319,14 +320,14 @@ class Compiler {
                       ph.feet[1].ankle.x() + toe_of(robot_.legs[1][2], ph.feet[1]).x()),
               0, 0},
              {s.rest_y, 0, 0}};
-    else if (s.support == Phase::double_support)
+    else if (s.support == model::Phase::double_support)
       end.x = pendulum(i + 1).entry();
     return end;
   }
 
   const model::Robot& robot_;
   const GaitSpec& spec_;
-  const Ground& ground_;
+  const model::Ground& ground_;
   const std::string& where_;
 };
 
@@ -343,17 +344,17 @@ void phase_failure(const std::string& where, const std::vector<PhaseSpec>& phase
 
 }  // namespace build
 
-GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const Ground& ground,
+GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const model::Ground& ground,
                       const std::string& where) {
   return Compiler(robot, spec, ground, where).plan();
 }
 
-const char* support_name(Phase support) {
+const char* support_name(model::Phase support) {
   return kSupportNames[static_cast<int>(support)];
 }
 
-std::optional<Phase> parse_support(const std::string& name) {
-  return parse_name<Phase>(kSupportNames, name);
+std::optional<model::Phase> parse_support(const std::string& name) {
+  return parse_name<model::Phase>(kSupportNames, name);
 }
 
 const char* balance_name(Balance balance) {
@@ -364,4 +365,4 @@ std::optional<Balance> parse_balance(const std::string& name) {
   return parse_name<Balance>(kBalanceNames, name);
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

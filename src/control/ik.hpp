@@ -6,7 +6,7 @@
 
 #include "model/robot.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 // A foot's pose in Σ0: ankle (heel) position, m, and pitch, rad (0: flat, pointing +x; the
 // foot's absolute angle is π/2 + pitch).
@@ -25,4 +25,4 @@ FootPose foot_with_toe(const model::Link& foot, const model::Vector2& toe, doubl
 std::optional<model::Vector3> leg_ik(const model::Robot& robot, int leg, const model::Vector2& r_v,
                                      double psi, const FootPose& pose, double min_knee = 0.05);
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

@@ -5,7 +5,7 @@
 
 #include <array>
 
-namespace biped9::sim {
+namespace biped9::control {
 
 // A reference value and its first two time derivatives.
 struct Ref {
@@ -70,4 +70,4 @@ Ref toe_slap(double t, double T, double omega_td);
 // Smooth step 0 → 1 over [0, T] (10s³ − 15s⁴ + 6s⁵), clamped outside.
 double smooth_step(double t, double T);
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

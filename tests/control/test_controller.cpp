@@ -1,4 +1,4 @@
-// The gait controller (sim/controller.hpp) on its own, at states built from the plan:
+// The gait controller (control/controller.hpp) on its own, at states built from the plan:
 //   on the plan (y = y_ref, ẏ = ẏ_ref) the commanded outputs accelerate as the references,
 //     ÿ = J q̈ + J̇ q̇ = ÿ_ref, with ÿ_ref the references' second central differences in τ
 //     (Richardson-extrapolated);
@@ -15,9 +15,9 @@
 
 #include <Eigen/LU>
 
+#include "control/controller.hpp"
+#include "control/ik.hpp"
 #include "model/terms.hpp"
-#include "sim/controller.hpp"
-#include "sim/ik.hpp"
 #include "sim/scenario.hpp"
 #include "support/finite_diff.hpp"
 
@@ -40,16 +40,16 @@ struct PlannedOutputs {
   std::array<Vector3, model::kNlegs> foot;
 };
 
-PlannedOutputs planned_outputs(const GaitPhase& ph, double tau) {
+PlannedOutputs planned_outputs(const control::GaitPhase& ph, double tau) {
   PlannedOutputs out;
   out.hip << ph.hip_x(tau).p, ph.hip_y(tau).p, ph.psi(tau).p;
-  const model::Contacts held = contacts_of(ph.phase);
+  const model::Contacts held = model::contacts_of(ph.phase);
   for (int j = 0; j < model::kNlegs; ++j) {
-    const FootPose pose = held.held(j) ? ph.feet[j] : [&] {
-      const FootRef f = swing_reference(ph.swing[j], ph.duration, tau);
-      return FootPose{f.ankle, f.pitch};
+    const control::FootPose pose = held.held(j) ? ph.feet[j] : [&] {
+      const control::FootRef f = control::swing_reference(ph.swing[j], ph.duration, tau);
+      return control::FootPose{f.ankle, f.pitch};
     }();
-    const Vector2 toe = toe_of(ctl_robot().legs[j][2], pose);
+    const Vector2 toe = control::toe_of(ctl_robot().legs[j][2], pose);
     out.foot[j] << toe.x(), toe.y(), std::numbers::pi / 2 + pose.pitch;
   }
   return out;
@@ -62,7 +62,7 @@ struct PlannedRates {
   std::array<Vector3, model::kNlegs> foot_v, foot_a;
 };
 
-PlannedRates reference_differences(const GaitPhase& ph, double tau, double h) {
+PlannedRates reference_differences(const control::GaitPhase& ph, double tau, double h) {
   const PlannedOutputs m = planned_outputs(ph, tau - h), c = planned_outputs(ph, tau),
                        p = planned_outputs(ph, tau + h);
   PlannedRates r;
@@ -75,7 +75,7 @@ PlannedRates reference_differences(const GaitPhase& ph, double tau, double h) {
   return r;
 }
 
-PlannedRates planned_rates(const GaitPhase& ph, double tau) {
+PlannedRates planned_rates(const control::GaitPhase& ph, double tau) {
   const double h = 2e-3;
   const PlannedRates coarse = reference_differences(ph, tau, h),
                      fine = reference_differences(ph, tau, h / 2);
@@ -93,7 +93,7 @@ PlannedRates planned_rates(const GaitPhase& ph, double tau) {
 // The state on the plan at τ: the hip and torso at their references, each leg by inverse
 // kinematics at its planned pose; the velocities those of the references (the legs' joint
 // rates from J_c q̇ = ẏ_foot).
-model::Data state_on_plan(const GaitPhase& ph, double tau) {
+model::Data state_on_plan(const control::GaitPhase& ph, double tau) {
   const model::Robot& robot = ctl_robot();
   const PlannedOutputs y = planned_outputs(ph, tau);
   const PlannedRates rates = planned_rates(ph, tau);
@@ -103,7 +103,7 @@ model::Data state_on_plan(const GaitPhase& ph, double tau) {
   for (int j = 0; j < model::kNlegs; ++j) {
     const double L3 = robot.legs[j][2].length, pitch = y.foot[j](2) - std::numbers::pi / 2;
     const Vector2 ankle = y.foot[j].head<2>() - L3 * Vector2(std::cos(pitch), std::sin(pitch));
-    const auto joints = leg_ik(robot, j, y.hip.head<2>(), y.hip(2), {ankle, pitch});
+    const auto joints = control::leg_ik(robot, j, y.hip.head<2>(), y.hip(2), {ankle, pitch});
     EXPECT_TRUE(joints.has_value()) << "leg " << j;
     if (joints) q.segment<3>(model::leg_offset(j)) = *joints;
   }
@@ -124,10 +124,10 @@ model::Data state_on_plan(const GaitPhase& ph, double tau) {
 std::vector<std::pair<std::string, std::size_t>> planned_phases() {
   std::vector<std::pair<std::string, std::size_t>> out;
   for (const char* name : {"step", "walk"}) {
-    const GaitPlan plan = plan_of(find_scenario(name), ctl_robot());
+    const control::GaitPlan plan = plan_of(find_scenario(name), ctl_robot());
     for (std::size_t i = 0; i < plan.phases.size(); ++i) {
-      const GaitPhase& ph = plan.phases[i];
-      if (ph.phase != Phase::flight && !ph.from_state && !ph.hip_from_state && !ph.com_x &&
+      const control::GaitPhase& ph = plan.phases[i];
+      if (ph.phase != model::Phase::flight && !ph.from_state && !ph.hip_from_state && !ph.com_x &&
           !ph.regulate_L && ph.hip_x_restart == 0)
         out.emplace_back(name, i);
     }
@@ -150,7 +150,7 @@ OutputAccelerations output_accelerations(const model::Data& d, const VectorQ& qd
 }
 
 // The residual of (49) for the controller's output, relative to the largest term in it.
-double equation_of_motion_residual(const model::Data& d, const ControlOutput& out) {
+double equation_of_motion_residual(const model::Data& d, const control::ControlOutput& out) {
   const VectorQ lhs = d.H * out.qdd + d.C_qd + d.g;
   const VectorQ rhs = model::actuation(out.tau) + d.Jc.transpose() * out.F_c;
   const double scale = std::max({(d.H * out.qdd).cwiseAbs().maxCoeff(), d.g.cwiseAbs().maxCoeff(),
@@ -163,18 +163,18 @@ TEST(Controller, OnThePlanTheOutputsAccelerateAsTheReferences) {
   ASSERT_GE(phases.size(), 12u);  // the step's single support, the walk's 6 steps and more
   for (const auto& [name, index] : phases) {
     SCOPED_TRACE(name + " phase " + std::to_string(index));
-    const GaitPlan plan = plan_of(find_scenario(name), ctl_robot());
-    const GaitPhase& ph = plan.phases[index];
-    GaitController ctl(ctl_robot(), plan);
+    const control::GaitPlan plan = plan_of(find_scenario(name), ctl_robot());
+    const control::GaitPhase& ph = plan.phases[index];
+    control::GaitController ctl(ctl_robot(), plan);
     const double tau = 0.4 * ph.duration;
     const model::Data d = state_on_plan(ph, tau);
     ctl.enter(index, 0.0, d);
-    const ControlOutput out = ctl.control(tau, d, model::VectorC::Zero());
+    const control::ControlOutput out = ctl.control(tau, d, model::VectorC::Zero());
     EXPECT_LT(out.e_track, 1e-12);
 
     const PlannedRates ref = planned_rates(ph, tau);
     const OutputAccelerations a = output_accelerations(d, out.qdd);
-    const model::Contacts held = contacts_of(ph.phase);
+    const model::Contacts held = model::contacts_of(ph.phase);
     // The differences' round-off (about ε |y| / h²) and their truncation: measured up to 4e-8.
     EXPECT_LT((a.hip - ref.hip_a).cwiseAbs().maxCoeff(), 1e-7) << a.hip.transpose();
     for (int j = 0; j < model::kNlegs; ++j) {
@@ -195,23 +195,23 @@ TEST(Controller, OnThePlanTheOutputsAccelerateAsTheReferences) {
 // Off the plan by (δy, δẏ) in the hip's height, the commanded ÿ_hip changes by
 // −ω_n² δy − 2ω_n δẏ, and the other outputs' commands do not.
 TEST(Controller, TrackingErrorsDecayAtTheBandwidth) {
-  const GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
+  const control::GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
   std::size_t index = 0;  // the first single support
-  while (index < plan.phases.size() && plan.phases[index].phase != Phase::single1) ++index;
+  while (index < plan.phases.size() && plan.phases[index].phase != model::Phase::single1) ++index;
   ASSERT_LT(index, plan.phases.size());
-  const GaitPhase& ph = plan.phases[index];
+  const control::GaitPhase& ph = plan.phases[index];
   const double tau = 0.3 * ph.duration, omega_n = 20.0, dy = 2e-3, dyd = -5e-3;
   model::Data on = state_on_plan(ph, tau);
-  GaitController ctl(ctl_robot(), plan, omega_n);
+  control::GaitController ctl(ctl_robot(), plan, omega_n);
   ctl.enter(index, 0.0, on);
-  const ControlOutput out_on = ctl.control(tau, on, model::VectorC::Zero());
+  const control::ControlOutput out_on = ctl.control(tau, on, model::VectorC::Zero());
 
   model::Data off;
   VectorQ q = on.q, qd = on.qd;
   q(1) += dy;
   qd(1) += dyd;
   model::compute_terms(ctl_robot(), q, qd, off);
-  const ControlOutput out_off = ctl.control(tau, off, model::VectorC::Zero());
+  const control::ControlOutput out_off = ctl.control(tau, off, model::VectorC::Zero());
   EXPECT_NEAR(out_off.qdd(1) - out_on.qdd(1), -omega_n * omega_n * dy - 2 * omega_n * dyd, 1e-12);
   EXPECT_NEAR(out_off.qdd(0), out_on.qdd(0), 1e-12);
   EXPECT_NEAR(out_off.qdd(2), out_on.qdd(2), 1e-12);
@@ -223,17 +223,18 @@ TEST(Controller, TrackingErrorsDecayAtTheBandwidth) {
 // pressure toe + n / f_y on its sole (flat ground: toe − L3 ≤ p ≤ toe), in the first half of each
 // phase (a foot to be released is unloaded over the second).
 TEST(Controller, DoubleSupportLoadsBothSolesWithinTheirFeet) {
-  const GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
+  const control::GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
   int both_loaded = 0;
   for (std::size_t index = 0; index < plan.phases.size(); ++index) {
-    const GaitPhase& ph = plan.phases[index];
-    if (ph.phase != Phase::double_support || ph.hip_from_state || ph.hip_x_restart > 0) continue;
+    const control::GaitPhase& ph = plan.phases[index];
+    if (ph.phase != model::Phase::double_support || ph.hip_from_state || ph.hip_x_restart > 0)
+      continue;
     SCOPED_TRACE("phase " + std::to_string(index));
-    GaitController ctl(ctl_robot(), plan);
+    control::GaitController ctl(ctl_robot(), plan);
     const double tau = 0.25 * ph.duration;  // before a released foot is unloaded (from T/2)
     const model::Data d = state_on_plan(ph, tau);
     ctl.enter(index, 0.0, d);
-    const ControlOutput out = ctl.control(tau, d, model::VectorC::Zero());
+    const control::ControlOutput out = ctl.control(tau, d, model::VectorC::Zero());
     int loaded = 0;
     for (int j = 0; j < model::kNlegs; ++j) {
       const double fy = out.F_c(3 * j + 1), n = out.F_c(3 * j + 2);
@@ -257,19 +258,19 @@ TEST(Controller, DoubleSupportLoadsBothSolesWithinTheirFeet) {
 // Flight: nothing acts on the torso rows, H_t q̈ = −b_t; the toes' references start where the
 // toes are, so a flight entered at any state has no tracking error at τ = 0.
 TEST(Controller, FlightTorquesLeaveTheTorsoBallistic) {
-  const GaitPlan plan = plan_of(find_scenario("jump"), ctl_robot());
+  const control::GaitPlan plan = plan_of(find_scenario("jump"), ctl_robot());
   std::size_t index = 0;
-  while (index < plan.phases.size() && plan.phases[index].phase != Phase::flight) ++index;
+  while (index < plan.phases.size() && plan.phases[index].phase != model::Phase::flight) ++index;
   ASSERT_LT(index, plan.phases.size());
   VectorQ qd = plan.qd0;
   qd << 0.4, 1.5, 0.2, -1.0, 0.5, 0.3, 0.8, -0.6, -0.2;
   model::Data d;
   model::compute_terms(ctl_robot(), plan.q0, qd, d);
-  GaitController ctl(ctl_robot(), plan);
+  control::GaitController ctl(ctl_robot(), plan);
   ctl.enter(index, 0.0, d);
-  const ControlOutput at_entry = ctl.control(0.0, d, model::VectorC::Zero());
+  const control::ControlOutput at_entry = ctl.control(0.0, d, model::VectorC::Zero());
   EXPECT_LT(at_entry.e_track, 1e-12);
-  const ControlOutput out = ctl.control(0.03, d, model::VectorC::Zero());
+  const control::ControlOutput out = ctl.control(0.03, d, model::VectorC::Zero());
   EXPECT_EQ(out.F_c.cwiseAbs().maxCoeff(), 0.0);
   const Vector3 torso = d.H.topRows<3>() * out.qdd + (d.C_qd + d.g).head<3>();
   EXPECT_LT(torso.cwiseAbs().maxCoeff(), 1e-12 * d.g.cwiseAbs().maxCoeff());
@@ -279,7 +280,7 @@ TEST(Controller, FlightTorquesLeaveTheTorsoBallistic) {
 // ċ = J q̇ and, along q(t) = q + q̇ t + ½ q̈ t², c̈ = J q̈ + J̇ q̇ and L̇ = A_L q̈ + bias, each
 // against central differences in t.
 TEST(Controller, CoMJacobianAndCentroidalMomentumMatchCentralDifferences) {
-  const GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
+  const control::GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
   VectorQ qd, qdd;
   qd << 0.3, -0.2, 0.4, 1.1, -0.7, 0.5, -0.9, 0.6, 0.2;
   qdd << -0.5, 0.8, 1.2, 2.0, -1.5, 0.7, 1.3, -2.2, 0.4;
@@ -289,14 +290,15 @@ TEST(Controller, CoMJacobianAndCentroidalMomentumMatchCentralDifferences) {
     return d;
   };
   const model::Data d0 = at(0.0);
-  const CoMJacobian c = com_jacobian(ctl_robot(), d0);
-  const CentroidalMomentum m = centroidal_momentum(ctl_robot(), d0);
+  const control::CoMJacobian c = control::com_jacobian(ctl_robot(), d0);
+  const control::CentroidalMomentum m = control::centroidal_momentum(ctl_robot(), d0);
   const double h = 1e-5;
-  const CoMJacobian cp = com_jacobian(ctl_robot(), at(h)), cm = com_jacobian(ctl_robot(), at(-h));
+  const control::CoMJacobian cp = control::com_jacobian(ctl_robot(), at(h)),
+                             cm = control::com_jacobian(ctl_robot(), at(-h));
   EXPECT_LT((c.v - (cp.p - cm.p) / (2 * h)).norm(), 1e-9);
   EXPECT_LT((c.J * qdd + c.Jdot_qd - (cp.v - cm.v) / (2 * h)).norm(), 1e-8);
-  const double Lp = centroidal_momentum(ctl_robot(), at(h)).L;
-  const double Lm = centroidal_momentum(ctl_robot(), at(-h)).L;
+  const double Lp = control::centroidal_momentum(ctl_robot(), at(h)).L;
+  const double Lm = control::centroidal_momentum(ctl_robot(), at(-h)).L;
   EXPECT_NEAR(m.A_L.dot(qdd) + m.bias, (Lp - Lm) / (2 * h), 1e-8);
 }
 

@@ -16,7 +16,7 @@
 
 #include "model/robot.hpp"
 
-namespace biped9::sim {
+namespace biped9::model {
 
 // A non-vertical piece of the surface, a.x < b.x (an end beyond the polyline's last point is
 // at ±kGroundReach).
@@ -113,4 +113,4 @@ class Ground {
 // two points at one x (one riser), at most kMaxGroundPoints.
 std::string ground_problem(const std::vector<model::Vector2>& points);
 
-}  // namespace biped9::sim
+}  // namespace biped9::model

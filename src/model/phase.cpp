@@ -1,6 +1,6 @@
-#include "sim/phase.hpp"
+#include "model/phase.hpp"
 
-namespace biped9::sim {
+namespace biped9::model {
 
 const char* phase_name(Phase phase) {
   switch (phase) {
@@ -48,4 +48,4 @@ Phase phase_of(model::Contacts c) {
   return Phase::flight;
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::model

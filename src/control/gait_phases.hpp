@@ -54,11 +54,11 @@
 #include <string>
 #include <vector>
 
+#include "model/ground.hpp"
+#include "model/phase.hpp"
 #include "model/robot.hpp"
-#include "sim/ground.hpp"
-#include "sim/phase.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 struct GaitPlan;
 
@@ -73,7 +73,7 @@ enum class ComRest { feet, capture_point };
 enum class Balance { playback, capture_point };
 
 struct PhaseSpec {
-  Phase support = Phase::double_support;
+  model::Phase support = model::Phase::double_support;
   double duration = 0.0;                               // s
   std::array<double, 2> toes{};                        // m, each foot's toe x at entry
   double hip_height = 0.0;                             // m above the ground; 0: not given
@@ -109,7 +109,7 @@ struct GaitSpec {
 // The plan of SPEC on GROUND. Throws InputError("WHERE: phases[i].field: reason") for targets
 // that make no plan (a missing target, a support that cannot follow the last), UnreachablePlan
 // for references the legs cannot reach (gait.hpp).
-GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const Ground& ground,
+GaitPlan compile_gait(const model::Robot& robot, const GaitSpec& spec, const model::Ground& ground,
                       const std::string& where);
 
 // Refuses (InputError "WHERE: phases[i].field: (support) reason") phases that contradict one
@@ -122,7 +122,7 @@ const char* balance_name(Balance balance);
 std::optional<Balance> parse_balance(const std::string& name);
 
 // "leg1", "leg2", "both", "none" for single1, single2, double, flight, and back.
-const char* support_name(Phase support);
-std::optional<Phase> parse_support(const std::string& name);
+const char* support_name(model::Phase support);
+std::optional<model::Phase> parse_support(const std::string& name);
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

@@ -1,11 +1,11 @@
-#include "sim/reference.hpp"
+#include "control/reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 
-namespace biped9::sim {
+namespace biped9::control {
 
 Quintic::Quintic(double T, Ref start, Ref end) : T_(T), end_(end) {
   // p(t) = c0 + c1 t + c2 t² + c3 t³ + c4 t⁴ + c5 t⁵ with the six boundary conditions.
@@ -73,4 +73,4 @@ double smooth_step(double t, double T) {
   return s * s * s * (10 - 15 * s + 6 * s * s);
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

@@ -8,12 +8,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "field_cases.hpp"
-#include "scenario_runs.hpp"
 #include "sim/checks.hpp"
+#include "sim/field_cases.hpp"
 #include "sim/gait_file.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
+#include "sim/scenario_runs.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -27,7 +27,7 @@ constexpr double kDecayTolerance = 1e-9;
 // gains act on that alone (3.7e-10 m measured).
 constexpr double kSameWalk = 1e-8;
 
-Scenario pushed_walk(double t, double duration, double fx, Balance balance) {
+Scenario pushed_walk(double t, double duration, double fx, control::Balance balance) {
   Scenario s = find_scenario("walk");
   s.settings.pushes = {{t, duration, model::Vector2(fx, 0.0)}};
   s.walk.balance = balance;
@@ -37,15 +37,15 @@ Scenario pushed_walk(double t, double duration, double fx, Balance balance) {
 TEST(CapturePoint, ThePushsDivergentComponentDecaysAtTheGain) {
   // 0.5 N s forward early in the second single support (0.8 – 1.4 s, plan phase 2).
   const ScenarioRun run =
-      run_scenario(pushed_walk(0.9, 0.05, 10.0, Balance::capture_point), test::table2());
+      run_scenario(pushed_walk(0.9, 0.05, 10.0, control::Balance::capture_point), test::table2());
   ASSERT_TRUE(run.sim.failure.empty()) << run.sim.failure;
-  const GaitPhase& ph = run.plan->phases.at(2);
-  ASSERT_EQ(ph.balance, Balance::capture_point);
+  const control::GaitPhase& ph = run.plan->phases.at(2);
+  ASSERT_EQ(ph.balance, control::Balance::capture_point);
   const double w = ph.omega, k = kGainOverOmega * w, t_entry = 0.8;
   double t1 = 0.0, xi1 = 0.0, worst = 0.0;
   for (const Sample& s : run.sim.samples) {
     if (s.t < 0.96 || s.t > 1.35) continue;
-    const Ref ref = ph.hip_x(s.t - t_entry);
+    const control::Ref ref = ph.hip_x(s.t - t_entry);
     const double xi = (s.q(0) - ref.p) + (s.qd(0) - ref.v) / w;
     if (t1 == 0.0) {
       t1 = s.t;
@@ -61,7 +61,7 @@ TEST(CapturePoint, ThePushsDivergentComponentDecaysAtTheGain) {
 
 TEST(CapturePoint, LeavesTheUnpushedWalkAsPlayedBack) {
   Scenario played = find_scenario("walk");
-  played.walk.balance = Balance::playback;
+  played.walk.balance = control::Balance::playback;
   const SimResult a = run_scenario(played, test::table2()).sim;
   const SimResult& b = test::scenario_run("walk").sim;
   ASSERT_EQ(a.samples.size(), b.samples.size());
@@ -74,11 +74,12 @@ TEST(CapturePoint, LeavesTheUnpushedWalkAsPlayedBack) {
 // A 6 N s push (60 N for 0.1 s) forward in mid-step: played back, the hip is pulled back onto
 // its plan by a centre of pressure 20 N m off the front of the sole; balanced, it stays on it.
 TEST(CapturePoint, HoldsAPushedCentreOfPressureOnTheSole) {
-  const auto cop = [](Balance balance) {
+  const auto cop = [](control::Balance balance) {
     const ScenarioRun run = run_scenario(pushed_walk(1.0, 0.1, 60.0, balance), test::table2());
     return *find_check(physics_checks(run, test::table2()), "centre_of_pressure");
   };
-  const Check played = cop(Balance::playback), balanced = cop(Balance::capture_point);
+  const Check played = cop(control::Balance::playback),
+              balanced = cop(control::Balance::capture_point);
   std::printf("centre of pressure off the sole: played back %.3g N m, balanced %.3g N m\n",
               played.value, balanced.value);
   EXPECT_FALSE(played.pass());
@@ -92,7 +93,7 @@ TEST(CapturePoint, RecoversFromPushesAtTheStepsEdges) {
   for (const double t : {1.0 - 0.4, 1.6, 2.2, 2.4})
     for (const double fx : {60.0, -60.0}) {
       const ScenarioRun run =
-          run_scenario(pushed_walk(t, 0.1, fx, Balance::capture_point), test::table2());
+          run_scenario(pushed_walk(t, 0.1, fx, control::Balance::capture_point), test::table2());
       for (const Check& c : physics_checks(run, test::table2()))
         EXPECT_TRUE(c.pass()) << fx << " N at " << t << " s: " << failure_message(c);
     }
@@ -102,15 +103,16 @@ TEST(CapturePoint, RecoversFromPushesAtTheStepsEdges) {
 // and read back; an unknown value, or the key on another kind, refused by name.
 TEST(CapturePoint, IsAWalksOrAGaitFilesBalanceByName) {
   EXPECT_EQ(load_scenario_text(R"({"kind": "walk"})", "w.json").walk.balance,
-            Balance::capture_point);
+            control::Balance::capture_point);
   EXPECT_EQ(load_scenario_text(R"({"kind": "walk", "balance": "playback"})", "w.json").walk.balance,
-            Balance::playback);
+            control::Balance::playback);
   const nlohmann::ordered_json printed = gait_file_json(find_scenario("walk"), test::table2());
   EXPECT_EQ(printed.at("balance"), "capture_point");
-  EXPECT_EQ(load_scenario_text(printed.dump(), "g.json").gait.balance, Balance::capture_point);
+  EXPECT_EQ(load_scenario_text(printed.dump(), "g.json").gait.balance,
+            control::Balance::capture_point);
   nlohmann::ordered_json unstated = printed;
   unstated.erase("balance");
-  EXPECT_EQ(load_scenario_text(unstated.dump(), "g.json").gait.balance, Balance::playback);
+  EXPECT_EQ(load_scenario_text(unstated.dump(), "g.json").gait.balance, control::Balance::playback);
   test::expect_texts_refused(
       {{R"({"kind": "walk", "balance": "pd"})",
         "w.json: balance: \"pd\": expected one of playback, capture_point"},

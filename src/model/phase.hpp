@@ -6,7 +6,7 @@
 
 #include "model/dynamics.hpp"
 
-namespace biped9::sim {
+namespace biped9::model {
 
 enum class Phase { flight, single1, single2, double_support };
 
@@ -32,4 +32,4 @@ inline bool in_contact(Phase phase, int leg) {
   return leg == 0 ? c.foot1 : c.foot2;
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::model

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "sim/gait.hpp"
+#include "control/gait.hpp"
 
-namespace biped9::sim::build {
+namespace biped9::control::build {
 
 std::string fmt(double x);
 // Throws InputError("WHERE: phases[i].field: (support) why"); field "" names the phase alone.
@@ -16,14 +16,14 @@ std::string fmt(double x);
 double foot_length(const model::Robot& r, int leg);
 // A foot lying on the ground under its toe at x = toe_x (flat on the surface under it);
 // UnreachablePlan when its sole would then pass more than kFootBelowGround under the profile.
-FootPose foot_on_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x);
+FootPose foot_on_ground(const model::Robot& r, const model::Ground& ground, int leg, double toe_x);
 // The ground's height under the middle of a foot whose toe is at x = toe_x.
-double mid_foot_ground(const model::Robot& r, const Ground& ground, int leg, double toe_x);
+double mid_foot_ground(const model::Robot& r, const model::Ground& ground, int leg, double toe_x);
 // CoM height with the hip at `hip_height` over both ankles at the origin; UnreachablePlan when
 // a leg cannot reach that far.
 double com_height(const model::Robot& robot, double hip_height);
 // A phase of PHASE ending by END after DURATION, hip x on X, the hip at HIP_Y, the torso upright.
-GaitPhase torso_held(Phase phase, PhaseEnd end, double duration, HipX x, double hip_y);
+GaitPhase torso_held(model::Phase phase, PhaseEnd end, double duration, HipX x, double hip_y);
 // A path from rest at FROM to TO in T, landing there at touchdown_speed (or, 0, ending at
 // to_velocity).
 SwingPath swing_path(const model::Robot& robot, int leg, double T, const FootPose& from,
@@ -33,4 +33,4 @@ SwingPath swing_path(const model::Robot& robot, int leg, double T, const FootPos
 // q0 from the first phase's references by IK and q̇0 from their velocities through J_c.
 void finish(const model::Robot& robot, GaitPlan& plan);
 
-}  // namespace biped9::sim::build
+}  // namespace biped9::control::build

@@ -2,14 +2,14 @@
 //   cos q2 = (|a_v|² − L1² − L2²) / (2 L1 L2),   q2 = −acos(·)  (knee flexed, shank back)
 //   q1 = atan2(a_x, −a_y) − atan2(L2 sin q2, L1 + L2 cos q2)
 // and the foot's absolute angle ψ + q1 + q2 + q3 + π/2 = π/2 + pitch gives q3.
-#include "sim/ik.hpp"
+#include "control/ik.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "model/torso.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 
 using model::Vector2;
 
@@ -34,4 +34,4 @@ std::optional<model::Vector3> leg_ik(const model::Robot& robot, int leg, const m
   return model::Vector3(q1, q2, q3);
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control

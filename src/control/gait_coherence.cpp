@@ -10,9 +10,9 @@
 // Each refusal names the phase (index and support) and the field.
 #include <cmath>
 
-#include "sim/gait_build.hpp"
+#include "control/gait_build.hpp"
 
-namespace biped9::sim {
+namespace biped9::control {
 namespace {
 
 // Toe x that name the same foothold: hand-written decimals against the generators' sums
@@ -40,8 +40,8 @@ class Coherence {
       sequence(i);
       keys(i);
       if (i == 0) start();
-      if (i > 0 && ph_[i].support != Phase::flight) toes(i);
-      if (single(ph_[i].support)) swing_start(i);
+      if (i > 0 && ph_[i].support != model::Phase::flight) toes(i);
+      if (model::single(ph_[i].support)) swing_start(i);
       leave(i);
     }
   }
@@ -55,22 +55,23 @@ class Coherence {
     build::phase_failure(where_, ph_, i, field, why);
   }
   bool before_flight(std::size_t i) const {
-    return i + 1 < ph_.size() && ph_[i + 1].support == Phase::flight;
+    return i + 1 < ph_.size() && ph_[i + 1].support == model::Phase::flight;
   }
 
   // A flight lands on the support that follows it; a gait ends on the ground.
   void sequence(std::size_t i) const {
     const PhaseSpec& p = ph_[i];
-    if (p.support != Phase::flight) return;
+    if (p.support != model::Phase::flight) return;
     if (i + 1 == ph_.size())
       fail(i, "support",
            "a gait ends on the ground: a flight ends at a touchdown, into the phase after it, "
            "and this is the last phase");
-    if (i > 0 && single(ph_[i - 1].support) && p.lands.count() == 0)
+    if (i > 0 && model::single(ph_[i - 1].support) && p.lands.count() == 0)
       fail(i, "lands",
            "required after a single support (" + name(i - 1) +
                "): the feet that land (leg1, leg2 or both)");
-    const Phase lands = p.lands.count() > 0 ? phase_of(p.lands) : Phase::double_support;
+    const model::Phase lands =
+        p.lands.count() > 0 ? model::phase_of(p.lands) : model::Phase::double_support;
     if (ph_[i + 1].support != lands)
       fail(i + 1, "support",
            std::string("after ") + name(i) + ", which lands " +
@@ -82,34 +83,35 @@ class Coherence {
   // Keys that nothing reads in this phase, where they are.
   void keys(std::size_t i) const {
     const PhaseSpec& p = ph_[i];
-    const bool stance_to_flight = single(p.support) && before_flight(i);
-    const bool lands_path = single(p.support) ? !stance_to_flight : p.lands.count() > 0;
+    const bool stance_to_flight = model::single(p.support) && before_flight(i);
+    const bool lands_path = model::single(p.support) ? !stance_to_flight : p.lands.count() > 0;
     const std::string no_landing =
-        single(p.support) ? "this single support ends at lift-off into the flight after it, whose "
-                            "swing_to lands the swing foot"
-                          : "this flight sets no lands: no foot lands on a path";
-    if (p.support != Phase::double_support && !lands_path) {
+        model::single(p.support)
+            ? "this single support ends at lift-off into the flight after it, whose "
+              "swing_to lands the swing foot"
+            : "this flight sets no lands: no foot lands on a path";
+    if (p.support != model::Phase::double_support && !lands_path) {
       if (p.swing_to) fail(i, "swing_to", no_landing);
       if (p.clearance > 0) fail(i, "clearance", no_landing);
       if (p.touchdown_speed > 0) fail(i, "touchdown_speed", no_landing);
     }
-    if (single(p.support) && !stance_to_flight && !p.swing_to)
+    if (model::single(p.support) && !stance_to_flight && !p.swing_to)
       fail(i, "swing_to", "required in single support: where the swing toe lands");
-    if (single(p.support) && !stance_to_flight)
+    if (model::single(p.support) && !stance_to_flight)
       for (const auto& [key, set] : {std::pair{"swing_via", p.swing_via.has_value()},
                                      {"swing_velocity", p.swing_velocity.has_value()}})
         if (set)
           fail(i, key,
                "only before a flight: this single support ends at its swing foot's "
                "touchdown on swing_to");
-    if (p.support == Phase::flight) flight_keys(i);
-    if (p.support == Phase::double_support && before_flight(i) && p.torso_angle != 0)
+    if (p.support == model::Phase::flight) flight_keys(i);
+    if (p.support == model::Phase::double_support && before_flight(i) && p.torso_angle != 0)
       fail(i, "torso_angle",
            "a double support before a flight drives the angular momentum about "
            "the CoM to zero instead of holding a torso angle");
     if (p.com_rest && p.hip_y)
       fail(i, "hip_y", "not with com_rest, which brings the hip to rest_y");
-    const bool pendulum = single(p.support) && p.hip_travel;
+    const bool pendulum = model::single(p.support) && p.hip_travel;
     if (p.hip_height > 0 && !pendulum && !(i == 0 && !p.hip_y))
       fail(i, "hip_height",
            "read only with hip_travel (the pendulum's height) or by a first phase "
@@ -122,14 +124,14 @@ class Coherence {
       fail(i, "tuck_time",
            "the tuck lasts " + seconds(p.tuck_time) + ", longer than its flight (" +
                seconds(p.duration) + ")");
-    if (p.lands.count() == 0 || i == 0 || !single(ph_[i - 1].support)) return;
-    const int swing = 1 - stance_leg(ph_[i - 1].support);
+    if (p.lands.count() == 0 || i == 0 || !model::single(ph_[i - 1].support)) return;
+    const int swing = 1 - model::stance_leg(ph_[i - 1].support);
     if (!p.swing_to && p.lands.held(swing))
       fail(i, "swing_to", "required when the swing foot lands: its toe's x");
     if (p.swing_to && !p.lands.held(swing))
       fail(i, "swing_to",
            "the swing foot of " + name(i - 1) + ", leg " + std::to_string(swing + 1) +
-               ", does not land (lands " + support_name(phase_of(p.lands)) + ")");
+               ", does not land (lands " + support_name(model::phase_of(p.lands)) + ")");
   }
 
   static std::string seconds(double t) { return build::fmt(t) + " s"; }
@@ -138,9 +140,9 @@ class Coherence {
   void start() {
     const PhaseSpec& p = ph_[0];
     for (int j = 0; j < model::kNlegs; ++j) {
-      const bool swinging = single(p.support) && j != stance_leg(p.support);
-      feet_[j] = {p.toes[j], p.support != Phase::flight && !(swinging && p.swing_from), name(0),
-                  "toes"};
+      const bool swinging = model::single(p.support) && j != model::stance_leg(p.support);
+      feet_[j] = {p.toes[j], p.support != model::Phase::flight && !(swinging && p.swing_from),
+                  name(0), "toes"};
     }
   }
 
@@ -158,7 +160,7 @@ class Coherence {
   // A swing that starts in the air states where (swing_from); one on the ground does not.
   void swing_start(std::size_t i) const {
     const PhaseSpec& p = ph_[i];
-    const int swing = 1 - stance_leg(p.support);
+    const int swing = 1 - model::stance_leg(p.support);
     const Foot& f = feet_[swing];
     if (i > 0 && f.on_ground && p.swing_from)
       fail(i, "swing_from",
@@ -174,15 +176,15 @@ class Coherence {
   void leave(std::size_t i) {
     const PhaseSpec& p = ph_[i];
     const bool lifts = before_flight(i);
-    if (p.support == Phase::double_support)
+    if (p.support == model::Phase::double_support)
       for (int j = 0; j < model::kNlegs; ++j) feet_[j] = {p.toes[j], !lifts, name(i), "toes"};
-    if (single(p.support)) {
-      const int stance = stance_leg(p.support), swing = 1 - stance;
+    if (model::single(p.support)) {
+      const int stance = model::stance_leg(p.support), swing = 1 - stance;
       feet_[stance] = {p.toes[stance], !lifts, name(i), "toes"};
       feet_[swing] = lifts ? Foot{p.toes[swing], false, name(i), "toes"}
                            : Foot{*p.swing_to, true, name(i), "swing_to"};
     }
-    if (p.support == Phase::flight) land(i);
+    if (p.support == model::Phase::flight) land(i);
   }
 
   // A flight's landing: the feet in lands on their paths, else both where the CoM carries them.
@@ -199,7 +201,7 @@ class Coherence {
       }
       return;
     }
-    const int swing = single(last.support) ? 1 - stance_leg(last.support) : -1;
+    const int swing = model::single(last.support) ? 1 - model::stance_leg(last.support) : -1;
     for (int j = 0; j < model::kNlegs; ++j) {
       if (!p.lands.held(j)) continue;
       feet_[j].on_ground = true;
@@ -218,4 +220,4 @@ void require_coherent(const GaitSpec& spec, const std::string& where) {
   Coherence(spec, where).check();
 }
 
-}  // namespace biped9::sim
+}  // namespace biped9::control
