@@ -36,6 +36,7 @@
 
 #include <Eigen/LU>
 
+#include "model/centroidal.hpp"
 #include "model/energy.hpp"
 
 namespace biped9::control {
@@ -121,15 +122,15 @@ double torso_rows(const model::Robot& robot, const GaitPhase& ph, const PdLaw& p
   A.topLeftCorner<3, 3>().setIdentity();
   double e_track = torso_targets(ph, pd, hip, d, rhs);
   if (ph.com_x) {
-    const CoMJacobian c = com_jacobian(robot, d);
-    A.row(0) = c.J.row(0);
-    rhs(0) = pd(hip[0], c.p.x(), c.v.x()) - c.Jdot_qd.x();
-    e_track = Vector2(hip[0].p - c.p.x(), hip[1].p - d.q(1)).norm();
+    const model::Centroidal c = model::compute_centroidal(robot, d);
+    A.row(0) = c.J_com.row(0);
+    rhs(0) = pd(hip[0], c.com.x(), c.h.x() / c.mass) - c.Jdot_qd_com.x();
+    e_track = Vector2(hip[0].p - c.com.x(), hip[1].p - d.q(1)).norm();
   }
   if (ph.regulate_L) {
-    const CentroidalMomentum m = centroidal_momentum(robot, d);
-    A.row(2) = m.A_L;
-    rhs(2) = -pd.kd * m.L - m.bias;
+    const model::Centroidal c = model::compute_centroidal(robot, d);
+    A.row(2) = c.A.row(2);
+    rhs(2) = -pd.kd * c.h(2) - c.Adot_qd(2);
   }
   return e_track;
 }
@@ -310,11 +311,11 @@ void GaitController::enter(std::size_t index, double t, const model::Data& d) {
     const double T = ph.hip_rest_time;
     double x = d.q(0), xd = d.qd(0);
     if (ph.com_x) {
-      const CoMJacobian c = com_jacobian(robot_, d);
-      x = c.p.x();
-      xd = c.v.x();
+      const model::Centroidal c = model::compute_centroidal(robot_, d);
+      x = c.com.x();
+      xd = c.h.x() / c.mass;
       if (ph.rest_at_capture_point) {
-        const double h = c.p.y() - plan_.ground.height(c.p.x());
+        const double h = c.com.y() - plan_.ground.height(c.com.x());
         x_rest = x + xd * std::sqrt(h / robot_.gravity);
       }
     }
@@ -358,8 +359,8 @@ void GaitController::restart_from_state(const model::Data& d) {
   const double T = ph.duration;
   Vector2 x(d.q(0), d.qd(0));
   if (ph.com_x) {
-    const CoMJacobian c = com_jacobian(robot_, d);
-    x << c.p.x(), c.v.x();
+    const model::Centroidal c = model::compute_centroidal(robot_, d);
+    x << c.com.x(), c.h.x() / c.mass;
   }
   // A run's stance: the CoM's x on the plan by the time the foot unloads, not accelerating
   // then (so that the horizontal force vanishes with the normal force).
@@ -380,64 +381,6 @@ void GaitController::restart_from_state(const model::Data& d) {
     s.rise = Quintic(T, {ankle.y(), ankle_v.y(), 0}, {s.to.ankle.y(), s.to_velocity.y(), 0});
     s.pitch = Quintic(T, {b, L.omega[2], 0}, {s.to.pitch, 0, 0});
   }
-}
-
-CoMJacobian com_jacobian(const model::Robot& robot, const model::Data& d) {
-  CoMJacobian c;
-  const double M = robot.total_mass();
-  const Vector2 Rr = d.R0v * robot.torso.r_cv;
-  c.J.setZero();
-  c.J.leftCols<2>().setIdentity();
-  c.J.col(2) = Vector2(-Rr.y(), Rr.x());
-  c.J *= robot.torso.mass;
-  c.p = robot.torso.mass * d.torso_cm;
-  c.Jdot_qd = -robot.torso.mass * d.qd(2) * d.qd(2) * Rr;
-  for (int j = 0; j < model::kNlegs; ++j) {
-    const int o = model::leg_offset(j);
-    for (int k = 0; k < model::kNlinks; ++k) {
-      const double m = robot.legs[j][k].mass;
-      const model::PointMotion& cm = d.leg[j].cm[k];
-      c.J.leftCols<3>() += m * cm.mmJ_v.leftCols<3>();
-      c.J.middleCols<3>(o) += m * cm.mmJ_v.rightCols<3>();
-      c.p += m * cm.p;
-      c.Jdot_qd += m * cm.Jdot_qd;
-    }
-  }
-  c.J /= M;
-  c.p /= M;
-  c.Jdot_qd /= M;
-  c.v = c.J * d.qd;
-  return c;
-}
-
-// L = Σ m_b (p_b − c) × v_b + I_b ω_b; since Σ m_b (v_b − ċ) × v_b = 0,
-// L̇ = Σ m_b (p_b − c) × (J_b q̈ + J̇_b q̇) + I_b J_ωb q̈.
-CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::Data& d) {
-  const Vector2 c = com_jacobian(robot, d).p;
-  using model::cross;
-  CentroidalMomentum m{0.0, 0.0, Eigen::Matrix<double, 1, model::kNq>::Zero()};
-  // Torso: J = [I, ẑ × R r], J̇ q̇ = −ψ̇² R r, J_ω = e_ψ.
-  const Vector2 Rr = d.R0v * robot.torso.r_cv, r_t = d.torso_cm - c;
-  const double m_t = robot.torso.mass;
-  m.A_L(0) += m_t * cross(r_t, Vector2::UnitX());
-  m.A_L(1) += m_t * cross(r_t, Vector2::UnitY());
-  m.A_L(2) += m_t * cross(r_t, Vector2(-Rr.y(), Rr.x())) + robot.torso.inertia;
-  m.bias += m_t * cross(r_t, -d.qd(2) * d.qd(2) * Rr);
-  for (int j = 0; j < model::kNlegs; ++j) {
-    const int o = model::leg_offset(j);
-    for (int k = 0; k < model::kNlinks; ++k) {
-      const model::Link& link = robot.legs[j][k];
-      const model::PointMotion& cm = d.leg[j].cm[k];
-      const Vector2 r = cm.p - c;
-      for (int i = 0; i < 6; ++i)
-        m.A_L(i < 3 ? i : o + i - 3) += link.mass * cross(r, cm.mmJ_v.col(i));
-      m.A_L(2) += link.inertia;
-      m.A_L.segment(o, k + 1).array() += link.inertia;
-      m.bias += link.mass * cross(r, cm.Jdot_qd);
-    }
-  }
-  m.L = m.A_L.dot(d.qd);
-  return m;
 }
 
 const GaitController::References& GaitController::references(double tau) const {
@@ -517,10 +460,10 @@ void GaitController::blend_zero_L(const model::Data& d, double tau, model::Matri
   const GaitPhase& ph = phase();
   const double w = smooth_step(tau - ph.zero_L_from, ph.zero_L_by - ph.zero_L_from);
   if (w <= 0.0) return;
-  const CentroidalMomentum m = centroidal_momentum(robot_, d);
-  const double I = m.A_L(2);
-  A.row(2) = (1.0 - w) * A.row(2) + (w / I) * m.A_L;
-  rhs(2) = (1.0 - w) * rhs(2) - (w / I) * m.bias;
+  const model::Centroidal c = model::compute_centroidal(robot_, d);
+  const double I = c.A(2, 2);
+  A.row(2) = (1.0 - w) * A.row(2) + (w / I) * c.A.row(2);
+  rhs(2) = (1.0 - w) * rhs(2) - (w / I) * c.Adot_qd(2);
 }
 
 // Double support on a capture-point pendulum: where the ZMP of q̈ is out of the feet's reach

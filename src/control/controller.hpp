@@ -19,20 +19,6 @@ struct ControlOutput {
   double e_track = 0.0;  // largest position tracking error (hip, controlled toes), m
 };
 
-// The CoM's position, velocity, Jacobian (ċ = J q̇) and J̇ q̇, Σ0.
-struct CoMJacobian {
-  model::Vector2 p, v, Jdot_qd;
-  Eigen::Matrix<double, 2, model::kNq> J;
-};
-CoMJacobian com_jacobian(const model::Robot& robot, const model::Data& d);
-
-// Angular momentum about the CoM L = A_L q̇ and its rate L̇ = A_L q̈ + bias, Σ0, kg·m²/s.
-struct CentroidalMomentum {
-  double L, bias;
-  Eigen::Matrix<double, 1, model::kNq> A_L;
-};
-CentroidalMomentum centroidal_momentum(const model::Robot& robot, const model::Data& d);
-
 class GaitController {
  public:
   // Upward acceleration of a toe leaving the ground at lift-off, m/s².

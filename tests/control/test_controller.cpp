@@ -6,8 +6,7 @@
 //   the torques and toe wrenches it returns produce its accelerations through (49),
 //     H q̈ + C q̇ + g = (0, τ) + J_cᵀ F_c, with F_c = 0 on free feet and in flight;
 //   double support splits the load with both normal forces positive and each centre of
-//   pressure on its sole;
-//   the CoM's Jacobian and the centroidal momentum agree with central differences.
+//   pressure on its sole.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +18,6 @@
 #include "control/ik.hpp"
 #include "model/terms.hpp"
 #include "sim/scenario.hpp"
-#include "support/finite_diff.hpp"
 
 namespace biped9::sim {
 namespace {
@@ -275,31 +273,6 @@ TEST(Controller, FlightTorquesLeaveTheTorsoBallistic) {
   const Vector3 torso = d.H.topRows<3>() * out.qdd + (d.C_qd + d.g).head<3>();
   EXPECT_LT(torso.cwiseAbs().maxCoeff(), 1e-12 * d.g.cwiseAbs().maxCoeff());
   EXPECT_LT(equation_of_motion_residual(d, out), 1e-13);
-}
-
-// ċ = J q̇ and, along q(t) = q + q̇ t + ½ q̈ t², c̈ = J q̈ + J̇ q̇ and L̇ = A_L q̈ + bias, each
-// against central differences in t.
-TEST(Controller, CoMJacobianAndCentroidalMomentumMatchCentralDifferences) {
-  const control::GaitPlan plan = plan_of(find_scenario("walk"), ctl_robot());
-  VectorQ qd, qdd;
-  qd << 0.3, -0.2, 0.4, 1.1, -0.7, 0.5, -0.9, 0.6, 0.2;
-  qdd << -0.5, 0.8, 1.2, 2.0, -1.5, 0.7, 1.3, -2.2, 0.4;
-  const auto at = [&](double t) {
-    model::Data d;
-    model::compute_terms(ctl_robot(), plan.q0 + qd * t + 0.5 * qdd * t * t, qd + qdd * t, d);
-    return d;
-  };
-  const model::Data d0 = at(0.0);
-  const control::CoMJacobian c = control::com_jacobian(ctl_robot(), d0);
-  const control::CentroidalMomentum m = control::centroidal_momentum(ctl_robot(), d0);
-  const double h = 1e-5;
-  const control::CoMJacobian cp = control::com_jacobian(ctl_robot(), at(h)),
-                             cm = control::com_jacobian(ctl_robot(), at(-h));
-  EXPECT_LT((c.v - (cp.p - cm.p) / (2 * h)).norm(), 1e-9);
-  EXPECT_LT((c.J * qdd + c.Jdot_qd - (cp.v - cm.v) / (2 * h)).norm(), 1e-8);
-  const double Lp = control::centroidal_momentum(ctl_robot(), at(h)).L;
-  const double Lm = control::centroidal_momentum(ctl_robot(), at(-h)).L;
-  EXPECT_NEAR(m.A_L.dot(qdd) + m.bias, (Lp - Lm) / (2 * h), 1e-8);
 }
 
 }  // namespace
