@@ -13,6 +13,8 @@ packages=(
   # Robots in MJCF (read with tinyxml2) and URDF (urdfdom).
   libtinyxml2-dev liburdfdom-dev
   libbox2d-dev libpng-dev zlib1g-dev libwebp-dev libfreetype-dev fonts-dejavu-core
+  # The report's gzipped CSV files (smaller than zlib's at the same CPU).
+  libdeflate-dev
   # The OpenGL backends (README, Rendering): OSMesa; EGL surfaceless with Mesa's vendor library
   # and llvmpipe (swrast_dri.so), which --no-install-recommends would leave out.
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri

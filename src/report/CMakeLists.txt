@@ -2,9 +2,9 @@
 # the self-contained HTML report with summary.json, junit.xml, CSV, frames and plots.
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the CSV files' gzip
 
 # The version and commit (report/version.hpp, for the report's header, the sweep's outputs and
 # biped9 --version), written at every build by version.cmake, so that the commit is the one built.
@@ -23,4 +23,4 @@ target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(biped9_report biped9_version)
 target_link_libraries(biped9_report PUBLIC biped9_sim biped9_ragdoll biped9_render
-                      PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::WEBP Threads::Threads biped9_warnings)
+                      PRIVATE PNG::PNG PkgConfig::DEFLATE PkgConfig::WEBP Threads::Threads biped9_warnings)

@@ -1,29 +1,28 @@
-// deflateInit2 with windowBits 15 + 16 writes zlib's gzip wrapper: a header with time 0 and
-// the operating-system byte of the build, the deflate stream, CRC-32 and length. Level 4, measured
-// on the walk's CSV (5.0 MB, one core): 43.1 % of the text in 88 ms; level 1 46.2 % in 63 ms,
-// level 6 42.0 % in 257 ms, level 9 41.9 % in 350 ms.
+// libdeflate's gzip wrapper (RFC 1952): a header with time 0, no file name and the operating-system
+// byte 255 (unknown), one deflate stream of the whole text, CRC-32 and length; the same text gives
+// the same bytes. Level 6, measured on the default report's 16 CSV files (44.0 MB of text, one
+// core, the same process alternated three times): 37.8 % of the text in 0.86–1.11 s, where zlib
+// level 4 gave 41.8 % in 0.85–1.15 s; libdeflate level 4 39.5 % in 0.62 s, level 8 37.4 % in
+// 1.6–1.9 s, level 10 36.0 % in 2.8 s, level 12 35.9 % in 4.5 s.
 #include "report/gzip.hpp"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
+#include <memory>
 #include <stdexcept>
 
 namespace biped9::report {
 
 std::vector<std::uint8_t> gzip(const std::string& text) {
-  constexpr int kLevel = 4, kGzipWindowBits = 15 + 16, kMemLevel = 8;
-  z_stream z{};
-  if (deflateInit2(&z, kLevel, Z_DEFLATED, kGzipWindowBits, kMemLevel, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("zlib: cannot start deflate");
-  std::vector<std::uint8_t> out(deflateBound(&z, static_cast<uLong>(text.size())));
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-  z.avail_in = static_cast<uInt>(text.size());
-  z.next_out = out.data();
-  z.avail_out = static_cast<uInt>(out.size());
-  const int status = deflate(&z, Z_FINISH);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  if (status != Z_STREAM_END) throw std::runtime_error("zlib: deflate failed");
+  constexpr int kLevel = 6;  // libdeflate's levels: 1 fastest … 12 smallest
+  const std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
+      libdeflate_alloc_compressor(kLevel), &libdeflate_free_compressor);
+  if (!compressor) throw std::runtime_error("libdeflate: cannot start a compressor");
+  std::vector<std::uint8_t> out(libdeflate_gzip_compress_bound(compressor.get(), text.size()));
+  const std::size_t size =
+      libdeflate_gzip_compress(compressor.get(), text.data(), text.size(), out.data(), out.size());
+  if (size == 0) throw std::runtime_error("libdeflate: the compressed text exceeds its bound");
+  out.resize(size);
   return out;
 }
 

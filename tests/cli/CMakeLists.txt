@@ -57,6 +57,7 @@ add_executable(biped9_report_default_tests test_report_default.cpp)
 target_include_directories(biped9_report_default_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(biped9_report_default_tests
                            PRIVATE BIPED9_DEFAULT_REPORT="${default_report}"
+                                   BIPED9_EXE="$<TARGET_FILE:biped9>"
                                    BIPED9_JUNIT_XSD="${BIPED9_JUNIT_XSD}")
 target_link_libraries(biped9_report_default_tests PRIVATE biped9_sim nlohmann_json::nlohmann_json
                       PNG::PNG PkgConfig::WEBPDEMUX ZLIB::ZLIB GTest::gtest_main biped9_warnings)

@@ -6,6 +6,7 @@
 // the report.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -112,6 +113,42 @@ TEST(DefaultReport, EveryLinkedFileExistsAndNothingComesFromTheNetwork) {
   const std::string html = test::slurp(kReport / "index.html");
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+// The data are the commands' own: each scenario's data/NAME.csv.gz, decompressed by the gzip
+// tool (its own inflate, not zlib's), is `biped9 simulate`'s CSV of it byte for byte; the Box2D
+// side's file decompresses alike, to the ragdoll's columns and a row per 1 ms sample of the run
+// it was compared with (at 0 s, 1 ms, … up to its duration).
+TEST(DefaultReport, EachCsvGunzipsToTheSimulatorsBytes) {
+  constexpr double kSamplesPerSecond = 1000;  // the comparison's 1 ms samples
+  // The run's end time sums its steps: within 1e-12 s of the whole samples it covers, far
+  // inside a millionth of a sample.
+  constexpr double kEndRoundingSamples = 1e-6;
+  const nlohmann::json summary = test::read_summary(kReport);
+  test::TempDir dir;
+  const std::string ragdoll_header =
+      "t,phase,x,y,psi,q1,q2,q3,q4,q5,q6,fx1,fy1,n1,fx2,fy2,n2,"
+      "com_x,com_y,com_error,angle_error,drift\n";
+  for (const auto& s : summary["scenarios"]) {
+    const std::string name = s["name"], plain = (dir.path() / (name + ".csv")).string();
+    const auto gunzip = [&](const std::string& file) {
+      const test::CommandResult r = test::run_command("gzip -dc " + (kReport / file).string());
+      EXPECT_EQ(r.status, 0) << file << ": " << r.err;
+      return r.out;
+    };
+    const std::string csv = gunzip(s["files"]["csv"]);
+    const test::CommandResult sim = test::run_command(
+        std::string(BIPED9_EXE) + " simulate --quiet --scenario " + name + " --csv " + plain);
+    ASSERT_EQ(sim.status, 0) << sim.err;
+    EXPECT_EQ(csv, test::slurp(plain)) << name;
+    if (!s["files"].contains("box2d_csv")) continue;
+    const std::string ragdoll = gunzip(s["files"]["box2d_csv"]);
+    EXPECT_EQ(ragdoll.rfind(ragdoll_header, 0), 0u) << name;
+    const long samples = std::lround(std::floor(s["duration"].get<double>() * kSamplesPerSecond +
+                                                kEndRoundingSamples)) +
+                         1;
+    EXPECT_EQ(std::count(ragdoll.begin(), ragdoll.end(), '\n') - 1, samples) << name;
+  }
 }
 
 // Each frame is drawn and stored once: one player per scenario, its frames those of every
