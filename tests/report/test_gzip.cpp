@@ -1,7 +1,8 @@
 // The report's gzip files (RFC 1952): zlib's inflate (another implementation) gives the text back
-// byte for byte, with the header's fixed fields (time 0, no name: the same text, the same bytes)
-// and a trailer of the text's CRC-32 and length; libdeflate's deflate stream of a run's CSV is
-// smaller than zlib's at its best level (9), which is why the report uses it.
+// byte for byte, with the header's fixed fields (time 0, no name, OS unknown: the same text, the
+// same bytes from any build) and a trailer of the text's CRC-32 and length; libdeflate's deflate
+// stream of a run's CSV is smaller than zlib's at its best level (9), which is why the report uses
+// it.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -49,6 +50,7 @@ TEST(Gzip, HeaderHasNoTimeNorNameAndTrailerTheTextsCrcAndLength) {
   EXPECT_EQ(gz[2], 8);                      // deflate
   EXPECT_EQ(gz[3], 0);                      // no name, comment, extra field or header CRC
   EXPECT_EQ(little_endian_u32(gz, 4), 0u);  // no time
+  EXPECT_EQ(gz[9], 0xff);                   // the OS "unknown": the same bytes from any build
   const std::size_t end = gz.size() - kTrailerBytes;
   const auto* data = reinterpret_cast<const Bytef*>(text.data());
   EXPECT_EQ(little_endian_u32(gz, end), crc32(0, data, static_cast<uInt>(text.size())));
