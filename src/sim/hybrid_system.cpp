@@ -73,6 +73,7 @@ Sample HybridSystem::sample(double t, const Eval& e) const {
   s.phase = phase_of(contacts);
   s.q = e.d.q;
   s.qd = e.d.qd;
+  s.qdd = e.fd.qdd;
   s.tau = e.u.tau;
   s.F_c = e.fd.F_c;
   s.e = model::compute_energetics(robot_, e.d);

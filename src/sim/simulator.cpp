@@ -396,6 +396,8 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
   Transition tr;
   tr.t = t_;
   tr.from = phase_of(sys_.contacts);
+  tr.q = Eigen::Map<const model::VectorQ>(x.data());
+  tr.qd_minus = Eigen::Map<const model::VectorQ>(x.data() + model::kNq);
   model::Contacts after = sys_.contacts;
   PhaseEnd end = ph.end;
   if (ev && ev->kind == Event::Kind::touchdown) {
@@ -411,6 +413,7 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
     tr.cause = "end of planned phase";
   }
   tr.to = phase_of(after);
+  tr.qd_plus = Eigen::Map<const model::VectorQ>(x.data() + model::kNq);
 
   if (end != ph.end) return "unplanned " + tr.cause + " in phase " + phase_name(tr.from);
   const double tau = t_ - ctl_->entered_at();

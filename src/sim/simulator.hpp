@@ -59,6 +59,7 @@ struct Sample {
   double t;
   Phase phase;
   model::VectorQ q, qd;
+  model::VectorQ qdd;  // q̈ from the KKT system, with tau, F_c and push (m/s², rad/s²)
   model::Vector6 tau;
   model::VectorC F_c;  // toe wrenches from the KKT system, zero for free feet
   model::Energetics e;
@@ -78,7 +79,10 @@ struct Transition {
   bool impact = false;
   double kinetic_before = 0, kinetic_after = 0;  // J
   double residual = 0;  // max |J_c q̇⁺| over the feet held after it, m/s
-  model::VectorC impulse = model::VectorC::Zero();          // Λ, N·s
+  model::VectorC impulse = model::VectorC::Zero();  // Λ, N·s
+  // The state at t: q, and q̇ before and after (equal without an impact), m, rad, m/s, rad/s.
+  model::VectorQ q = model::VectorQ::Zero(), qd_minus = model::VectorQ::Zero(),
+                 qd_plus = model::VectorQ::Zero();
   std::array<model::Vector2, model::kNlegs> heel{}, toe{};  // each foot's ankle and toe, Σ0, m
 };
 
