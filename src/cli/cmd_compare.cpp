@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/compare_mujoco.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/json_arrays.hpp"
 #include "cli/output_paths.hpp"
@@ -244,15 +245,18 @@ nlohmann::ordered_json report(const ragdoll::ComparisonSetup& setup,
   return out;
 }
 
+}  // namespace
+
 // The CSV and the JSON (stdout without --json), both under temporary names until both are
 // written. Exit status: 0 when everything passed, else 1.
-int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std::string& json,
-           bool pass, const std::atomic<bool>* cancel) {
+int finish_compare(const po::variables_map& vm, const std::vector<std::string>& columns,
+                   const CompareRows& rows, const std::string& json, bool pass,
+                   const std::atomic<bool>* cancel) {
   stop_if_cancelled(cancel);
   std::unique_ptr<io::CsvWriter> csv;
   if (vm.count("csv")) {
-    csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), sim::compare_columns());
-    write_csv(c, *csv);
+    csv = std::make_unique<io::CsvWriter>(vm["csv"].as<std::string>(), columns);
+    rows(*csv);
   }
   if (!vm.count("json")) {
     if (csv) csv->commit();
@@ -269,6 +273,15 @@ int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std:
   }
   io::commit_part(json_path);
   return pass ? 0 : 1;
+}
+
+namespace {
+
+int finish(const po::variables_map& vm, const ragdoll::Comparison& c, const std::string& json,
+           bool pass, const std::atomic<bool>* cancel) {
+  return finish_compare(
+      vm, sim::compare_columns(), [&](io::CsvWriter& csv) { write_csv(c, csv); }, json, pass,
+      cancel);
 }
 
 // One line on stderr per failed metric (and for a model run that stopped early), as biped9
@@ -295,6 +308,9 @@ po::options_description compare_options() {
   const std::string counts = ", 1 to ";
   options.add_options()("scenario", po::value<std::string>()->required()->value_name("NAME|FILE"),
                         (comparisons() + " or a scenario file").c_str())(
+      "engine", po::value<std::string>()->default_value("box2d")->value_name("box2d|mujoco"),
+      "box2d: the Box2D ragdoll side by side; mujoco: the run's equations of motion and its "
+      "flights checked by MuJoCo (flight and the gaits)")(
       "duration", po::value<std::string>()->value_name("S"),
       ("simulated time, s, from " + format_number(kMinDuration) + " to " +
        format_number(kMaxDuration) +
@@ -443,6 +459,48 @@ int compare_scheduled(const po::variables_map& vm, const model::Robot& robot,
   return status;
 }
 
+enum class Engine { box2d, mujoco };
+
+// --engine, and the options of the other engine refused.
+Engine engine_option(const po::variables_map& vm, const ComparedScenario& s) {
+  const std::string name = vm["engine"].as<std::string>();
+  if (name == "box2d") return Engine::box2d;
+  if (name != "mujoco") throw InputError("--engine: must be box2d or mujoco, got '" + name + "'");
+  for (const char* opt :
+       {"substeps", "velocity-iterations", "position-iterations", "weld-velocity-iterations"})
+    if (!vm[opt].defaulted())
+      throw InputError(std::string("--") + opt + ": applies to --engine box2d only");
+  if (s.local && !s.flight)
+    throw InputError(
+        "--engine: mujoco checks a run of the simulator (flight, a gait or a scenario file); "
+        "standing is Box2D's contact schedule");
+  return Engine::mujoco;
+}
+
+// The simulator's run that MuJoCo checks: a flight's (zero torques) or the gait's.
+int compare_mujoco(const po::variables_map& vm, const model::Robot& robot,
+                   const ComparedScenario& s, const std::optional<InitialState>& x0,
+                   const std::atomic<bool>* cancel) {
+  MujocoCompared in;
+  in.scenario = s.name;
+  if (s.local) {
+    in.settings.output_dt = 1e-3;
+    in.run = sim::Simulator(robot, in.settings).run_flight(x0->q0, x0->qd0, s.duration);
+  } else {
+    sim::Scenario file = s.file;
+    file.duration = s.duration;
+    if (x0) file.q0 = x0->q0, file.qd0 = x0->qd0;
+    file.settings.progress = nullptr;
+    file.settings.cancel = cancel;
+    sim::ScenarioRun run = sim::run_scenario(file, robot);
+    in.scenario = file.name;
+    in.settings = file.settings;
+    in.run = std::move(run.sim);
+    in.plan = std::move(run.plan);
+  }
+  return compare_in_mujoco(vm, robot, in, cancel);
+}
+
 }  // namespace
 
 // --csv, --json (or standard output) against each other and against the scenario and robot
@@ -462,13 +520,15 @@ void check_outputs(const po::variables_map& vm) {
 int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_options("compare",
-                     "--scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] [--robot FILE] "
+                     "--scenario NAME|FILE [--engine box2d|mujoco] [--duration S] [--q0 Q] [--qd0 "
+                     "QD] [--robot FILE] "
                      "[--csv FILE] [--json FILE] [Box2D options]",
                      compare_options(), args, vm))
     return 0;
   check_outputs(vm);
   const ComparedScenario s = compared_scenario(vm);
-  const model::Robot robot = compared_robot(vm);
+  const Engine engine = engine_option(vm, s);
+  const model::Robot robot = engine == Engine::box2d ? compared_robot(vm) : robot_from(vm);
   const ragdoll::RagdollSettings settings = ragdoll_settings(vm);
   if (s.gait && vm.count("duration")) sim::check_plan_duration(s.file, robot, s.duration);
   const std::optional<InitialState> x0 =
@@ -476,6 +536,7 @@ int run_compare(const std::vector<std::string>& args) {
   // Ctrl-C and SIGTERM: the runs finish, then nothing is written (exit 130).
   const Interrupt interrupt;
   return guarded("compare", [&] {
+    if (engine == Engine::mujoco) return compare_mujoco(vm, robot, s, x0, interrupt.flag());
     return s.gait ? compare_gait(vm, robot, s.file, s.duration, settings, interrupt.flag())
                   : compare_scheduled(vm, robot, s, *x0, settings, interrupt.flag());
   });

@@ -72,6 +72,7 @@ SampleResidual sample_residual(MujocoRobot& robot, const sim::Sample& s) {
 
 ResidualSummary run_residual(MujocoRobot& robot, const std::vector<sim::Sample>& samples) {
   ResidualSummary out;
+  out.per_sample.reserve(samples.size());
   for (const sim::Sample& s : samples) {
     const SampleResidual r = sample_residual(robot, s);
     const double force = r.r.head<2>().cwiseAbs().maxCoeff();
@@ -81,6 +82,7 @@ ResidualSummary run_residual(MujocoRobot& robot, const std::vector<sim::Sample>&
     if (!(moment <= out.moment)) out.moment = moment, out.moment_at = s.t;
     out.force_terms = std::max(out.force_terms, r.terms.head<2>().maxCoeff());
     out.moment_terms = std::max(out.moment_terms, r.terms.tail<7>().maxCoeff());
+    out.per_sample.push_back(r.r);
     ++out.samples;
   }
   return out;

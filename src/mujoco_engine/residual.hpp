@@ -22,8 +22,10 @@ struct SampleResidual {
 };
 SampleResidual sample_residual(MujocoRobot& robot, const sim::Sample& s);
 
-// The largest |r_i| over the samples, split by unit, and the largest ‖terms‖_i beside them.
+// The largest |r_i| over the samples, split by unit, and the largest ‖terms‖_i beside them;
+// and each sample's r.
 struct ResidualSummary {
+  std::vector<model::VectorQ> per_sample;
   double force = 0, moment = 0;              // N (rows x, y), N·m (rows ψ_v, q1..q6)
   double force_terms = 0, moment_terms = 0;  // N, N·m
   double force_at = 0, moment_at = 0;        // s, the sample of each largest residual

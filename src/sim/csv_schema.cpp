@@ -44,6 +44,12 @@ std::vector<std::string> torso_columns() {
   return names_of({Group(&kTimeColumn, 1), kTorsoColumns});
 }
 
+std::vector<std::string> mujoco_residual_columns() {
+  std::vector<std::string> out = names_of({Group(&kTimeColumn, 1), Group(&kPhaseColumn, 1)});
+  append_names(out, kQColumns, "_residual");
+  return out;
+}
+
 std::vector<std::string> compare_columns() {
   std::vector<std::string> out = names_of({Group(&kTimeColumn, 1), kQColumns});
   append_names(out, kQColumns, kBox2dSuffix);

@@ -133,6 +133,9 @@ std::vector<std::string> torso_columns();
 // The header of biped9 compare's CSV: t, q, q_b2d, the CoM and com_*_b2d, the wrenches and
 // their _b2d, phase, drift_b2d, wrench_before_switch.
 std::vector<std::string> compare_columns();
+// The header of biped9 compare --engine mujoco's CSV: t, phase, then the residual of each row
+// of the equations of motion in MuJoCo's terms, x_residual..q6_residual (N, N·m).
+std::vector<std::string> mujoco_residual_columns();
 // The header of the report's Box2D side (the ragdoll's run in the run's format): t, phase, q,
 // the wrenches, the CoM, then com_error, angle_error, drift.
 std::vector<std::string> ragdoll_columns();
