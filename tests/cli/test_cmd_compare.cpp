@@ -412,5 +412,51 @@ TEST(CmdCompare, LongFlightGapIsTheIntegratorsAndTheAnglesDivergenceSaysSo) {
       << note;
 }
 
+// --engine: anything but box2d and mujoco, Box2D's options with mujoco, and standing (a contact
+// schedule, not a run of the simulator) with mujoco are refused naming the option.
+TEST(CmdCompare, EngineRefusals) {
+  expect_refused("--scenario walk --engine foo", "--engine: must be box2d or mujoco, got 'foo'");
+  expect_refused("--scenario walk --engine mujoco --substeps 3",
+                 "--substeps: applies to --engine box2d only");
+  expect_refused("--scenario standing --engine mujoco", "--engine: mujoco checks a run of the");
+}
+
+// --engine mujoco: the JSON's residual checks are the CSV's residual columns' largest |value|,
+// bit for bit, every check passes for the jump (exit 0), and its one flight is checked.
+TEST(CmdCompare, MujocoJsonResidualsAreTheCsvs) {
+  test::TempDir dir;
+  const std::string csv = (dir.path() / "r.csv").string(), json = (dir.path() / "r.json").string();
+  const auto r = run_command(kExe + " compare --scenario jump --engine mujoco --csv " + csv +
+                             " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(json));
+  const io::CsvTable table = io::CsvTable::read(csv);
+  double force = 0, moment = 0;
+  for (const char* c : {"x", "y"})
+    for (const double v : table.numbers(std::string(c) + "_residual"))
+      force = std::max(force, std::abs(v));
+  for (const char* c : {"psi", "q1", "q2", "q3", "q4", "q5", "q6"})
+    for (const double v : table.numbers(std::string(c) + "_residual"))
+      moment = std::max(moment, std::abs(v));
+  EXPECT_EQ(j["metrics"]["residual_force_max"]["value"].get<double>(), force);
+  EXPECT_EQ(j["metrics"]["residual_moment_max"]["value"].get<double>(), moment);
+  EXPECT_EQ(j["samples"].get<std::size_t>(), table.rows());
+  for (const char* k :
+       {"residual_force_max", "residual_moment_max", "flight_com_gap_max", "flight_angle_gap_max"})
+    EXPECT_EQ(j["metrics"][k]["verdict"], "pass") << k;
+  EXPECT_EQ(j["flights"].size(), 1u);
+  EXPECT_EQ(j["pass"], true);
+}
+
+// A walk has no flight: its flight checks are not applicable (null value), and it passes.
+TEST(CmdCompare, MujocoWalkHasNoFlightCheck) {
+  const auto r = run_command(kExe + " compare --scenario walk --engine mujoco");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["metrics"]["flight_com_gap_max"]["verdict"], "not applicable");
+  EXPECT_TRUE(j["metrics"]["flight_com_gap_max"]["value"].is_null());
+  EXPECT_EQ(j["flights"].size(), 0u);
+}
+
 }  // namespace
 }  // namespace biped9

@@ -1,14 +1,10 @@
 # The exported files read by their own tools: the MJCF by MuJoCo (libmujoco-dev), against
 # biped9's terms; the URDF by urdfdom's check_urdf (liburdfdom-tools). The files read back
 # (test_read.cpp), and runs with them as --robot byte for byte (round_trip.sh).
-# Found by hand: Debian 12's mujocoConfig.cmake names qhull's headers, which libmujoco-dev does
-# not depend on, and CMake refuses the imported target without them.
-find_library(BIPED9_MUJOCO_LIBRARY mujoco REQUIRED)
-find_path(BIPED9_MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
+# MuJoCo: the target biped9_mujoco (src/mujoco_engine, found by hand there).
 add_executable(biped9_formats_tests test_mjcf_mujoco.cpp test_read.cpp)
 target_include_directories(biped9_formats_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_include_directories(biped9_formats_tests SYSTEM PRIVATE ${BIPED9_MUJOCO_INCLUDE})
-target_link_libraries(biped9_formats_tests PRIVATE biped9_formats ${BIPED9_MUJOCO_LIBRARY}
+target_link_libraries(biped9_formats_tests PRIVATE biped9_formats biped9_mujoco
                       GTest::gtest_main biped9_warnings)
 biped9_add_test_suites(biped9_formats_tests)
 add_test(NAME export_check_urdf
