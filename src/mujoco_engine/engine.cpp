@@ -97,6 +97,15 @@ Check flight_check(const std::vector<FlightGap>& flights, bool com) {
 
 }  // namespace
 
+std::vector<Check> mujoco_checks(const ResidualSummary& r, const std::vector<FlightGap>& flights) {
+  return {{"residual_force_max", "N", r.force, kResidualRounding * kEpsilon * r.force_terms,
+           r.samples, residual_basis(kResidualRounding, r.force_terms, "N")},
+          {"residual_moment_max", "N m", r.moment, kResidualRounding * kEpsilon * r.moment_terms,
+           r.samples, residual_basis(kResidualRounding, r.moment_terms, "N m")},
+          flight_check(flights, true),
+          flight_check(flights, false)};
+}
+
 bool MujocoComparison::pass() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.pass(); });
 }
@@ -110,14 +119,7 @@ MujocoComparison compare_with_mujoco(const model::Robot& robot, const sim::SimRe
   out.residual = run_residual(mujoco, run.samples);
   for (const Flight& f : flights_of(run, whole_run))
     out.flights.push_back(flight_gap(robot, mujoco, run, plan, settings, f));
-  const ResidualSummary& r = out.residual;
-  out.checks = {
-      {"residual_force_max", "N", r.force, kResidualRounding * kEpsilon * r.force_terms, r.samples,
-       residual_basis(kResidualRounding, r.force_terms, "N")},
-      {"residual_moment_max", "N m", r.moment, kResidualRounding * kEpsilon * r.moment_terms,
-       r.samples, residual_basis(kResidualRounding, r.moment_terms, "N m")},
-      flight_check(out.flights, true),
-      flight_check(out.flights, false)};
+  out.checks = mujoco_checks(out.residual, out.flights);
   char line[300];
   std::snprintf(line, sizeof line,
                 "%s: the robot's MJCF compiled from memory; the equations of motion by "

@@ -46,6 +46,10 @@ struct MujocoComparison {
   bool pass() const;
 };
 
+// The checks of a residual summary and flights (none: not applicable), in the order above.
+std::vector<Check> mujoco_checks(const ResidualSummary& residual,
+                                 const std::vector<FlightGap>& flights);
+
 // The MuJoCo step h of the flights, s.
 inline constexpr double kFlightStep = 1e-3;
 

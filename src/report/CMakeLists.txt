@@ -1,5 +1,6 @@
-# The report layer: runs scenarios, checks, the Box2D comparison and the renderer, and writes
-# the self-contained HTML report with summary.json, junit.xml, CSV, frames and plots.
+# The report layer: runs scenarios, checks, the Box2D comparison, the MuJoCo check and the
+# renderer, and writes the self-contained HTML report with summary.json, junit.xml, CSV, frames
+# and plots.
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -17,10 +18,10 @@ add_custom_target(biped9_version
 
 add_library(biped9_report STATIC
   check_format.cpp identities.cpp box2d.cpp figures.cpp png_read.cpp image_diff.cpp
-  baseline.cpp outputs.cpp page.cpp page_assets.cpp gzip.cpp report.cpp scenario_about.cpp)
+  baseline.cpp outputs.cpp page.cpp page_assets.cpp gzip.cpp report.cpp scenario_about.cpp mujoco.cpp)
 # report/version.hpp is public: the sweep's outputs carry the same version and commit.
 target_include_directories(biped9_report PUBLIC ${PROJECT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(biped9_report biped9_version)
-target_link_libraries(biped9_report PUBLIC biped9_sim biped9_ragdoll biped9_render
+target_link_libraries(biped9_report PUBLIC biped9_sim biped9_ragdoll biped9_mujoco_engine biped9_render
                       PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::WEBP Threads::Threads biped9_warnings)

@@ -13,9 +13,10 @@ namespace biped9::report {
 inline constexpr const char* kPhysicsGroup = "physics";
 inline constexpr const char* kIdentityGroup = "model identities";
 inline constexpr const char* kBox2dGroup = "Box2D";
+inline constexpr const char* kMujocoGroup = "MuJoCo";
 
 struct ReportCheck {
-  std::string group;  // kPhysicsGroup, kIdentityGroup or kBox2dGroup
+  std::string group;  // kPhysicsGroup, kIdentityGroup, kBox2dGroup or kMujocoGroup
   sim::Check check;
   // false: the check does not apply (a Box2D metric without single support, a gait check the
   // gait has nothing for), its detail says why.

@@ -267,8 +267,9 @@ std::string scenario_html(const ScenarioReport& s) {
         s.name + " animation" + (s.player->ghost.empty() ? "" : ", with the " + s.player->ghost));
   if (!s.figures.empty()) out += "<h3>Plots</h3>\n" + figures_html(s.figures);
   std::vector<ReportCheck> own;
-  std::copy_if(s.checks.begin(), s.checks.end(), std::back_inserter(own),
-               [](const ReportCheck& k) { return k.group != kBox2dGroup; });
+  std::copy_if(s.checks.begin(), s.checks.end(), std::back_inserter(own), [](const ReportCheck& k) {
+    return k.group != kBox2dGroup && k.group != kMujocoGroup;
+  });
   out += "<h3>Checks</h3>\n" + checks_table(own, true);
   if (s.kind != "torso")
     out += "<h3>Phase transitions</h3>\n<pre class=\"log\">" +
@@ -286,6 +287,15 @@ std::string scenario_html(const ScenarioReport& s) {
     for (const std::string& line : b.settings) out += "<li>" + esc(line) + "</li>";
     out += "</ul>\n" + checks_table(b.checks, false);
     out += figures_html(b.figures);
+  }
+  if (s.mujoco) {
+    out +=
+        "<h3>MuJoCo check</h3>\n<p class=\"meta\">The run in MuJoCo's model of the robot's "
+        "MJCF (src/mujoco_engine): its torques and toe wrenches in MuJoCo's equations of motion "
+        "at every sample, and each flight integrated by MuJoCo from lift-off to touchdown.</p>\n"
+        "<ul class=\"meta\">";
+    for (const std::string& line : s.mujoco->settings) out += "<li>" + esc(line) + "</li>";
+    out += "</ul>\n" + checks_table(s.mujoco->checks, false);
   }
   return out + "</section>\n";
 }

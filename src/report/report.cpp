@@ -185,14 +185,15 @@ class Progress {
 
 // One worker's stage clocks for a scenario, by name (StageTimes' seconds in kStageNames' order).
 struct Clocks {
-  double &simulation, &box2d, &identities, &frames, &plots, &encoding;
+  double &simulation, &box2d, &mujoco, &identities, &frames, &plots, &encoding;
   explicit Clocks(StageTimes& t)
       : simulation(t.seconds[0]),
         box2d(t.seconds[1]),
-        identities(t.seconds[2]),
-        frames(t.seconds[3]),
-        plots(t.seconds[4]),
-        encoding(t.seconds[5]) {}
+        mujoco(t.seconds[2]),
+        identities(t.seconds[3]),
+        frames(t.seconds[4]),
+        plots(t.seconds[5]),
+        encoding(t.seconds[6]) {}
 };
 
 struct Worker {
@@ -232,6 +233,11 @@ struct Worker {
       ghost_csv = write_csv(r.box2d->csv, ragdoll_csv_text(runs.box2d->comparison), clocks);
       if (!runs.box2d->not_applicable.empty()) ghost_csv.reset();  // no rows to draw
       r.checks.insert(r.checks.end(), r.box2d->checks.begin(), r.box2d->checks.end());
+    }
+    if (checked_by_mujoco(s)) {
+      stage(s.name + ": MuJoCo");
+      r.mujoco = timed(clocks.mujoco, [&] { return mujoco_section(runs.run, plan.robot); });
+      r.checks.insert(r.checks.end(), r.mujoco->checks.begin(), r.mujoco->checks.end());
     }
 
     stage(s.name + ": frames");

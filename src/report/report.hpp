@@ -37,9 +37,9 @@ inline constexpr int kPixelTolerance = 8;  // --baseline: channel differences up
 // render::AnimationTimes), the plots (drawn, rendered and read back), and the encoding and
 // writing of every file: the frames' stills and animated WebPs (on the pipeline's encoding
 // thread, overlapping the frames), the plots' PNGs and the CSV files.
-inline constexpr std::size_t kStages = 6;
-inline constexpr const char* kStageNames[kStages] = {"simulation", "Box2D", "model identities",
-                                                     "frames",     "plots", "encoding"};
+inline constexpr std::size_t kStages = 7;
+inline constexpr const char* kStageNames[kStages] = {
+    "simulation", "Box2D", "MuJoCo", "model identities", "frames", "plots", "encoding"};
 struct StageTimes {
   std::string scenario;
   std::array<double, kStages> seconds{};  // in the order of kStageNames

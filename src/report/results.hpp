@@ -14,6 +14,7 @@
 #include "model/robot.hpp"
 #include "render/animation.hpp"
 #include "report/check_format.hpp"
+#include "report/mujoco.hpp"
 
 namespace biped9::report {
 
@@ -54,6 +55,7 @@ struct ScenarioReport {
   std::vector<Figure> figures;
   std::string csv;  // data/<scenario>.csv
   std::optional<Box2dSection> box2d;
+  std::optional<MujocoSection> mujoco;  // a scenario with legs: its run checked by MuJoCo
   // The scenario's file as read (a built-in's compiled-in file; {} for one set up in code).
   nlohmann::json inputs = nlohmann::json::object();
 };

@@ -334,7 +334,7 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   EXPECT_EQ(lines[1],
             "stage times, wall seconds (scenarios run two at a time, each encoding its frames on "
             "a second thread while it renders them):");
-  const std::vector<std::string> stages = {"simulation", "Box2D", "model identities",
+  const std::vector<std::string> stages = {"simulation", "Box2D", "MuJoCo",  "model identities",
                                            "frames",     "plots", "encoding"};
   std::istringstream header(lines[2]);
   std::string word;
@@ -342,7 +342,7 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   EXPECT_EQ(word, "scenario");
   for (const std::string& stage : stages)
     EXPECT_NE(lines[2].find("  " + stage), std::string::npos) << lines[2];
-  // The rows: short (the torso), flight, their sum; six numbers each.
+  // The rows: short (the torso), flight, their sum; seven numbers each.
   std::vector<std::vector<double>> rows;
   for (const auto& [line, name] :
        {std::pair{lines[3], "short"}, {lines[4], "flight"}, {lines[5], "sum over scenarios"}}) {
@@ -356,13 +356,15 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
   }
   for (std::size_t k = 0; k < stages.size(); ++k)
     EXPECT_NEAR(rows[2][k], rows[0][k] + rows[1][k], 0.0015) << stages[k];
-  // The flight is simulated, compared with Box2D, drawn and encoded (its model identities may
-  // take less than half a millisecond); the torso has no Box2D side and no model identities.
-  for (std::size_t k : {0, 1, 3, 4, 5}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
-  EXPECT_GT(rows[0][5], 0.0);
+  // The flight is simulated, compared with Box2D, checked by MuJoCo, drawn and encoded (its
+  // model identities may take less than half a millisecond); the torso has no Box2D or MuJoCo
+  // side and no model identities.
+  for (std::size_t k : {0, 1, 2, 4, 5, 6}) EXPECT_GT(rows[1][k], 0.0) << stages[k];
+  EXPECT_GT(rows[0][6], 0.0);
   EXPECT_EQ(rows[0][1], 0.0);
   EXPECT_EQ(rows[0][2], 0.0);
-  EXPECT_GT(rows[0][3], 0.0);
+  EXPECT_EQ(rows[0][3], 0.0);
+  EXPECT_GT(rows[0][4], 0.0);
   EXPECT_EQ(lines[6].rfind("baseline comparison: ", 0), 0u) << lines[6];
   EXPECT_EQ(test::number_after(lines[6], "baseline comparison: "), 0.0) << lines[6];  // none
   EXPECT_EQ(lines[7].rfind("summary.json, junit.xml, summary.md, index.html and the rename: ", 0),
@@ -376,7 +378,7 @@ TEST(CmdReport, QuietPrintsNothingAndVerboseTheTimeOfEachStage) {
     double sum = 0;
     for (std::size_t k = 0; k + 1 < stages.size(); ++k) sum += row[k];
     EXPECT_GE(whole + 0.004, sum);
-    EXPECT_GE(whole + 0.004, row[5]);
+    EXPECT_GE(whole + 0.004, row[6]);
   }
 }
 
