@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-20}"
-targets=(robot_file scenario csv)
+targets=(robot_file scenario csv mjcf urdf)
 cmake --preset asan >/dev/null
 cmake --build --preset fuzz --parallel "$(nproc)"
 artifacts=build-asan/fuzz-artifacts

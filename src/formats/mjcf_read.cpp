@@ -135,8 +135,12 @@ void read_settings(const std::string& file, const XMLElement& root, BodyTree& tr
 }  // namespace
 
 model::Robot load_mjcf(const std::string& file) {
+  return mjcf_robot_text(read_text(file), file);
+}
+
+model::Robot mjcf_robot_text(const std::string& text, const std::string& file) {
   tinyxml2::XMLDocument doc;
-  parse_xml(read_text(file), file, doc);
+  parse_xml(text, file, doc);
   const XMLElement* root = doc.RootElement();
   if (!root || std::strcmp(root->Name(), "mujoco") != 0)
     throw InputError(file + ": not MJCF (its root element is not <mujoco>)");

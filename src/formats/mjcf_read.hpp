@@ -18,5 +18,7 @@ namespace biped9::formats {
 
 // Throws InputError naming FILE and the element.
 model::Robot load_mjcf(const std::string& file);
+// The same from the MJCF's TEXT, FILE naming it in messages (the fuzzers').
+model::Robot mjcf_robot_text(const std::string& text, const std::string& file);
 
 }  // namespace biped9::formats

@@ -100,14 +100,32 @@ void read_biped9_element(const std::string& text, const std::string& file, BodyT
   }
 }
 
+// urdfdom links its links to their children by shared_ptr, so a link given as its own child, or
+// any cycle, is never freed: the links' pointers are dropped when the reader is done with them.
+struct LinksReleased {
+  const urdf::ModelInterfaceSharedPtr& model;
+  ~LinksReleased() {
+    if (!model) return;
+    for (const auto& [name, link] : model->links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+      link->parent_joint.reset();
+    }
+  }
+};
+
 }  // namespace
 
 model::Robot load_urdf(const std::string& file) {
-  const std::string text = read_text(file);
+  return urdf_robot_text(read_text(file), file);
+}
+
+model::Robot urdf_robot_text(const std::string& text, const std::string& file) {
   UrdfReader reader{file, {}};
   read_biped9_element(text, file, reader.tree);
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // errors: ours, one line
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+  const LinksReleased released{model};
   if (!model || !model->getRoot())
     throw InputError(file + ": urdfdom refuses it as a URDF (check_urdf " + file + " says why)");
   const urdf::Link& root = *model->getRoot();

@@ -18,5 +18,7 @@ namespace biped9::formats {
 
 // Throws InputError naming FILE and the link or joint.
 model::Robot load_urdf(const std::string& file);
+// The same from the URDF's TEXT, FILE naming it in messages (the fuzzers').
+model::Robot urdf_robot_text(const std::string& text, const std::string& file);
 
 }  // namespace biped9::formats

@@ -174,6 +174,10 @@ INSTANTIATE_TEST_SUITE_P(
                 R"(<link name="x_slider"><inertial><mass value="1"/><inertia ixx="1" ixy="0" )"
                 R"(ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)",
                 "link 'x_slider': a link of the planar root must be massless"},
+        // A link its own child (found by fuzz_urdf: urdfdom's shared pointers then held each
+        // other, leaked, until the reader dropped them).
+        Refusal{"SelfLoop", R"(<parent link="x_slider"/>)", R"(<parent link="y_slider"/>)",
+                "link 'x_slider': a link of the planar root carries one joint, got 0"},
         Refusal{"NotAUrdf", "<robot name=\"biped9\">", "<robt name=\"biped9\">",
                 "not well-formed XML"}),
     [](const auto& info) { return std::string(info.param.name); });
