@@ -1,5 +1,6 @@
 // biped9 compare: the model and the Box2D ragdoll side by side (src/ragdoll/compare.hpp), one
-// CSV row per sample, the metrics against their thresholds as JSON. Exit 0 when every metric
+// CSV row per sample, the metrics against their thresholds as JSON; with --engine mujoco the
+// simulator's run checked by MuJoCo instead (cmd_compare_mujoco.cpp). Exit 0 when every metric
 // passes, 1 when one fails, 2 for bad input.
 #include <algorithm>
 #include <cstdio>

@@ -37,7 +37,10 @@ inline std::vector<Command> all_commands() {
        "run a scenario (" + sim::builtin_names() + ", or a scenario file of kind " +
            sim::kind_names() + ") and write its CSV",
        run_simulate},
-      {"compare", "run the model and the Box2D ragdoll side by side and compare them", run_compare},
+      {"compare",
+       "run the model and the Box2D ragdoll side by side and compare them, or check the run in "
+       "MuJoCo (--engine mujoco)",
+       run_compare},
       {"push-recovery",
        "the largest push a gait recovers from, forward and backward, at moments of its cycle "
        "(bisection)",

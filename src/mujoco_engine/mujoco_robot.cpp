@@ -1,11 +1,14 @@
 // The MJCF text goes into a MuJoCo VFS file of that size (mj_makeEmptyFileVFS, then its bytes),
 // which mj_loadXML finds by name before it looks on disk. The VFS (2000 file slots, 2 MB) is
-// on the heap and freed (mj_deleteVFS) once the model is compiled.
+// on the heap and freed (mj_deleteVFS) once the model is compiled. MuJoCo 2.2 does not document
+// mj_loadXML as thread-safe: the report's threads call it one at a time.
 #include "mujoco_engine/mujoco_robot.hpp"
 
 #include <mujoco/mujoco.h>
 
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "formats/mjcf.hpp"
@@ -23,7 +26,12 @@ mjModel* compile(const std::string& mjcf) {
   const int index = mj_findFileVFS(vfs.get(), kFileName);
   std::memcpy(vfs->filedata[index], mjcf.data(), mjcf.size());
   char error[1000] = "";
-  mjModel* model = mj_loadXML(kFileName, vfs.get(), error, sizeof error);
+  static std::mutex loading;
+  mjModel* model = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(loading);
+    model = mj_loadXML(kFileName, vfs.get(), error, sizeof error);
+  }
   mj_deleteVFS(vfs.get());
   if (!model) throw std::runtime_error(std::string("MuJoCo refused the robot's MJCF: ") + error);
   return model;

@@ -398,7 +398,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "biped9: --json: is empty, not a file or folder name\n"},
         BadCall{"CompareEmptyCsv", "compare --scenario step --csv ''",
                 "biped9: --csv: is empty, not a file or folder name\n"},
-        BadCall{"CompareUnknownOption", "compare --scenario flight --engine ode", "'--engine'"},
+        BadCall{"CompareUnknownOption", "compare --scenario flight --solver ode", "'--solver'"},
+        BadCall{"CompareUnknownEngine", "compare --scenario flight --engine ode",
+                "biped9: --engine: must be box2d or mujoco, got 'ode'\n"},
         // report: --scenario, --robot, --out, --baseline, --width, --height, --fps (each with
         // an earlier report in r/ that must stay as it was)
         BadCall{"ReportScenarioField", "report --scenario @case --out @dir/r",

@@ -78,14 +78,17 @@ INSTANTIATE_TEST_SUITE_P(
              "time between CSV rows, s, from 0.0001 to 1", "--quiet no transition log on stderr"},
             "--scenario flight --duration 100.5",
             "--duration: must be above 0 and at most 100 s, got 100.5"},
-        HelpCase{"Compare",
-                 "compare",
-                 {"usage: biped9 compare --scenario NAME|FILE [--duration S] [--q0 Q] [--qd0 QD] ",
-                  "simulated time, s, from 0.001 to 100", "Box2D steps per 1 ms sample, 1 to 1000",
-                  "Box2D velocity iterations, 1 to 10000", "Box2D position iterations, 1 to 10000",
-                  "settles (2 ms), 1 to 10000"},
-                 "--scenario flight --substeps 1001",
-                 "--substeps: must be from 1 to 1000, got 1001"}),
+        HelpCase{
+            "Compare",
+            "compare",
+            {"usage: biped9 compare --scenario NAME|FILE [--engine box2d|mujoco] [--duration S] "
+             "[--q0 Q] [--qd0 QD] ",
+             "box2d: the Box2D ragdoll side by side; mujoco: the run's equations of motion",
+             "simulated time, s, from 0.001 to 100", "Box2D steps per 1 ms sample, 1 to 1000",
+             "Box2D velocity iterations, 1 to 10000", "Box2D position iterations, 1 to 10000",
+             "settles (2 ms), 1 to 10000"},
+            "--scenario flight --substeps 1001",
+            "--substeps: must be from 1 to 1000, got 1001"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // The command list names every built-in scenario and kind, and the WebP outputs.
