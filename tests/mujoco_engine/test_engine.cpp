@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <map>
 #include <string>
 
 #include "mujoco_engine/engine.hpp"
@@ -26,8 +27,11 @@ struct Checked {
   mujoco_engine::MujocoComparison mujoco;
 };
 
-Checked checked(const std::string& name) {
-  Checked c;
+// Each scenario run and checked once for the tests that share it.
+const Checked& checked(const std::string& name) {
+  static std::map<std::string, Checked> runs;
+  if (const auto it = runs.find(name); it != runs.end()) return it->second;
+  Checked& c = runs[name];
   const model::Robot robot = model::Robot::table2();
   c.scenario = sim::find_scenario(name);
   c.run = sim::run_scenario(c.scenario, robot);
@@ -43,8 +47,9 @@ const mujoco_engine::Check& check(const Checked& c, const std::string& name) {
 }
 
 TEST(MujocoEngine, ResidualsOfTheBuiltInRunsAreRounding) {
-  for (const char* name : {"flight", "step", "walk", "jump", "run", "slope", "stairs"}) {
-    const Checked c = checked(name);
+  // slope and stairs, the longest runs, are checked by the report (tests/cli).
+  for (const char* name : {"flight", "step", "walk", "jump", "run"}) {
+    const Checked& c = checked(name);
     ASSERT_TRUE(c.run.sim.failure.empty()) << name << c.run.sim.failure;
     const mujoco_engine::ResidualSummary& r = c.mujoco.residual;
     EXPECT_EQ(r.samples, long(c.run.sim.samples.size())) << name;
@@ -58,7 +63,7 @@ TEST(MujocoEngine, ResidualsOfTheBuiltInRunsAreRounding) {
 // τ3 (the ankle of leg 1, row q3) 1 N·m more than the run's at every sample: r_q3 = −1 N·m
 // more, the other rows as they were.
 TEST(MujocoEngine, ATorqueOffByOneNewtonMetreIsAResidualOfOne) {
-  const Checked c = checked("step");
+  const Checked& c = checked("step");
   std::vector<sim::Sample> wrong = c.run.sim.samples;
   for (sim::Sample& s : wrong) s.tau(2) += 1.0;
   mujoco_engine::MujocoRobot mujoco(model::Robot::table2());
@@ -79,7 +84,7 @@ TEST(MujocoEngine, ATorqueOffByOneNewtonMetreIsAResidualOfOne) {
 TEST(MujocoEngine, FlightsLandWithinTheIntegratorsBounds) {
   for (const auto& [name, flights] : std::initializer_list<std::pair<const char*, std::size_t>>{
            {"flight", 1}, {"jump", 1}, {"run", 12}}) {
-    const Checked c = checked(name);
+    const Checked& c = checked(name);
     ASSERT_EQ(c.mujoco.flights.size(), flights) << name;
     for (const char* k : {"flight_com_gap_max", "flight_angle_gap_max"}) {
       EXPECT_EQ(check(c, k).samples, long(flights)) << name;
@@ -101,7 +106,7 @@ TEST(MujocoEngine, FlightsLandWithinTheIntegratorsBounds) {
 
 // The jump's flight under torques 1 N·m off at every joint: the same bound is missed.
 TEST(MujocoEngine, AFlightUnderWrongTorquesMissesItsBound) {
-  const Checked c = checked("jump");
+  const Checked& c = checked("jump");
   const model::Robot robot = model::Robot::table2();
   mujoco_engine::MujocoRobot mujoco(robot);
   const mujoco_engine::Flight f = mujoco_engine::flights_of(c.run.sim, false).front();
@@ -118,7 +123,7 @@ TEST(MujocoEngine, AFlightUnderWrongTorquesMissesItsBound) {
 }
 
 TEST(MujocoEngine, AWalkHasNoFlightToCheck) {
-  const Checked c = checked("walk");
+  const Checked& c = checked("walk");
   EXPECT_TRUE(c.mujoco.flights.empty());
   for (const char* k : {"flight_com_gap_max", "flight_angle_gap_max"}) {
     EXPECT_FALSE(check(c, k).applicable());
