@@ -34,7 +34,7 @@ class TorqueLaw : public RagdollController {
   TorqueSource law_;
 };
 
-// The simulator's gait controller (sim::GaitController) on the ragdoll: its own instance of the
+// The simulator's gait controller (control::GaitController) on the ragdoll: its own instance of the
 // same plan, the terms computed at the ragdoll's state, entering plan phase s.plan_index at each
 // switch that has one. The drift correction γ of the held feet is zero (README "Box2D
 // comparison": the weld itself holds the foot).

@@ -398,6 +398,8 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
   Transition tr;
   tr.t = t_;
   tr.from = model::phase_of(sys_.contacts);
+  tr.q = Eigen::Map<const model::VectorQ>(x.data());
+  tr.qd_minus = Eigen::Map<const model::VectorQ>(x.data() + model::kNq);
   model::Contacts after = sys_.contacts;
   control::PhaseEnd end = ph.end;
   if (ev && ev->kind == Event::Kind::touchdown) {
@@ -413,6 +415,7 @@ std::optional<std::string> HybridRun::change_phase(const std::optional<Event>& e
     tr.cause = "end of planned phase";
   }
   tr.to = model::phase_of(after);
+  tr.qd_plus = Eigen::Map<const model::VectorQ>(x.data() + model::kNq);
 
   if (end != ph.end) return "unplanned " + tr.cause + " in phase " + model::phase_name(tr.from);
   const double tau = t_ - ctl_->entered_at();
