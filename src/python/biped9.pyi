@@ -130,6 +130,25 @@ def simulate(scenario: Union[str, os.PathLike[str], Mapping[str, Any]], robot: R
              *, duration: float = ..., output_dt: float = ..., q0: Vector = ...,
              qd0: Vector = ...) -> Run: ...
 
+class Comparison:
+    @property
+    def engine(self) -> Literal["box2d", "mujoco"]: ...
+    @property
+    def run(self) -> Run:
+        """The model's side: the scenario's run, as simulate returns it."""
+    @property
+    def columns(self) -> dict[str, npt.NDArray[Any]]:
+        """Box2D: the ragdoll's side, its CSV's columns by name ("phase" as str); MuJoCo: none."""
+    @property
+    def checks(self) -> list[Check]:
+        """The engine's checks (ids box2d_* or mujoco_*), each also with "pass" (bool)."""
+    @property
+    def verdict(self) -> Literal["pass", "fail"]: ...
+
+def compare(scenario: Union[str, os.PathLike[str], Mapping[str, Any]], robot: Robot | None = None,
+            engine: Literal["box2d", "mujoco"] = "box2d", *, duration: float = ...,
+            output_dt: float = ..., q0: Vector = ..., qd0: Vector = ...) -> Comparison: ...
+
 class Sweep:
     @property
     def folder(self) -> str: ...

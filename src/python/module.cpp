@@ -12,6 +12,7 @@ PYBIND11_MODULE(biped9, m) {
   pybind11::register_exception<biped9::InputError>(m, "InputError", PyExc_ValueError);
   biped9::python::bind_robot(m);
   biped9::python::bind_run(m);
+  biped9::python::bind_compare(m);
   biped9::python::bind_sweep(m);
   biped9::python::bind_render(m);
 }

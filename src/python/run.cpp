@@ -71,14 +71,6 @@ py::dict columns_of(const sim::ScenarioRun& run) {
   return out;
 }
 
-py::dict check_dict(const sim::Check& c) {
-  py::dict d;
-  d["id"] = c.id, d["name"] = c.name, d["value"] = c.value, d["threshold"] = c.threshold;
-  d["at_least"] = c.at_least, d["unit"] = c.unit, d["detail"] = c.detail;
-  d["applicable"] = c.applicable, d["pass"] = c.pass();
-  return d;
-}
-
 py::dict transition_dict(const sim::Transition& t) {
   py::dict d;
   d["t"] = t.t, d["from"] = model::phase_name(t.from), d["to"] = model::phase_name(t.to);
@@ -89,19 +81,12 @@ py::dict transition_dict(const sim::Transition& t) {
 }
 
 Run simulate(const py::handle& scenario, const py::handle& robot_arg, const py::kwargs& options) {
-  const model::Robot robot =
-      robot_arg.is_none() ? model::Robot::table2() : robot_arg.cast<model::Robot>();
-  sim::Scenario s = scenario_arg(scenario);
-  sim::apply_run_options(run_options(options), robot, s);
+  ScenarioArgs a = scenario_args(scenario, robot_arg, options);
   SignalPoll poll;
-  s.settings.cancel = poll.flag();
-  s.settings.progress = [&poll](double, double) { poll(); };
-  Run r{run_without_gil(poll, [&] { return sim::run_scenario(s, robot); }), robot, {}, {}};
-  r.run.scenario.settings.progress = nullptr;  // neither outlives this call
-  r.run.scenario.settings.cancel = nullptr;
-  r.checks = sim::physics_checks(r.run, robot);
-  r.columns = columns_of(r.run);
-  return r;
+  a.scenario.settings.cancel = poll.flag();
+  a.scenario.settings.progress = [&poll](double, double) { poll(); };
+  return checked_run(run_without_gil(poll, [&] { return sim::run_scenario(a.scenario, a.robot); }),
+                     a.robot);
 }
 
 bool passes(const Run& r) {
@@ -109,6 +94,31 @@ bool passes(const Run& r) {
 }
 
 }  // namespace
+
+py::dict check_dict(const sim::Check& c) {
+  py::dict d;
+  d["id"] = c.id, d["name"] = c.name, d["value"] = c.value, d["threshold"] = c.threshold;
+  d["at_least"] = c.at_least, d["unit"] = c.unit, d["detail"] = c.detail;
+  d["applicable"] = c.applicable, d["pass"] = c.pass();
+  return d;
+}
+
+ScenarioArgs scenario_args(const py::handle& scenario, const py::handle& robot,
+                           const py::kwargs& options) {
+  ScenarioArgs a{robot.is_none() ? model::Robot::table2() : robot.cast<model::Robot>(),
+                 scenario_arg(scenario)};
+  sim::apply_run_options(run_options(options), a.robot, a.scenario);
+  return a;
+}
+
+Run checked_run(sim::ScenarioRun run, const model::Robot& robot) {
+  Run r{std::move(run), robot, {}, {}};
+  r.run.scenario.settings.progress = nullptr;
+  r.run.scenario.settings.cancel = nullptr;
+  r.checks = sim::physics_checks(r.run, robot);
+  r.columns = columns_of(r.run);
+  return r;
+}
 
 void bind_run(py::module_& m) {
   py::class_<Run>(m, "Run", "A simulated scenario: its CSV's columns, checks and transitions.")
