@@ -211,8 +211,8 @@ TEST(Ground, ScenarioFieldPlacesTheFootholds) {
       EXPECT_NEAR(control::toe_of(test::table2().legs[j][2], ph.feet[j]).y(), 0.1, 1e-15);
       EXPECT_NEAR(ph.feet[j].ankle.y(), 0.1, 1e-15);
     }
-  EXPECT_NEAR(plan.phases.front().hip_y(0).p, s.walk.hip_height + 0.1, 1e-15);
-  EXPECT_NEAR(plan.q0(1), s.walk.hip_height + 0.1, 1e-12);
+  EXPECT_NEAR(plan.phases.front().hip_y(0).p, s.walk.hip_height.m + 0.1, 1e-15);
+  EXPECT_NEAR(plan.q0(1), s.walk.hip_height.m + 0.1, 1e-12);
 }
 
 // A step up the legs cannot reach is refused naming the ground, not the walk's own fields.

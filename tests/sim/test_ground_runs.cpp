@@ -166,7 +166,7 @@ Scenario walk_over(std::mt19937_64& rng, int index) {
   }
   Scenario s = find_scenario("walk");
   s.source = "profile-" + std::to_string(index) + ".json";
-  s.walk.hip_height = 0.95;
+  s.walk.hip_height.m = 0.95;
   s.walk.clearance = 0.2;
   s.walk.single_support = 0.8;
   s.ground = model::Ground(p);

@@ -80,7 +80,10 @@ inline Variant make_variant(const std::string& kind, Spread spread, int index,
   v.scenario.source = kind + "-variant-" + std::to_string(index) + ".json";
   v.scenario.name = kind + "-variant-" + std::to_string(index);
   for (const sim::GaitField& f : sim::gait_fields(v.scenario)) {
-    if (spread == Spread::near) {
+    if (spread == Spread::near && f.source) {
+      *f.source = control::HipHeight::Source::chosen;  // left to the planner, as users leave it
+      factor(0.2);  // its draw still made, so that the other fields are drawn as they were
+    } else if (spread == Spread::near) {
       *f.value *= factor(0.2);
     } else if (f.zero_ok && unit(rng) < 0.1) {
       *f.value = 0.0;
