@@ -1,6 +1,7 @@
 // The chosen hip height (hip_height.hpp): the reachable heights are scanned down from 1.5 ℓ in
 // steps of 0.05 ℓ for a first reachable one, then the edge above it bisected to
-// kHipHeightResolution ℓ; the chosen height lies kKneeBendMargin ℓ below the edge.
+// kHipHeightResolution ℓ; the chosen height lies kKneeBendMargin ℓ below the edge. When none
+// reaches, the lowest height's reason is the refusal's (a foothold under the ground: at every).
 #include "control/hip_height.hpp"
 
 #include <algorithm>
@@ -22,11 +23,13 @@ double leg_reach(const model::Robot& robot) {
 double reach_edge(const model::Robot& robot, const std::function<GaitSpec(double)>& spec_at,
                   const model::Ground& ground, const std::string& where) {
   const double leg = leg_reach(robot);
+  UnreachablePlan last("");
   const auto reachable = [&](double h) {
     try {
       compile_gait(robot, spec_at(h), ground, where);
       return true;
-    } catch (const UnreachablePlan&) {
+    } catch (const UnreachablePlan& e) {
+      last = e;
       return false;
     }
   };
@@ -34,10 +37,7 @@ double reach_edge(const model::Robot& robot, const std::function<GaitSpec(double
   while (!reachable(lo)) {
     hi = lo;
     lo -= 0.05 * leg;
-    if (lo < 0.05 * leg - 1e-12)
-      throw UnreachablePlan("no hip height from " + build::fmt(0.05 * leg) + " to " +
-                                build::fmt(1.5 * leg) + " m reaches the plan",
-                            -1, ReachPart::hip_height);
+    if (lo < 0.05 * leg - 1e-12) throw last;  // at the lowest height tried: what no height fixes
   }
   while (hi - lo > kHipHeightResolution * leg) {
     const double mid = 0.5 * (lo + hi);

@@ -27,8 +27,8 @@ constexpr double kHipHeightResolution = 1e-6;
 double leg_reach(const model::Robot& robot);
 
 // The top of the hip heights h at which compile_gait(robot, spec_at(h), ground) is reachable,
-// to kHipHeightResolution ℓ (the reachable side of the bisection's bracket). Throws
-// UnreachablePlan (ReachPart::hip_height) when no height from 0.05 ℓ to 1.5 ℓ reaches.
+// to kHipHeightResolution ℓ (the reachable side of the bisection's bracket). When no height
+// from 0.05 ℓ to 1.5 ℓ reaches, throws the UnreachablePlan of the lowest.
 double reach_edge(const model::Robot& robot, const std::function<GaitSpec(double)>& spec_at,
                   const model::Ground& ground, const std::string& where);
 

@@ -202,7 +202,8 @@ TEST(Ground, ProblemsAreNamed) {
 // the segment under its toe, and the hip is hip_height above the stance foot's ground.
 TEST(Ground, ScenarioFieldPlacesTheFootholds) {
   const Scenario s = load_scenario_text(
-      R"({"kind": "walk", "steps": 2, "ground": [[-5, 0.1], [0.25, 0.1], [5, 0.1]]})", "up.json");
+      R"({"kind": "walk", "steps": 2, "hip_height": 1.0, "ground": [[-5, 0.1], [0.25, 0.1], [5, 0.1]]})",
+      "up.json");
   EXPECT_EQ(s.ground.points().size(), 3u);
   const control::GaitPlan plan = plan_of(s, test::table2());
   for (const control::GaitPhase& ph : plan.phases)
@@ -218,7 +219,8 @@ TEST(Ground, ScenarioFieldPlacesTheFootholds) {
 // A step up the legs cannot reach is refused naming the ground, not the walk's own fields.
 TEST(Ground, UnreachableProfileIsNamed) {
   const Scenario s = load_scenario_text(
-      R"({"kind": "walk", "steps": 2, "ground": [[0.6, 0], [0.6, 0.6], [3, 0.6]]})", "wall.json");
+      R"({"kind": "walk", "steps": 2, "hip_height": 1.0, "ground": [[0.6, 0], [0.6, 0.6], [3, 0.6]]})",
+      "wall.json");
   try {
     plan_of(s, test::table2());
     ADD_FAILURE() << "refused";

@@ -17,7 +17,7 @@ namespace biped9::test {
 enum class Spread {
   wide,  // gait fields from a quarter to four times the default (log-uniform), zero sometimes
          // where allowed, steps 1 to 1000; robot masses, lengths, inertias within ±30 %
-  near,  // every gait field and the robot within ±20 %, steps 1 to 20
+  near,  // every gait field and the robot within ±20 %, steps 1 to 20, the hip height chosen
 };
 
 struct Variant {
