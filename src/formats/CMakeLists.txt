@@ -9,4 +9,4 @@ add_library(biped9_formats STATIC
 biped9_fuzz_coverage(biped9_formats)
 target_include_directories(biped9_formats PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(biped9_formats PUBLIC biped9_model biped9_io
-                      PRIVATE tinyxml2::tinyxml2 urdfdom::urdfdom_model biped9_warnings)
+                      PRIVATE tinyxml2::tinyxml2 urdfdom::urdfdom_model Boost::headers biped9_warnings)

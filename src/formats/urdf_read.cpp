@@ -1,5 +1,7 @@
 #include "formats/urdf_read.hpp"
 
+#include <map>
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -87,8 +89,33 @@ void UrdfReader::read_link(const urdf::Link& link, const urdf::Joint& joint, int
   }
 }
 
-// Gravity and the torso's length from <biped9>, else Table II's.
-void read_biped9_element(const std::string& text, const std::string& file, BodyTree& tree) {
+// The joints' parent → child graph must be a forest before urdfdom links it: urdfdom holds a
+// link's children by shared_ptr, so a link its own ancestor (its own child, or any cycle) is
+// never freed, on its error paths too, where no model is left to release it.
+void refuse_cycles(const tinyxml2::XMLElement& robot, const UrdfReader& reader) {
+  std::map<std::string, std::string> parent_of;  // child link → parent link
+  for (const tinyxml2::XMLElement* j = robot.FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* p = j->FirstChildElement("parent");
+    const tinyxml2::XMLElement* c = j->FirstChildElement("child");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (!parent || !child) continue;  // urdfdom's to refuse
+    const char* name = j->Attribute("name") ? j->Attribute("name") : "";
+    if (!parent_of.emplace(child, parent).second)
+      reader.fail("link", child, "is the child of more than one joint");
+    // The joints before it form a forest, so a cycle through it meets the child above its parent.
+    for (std::string up = parent;; up = parent_of.at(up)) {
+      if (up == child)
+        reader.fail("joint", name, "makes link '" + std::string(child) + "' its own ancestor");
+      if (!parent_of.contains(up)) break;
+    }
+  }
+}
+
+// Gravity and the torso's length from <biped9>, else Table II's; the joints' graph a forest.
+void read_biped9_element(const std::string& text, const std::string& file, UrdfReader& reader) {
+  BodyTree& tree = reader.tree;
   tinyxml2::XMLDocument doc;
   parse_xml(text, file, doc);
   tree.gravity = model::Robot::table2().gravity;
@@ -98,6 +125,7 @@ void read_biped9_element(const std::string& text, const std::string& file, BodyT
     tree.gravity = number(file, *e, "gravity", model::Robot::table2().gravity);
     tree.torso_length = number(file, *e, "torso_length", model::Robot::table2().torso.length);
   }
+  if (root) refuse_cycles(*root, reader);
 }
 
 // urdfdom links its links to their children by shared_ptr, so a link given as its own child, or
@@ -122,7 +150,7 @@ model::Robot load_urdf(const std::string& file) {
 
 model::Robot urdf_robot_text(const std::string& text, const std::string& file) {
   UrdfReader reader{file, {}};
-  read_biped9_element(text, file, reader.tree);
+  read_biped9_element(text, file, reader);
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // errors: ours, one line
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   const LinksReleased released{model};

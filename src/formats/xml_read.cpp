@@ -1,10 +1,13 @@
 #include "formats/xml_read.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <boost/locale/encoding_utf.hpp>
 
 #include "formats/body_tree.hpp"
 #include "io/input_error.hpp"
@@ -20,7 +23,26 @@ std::string read_text(const std::string& file) {
   return text.str();
 }
 
+// The characters XML 1.0 allows, in UTF-8 (checked by Boost.Locale's conversion, which stops at
+// an invalid sequence): none of the C0 controls but tab, line feed and carriage return. tinyxml2
+// accepts others; TinyXML 1, which urdfdom parses with, reads past the text's end on some of
+// them (found by fuzz_urdf).
+void check_characters(const std::string& text, const std::string& file) {
+  try {
+    boost::locale::conv::utf_to_utf<char>(text, boost::locale::conv::stop);
+  } catch (const boost::locale::conv::conversion_error&) {
+    throw InputError(file + ": not UTF-8 text");
+  }
+  const auto bad = std::find_if(text.begin(), text.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r';
+  });
+  if (bad != text.end())
+    throw InputError(file + ": line " + std::to_string(1 + std::count(text.begin(), bad, '\n')) +
+                     ": a control character, which XML does not allow");
+}
+
 void parse_xml(const std::string& text, const std::string& file, tinyxml2::XMLDocument& doc) {
+  check_characters(text, file);
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
     throw InputError(file + ": line " + std::to_string(doc.ErrorLineNum()) +
                      ": not well-formed XML (" + doc.ErrorName() + ")");

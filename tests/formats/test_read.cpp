@@ -174,12 +174,22 @@ INSTANTIATE_TEST_SUITE_P(
                 R"(<link name="x_slider"><inertial><mass value="1"/><inertia ixx="1" ixy="0" )"
                 R"(ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)",
                 "link 'x_slider': a link of the planar root must be massless"},
-        // A link its own child (found by fuzz_urdf: urdfdom's shared pointers then held each
-        // other, leaked, until the reader dropped them).
+        // A link its own child, or its own ancestor, and a link with two parents (found by
+        // fuzz_urdf: urdfdom's shared pointers then hold each other and leak, on its error
+        // paths too), refused before urdfdom links them.
         Refusal{"SelfLoop", R"(<parent link="x_slider"/>)", R"(<parent link="y_slider"/>)",
-                "link 'x_slider': a link of the planar root carries one joint, got 0"},
+                "joint 'y': makes link 'y_slider' its own ancestor"},
+        Refusal{"Cycle", R"(<parent link="y_slider"/>)", R"(<parent link="shank1"/>)",
+                "joint 'q2': makes link 'shank1' its own ancestor"},
+        Refusal{"TwoParents", R"(<child link="shank2"/>)", R"(<child link="shank1"/>)",
+                "link 'shank1': is the child of more than one joint"},
         Refusal{"NotAUrdf", "<robot name=\"biped9\">", "<robt name=\"biped9\">",
-                "not well-formed XML"}),
+                "not well-formed XML"},
+        // Bytes XML does not allow (found by fuzz_urdf: urdfdom's TinyXML read past the end).
+        Refusal{"NotUtf8", "<robot name=\"biped9\">", "<robot name=\"biped9\x8a\x9f\">",
+                "not UTF-8 text"},
+        Refusal{"ControlCharacter", "<robot name=\"biped9\">", "<robot name=\"biped9\x14\">",
+                "line 3: a control character, which XML does not allow"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(FormatsRead, AMissingFileIsNamed) {
