@@ -55,7 +55,9 @@ def test_ctrl_c_stops_a_sweep_with_nothing_written(tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["long.json"]
 
 
-def test_the_folder_is_biped9_sweeps_and_the_rows_runs_csvs(tmp_path):
+def test_the_folder_is_biped9_sweeps_and_the_rows_runs_csvs(tmp_path, monkeypatch):
+    # One date for both (the pages carry it to the second): else two runs a second apart differ.
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1766534400")
     file = sweep_file(tmp_path)
     done = cli("sweep", str(file), "--out", str(tmp_path / "cli"), "--jobs", "1", "--quiet",
                check=False)
