@@ -1,7 +1,6 @@
 // The chosen hip height (hip_height.hpp): the reachable heights are scanned down from 1.5 ℓ in
 // steps of 0.05 ℓ for a first reachable one, then the edge above it bisected to
-// kHipHeightResolution ℓ; the chosen height lies kKneeBendMargin ℓ below the edge, or at
-// kNominalHipHeight ℓ where that is lower. When none
+// kHipHeightResolution ℓ; the chosen height lies kKneeBendMargin ℓ below the edge. When none
 // reaches, the lowest height's reason is the refusal's (a foothold under the ground: at every).
 #include "control/hip_height.hpp"
 
@@ -49,9 +48,7 @@ double reach_edge(const model::Robot& robot, const std::function<GaitSpec(double
 
 double choose_hip_height(const model::Robot& robot, const std::function<GaitSpec(double)>& spec_at,
                          const model::Ground& ground, const std::string& where) {
-  const double leg = leg_reach(robot);
-  return std::min(kNominalHipHeight * leg,
-                  reach_edge(robot, spec_at, ground, where) - kKneeBendMargin * leg);
+  return reach_edge(robot, spec_at, ground, where) - kKneeBendMargin * leg_reach(robot);
 }
 
 }  // namespace biped9::control

@@ -1,8 +1,7 @@
 // The hip height a planner chooses when the user states none: the highest at which the legs
 // reach every reference of the whole plan (compile_gait's reachability, by bisection: the reach
 // is an interval of heights, its top the edge where some leg stretches to leg_ik's limit), less
-// kKneeBendMargin of the legs' length ℓ = thigh + shank, and at most the built-in gaits'
-// posture, kNominalHipHeight ℓ. All lengths scale with ℓ: on a robot and
+// kKneeBendMargin of the legs' length ℓ = thigh + shank. All lengths scale with ℓ: on a robot and
 // step scaled by s (with gravity, so that the pendulum's rate is the same) the height is s times.
 #pragma once
 
@@ -21,12 +20,6 @@ namespace biped9::control {
 // and a tracking error asks joint speeds growing as 1 / sin of the knee angle (for Table II's
 // walk of 0.5 m steps, ℓ = 1.16 m: 0.9902 m, near the built-in walk's 1.0 m).
 constexpr double kKneeBendMargin = 0.05;
-// The highest the planner places the hip, as a fraction of ℓ: the built-in gaits' posture,
-// Table II's walk with its hip at 1.0 m on legs of ℓ = 1.16 m. Higher, short steps land with the
-// knees nearly straight, and the touchdowns' impulses fail the impact checks (the hip at the
-// edge of reach less the margin alone, the 0.3 and 0.4 m steps of the walk-robustness sweep
-// fail 260 of its 1000 variants).
-constexpr double kNominalHipHeight = 1.0 / 1.16;
 // The bisection's resolution on the edge of reach, as a fraction of ℓ (1 µm on a 1 m leg).
 constexpr double kHipHeightResolution = 1e-6;
 
@@ -39,7 +32,7 @@ double leg_reach(const model::Robot& robot);
 double reach_edge(const model::Robot& robot, const std::function<GaitSpec(double)>& spec_at,
                   const model::Ground& ground, const std::string& where);
 
-// The chosen hip height: reach_edge less kKneeBendMargin ℓ, at most kNominalHipHeight ℓ, m.
+// The chosen hip height: reach_edge less kKneeBendMargin ℓ, m.
 double choose_hip_height(const model::Robot& robot, const std::function<GaitSpec(double)>& spec_at,
                          const model::Ground& ground, const std::string& where);
 

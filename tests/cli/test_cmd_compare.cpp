@@ -308,8 +308,7 @@ TEST(CmdCompare, StandingRefusesAStanceFootOffTheGround) {
 // the JSON saying why, and one FAILED line.
 TEST(CmdCompare, ARunStoppedBeforeItsFirstSampleFailsByName) {
   test::TempDir dir;
-  const std::string f =
-      dir.file("stalled.json", R"({"kind": "step", "hip_height": 1.05, "step_time": 0.05})");
+  const std::string f = dir.file("stalled.json", R"({"kind": "step", "step_time": 0.05})");
   const std::string json = dir.file("c.json", "");
   const auto r = run_command(kExe + " compare --scenario " + f + " --json " + json);
   EXPECT_EQ(r.status, 1) << r.err;

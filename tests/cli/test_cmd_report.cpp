@@ -161,8 +161,7 @@ class CmdReportStoppedRuns : public ::testing::Test {
   static void SetUpTestSuite() {
     report_ = new SharedReport(
         {{"rushed.json", R"({"kind": "step", "name": "rushed-step", "step_time": 0.1})"},
-         {"stalled.json",
-          R"({"kind": "step", "name": "stalled-step", "hip_height": 1.05, "step_time": 0.05})"},
+         {"stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})"},
          {"wild.json", R"({"kind": "flight", "name": "wild-flight",
             "qd0": [10, 98, 6, 20, -20, 10, -20, 10, 6],
             "integrator": {"method": "rk4", "dt": 0.2}})"}},
@@ -294,9 +293,8 @@ TEST(CmdReportJUnitSchema, AFailingReportValidatesAgainstTheXunitPluginSchema) {
   const std::string xsd = test::junit_schema();
   if (xsd.empty()) GTEST_SKIP() << test::kNoJUnitSchema;
   test::TempDir dir;
-  const std::string stalled = dir.file(
-      "stalled.json",
-      R"({"kind": "step", "name": "stalled-step", "hip_height": 1.05, "step_time": 0.05})");
+  const std::string stalled =
+      dir.file("stalled.json", R"({"kind": "step", "name": "stalled-step", "step_time": 0.05})");
   const std::string torso = dir.file("short.json", R"({"kind": "torso", "duration": 0.5})");
   const fs::path out = dir.path() / "r";
   const auto r = run_command(kExe + " report --scenario " + stalled + " " + torso + " --out " +

@@ -4,7 +4,6 @@
 // hip height reaches, whose limit is the edge of reach with the height chosen.
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <string>
 
 #include "control/gait.hpp"
@@ -56,17 +55,6 @@ TEST(HipHeight, TableTwosWalkChoosesTheEdgeOfReachLessTheMargin) {
   EXPECT_TRUE(reachable(robot, walk_at(0.5, {h, Source::stated})));
   EXPECT_EQ(spec.phases.front().hip_height, h);
   EXPECT_NEAR(h, 0.990233, 1e-6);
-}
-
-// Table II's walk of 0.3 m steps reaches higher than the built-in gaits' posture (the edge less
-// the margin above 1.0 m), so the planner holds the hip at that posture: 1.0 m, the built-in
-// walk's, to the rounding of ℓ · (1.0 / 1.16).
-TEST(HipHeight, ShortStepsKeepTheBuiltInPosture) {
-  const model::Robot robot = model::Robot::table2();
-  const GaitSpec spec = walk_phases(robot, walk_at(0.3, {1.0, Source::chosen}), "walk");
-  ASSERT_TRUE(spec.chosen_hip_height.has_value());
-  EXPECT_NEAR(*spec.chosen_hip_height, 1.0, 4 * std::numeric_limits<double>::epsilon());
-  EXPECT_TRUE(reachable(robot, walk_at(0.3, {1.0 + kKneeBendMargin * kTable2Leg, Source::stated})));
 }
 
 // Every length of the robot (legs, feet, torso) and of the step 20 % longer, with gravity 20 %
