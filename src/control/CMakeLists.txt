@@ -5,7 +5,7 @@
 # target, which the fuzzers explore (tests/fuzz) and which carries their coverage counters with
 # BIPED9_FUZZ; the controller, a simulation kernel, does not.
 add_library(biped9_control_plan OBJECT
-  gait.cpp gait_phases.cpp gait_coherence.cpp hip_height.cpp ik.cpp reference.cpp)
+  gait.cpp gait_phases.cpp gait_coherence.cpp ik.cpp reference.cpp)
 add_library(biped9_control STATIC controller.cpp qp.cpp wrench_distribution.cpp)
 biped9_fuzz_coverage(biped9_control_plan)
 foreach(target biped9_control_plan biped9_control)

@@ -17,7 +17,6 @@
 
 #include "control/gait_build.hpp"
 #include "control/gait_phases.hpp"
-#include "control/hip_height.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -268,12 +267,10 @@ FootRef swing_reference(const SwingPath& path, double T, double tau) {
           b.p + slap.p,      b.v + slap.v,      b.a + slap.a};
 }
 
-namespace {
-
-GaitSpec stated_step(const StepParams& p, const std::string& name) {
+GaitSpec step_phases(const StepParams& p, const std::string& name) {
   require_positive(name, "step_length", p.step_length);
   require_positive(name, "duration", p.duration);
-  require_positive(name, "hip_height", p.hip_height.m);
+  require_positive(name, "hip_height", p.hip_height);
   require(p.clearance >= 0, name, "clearance", p.clearance, "must not be negative");
   require_positive(name, "touchdown_speed", p.touchdown_speed);
   const double L = p.step_length;
@@ -283,7 +280,7 @@ GaitSpec stated_step(const StepParams& p, const std::string& name) {
   ss.duration = p.duration;
   ss.toes = {0.0, -L};
   ss.swing_to = L;
-  ss.hip_height = p.hip_height.m;
+  ss.hip_height = p.hip_height;
   ss.hip_travel = L;
   ss.clearance = p.clearance;
   ss.touchdown_speed = p.touchdown_speed;
@@ -294,7 +291,7 @@ GaitSpec stated_step(const StepParams& p, const std::string& name) {
   return spec;
 }
 
-GaitSpec stated_walk(const model::Robot& robot, const WalkParams& p, const std::string& name,
+GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
                      const model::Ground& ground) {
   require(p.steps >= 1 && p.steps <= 1000, name, "steps", p.steps, "must be 1 to 1000");
   require_positive(name, "step_length", p.step_length);
@@ -302,7 +299,7 @@ GaitSpec stated_walk(const model::Robot& robot, const WalkParams& p, const std::
   require_positive(name, "double_support", p.double_support);
   require_positive(name, "stop", p.stop);
   require(p.settle >= 0, name, "settle", p.settle, "must not be negative");
-  const double L = p.step_length, h = p.hip_height.m;
+  const double L = p.step_length, h = p.hip_height;
   const double w = std::sqrt(robot.gravity / com_height(robot, h));
   const double k = 0.5 * w / std::tanh(0.5 * w * p.single_support);
   const double d = L / (1.0 + k * p.double_support);
@@ -356,8 +353,6 @@ GaitSpec stated_walk(const model::Robot& robot, const WalkParams& p, const std::
   return spec;
 }
 
-}  // namespace
-
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,
                      const model::Ground& ground) {
   require_positive(name, "stand_height", p.stand_height);
@@ -410,16 +405,14 @@ GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::
   return spec;
 }
 
-namespace {
-
-GaitSpec stated_run(const model::Robot& robot, const RunParams& p, const std::string& name,
+GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
                     const model::Ground& ground) {
   require(p.strides >= 1 && p.strides <= 1000, name, "strides", p.strides, "must be 1 to 1000");
   require(p.stop_strides >= 1 && p.stop_strides <= 1000, name, "stop_strides", p.stop_strides,
           "must be 1 to 1000: the run slows to stop_speed before it lands on both feet");
   for (const auto& [field, v] : {std::pair{"speed", p.speed},
                                  {"stop_speed", p.stop_speed},
-                                 {"hip_height", p.hip_height.m},
+                                 {"hip_height", p.hip_height},
                                  {"stance_time", p.stance_time},
                                  {"flight_time", p.flight_time},
                                  {"stop", p.stop},
@@ -446,12 +439,12 @@ GaitSpec stated_run(const model::Robot& robot, const RunParams& p, const std::st
   const auto ankle_at = [&](int k) { return com[k] - 0.5 * (F - d(k)); };
   const double v_up = 0.5 * g * Tf;  // a ballistic flight of Tf from and to the same height
   const auto hip_y = [&](int k) {
-    return p.hip_height.m + mid_foot_ground(robot, ground, k % 2, ankle_at(k) + F);
+    return p.hip_height + mid_foot_ground(robot, ground, k % 2, ankle_at(k) + F);
   };
 
   GaitSpec spec;
   spec.mu = p.mu;
-  spec.stand_height = p.hip_height.m;
+  spec.stand_height = p.hip_height;
   spec.strides = n;
   spec.running_strides = p.strides;
   spec.running_speed = (com[p.strides] - com[0]) / (p.strides * (Ts + Tf));
@@ -476,7 +469,7 @@ GaitSpec stated_run(const model::Robot& robot, const RunParams& p, const std::st
     const double next_ankle = ankle_at(k + 1);
     // (The first swing starts at rest, over the stance ankle: it covers v Ts to reach 2v.)
     const double behind_x = k > 0 ? ankle_at(k - 1) + speed(k - 1) * Tf : ankle_at(k);
-    const std::array<double, 2> behind = {behind_x, hip_y(k) - p.hip_height.m + p.tuck};
+    const std::array<double, 2> behind = {behind_x, hip_y(k) - p.hip_height + p.tuck};
     st.swing_from = behind;
     st.swing_via = std::array{next_ankle - v * Tf, behind[1] - 0.5 * p.tuck};
     st.swing_velocity = std::array{2 * v, 0.0};
@@ -507,44 +500,6 @@ GaitSpec stated_run(const model::Robot& robot, const RunParams& p, const std::st
   stop.rest_time = p.stop;
   spec.phases.push_back(stop);
   return spec;
-}
-
-// The phases of P's gait by STATED (a function of the params with the hip height stated), with
-// the hip height P states, or else the one the planner chooses for them (recorded in the spec).
-template <typename Params, typename Stated>
-GaitSpec with_hip_height(const model::Robot& robot, const Params& p, const model::Ground& ground,
-                         const std::string& name, const Stated& stated) {
-  if (p.hip_height.source == HipHeight::Source::stated) return stated(p);
-  const auto at = [&](double h) {
-    Params trial = p;
-    trial.hip_height = {h, HipHeight::Source::stated};
-    return trial;
-  };
-  const double h = choose_hip_height(
-      robot, [&](double trial) { return stated(at(trial)); }, ground, name);
-  GaitSpec spec = stated(at(h));
-  spec.chosen_hip_height = h;
-  return spec;
-}
-
-}  // namespace
-
-GaitSpec step_phases(const model::Robot& robot, const StepParams& p, const std::string& name,
-                     const model::Ground& ground) {
-  return with_hip_height(robot, p, ground, name,
-                         [&](const StepParams& q) { return stated_step(q, name); });
-}
-
-GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
-                     const model::Ground& ground) {
-  return with_hip_height(robot, p, ground, name,
-                         [&](const WalkParams& q) { return stated_walk(robot, q, name, ground); });
-}
-
-GaitSpec run_phases(const model::Robot& robot, const RunParams& p, const std::string& name,
-                    const model::Ground& ground) {
-  return with_hip_height(robot, p, ground, name,
-                         [&](const RunParams& q) { return stated_run(robot, q, name, ground); });
 }
 
 GaitPlan plan_run(const model::Robot& robot, const RunParams& p, const std::string& name,

@@ -135,27 +135,15 @@ inline bool cuts_plan(double duration, double length) {
   return duration > 0 && duration < length - 1e-9;
 }
 
-// A hip height, m above the ground under the stance feet: the user's number (stated), or left
-// to the planner (chosen), which then takes the highest height the legs reach the whole plan
-// from, less kKneeBendMargin (choose_hip_height, hip_height.hpp), and ignores `m`.
-struct HipHeight {
-  enum class Source { stated, chosen };
-  double m = 1.0;
-  Source source = Source::stated;
-};
-
 struct StepParams {
-  double step_length = 0.5;
-  HipHeight hip_height{1.05};
-  double duration = 0.7, clearance = 0.05, touchdown_speed = 0.05, mu = 0.8;
+  double step_length = 0.5, hip_height = 1.05, duration = 0.7, clearance = 0.05,
+         touchdown_speed = 0.05, mu = 0.8;
 };
 struct WalkParams {
   int steps = 6;
   Balance balance = Balance::capture_point;
-  double step_length = 0.5;
-  HipHeight hip_height{1.0};
-  double single_support = 0.6, double_support = 0.2, stop = 0.4, settle = 0.3, clearance = 0.05,
-         touchdown_speed = 0.05, mu = 0.8;
+  double step_length = 0.5, hip_height = 1.0, single_support = 0.6, double_support = 0.2,
+         stop = 0.4, settle = 0.3, clearance = 0.05, touchdown_speed = 0.05, mu = 0.8;
 };
 struct JumpParams {
   double stand_height = 1.05, crouch_height = 0.85, takeoff_height = 1.03, takeoff_speed = 1.2,
@@ -174,10 +162,8 @@ struct JumpParams {
 // capture point in `stop` s.
 struct RunParams {
   int strides = 8, stop_strides = 4;
-  double speed = 1.55, stop_speed = 0.4;
-  HipHeight hip_height{1.0};
-  double stance_time = 0.16, flight_time = 0.1, tuck = 0.15, stop = 0.8, settle = 0.4,
-         clearance = 0.03, touchdown_speed = 0.05, mu = 0.8;
+  double speed = 1.55, stop_speed = 0.4, hip_height = 1.0, stance_time = 0.16, flight_time = 0.1,
+         tuck = 0.15, stop = 0.8, settle = 0.4, clearance = 0.03, touchdown_speed = 0.05, mu = 0.8;
 };
 
 // What of a phase is out of reach: the pendulum's height, a held foot, or a swing foot at the
@@ -197,10 +183,8 @@ struct UnreachablePlan : std::runtime_error {
 // The phases of the step, walk and jump (compiled by compile_gait, gait_phases.hpp). Throw
 // InputError("NAME: field = value: reason") for parameters out of range. Footholds lie on
 // `ground` (each foot flat on the segment under its toe), hip heights are above the ground
-// under the stance feet. A hip height left to the planner is chosen (choose_hip_height) on the
-// robot and ground given.
-GaitSpec step_phases(const model::Robot& robot, const StepParams& p, const std::string& name,
-                     const model::Ground& ground = model::Ground());
+// under the stance feet.
+GaitSpec step_phases(const StepParams& p, const std::string& name);
 GaitSpec walk_phases(const model::Robot& robot, const WalkParams& p, const std::string& name,
                      const model::Ground& ground = model::Ground());
 GaitSpec jump_phases(const model::Robot& robot, const JumpParams& p, const std::string& name,

@@ -104,8 +104,6 @@ struct GaitSpec {
   int strides = 0, running_strides = 0;
   double running_speed = 0.0;
   Balance balance = Balance::playback;  // the pendulums' (file key "balance")
-  // The hip height the planner chose (hip_height.hpp) for a step, walk or run that states none.
-  std::optional<double> chosen_hip_height;
 };
 
 // The plan of SPEC on GROUND. Throws InputError("WHERE: phases[i].field: reason") for targets

@@ -19,13 +19,6 @@ std::string num(double x) {
   return text;
 }
 
-// A hip height as stated, or as left to the planner.
-std::string hip(const control::HipHeight& h) {
-  return h.source == control::HipHeight::Source::stated
-             ? num(h.m) + " m"
-             : "chosen by the planner from the legs' length and the step";
-}
-
 std::string controller() {
   return " Controller: the plan's Cartesian outputs (hip x and y, torso angle, swing ankle x, y "
          "and foot pitch) tracked by inverse dynamics of (49), with PD feedback (ω_n = 20 rad/s, "
@@ -71,7 +64,7 @@ std::string step(const sim::Scenario& s) {
   return "Sec. IV-B. Paper: one single-support step of the robot of Table II, 50 cm long (this "
          "scenario: " +
          num(p.step_length) + " m). biped9's own: the step's duration (" + num(p.duration) +
-         " s), the hip height (" + hip(p.hip_height) + "), the swing clearance (" +
+         " s), the hip height (" + num(p.hip_height) + " m), the swing clearance (" +
          num(p.clearance) + " m), the touchdown speed (" + num(p.touchdown_speed) +
          " m/s), the start speed (the hip's inverted-pendulum speed) and the friction "
          "coefficient μ (" +
@@ -85,8 +78,8 @@ std::string walk(const sim::Scenario& s) {
          std::to_string(p.steps) +
          " steps, alternating legs, with double support and plastic impacts; the paper "
          "simulates one step), " +
-         ground(s) + ", the hip height (" + hip(p.hip_height) +
-         "), the single- and double-support times (" + num(p.single_support) + " s, " +
+         ground(s) + ", the hip height (" + num(p.hip_height) +
+         " m), the single- and double-support times (" + num(p.single_support) + " s, " +
          num(p.double_support) + " s), the stop and settle times (" + num(p.stop) + " s, " +
          num(p.settle) + " s), the swing clearance (" + num(p.clearance) +
          " m), the touchdown speed (" + num(p.touchdown_speed) + " m/s), the start speed and μ (" +
@@ -100,8 +93,8 @@ std::string run(const sim::Scenario& s) {
          " s single support and " + num(p.flight_time) + " s flight, " +
          std::to_string(p.stop_strides) + " more slowing to " + num(p.stop_speed) +
          " m/s, landing on both feet and coming to rest in " + num(p.stop) + " s, then " +
-         num(p.settle) + " s standing; hip height " + hip(p.hip_height) + ", tuck " + num(p.tuck) +
-         " m, swing clearance " + num(p.clearance) + " m, touchdown speed " +
+         num(p.settle) + " s standing; hip height " + num(p.hip_height) + " m, tuck " +
+         num(p.tuck) + " m, swing clearance " + num(p.clearance) + " m, touchdown speed " +
          num(p.touchdown_speed) + " m/s, μ = " + num(p.mu) + ", " + ground(s) +
          "); the paper has no run." + controller() +
          " In each stance the CoM's x stands in for the hip's and the torso is held upright "

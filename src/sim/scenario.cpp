@@ -18,8 +18,7 @@ using io::JsonFields;
 
 namespace {
 
-// BUILTIN: the file is a built-in's own (its hip height, when it states none, stays as given).
-Scenario scenario_of(const nlohmann::json& j, const std::string& file, bool builtin = false);
+Scenario scenario_of(const nlohmann::json& j, const std::string& file);
 
 // What every scenario starts from (the flight's and the torso's initial states).
 Scenario common_defaults(const std::string& name) {
@@ -36,7 +35,7 @@ Scenario builtin(const std::string& name) {
   Scenario s = common_defaults(name);
   for (const BuiltinScenario& b : builtin_table())
     if (name == b.name && b.from_file) {
-      s = scenario_of(JsonFields::parse_text(builtin_file_text(name), name), name, true);
+      s = scenario_of(JsonFields::parse_text(builtin_file_text(name), name), name);
       s.source = "";
       return s;
     } else if (name == b.name) {
@@ -80,7 +79,7 @@ namespace {
 
 void read_params(const JsonFields& f, const std::vector<GaitField>& params) {
   for (const GaitField& p : params)
-    if (f.has(p.key)) p.set(p.zero_ok ? f.non_negative(p.key) : f.positive(p.key));
+    if (f.has(p.key)) *p.value = p.zero_ok ? f.non_negative(p.key) : f.positive(p.key);
 }
 
 // Above 0 and at most MAX, one message for either end (as the options' ranges read).
@@ -179,14 +178,10 @@ void read_balance(const JsonFields& f, Scenario& s) {
   *balance = *parsed;
 }
 
-// A hip height the file does not state is left to the planner (a built-in's states its own).
-Scenario scenario_of(const nlohmann::json& j, const std::string& file, bool builtin) {
+Scenario scenario_of(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file, "");
   const KindInfo& kind = kind_of(f);
   Scenario s = kind_defaults(kind);
-  if (!builtin)
-    for (const GaitField& p : gait_fields(s))
-      if (p.source) *p.source = control::HipHeight::Source::chosen;
   s.name = f.text_or("name", std::filesystem::path(file).stem().string());
   if (f.has("name"))
     if (const std::string why = name_problem(s.name); !why.empty()) f.fail("name", why);

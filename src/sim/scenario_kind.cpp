@@ -36,7 +36,7 @@ void read_flight(const io::JsonFields& f, Scenario& s) {
 
 std::vector<GaitField> step_fields(Scenario& s) {
   return {{"step_length", &s.step.step_length, false},
-          {"hip_height", &s.step.hip_height.m, false, &s.step.hip_height.source},
+          {"hip_height", &s.step.hip_height, false},
           {"step_time", &s.step.duration, false},
           {"clearance", &s.step.clearance, true},
           {"touchdown_speed", &s.step.touchdown_speed, false},
@@ -44,7 +44,7 @@ std::vector<GaitField> step_fields(Scenario& s) {
 }
 std::vector<GaitField> walk_fields(Scenario& s) {
   return {{"step_length", &s.walk.step_length, false},
-          {"hip_height", &s.walk.hip_height.m, false, &s.walk.hip_height.source},
+          {"hip_height", &s.walk.hip_height, false},
           {"single_support", &s.walk.single_support, false},
           {"double_support", &s.walk.double_support, false},
           {"stop", &s.walk.stop, false},
@@ -73,7 +73,7 @@ std::vector<GaitField> jump_fields(Scenario& s) {
 std::vector<GaitField> run_fields(Scenario& s) {
   return {{"speed", &s.run.speed, false},
           {"stop_speed", &s.run.stop_speed, false},
-          {"hip_height", &s.run.hip_height.m, false, &s.run.hip_height.source},
+          {"hip_height", &s.run.hip_height, false},
           {"stance_time", &s.run.stance_time, false},
           {"flight_time", &s.run.flight_time, false},
           {"tuck", &s.run.tuck, true},
@@ -94,9 +94,8 @@ std::vector<GaitField> gait_kind_fields(Scenario& s) {
           {"stand_height", &s.gait.stand_height, true}};
 }
 
-control::GaitSpec step_spec(const Scenario& s, const model::Robot& robot,
-                            const std::string& where) {
-  return control::step_phases(robot, s.step, where, s.ground);
+control::GaitSpec step_spec(const Scenario& s, const model::Robot&, const std::string& where) {
+  return control::step_phases(s.step, where);
 }
 control::GaitSpec walk_spec(const Scenario& s, const model::Robot& robot,
                             const std::string& where) {

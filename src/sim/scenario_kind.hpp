@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "control/gait.hpp"
 #include "model/robot.hpp"
 
 namespace biped9::io {
@@ -31,17 +30,11 @@ enum class Simulation { torso, flight, plan };
 // The plots of a kind's section in the report.
 enum class Figures { torso, flight, gait };
 
-// A number of a gait scenario's file: positive, or (zero_ok) not negative. A hip height
-// (source) is left to the planner unless stated: set() states it.
+// A number of a gait scenario's file: positive, or (zero_ok) not negative.
 struct GaitField {
   const char* key;
   double* value;
   bool zero_ok;
-  control::HipHeight::Source* source = nullptr;
-  void set(double x) const {
-    *value = x;
-    if (source) *source = control::HipHeight::Source::stated;
-  }
 };
 // A whole number of a gait scenario's file, from min to max.
 struct CountField {

@@ -50,10 +50,6 @@ nlohmann::json base_scenario(const JsonFields& f, const nlohmann::json& j, const
                "a torso scenario has no robot to vary: sweeps take " + names + " or a file of one");
       s = builtin->from_file ? JsonFields::parse_text(sim::builtin_file_text(given), given)
                              : nlohmann::json{{"kind", sim::kind_info(builtin->kind).name}};
-      // The built-in's hip height, stated as the built-in states it (else the planner's).
-      sim::Scenario base = sim::find_scenario(given);
-      for (const sim::GaitField& g : sim::gait_fields(base))
-        if (g.source && !s.contains(g.key)) s[g.key] = *g.value;
     } else {
       where = resolve(dir, given);
       if (!fs::is_regular_file(where))

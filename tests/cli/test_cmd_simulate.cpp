@@ -119,8 +119,7 @@ TEST(CmdSimulate, PrintPhasesRunsToTheSameBytes) {
 
 TEST(CmdSimulate, UnreachableStepIsRefusedBeforeTheRun) {
   test::TempDir dir;
-  const std::string f =
-      dir.file("long.json", R"({"kind": "step", "step_length": 1.2, "hip_height": 1.05})");
+  const std::string f = dir.file("long.json", R"({"kind": "step", "step_length": 1.2})");
   const auto r = run_command(kExe + " simulate --scenario " + f);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, "");

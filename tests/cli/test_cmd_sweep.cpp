@@ -534,7 +534,7 @@ TEST_F(MergeChecks, ATamperedShardIsNamedInPlainWords) {
 TEST(Sweep, OutReplacesOnlyASweepsFolder) {
   test::TempDir d;
   fs::create_directory(d.path() / "sub");
-  d.file("sub/sc.json", R"({"kind": "step", "hip_height": 1.05})");
+  d.file("sub/sc.json", R"({"kind": "step"})");
   const std::string s = d.file(
       "s.json",
       R"({"name": "o", "scenario": "sub/sc.json", "vary": {"scenario.mu": {"values": [0.8]}}})");

@@ -285,7 +285,7 @@ TEST(Plans, UnreachableTargetsAreRefusedBeforeTheRun) {
       0u)
       << refusal(s);
   s = find_scenario("walk");
-  s.walk.hip_height.m = 1.3;
+  s.walk.hip_height = 1.3;
   EXPECT_EQ(
       refusal(s).rfind("walk: hip_height = 1.3 (at most 1.048; reachable with 1): the plan is "
                        "unreachable: leg 1 cannot reach the ground from a hip height of 1.3 m",
@@ -339,7 +339,7 @@ TEST(Plans, UnreachablePlansNameTheFieldsThatMakeThemSo) {
   s = find_scenario("step");
   s.step.step_length = 0.55;
   ASSERT_EQ(refusal(s), "");
-  s.step.hip_height.m = 1.06;
+  s.step.hip_height = 1.06;
   EXPECT_EQ(refusal(s).rfind("step: step_length = 0.55 (at most 0.5467; reachable with 0.5); "
                              "hip_height = 1.06 (at most 1.059; reachable with 1.05): the plan is "
                              "unreachable",

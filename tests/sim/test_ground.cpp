@@ -202,8 +202,7 @@ TEST(Ground, ProblemsAreNamed) {
 // the segment under its toe, and the hip is hip_height above the stance foot's ground.
 TEST(Ground, ScenarioFieldPlacesTheFootholds) {
   const Scenario s = load_scenario_text(
-      R"({"kind": "walk", "steps": 2, "hip_height": 1.0, "ground": [[-5, 0.1], [0.25, 0.1], [5, 0.1]]})",
-      "up.json");
+      R"({"kind": "walk", "steps": 2, "ground": [[-5, 0.1], [0.25, 0.1], [5, 0.1]]})", "up.json");
   EXPECT_EQ(s.ground.points().size(), 3u);
   const control::GaitPlan plan = plan_of(s, test::table2());
   for (const control::GaitPhase& ph : plan.phases)
@@ -212,15 +211,14 @@ TEST(Ground, ScenarioFieldPlacesTheFootholds) {
       EXPECT_NEAR(control::toe_of(test::table2().legs[j][2], ph.feet[j]).y(), 0.1, 1e-15);
       EXPECT_NEAR(ph.feet[j].ankle.y(), 0.1, 1e-15);
     }
-  EXPECT_NEAR(plan.phases.front().hip_y(0).p, s.walk.hip_height.m + 0.1, 1e-15);
-  EXPECT_NEAR(plan.q0(1), s.walk.hip_height.m + 0.1, 1e-12);
+  EXPECT_NEAR(plan.phases.front().hip_y(0).p, s.walk.hip_height + 0.1, 1e-15);
+  EXPECT_NEAR(plan.q0(1), s.walk.hip_height + 0.1, 1e-12);
 }
 
 // A step up the legs cannot reach is refused naming the ground, not the walk's own fields.
 TEST(Ground, UnreachableProfileIsNamed) {
   const Scenario s = load_scenario_text(
-      R"({"kind": "walk", "steps": 2, "hip_height": 1.0, "ground": [[0.6, 0], [0.6, 0.6], [3, 0.6]]})",
-      "wall.json");
+      R"({"kind": "walk", "steps": 2, "ground": [[0.6, 0], [0.6, 0.6], [3, 0.6]]})", "wall.json");
   try {
     plan_of(s, test::table2());
     ADD_FAILURE() << "refused";

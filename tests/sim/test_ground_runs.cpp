@@ -166,7 +166,7 @@ Scenario walk_over(std::mt19937_64& rng, int index) {
   }
   Scenario s = find_scenario("walk");
   s.source = "profile-" + std::to_string(index) + ".json";
-  s.walk.hip_height.m = 0.95;
+  s.walk.hip_height = 0.95;
   s.walk.clearance = 0.2;
   s.walk.single_support = 0.8;
   s.ground = model::Ground(p);
@@ -176,7 +176,7 @@ Scenario walk_over(std::mt19937_64& rng, int index) {
 // A step pushed 5 N forward for 0.2 s, which lands its heel before its toe, on GROUND.
 Scenario pushed_step(const std::string& ground, int index) {
   Scenario s = load_scenario_text(
-      R"({"kind": "step", "hip_height": 1.05, "pushes": [{"t": 0.3, "duration": 0.2, "force": [5, 0]}], "ground": )" +
+      R"({"kind": "step", "pushes": [{"t": 0.3, "duration": 0.2, "force": [5, 0]}], "ground": )" +
           ground + "}",
       "pushed-" + std::to_string(index) + ".json");
   return s;

@@ -6,8 +6,7 @@
 // anything else (an abort, another exception, a hang) fails the test. Two populations:
 // - wide: every gait field across its range (a quarter to four times the default, zero where
 //   zero is allowed, up to the 1000-step limit), the robot within ±30 %;
-// - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps, the
-//   hip height left to the planner (control/hip_height.hpp).
+// - near: every field and the robot within ±20 % of the defaults, walks of 1 to 20 steps.
 // gait-walk and gait-jump vary every number of the phases of the walk's and the jump's gait files
 // (make_phase_variant). The counts are printed (docs/files.md "Generality";
 // BIPED9_VARIANTS_VERBOSE=1 prints each cause). BIPED9_VARIANTS_SAMPLE=K runs a sample of each

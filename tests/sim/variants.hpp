@@ -17,7 +17,7 @@ namespace biped9::test {
 enum class Spread {
   wide,  // gait fields from a quarter to four times the default (log-uniform), zero sometimes
          // where allowed, steps 1 to 1000; robot masses, lengths, inertias within ±30 %
-  near,  // every gait field and the robot within ±20 %, steps 1 to 20, the hip height chosen
+  near,  // every gait field and the robot within ±20 %, steps 1 to 20
 };
 
 struct Variant {
@@ -80,10 +80,7 @@ inline Variant make_variant(const std::string& kind, Spread spread, int index,
   v.scenario.source = kind + "-variant-" + std::to_string(index) + ".json";
   v.scenario.name = kind + "-variant-" + std::to_string(index);
   for (const sim::GaitField& f : sim::gait_fields(v.scenario)) {
-    if (spread == Spread::near && f.source) {
-      *f.source = control::HipHeight::Source::chosen;  // left to the planner, as users leave it
-      factor(0.2);  // its draw still made, so that the other fields are drawn as they were
-    } else if (spread == Spread::near) {
+    if (spread == Spread::near) {
       *f.value *= factor(0.2);
     } else if (f.zero_ok && unit(rng) < 0.1) {
       *f.value = 0.0;
