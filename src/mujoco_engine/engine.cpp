@@ -55,15 +55,16 @@ FlightGap flight_gap(const model::Robot& robot, MujocoRobot& mujoco, const sim::
   const FlightTorques torques = flight_torques(robot, plan, run, f);
   const FlightEnd at_h = integrate_flight(mujoco, f, torques, settings.pushes, kFlightStep);
   const FlightEnd at_half = integrate_flight(mujoco, f, torques, settings.pushes, kFlightStep / 2);
-  const model::Vector2 c = com_of(robot, f.q1), c_h = com_of(robot, at_h.q);
-  const double com_error = kRichardson4 * (c_h - com_of(robot, at_half.q)).norm();
+  const model::Vector2 c = com_of(robot, f.q1), c_h = com_of(robot, at_h.q),
+                       c_half = com_of(robot, at_half.q);
+  const double com_error = kRichardson4 * (c_h - c_half).norm();
   const double angle_error = kRichardson4 * angle_gap(at_h.q, at_half.q);
   return {f.t0,
           f.t1,
           at_h.steps,
           (c_h - c).norm(),
           angle_gap(at_h.q, f.q1),
-          (com_of(robot, at_half.q) - c).norm(),
+          (c_half - c).norm(),
           angle_gap(at_half.q, f.q1),
           com_error + biped9_error(settings.integrator, f, com_error, kFlightStep),
           angle_error + biped9_error(settings.integrator, f, angle_error, kFlightStep)};
